@@ -1,0 +1,50 @@
+"""The exceptions rtmschema raises on bad input."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+PathPart = str | int
+
+
+def render_path(parts: Sequence[PathPart]) -> str:
+    """``("frames", 3, "components", 7, "name")`` -> ``frames[3].components[7].name``."""
+    out = ""
+    for part in parts:
+        if isinstance(part, int):
+            out += f"[{part}]"
+        else:
+            out += f".{part}" if out else part
+    return out
+
+
+class RtmError(ValueError):
+    """Base of every error about RTM data."""
+
+
+class DecodeError(RtmError):
+    """Bytes that are not a readable RTM file.
+
+    ``offset`` is where decoding failed (for a truncated file: where the data
+    ran out); ``parts`` is the data path as a list (jsonschema style) and
+    ``path`` the same rendered, e.g. ``frames[3].components[7].name``.
+    """
+
+    def __init__(self, message: str, *, offset: int, parts: Sequence[PathPart]) -> None:
+        self.offset = offset
+        self.parts = tuple(parts)
+        self.path = render_path(self.parts)
+        self.reason = message
+        super().__init__(f"{self.path} at offset {offset} (0x{offset:X}): {message}")
+
+
+class TruncatedError(DecodeError):
+    """The data ends inside a declared field."""
+
+
+class SignatureError(DecodeError):
+    """The file starts with no known signature."""
+
+
+class TrailingBytesError(DecodeError):
+    """Bytes after the last declared frame."""
