@@ -1,0 +1,46 @@
+"""The ``rtmschema`` command line: a thin layer over the library.
+
+Each sub-command lives in its own module here with ``register(subparsers)``
+(adds its parser and sets ``func``); ``func(args) -> int`` returns the exit
+code: 0 clean, 1 findings at error level, 2 usage or input errors.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from collections.abc import Sequence
+
+from ..errors import RtmError
+
+#: Sub-command modules, in the order ``--help`` lists them.
+COMMANDS = ("info",)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="rtmschema",
+        description="Read, check and convert RTM animation files (Operation Flashpoint, Arma).",
+    )
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    for name in COMMANDS:
+        importlib.import_module(f"{__name__}.{name}").register(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return args.func(args)
+    except (RtmError, OSError) as exc:
+        # Bad input or an unreadable/unwritable path: one line, never a traceback.
+        print(f"rtmschema: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())
