@@ -1,0 +1,156 @@
+"""The in-memory model: an animation as numpy arrays."""
+
+from __future__ import annotations
+
+import struct
+from dataclasses import dataclass, field
+from typing import NamedTuple
+
+import numpy as np
+
+from .grammar import NAME_SIZE
+
+ENCODING = "latin-1"  # every byte maps to one character and back
+
+
+class Property(NamedTuple):
+    """A timed event of the ``RTM_MDAT`` block, e.g. ``(0.5, "StepSound", "")``."""
+
+    phase: float
+    name: str
+    value: str
+
+
+@dataclass(frozen=True)
+class Preserved:
+    """What a source file held beyond the arrays, kept so that
+    ``dumps(loads(b)) == b``.
+
+    ``names`` (uint8, (B, 32)) and ``frame_names`` (uint8, (F, B, 32)) are the
+    raw name fields of the header and of each frame's components: junk after
+    the NUL, and per-frame names that differ from the header. ``frame_names``
+    is a view of the source bytes, not a copy. Both are written again only
+    while ``names`` still spells ``bones`` and the shapes fit. ``mdat`` is the
+    raw properties block, written again only while the animation's
+    ``properties`` is the very tuple it was decoded into.
+    """
+
+    names: np.ndarray
+    frame_names: np.ndarray
+    mdat: bytes | None = None
+    mdat_properties: tuple[Property, ...] = ()
+
+
+def _float32(name: str, value: object, shape: tuple[int | None, ...]) -> np.ndarray:
+    if isinstance(value, np.ndarray):
+        if value.dtype != np.float32:
+            raise ValueError(f"{name} must be float32, got {value.dtype}")
+        arr = value
+    else:
+        arr = np.asarray(value, dtype=np.float32)
+    if arr.ndim != len(shape) or any(
+        want is not None and got != want for got, want in zip(arr.shape, shape)
+    ):
+        want = "(" + ", ".join("?" if w is None else str(w) for w in shape) + ")"
+        raise ValueError(f"{name} must have shape {want}, got {arr.shape}")
+    return arr
+
+
+def check_name(name: object, what: str) -> None:
+    if not isinstance(name, str):
+        raise ValueError(f"{what} must be a str, got {type(name).__name__}")
+    try:
+        raw = name.encode(ENCODING)
+    except UnicodeEncodeError as exc:
+        raise ValueError(f"{what} {name!r} is not latin-1: {exc.reason}") from None
+    if len(raw) > NAME_SIZE:
+        raise ValueError(f"{what} {name!r} is {len(raw)} bytes, the field holds {NAME_SIZE}")
+    if b"\0" in raw:
+        raise ValueError(f"{what} {name!r} contains a NUL")
+
+
+def _check_property(i: int, prop: object) -> Property:
+    if not isinstance(prop, tuple) or len(prop) != 3:
+        raise ValueError(f"properties[{i}] must be (phase, name, value), got {prop!r}")
+    if type(prop) is not Property:
+        prop = Property(*prop)
+    try:
+        struct.pack("<f", prop.phase)
+    except (struct.error, TypeError):
+        raise ValueError(f"properties[{i}].phase {prop.phase!r} is not a float32") from None
+    for key in ("name", "value"):
+        text = getattr(prop, key)
+        if not isinstance(text, str):
+            raise ValueError(f"properties[{i}].{key} must be a str")
+        try:
+            size = len(text.encode(ENCODING))
+        except UnicodeEncodeError:
+            raise ValueError(f"properties[{i}].{key} {text!r} is not latin-1") from None
+        if size > 255:
+            raise ValueError(f"properties[{i}].{key} is {size} bytes, at most 255 fit")
+    return prop
+
+
+@dataclass(frozen=True, eq=False)
+class Animation:
+    """An RTM animation: ``F`` frames of ``B`` bones.
+
+    ``transforms[f, b]`` is the 4x3 matrix of bone ``b`` in frame ``f``: rows X
+    axis, Y axis, Z axis, translation (the spec's M11..M43). ``displacement`` is
+    the spec's ``Vertex``. ``format`` is ``"RTM_0101"`` for plain files and
+    ``"BMTR"`` for binarised ones (``version`` then holds the BMTR version).
+    Arrays are not copied: treat them as read-only (the decoded ones are).
+    """
+
+    bones: tuple[str, ...]
+    times: np.ndarray
+    transforms: np.ndarray
+    displacement: np.ndarray | None = None
+    properties: tuple[Property, ...] = ()
+    format: str = "RTM_0101"
+    version: int | None = None
+    preserved: Preserved | None = field(default=None, repr=False)
+
+    def __post_init__(self) -> None:
+        bones = tuple(self.bones)
+        for b, name in enumerate(bones):
+            check_name(name, f"bones[{b}]")
+        times = _float32("times", self.times, (None,))
+        transforms = _float32("transforms", self.transforms, (len(times), len(bones), 4, 3))
+        disp = np.zeros(3, np.float32) if self.displacement is None else self.displacement
+        disp = _float32("displacement", disp, (3,))
+        props = self.properties
+        checked = tuple(_check_property(i, p) for i, p in enumerate(props))
+        if not (isinstance(props, tuple) and all(a is b for a, b in zip(checked, props))):
+            props = checked  # else keep the tuple itself: Preserved.mdat is tied to it
+        for name, value in (("bones", bones), ("times", times), ("transforms", transforms),
+                            ("displacement", disp), ("properties", props)):
+            object.__setattr__(self, name, value)
+
+    @property
+    def n_frames(self) -> int:
+        return len(self.times)
+
+    @property
+    def n_bones(self) -> int:
+        return len(self.bones)
+
+    def __eq__(self, other: object) -> bool:
+        """Equal bones, properties and bit-identical arrays (NaN equals NaN)."""
+        if not isinstance(other, Animation):
+            return NotImplemented
+        return (
+            self.bones == other.bones
+            and _props_key(self.properties) == _props_key(other.properties)
+            and all(
+                a.shape == b.shape and a.tobytes() == b.tobytes()
+                for a, b in ((self.times, other.times), (self.transforms, other.transforms),
+                             (self.displacement, other.displacement))
+            )
+        )
+
+    __hash__ = None  # type: ignore[assignment]
+
+
+def _props_key(props: tuple[Property, ...]) -> tuple[tuple[bytes, str, str], ...]:
+    return tuple((struct.pack("<f", p.phase), p.name, p.value) for p in props)

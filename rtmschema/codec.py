@@ -1,0 +1,233 @@
+"""bytes <-> Animation for plain RTM files (``RTM_0101``, optionally after ``RTM_MDAT``).
+
+Decoding reads the header with the grammar-derived dtypes, checks every count
+against the data's size before anything is allocated, then views the frames
+through one structured dtype: no per-value Python work.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.lib.recfunctions import structured_to_unstructured
+
+from . import grammar, layout
+from .animation import ENCODING, Animation, Preserved, Property
+from .errors import (
+    DecodeError,
+    PathPart,
+    SignatureError,
+    TrailingBytesError,
+    TruncatedError,
+    render_path,
+)
+from .fileio import Source, Target, read_source, write_target
+from .walk import Walk
+
+NAME = grammar.NAME_SIZE
+SIGNATURES = (grammar.SIGNATURE, grammar.MDAT_SIGNATURE)
+
+
+@dataclass(frozen=True)
+class Decoded:
+    """What :func:`decode` could read, and where.
+
+    ``animation`` holds every complete frame before a fault (its
+    ``preserved`` holds the raw name fields); ``error`` is the fault (None for
+    a good file).
+    """
+
+    animation: Animation
+    error: DecodeError | None
+    plain_offset: int = 0  # where RTM_0101 starts (after any MDAT block)
+    mdat_offsets: dict[tuple[PathPart, ...], int] = field(default_factory=dict)
+
+    def offset_of(self, parts: Sequence[PathPart]) -> int:
+        """Byte offset of a data path such as ``("frames", 3, "time")``."""
+        parts = tuple(parts)
+        if parts in self.mdat_offsets:
+            return self.mdat_offsets[parts]
+        if parts[:1] == ("bones",):
+            base = self.plain_offset + layout.HEADER.itemsize
+            return base + layout.field_offset(layout.names_dtype(self.animation.n_bones), parts[1:])
+        if parts[:1] == ("frames",):
+            frame = layout.frame_dtype(self.animation.n_bones)
+            base = self.plain_offset + layout.HEADER.itemsize + NAME * self.animation.n_bones
+            return base + frame.itemsize * int(parts[1]) + layout.field_offset(frame, parts[2:])
+        if parts == ("properties",):
+            return 0
+        return self.plain_offset + layout.field_offset(layout.HEADER, parts)
+
+
+def _name(raw: np.ndarray) -> str:
+    return raw.tobytes().split(b"\0", 1)[0].decode(ENCODING)
+
+
+def _readonly(*arrays: np.ndarray) -> None:
+    for arr in arrays:
+        arr.flags.writeable = False
+
+
+def _truncated(data: bytes, dtype: np.dtype, start: int, prefix: list[PathPart],
+               context: str) -> TruncatedError:
+    """The fault for data that ends inside a value of ``dtype`` laid at ``start``."""
+    n = len(data)
+    parts = layout.data_path(dtype, n - start, prefix)
+    field_at = start + layout.field_offset(dtype, parts[len(prefix):])
+    return TruncatedError(
+        f"the data ends {n - field_at} bytes into {render_path(parts)} (which starts at "
+        f"0x{field_at:X}); {context}",
+        offset=n, parts=parts,
+    )
+
+
+def _signature_error(data: bytes, at: int) -> DecodeError:
+    head = data[at:at + 8]
+    if len(head) < 8 and any(sig.startswith(head) for sig in SIGNATURES):
+        return TruncatedError(f"expected 8 bytes, the data ends after {len(head)}",
+                              offset=len(data), parts=("header", "Signature"))
+    return SignatureError(
+        f"expected {grammar.SIGNATURE!r} or {grammar.MDAT_SIGNATURE!r}, found {head!r}",
+        offset=at, parts=("header", "Signature"))
+
+
+def decode(data: bytes | bytearray | memoryview) -> Decoded:
+    """Decode as much as the bytes allow; never raises on bad data."""
+    data = bytes(data)
+    empty = Animation((), np.zeros(0, np.float32), np.zeros((0, 0, 4, 3), np.float32))
+    walk = Walk(data)
+    properties: tuple[Property, ...] = ()
+    mdat: bytes | None = None
+    start = 0
+    if data.startswith(grammar.MDAT_SIGNATURE):
+        try:
+            tree, start = walk.read(grammar.RtmMdat, 0)
+        except DecodeError as exc:
+            return Decoded(empty, exc, 0, walk.offsets)
+        properties = tuple(Property(p.Phase, p.Name, p.Value) for p in tree.Properties)
+        mdat = data[:start]
+    if data[start:start + 8] != grammar.SIGNATURE:
+        return Decoded(empty, _signature_error(data, start), start, walk.offsets)
+    head_end = start + layout.HEADER.itemsize
+    if len(data) < head_end:
+        err = _truncated(data, layout.HEADER, start, [], "the header is 28 bytes")
+        return Decoded(empty, err, start, walk.offsets)
+
+    header = np.frombuffer(data, layout.HEADER, count=1, offset=start)[0]
+    n_frames, n_bones = int(header["nFrames"]), int(header["nBones"])
+    frame = layout.frame_dtype(n_bones)
+    frames_at = head_end + NAME * n_bones
+    size = frames_at + n_frames * frame.itemsize
+    claim = (f"the header says {n_frames} frames of {n_bones} bones, which take "
+             f"{size} bytes; the data has {len(data)}")
+    error: DecodeError | None = None
+    have_bones, have_frames = n_bones, n_frames
+    if len(data) < frames_at:
+        have_bones, have_frames = (len(data) - head_end) // NAME, 0
+        error = _truncated(data, layout.names_dtype(n_bones), head_end, ["bones"], claim)
+    elif len(data) < size:
+        have_frames = (len(data) - frames_at) // frame.itemsize
+        rel_start = frames_at + have_frames * frame.itemsize
+        error = _truncated(data, frame, rel_start, ["frames", have_frames], claim)
+    elif len(data) > size:
+        extra = len(data) - size
+        whole, rest = divmod(extra, frame.itemsize) if frame.itemsize else (0, extra)
+        if rest == 0 and whole:
+            detail = f"the header says {n_frames} frames, the file holds {n_frames + whole}"
+        else:
+            detail = f"{whole} whole frames and {rest} bytes" if whole else "not a whole frame"
+        error = TrailingBytesError(f"{extra} bytes after the last declared frame ({detail})",
+                                   offset=size, parts=("frames", n_frames))
+
+    names = np.frombuffer(data, np.uint8, count=NAME * have_bones, offset=head_end)
+    names = names.reshape(have_bones, NAME)
+    if have_bones < n_bones:  # frames cannot be read without all of their names
+        frame = layout.frame_dtype(have_bones)
+    frames = np.frombuffer(data, frame, count=have_frames, offset=frames_at)
+    components = frames["Components"]
+    times = np.ascontiguousarray(frames["FrameTime"])
+    transforms = np.ascontiguousarray(
+        structured_to_unstructured(components["Transform"]["Triplet"]))
+    displacement = structured_to_unstructured(header["Vertex"][None])[0].copy()
+    _readonly(times, transforms, displacement)
+    animation = Animation(
+        bones=tuple(_name(row) for row in names),
+        times=times,
+        transforms=transforms,
+        displacement=displacement,
+        properties=properties,
+        preserved=Preserved(names, components["BoneName"], mdat, properties),
+    )
+    return Decoded(animation, error, start, walk.offsets)
+
+
+def loads(data: bytes | bytearray | memoryview) -> Animation:
+    """Decode a whole RTM file; raises :class:`~rtmschema.DecodeError` on any fault."""
+    decoded = decode(data)
+    if decoded.error is not None:
+        raise decoded.error
+    return decoded.animation
+
+
+def load(source: Source) -> Animation:
+    """:func:`loads` of a path or a binary file object."""
+    return loads(read_source(source))
+
+
+def _name_fields(anim: Animation) -> tuple[np.ndarray, np.ndarray]:
+    """The raw name fields to write, (B, 32) and (F, B, 32): the preserved ones
+    while they still spell ``bones``, else the names zero-padded."""
+    kept = anim.preserved
+    if (kept is not None and kept.frame_names.shape == (anim.n_frames, anim.n_bones, NAME)
+            and tuple(_name(row) for row in kept.names) == anim.bones):
+        return kept.names, kept.frame_names
+    fresh = np.zeros((anim.n_bones, NAME), np.uint8)
+    for b, name in enumerate(anim.bones):
+        raw = name.encode(ENCODING)
+        fresh[b, :len(raw)] = np.frombuffer(raw, np.uint8)
+    return fresh, fresh
+
+
+def _mdat_block(anim: Animation) -> bytes:
+    kept = anim.preserved
+    if kept is not None and kept.mdat is not None and anim.properties is kept.mdat_properties:
+        return kept.mdat
+    if not anim.properties:
+        return b""
+    return grammar.RtmMdat.build(dict(
+        Reserved=0,
+        nProperties=len(anim.properties),
+        Properties=[dict(Phase=p.phase, Name=p.name, Value=p.value) for p in anim.properties],
+    ))
+
+
+def dumps(anim: Animation) -> bytes:
+    """Encode an animation as a plain RTM file."""
+    if not isinstance(anim, Animation):
+        raise TypeError(f"expected an Animation, got {type(anim).__name__}")
+    n_frames, n_bones = anim.n_frames, anim.n_bones
+    frame = layout.frame_dtype(n_bones)
+    names_at = layout.HEADER.itemsize
+    frames_at = names_at + NAME * n_bones
+    out = np.zeros(frames_at + n_frames * frame.itemsize, np.uint8)
+
+    header = out[:names_at].view(layout.HEADER)
+    header["Signature"] = np.frombuffer(grammar.SIGNATURE, np.uint8)
+    header["nFrames"], header["nBones"] = n_frames, n_bones
+    structured_to_unstructured(header["Vertex"])[...] = anim.displacement
+
+    header_names, frame_names = _name_fields(anim)
+    out[names_at:frames_at] = header_names.reshape(-1)
+    frames = out[frames_at:].view(frame)
+    frames["FrameTime"] = anim.times
+    components = frames["Components"]
+    components["BoneName"] = frame_names
+    structured_to_unstructured(components["Transform"]["Triplet"])[...] = anim.transforms
+    return _mdat_block(anim) + out.tobytes()
+
+
+def dump(anim: Animation, target: Target) -> None:
+    """:func:`dumps` to a path (written atomically) or a binary file object."""
+    write_target(target, dumps(anim))
