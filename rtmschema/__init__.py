@@ -1,18 +1,44 @@
-"""rtmschema: a schema-driven codec and validator for RTM animation files."""
+"""rtmschema: a schema-driven codec and validator for RTM animation files.
 
-from .animation import Animation, Property
-from .codec import decode, dump, dumps, load, loads
-from .errors import DecodeError, RtmError
+The public names load on first use, so that ``from rtmschema.grammar import
+RtmFile`` pulls in construct and nothing else (no numpy, no yaml).
+"""
 
-__all__ = [
-    "Animation",
-    "DecodeError",
-    "Property",
-    "RtmError",
-    "decode",
-    "dump",
-    "dumps",
-    "load",
-    "loads",
-]
+from __future__ import annotations
+
+import importlib
+from typing import TYPE_CHECKING, Any
+
 __version__ = "0.1.0"
+
+# public name -> the module that defines it
+_EXPORTS = {
+    "Animation": "animation",
+    "Property": "animation",
+    "decode": "codec",
+    "dump": "codec",
+    "dumps": "codec",
+    "load": "codec",
+    "loads": "codec",
+    "DecodeError": "errors",
+    "RtmError": "errors",
+}
+
+__all__ = sorted(_EXPORTS)
+
+if TYPE_CHECKING:
+    from .animation import Animation, Property
+    from .codec import decode, dump, dumps, load, loads
+    from .errors import DecodeError, RtmError
+
+
+def __getattr__(name: str) -> Any:
+    if name not in _EXPORTS:
+        raise AttributeError(f"module 'rtmschema' has no attribute {name!r}")
+    value = getattr(importlib.import_module(f".{_EXPORTS[name]}", __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_EXPORTS))

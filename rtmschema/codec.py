@@ -143,9 +143,10 @@ def decode(data: bytes | bytearray | memoryview) -> Decoded:
 
     names = np.frombuffer(data, np.uint8, count=NAME * have_bones, offset=head_end)
     names = names.reshape(have_bones, NAME)
-    if have_bones < n_bones:  # frames cannot be read without all of their names
-        frame = layout.frame_dtype(have_bones)
-    frames = np.frombuffer(data, frame, count=have_frames, offset=frames_at)
+    if have_bones < n_bones:  # no frame can be read without all of the names
+        frames = np.zeros(0, layout.frame_dtype(have_bones))
+    else:
+        frames = np.frombuffer(data, frame, count=have_frames, offset=frames_at)
     components = frames["Components"]
     times = np.ascontiguousarray(frames["FrameTime"])
     transforms = np.ascontiguousarray(

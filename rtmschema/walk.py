@@ -41,7 +41,7 @@ class Walk:
         if end > len(self.data):
             have = len(self.data) - offset
             raise TruncatedError(
-                f"expected {size} bytes, the data ends after {max(have, 0)}",
+                f"expected {size} byte{'s' * (size != 1)}, the data ends after {max(have, 0)}",
                 offset=len(self.data),
                 parts=parts,
             )

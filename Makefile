@@ -1,0 +1,28 @@
+# Set-up is part of every target: a fresh clone needs only `make demo` or `make test`.
+VENV   ?= .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+
+.PHONY: demo test examples bench clean
+
+$(STAMP): pyproject.toml
+	test -x $(PY) || python3 -m venv $(VENV)
+	$(PY) -m pip install -q -e '.[test]'
+	touch $(STAMP)
+
+demo: $(STAMP)
+	$(VENV)/bin/rtmschema info examples/*.rtm
+
+test: $(STAMP)
+	$(PY) -m pytest -q
+
+# Regenerate the committed example files with the project's own writer.
+examples: $(STAMP)
+	$(PY) tools/make_examples.py examples
+
+bench: $(STAMP)
+	$(PY) -m pip install -q armaio==0.1.0
+	$(PY) tools/bench.py
+
+clean:
+	rm -rf $(VENV) .pytest_cache .hypothesis

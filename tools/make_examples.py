@@ -1,0 +1,56 @@
+"""Write the example files in ``examples/`` with rtmschema's own writer.
+
+    python tools/make_examples.py examples
+
+``walk.rtm`` is a clean animation on bones of the game's default skeleton: a
+one-second arm swing, times 0..1, with a foot-step property block.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+
+import rtmschema
+from rtmschema import Animation, Property
+
+BONES = ("Pelvis", "Spine", "Spine1", "LeftArm", "RightArm", "LeftUpLeg", "RightUpLeg")
+
+
+def rotation_x(angle: np.ndarray) -> np.ndarray:
+    """(N,) angles -> (N, 3, 3) row-vector rotations about the X axis."""
+    c, s = np.cos(angle), np.sin(angle)
+    m = np.zeros(angle.shape + (3, 3))
+    m[..., 0, 0] = 1
+    m[..., 1, 1], m[..., 1, 2] = c, s
+    m[..., 2, 1], m[..., 2, 2] = -s, c
+    return m
+
+
+def walk(n_frames: int = 21) -> Animation:
+    times = np.linspace(0, 1, n_frames, dtype=np.float32)
+    swing = 0.6 * np.sin(2 * np.pi * times.astype(np.float64))
+    # Arms and legs swing in opposite phases; the torso stays in its rest pose.
+    phase = {"LeftArm": 1, "RightArm": -1, "LeftUpLeg": -1, "RightUpLeg": 1}
+    transforms = np.zeros((n_frames, len(BONES), 4, 3))
+    for b, bone in enumerate(BONES):
+        transforms[:, b, :3] = rotation_x(phase.get(bone, 0) * swing)
+    return Animation(
+        bones=BONES,
+        times=times,
+        transforms=transforms.astype(np.float32),
+        displacement=np.array([0, 0, 1.2], np.float32),
+        properties=(Property(0.0, "StepSound", ""), Property(0.5, "StepSound", "")),
+    )
+
+
+def main(folder: str) -> None:
+    out = Path(folder)
+    out.mkdir(parents=True, exist_ok=True)
+    rtmschema.dump(walk(), out / "walk.rtm")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else "examples")
