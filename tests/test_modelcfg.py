@@ -1,0 +1,243 @@
+from pathlib import Path
+
+import pytest
+
+from rtmschema.errors import RtmError
+from rtmschema.modelcfg import ConfigError, load, parse, skeleton_bones, skeleton_names
+
+DATA = Path(__file__).parent / "data"
+
+
+def error_of(text: str) -> ConfigError:
+    with pytest.raises(ConfigError) as info:
+        parse(text, "model.cfg")
+    return info.value
+
+
+# --- syntax ---------------------------------------------------------------------------
+
+
+def test_values_strings_numbers_and_bare_words() -> None:
+    root = parse(
+        'class A {\n'
+        '  s = "say ""hi""";\n'
+        '  empty = "";\n'
+        '  i = 42; neg = -3; hex = 0x1F;\n'
+        '  f = 0.5; e = -1.5e-2; dot = .25;\n'
+        '  bare = rotationX;\n'
+        '  words = rad 90;\n'
+        '};\n'
+    )
+    a = root.find_class("a")
+    assert a is not None
+    assert a.get("s") == 'say "hi"'
+    assert a.get("empty") == ""
+    assert (a.get("i"), a.get("neg"), a.get("hex")) == (42, -3, 31)
+    assert (a.get("f"), a.get("e"), a.get("dot")) == (0.5, -0.015, 0.25)
+    assert a.get("bare") == "rotationX"
+    assert a.get("words") == "rad 90"
+    assert a.get("missing") is None
+    assert a.get("missing", 7) == 7
+
+
+def test_arrays_nested_empty_and_trailing_comma() -> None:
+    root = parse('x[] = {1, {"a", {}}, {2.5, b}, };\ny[] = {};\n')
+    assert root.get("x") == [1, ["a", []], [2.5, "b"]]
+    assert root.get("y") == []
+
+
+def test_comments_are_ignored_including_in_arrays() -> None:
+    root = parse(
+        "// line comment\n"
+        "/* block\n comment */ class A // after the name\n"
+        "{ v[] = {\"a\", /* inside */ \"b\" // end\n }; };"
+    )
+    assert root.find_class("A").get("v") == ["a", "b"]  # type: ignore[union-attr]
+
+
+def test_comment_markers_inside_strings_are_text() -> None:
+    assert parse('p = "a//b /* c */";').get("p") == "a//b /* c */"
+
+
+def test_class_inheritance_overrides_and_inherits() -> None:
+    root = parse(
+        "class Base { a = 1; b = 2; class Inner { c = 3; }; };\n"
+        "class Mid: Base { b = 20; };\n"
+        "class Leaf: mid { a = 100; };\n"
+    )
+    leaf = root.find_class("LEAF")
+    assert leaf is not None and leaf.base is root.find_class("Mid")
+    assert (leaf.get("a"), leaf.get("b")) == (100, 20)
+    inner = leaf.find_class("inner")
+    assert inner is not None and inner.get("c") == 3
+
+
+def test_base_class_found_in_an_outer_scope() -> None:
+    root = parse("class Default { x = 1; };\nclass Cfg { class Child: Default {}; };")
+    child = root.find_class("Cfg").find_class("Child")  # type: ignore[union-attr]
+    assert child is not None and child.get("x") == 1
+
+
+def test_append_extends_the_inherited_array() -> None:
+    root = parse(
+        'class A { v[] = {"a", "b"}; };\n'
+        'class B: A { v[] += {"c"}; };\n'
+        'class C: B { v[] += {"d"}; };\n'
+        'class D { v[] += {"only"}; };\n'
+    )
+    assert root.find_class("B").get("v") == ["a", "b", "c"]  # type: ignore[union-attr]
+    assert root.find_class("C").get("v") == ["a", "b", "c", "d"]  # type: ignore[union-attr]
+    assert root.find_class("D").get("v") == ["only"]  # type: ignore[union-attr]
+
+
+def test_forward_declaration_then_definition() -> None:
+    root = parse("class A;\nclass B: A {};\nclass A { x = 1; };\n")
+    a, b = root.find_class("A"), root.find_class("B")
+    assert a is not None and a.defined and a.get("x") == 1
+    assert b is not None and b.base is a and b.get("x") == 1
+    assert [c.name for c in root.classes()] == ["A", "B"]
+
+
+def test_forward_declaration_alone_is_not_defined() -> None:
+    a = parse("class A;").find_class("a")
+    assert a is not None and not a.defined
+
+
+def test_delete_removes_a_class() -> None:
+    root = parse("class A {}; class B {}; delete A;")
+    assert [c.name for c in root.classes()] == ["B"]
+
+
+def test_config_error_is_an_rtm_error_with_position() -> None:
+    err = error_of("class A {\n  x = 1\n};")
+    assert isinstance(err, RtmError)
+    assert (err.path, err.line, err.column) == ("model.cfg", 2, 8)
+    assert str(err) == "model.cfg:2:8: expected ';' after the value of 'x', found '}'"
+
+
+@pytest.mark.parametrize(
+    ("text", "line", "column", "message"),
+    [
+        ('#include "cfgSkeletons.hpp"\n', 1, 1, "preprocessor directive '#include' is not supported"),
+        ("class A {\n    #define X 1\n};", 2, 5, "preprocessor directive '#define' is not supported"),
+        ("class A {\n\tv[] = {\n#ifdef B\n", 3, 1, "preprocessor directive '#ifdef' is not supported"),
+        ('class A {\n  s = "open;\n};', 2, 7, "unterminated string"),
+        ('s = "never closed', 1, 5, "unterminated string"),
+        ("class A { x = 1; }\nclass B {};", 1, 19, "expected ';' after '}' closing class 'A'"),
+        ("a = 1\nb = 2;", 1, 6, "expected ';' after the value of 'a', found 'b'"),
+        ("class A {\n  x = 1;\n", 3, 1, "class 'A' (line 1) is not closed with '}'"),
+        ("v[] = {1, 2;", 1, 12, "expected '}' or ',' in the array"),
+        ("v[] = {1,", 1, 7, "array is not closed with '}'"),
+        ("v = {1};", 1, 5, "an array value needs 'v[]'"),
+        ("v[] = 1;", 1, 6, "expected '{' to open the array v[]"),
+        ("x = ;", 1, 5, "expected a value, found ';'"),
+        ("class B: Missing {};", 1, 10, "base class 'Missing' of 'B' is not defined before it"),
+        ("class A;\nclass B: A {};\nclass A: B {};", 3, 10, "class 'A' would inherit from itself"),
+        ("class A {};\nclass a {};", 2, 7, "class 'a' is already defined (line 1)"),
+        ("x = 1;\nX = 2;", 2, 1, "'X' is already defined (line 1)"),
+        ("/* open", 1, 1, "unterminated /* comment"),
+        ("= 1;", 1, 1, "expected 'class', 'delete' or a property name, found '='"),
+        ("class {};", 1, 7, "expected a class name, found '{'"),
+    ],
+)
+def test_syntax_errors_name_line_and_column(text: str, line: int, column: int, message: str) -> None:
+    err = error_of(text)
+    assert (err.line, err.column) == (line, column), str(err)
+    assert err.reason.startswith(message), err.reason
+
+
+def test_hash_inside_a_line_is_not_a_directive() -> None:
+    assert parse('color = "#ff0000"; tag = a#b;').get("tag") == "a#b"
+
+
+def test_load_reads_a_file_and_names_it_in_errors(tmp_path: Path) -> None:
+    path = tmp_path / "model.cfg"
+    path.write_bytes(b"\xef\xbb\xbfclass A { name = \"x\"; };\n#include \"y.h\"\n")
+    with pytest.raises(ConfigError) as info:
+        load(path)
+    assert str(info.value).startswith(f"{path}:2:1: preprocessor directive '#include'")
+
+
+def test_load_falls_back_to_a_single_byte_code_page(tmp_path: Path) -> None:
+    path = tmp_path / "model.cfg"
+    path.write_bytes('author = "Jiří";'.encode("cp1250"))
+    assert load(path).get("author") == 'Jiří'.encode("cp1250").decode("latin-1")
+
+
+# --- CfgSkeletons ----------------------------------------------------------------------
+
+
+def test_skeletons_of_the_vehicle_fixture() -> None:
+    root = load(DATA / "vehicle_model.cfg")
+    assert skeleton_names(root) == ["Default", "Hatch_Skeleton", "Turret_Skeleton", "Crew_Skeleton"]
+    assert skeleton_bones(root, "default") == ("Default", [])
+    # skeletonInherit "" comes from Default through class inheritance.
+    assert skeleton_bones(root, "hatch_skeleton") == (
+        "Hatch_Skeleton", [("hatch", ""), ("hatch_handle", "hatch")])
+    # Inherited bones first, then the skeleton's own.
+    name, bones = skeleton_bones(root, "CREW_SKELETON")
+    assert name == "Crew_Skeleton"
+    assert bones == [
+        ("hatch", ""), ("hatch_handle", "hatch"),
+        ("turret", ""), ("gun", "turret"), ("Gun_Recoil", "GUN"),
+        ("commander", "turret"), ("commander_head", "commander"),
+    ]
+
+
+def test_the_rest_of_the_vehicle_fixture_parses() -> None:
+    models = load(DATA / "vehicle_model.cfg").find_class("CfgModels")
+    gun = models.find_class("tank").find_class("Animations").find_class("MainGun")  # type: ignore[union-attr]
+    assert gun is not None
+    assert (gun.get("type"), gun.get("source"), gun.get("angle1")) == ("rotationX", "mainTurret", -0.15)
+    assert gun.get("minValue") == "rad -360"
+
+
+def test_skeleton_bones_inherited_through_class_only() -> None:
+    root = parse(
+        'class CfgSkeletons {\n'
+        '  class A { skeletonInherit = ""; skeletonBones[] = {"a", ""}; };\n'
+        '  class B: A {};\n'
+        '  class C: A { skeletonBones[] += {"c", "a"}; };\n'
+        '};'
+    )
+    assert skeleton_bones(root, "B") == ("B", [("a", "")])
+    assert skeleton_bones(root, "C") == ("C", [("a", ""), ("c", "a")])
+
+
+def cfg_error(body: str, name: str) -> ConfigError:
+    root = parse(f"class CfgSkeletons {{\n{body}\n}};", "model.cfg")
+    with pytest.raises(ConfigError) as info:
+        skeleton_bones(root, name, "model.cfg")
+    return info.value
+
+
+def test_skeleton_inherit_loop() -> None:
+    err = cfg_error('class A { skeletonInherit = "B"; };\nclass B { skeletonInherit = "a"; };', "A")
+    assert err.reason == "skeletonInherit loops: a -> b -> a"
+    assert err.line == 3
+
+
+def test_skeleton_inherit_of_a_missing_skeleton() -> None:
+    err = cfg_error('class A { skeletonInherit = "Nope"; };', "a")
+    assert err.reason == "skeletonInherit 'Nope' of 'A' names no class defined in CfgSkeletons"
+    assert (err.line, err.column) == (2, 7)
+
+
+def test_odd_bone_list() -> None:
+    err = cfg_error('class A { skeletonBones[] = {"a", "", "b"}; };', "A")
+    assert err.reason.startswith("skeletonBones of 'A' has an odd number of names (3)")
+
+
+def test_bone_list_of_non_strings() -> None:
+    err = cfg_error('class A { skeletonBones[] = {"a", 1}; };', "A")
+    assert err.reason == "skeletonBones of 'A' is not an array of strings"
+
+
+def test_unknown_skeleton_lists_the_defined_ones() -> None:
+    err = cfg_error("class A {}; class B;", "Z")
+    assert err.reason == "no skeleton 'Z' in CfgSkeletons; it defines: A"
+
+
+def test_no_cfg_skeletons() -> None:
+    with pytest.raises(ConfigError, match="no class CfgSkeletons"):
+        skeleton_names(parse("class CfgModels {};"))
