@@ -22,6 +22,9 @@ _EXPORTS = {
     "loads": "codec",
     "DecodeError": "errors",
     "RtmError": "errors",
+    "Skeleton": "skeleton",
+    "SkeletonError": "skeleton",
+    "ConfigError": "modelcfg",
 }
 
 __all__ = sorted(_EXPORTS)
@@ -30,6 +33,8 @@ if TYPE_CHECKING:
     from .animation import Animation, Property
     from .codec import decode, dump, dumps, load, loads
     from .errors import DecodeError, RtmError
+    from .modelcfg import ConfigError
+    from .skeleton import Skeleton, SkeletonError
 
 
 def __getattr__(name: str) -> Any:

@@ -2,7 +2,6 @@
 
 import numpy as np
 import pytest
-from construct import Container
 
 import rtmschema
 from rtmschema import grammar, layout
@@ -13,8 +12,7 @@ from conftest import PLAIN, make_animation, needs_corpus, plain_params
 
 @pytest.mark.parametrize("n_bones", [0, 1, 65, 171])
 def test_dtype_sizes_match_grammar(n_bones):
-    assert layout.frame_dtype(n_bones).itemsize == grammar.RtmFrame.sizeof(
-        _=Container(nBones=n_bones))
+    assert layout.frame_dtype(n_bones).itemsize == grammar.RtmFrame.sizeof(nBones=n_bones)
     assert layout.names_dtype(n_bones).itemsize == grammar.NAME_SIZE * n_bones
     header = [sc for sc in RtmFile.subcons if sc.name in layout.HEADER.names]
     assert layout.HEADER.names == ("Signature", "Vertex", "nFrames", "nBones")
