@@ -2,6 +2,8 @@
 VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
+# The Kaitai Struct compiler (npm) that the Kaitai export tests run.
+KSC    := tools/kaitai/node_modules/.installed
 
 .PHONY: demo test examples bench clean
 
@@ -10,10 +12,14 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install -q -e '.[test]'
 	touch $(STAMP)
 
+$(KSC): tools/kaitai/package-lock.json
+	npm ci --prefix tools/kaitai --no-audit --no-fund
+	touch $(KSC)
+
 demo: $(STAMP)
 	$(VENV)/bin/rtmschema info examples/*.rtm
 
-test: $(STAMP)
+test: $(STAMP) $(KSC)
 	$(PY) -m pytest -q
 
 # Regenerate the committed example files with the project's own writer.
