@@ -117,23 +117,26 @@ def decode(data: bytes | bytearray | memoryview) -> Decoded:
 
     header = np.frombuffer(data, layout.HEADER, count=1, offset=start)[0]
     n_frames, n_bones = int(header["nFrames"]), int(header["nBones"])
-    frame = layout.frame_dtype(n_bones)
+    frame_size = layout.frame_size(n_bones)
     frames_at = head_end + NAME * n_bones
-    size = frames_at + n_frames * frame.itemsize
+    size = frames_at + n_frames * frame_size
     claim = (f"the header says {n_frames} frames of {n_bones} bones, which take "
              f"{size} bytes; the data has {len(data)}")
     error: DecodeError | None = None
     have_bones, have_frames = n_bones, n_frames
+    # A fault is located in a dtype only as long as the bytes that exist: a
+    # header may claim more than numpy can describe.
     if len(data) < frames_at:
         have_bones, have_frames = (len(data) - head_end) // NAME, 0
-        error = _truncated(data, layout.names_dtype(n_bones), head_end, ["bones"], claim)
+        error = _truncated(data, layout.names_dtype(have_bones + 1), head_end, ["bones"], claim)
     elif len(data) < size:
-        have_frames = (len(data) - frames_at) // frame.itemsize
-        rel_start = frames_at + have_frames * frame.itemsize
-        error = _truncated(data, frame, rel_start, ["frames", have_frames], claim)
+        have_frames = (len(data) - frames_at) // frame_size
+        frame_at = frames_at + have_frames * frame_size
+        reach = min(n_bones, (len(data) - frame_at) // layout.COMPONENT.itemsize + 1)
+        error = _truncated(data, layout.frame_dtype(reach), frame_at, ["frames", have_frames], claim)
     elif len(data) > size:
         extra = len(data) - size
-        whole, rest = divmod(extra, frame.itemsize) if frame.itemsize else (0, extra)
+        whole, rest = divmod(extra, frame_size)
         if rest == 0 and whole:
             detail = f"the header says {n_frames} frames, the file holds {n_frames + whole}"
         else:
@@ -146,7 +149,8 @@ def decode(data: bytes | bytearray | memoryview) -> Decoded:
     if have_bones < n_bones:  # no frame can be read without all of the names
         frames = np.zeros(0, layout.frame_dtype(have_bones))
     else:
-        frames = np.frombuffer(data, frame, count=have_frames, offset=frames_at)
+        frames = np.frombuffer(data, layout.frame_dtype(n_bones), count=have_frames,
+                               offset=frames_at)
     components = frames["Components"]
     times = np.ascontiguousarray(frames["FrameTime"])
     transforms = np.ascontiguousarray(

@@ -119,6 +119,15 @@ def frame_dtype(n_bones: int) -> np.dtype:
     return dtype_of(grammar.RtmFrame, Container(nBones=n_bones))
 
 
+COMPONENT = dtype_of(grammar.RtmComponent)
+
+
+def frame_size(n_bones: int) -> int:
+    """Bytes of one frame, for any count a header may claim (numpy dtypes
+    cannot describe more than 2**31 bytes, so this is arithmetic)."""
+    return frame_dtype(0).itemsize + n_bones * COMPONENT.itemsize
+
+
 def data_path(dtype: np.dtype, rel: int, prefix: Sequence[PathPart] = ()) -> list[PathPart]:
     """The data path of the field holding byte ``rel`` of a value of ``dtype``."""
     parts = list(prefix)

@@ -1,0 +1,209 @@
+"""loads/dumps: values, byte-exact round trips, and errors that name offset and path."""
+
+import struct
+import time
+import tracemalloc
+
+import numpy as np
+import pytest
+
+import rtmschema
+from rtmschema import Animation, DecodeError, Property
+from rtmschema.errors import SignatureError, TrailingBytesError, TruncatedError
+
+from conftest import CORPUS, make_animation, needs_corpus, plain_params
+
+
+@needs_corpus
+@plain_params()
+def test_corpus_round_trip(path):
+    data = path.read_bytes()
+    anim = rtmschema.loads(data)
+    assert rtmschema.dumps(anim) == data
+    assert anim.transforms.shape == (anim.n_frames, anim.n_bones, 4, 3)
+    assert anim.transforms.dtype == anim.times.dtype == np.float32
+    assert all(name and "\0" not in name for name in anim.bones)
+
+
+@needs_corpus
+def test_corpus_values():
+    anim = rtmschema.load(CORPUS / "MrClock8163__armaio__animation.rtm")
+    assert anim.format == "RTM_0101" and anim.version is None
+    assert (anim.n_frames, anim.n_bones) == (2, 4)
+    assert anim.times.tolist() == [0.0, 1.0]
+    assert anim.displacement.tolist() == [1.0, 3.0, 2.0]
+    assert [(p.name, p.value) for p in anim.properties] == [("Step", "Sound"), ("Test", "Prop")]
+    assert anim.properties[1].phase == pytest.approx(0.47368422)
+    with open(CORPUS / "MoonieFR__MFR_Dogs__SwimFront.rtm", "rb") as f:
+        swim = rtmschema.load(f)
+    assert (swim.n_frames, swim.n_bones) == (351, 50)
+    assert swim.displacement.tolist() == pytest.approx([0, 0, -1.3])
+    assert swim.times[0] == 0 and swim.times[-1] == pytest.approx(1.0)
+
+
+def small_file() -> tuple[bytes, list[tuple[int, int, str]]]:
+    """A 2-frame, 2-bone file with properties, and its fields (start, end, path)
+    worked out by hand from the spec and the facts note."""
+    anim = make_animation(2, 2, properties=[(0.25, "StepSound", ""), (0.5, "Ab", "cde")])
+    fields = [(0, 8, "header.Signature"), (8, 12, "mdat.Reserved"), (12, 16, "mdat.nProperties")]
+    at = 16
+    for i, (name, value) in enumerate([("StepSound", ""), ("Ab", "cde")]):
+        fields += [(at, at + 4, f"properties[{i}].phase"),
+                   (at + 4, at + 5 + len(name), f"properties[{i}].name"),
+                   (at + 5 + len(name), at + 6 + len(name) + len(value), f"properties[{i}].value")]
+        at += 6 + len(name) + len(value)
+    fields += [(at, at + 8, "header.Signature"), (at + 8, at + 20, "displacement"),
+               (at + 20, at + 24, "header.nFrames"), (at + 24, at + 28, "header.nBones")]
+    at += 28
+    for b in range(2):
+        fields.append((at, at + 32, f"bones[{b}]"))
+        at += 32
+    for f in range(2):
+        fields.append((at, at + 4, f"frames[{f}].time"))
+        at += 4
+        for b in range(2):
+            fields += [(at, at + 32, f"frames[{f}].components[{b}].name"),
+                       (at + 32, at + 80, f"frames[{f}].components[{b}].transform")]
+            at += 80
+    data = rtmschema.dumps(anim)
+    assert len(data) == at
+    return data, fields
+
+
+def test_truncation_at_every_byte():
+    data, fields = small_file()
+    for cut in range(len(data)):
+        with pytest.raises(TruncatedError) as info:
+            rtmschema.loads(data[:cut])
+        err = info.value
+        # The field that holds byte `cut` is the one the data ends in (or before).
+        want = next(path for start, end, path in fields if start <= cut < end)
+        assert (err.offset, err.path) == (cut, want), cut
+        assert isinstance(err, DecodeError) and isinstance(err, rtmschema.RtmError)
+
+
+def test_decode_keeps_what_was_read_before_the_fault():
+    data, _ = small_file()
+    decoded = rtmschema.decode(data[:-10])
+    assert isinstance(decoded.error, TruncatedError)
+    assert decoded.error.path == "frames[1].components[1].transform"
+    assert decoded.animation.n_frames == 1 and decoded.animation.n_bones == 2
+    assert decoded.offset_of(("frames", 1, "time")) == len(data) - 4 - 2 * 80
+
+
+def test_trailing_bytes():
+    anim = make_animation(10, 3)
+    data = rtmschema.dumps(anim)
+    more = rtmschema.dumps(make_animation(12, 3))
+    frame = 4 + 80 * 3
+    with pytest.raises(TrailingBytesError) as info:
+        rtmschema.loads(data + more[-2 * frame:])
+    assert info.value.offset == len(data)
+    assert "header says 10 frames, the file holds 12" in str(info.value)
+    assert f"{2 * frame} bytes" in str(info.value)
+    with pytest.raises(TrailingBytesError, match="7 bytes after the last declared frame"):
+        rtmschema.loads(data + bytes(7))
+
+
+def test_wrong_signature():
+    data = rtmschema.dumps(make_animation(1, 1))
+    with pytest.raises(SignatureError) as info:
+        rtmschema.loads(b"RTM_0102" + data[8:])
+    assert (info.value.offset, info.value.path) == (0, "header.Signature")
+    assert "RTM_0102" in str(info.value)
+    with pytest.raises(SignatureError):
+        rtmschema.loads(b"")  if False else rtmschema.loads(b"XYZ")
+    with pytest.raises(TruncatedError):
+        rtmschema.loads(b"RTM_")
+
+
+@pytest.mark.parametrize("frames,bones", [(2**32 - 1, 1), (1, 2**32 - 1), (2**31 - 1, 2**31 - 1)])
+def test_lying_counts_fail_at_once_without_allocating(frames, bones):
+    data = bytearray(rtmschema.dumps(make_animation(1, 1)))
+    struct.pack_into("<II", data, 20, frames, bones)
+    data = bytes(data[:100])
+    tracemalloc.start()
+    start = time.perf_counter()
+    with pytest.raises(TruncatedError) as info:
+        rtmschema.loads(data)
+    elapsed = time.perf_counter() - start
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    assert elapsed < 0.1 and peak < 1_000_000
+    assert info.value.offset == 100
+    assert f"says {frames} frames" in str(info.value)
+
+
+def test_mdat_lying_property_count():
+    data = bytearray(rtmschema.dumps(make_animation(1, 1, properties=[(0.5, "a", "b")])))
+    struct.pack_into("<I", data, 12, 2**32 - 1)
+    with pytest.raises(TruncatedError) as info:
+        rtmschema.loads(bytes(data))
+    assert info.value.path.startswith("properties[")
+
+
+def test_new_animation_writes_zero_padding_and_mdat_only_with_properties():
+    anim = Animation(("Pelvis",), np.zeros(1, np.float32), np.zeros((1, 1, 4, 3), np.float32))
+    data = rtmschema.dumps(anim)
+    assert data[:8] == b"RTM_0101" and data[28:60] == b"Pelvis" + bytes(26)
+    with_props = rtmschema.dumps(Animation(anim.bones, anim.times, anim.transforms,
+                                           properties=[Property(0.5, "StepSound", "")]))
+    assert with_props[:8] == b"RTM_MDAT"
+    assert with_props[8:16] == struct.pack("<II", 0, 1)
+    assert with_props[16:20] == struct.pack("<f", 0.5) and with_props[20:30] == b"\x09StepSound"
+    assert with_props[31:] == data
+
+
+def test_junk_after_nul_survives_and_edits_drop_it():
+    data = bytearray(rtmschema.dumps(make_animation(2, 2)))
+    data[28 + 6:28 + 10] = b"junk"  # after "Bone0\0" in the header
+    anim = rtmschema.loads(bytes(data))
+    assert anim.bones == ("Bone0", "Bone1")
+    assert rtmschema.dumps(anim) == bytes(data)
+    renamed = Animation(("Hips", "Bone1"), anim.times, anim.transforms)
+    assert b"junk" not in rtmschema.dumps(renamed)
+
+
+def test_odd_floats_are_bit_exact():
+    nan = np.frombuffer(struct.pack("<I", 0x7FA00001), np.float32)[0]  # signalling, payload
+    times = np.array([-0.0, np.inf, nan], np.float32)
+    anim = make_animation(3, 1, times=times, displacement=np.array([-0.0, nan, -np.inf], np.float32))
+    back = rtmschema.loads(rtmschema.dumps(anim))
+    assert back.times.tobytes() == times.tobytes()
+    assert back == anim
+
+
+@pytest.mark.parametrize("kwargs,message", [
+    (dict(times=np.zeros(3, np.float64)), "times must be float32"),
+    (dict(times=np.zeros((3, 1), np.float32)), "times must have shape"),
+    (dict(transforms=np.zeros((3, 2, 3, 3), np.float32)), r"transforms must have shape \(3, 2, 4, 3\)"),
+    (dict(transforms=np.zeros((2, 2, 4, 3), np.float32)), "transforms must have shape"),
+    (dict(displacement=[0, 0]), "displacement must have shape"),
+    (dict(bones=("A" * 33, "B")), "33 bytes, the field holds 32"),
+    (dict(bones=("A\0B", "B")), "contains a NUL"),
+    (dict(bones=("Ā", "B")), "not latin-1"),
+    (dict(properties=[(0.5, "x" * 256, "")]), "at most 255"),
+    (dict(properties=[("half", "x", "")]), "phase"),
+])
+def test_animation_rejects_bad_input(kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        make_animation(3, 2, **kwargs)
+
+
+def test_dump_is_atomic(tmp_path, monkeypatch):
+    target = tmp_path / "a.rtm"
+    target.write_bytes(b"old contents")
+    anim = make_animation(2, 2)
+
+    def fail(*args):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr("os.fsync", fail)
+    with pytest.raises(OSError, match="No space"):
+        rtmschema.dump(anim, target)
+    assert target.read_bytes() == b"old contents"
+    assert [p.name for p in tmp_path.iterdir()] == ["a.rtm"]
+    monkeypatch.undo()
+    rtmschema.dump(anim, target)
+    assert rtmschema.load(target) == anim
+    assert [p.name for p in tmp_path.iterdir()] == ["a.rtm"]
