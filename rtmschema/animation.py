@@ -26,19 +26,23 @@ class Preserved:
     """What a source file held beyond the arrays, kept so that
     ``dumps(loads(b)) == b``.
 
-    ``names`` (uint8, (B, 32)) and ``frame_names`` (uint8, (F, B, 32)) are the
-    raw name fields of the header and of each frame's components: junk after
-    the NUL, and per-frame names that differ from the header. ``frame_names``
-    is a view of the source bytes, not a copy. Both are written again only
-    while ``names`` still spells ``bones`` and the shapes fit. ``mdat`` is the
-    raw properties block, written again only while the animation's
-    ``properties`` is the very tuple it was decoded into.
+    ``names`` (uint8, (B, 32)) are the header's raw name fields and ``frames``
+    the source's raw frame records (a structured view of its bytes, not a
+    copy), whose name fields are ``frame_names`` (uint8, (F, B, 32)): junk
+    after the NUL, and per-frame names that differ from the header. They are
+    written again only while ``names`` still spells ``bones`` and the shapes
+    fit. ``mdat`` is the raw properties block, written again only while the
+    animation's ``properties`` is the very tuple it was decoded into.
     """
 
     names: np.ndarray
-    frame_names: np.ndarray
+    frames: np.ndarray
     mdat: bytes | None = None
     mdat_properties: tuple[Property, ...] = ()
+
+    @property
+    def frame_names(self) -> np.ndarray:
+        return self.frames["Components"]["BoneName"]
 
 
 def _float32(name: str, value: object, shape: tuple[int | None, ...]) -> np.ndarray:

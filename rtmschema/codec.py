@@ -65,6 +65,18 @@ def _name(raw: np.ndarray) -> str:
     return raw.tobytes().split(b"\0", 1)[0].decode(ENCODING)
 
 
+def _matrices(components: np.ndarray) -> np.ndarray:
+    """The (F, B, 4, 3) float32 view of the matrices inside structured components."""
+    return structured_to_unstructured(components["Transform"]["Triplet"])
+
+
+def _records(matrices: np.ndarray) -> np.ndarray:
+    """(F, B, 4, 3) matrices as (F, B, 1) opaque 48-byte items: numpy then
+    copies one block per matrix instead of twelve floats."""
+    f, b = matrices.shape[:2]
+    return matrices.reshape(f, b, 12).view(f"V{12 * matrices.itemsize}")
+
+
 def _readonly(*arrays: np.ndarray) -> None:
     for arr in arrays:
         arr.flags.writeable = False
@@ -153,8 +165,8 @@ def decode(data: bytes | bytearray | memoryview) -> Decoded:
                                offset=frames_at)
     components = frames["Components"]
     times = np.ascontiguousarray(frames["FrameTime"])
-    transforms = np.ascontiguousarray(
-        structured_to_unstructured(components["Transform"]["Triplet"]))
+    transforms = np.empty((have_frames, have_bones, 4, 3), np.float32)
+    _records(transforms)[...] = _records(_matrices(components))
     displacement = structured_to_unstructured(header["Vertex"][None])[0].copy()
     _readonly(times, transforms, displacement)
     animation = Animation(
@@ -163,7 +175,7 @@ def decode(data: bytes | bytearray | memoryview) -> Decoded:
         transforms=transforms,
         displacement=displacement,
         properties=properties,
-        preserved=Preserved(names, components["BoneName"], mdat, properties),
+        preserved=Preserved(names, frames, mdat, properties),
     )
     return Decoded(animation, error, start, walk.offsets)
 
@@ -181,18 +193,23 @@ def load(source: Source) -> Animation:
     return loads(read_source(source))
 
 
-def _name_fields(anim: Animation) -> tuple[np.ndarray, np.ndarray]:
-    """The raw name fields to write, (B, 32) and (F, B, 32): the preserved ones
-    while they still spell ``bones``, else the names zero-padded."""
+def _kept_frames(anim: Animation, frame: np.dtype) -> np.ndarray | None:
+    """The source's raw frame records, while the header names still spell
+    ``bones`` and the shapes fit; their name fields are then written again."""
     kept = anim.preserved
-    if (kept is not None and kept.frame_names.shape == (anim.n_frames, anim.n_bones, NAME)
+    if (kept is not None and kept.frames.dtype == frame and len(kept.frames) == anim.n_frames
             and tuple(_name(row) for row in kept.names) == anim.bones):
-        return kept.names, kept.frame_names
-    fresh = np.zeros((anim.n_bones, NAME), np.uint8)
-    for b, name in enumerate(anim.bones):
+        return kept.frames
+    return None
+
+
+def _fresh_names(bones: tuple[str, ...]) -> np.ndarray:
+    """(B, 32) zero-padded name fields."""
+    fresh = np.zeros((len(bones), NAME), np.uint8)
+    for b, name in enumerate(bones):
         raw = name.encode(ENCODING)
         fresh[b, :len(raw)] = np.frombuffer(raw, np.uint8)
-    return fresh, fresh
+    return fresh
 
 
 def _mdat_block(anim: Animation) -> bytes:
@@ -216,20 +233,25 @@ def dumps(anim: Animation) -> bytes:
     frame = layout.frame_dtype(n_bones)
     names_at = layout.HEADER.itemsize
     frames_at = names_at + NAME * n_bones
-    out = np.zeros(frames_at + n_frames * frame.itemsize, np.uint8)
+    out = np.empty(frames_at + n_frames * frame.itemsize, np.uint8)  # every byte is written below
 
     header = out[:names_at].view(layout.HEADER)
     header["Signature"] = np.frombuffer(grammar.SIGNATURE, np.uint8)
     header["nFrames"], header["nBones"] = n_frames, n_bones
     structured_to_unstructured(header["Vertex"])[...] = anim.displacement
 
-    header_names, frame_names = _name_fields(anim)
-    out[names_at:frames_at] = header_names.reshape(-1)
     frames = out[frames_at:].view(frame)
+    kept = _kept_frames(anim, frame)
+    if kept is not None:
+        # One block copy brings the raw name fields; times and matrices follow.
+        out[names_at:frames_at] = anim.preserved.names.reshape(-1)
+        out[frames_at:] = kept.view(np.uint8)  # as bytes: a structured copy goes field by field
+    else:
+        names = _fresh_names(anim.bones)
+        out[names_at:frames_at] = names.reshape(-1)
+        frames["Components"]["BoneName"] = names
     frames["FrameTime"] = anim.times
-    components = frames["Components"]
-    components["BoneName"] = frame_names
-    structured_to_unstructured(components["Transform"]["Triplet"])[...] = anim.transforms
+    _records(_matrices(frames["Components"]))[...] = _records(anim.transforms)
     return _mdat_block(anim) + out.tobytes()
 
 

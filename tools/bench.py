@@ -1,0 +1,118 @@
+"""Speed of rtmschema against its peers and the limit, as ratios in one run.
+
+    python tools/bench.py [--quick]
+
+For each file: ``loads`` and ``dumps`` against armaio 0.1.0 (``RtmFile.read`` /
+``.write``; skipped with a note when it is not installed), against construct's
+own parse of our grammar, and against a plain ``bytearray`` copy of the same
+bytes (the limit). Times are the best of several runs; the machine is shared
+and noisy, so compare the ratios, which come from the same run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import io
+import time
+import tracemalloc
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+import rtmschema
+from rtmschema.grammar import RtmFile
+
+ROOT = Path(__file__).resolve().parent.parent
+CORPUS = ROOT.parent / "shared" / "corpus"
+
+try:
+    from armaio.rtm import RtmFile as ArmaioRtm
+except ImportError:  # optional peer
+    ArmaioRtm = None
+
+
+def best(fn: Callable[[], object], budget: float = 2.0, most: int = 50) -> float:
+    """Best wall time of ``fn`` over repeated runs within about ``budget`` seconds."""
+    times: list[float] = []
+    deadline = time.perf_counter() + budget
+    while len(times) < most and (not times or time.perf_counter() < deadline):
+        start = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - start)
+    return min(times)
+
+
+def generated(n_frames: int = 2000, n_bones: int = 65) -> bytes:
+    """A 10 MB file: 65 bones x 2000 frames of random matrices."""
+    rng = np.random.default_rng(1)
+    anim = rtmschema.Animation(
+        tuple(f"Bone{b:02d}" for b in range(n_bones)),
+        np.linspace(0, 1, n_frames, dtype=np.float32),
+        rng.standard_normal((n_frames, n_bones, 4, 3)).astype(np.float32),
+    )
+    return rtmschema.dumps(anim)
+
+
+def peak_memory(fn: Callable[[], object]) -> int:
+    tracemalloc.start()
+    try:
+        result = fn()
+        return tracemalloc.get_traced_memory()[1], result
+    finally:
+        tracemalloc.stop()
+
+
+def row(label: str, seconds: float, size: int, ref: float | None = None) -> None:
+    mbs = size / seconds / 1e6
+    ratio = f"{seconds / ref:10.0f}x" if ref else ""
+    print(f"  {label:<34}{seconds * 1e3:11.3f} ms{mbs:11.1f} MB/s {ratio}")
+
+
+def bench_file(name: str, data: bytes, quick: bool) -> dict[str, float]:
+    size = len(data)
+    budget = 0.5 if quick else 2.0
+    print(f"\n{name}: {size / 1e6:.2f} MB")
+    anim = rtmschema.loads(data)
+    t = {
+        "copy": best(lambda: bytearray(data), budget),
+        "loads": best(lambda: rtmschema.loads(data), budget),
+        "dumps": best(lambda: rtmschema.dumps(anim), budget),
+        "construct": best(lambda: RtmFile.parse(data), budget, most=1 if quick else 3),
+    }
+    mem, _ = peak_memory(lambda: rtmschema.loads(data))
+    print(f"  {'':<34}{'time':>14}{'speed':>16}  its time / ours")
+    row("bytearray copy (the limit)", t["copy"], size)
+    row("rtmschema.loads", t["loads"], size)
+    row("rtmschema.dumps", t["dumps"], size)
+    row("construct RtmFile.parse", t["construct"], size, t["loads"])
+    if ArmaioRtm is not None:
+        peer = ArmaioRtm.read(io.BytesIO(data))
+        t["armaio_read"] = best(lambda: ArmaioRtm.read(io.BytesIO(data)), budget, most=1 if quick else 3)
+        t["armaio_write"] = best(lambda: peer.write(io.BytesIO()), budget, most=1 if quick else 3)
+        row("armaio RtmFile.read", t["armaio_read"], size, t["loads"])
+        row("armaio RtmFile.write", t["armaio_write"], size, t["dumps"])
+    print(f"  loads / copy speed:     {t['copy'] / t['loads']:.2f}x of the limit")
+    print(f"  loads vs construct:     {t['construct'] / t['loads']:.0f}x faster")
+    if ArmaioRtm is not None:
+        print(f"  loads vs armaio:        {t['armaio_read'] / t['loads']:.0f}x faster")
+        print(f"  dumps vs armaio:        {t['armaio_write'] / t['dumps']:.0f}x faster")
+    else:
+        print("  armaio not installed (pip install armaio==0.1.0): peer skipped")
+    print(f"  loads peak memory:      {mem / size:.2f}x the file size (besides the input bytes)")
+    return t
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="shorter runs, for a smoke test")
+    args = parser.parse_args()
+    plain = [p for p in CORPUS.glob("*.rtm") if p.read_bytes()[:4] != b"BMTR"]
+    if plain:
+        largest = max(plain, key=lambda p: p.stat().st_size)
+        bench_file(f"largest plain corpus file {largest.name}", largest.read_bytes(), args.quick)
+    bench_file("generated 65 bones x 2000 frames", generated(), args.quick)
+
+
+if __name__ == "__main__":
+    main()
