@@ -1,0 +1,97 @@
+"""Writes lose nothing: a failed dump leaves the old file and no temporary file."""
+
+import io
+import os
+
+import pytest
+
+import rtmschema
+from rtmschema import fileio
+
+from conftest import make_animation
+
+OLD = b"the old bytes of a good file"
+
+
+@pytest.fixture
+def target(tmp_path):
+    path = tmp_path / "anim.rtm"
+    path.write_bytes(OLD)
+    os.chmod(path, 0o640)
+    return path
+
+
+def assert_untouched(path):
+    assert path.read_bytes() == OLD
+    assert sorted(p.name for p in path.parent.iterdir()) == [path.name]
+
+
+class HalfWriter(io.FileIO):
+    """A file whose write puts half the bytes on disk, then raises."""
+
+    def write(self, data):
+        super().write(bytes(data)[: len(data) // 2])
+        raise OSError(5, "Input/output error")
+
+
+class FullDisk(io.FileIO):
+    """A file on a full disk."""
+
+    def write(self, data):
+        raise OSError(28, "No space left on device")
+
+
+@pytest.mark.parametrize("writer,message", [(HalfWriter, "Input/output error"),
+                                            (FullDisk, "No space left")])
+def test_failing_write(target, monkeypatch, writer, message):
+    real_fdopen = os.fdopen
+    monkeypatch.setattr(fileio.os, "fdopen",
+                        lambda fd, mode: writer(fd, "wb") if "w" in mode else real_fdopen(fd, mode))
+    with pytest.raises(OSError, match=message):
+        rtmschema.dump(make_animation(20, 10), target)
+    assert_untouched(target)
+
+
+def test_replace_failing(target, monkeypatch):
+    def refuse(src, dst):
+        raise PermissionError(13, "Permission denied")
+
+    monkeypatch.setattr(fileio.os, "replace", refuse)
+    with pytest.raises(PermissionError):
+        rtmschema.dump(make_animation(2, 2), target)
+    assert_untouched(target)
+
+
+def test_folder_not_writable_simulated(target, monkeypatch):
+    def refuse(**kwargs):
+        raise PermissionError(13, "Permission denied", kwargs.get("dir"))
+
+    monkeypatch.setattr(fileio.tempfile, "mkstemp", refuse)
+    with pytest.raises(PermissionError):
+        rtmschema.dump(make_animation(2, 2), target)
+    assert_untouched(target)
+
+
+def test_folder_not_writable_real():
+    # /sys refuses new files even to root, which CI runs as.
+    with pytest.raises(PermissionError):
+        rtmschema.dump(make_animation(2, 2), "/sys/anim.rtm")
+    assert not os.path.exists("/sys/anim.rtm")
+
+
+def test_interrupt_during_write(target, monkeypatch):
+    def interrupt(fd):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(fileio.os, "fsync", interrupt)
+    with pytest.raises(KeyboardInterrupt):
+        rtmschema.dump(make_animation(2, 2), target)
+    assert_untouched(target)
+
+
+def test_success_keeps_mode(target):
+    anim = make_animation(3, 2)
+    rtmschema.dump(anim, target)
+    assert rtmschema.load(target) == anim
+    assert os.stat(target).st_mode & 0o777 == 0o640
+    assert sorted(p.name for p in target.parent.iterdir()) == [target.name]
