@@ -17,8 +17,13 @@ from construct import (
     Array,
     Bytes,
     Const,
+    CString,
+    Float16l,
     Float32l,
+    If,
     Int8ul,
+    Int16sl,
+    Int32sl,
     Int32ul,
     Optional,
     PascalString,
@@ -83,4 +88,73 @@ RtmFile = Struct(
     "BoneNames" / Array(this.nBones, Bytes(NAME_SIZE)) * "asciiz, 32-byte records",
     "Frames" / Array(this.nFrames, RtmFrame),
     Terminated,
+)
+
+
+# ---------------------------------------------------------------------------
+# BMTR: the binarised form the game ships (versions 3, 4 and 5).
+#
+# Sources: ``format-facts.md`` ("BMTR, the binarised form") and the community
+# wiki page "Rtm Binarised File Format"; field names are the wiki's. The LZO1X
+# streams carry no length of their own (they end with their end-of-stream
+# marker), so the arrays are described here up to their data; decoding the
+# data is ``rtmschema.bmtr``'s job.
+# ---------------------------------------------------------------------------
+
+BMTR_SIGNATURE = b"BMTR"
+
+#: Versions seen: 3 (Arma 2, some Arma 3 mods), 4 and 5 (Arma 3).
+BMTR_VERSIONS = (3, 4, 5)
+
+#: Before version 5 an array is LZO1X-compressed exactly when its raw data
+#: takes this many bytes or more (wiki: "the 1024 byte compression rule").
+BMTR_LZO_THRESHOLD = 1024
+
+#: Version 5 flag byte values (wiki: "0 for not compressed, 2 for compressed").
+BMTR_RAW = 0
+BMTR_LZO = 2
+
+#: Quaternion components are stored as i16 scaled by this (facts note).
+BMTR_QUATERNION_SCALE = 16384
+
+# format-facts / wiki "FrameProperty" (v4 and later): a keystone, e.g. a step sound.
+BmtrKeystone = Struct(
+    "Type" / Int32sl * "0 = step sound, -1 = by name",
+    "Name" / CString("ascii"),
+    "Phase" / Float32l * "fraction 0.0 .. 1.0 the keystone is tied to",
+    "Value" / CString("ascii"),
+)
+
+# wiki "RTMB" up to the frame times: header, bone names, keystones.
+BmtrHeader = Struct(
+    "Type" / Const(BMTR_SIGNATURE),
+    "Version" / Int32ul * "3 == Arma 2; 4, 5 == Arma 3",
+    "Always1" / Int8ul,
+    "Displacement" / XYZTriplet,
+    "nFrames" / Int32ul,
+    "Generally0" / Int32ul * "0, or 1 in some 2-frame files; meaning unknown",
+    "nBones" / Int32ul,
+    "NoOfBones" / Int32ul * "same value as nBones; counts BoneNames",
+    "BoneNames" / Array(this.NoOfBones, CString("ascii")) * "NUL-terminated, one after another; ASCII in every file seen",
+    "Keystones" / If(
+        this.Version >= 4,
+        Struct(
+            "Zero" / Int32ul,
+            "nFrameProperties" / Int32ul,
+            "FrameProperties" / Array(this.nFrameProperties, BmtrKeystone),
+        ),
+    ),
+)
+
+# wiki "FrameTimes" / "FramePosition": the prefix of every compressed array.
+# ``Compressed`` exists only in version 5; before it, BMTR_LZO_THRESHOLD decides.
+BmtrArrayPrefix = Struct(
+    "nElements" / Int32ul * "frame times: nFrames; frame transforms: nBones",
+    "Compressed" / If(this._.Version >= 5, Int8ul) * "BMTR_RAW or BMTR_LZO",
+)
+
+# format-facts: one bone's pose relative to its parent, 14 bytes.
+BmtrTransform = Struct(
+    "Quaternion" / Array(4, Int16sl) * "x y z w, divide by BMTR_QUATERNION_SCALE",
+    "Translation" / Array(3, Float16l) * "x y z, half floats",
 )

@@ -1,0 +1,440 @@
+"""BMTR, the binarised RTM: decoding (versions 3, 4, 5) and conversion to the
+plain model's absolute 4x3 matrices.
+
+The layout is ``grammar.BmtrHeader`` and its neighbours (sources named there).
+The decoder reads by hand rather than through construct so that each failure
+names its byte offset and data path, and so that every declared count is
+checked against the bytes left before anything is decompressed or allocated.
+The per-bone records are decoded with numpy, all frames at once.
+"""
+
+from __future__ import annotations
+
+import struct
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import NamedTuple, Protocol
+
+import numpy as np
+
+from . import lzo
+from .errors import (
+    DecodeError,
+    PathPart,
+    SignatureError,
+    TrailingBytesError,
+    TruncatedError,
+    render_path,
+)
+from .grammar import (
+    BMTR_LZO,
+    BMTR_LZO_THRESHOLD,
+    BMTR_QUATERNION_SCALE,
+    BMTR_RAW,
+    BMTR_SIGNATURE,
+    BMTR_VERSIONS,
+)
+
+#: ``grammar.BmtrTransform`` as a numpy record, for vectorised decoding.
+TRANSFORM_DTYPE = np.dtype([("quaternion", "<i2", (4,)), ("translation", "<f2", (3,))])
+TIME_DTYPE = np.dtype("<f4")
+
+_U8 = struct.Struct("<B")
+_U32 = struct.Struct("<I")
+_I32 = struct.Struct("<i")
+_F32 = struct.Struct("<f")
+_XYZ = struct.Struct("<3f")
+
+#: Smallest keystone: i32 type, empty name, f32 phase, empty value.
+_MIN_KEYSTONE = 4 + 1 + 4 + 1
+
+
+class Keystone(NamedTuple):
+    """A BMTR frame property (the plain format's ``RTM_MDAT`` property)."""
+
+    type: int  # 0 = step sound, -1 = by name
+    name: str
+    phase: float
+    value: str
+
+
+class ArraySpan(NamedTuple):
+    """Where one compressed array lies in the file."""
+
+    offset: int  # of its element count
+    data_offset: int  # of its first data byte
+    stored_size: int  # bytes of data in the file (compressed or not)
+    compressed: bool
+
+
+@dataclass(frozen=True, eq=False)
+class BmtrData:
+    """A decoded BMTR file, values as stored (transforms relative to the parent).
+
+    ``quaternions`` are x y z w; ``offsets`` maps rendered data paths of the
+    header, ``bones[b]`` and ``keystones[i].*`` to their byte offsets (see
+    :meth:`offset_of` for frames).
+    """
+
+    version: int
+    always1: int
+    displacement: np.ndarray  # float32 (3,)
+    generally0: int
+    n_bones: int  # the header's first bone count (NoOfBones counts the names)
+    bones: tuple[str, ...]
+    zero: int | None  # v4 and later: the u32 before the keystone count
+    keystones: tuple[Keystone, ...]
+    times: np.ndarray  # float32 (F,)
+    quaternions: np.ndarray  # float32 (F, B, 4)
+    translations: np.ndarray  # float32 (F, B, 3)
+    times_span: ArraySpan
+    frame_spans: tuple[ArraySpan, ...]
+    offsets: Mapping[str, int]
+    end: int  # offset just after the last frame
+
+    @property
+    def n_frames(self) -> int:
+        return len(self.times)
+
+    def offset_of(self, parts: Sequence[PathPart]) -> int:
+        """Byte offset of a data path; inside LZO1X data, the stream's start.
+
+        Knows the paths in ``offsets`` (or their nearest recorded prefix),
+        ``times``, ``frames[f]``, ``frames[f].time`` and
+        ``frames[f].components[b]...``.
+        """
+        parts = tuple(parts)
+        if parts[:1] == ("times",):
+            return self.times_span.offset
+        if parts[:1] == ("frames",) and len(parts) > 1:
+            frame = int(parts[1])
+            if parts[2:3] == ("time",):
+                return _element_offset(self.times_span, frame, TIME_DTYPE.itemsize)
+            span = self.frame_spans[frame]
+            if parts[2:3] == ("components",) and len(parts) > 3:
+                return _element_offset(span, int(parts[3]), TRANSFORM_DTYPE.itemsize)
+            return span.offset
+        for n in range(len(parts), 0, -1):
+            key = render_path(parts[:n])
+            if key in self.offsets:
+                return self.offsets[key]
+        raise KeyError(render_path(parts))
+
+
+def _element_offset(span: ArraySpan, index: int, size: int) -> int:
+    return span.data_offset if span.compressed else span.data_offset + index * size
+
+
+class _Reader:
+    """A cursor over the file that turns every shortfall into a DecodeError."""
+
+    def __init__(self, data: bytes) -> None:
+        self.data = data
+        self.pos = 0
+        self.offsets: dict[str, int] = {}
+
+    def left(self) -> int:
+        return len(self.data) - self.pos
+
+    def _need(self, n: int, parts: Sequence[PathPart]) -> None:
+        if n > self.left():
+            raise TruncatedError(
+                f"needs {n} bytes at offset {self.pos}, {self.left()} left",
+                offset=len(self.data),
+                parts=parts,
+            )
+
+    def unpack(self, fmt: struct.Struct, parts: Sequence[PathPart]):
+        self._need(fmt.size, parts)
+        self.offsets[render_path(parts)] = self.pos
+        values = fmt.unpack_from(self.data, self.pos)
+        self.pos += fmt.size
+        return values[0] if len(values) == 1 else values
+
+    def take(self, n: int, parts: Sequence[PathPart]) -> bytes:
+        self._need(n, parts)
+        self.pos += n
+        return self.data[self.pos - n : self.pos]
+
+    def cstring(self, parts: Sequence[PathPart]) -> str:
+        end = self.data.find(b"\0", self.pos)
+        if end < 0:
+            raise TruncatedError("no NUL terminator before the end of the data", offset=len(self.data), parts=parts)
+        self.offsets[render_path(parts)] = self.pos
+        text = self.data[self.pos : end].decode("latin-1")
+        self.pos = end + 1
+        return text
+
+    def count(self, parts: Sequence[PathPart], min_each: int, what: str) -> int:
+        """A u32 count whose items take at least ``min_each`` bytes each."""
+        at = self.pos
+        n = self.unpack(_U32, parts)
+        if n * min_each > self.left():
+            raise DecodeError(
+                f"declares {n} {what}, needing at least {n * min_each} bytes; {self.left()} left",
+                offset=at,
+                parts=parts,
+            )
+        return n
+
+
+def _is_compressed_by_size(version: int, size: int) -> bool | None:
+    """Before v5 the size decides; v5 has a flag byte instead (None)."""
+    return None if version >= 5 else size >= BMTR_LZO_THRESHOLD
+
+
+def _min_stored(version: int, size: int) -> int:
+    """Fewest bytes an array of ``size`` data bytes can take, prefix included."""
+    prefix = 4 if version < 5 else 5
+    lzo_min = max(3, -(-size // lzo.MAX_RATIO)) if size else 0
+    by_size = _is_compressed_by_size(version, size)
+    if by_size is None:
+        return prefix + min(size, lzo_min)
+    return prefix + (lzo_min if by_size else size)
+
+
+def _array(
+    r: _Reader, version: int, parts: tuple[PathPart, ...], item: int, expected: int, what: str
+) -> tuple[bytes, ArraySpan]:
+    """One compressed array of ``expected`` items of ``item`` bytes: its data and span."""
+    at = r.pos
+    n = r.unpack(_U32, (*parts, "nElements"))
+    if n != expected:
+        raise DecodeError(f"holds {n} {what}, the header declares {expected}", offset=at, parts=(*parts, "nElements"))
+    size = n * item
+    compressed = _is_compressed_by_size(version, size)
+    if compressed is None:
+        flag = r.unpack(_U8, (*parts, "compressed"))
+        if flag not in (BMTR_RAW, BMTR_LZO):
+            raise DecodeError(
+                f"compression flag {flag}, expected {BMTR_RAW} (raw) or {BMTR_LZO} (LZO1X)",
+                offset=r.pos - 1,
+                parts=(*parts, "compressed"),
+            )
+        compressed = flag == BMTR_LZO
+    data_at = r.pos
+    if not compressed:
+        return r.take(size, (*parts, "data")), ArraySpan(at, data_at, size, False)
+    if size > lzo.MAX_RATIO * r.left():
+        raise DecodeError(
+            f"declares {size} bytes of LZO1X data, more than the {r.left()} bytes left can hold",
+            offset=at,
+            parts=(*parts, "nElements"),
+        )
+    out, used = lzo.decompress(r.data, data_at, size, (*parts, "data"))
+    r.pos += used
+    return out, ArraySpan(at, data_at, used, True)
+
+
+def decode_bmtr(data: bytes, *, allow_trailing: bool = False) -> BmtrData:
+    """Decode a BMTR file (v3, v4 or v5) without converting it.
+
+    Raises :class:`DecodeError` (or a subclass) naming the offset and data
+    path of the first fault; bytes after the last frame are a
+    :class:`TrailingBytesError` unless ``allow_trailing``.
+    """
+    data = bytes(data)
+    if not data.startswith(BMTR_SIGNATURE):
+        kind = TruncatedError if BMTR_SIGNATURE.startswith(data) else SignatureError
+        raise kind(f"expected {BMTR_SIGNATURE!r}, found {data[:4]!r}", offset=0, parts=("header", "Signature"))
+    r = _Reader(data)
+    r.offsets["header.Signature"] = 0
+    r.pos = len(BMTR_SIGNATURE)
+    version = r.unpack(_U32, ("header", "Version"))
+    if version not in BMTR_VERSIONS:
+        raise DecodeError(f"unknown BMTR version {version}", offset=r.pos - 4, parts=("header", "Version"))
+    always1 = r.unpack(_U8, ("header", "Always1"))
+    displacement = np.array(r.unpack(_XYZ, ("displacement",)), dtype=np.float32)
+    n_frames = r.count(("header", "nFrames"), _min_stored(version, 0), "frames")
+    generally0 = r.unpack(_U32, ("header", "Generally0"))
+    n_bones = r.unpack(_U32, ("header", "nBones"))
+    n_names = r.count(("header", "NoOfBones"), 1, "bone names")
+    bones = tuple(r.cstring(("bones", b)) for b in range(n_names))
+
+    zero = None
+    keystones: list[Keystone] = []
+    if version >= 4:
+        zero = r.unpack(_U32, ("header", "Zero"))
+        for i in range(r.count(("header", "nKeystones"), _MIN_KEYSTONE, "keystones")):
+            keystones.append(
+                Keystone(
+                    r.unpack(_I32, ("keystones", i, "type")),
+                    r.cstring(("keystones", i, "name")),
+                    r.unpack(_F32, ("keystones", i, "phase")),
+                    r.cstring(("keystones", i, "value")),
+                )
+            )
+
+    frame_size = n_names * TRANSFORM_DTYPE.itemsize
+    needed = _min_stored(version, n_frames * TIME_DTYPE.itemsize) + n_frames * _min_stored(version, frame_size)
+    if needed > r.left():
+        raise DecodeError(
+            f"{n_frames} frames of {n_names} bones need at least {needed} bytes; {r.left()} left",
+            offset=r.offsets["header.nFrames"],
+            parts=("header", "nFrames"),
+        )
+    times_raw, times_span = _array(r, version, ("times",), TIME_DTYPE.itemsize, n_frames, "frame times")
+    chunks: list[bytes] = []
+    spans: list[ArraySpan] = []
+    for f in range(n_frames):
+        chunk, span = _array(r, version, ("frames", f), TRANSFORM_DTYPE.itemsize, n_names, "bones")
+        chunks.append(chunk)
+        spans.append(span)
+    if r.left() and not allow_trailing:
+        raise TrailingBytesError(f"{r.left()} bytes after the last frame", offset=r.pos, parts=("frames", n_frames))
+
+    records = np.frombuffer(b"".join(chunks), dtype=TRANSFORM_DTYPE).reshape(n_frames, n_names)
+    return BmtrData(
+        version=version,
+        always1=always1,
+        displacement=displacement,
+        generally0=generally0,
+        n_bones=n_bones,
+        bones=bones,
+        zero=zero,
+        keystones=tuple(keystones),
+        times=np.frombuffer(times_raw, dtype=TIME_DTYPE).astype(np.float32),
+        quaternions=records["quaternion"].astype(np.float32) / np.float32(BMTR_QUATERNION_SCALE),
+        translations=records["translation"].astype(np.float32),
+        times_span=times_span,
+        frame_spans=tuple(spans),
+        offsets=r.offsets,
+        end=r.pos,
+    )
+
+
+# --- conversion to absolute matrices ----------------------------------------
+
+#: The readers' sign convention: the rotation is conjugated and turned half a
+#: turn about Y, i.e. Ry R^T Ry with Ry = diag(-1, 1, -1); in the plain
+#: format's row-vector convention that is Ry R Ry, which flips the sign of
+#: every element in exactly one Y row or column. Translations become Ry t.
+_ROTATION_SIGNS = np.array([[1, -1, 1], [-1, 1, -1], [1, -1, 1]], dtype=np.float64)
+_TRANSLATION_SIGNS = np.array([-1, 1, -1], dtype=np.float64)
+
+
+def animation_parents(
+    bone_to_skeleton: Sequence[int] | np.ndarray, parent_indices: Sequence[int] | np.ndarray
+) -> np.ndarray:
+    """For each animation bone, the animation index of its parent, or -1.
+
+    ``bone_to_skeleton[b]`` is bone ``b``'s index in the skeleton, negative
+    when the skeleton lacks it (a root then); ``parent_indices[s]`` is the
+    skeleton parent of skeleton bone ``s``, negative for none. A skeleton
+    parent the animation lacks keeps its rest pose (identity relative to its
+    own parent), so the bone hangs on the nearest animated ancestor.
+    """
+    skeleton_parent = [int(p) for p in parent_indices]
+    animated: dict[int, int] = {}
+    for b, s in enumerate(bone_to_skeleton):
+        if s >= 0:
+            animated.setdefault(int(s), b)
+    parents = np.full(len(bone_to_skeleton), -1, dtype=np.intp)
+    for b, s in enumerate(bone_to_skeleton):
+        if s < 0:
+            continue
+        p = skeleton_parent[s]
+        for _ in range(len(skeleton_parent)):
+            if p < 0 or p in animated:
+                break
+            p = skeleton_parent[p]
+        else:
+            raise ValueError("the skeleton's parent indices form a cycle")
+        parents[b] = animated.get(p, -1)
+    return parents
+
+
+def _depth_levels(parents: np.ndarray) -> list[np.ndarray]:
+    """Bones grouped by depth below their root, depth 1 first (roots left out)."""
+    depth = np.full(len(parents), -1, dtype=np.intp)
+    for b in range(len(parents)):
+        chain = []
+        while depth[b] < 0 and parents[b] >= 0:
+            chain.append(b)
+            b = parents[b]
+        d = max(depth[b], 0)
+        depth[b] = d
+        for c in reversed(chain):
+            d += 1
+            depth[c] = d
+    return [np.flatnonzero(depth == d) for d in range(1, int(depth.max(initial=0)) + 1)]
+
+
+def to_matrices(
+    bmtr: BmtrData,
+    parent_indices: Sequence[int] | np.ndarray,
+    bone_to_skeleton: Sequence[int] | np.ndarray,
+) -> np.ndarray:
+    """Absolute plain-format transforms, float32 (F, B, 4, 3).
+
+    Arguments as for :func:`animation_parents`. Each bone's relative
+    quaternion and translation become a 4x3 row-vector matrix, then
+    child @ parent down the hierarchy, one depth level at a time for all
+    frames.
+    """
+    x, y, z, w = np.moveaxis(bmtr.quaternions.astype(np.float64), -1, 0)
+    rotation = np.stack(
+        [
+            1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w),
+            2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w),
+            2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y),
+        ],
+        axis=-1,
+    ).reshape(*x.shape, 3, 3) * _ROTATION_SIGNS  # fmt: skip
+    translation = bmtr.translations.astype(np.float64) * _TRANSLATION_SIGNS
+
+    parents = animation_parents(bone_to_skeleton, parent_indices)
+    for level in _depth_levels(parents):
+        up = parents[level]
+        parent_rotation = rotation[:, up]
+        translation[:, level] = np.einsum("fbi,fbij->fbj", translation[:, level], parent_rotation) + translation[:, up]
+        rotation[:, level] = rotation[:, level] @ parent_rotation
+    return np.concatenate([rotation, translation[:, :, None, :]], axis=2).astype(np.float32)
+
+
+# --- the plain model's arrays -------------------------------------------------
+
+
+class SkeletonLike(Protocol):
+    """What the conversion needs of ``rtmschema.skeleton.Skeleton``."""
+
+    @property
+    def parent_indices(self) -> Sequence[int] | np.ndarray: ...
+
+    def index(self, name: str) -> int:
+        """Index of a bone, ignoring case; LookupError or ValueError if absent."""
+        ...
+
+
+class BmtrArrays(NamedTuple):
+    """A BMTR file as the plain model's fields (see ``Animation``)."""
+
+    bones: tuple[str, ...]
+    times: np.ndarray  # float32 (F,)
+    transforms: np.ndarray  # float32 (F, B, 4, 3), absolute
+    displacement: np.ndarray  # float32 (3,)
+    properties: tuple[tuple[float, str, str], ...]  # (phase, name, value)
+    version: int
+    unknown_bones: tuple[str, ...]  # bones the skeleton lacks, converted as roots
+
+
+def _skeleton_index(skeleton: SkeletonLike, name: str) -> int:
+    try:
+        return skeleton.index(name)
+    except (LookupError, ValueError):
+        return -1
+
+
+def bmtr_to_arrays(data: bytes, skeleton: SkeletonLike) -> BmtrArrays:
+    """Decode a BMTR file and convert it through ``skeleton``'s hierarchy."""
+    bmtr = decode_bmtr(data)
+    mapping = [_skeleton_index(skeleton, name) for name in bmtr.bones]
+    return BmtrArrays(
+        bones=bmtr.bones,
+        times=bmtr.times,
+        transforms=to_matrices(bmtr, skeleton.parent_indices, mapping),
+        displacement=bmtr.displacement,
+        properties=tuple((k.phase, k.name, k.value) for k in bmtr.keystones),
+        version=bmtr.version,
+        unknown_bones=tuple(name for name, s in zip(bmtr.bones, mapping) if s < 0),
+    )
