@@ -13,11 +13,14 @@ from __future__ import annotations
 import struct
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import NamedTuple, Protocol
+from typing import NamedTuple
 
 import numpy as np
 
-from . import lzo
+from . import grammar, lzo
+from .animation import Property
+from .layout import dtype_of
+from .skeleton import Skeleton
 from .errors import (
     DecodeError,
     PathPart,
@@ -26,17 +29,10 @@ from .errors import (
     TruncatedError,
     render_path,
 )
-from .grammar import (
-    BMTR_LZO,
-    BMTR_LZO_THRESHOLD,
-    BMTR_QUATERNION_SCALE,
-    BMTR_RAW,
-    BMTR_SIGNATURE,
-    BMTR_VERSIONS,
-)
+from .grammar import BMTR_LZO, BMTR_LZO_THRESHOLD, BMTR_RAW, BMTR_SIGNATURE, BMTR_VERSIONS
 
-#: ``grammar.BmtrTransform`` as a numpy record, for vectorised decoding.
-TRANSFORM_DTYPE = np.dtype([("quaternion", "<i2", (4,)), ("translation", "<f2", (3,))])
+#: One ``grammar.BmtrTransform`` as a numpy record, for vectorised decoding.
+TRANSFORM_DTYPE = dtype_of(grammar.BmtrTransform)
 TIME_DTYPE = np.dtype("<f4")
 
 _U8 = struct.Struct("<B")
@@ -144,9 +140,11 @@ class _Reader:
                 parts=parts,
             )
 
-    def unpack(self, fmt: struct.Struct, parts: Sequence[PathPart]):
+    def unpack(self, fmt: struct.Struct, parts: Sequence[PathPart], *, record: bool = True):
+        """Read one field; ``record`` its offset (frames have theirs in ArraySpan)."""
         self._need(fmt.size, parts)
-        self.offsets[render_path(parts)] = self.pos
+        if record:
+            self.offsets[render_path(parts)] = self.pos
         values = fmt.unpack_from(self.data, self.pos)
         self.pos += fmt.size
         return values[0] if len(values) == 1 else values
@@ -183,14 +181,9 @@ def _is_compressed_by_size(version: int, size: int) -> bool | None:
     return None if version >= 5 else size >= BMTR_LZO_THRESHOLD
 
 
-def _min_stored(version: int, size: int) -> int:
-    """Fewest bytes an array of ``size`` data bytes can take, prefix included."""
-    prefix = 4 if version < 5 else 5
-    lzo_min = max(3, -(-size // lzo.MAX_RATIO)) if size else 0
-    by_size = _is_compressed_by_size(version, size)
-    if by_size is None:
-        return prefix + min(size, lzo_min)
-    return prefix + (lzo_min if by_size else size)
+def _array_prefix_size(version: int) -> int:
+    """Bytes before an array's data: the count, and the flag in v5."""
+    return 4 if version < 5 else 5
 
 
 def _array(
@@ -198,13 +191,13 @@ def _array(
 ) -> tuple[bytes, ArraySpan]:
     """One compressed array of ``expected`` items of ``item`` bytes: its data and span."""
     at = r.pos
-    n = r.unpack(_U32, (*parts, "nElements"))
+    n = r.unpack(_U32, (*parts, "nElements"), record=False)
     if n != expected:
         raise DecodeError(f"holds {n} {what}, the header declares {expected}", offset=at, parts=(*parts, "nElements"))
     size = n * item
     compressed = _is_compressed_by_size(version, size)
     if compressed is None:
-        flag = r.unpack(_U8, (*parts, "compressed"))
+        flag = r.unpack(_U8, (*parts, "compressed"), record=False)
         if flag not in (BMTR_RAW, BMTR_LZO):
             raise DecodeError(
                 f"compression flag {flag}, expected {BMTR_RAW} (raw) or {BMTR_LZO} (LZO1X)",
@@ -245,7 +238,8 @@ def decode_bmtr(data: bytes, *, allow_trailing: bool = False) -> BmtrData:
         raise DecodeError(f"unknown BMTR version {version}", offset=r.pos - 4, parts=("header", "Version"))
     always1 = r.unpack(_U8, ("header", "Always1"))
     displacement = np.array(r.unpack(_XYZ, ("displacement",)), dtype=np.float32)
-    n_frames = r.count(("header", "nFrames"), _min_stored(version, 0), "frames")
+    # each frame takes at least its array prefix: a lying count fails here
+    n_frames = r.count(("header", "nFrames"), _array_prefix_size(version), "frames")
     generally0 = r.unpack(_U32, ("header", "Generally0"))
     n_bones = r.unpack(_U32, ("header", "nBones"))
     n_names = r.count(("header", "NoOfBones"), 1, "bone names")
@@ -265,14 +259,6 @@ def decode_bmtr(data: bytes, *, allow_trailing: bool = False) -> BmtrData:
                 )
             )
 
-    frame_size = n_names * TRANSFORM_DTYPE.itemsize
-    needed = _min_stored(version, n_frames * TIME_DTYPE.itemsize) + n_frames * _min_stored(version, frame_size)
-    if needed > r.left():
-        raise DecodeError(
-            f"{n_frames} frames of {n_names} bones need at least {needed} bytes; {r.left()} left",
-            offset=r.offsets["header.nFrames"],
-            parts=("header", "nFrames"),
-        )
     times_raw, times_span = _array(r, version, ("times",), TIME_DTYPE.itemsize, n_frames, "frame times")
     chunks: list[bytes] = []
     spans: list[ArraySpan] = []
@@ -294,8 +280,8 @@ def decode_bmtr(data: bytes, *, allow_trailing: bool = False) -> BmtrData:
         zero=zero,
         keystones=tuple(keystones),
         times=np.frombuffer(times_raw, dtype=TIME_DTYPE).astype(np.float32),
-        quaternions=records["quaternion"].astype(np.float32) / np.float32(BMTR_QUATERNION_SCALE),
-        translations=records["translation"].astype(np.float32),
+        quaternions=records["Quaternion"].astype(np.float32) / np.float32(grammar.BMTR_QUATERNION_SCALE),
+        translations=records["Translation"].astype(np.float32),
         times_span=times_span,
         frame_spans=tuple(spans),
         offsets=r.offsets,
@@ -309,8 +295,8 @@ def decode_bmtr(data: bytes, *, allow_trailing: bool = False) -> BmtrData:
 #: turn about Y, i.e. Ry R^T Ry with Ry = diag(-1, 1, -1); in the plain
 #: format's row-vector convention that is Ry R Ry, which flips the sign of
 #: every element in exactly one Y row or column. Translations become Ry t.
-_ROTATION_SIGNS = np.array([[1, -1, 1], [-1, 1, -1], [1, -1, 1]], dtype=np.float64)
-_TRANSLATION_SIGNS = np.array([-1, 1, -1], dtype=np.float64)
+_ROTATION_SIGNS = np.array([[1, -1, 1], [-1, 1, -1], [1, -1, 1]], dtype=np.float32)
+_TRANSLATION_SIGNS = np.array([-1, 1, -1], dtype=np.float32)
 
 
 def animation_parents(
@@ -352,6 +338,8 @@ def _depth_levels(parents: np.ndarray) -> list[np.ndarray]:
         while depth[b] < 0 and parents[b] >= 0:
             chain.append(b)
             b = parents[b]
+            if len(chain) > len(parents):
+                raise ValueError("the parent indices form a cycle")
         d = max(depth[b], 0)
         depth[b] = d
         for c in reversed(chain):
@@ -372,7 +360,7 @@ def to_matrices(
     child @ parent down the hierarchy, one depth level at a time for all
     frames.
     """
-    x, y, z, w = np.moveaxis(bmtr.quaternions.astype(np.float64), -1, 0)
+    x, y, z, w = np.moveaxis(bmtr.quaternions, -1, 0)
     rotation = np.stack(
         [
             1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w),
@@ -381,60 +369,43 @@ def to_matrices(
         ],
         axis=-1,
     ).reshape(*x.shape, 3, 3) * _ROTATION_SIGNS  # fmt: skip
-    translation = bmtr.translations.astype(np.float64) * _TRANSLATION_SIGNS
+    translation = bmtr.translations * _TRANSLATION_SIGNS
 
     parents = animation_parents(bone_to_skeleton, parent_indices)
     for level in _depth_levels(parents):
         up = parents[level]
         parent_rotation = rotation[:, up]
-        translation[:, level] = np.einsum("fbi,fbij->fbj", translation[:, level], parent_rotation) + translation[:, up]
+        translation[:, level] = (translation[:, level, None, :] @ parent_rotation)[:, :, 0] + translation[:, up]
         rotation[:, level] = rotation[:, level] @ parent_rotation
-    return np.concatenate([rotation, translation[:, :, None, :]], axis=2).astype(np.float32)
+    return np.concatenate([rotation, translation[:, :, None, :]], axis=2)
 
 
 # --- the plain model's arrays -------------------------------------------------
 
 
-class SkeletonLike(Protocol):
-    """What the conversion needs of ``rtmschema.skeleton.Skeleton``."""
-
-    @property
-    def parent_indices(self) -> Sequence[int] | np.ndarray: ...
-
-    def index(self, name: str) -> int:
-        """Index of a bone, ignoring case; LookupError or ValueError if absent."""
-        ...
-
-
 class BmtrArrays(NamedTuple):
-    """A BMTR file as the plain model's fields (see ``Animation``)."""
+    """A BMTR file as the fields of ``Animation(..., format="BMTR", version=...)``."""
 
     bones: tuple[str, ...]
     times: np.ndarray  # float32 (F,)
     transforms: np.ndarray  # float32 (F, B, 4, 3), absolute
     displacement: np.ndarray  # float32 (3,)
-    properties: tuple[tuple[float, str, str], ...]  # (phase, name, value)
+    properties: tuple[Property, ...]  # the keystones
     version: int
     unknown_bones: tuple[str, ...]  # bones the skeleton lacks, converted as roots
 
 
-def _skeleton_index(skeleton: SkeletonLike, name: str) -> int:
-    try:
-        return skeleton.index(name)
-    except (LookupError, ValueError):
-        return -1
-
-
-def bmtr_to_arrays(data: bytes, skeleton: SkeletonLike) -> BmtrArrays:
-    """Decode a BMTR file and convert it through ``skeleton``'s hierarchy."""
+def bmtr_to_arrays(data: bytes, skeleton: Skeleton) -> BmtrArrays:
+    """Decode a BMTR file and convert it through ``skeleton``'s hierarchy
+    (bones matched ignoring case)."""
     bmtr = decode_bmtr(data)
-    mapping = [_skeleton_index(skeleton, name) for name in bmtr.bones]
+    mapping = [skeleton.index(name) if name in skeleton else -1 for name in bmtr.bones]
     return BmtrArrays(
         bones=bmtr.bones,
         times=bmtr.times,
         transforms=to_matrices(bmtr, skeleton.parent_indices, mapping),
         displacement=bmtr.displacement,
-        properties=tuple((k.phase, k.name, k.value) for k in bmtr.keystones),
+        properties=tuple(Property(k.phase, k.name, k.value) for k in bmtr.keystones),
         version=bmtr.version,
         unknown_bones=tuple(name for name, s in zip(bmtr.bones, mapping) if s < 0),
     )

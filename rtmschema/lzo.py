@@ -21,8 +21,9 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+import re
+
 import lzokay
-import numpy as np
 
 from .errors import DecodeError, PathPart, TruncatedError
 
@@ -40,13 +41,14 @@ def max_stream_size(size: int) -> int:
     return 2 * size + 64
 
 
-def _end_candidates(window: bytes) -> np.ndarray:
+#: The end-of-stream instruction: an M4 match of length 3 at distance 0
+#: (liblzo writes 11 00 00; the low two bits of the distance are ignored).
+_END = re.compile(rb"\x11[\x00-\x03]\x00")
+
+
+def _end_candidates(window: bytes) -> list[int]:
     """Offsets just after each possible end-of-stream instruction, ascending."""
-    w = np.frombuffer(window, dtype=np.uint8)
-    if w.size < 3:
-        return np.empty(0, dtype=np.intp)
-    hits = (w[:-2] == 0x11) & (w[1:-1] < 4) & (w[2:] == 0)
-    return np.flatnonzero(hits) + 3
+    return [m.end() for m in _END.finditer(window)]
 
 
 def decompress(data: bytes, start: int, size: int, parts: Sequence[PathPart]) -> tuple[bytes, int]:
@@ -61,7 +63,7 @@ def decompress(data: bytes, start: int, size: int, parts: Sequence[PathPart]) ->
     lo, hi = 0, len(ends)
     while lo < hi:
         mid = (lo + hi) // 2
-        end = int(ends[mid])
+        end = ends[mid]
         try:
             out = lzokay.decompress(window[:end], size)
         except lzokay.InputOverrunError:

@@ -1,0 +1,348 @@
+"""The BMTR reader: corpus files, the plain/binarised oracle pair, armaio, bad input."""
+
+from __future__ import annotations
+
+import struct
+import time
+
+import lzokay
+import numpy as np
+import pytest
+from conftest import BMTR, CORPUS
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from rtmschema import grammar
+from rtmschema.bmtr import (
+    TRANSFORM_DTYPE,
+    animation_parents,
+    bmtr_to_arrays,
+    decode_bmtr,
+    to_matrices,
+)
+from rtmschema.errors import DecodeError, SignatureError, TrailingBytesError, TruncatedError
+from rtmschema.skeleton import Skeleton
+
+needs_bmtr = pytest.mark.skipif(not BMTR, reason=f"no BMTR corpus at {CORPUS}")
+
+# (version, frames, bones) per corpus file, from the headers (armaio agrees on the v5 ones).
+COUNTS = {
+    "KoffeinFlummi__AGM__agm_dancing.rtm": (3, 2, 128),
+    "MrClock8163__armaio__animation_bmtr.rtm": (5, 2, 4),
+    "MrClock8163__armaio__animation_bmtr_lzo.rtm": (5, 165, 66),
+    "SOCOMD__MODS__handpose_standard.rtm": (5, 2, 67),
+    "SOCOMD__MODS__lav25_driver.rtm": (5, 2, 67),
+    "SOCOMD__MODS__m249_reload_stand.rtm": (5, 304, 67),
+    "sethduda__AdvancedRappelling__Rup_RopeFX_01_idle.rtm": (5, 41, 67),
+    "sethduda__AdvancedRappelling__Rup_RopeFX_01_idle1.rtm": (5, 41, 67),
+}
+
+SMALL = CORPUS / "MrClock8163__armaio__animation_bmtr.rtm"  # 247 bytes, v5, raw arrays
+V3 = CORPUS / "KoffeinFlummi__AGM__agm_dancing.rtm"  # LZO1X frames by the 1024-byte rule
+LZO = CORPUS / "MrClock8163__armaio__animation_bmtr_lzo.rtm"
+ORACLE_SKELETON = Skeleton(
+    "oracle", [("pelvis", None), ("torso", "pelvis"), ("rightarm", "torso"), ("leftarm", "torso")]
+)
+MAN = Skeleton.builtin("OFP2_ManSkeleton")
+V3_FIRST_STREAM = 0x57C  # the first frame's LZO1X data in the v3 file
+
+
+def _read(path) -> bytes:
+    return path.read_bytes()
+
+
+def _v5(bones: list[str], frames: list[bytes], *, lzo: bool = False, times: list[float] | None = None) -> bytes:
+    """A v5 file with the given raw per-frame transform data."""
+    times = [i / max(len(frames) - 1, 1) for i in range(len(frames))] if times is None else times
+    out = bytearray(b"BMTR" + struct.pack("<IB3fIIII", 5, 1, 0, 0, 0, len(frames), 0, len(bones), len(bones)))
+    out += b"".join(name.encode() + b"\0" for name in bones) + struct.pack("<II", 0, 0)
+
+    def array(n: int, raw: bytes) -> bytes:
+        body = lzokay.compress(raw) if lzo else raw
+        return struct.pack("<IB", n, grammar.BMTR_LZO if lzo else grammar.BMTR_RAW) + body
+
+    out += array(len(times), struct.pack(f"<{len(times)}f", *times))
+    for raw in frames:
+        out += array(len(bones), raw)
+    return bytes(out)
+
+
+def _identity_frame(n_bones: int) -> bytes:
+    rec = np.zeros(n_bones, TRANSFORM_DTYPE)
+    rec["Quaternion"][:, 3] = grammar.BMTR_QUATERNION_SCALE
+    return rec.tobytes()
+
+
+# --- corpus -------------------------------------------------------------------
+
+
+def test_corpus_lists_every_bmtr_file():
+    assert sorted(p.name for p in BMTR) == sorted(COUNTS)
+
+
+@needs_bmtr
+@pytest.mark.parametrize("path", BMTR, ids=[p.name for p in BMTR])
+def test_corpus_file_decodes_with_its_counts(path):
+    bmtr = decode_bmtr(_read(path))
+    version, frames, bones = COUNTS[path.name]
+    assert (bmtr.version, bmtr.n_frames, len(bmtr.bones), bmtr.n_bones) == (version, frames, bones, bones)
+    assert bmtr.quaternions.shape == (frames, bones, 4) and bmtr.quaternions.dtype == np.float32
+    assert bmtr.translations.shape == (frames, bones, 3)
+    assert bmtr.end == path.stat().st_size
+    # real data, not misaligned garbage: unit quaternions, ordered times in 0..1
+    assert np.abs(np.linalg.norm(bmtr.quaternions, axis=-1) - 1).max() < 2e-3
+    assert np.all(np.diff(bmtr.times) >= 0) and 0 <= bmtr.times[0] and bmtr.times[-1] <= 1
+    assert all(name and name == name.lower() for name in bmtr.bones)
+
+
+@needs_bmtr
+def test_v3_file_uses_the_size_rule_not_a_flag_byte():
+    # armaio 0.1.0 never stores the version it reads (its default is 5), so it
+    # expects v5 flag bytes in v3 files and loses its place at the first frame.
+    bmtr = decode_bmtr(_read(V3))
+    assert bmtr.zero is None and bmtr.keystones == ()
+    assert not bmtr.times_span.compressed  # 2 times: 8 bytes < 1024
+    assert all(s.compressed for s in bmtr.frame_spans)  # 128 bones: 1792 bytes >= 1024
+    assert bmtr.frame_spans[0].data_offset == V3_FIRST_STREAM
+    assert {"pelvis", "spine3", "rightarm", "lefthand"} <= set(bmtr.bones)
+
+
+@needs_bmtr
+@pytest.mark.parametrize("path", BMTR, ids=[p.name for p in BMTR])
+def test_grammar_agrees_with_the_decoder(path):
+    data = _read(path)
+    bmtr = decode_bmtr(data)
+    header = grammar.BmtrHeader.parse(data)
+    assert tuple(header.BoneNames) == bmtr.bones
+    assert (header.Version, header.nFrames, header.nBones) == (bmtr.version, bmtr.n_frames, bmtr.n_bones)
+    props = header.Keystones.FrameProperties if header.Keystones else []
+    assert [(k.Type, k.Name, k.Value) for k in props] == [(k.type, k.name, k.value) for k in bmtr.keystones]
+    assert len(grammar.BmtrHeader.build(header)) == bmtr.times_span.offset
+    prefix = grammar.BmtrArrayPrefix.parse(data[bmtr.times_span.offset :], Version=bmtr.version)
+    assert prefix.nElements == bmtr.n_frames
+    assert TRANSFORM_DTYPE.itemsize == grammar.BmtrTransform.sizeof() == 14
+    if not bmtr.frame_spans[0].compressed:
+        first = grammar.BmtrTransform.parse(data[bmtr.frame_spans[0].data_offset :])
+        assert np.allclose(np.array(first.Quaternion) / 16384, bmtr.quaternions[0, 0])
+        assert np.allclose(first.Translation, bmtr.translations[0, 0])
+
+
+@needs_bmtr
+def test_offsets_point_at_the_fields():
+    data = _read(SMALL)
+    bmtr = decode_bmtr(data)
+    assert data[bmtr.offset_of(("bones", 2)) :].startswith(b"rightarm\0")
+    assert data[bmtr.offset_of(("keystones", 1, "name")) :].startswith(b"Test\0")
+    assert bmtr.offset_of(("header", "nFrames")) == 0x15
+    t = bmtr.offset_of(("frames", 1, "time"))
+    assert struct.unpack_from("<f", data, t)[0] == bmtr.times[1]
+    c = bmtr.offset_of(("frames", 1, "components", 3, "transform"))
+    assert np.frombuffer(data, TRANSFORM_DTYPE, 1, c)["Translation"][0].tolist() == bmtr.translations[1, 3].tolist()
+
+
+# --- conversion -----------------------------------------------------------------
+
+
+@needs_bmtr
+def test_oracle_pair_matches_within_1e3():
+    tree = grammar.RtmFile.parse(_read(CORPUS / "MrClock8163__armaio__animation.rtm"))
+    plain = np.array(
+        [[[[v.x, v.y, v.z] for v in c.Transform.Triplet] for c in f.Components] for f in tree.Frames],
+        dtype=np.float32,
+    )
+    arrays = bmtr_to_arrays(_read(SMALL), ORACLE_SKELETON)
+    assert [n.split(b"\0")[0].decode().lower() for n in tree.BoneNames] == list(arrays.bones)
+    assert np.abs(arrays.transforms - plain).max() < 1e-3
+    assert np.abs(arrays.transforms[1] - plain[1]).max() > 0  # the oracle is not trivial ...
+    assert np.abs(plain[1, 2, :3] - np.eye(3)).max() > 0.5  # ... its second frame turns the arms
+    assert arrays.times.tolist() == [f.FrameTime for f in tree.Frames]
+    assert arrays.displacement.tolist() == [tree.Vertex.x, tree.Vertex.y, tree.Vertex.z]
+    assert [(p.phase, p.name, p.value) for p in arrays.properties] == [
+        (p.Phase, p.Name, p.Value) for p in tree.Mdat.Properties
+    ]
+    assert arrays.version == 5 and arrays.unknown_bones == ()
+
+
+@needs_bmtr
+def test_bone_the_skeleton_lacks_is_a_root():
+    arrays = bmtr_to_arrays(_read(SMALL), MAN)  # MAN has no "torso"
+    assert arrays.unknown_bones == ("torso",)
+    bmtr = decode_bmtr(_read(SMALL))
+    alone = to_matrices(bmtr, [-1], [-1, -1, -1, -1])  # every bone a root: its own relative pose
+    assert np.array_equal(arrays.transforms[:, 1], alone[:, 1])
+
+
+def test_parents_skip_unanimated_skeleton_bones():
+    # skeleton: 0 root > 1 > 2 > 3; the animation has bones 3, 0 and an unknown one
+    parents = animation_parents([3, 0, -1], [-1, 0, 1, 2])
+    assert parents.tolist() == [1, -1, -1]
+    with pytest.raises(ValueError, match="cycle"):
+        animation_parents([0], [1, 2, 1])
+    bmtr = decode_bmtr(_v5(["a"], [_identity_frame(1)]))
+    with pytest.raises(ValueError, match="cycle"):
+        to_matrices(bmtr, [1, 0], [0])  # bone 0's nearest animated ancestor is itself
+
+
+def test_single_bone_sign_convention():
+    # a quarter turn about +Y: (x, y, z, w) = (0, sin 45, 0, cos 45), translation (1, 2, 3)
+    rec = np.zeros((1, 1), TRANSFORM_DTYPE)
+    rec["Quaternion"][0, 0] = np.round(np.array([0, np.sqrt(0.5), 0, np.sqrt(0.5)]) * 16384)
+    rec["Translation"][0, 0] = (1, 2, 3)
+    bmtr = decode_bmtr(_v5(["a"], [rec.tobytes()]))
+    m = to_matrices(bmtr, [-1], [0])[0, 0]
+    # Ry R Ry is R itself for a turn about Y; read as row vectors it turns the
+    # other way (the conjugate): X goes to +Z
+    assert np.allclose(m[:3], [[0, 0, 1], [0, 1, 0], [-1, 0, 0]], atol=1e-4)
+    assert np.allclose(m[3], [-1, 2, -3])
+
+
+def test_child_composes_onto_its_parent():
+    rec = np.frombuffer(_identity_frame(2), TRANSFORM_DTYPE).copy()
+    rec["Translation"][0] = (1, 0, 0)
+    rec["Translation"][1] = (0, 1, 0)
+    rec["Quaternion"][0] = np.round(np.array([0, 0, np.sqrt(0.5), np.sqrt(0.5)]) * 16384)  # parent: 90 deg about Z
+    data = _v5(["p", "c"], [rec.tobytes()])
+    m = to_matrices(decode_bmtr(data), [-1, 0], [0, 1])[0]
+    local_child = to_matrices(decode_bmtr(data), [-1, -1], [0, 1])[0, 1]
+    # row vectors: child absolute = child local @ parent absolute
+    expected_t = local_child[3] @ m[0, :3] + m[0, 3]
+    assert np.allclose(m[1, 3], expected_t, atol=1e-4)
+    assert np.allclose(m[1, :3], local_child[:3] @ m[0, :3], atol=1e-4)
+
+
+@needs_bmtr
+@pytest.mark.parametrize("path", [p for p in BMTR if COUNTS[p.name][0] == 5], ids=lambda p: p.name)
+def test_agrees_with_armaio_on_v5(path):
+    armaio_rtm = pytest.importorskip("armaio.rtm")
+    theirs = armaio_rtm.read_rtm_file(str(path), armaio_rtm.OFP2_MANSKELETON_LOWERCASE)
+    ours = bmtr_to_arrays(_read(path), MAN)
+    expected = np.array([[np.array(f.transforms[b])[:, :3] for b in ours.bones] for f in theirs.frames])
+    assert np.abs(ours.transforms - expected).max() < 1e-3
+    assert np.allclose([f.phase for f in theirs.frames], ours.times)
+
+
+# --- bad input --------------------------------------------------------------------
+
+
+def _assert_decode_error(data: bytes) -> DecodeError:
+    with pytest.raises(DecodeError) as info:
+        decode_bmtr(data)
+    err = info.value
+    assert isinstance(err.offset, int) and 0 <= err.offset <= len(data)
+    assert err.path and err.reason
+    return err
+
+
+@needs_bmtr
+def test_truncation_at_every_offset_of_the_small_file():
+    data = _read(SMALL)
+    paths = set()
+    for n in range(len(data)):
+        err = _assert_decode_error(data[:n])
+        assert isinstance(err, TruncatedError | SignatureError) or "need" in err.reason, (n, err)
+        paths.add(err.path.split("[")[0].split(".")[0])
+    assert {"header", "displacement", "bones", "keystones", "times", "frames"} <= paths
+
+
+@needs_bmtr
+@pytest.mark.parametrize("path", [V3, LZO], ids=["v3", "v5-lzo"])
+def test_truncation_inside_lzo_streams(path):
+    data = _read(path)
+    bmtr = decode_bmtr(data)
+    cuts = sorted({s.data_offset + k for s in bmtr.frame_spans[:3] for k in (1, s.stored_size // 2, s.stored_size - 1)})
+    for n in cuts + list(range(0, len(data), max(1, len(data) // 200))):
+        err = _assert_decode_error(data[:n])
+        assert err.path.startswith(("header", "displacement", "bones", "keystones", "times", "frames")), err
+
+
+@needs_bmtr
+def test_lying_frame_count_fails_at_once():
+    data = bytearray(_read(SMALL).ljust(300, b"\0"))
+    struct.pack_into("<I", data, 0x15, 2**32 - 1)
+    start = time.perf_counter()
+    err = _assert_decode_error(bytes(data))
+    assert time.perf_counter() - start < 0.05
+    assert (err.path, err.offset) == ("header.nFrames", 0x15)
+
+
+@needs_bmtr
+@pytest.mark.parametrize(
+    ("offset", "path"),
+    [(0x21, "header.NoOfBones"), (0x47, "header.nKeystones"), (0x70, "times.nElements"), (0x7D, "frames[0].nElements")],
+)
+def test_lying_counts_name_their_field(offset, path):
+    data = bytearray(_read(SMALL))
+    struct.pack_into("<I", data, offset, 2**32 - 1)
+    err = _assert_decode_error(bytes(data))
+    assert (err.path, err.offset) == (path, offset)
+
+
+@needs_bmtr
+def test_corrupt_lzo_stream():
+    data = bytearray(_read(V3))
+    data[V3_FIRST_STREAM] = 0x12  # was 0x98, a 135-byte literal run: now literals read as instructions
+    err = _assert_decode_error(bytes(data))
+    assert err.path == "frames[0].data" and err.offset == V3_FIRST_STREAM
+    assert "LZO1X" in err.reason
+
+
+@needs_bmtr
+def test_lzo_garbage_in_every_frame_never_escapes_as_another_error():
+    rng = np.random.default_rng(5)
+    bmtr = decode_bmtr(_read(LZO))
+    for span in [s for s in bmtr.frame_spans if s.compressed][:40]:
+        data = bytearray(_read(LZO))
+        data[span.data_offset : span.data_offset + span.stored_size] = rng.integers(0, 256, span.stored_size, np.uint8).tobytes()
+        with pytest.raises(DecodeError):
+            decode_bmtr(bytes(data))
+
+
+def test_lzo_stream_of_the_wrong_size():
+    short = _v5(["a", "b"], [_identity_frame(1)], lzo=True)  # gives 14 bytes, 28 declared
+    assert "fewer" in _assert_decode_error(short).reason
+    long = _v5(["a"], [_identity_frame(2)], lzo=True)
+    assert "more" in _assert_decode_error(long).reason
+
+
+def test_lzo_frames_round_trip():
+    frames = [_identity_frame(3), np.arange(42, dtype=np.uint8).tobytes()]
+    raw, packed = decode_bmtr(_v5(list("abc"), frames)), decode_bmtr(_v5(list("abc"), frames, lzo=True))
+    assert all(s.compressed for s in packed.frame_spans)
+    assert np.array_equal(raw.quaternions, packed.quaternions)
+    assert np.array_equal(raw.translations, packed.translations, equal_nan=True)
+
+
+def test_bad_flag_signature_version_and_trailing_bytes():
+    good = _v5(["a"], [_identity_frame(1)])
+    flag_at = len(good) - 14 - 1  # the frame's flag, before its one record
+    bad_flag = bytearray(good)
+    bad_flag[flag_at] = 7
+    assert _assert_decode_error(bytes(bad_flag)).path == "frames[0].compressed"
+    assert isinstance(_assert_decode_error(b"RTM_0101" + good[8:]), SignatureError)
+    assert _assert_decode_error(good[:4] + struct.pack("<I", 6) + good[8:]).path == "header.Version"
+    err = _assert_decode_error(good + b"xx")
+    assert isinstance(err, TrailingBytesError) and err.offset == len(good)
+    assert decode_bmtr(good + b"xx", allow_trailing=True).end == len(good)
+
+
+def test_frame_bone_count_must_match_header():
+    data = bytearray(_v5(["a", "b"], [_identity_frame(2)]))
+    frame_at = len(data) - 28 - 5
+    struct.pack_into("<I", data, frame_at, 1)
+    err = _assert_decode_error(bytes(data))
+    assert (err.path, err.offset) == ("frames[0].nElements", frame_at)
+
+
+@needs_bmtr
+@settings(max_examples=300, deadline=None)
+@given(st.data())
+def test_mutated_files_raise_only_decode_error(data):
+    source = _read(data.draw(st.sampled_from([SMALL, V3]), label="file"))
+    buf = bytearray(source)
+    for _ in range(data.draw(st.integers(1, 8), label="mutations")):
+        at = data.draw(st.integers(0, len(buf) - 1))
+        buf[at] = data.draw(st.integers(0, 255))
+    try:
+        decode_bmtr(bytes(buf))
+    except DecodeError:
+        pass
