@@ -13,7 +13,7 @@ from __future__ import annotations
 import struct
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -140,7 +140,7 @@ class _Reader:
                 parts=parts,
             )
 
-    def unpack(self, fmt: struct.Struct, parts: Sequence[PathPart], *, record: bool = True):
+    def unpack(self, fmt: struct.Struct, parts: Sequence[PathPart], *, record: bool = True) -> Any:
         """Read one field; ``record`` its offset (frames have theirs in ArraySpan)."""
         self._need(fmt.size, parts)
         if record:

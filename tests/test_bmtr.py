@@ -51,13 +51,18 @@ def _read(path) -> bytes:
     return path.read_bytes()
 
 
-def _v5(bones: list[str], frames: list[bytes], *, lzo: bool = False, times: list[float] | None = None) -> bytes:
-    """A v5 file with the given raw per-frame transform data."""
-    times = [i / max(len(frames) - 1, 1) for i in range(len(frames))] if times is None else times
-    out = bytearray(b"BMTR" + struct.pack("<IB3fIIII", 5, 1, 0, 0, 0, len(frames), 0, len(bones), len(bones)))
-    out += b"".join(name.encode() + b"\0" for name in bones) + struct.pack("<II", 0, 0)
+def _v5(bones: list[str], frames: list[bytes], *, lzo: bool = False, version: int = 5) -> bytes:
+    """A file with the given raw per-frame transform data; before v5 the
+    1024-byte rule, not ``lzo``, decides what is compressed."""
+    times = [i / max(len(frames) - 1, 1) for i in range(len(frames))]
+    out = bytearray(b"BMTR" + struct.pack("<IB3fIIII", version, 1, 0, 0, 0, len(frames), 0, len(bones), len(bones)))
+    out += b"".join(name.encode() + b"\0" for name in bones)
+    out += struct.pack("<II", 0, 0) if version >= 4 else b""
 
     def array(n: int, raw: bytes) -> bytes:
+        if version < 5:
+            packed = len(raw) >= grammar.BMTR_LZO_THRESHOLD
+            return struct.pack("<I", n) + (lzokay.compress(raw) if packed else raw)
         body = lzokay.compress(raw) if lzo else raw
         return struct.pack("<IB", n, grammar.BMTR_LZO if lzo else grammar.BMTR_RAW) + body
 
@@ -310,6 +315,20 @@ def test_lzo_frames_round_trip():
     assert all(s.compressed for s in packed.frame_spans)
     assert np.array_equal(raw.quaternions, packed.quaternions)
     assert np.array_equal(raw.translations, packed.translations, equal_nan=True)
+
+
+@pytest.mark.parametrize("version", [3, 4])
+def test_size_rule_before_v5(version):
+    rng = np.random.default_rng(version)
+    small, big = [f"b{i}" for i in range(73)], [f"b{i}" for i in range(74)]  # 1022 and 1036 bytes
+    for bones, packed in ((small, False), (big, True)):
+        frames = [rng.integers(0, 256, 14 * len(bones), np.uint8).tobytes() for _ in range(3)]
+        bmtr = decode_bmtr(_v5(bones, frames, version=version))
+        assert [s.compressed for s in bmtr.frame_spans] == [packed] * 3
+        assert bmtr.bones == tuple(bones)
+        expected = np.frombuffer(b"".join(frames), TRANSFORM_DTYPE)["Quaternion"] / 16384
+        assert np.array_equal(bmtr.quaternions.reshape(-1, 4), expected.astype(np.float32))
+        assert bmtr.zero == (0 if version == 4 else None)
 
 
 def test_bad_flag_signature_version_and_trailing_bytes():
