@@ -37,8 +37,9 @@
 # bones [Pelvis, Spine, Spine1], 3 frames at times 0, 0.5, 1, identity transforms, zero
 # displacement, no properties. `rtmschema.schema.build_example(example)` turns it into bytes
 # with rtmschema's own writer. Keys, applied in this order:
-#   bones: [name, ...]              the header's bone names (each frame's names follow them);
-#                                   a new count gives every frame identity transforms
+#   bones: [name, ...]              the header's bone names (each frame's names follow them;
+#                                   a 32-character name fills its field with no NUL); a new
+#                                   count gives every frame identity transforms
 #   times: [t, ...]                 the frame times; their count is the frame count
 #   transforms: [{frame: f, bone: b, matrix: [[x, y, z] x 4]}]
 #                                   one component's matrix: rows X axis, Y axis, Z axis,
@@ -46,9 +47,9 @@
 #   displacement: [x, y, z]         the spec's Vertex
 #   properties: [[phase, name, value], ...]   written as an RTM_MDAT block
 #   frame_names: [{frame: f, bone: b, name: s}]   one frame's component name, unlike the header
-#   name_bytes: [{frame: header | f | all, bone: b, hex: "..."}]
-#                                   a raw 32-byte name field: hex gives its first bytes, the
-#                                   rest is zero; `all` is the header's field and every frame's
+#   name_bytes: [{frame: header | f, bone: b, hex: "..."}]
+#                                   a raw 32-byte name field (the header's or frame f's): hex
+#                                   gives its first bytes, the rest is zero
 #   raw: {signature: "...", truncate: N, append_hex: "..."}
 #                                   byte damage after writing, in this order: overwrite the
 #                                   first 8 bytes, keep only the first N bytes, append bytes
@@ -101,7 +102,7 @@ seq:
     -rules: [RTM306]
     -domain:
       range: [-5.0, 5.0]
-      floats: {inside: [zero, -0.0], outside: [nan, inf, -inf]}
+      floats: {inside: [zero, "-0.0"], outside: [nan, inf, -inf]}
       doc: Real files move up to 5 m per cycle (a dog's jump); most stand still.
   - id: n_frames
     -grammar: nFrames
@@ -158,51 +159,33 @@ instances:
     doc: The first 8 bytes, `RTM_MDAT` or `RTM_0101`; tells whether the mdat block is there.
     doc-ref: "format-facts.md: Files are what their bytes say"
 types:
-  xyz_triplet:
-    -grammar: XYZTriplet
-    doc: Three floats.
-    doc-ref: Conventions
+  rtm_frame:
+    -grammar: RtmFrame
+    doc: A time and one component per bone, in header order.
+    doc-ref: RtmFrame
     seq:
-      - id: x
-        -grammar: x
+      - id: frame_time
+        -grammar: FrameTime
         type: f4
-        valid: {expr: "_ - _ == 0.0"}
-        doc: Finite (NaN and infinities make `_ - _` NaN).
-        -rules: [RTM301, RTM306]
-      - id: y
-        -grammar: y
-        type: f4
-        valid: {expr: "_ - _ == 0.0"}
-        doc: Finite.
-        -rules: [RTM301, RTM306]
-      - id: z
-        -grammar: z
-        type: f4
-        valid: {expr: "_ - _ == 0.0"}
-        doc: Finite.
-        -rules: [RTM301, RTM306]
-  transform:
-    -grammar: Transform
-    doc: >-
-      A DirectX 4x3 matrix in row-vector convention: rows X axis, Y axis, Z axis, translation
-      (M11..M43); the fourth column (0, 0, 0, 1) is not stored. The pose is relative to the
-      model's rest pose (identity = rest pose), not to the parent bone. The axes should be
-      orthogonal; a uniform scale is allowed; real exports show small skew.
-    doc-ref: ["Transform", "format-facts.md: Transforms"]
-    seq:
-      - id: triplet
-        -grammar: Triplet
-        type: xyz_triplet
-        repeat: expr
-        repeat-expr: 4
-        doc: Rows M1x, M2x, M3x (the axes), then M4x (the translation, in metres; Y up).
-        -rules: [RTM301, RTM302, RTM303, RTM304]
+        valid: {expr: "_ >= 0.0 and _ <= 1.0"}
+        doc: >-
+          When this frame shows, as a fraction of the whole animation (the duration comes from
+          the game's config): ten evenly spaced frames are 0, 0.1, ... 0.9 or up to 1.0. Times
+          never decrease. The spec's convention is first 0, last 1; real files also use
+          (i+1)/n, (i+1)/(n+1) and others.
+        doc-ref: ["RtmFrame", "Note4 Frametime", "format-facts.md: Frame times"]
+        -rules: [RTM101, RTM102, RTM103, RTM104, RTM105]
         -domain:
-          range: [-2.0, 2.0]
-          floats: {inside: [zero, -0.0, subnormal], outside: [nan, inf, -inf]}
-          doc: >-
-            Axis values lie in [-1, 1] (rotations); translations of real bones stay within
-            2 m, though one broken export has 45..125 m.
+          range: [0.0, 1.0]
+          floats: {inside: [zero, "-0.0", subnormal], outside: [nan, inf, -inf, huge]}
+          doc: Non-decreasing, without duplicates, in every real file seen.
+      - id: components
+        -grammar: Components
+        type: rtm_component
+        repeat: expr
+        repeat-expr: _parent.n_bones
+        doc: One per header bone, in header order.
+        doc-ref: RtmComponent
   rtm_component:
     -grammar: RtmComponent
     doc: One bone's pose in one frame.
@@ -227,75 +210,51 @@ types:
         type: transform
         doc: The bone's pose.
         doc-ref: Transform
-  rtm_frame:
-    -grammar: RtmFrame
-    doc: A time and one component per bone, in header order.
-    doc-ref: RtmFrame
+  transform:
+    -grammar: Transform
+    doc: >-
+      A DirectX 4x3 matrix in row-vector convention: rows X axis, Y axis, Z axis, translation
+      (M11..M43); the fourth column (0, 0, 0, 1) is not stored. The pose is relative to the
+      model's rest pose (identity = rest pose), not to the parent bone. The axes should be
+      orthogonal; a uniform scale is allowed; real exports show small skew.
+    doc-ref: ["Transform", "format-facts.md: Transforms"]
     seq:
-      - id: frame_time
-        -grammar: FrameTime
-        type: f4
-        valid: {expr: "_ >= 0.0 and _ <= 1.0"}
-        doc: >-
-          When this frame shows, as a fraction of the whole animation (the duration comes from
-          the game's config): ten evenly spaced frames are 0, 0.1, ... 0.9 or up to 1.0. Times
-          never decrease. The spec's convention is first 0, last 1; real files also use
-          (i+1)/n, (i+1)/(n+1) and others.
-        doc-ref: ["RtmFrame", "Note4 Frametime", "format-facts.md: Frame times"]
-        -rules: [RTM101, RTM102, RTM103, RTM104, RTM105]
-        -domain:
-          range: [0.0, 1.0]
-          floats: {inside: [zero, subnormal], outside: [nan, inf, -inf, huge]}
-          doc: Non-decreasing, without duplicates, in every real file seen.
-      - id: components
-        -grammar: Components
-        type: rtm_component
+      - id: triplet
+        -grammar: Triplet
+        type: xyz_triplet
         repeat: expr
-        repeat-expr: _parent.n_bones
-        doc: One per header bone, in header order.
-        doc-ref: RtmComponent
-  rtm_property:
-    -grammar: RtmProperty
-    doc: One timed property (an event), e.g. name `StepSound` with an empty value.
-    doc-ref: "format-facts.md: The optional RTM_MDAT block (properties)"
+        repeat-expr: 4
+        doc: Rows M1x, M2x, M3x (the axes), then M4x (the translation, in metres; Y up).
+        -rules: [RTM301, RTM302, RTM303, RTM304]
+        -domain:
+          range: [-2.0, 2.0]
+          floats: {inside: [zero, "-0.0", subnormal], outside: [nan, inf, -inf]}
+          doc: >-
+            Axis values lie in [-1, 1] (rotations); translations of real bones stay within
+            2 m, though one broken export has 45..125 m.
+  xyz_triplet:
+    -grammar: XYZTriplet
+    doc: Three floats.
+    doc-ref: Conventions
     seq:
-      - id: phase
-        -grammar: Phase
+      - id: x
+        -grammar: x
         type: f4
-        valid: {expr: "_ >= 0.0 and _ <= 1.0"}
-        doc: The point of the animation (a fraction, like frame_time) the property is tied to.
-        -rules: [RTM501]
-        -domain:
-          range: [0.0, 1.0]
-          floats: {inside: [zero], outside: [nan, inf, -inf, huge]}
-      - id: len_name
-        -grammar: Name.length
-        type: u1
-        valid: {min: 1}
-        doc: Length of name in bytes.
-        -rules: [RTM502]
-      - id: name
-        -grammar: Name
-        type: str
-        size: len_name
-        encoding: ISO-8859-1
-        doc: The property's name, no NUL.
-        -domain:
-          length: [1, 32]
-          charset: ascii-name
-          doc: Typically `StepSound`.
-      - id: len_value
-        -grammar: Value.length
-        type: u1
-        doc: Length of value in bytes.
-      - id: value
-        -grammar: Value
-        type: str
-        size: len_value
-        encoding: ISO-8859-1
-        doc: The property's value, no NUL; often empty.
-        -domain:
-          length: [0, 32]
+        valid: {expr: "_ - _ == 0.0"}
+        doc: Finite (NaN and infinities make `_ - _` NaN).
+        -rules: [RTM301, RTM306]
+      - id: y
+        -grammar: y
+        type: f4
+        valid: {expr: "_ - _ == 0.0"}
+        doc: Finite.
+        -rules: [RTM301, RTM306]
+      - id: z
+        -grammar: z
+        type: f4
+        valid: {expr: "_ - _ == 0.0"}
+        doc: Finite.
+        -rules: [RTM301, RTM306]
   rtm_mdat:
     -grammar: RtmMdat
     doc: The properties block; the RTM_0101 data follows right after it.
@@ -324,6 +283,48 @@ types:
         repeat: expr
         repeat-expr: n_properties
         doc: The properties, in file order.
+  rtm_property:
+    -grammar: RtmProperty
+    doc: One timed property (an event), e.g. name `StepSound` with an empty value.
+    doc-ref: "format-facts.md: The optional RTM_MDAT block (properties)"
+    seq:
+      - id: phase
+        -grammar: Phase
+        type: f4
+        valid: {expr: "_ >= 0.0 and _ <= 1.0"}
+        doc: The point of the animation (a fraction, like frame_time) the property is tied to.
+        -rules: [RTM501]
+        -domain:
+          range: [0.0, 1.0]
+          floats: {inside: [zero, "-0.0"], outside: [nan, inf, -inf, huge]}
+      - id: len_name
+        -grammar: Name.length
+        type: u1
+        valid: {min: 1}
+        doc: Length of name in bytes.
+        -rules: [RTM502]
+      - id: name
+        -grammar: Name
+        type: str
+        size: len_name
+        encoding: ISO-8859-1
+        doc: The property's name, no NUL.
+        -domain:
+          length: [1, 32]
+          charset: ascii-name
+          doc: Typically `StepSound`.
+      - id: len_value
+        -grammar: Value.length
+        type: u1
+        doc: Length of value in bytes.
+      - id: value
+        -grammar: Value
+        type: str
+        size: len_value
+        encoding: ISO-8859-1
+        doc: The property's value, no NUL; often empty.
+        -domain:
+          length: [0, 32]
 
 rules:
   # --- 0xx: the bytes -------------------------------------------------------------------
@@ -537,8 +538,7 @@ rules:
     examples:
       pass: {}
       fail:
-        name_bytes:
-          - {frame: all, bone: 2, hex: 526967687448616e644d6964646c65315f494b5f68656c7065725f626f6e655f}
+        bones: [Pelvis, Spine, RightHandMiddle1_IK_helper_bone_]
         expect: {path: "bones[2]"}
   - code: RTM206
     slug: bone-name-padding
@@ -631,7 +631,8 @@ rules:
         default: 0.05
         doc: >-
           The largest |cos| allowed between two of the three axes (each normalised); 0.05
-          is 87.1 degrees. Measured on the 22 plain corpus files (68,194 matrices): the
+          is 87.1 degrees. Measured on the 22 plain corpus files (68,194 matrices;
+          tools/corpus_transform_stats.py): the
           largest |cos| is 0.0151 (SOCOMD PH_HighReady), 99.9% are below 0.0109, 236
           matrices exceed 0.01 and 1 exceeds 0.015; the facts note reports up to 0.015
           over a few hundred more files. 0.05, over 3 times the worst real export, keeps all
@@ -660,7 +661,7 @@ rules:
         default: 0.02
         doc: >-
           The largest | |axis| - 1 | allowed. Measured on the 22 plain corpus files (68,194
-          matrices): axis lengths 0.9948..1.0070, so export noise stays within 0.007 (490
+          matrices; tools/corpus_transform_stats.py): axis lengths 0.9948..1.0070, so export noise stays within 0.007 (490
           matrices exceed 0.005, none 0.007); the facts note gives 0.995..1.007 over a few
           hundred files. Deliberate scale seen in real files is 0.904 to 1.1475 (arm-roll
           bones, a finger), off by 0.096 or more. 0.02 is about 3 times the noise and well

@@ -1,0 +1,25 @@
+"""``rtmschema docs [-o DIR]``: write docs/format.md and docs/rules.md from the schema."""
+
+from __future__ import annotations
+
+import argparse
+
+from ..docs import write_docs
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "docs",
+        help="write the format and rule docs generated from schemas/rtm.yaml",
+        description="Write format.md (the layout as tables) and rules.md (every check rule "
+        "with its doc and examples), generated from schemas/rtm.yaml.",
+    )
+    parser.add_argument("-o", "--output", metavar="DIR", default="docs",
+                        help="folder to write into (default: docs)")
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    for path in write_docs(args.output):
+        print(path)
+    return 0

@@ -1,0 +1,245 @@
+"""The rules and examples of schemas/rtm.yaml, its loader, and the example language."""
+
+from __future__ import annotations
+
+import re
+from importlib.resources import files
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from rtmschema import grammar
+from rtmschema.codec import decode, loads
+from rtmschema.examples import build_example, example_animation
+from rtmschema.schema import SEVERITIES, SchemaError, layout, load, parse, rules
+
+ROOT = Path(__file__).resolve().parent.parent
+SCHEMA = ROOT / "schemas" / "rtm.yaml"
+SHARED = ROOT.parent / "shared"
+
+# Issue 3's table: code, slug, default severity. Codes are stable: this list only grows.
+TABLE = """
+RTM001 signature error | RTM002 truncated error | RTM003 trailing-bytes error
+RTM101 time-order error | RTM102 time-duplicate warning | RTM103 time-range warning
+RTM104 time-nonfinite error | RTM105 time-bounds info
+RTM201 component-name error | RTM202 component-name-case warning | RTM203 bone-duplicate error
+RTM204 bone-name-empty error | RTM205 bone-name-unterminated warning
+RTM206 bone-name-padding info | RTM207 bone-name-charset warning | RTM208 no-frames warning
+RTM209 no-bones warning
+RTM301 transform-nonfinite error | RTM302 transform-skew warning | RTM303 transform-scale info
+RTM304 transform-mirror warning | RTM306 displacement-nonfinite error
+RTM401 skeleton-unknown-bone error | RTM402 skeleton-bone-case warning
+RTM403 skeleton-missing-bone info
+RTM501 property-phase warning | RTM502 property-name-empty warning
+"""
+ISSUE_RULES = [tuple(entry.split()) for entry in TABLE.replace("\n", "|").split("|") if entry.strip()]
+
+
+def test_the_rules_are_the_issues_table() -> None:
+    assert [(r.code, r.slug, r.severity) for r in rules().values()] == ISSUE_RULES
+
+
+def test_codes_slugs_and_severities_are_valid_and_unique() -> None:
+    all_rules = list(rules().values())
+    assert len({r.code for r in all_rules}) == len({r.slug for r in all_rules}) == 27
+    for r in all_rules:
+        assert re.fullmatch(r"RTM\d{3}", r.code)
+        assert re.fullmatch(r"[a-z]+(-[a-z]+)*", r.slug)
+        assert r.severity in SEVERITIES
+        assert "\n" not in r.summary and r.summary.endswith(".")
+        assert len(r.doc) > 150, f"{r.code}: the doc should say what, why and how to fix"
+
+
+def test_tolerances_have_defaults_and_measured_docs() -> None:
+    params = {code: r.parameters for code, r in rules().items() if r.parameters}
+    assert sorted(params) == ["RTM302", "RTM303"]
+    skew, scale = params["RTM302"]["tolerance"], params["RTM303"]["tolerance"]
+    assert (skew.default, scale.default) == (0.05, 0.02)
+    assert "68,194 matrices" in skew.doc and "0.0151" in skew.doc
+    assert "0.9948..1.0070" in scale.doc
+
+
+def test_the_package_reads_the_top_level_file() -> None:
+    shipped = files("rtmschema.schemas").joinpath("rtm.yaml")
+    assert shipped.read_text(encoding="utf-8") == SCHEMA.read_text(encoding="utf-8")
+    assert load() is load()  # read once
+
+
+def test_rule_path_patterns() -> None:
+    r = rules()
+    assert r["RTM101"].matches("frames[3].time")
+    assert not r["RTM101"].matches("frames[x].time")
+    assert not r["RTM101"].matches("frames[3].time.x")
+    assert r["RTM206"].matches("bones[0]") and r["RTM206"].matches("frames[2].components[7].name")
+    assert r["RTM002"].matches("properties[1].value")
+    assert r["RTM306"].matches("displacement") and not r["RTM306"].matches("bones[0]")
+
+
+def test_field_rules_and_domains() -> None:
+    lay = layout()
+    time = lay.type("rtm_frame").field("frame_time")
+    assert time.rules == ("RTM101", "RTM102", "RTM103", "RTM104", "RTM105")
+    assert time.domain.range == (0.0, 1.0) and "nan" in time.domain.floats_outside
+    assert lay.root.field("n_bones").domain.range == (0, 256)
+    assert lay.root.field("n_frames").domain.range == (0, 5000)
+    assert lay.root.field("bone_names").domain.length == (1, 31)
+    assert str(lay.type_size("rtm_frame")) == "4 + 80 × _parent.n_bones"
+
+
+@pytest.mark.skipif(not SHARED.exists(), reason="no ../shared")
+def test_doc_refs_name_real_sections() -> None:
+    spec = {line.strip() for line in (SHARED / "spec" / "rtm-format.txt").read_text().splitlines()}
+    facts = {line[3:].strip() for line in (SHARED / "notes" / "format-facts.md").read_text().splitlines()
+             if line.startswith("## ")}
+    lay = layout()
+    refs = list(lay.doc_ref)
+    for t in (lay.root, *lay.types.values()):
+        refs += [*t.doc_ref, *(ref for f in t.seq for ref in f.doc_ref)]
+    refs += [ref for i in lay.instances for ref in i.doc_ref]
+    for ref in refs:
+        if ref.startswith("format-facts.md: "):
+            assert ref.removeprefix("format-facts.md: ") in facts, ref
+        else:
+            assert ref in spec, ref
+
+
+# --- the loader refuses a broken schema -------------------------------------------------------
+
+
+def _broken(old: str, new: str) -> str:
+    text = SCHEMA.read_text(encoding="utf-8")
+    assert text.count(old) >= 1, old
+    return text.replace(old, new, 1)
+
+
+@pytest.mark.parametrize(("old", "new", "message"), [
+    ("severity: warning", "severity: warn", "rules[4].severity: 'warn' is not one of error, warning, info"),
+    ("code: RTM002", "code: RTM001", "rules[1].code: RTM001 appears twice"),
+    ("slug: truncated", "slug: signature", "rules[1].slug: 'signature' appears twice"),
+    ("code: RTM003", "code: RTM3", "rules[2].code: 'RTM3' is not of the form RTMnnn"),
+    ("slug: time-order", "slug: Time_Order", "rules[3].slug: 'Time_Order' is not lower-case"),
+    ("        default: 0.05\n", "", "rules[18].parameters.tolerance: missing 'default'"),
+    ("expect: {path: \"frames[2].time\"}", "expect: {path: \"bones[2]\"}",
+     "rules[3].examples.fail.expect.path: 'bones[2]' does not fit 'frames[*].time'"),
+    ("-rules: [RTM208]", "-rules: [RTM999]", "rtm.n_frames.-rules: no rule RTM999"),
+    ("        raw: {truncate: 370}", "        raw: {truncate: 370}\n        colour: red",
+     "rules[1].examples.fail: unknown key 'colour'"),
+    ("range: [0, 5000]", "range: [5000, 0]", "root.seq[3].-domain.range: expected [low, high]"),
+    ("inside: [zero, \"-0.0\"], outside: [nan, inf, -inf]}", "inside: [tiny]}",
+     "root.seq[2].-domain.floats.inside: 'tiny' is not one of"),
+    ("    type: rtm_frame\n", "    type: rtm_frames\n", "rtm.frames: unknown type 'rtm_frames'"),
+])  # fmt: skip
+def test_a_broken_schema_names_the_key(old: str, new: str, message: str) -> None:
+    with pytest.raises(SchemaError) as info:
+        parse(_broken(old, new))
+    assert str(info.value).startswith(message)
+
+
+# --- examples ---------------------------------------------------------------------------------
+
+
+def parts_of(path: str) -> tuple[str | int, ...]:
+    return tuple(int(p) if p.isdigit() else p for p in re.findall(r"[^.\[\]]+", path))
+
+
+ALL_EXAMPLES = [(code, kind) for code in rules() for kind in ("pass", "fail")]
+
+
+@pytest.mark.parametrize(("code", "kind"), ALL_EXAMPLES)
+def test_every_example_builds(code: str, kind: str) -> None:
+    example = rules()[code].examples[kind]
+    data = build_example(example)
+    decoded = decode(data)
+    if kind == "pass":
+        assert decoded.error is None
+        return
+    for finding in example.findings(code):
+        assert rules()[finding.code].matches(finding.path)
+        decoded.offset_of(parts_of(finding.path))  # the path exists in these bytes
+    passing = rules()[code].examples["pass"]
+    assert (data, example.skeleton) != (build_example(passing), passing.skeleton)
+
+
+@pytest.mark.parametrize("code", ["RTM001", "RTM002", "RTM003"])
+def test_byte_damage_examples_fail_decoding_at_the_expected_path(code: str) -> None:
+    example = rules()[code].examples["fail"]
+    error = decode(build_example(example)).error
+    assert error is not None and error.path == example.spec["expect"]["path"]
+
+
+def _axes(code: str, kind: str) -> np.ndarray:
+    return example_animation(rules()[code].examples[kind].spec).transforms[1, 2, :3].astype(np.float64)
+
+
+def test_skew_and_scale_examples_straddle_the_tolerances() -> None:
+    def worst_cos(m: np.ndarray) -> float:
+        u = m / np.linalg.norm(m, axis=1, keepdims=True)
+        return max(abs(u[i] @ u[j]) for i, j in ((0, 1), (0, 2), (1, 2)))
+
+    def worst_scale(m: np.ndarray) -> float:
+        return float(np.abs(np.linalg.norm(m, axis=1) - 1).max())
+
+    skew = rules()["RTM302"].parameters["tolerance"].default
+    scale = rules()["RTM303"].parameters["tolerance"].default
+    assert worst_cos(_axes("RTM302", "pass")) < skew < worst_cos(_axes("RTM302", "fail"))
+    assert worst_scale(_axes("RTM302", "fail")) < scale  # the skew example is not scaled
+    assert worst_scale(_axes("RTM303", "pass")) < scale < worst_scale(_axes("RTM303", "fail"))
+    assert np.linalg.det(_axes("RTM304", "fail")) < 0 < np.linalg.det(_axes("RTM304", "pass"))
+
+
+def test_the_default_example_is_the_documented_clean_animation() -> None:
+    anim = loads(build_example({}))
+    assert anim.bones == ("Pelvis", "Spine", "Spine1")
+    assert anim.times.tolist() == [0.0, 0.5, 1.0]
+    assert (anim.transforms == np.eye(4, 3, dtype=np.float32)).all()
+    assert anim.displacement.tolist() == [0, 0, 0] and anim.properties == ()
+
+
+def test_example_overrides() -> None:
+    anim = loads(build_example({
+        "times": [0, "nan", "inf"],
+        "displacement": ["-0.0", 1, "-inf"],
+        "transforms": [{"frame": 2, "bone": 0, "matrix": [[2, 0, 0], [0, 2, 0], [0, 0, 2], [1, 2, 3]]}],
+        "properties": [[0.25, "StepSound", ""]],
+    }))  # fmt: skip
+    assert np.isnan(anim.times[1]) and anim.times[2] == np.inf
+    assert np.signbit(anim.displacement[0]) and anim.displacement[2] == -np.inf
+    assert anim.transforms[2, 0].tolist() == [[2, 0, 0], [0, 2, 0], [0, 0, 2], [1, 2, 3]]
+    assert (anim.transforms[1, 0] == np.eye(4, 3)).all()
+    assert tuple(anim.properties[0]) == (0.25, "StepSound", "")
+
+
+def test_raw_names_and_damage() -> None:
+    clean = build_example({})
+    data = build_example({
+        "frame_names": [{"frame": 1, "bone": 2, "name": "Spine2"}],
+        "name_bytes": [{"frame": "header", "bone": 0, "hex": "50656c7669730074"}],
+    })
+    decoded = decode(data)
+    raw = decoded.animation.preserved
+    assert raw.names[0].tobytes() == b"Pelvis\0t".ljust(32, b"\0")
+    assert raw.frame_names[1, 2].tobytes() == b"Spine2".ljust(32, b"\0")
+    assert raw.frame_names[0, 2].tobytes() == b"Spine1".ljust(32, b"\0")
+    assert len(data) == len(clean) and decoded.error is None
+    damaged = build_example({"raw": {"signature": "XXXXXXXX", "truncate": 100, "append_hex": "ff"}})
+    assert damaged == b"XXXXXXXX" + clean[8:100] + b"\xff"
+
+
+@pytest.mark.parametrize(("spec", "message"), [
+    ({"times": ["soon"]}, "times[0]: 'soon' is not a number"),
+    ({"transforms": [{"frame": 3, "bone": 0, "matrix": []}]}, "transforms[0].frame: 3 is not an index below 3"),
+    ({"frame_names": [{"frame": 0, "bone": 0, "name": "x" * 33}]}, "frame_names[0]: 33 bytes"),
+    ({"raw": {"signature": "RTM"}}, "raw.signature: 'RTM' is not 8 bytes"),
+    ({"raw": {"cut": 3}}, "raw: unknown key 'cut'"),
+    ({"bytes": 1}, "example: unknown key 'bytes'"),
+])  # fmt: skip
+def test_a_bad_example_names_the_key(spec: dict, message: str) -> None:
+    with pytest.raises(SchemaError) as info:
+        build_example(spec)
+    assert str(info.value).startswith(message)
+
+
+def test_signature_constant_matches_the_grammar() -> None:
+    assert layout().root.field("signature").contents.encode() == grammar.SIGNATURE
+    assert layout().type("rtm_mdat").field("signature").contents.encode() == grammar.MDAT_SIGNATURE
