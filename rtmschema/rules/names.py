@@ -4,7 +4,7 @@ frame's copy (``frames[f].components[b].name``).
 Names are compared as uint8 arrays. A frame's field matches the header's name
 when it holds the same bytes up to and including the header name's NUL; the
 bytes after that are padding (often junk in real files) and do not count.
-The per-frame fields are compared eight bytes at a time as uint64 words.
+The per-frame fields are compared eight bytes at a time, as uint64 words.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ import numpy as np
 
 from ..animation import ENCODING
 from ..grammar import NAME_SIZE
-from .base import Context, Finding, rule
+from .base import Context, Finding, frame_chunks, rule
 
 _COLUMNS = np.arange(NAME_SIZE)
 
@@ -39,6 +39,11 @@ def _key(fields: np.ndarray, lengths: np.ndarray) -> np.ndarray:
     return np.where(_COLUMNS < lengths[..., None], fields, 0).astype(np.uint8)
 
 
+def _any_word(words: np.ndarray) -> np.ndarray:
+    """(4, ...) uint64 -> (...) bool: any bit set in a field's four words."""
+    return (words[0] | words[1] | words[2] | words[3]) != 0
+
+
 def _text(key: np.ndarray) -> str:
     return repr(key.tobytes().split(b"\0", 1)[0].decode(ENCODING))
 
@@ -55,32 +60,35 @@ def _component(f: int | np.integer, b: int | np.integer) -> tuple[str, int, str,
 class _Names:
     """The header's names and how each frame's fields relate to them."""
 
-    lengths: np.ndarray    # (B,) header name lengths
-    keys: np.ndarray       # (B, 32) header names, zero from the NUL on
-    differs: np.ndarray    # (F, B) the frame's name is not the header's
+    lengths: np.ndarray     # (B,) header name lengths
+    keys: np.ndarray        # (B, 32) header names, zero from the NUL on
+    differs: np.ndarray     # (F, B) the frame's name is not the header's
     frame_keys: np.ndarray  # (k, 32) names of the differing fields, in np.nonzero(differs) order
-    unterminated: np.ndarray  # (F, B) the frame's field holds no NUL
-    padded: np.ndarray     # (F, B) non-zero bytes after the frame field's NUL
+    padded: np.ndarray      # (F, B) non-zero bytes after the frame field's NUL
 
 
 def _analyse(ctx: Context) -> _Names:
-    kept = ctx.anim.preserved
-    header, frames = kept.names, kept.frame_names
+    header, frames = ctx.header_names, ctx.frame_names
     lengths = _lengths(header)
     keys = _key(header, lengths)
     # bytes that must equal the header's: the name and its NUL (if it has one)
     expect = np.where(_COLUMNS <= lengths[:, None], 0xFF, 0).astype(np.uint8)
-    words = frames.view("<u8")
-    key_words, expect_words = keys.view("<u8"), expect.view("<u8")
-    differs = ((words ^ key_words) & expect_words).any(-1)
-    padded = (words & ~expect_words).any(-1) & ~differs
-    unterminated = np.broadcast_to(lengths == NAME_SIZE, differs.shape) & ~differs
-    # fields whose name differs: measure their own NUL
+    key_words = keys.view("<u8").T[:, None, :]
+    expect_words = expect.view("<u8").T[:, None, :]
+    differs = np.empty(frames.shape[:2], bool)
+    padded = np.empty(frames.shape[:2], bool)
+    for part in frame_chunks(*frames.shape[:2]):
+        # (4, f, B): word w of every field, contiguous, so that the ops stream
+        words = np.ascontiguousarray(np.moveaxis(frames[part].view("<u8"), -1, 0))
+        words ^= key_words  # keys are zero past the NUL: there, the field's own bytes
+        differs[part] = _any_word(words & expect_words)
+        padded[part] = _any_word(words & ~expect_words)
+    padded &= ~differs
+    # fields whose name differs: measure from their own NUL
     odd = frames[differs]
     odd_lengths = _lengths(odd)
     padded[differs] = (np.where(_COLUMNS > odd_lengths[:, None], odd, 0) != 0).any(-1)
-    unterminated[differs] = odd_lengths == NAME_SIZE
-    return _Names(lengths, keys, differs, _key(odd, odd_lengths), unterminated, padded)
+    return _Names(lengths, keys, differs, _key(odd, odd_lengths), padded)
 
 
 def _names(ctx: Context) -> _Names:
@@ -112,7 +120,7 @@ def component_name_case(ctx: Context, params: Mapping[str, Any]) -> Iterator[Fin
 
 @rule("RTM203")
 def bone_duplicate(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
-    header = ctx.anim.preserved.names
+    header = ctx.header_names
     lengths = _lengths(header)
     folded = _fold(_key(header, lengths))
     _, first, group = np.unique(folded, axis=0, return_index=True, return_inverse=True)
@@ -125,33 +133,30 @@ def bone_duplicate(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]
 
 @rule("RTM204")
 def bone_name_empty(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
-    for b in np.nonzero(ctx.anim.preserved.names[:, 0] == 0)[0]:
+    for b in np.nonzero(ctx.header_names[:, 0] == 0)[0]:
         yield Finding(_bone(b), "an empty name; expected a bone name")
 
 
 @rule("RTM205")
 def bone_name_unterminated(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
-    why = f"the {NAME_SIZE}-byte field holds no NUL; expected a name of at most " \
-          f"{NAME_SIZE - 1} bytes and its terminator"
-    for b in np.nonzero(_names(ctx).lengths == NAME_SIZE)[0]:
-        yield Finding(_bone(b), why)
-    for f, b in zip(*np.nonzero(_names(ctx).unterminated)):
-        yield Finding(_component(f, b), why)
+    for b in np.nonzero(_lengths(ctx.header_names) == NAME_SIZE)[0]:
+        yield Finding(_bone(b), f"the {NAME_SIZE}-byte field holds no NUL; expected a name of "
+                                f"at most {NAME_SIZE - 1} bytes and its terminator")
 
 
 @rule("RTM206")
 def bone_name_padding(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
-    header = ctx.anim.preserved.names
+    """One finding per bone, at its first field with junk (header, then frames)."""
+    header = ctx.header_names
     names = _names(ctx)
     in_header = (np.where(_COLUMNS > names.lengths[:, None], header, 0) != 0).any(-1)
     in_frames = names.padded.sum(0)
-    n_frames = len(names.padded)
+    fields = len(names.padded) + 1
     for b in np.nonzero(in_header | (in_frames > 0))[0]:
-        where = [f"in {in_frames[b]} of {n_frames} frame fields"] if in_frames[b] else []
-        if in_header[b]:
-            where.insert(0, "in the header field")
-        yield Finding(_bone(b), f"non-zero bytes after the NUL of {_text(names.keys[b])} "
-                                f"{' and '.join(where)}; expected zero padding")
+        at = _bone(b) if in_header[b] else _component(names.padded[:, b].argmax(), b)
+        count = in_frames[b] + in_header[b]
+        yield Finding(at, f"non-zero bytes after the NUL of {_text(names.keys[b])} in {count} "
+                          f"of its {fields} name fields; expected zero padding")
 
 
 @rule("RTM207")

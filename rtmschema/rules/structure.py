@@ -36,7 +36,8 @@ def trailing_bytes(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]
 
 @rule("RTM208")
 def no_frames(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
-    if ctx.header is not None and ctx.header["nFrames"] == 0:
+    if (ctx.header is not None and ctx.header["nFrames"] == 0
+            and not isinstance(ctx.decoded.error, TruncatedError)):
         yield Finding(("header", "nFrames"), "nFrames is 0; expected at least one frame")
 
 

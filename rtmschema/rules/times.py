@@ -7,6 +7,7 @@ from typing import Any
 
 import numpy as np
 
+from ..errors import TruncatedError
 from .base import Context, Finding, fmt, rule
 
 
@@ -45,8 +46,8 @@ def time_nonfinite(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]
 @rule("RTM105")
 def time_bounds(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
     t = ctx.anim.times
-    if not len(t):
-        return
+    if not len(t) or isinstance(ctx.decoded.error, TruncatedError):
+        return  # a truncated file's end is missing, not mistimed
     if np.isfinite(t[0]) and t[0] != 0:
         yield Finding(_at(0), f"the first time is {fmt(t[0])}; by the spec's convention it is 0")
     if np.isfinite(t[-1]) and t[-1] != 1:

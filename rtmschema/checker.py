@@ -1,0 +1,97 @@
+"""``rtmschema.check``: every deviation of one file, as diagnostics.
+
+The bytes are decoded as far as they go (:func:`rtmschema.codec.decode`), then
+every selected rule runs on what could be read. A rule's slug, severity and
+parameters come from the schema; the functions in :mod:`rtmschema.rules` only
+find.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import TYPE_CHECKING, Any
+
+from . import rules as _rules
+from .codec import decode
+from .diagnostics import Diagnostic, Severity
+from .errors import render_path
+from .fileio import Source, read_source
+from .schema import rules as schema_rules
+
+if TYPE_CHECKING:
+    from .skeleton import Skeleton
+
+Codes = str | Iterable[str] | None
+
+
+def _prefixes(codes: Codes, known: Iterable[str], what: str) -> list[str]:
+    if codes is None:
+        return []
+    if isinstance(codes, str):
+        codes = codes.split(",")
+    prefixes = [code.strip().upper() for code in codes if code.strip()]
+    for prefix in prefixes:
+        if not any(code.startswith(prefix) for code in known):
+            raise ValueError(f"{what}: {prefix!r} is no rule code or prefix of one "
+                             f"(codes look like RTM101; RTM1 selects RTM1xx)")
+    return prefixes
+
+
+def select_codes(select: Codes = None, ignore: Codes = None) -> list[str]:
+    """The rule codes that ``select`` and ``ignore`` leave on, as ruff does:
+    codes or prefixes (``"RTM1"`` is every RTM1xx), comma-separated or a list;
+    for each code the longest matching entry wins, ``ignore`` on a tie.
+    ``select=None`` selects every rule."""
+    known = sorted(schema_rules())
+    chosen = _prefixes(select, known, "select") if select is not None else [""]
+    dropped = _prefixes(ignore, known, "ignore")
+
+    def best(code: str, prefixes: list[str]) -> int:
+        return max((len(p) for p in prefixes if code.startswith(p)), default=-1)
+
+    return [code for code in known if best(code, chosen) > best(code, dropped)]
+
+
+class Checker:
+    """Checks files with one choice of rules and skeleton (picklable, for worker
+    processes). ``skeleton`` is a :class:`~rtmschema.Skeleton` or a spec
+    :meth:`Skeleton.resolve` understands (a builtin name, ``model.cfg[:Class]``)."""
+
+    def __init__(self, *, skeleton: Skeleton | str | None = None, select: Codes = None,
+                 ignore: Codes = None) -> None:
+        if skeleton is not None:
+            from .skeleton import Skeleton
+            skeleton = Skeleton.resolve(skeleton)
+        self.skeleton = skeleton
+        self.codes = select_codes(select, ignore)
+
+    def __call__(self, source: Source) -> list[Diagnostic]:
+        data = read_source(source)
+        decoded = decode(data)
+        ctx = _rules.Context(decoded, data, self.skeleton)
+        metadata = schema_rules()
+        found = []
+        for code in self.codes:
+            meta = metadata[code]
+            severity = Severity.parse(meta.severity)
+            for finding in _rules.IMPLEMENTATIONS[code](ctx, _defaults(meta)):
+                offset = finding.offset
+                if offset is None:
+                    offset = decoded.offset_of(finding.parts)
+                found.append(Diagnostic(code, meta.slug, severity, finding.message,
+                                        render_path(finding.parts), offset, finding.parts))
+        found.sort(key=lambda d: (d.offset, d.code))
+        return found
+
+
+def _defaults(meta: Any) -> dict[str, Any]:
+    return {name: param.default for name, param in meta.parameters.items()}
+
+
+def check(source: Source, *, skeleton: Skeleton | str | None = None, select: Codes = None,
+          ignore: Codes = None) -> list[Diagnostic]:
+    """Every finding on ``source`` (a path, a binary file object or bytes),
+    sorted by offset; ``[]`` for a clean file. Bad bytes never raise: a fault
+    is reported as RTM001..RTM003 and what was read before it is checked too.
+    Skeleton rules (RTM4xx) run only with a ``skeleton``."""
+    return Checker(skeleton=skeleton, select=select, ignore=ignore)(source)
