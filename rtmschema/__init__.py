@@ -15,6 +15,9 @@ __version__ = "0.1.0"
 _EXPORTS = {
     "Animation": "animation",
     "Property": "animation",
+    "check": "checker",
+    "Diagnostic": "diagnostics",
+    "Severity": "diagnostics",
     "decode": "codec",
     "dump": "codec",
     "dumps": "codec",
@@ -31,7 +34,9 @@ __all__ = sorted(_EXPORTS)
 
 if TYPE_CHECKING:
     from .animation import Animation, Property
+    from .checker import check
     from .codec import decode, dump, dumps, load, loads
+    from .diagnostics import Diagnostic, Severity
     from .errors import DecodeError, RtmError
     from .modelcfg import ConfigError
     from .skeleton import Skeleton, SkeletonError
