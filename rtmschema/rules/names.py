@@ -78,9 +78,11 @@ def _analyse(ctx: Context) -> _Names:
     differs = np.empty(frames.shape[:2], bool)
     padded = np.empty(frames.shape[:2], bool)
     for part in frame_chunks(*frames.shape[:2]):
-        # (4, f, B): word w of every field, contiguous, so that the ops stream
-        words = np.ascontiguousarray(np.moveaxis(frames[part].view("<u8"), -1, 0))
-        words ^= key_words  # keys are zero past the NUL: there, the field's own bytes
+        # (4, f, B): word w of every field XOR the header's, laid out contiguous
+        # so that the ops stream; past the NUL keys are zero, so there it is
+        # the field's own bytes
+        words = np.bitwise_xor(np.moveaxis(frames[part].view("<u8"), -1, 0), key_words,
+                               order="C")
         differs[part] = _any_word(words & expect_words)
         padded[part] = _any_word(words & ~expect_words)
     padded &= ~differs

@@ -58,8 +58,9 @@ def _analyse(ctx: Context) -> _Axes:
     axes = _Axes(finite, np.empty((3, n_frames, n_bones), np.float32),
                  np.empty((3, n_frames, n_bones), np.float32),
                  np.empty((n_frames, n_bones), np.float32))
-    for part in frame_chunks(n_frames, n_bones):
-        axes.length2[:, part], axes.dot[:, part], axes.det[part] = _measure(m[part])
+    with np.errstate(over="ignore", invalid="ignore"):  # huge values: inf, then flagged
+        for part in frame_chunks(n_frames, n_bones):
+            axes.length2[:, part], axes.dot[:, part], axes.det[part] = _measure(m[part])
     return axes
 
 
@@ -82,7 +83,8 @@ def transform_skew(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]
     limit = float(params["tolerance"])
     first, second = map(list, zip(*_PAIRS))
     # |cos| > limit, squared so that no root or division runs per matrix
-    skewed = (axes.dot * axes.dot > limit * limit * axes.length2[first] * axes.length2[second])
+    with np.errstate(over="ignore", invalid="ignore"):
+        skewed = axes.dot * axes.dot > limit * limit * axes.length2[first] * axes.length2[second]
     # a zero-length axis has no direction: RTM303 reports its length instead
     measurable = axes.finite & (axes.length2 > 0).all(0)
     for f, b in zip(*np.nonzero(skewed.any(0) & measurable)):

@@ -1,0 +1,193 @@
+"""rtmschema.check: every rule against the schema's examples, every finding
+reported, decode faults, select/ignore, sources, and the corpus golden file."""
+
+from __future__ import annotations
+
+import io
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import rtmschema
+from rtmschema import Diagnostic, Severity, Skeleton, check
+from rtmschema.checker import select_codes
+from rtmschema.examples import build_example
+from rtmschema.rules import IMPLEMENTATIONS
+from rtmschema.schema import rules
+
+from conftest import CORPUS, PLAIN, make_animation, needs_corpus
+
+RULES = rules()
+GOLDEN = Path(__file__).parent / "data" / "corpus_findings.json"
+
+
+def example_skeleton(example) -> Skeleton | None:
+    if example.skeleton is None:
+        return None
+    return Skeleton("example", [(bone, parent or None) for bone, parent in example.skeleton])
+
+
+def found(data: bytes, **kw) -> set[tuple[str, str]]:
+    return {(d.code, d.path) for d in check(data, **kw)}
+
+
+def test_every_schema_rule_has_one_implementation_and_back():
+    assert sorted(IMPLEMENTATIONS) == sorted(RULES)
+
+
+@pytest.mark.parametrize("code", sorted(RULES))
+def test_implementation_is_named_for_its_slug(code):
+    assert IMPLEMENTATIONS[code].__name__ == RULES[code].slug.replace("-", "_")
+
+
+@pytest.mark.parametrize("code", sorted(RULES))
+def test_fail_example_gives_exactly_its_findings(code):
+    example = RULES[code].examples["fail"]
+    diags = check(build_example(example), skeleton=example_skeleton(example))
+    assert {(d.code, d.path) for d in diags} == {(f.code, f.path) for f in example.findings(code)}
+    for d in diags:  # metadata is the schema's
+        assert d.rule == RULES[d.code].slug
+        assert d.severity is Severity.parse(RULES[d.code].severity)
+        assert d.message and d.path == rtmschema.errors.render_path(d.parts)
+
+
+@pytest.mark.parametrize("code", sorted(RULES))
+def test_pass_example_gives_nothing(code):
+    example = RULES[code].examples["pass"]
+    assert check(build_example(example), skeleton=example_skeleton(example)) == []
+
+
+def test_offsets_point_at_the_field():
+    data = build_example({"times": [0, 0.5, 0.4, 1]})
+    (d,) = check(data)
+    assert (d.code, d.path, d.offset) == ("RTM101", "frames[2].time", 0x264)
+    assert np.frombuffer(data, "<f4", count=1, offset=d.offset)[0] == np.float32(0.4)
+    assert d.message == "0.4 is lower than the previous time 0.5"
+
+
+def test_every_finding_is_reported_not_the_first():
+    data = build_example({"times": [0, 0.5, 0.4, 0.3, 0.3, 1],
+                          "transforms": [{"frame": f, "bone": 1, "matrix": [[-1, 0, 0], [0, 1, 0],
+                                                                           [0, 0, 1], [0, 0, 0]]}
+                                         for f in (1, 4)]})
+    assert found(data) == {
+        ("RTM101", "frames[2].time"), ("RTM101", "frames[3].time"), ("RTM102", "frames[4].time"),
+        ("RTM304", "frames[1].components[1].transform"),
+        ("RTM304", "frames[4].components[1].transform"),
+    }
+
+
+def test_sorted_by_offset():
+    data = build_example({"times": [0, "nan", 0.5, 2], "displacement": [0, "inf", 0]})
+    offsets = [d.offset for d in check(data)]
+    assert offsets == sorted(offsets) and len(offsets) == 4
+
+
+def test_frames_before_a_fault_are_still_checked():
+    data = build_example({"times": ["nan", 0.5, 1, 1]})
+    cut = data[:len(data) - 100]  # inside frame 3
+    # frame 3 (the duplicate time) is cut, frame 0's NaN is still seen
+    assert found(cut) == {("RTM104", "frames[0].time"),
+                          ("RTM002", "frames[3].components[1].transform")}
+
+
+def test_clean_file_is_empty_whatever_the_source(tmp_path):
+    data = rtmschema.dumps(make_animation(4, 3, transforms=np.tile(
+        np.eye(4, 3, dtype=np.float32), (4, 3, 1, 1))))
+    path = tmp_path / "clean.rtm"
+    path.write_bytes(data)
+    assert check(data) == check(path) == check(str(path)) == check(io.BytesIO(data)) == []
+
+
+def test_random_matrices_are_caught():
+    """A clearly broken matrix (random values) is never quiet."""
+    anim = make_animation(20, 5, seed=3)
+    codes = {d.code for d in check(rtmschema.dumps(anim))}
+    assert {"RTM302", "RTM303"} <= codes
+
+
+def test_real_scale_is_info_and_export_noise_is_quiet():
+    def matrix(sx, cos=0.0):
+        return [[sx, 0, 0], [cos, float(np.sqrt(1 - cos * cos)), 0], [0, 0, 1], [0, 0, 0]]
+    noisy = build_example({"transforms": [{"frame": 0, "bone": 0, "matrix": matrix(1.007, 0.015)},
+                                          {"frame": 1, "bone": 1, "matrix": matrix(0.995)}]})
+    assert check(noisy) == []
+    scaled = build_example({"transforms": [{"frame": 2, "bone": 1, "matrix": matrix(0.904)}]})
+    (d,) = check(scaled)
+    assert (d.code, d.severity) == ("RTM303", Severity.INFO)
+
+
+def test_select_and_ignore_like_ruff():
+    everything = sorted(RULES)
+    assert select_codes() == everything
+    assert select_codes("RTM1") == [c for c in everything if c.startswith("RTM1")]
+    assert select_codes("RTM1", ignore="RTM105") == ["RTM101", "RTM102", "RTM103", "RTM104"]
+    assert select_codes(["RTM101"], ignore=["RTM1"]) == ["RTM101"]  # the longer entry wins
+    assert select_codes(ignore="rtm2, RTM3") == [c for c in everything if c[3] not in "23"]
+    with pytest.raises(ValueError, match="RTM9"):
+        select_codes("RTM9")
+    data = build_example({"times": [0.25, 0.5, 0.4]})
+    assert found(data) == {("RTM101", "frames[2].time"), ("RTM105", "frames[0].time"),
+                           ("RTM105", "frames[2].time")}
+    assert found(data, ignore="RTM105") == {("RTM101", "frames[2].time")}
+    assert found(data, select="RTM105", ignore=["RTM10"]) == {("RTM105", "frames[0].time"),
+                                                              ("RTM105", "frames[2].time")}
+
+
+def test_skeleton_rules_need_a_skeleton_and_take_a_name():
+    example = RULES["RTM401"].examples["fail"]
+    data = build_example(example)
+    assert not {c for c, _ in found(data)} & {"RTM401", "RTM402", "RTM403"}
+    anim = make_animation(2, 2, bones=("pelvis", "NoSuchBone"))
+    diags = check(rtmschema.dumps(anim), skeleton="OFP2_ManSkeleton", select="RTM4")
+    by_code = {}
+    for d in diags:
+        by_code.setdefault(d.code, []).append(d)
+    assert [d.path for d in by_code["RTM401"]] == ["bones[1]"]
+    assert [d.path for d in by_code["RTM402"]] == ["bones[0]"]  # the builtin spells it Pelvis
+    missing = Skeleton.builtin("OFP2_ManSkeleton")
+    assert len(by_code["RTM403"]) == len(missing.bones) - 1
+    assert {d.path for d in by_code["RTM403"]} == {"bones"}
+
+
+def test_undecodable_bytes_give_their_fault():
+    assert found(b"") == {("RTM002", "header.Signature")}
+    assert found(b"BMTR\x05\0\0\0junk") == {("RTM001", "header.Signature")}
+    assert found(b"RTM_MDAT\0\0\0\0\x05\0\0\0") == {("RTM002", "properties[0].phase")}
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.data())
+def test_never_raises_on_damaged_bytes(data):
+    base = build_example({"properties": [[0.5, "StepSound", ""]]})
+    cut = data.draw(st.integers(0, len(base)))
+    pos = data.draw(st.integers(0, len(base) - 1))
+    noise = data.draw(st.binary(min_size=1, max_size=8))
+    damaged = (base[:pos] + noise + base[pos + len(noise):])[:cut] + data.draw(st.binary(max_size=90))
+    diags = check(damaged)
+    assert all(isinstance(d, Diagnostic) and 0 <= d.offset <= len(damaged) for d in diags)
+    assert [d.offset for d in diags] == sorted(d.offset for d in diags)
+
+
+@needs_corpus
+def test_corpus_findings_match_the_golden_file():
+    """Regenerate with tools/corpus_findings.py after a deliberate change."""
+    golden = json.loads(GOLDEN.read_text())
+    files = sorted(CORPUS.glob("*.rtm"))
+    assert sorted(golden) == [p.name for p in files]
+    for path in files:
+        got: dict[str, list[str]] = {}
+        for d in check(path):
+            got.setdefault(d.code, []).append(d.path)
+        assert got == golden[path.name], path.name
+
+
+@needs_corpus
+def test_plain_corpus_files_are_quiet_on_matrices():
+    """Real exports' skew and scale stay under the tolerances (no RTM30x at all)."""
+    for path in PLAIN:
+        assert not [d for d in check(path, select="RTM3")], path.name
