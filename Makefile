@@ -16,8 +16,10 @@ $(KSC): tools/kaitai/package-lock.json
 	npm ci --prefix tools/kaitai --no-audit --no-fund
 	touch $(KSC)
 
+# check exits 1 on the planted deviations of examples/broken.rtm: that is the demo
 demo: $(STAMP)
 	$(VENV)/bin/rtmschema info examples/*.rtm
+	$(VENV)/bin/rtmschema check examples/ || test $$? -eq 1
 
 test: $(STAMP) $(KSC)
 	$(PY) -m pytest -q

@@ -4,6 +4,8 @@
 
 ``walk.rtm`` is a clean animation on bones of the game's default skeleton: a
 one-second arm swing, times 0..1, with a foot-step property block.
+``broken.rtm`` is the same walk with planted deviations, one per kind, for
+``rtmschema check`` to find (``make demo`` shows them).
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import numpy as np
 
 import rtmschema
 from rtmschema import Animation, Property
+from rtmschema.fileio import atomic_write
 
 BONES = ("Pelvis", "Spine", "Spine1", "LeftArm", "RightArm", "LeftUpLeg", "RightUpLeg")
 
@@ -46,10 +49,32 @@ def walk(n_frames: int = 21) -> Animation:
     )
 
 
+def broken() -> bytes:
+    """The walk with deviations planted where ``rtmschema check`` must find them."""
+    clean = walk()
+    times = clean.times.copy()
+    times[[5, 6]] = times[[6, 5]]              # RTM101 frames[6].time: goes back
+    times[10] = times[9]                       # RTM102 frames[10].time: repeats
+    m = clean.transforms.copy()
+    m[7, 3, 1] = (0.3, 0.954, 0)               # RTM302 frames[7].components[3]: sheared
+    m[8, 4, 0] *= -1                           # RTM304 frames[8].components[4]: mirrored
+    m[12, 1, 2, 1] = np.nan                    # RTM301 frames[12].components[1]: NaN
+    anim = Animation(
+        bones=BONES, times=times, transforms=m, displacement=clean.displacement,
+        properties=(Property(0.0, "StepSound", ""), Property(1.25, "StepSound", "")),  # RTM501
+    )
+    data = bytearray(rtmschema.dumps(anim))
+    # RTM202 frames[3].components[2].name: the header's name in other letter case
+    at = rtmschema.decode(bytes(data)).offset_of(("frames", 3, "components", 2, "name"))
+    data[at:at + len(BONES[2])] = BONES[2].lower().encode()
+    return bytes(data)
+
+
 def main(folder: str) -> None:
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)
     rtmschema.dump(walk(), out / "walk.rtm")
+    atomic_write(out / "broken.rtm", broken())
 
 
 if __name__ == "__main__":
