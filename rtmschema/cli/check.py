@@ -46,7 +46,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def _is_rtm(path: Path) -> bool:
-    return path.suffix.lower() == ".rtm" and path.is_file()
+    # not is_file(): a dangling link is listed, then reported as unreadable
+    return path.suffix.lower() == ".rtm" and not path.is_dir()
 
 
 def expand(paths: Iterable[str]) -> list[str]:
