@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 
 import rtmschema
+from rtmschema import layout
 from rtmschema.grammar import RtmFile
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -52,6 +53,46 @@ def generated(n_frames: int = 2000, n_bones: int = 65) -> bytes:
         rng.standard_normal((n_frames, n_bones, 4, 3)).astype(np.float32),
     )
     return rtmschema.dumps(anim)
+
+
+def posed(n_frames: int = 2000, n_bones: int = 65) -> bytes:
+    """A 10 MB file as exporters write them: rotations with a little skew, and
+    junk after the NUL of every name field (as in ~90% of real files)."""
+    rng = np.random.default_rng(2)
+    q = rng.standard_normal((n_frames, n_bones, 4))
+    w, x, y, z = np.moveaxis(q / np.linalg.norm(q, axis=-1, keepdims=True), -1, 0)
+    m = np.empty((n_frames, n_bones, 4, 3))
+    m[..., 0, :] = np.stack([1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y)], -1)
+    m[..., 1, :] = np.stack([2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x)], -1)
+    m[..., 2, :] = np.stack([2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)], -1)
+    m[..., :3, :] *= 1 + rng.uniform(-0.005, 0.005, (n_frames, n_bones, 3, 1))  # export noise
+    m[..., 3, :] = rng.uniform(-1, 1, (n_frames, n_bones, 3))
+    anim = rtmschema.Animation(tuple(f"Bone{b:02d}" for b in range(n_bones)),
+                               np.linspace(0, 1, n_frames, dtype=np.float32), m.astype(np.float32))
+    data = bytearray(rtmschema.dumps(anim))
+    frames = np.frombuffer(data, layout.frame_dtype(n_bones), offset=len(data)
+                           - n_frames * layout.frame_dtype(n_bones).itemsize)
+    names = frames["Components"]["BoneName"]
+    names[..., 8:] = rng.integers(1, 256, names[..., 8:].shape, dtype=np.uint8)
+    return bytes(data)
+
+
+def bench_check(quick: bool) -> None:
+    """rtmschema.check on a 10 MB file: at most 1/30 of armaio's time to read it."""
+    data = posed()
+    budget = 0.5 if quick else 3.0
+    print(f"\ncheck, posed 65 bones x 2000 frames: {len(data) / 1e6:.2f} MB")
+    found = rtmschema.check(data)
+    t_check = best(lambda: rtmschema.check(data), budget)
+    row("rtmschema.check", t_check, len(data))
+    print(f"  findings:               {len(found)}")
+    if ArmaioRtm is None:
+        print("  armaio not installed (pip install armaio==0.1.0): peer skipped")
+        return
+    t_read = best(lambda: ArmaioRtm.read(io.BytesIO(data)), budget, most=1 if quick else 5)
+    row("armaio RtmFile.read", t_read, len(data), t_check)
+    verdict = "ok" if t_read / t_check >= 30 else "TOO SLOW"
+    print(f"  check vs armaio read:   {t_read / t_check:.0f}x faster (limit 30x): {verdict}")
 
 
 def peak_memory(fn: Callable[[], object]) -> int:
@@ -112,6 +153,7 @@ def main() -> None:
         largest = max(plain, key=lambda p: p.stat().st_size)
         bench_file(f"largest plain corpus file {largest.name}", largest.read_bytes(), args.quick)
     bench_file("generated 65 bones x 2000 frames", generated(), args.quick)
+    bench_check(args.quick)
 
 
 if __name__ == "__main__":

@@ -107,6 +107,13 @@ def frame_chunks(n_frames: int, n_bones: int) -> Iterator[slice]:
         yield slice(start, start + step)
 
 
+def hits(mask: np.ndarray) -> Iterator[tuple[int, ...]]:
+    """The indexes where ``mask`` is set, as ints; a single cheap pass when none
+    is (the usual case: ``np.nonzero`` costs ten times ``any``)."""
+    if mask.any():
+        yield from zip(*(index.tolist() for index in np.nonzero(mask)))
+
+
 def fmt(value: float) -> str:
     """A float32 as its shortest round-tripping text: ``0.4``, ``nan``, ``-inf``, ``1e+30``."""
     x = np.float32(value)

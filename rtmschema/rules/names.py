@@ -100,6 +100,8 @@ def _names(ctx: Context) -> _Names:
 def _renamed(ctx: Context, by_case: bool) -> Iterator[Finding]:
     """Frame fields naming another bone than the header (``by_case``: only in letter case)."""
     names = _names(ctx)
+    if not names.differs.any():
+        return
     f, b = np.nonzero(names.differs)
     same_folded = (_fold(names.frame_keys) == _fold(names.keys[b])).all(-1)
     for i in np.nonzero(same_folded == by_case)[0]:

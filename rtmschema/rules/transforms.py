@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from .base import Context, Finding, fmt, frame_chunks, rule
+from .base import Context, Finding, fmt, frame_chunks, hits, rule
 
 _AXES = "XYZ"
 _PAIRS = ((0, 1), (0, 2), (1, 2))
@@ -34,17 +34,21 @@ class _Axes:
     det: np.ndarray      # (F, B) determinant of the 3x3 rotation part
 
 
-def _measure(m: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Squared lengths, pair dot products and determinants of (F, B, 4, 3) matrices."""
-    # rot[a, c]: component c of axis a, each a contiguous (F, B) plane
+def _measure(m: np.ndarray, length2: np.ndarray, dot: np.ndarray, det: np.ndarray) -> None:
+    """Squared axis lengths, pair dot products and determinants of (f, B, 4, 3)
+    matrices, written into (3, f, B), (3, f, B) and (f, B) arrays."""
+    # rot[a, c]: component c of axis a, each a contiguous (f, B) plane
     rot = np.ascontiguousarray(np.moveaxis(m[..., :3, :], (2, 3), (0, 1)))
+    tmp = np.empty_like(det)
+    for out, (a, b) in [(length2[0], (0, 0)), (length2[1], (1, 1)), (length2[2], (2, 2)),
+                        *zip(dot, _PAIRS)]:
+        np.multiply(rot[a, 0], rot[b, 0], out=out)
+        for c in (1, 2):
+            out += np.multiply(rot[a, c], rot[b, c], out=tmp)
     (x0, x1, x2), (y0, y1, y2), (z0, z1, z2) = rot
-    length2 = np.stack([x0 * x0 + x1 * x1 + x2 * x2, y0 * y0 + y1 * y1 + y2 * y2,
-                        z0 * z0 + z1 * z1 + z2 * z2])
-    dot = np.stack([x0 * y0 + x1 * y1 + x2 * y2, x0 * z0 + x1 * z1 + x2 * z2,
-                    y0 * z0 + y1 * z1 + y2 * z2])
-    det = x0 * (y1 * z2 - y2 * z1) + x1 * (y2 * z0 - y0 * z2) + x2 * (y0 * z1 - y1 * z0)
-    return length2, dot, det
+    np.multiply(x0, y1 * z2 - y2 * z1, out=det)
+    det += np.multiply(x1, y2 * z0 - y0 * z2, out=tmp)
+    det += np.multiply(x2, y0 * z1 - y1 * z0, out=tmp)
 
 
 def _analyse(ctx: Context) -> _Axes:
@@ -60,7 +64,7 @@ def _analyse(ctx: Context) -> _Axes:
                  np.empty((n_frames, n_bones), np.float32))
     with np.errstate(over="ignore", invalid="ignore"):  # huge values: inf, then flagged
         for part in frame_chunks(n_frames, n_bones):
-            axes.length2[:, part], axes.dot[:, part], axes.det[part] = _measure(m[part])
+            _measure(m[part], axes.length2[:, part], axes.dot[:, part], axes.det[part])
     return axes
 
 
@@ -71,25 +75,29 @@ def _axes(ctx: Context) -> _Axes:
 @rule("RTM301")
 def transform_nonfinite(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
     m = ctx.anim.transforms
-    for f, b in zip(*np.nonzero(~_axes(ctx).finite)):
+    for f, b in hits(~_axes(ctx).finite):
         bad = ", ".join(f"M{r + 1}{c + 1}={fmt(m[f, b, r, c])}"
-                        for r, c in zip(*np.nonzero(~np.isfinite(m[f, b]))))
+                        for r, c in hits(~np.isfinite(m[f, b])))
         yield Finding(_at(f, b), f"{bad}; expected finite values")
 
+
+# Non-finite matrices were zeroed by the analysis: their dot products and
+# determinants are 0, so RTM302 and RTM304 skip them (and zero-length axes,
+# which are RTM303's) with no mask of their own.
 
 @rule("RTM302")
 def transform_skew(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
     axes = _axes(ctx)
     limit = float(params["tolerance"])
-    first, second = map(list, zip(*_PAIRS))
-    # |cos| > limit, squared so that no root or division runs per matrix
+    length2, dot = axes.length2, axes.dot
+    skewed = np.zeros(axes.det.shape, bool)
     with np.errstate(over="ignore", invalid="ignore"):
-        skewed = axes.dot * axes.dot > limit * limit * axes.length2[first] * axes.length2[second]
-    # a zero-length axis has no direction: RTM303 reports its length instead
-    measurable = axes.finite & (axes.length2 > 0).all(0)
-    for f, b in zip(*np.nonzero(skewed.any(0) & measurable)):
-        length2 = axes.length2[:, f, b].astype(float)
-        cos = np.abs(axes.dot[:, f, b]) / np.sqrt(length2[first] * length2[second])
+        for k, (i, j) in enumerate(_PAIRS):
+            # |cos| > limit, squared so that no root or division runs per matrix
+            skewed |= dot[k] * dot[k] > limit * limit * length2[i] * length2[j]
+    for f, b in hits(skewed):
+        l2 = length2[:, f, b].astype(float)
+        cos = [abs(float(dot[k, f, b])) / np.sqrt(l2[i] * l2[j]) for k, (i, j) in enumerate(_PAIRS)]
         k = int(np.argmax(cos))
         i, j = _PAIRS[k]
         angle = float(np.degrees(np.arccos(min(cos[k], 1.0))))
@@ -101,8 +109,10 @@ def transform_skew(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]
 def transform_scale(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
     axes = _axes(ctx)
     tol = float(params["tolerance"])
-    off = (axes.length2 < (1 - tol) ** 2) | (axes.length2 > (1 + tol) ** 2)
-    for f, b in zip(*np.nonzero(off.any(0) & axes.finite)):
+    off = ((axes.length2 < (1 - tol) ** 2) | (axes.length2 > (1 + tol) ** 2)).any(0)
+    for f, b in hits(off):
+        if not axes.finite[f, b]:
+            continue  # zeroed by the analysis; RTM301's
         lengths = ", ".join(f"{_AXES[i]} {np.sqrt(axes.length2[i, f, b]):.4f}" for i in range(3))
         yield Finding(_at(f, b), f"axis lengths {lengths}; expected 1 within {fmt(tol)}")
 
@@ -110,7 +120,7 @@ def transform_scale(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding
 @rule("RTM304")
 def transform_mirror(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
     axes = _axes(ctx)
-    for f, b in zip(*np.nonzero((axes.det < 0) & axes.finite)):
+    for f, b in hits(axes.det < 0):
         yield Finding(_at(f, b), f"determinant {fmt(axes.det[f, b])}; expected a positive one "
                                  f"(a rotation, not a mirror)")
 
