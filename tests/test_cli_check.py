@@ -178,3 +178,30 @@ def test_broken_example_shows_its_planted_deviations():
         ("RTM302", "frames[7].components[3].transform"),
         ("RTM304", "frames[8].components[4].transform"),
         ("RTM501", "properties[1].phase")}
+
+
+def test_progress_bar_only_on_a_terminal_with_many_files(tree, capsys, monkeypatch):
+    import rtmschema.cli.check as check_cli
+
+    class Terminal:
+        def __init__(self):
+            self.text = ""
+
+        def isatty(self):
+            return True
+
+        def write(self, text):
+            self.text += text
+
+        def flush(self):
+            pass
+
+    monkeypatch.setattr(check_cli, "MANY", 3)
+    terminal = Terminal()
+    monkeypatch.setattr(sys, "stderr", terminal)
+    assert main(["check", "-j", "2", "--skeleton", "OFP2_ManSkeleton", "."]) == 1
+    assert "] 3/3" in terminal.text and terminal.text.endswith("\r\033[K")
+    assert "checking" not in capsys.readouterr().out
+    terminal.text = ""
+    assert main(["check", "clean.rtm"]) == 0  # one file: no bar
+    assert terminal.text == ""
