@@ -191,3 +191,20 @@ def test_plain_corpus_files_are_quiet_on_matrices():
     """Real exports' skew and scale stay under the tolerances (no RTM30x at all)."""
     for path in PLAIN:
         assert not [d for d in check(path, select="RTM3")], path.name
+
+
+def test_junk_after_the_nul_is_padding_not_another_name():
+    junk = "Pelvis".encode().hex() + "00" + "7474506163" + "6b"   # Pelvis\0ttPack
+    other = "Spine2".encode().hex() + "00" + "ff" * 20          # another name, then junk
+    data = build_example({"name_bytes": [{"frame": 1, "bone": 0, "hex": junk},
+                                         {"frame": 2, "bone": 0, "hex": junk},
+                                         {"frame": 2, "bone": 1, "hex": other}]})
+    diags = check(data)
+    assert {(d.code, d.path) for d in diags} == {
+        ("RTM206", "frames[1].components[0].name"),   # the bone's first field with junk
+        ("RTM201", "frames[2].components[1].name"),
+        ("RTM206", "frames[2].components[1].name"),
+    }
+    padding = [d for d in diags if d.code == "RTM206"]
+    assert "'Pelvis' in 2 of its 4 name fields" in padding[0].message
+    assert "'Spine' in 1 of its 4 name fields" in padding[1].message

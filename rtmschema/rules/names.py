@@ -40,8 +40,11 @@ def _key(fields: np.ndarray, lengths: np.ndarray) -> np.ndarray:
 
 
 def _any_word(words: np.ndarray) -> np.ndarray:
-    """(4, ...) uint64 -> (...) bool: any bit set in a field's four words."""
-    return (words[0] | words[1] | words[2] | words[3]) != 0
+    """(n, ...) uint64 -> (...) bool: any bit set in a field's words."""
+    out = words[0].copy()
+    for word in words[1:]:
+        out |= word
+    return out != 0
 
 
 def _text(key: np.ndarray) -> str:
@@ -75,16 +78,19 @@ def _analyse(ctx: Context) -> _Names:
     expect = np.where(_COLUMNS <= lengths[:, None], 0xFF, 0).astype(np.uint8)
     key_words = keys.view("<u8").T[:, None, :]
     expect_words = expect.view("<u8").T[:, None, :]
+    # words past every name's NUL cannot differ from the header
+    n_name = min(4, (int(lengths.max(initial=0)) + 8) // 8)
     differs = np.empty(frames.shape[:2], bool)
     padded = np.empty(frames.shape[:2], bool)
     for part in frame_chunks(*frames.shape[:2]):
         # (4, f, B): word w of every field XOR the header's, laid out contiguous
-        # so that the ops stream; past the NUL keys are zero, so there it is
-        # the field's own bytes
+        # so that the ops stream. Past the NUL the keys are zero, so there it
+        # is the field's own bytes: a field that does not differ is padded
+        # exactly when any bit is left.
         words = np.bitwise_xor(np.moveaxis(frames[part].view("<u8"), -1, 0), key_words,
                                order="C")
-        differs[part] = _any_word(words & expect_words)
-        padded[part] = _any_word(words & ~expect_words)
+        differs[part] = _any_word(words[:n_name] & expect_words[:n_name])
+        padded[part] = _any_word(words)
     padded &= ~differs
     # fields whose name differs: measure from their own NUL
     odd = frames[differs]
