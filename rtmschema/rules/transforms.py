@@ -8,6 +8,8 @@ matrix.
 
 from __future__ import annotations
 
+import math
+
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -85,6 +87,14 @@ def transform_nonfinite(ctx: Context, params: Mapping[str, Any]) -> Iterator[Fin
 # determinants are 0, so RTM302 and RTM304 skip them (and zero-length axes,
 # which are RTM303's) with no mask of their own.
 
+def _cos(dot: float, length2_product: float) -> float:
+    """|cos| of the angle between two axes; 0 where it is undefined (a zero
+    or overflowing length: RTM303 reports those)."""
+    norm = math.sqrt(length2_product)
+    ratio = abs(dot) / norm if 0 < norm < math.inf else 0.0
+    return ratio if math.isfinite(ratio) else 0.0
+
+
 @rule("RTM302")
 def transform_skew(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
     axes = _axes(ctx)
@@ -96,8 +106,8 @@ def transform_skew(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]
             # |cos| > limit, squared so that no root or division runs per matrix
             skewed |= dot[k] * dot[k] > limit * limit * length2[i] * length2[j]
     for f, b in hits(skewed):
-        l2 = length2[:, f, b].astype(float)
-        cos = [abs(float(dot[k, f, b])) / np.sqrt(l2[i] * l2[j]) for k, (i, j) in enumerate(_PAIRS)]
+        l2 = [float(v) for v in length2[:, f, b]]
+        cos = [_cos(float(dot[k, f, b]), l2[i] * l2[j]) for k, (i, j) in enumerate(_PAIRS)]
         k = int(np.argmax(cos))
         i, j = _PAIRS[k]
         angle = float(np.degrees(np.arccos(min(cos[k], 1.0))))
