@@ -15,24 +15,32 @@ def _at(i: int | np.integer) -> tuple[str, int, str]:
     return ("frames", int(i), "time")
 
 
+def _finite_pairs(t: np.ndarray) -> np.ndarray:
+    """(F-1,) bool: both times of each neighbouring pair are finite. Non-finite
+    times are RTM104's alone; NaN compares False anyway, but an infinity would
+    otherwise also be out of order, a duplicate or out of range."""
+    finite = np.isfinite(t)
+    return finite[1:] & finite[:-1]
+
+
 @rule("RTM101")
 def time_order(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
     t = ctx.anim.times
-    for i in np.nonzero(t[1:] < t[:-1])[0] + 1:
+    for i in np.nonzero((t[1:] < t[:-1]) & _finite_pairs(t))[0] + 1:
         yield Finding(_at(i), f"{fmt(t[i])} is lower than the previous time {fmt(t[i - 1])}")
 
 
 @rule("RTM102")
 def time_duplicate(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
     t = ctx.anim.times
-    for i in np.nonzero(t[1:] == t[:-1])[0] + 1:
+    for i in np.nonzero((t[1:] == t[:-1]) & _finite_pairs(t))[0] + 1:
         yield Finding(_at(i), f"{fmt(t[i])} equals the previous time; expected a later time")
 
 
 @rule("RTM103")
 def time_range(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
     t = ctx.anim.times
-    for i in np.nonzero((t < 0) | (t > 1))[0]:  # NaN compares False: RTM104's
+    for i in np.nonzero(((t < 0) | (t > 1)) & np.isfinite(t))[0]:  # non-finite: RTM104's
         yield Finding(_at(i), f"{fmt(t[i])} is outside [0, 1]")
 
 
