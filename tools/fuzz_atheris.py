@@ -13,11 +13,13 @@ tests replay it from then on.
 
 from __future__ import annotations
 
+import operator
 import shutil
 import sys
 from pathlib import Path
 
 import atheris
+from atheris.version_dependent import CMP_OP_SHIFT_AMOUNT
 
 with atheris.instrument_imports(include=["rtmschema"]):
     import rtmschema.bmtr
@@ -30,7 +32,27 @@ REGRESSIONS = ROOT / "tests" / "data" / "regressions"
 CORPUS = ROOT.parent / "shared" / "corpus"
 
 
+# atheris traces every `<`, `==`... of instrumented code through its native
+# `_trace_cmp`, which leaks when an operand is a numpy array (measured: ~0.5 kB
+# a comparison, 2 GB within 20,000 inputs of `check`). libFuzzer can use only
+# the values of ints, strings and bytes anyway, so only those reach it.
+_COMPARE = (operator.lt, operator.le, operator.eq, operator.ne, operator.gt, operator.ge)
+_TRACED = (int, str, bytes)
+_native_compare = atheris._trace_cmp
+
+
+def _compare(left: object, right: object, op: int, counter: int, is_const: bool) -> object:
+    if type(left) in _TRACED and type(right) in _TRACED:
+        return _native_compare(left, right, op, counter, is_const)
+    return _COMPARE[op >> CMP_OP_SHIFT_AMOUNT](left, right)
+
+
 def one_input(data: bytes) -> None:
+    global _native_compare
+    # atheris.Fuzz() installs its libFuzzer-backed hooks on the module as it
+    # starts, so the wrapper goes in on the first input.
+    if atheris._trace_cmp is not _compare:
+        _native_compare, atheris._trace_cmp = atheris._trace_cmp, _compare
     rtmschema.invariants.check_invariants(data)
 
 
