@@ -28,6 +28,7 @@ _EXPORTS = {
     "Skeleton": "skeleton",
     "SkeletonError": "skeleton",
     "ConfigError": "modelcfg",
+    "generate": "fuzz",
 }
 
 __all__ = sorted(_EXPORTS)
@@ -38,6 +39,7 @@ if TYPE_CHECKING:
     from .codec import decode, dump, dumps, load, loads
     from .diagnostics import Diagnostic, Severity
     from .errors import DecodeError, RtmError
+    from .fuzz import generate
     from .modelcfg import ConfigError
     from .skeleton import Skeleton, SkeletonError
 

@@ -1,0 +1,103 @@
+"""Fuzz inputs generated from the schema, with the outcome each must have.
+
+    from rtmschema.fuzz import generate
+    manifest = generate("out/fuzz", count=300, seed=1)   # or: rtmschema fuzz -o out/fuzz
+
+writes ``count`` files and ``manifest.json``. Three kinds, in turn:
+
+- ``valid``: drawn from the schema's value domains (counts, name lengths and
+  charsets, frame-time conventions, realistic rotations, axis-aligned ones with
+  -0.0 and subnormals, tiny and huge translations, with and without
+  properties): :mod:`rtmschema.draw`;
+- ``rule``: each rule's schema fail example, moved and varied with the seed
+  (:mod:`rtmschema.variants`); every rule gets its turn;
+- ``damage``: a valid file truncated at or inside a field, with a lying count
+  (nFrames, nBones, mdat.nProperties: 0, 1, off by one, 2^31-1, 2^32-1), a
+  flipped bit, inserted or removed bytes, a wrong signature or appended bytes
+  (:mod:`rtmschema.damage`).
+
+File ``i`` depends only on ``seed`` and ``i``: the same seed gives the same
+bytes, and a larger ``count`` adds files after the same ones.
+
+The manifest (JSON, ``"format": "rtmschema-fuzz-manifest"``, ``"version": 1``)
+holds ``seed``, ``count``, ``rules`` (code -> ``slug``, ``severity``) and
+``files``, one entry a file::
+
+    {"file": "0001-rule-RTM101.rtm", "kind": "rule",
+     "expect": {"codes": [{"code": "RTM101", "path": "frames[4].time"}]},
+     "description": "..."}
+
+``expect`` is one of:
+
+- ``"valid"``: a reader accepts the file; a checker reports nothing at warning
+  or error level (info-level notes, e.g. RTM105 for times that run (i+1)/n,
+  may appear);
+- ``{"codes": [{"code", "path"}, ...]}``: a reader accepts the file; a checker
+  reports each of these, and nothing else at warning or error level;
+- ``{"undecodable": {"code", "offset", "path"}, "also": [...], "others": "none" | "any"}``:
+  a reader rejects the file; the fault is ``code`` (RTM001 signature, RTM002
+  truncated, RTM003 trailing bytes) at byte ``offset`` in the field at
+  ``path``; ``also`` lists findings a checker must report besides (e.g.
+  RTM208 when nFrames lies 0); with ``"others": "none"`` nothing else is
+  reported at warning or error level, with ``"any"`` the damage made the
+  bytes after it misread, and a checker may report anything about them.
+
+An entry may carry ``"skeleton": [[bone, parent], ...]`` (parent ``""`` for a
+root): check that file against this skeleton (the RTM4xx rules).
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+
+from . import draw
+from .codec import dumps
+from .damage import DAMAGES, damage
+from .manifest import Entry, Expect, Manifest
+from .schema import rules
+from .variants import rule_file
+
+#: The kinds in turn: two rule and two damage files for every valid one.
+SCHEDULE = ("valid", "rule", "damage", "rule", "damage")
+
+
+def _entry(i: int, seed: int) -> tuple[bytes, Entry]:
+    """File ``i``: its bytes and manifest entry."""
+    kind = SCHEDULE[i % len(SCHEDULE)]
+    cycles, at = divmod(i, len(SCHEDULE))  # earlier files of this kind: its turn
+    turn = cycles * SCHEDULE.count(kind) + SCHEDULE[:at].count(kind)
+    rng = np.random.default_rng([seed, i])
+    if kind == "valid":
+        data = dumps(draw.animation(rng, budget=16384 if turn % 10 == 9 else 4096))
+        return data, Entry(f"{i:04d}-valid.rtm", kind, Expect(), "drawn from the value domains")
+    if kind == "rule":
+        rule = list(rules().values())[turn % len(rules())]
+        made = rule_file(rule, rng)
+        return made.data, Entry(f"{i:04d}-rule-{rule.code}.rtm", kind, made.expect,
+                                made.description, made.skeleton)
+    names = list(DAMAGES)
+    name = names[turn % len(names)]
+    while True:  # a damage that does not apply to the drawn file: draw another file
+        base = dumps(draw.animation(rng, budget=1024,
+                                    with_properties=True if name == "lie-nProperties" else None))
+        made = damage(name, rng, base)
+        if made is not None:
+            data, expect, description = made
+            return data, Entry(f"{i:04d}-damage-{name}.rtm", kind, expect, description)
+
+
+def generate(folder: str | os.PathLike[str], *, count: int = 100, seed: int = 0) -> Manifest:
+    """Write ``count`` fuzz files and ``manifest.json`` into ``folder`` (created)."""
+    out = Path(folder)
+    out.mkdir(parents=True, exist_ok=True)
+    entries = []
+    for i in range(count):
+        data, entry = _entry(i, seed)
+        (out / entry.file).write_bytes(data)
+        entries.append(entry)
+    manifest = Manifest(seed, tuple(entries))
+    manifest.write(out)
+    return manifest

@@ -1,0 +1,163 @@
+"""The schema-driven fuzz generator: every file's outcome is what its manifest says."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+import rtmschema
+from rtmschema import Severity, Skeleton, check
+from rtmschema.cli import main
+from rtmschema.damage import DAMAGES
+from rtmschema.examples import build_example
+from rtmschema.fuzz import SCHEDULE, generate
+from rtmschema.manifest import Entry, Manifest
+from rtmschema.schema import rules
+
+COUNT = 300  # every rule and damage several times over
+DECODE_CODES = {"RTM001", "RTM002", "RTM003"}  # the faults that make a file undecodable
+
+
+@pytest.fixture(scope="module")
+def generated(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("fuzz")
+    return folder, generate(folder, count=COUNT, seed=1)
+
+
+def _check(folder, entry: Entry):
+    skeleton = None
+    if entry.skeleton is not None:
+        skeleton = Skeleton("manifest", [(b, p or None) for b, p in entry.skeleton])
+    return check(folder / entry.file, skeleton=skeleton)
+
+
+def test_every_file_gives_what_the_manifest_says(generated):
+    folder, manifest = generated
+    wrong = []
+    for entry in manifest.entries:
+        diags = _check(folder, entry)
+        found = {(d.code, d.path) for d in diags}
+        expect = entry.expect
+        planted = {(f.code, f.path) for f in expect.findings}
+        faults = [(d.code, d.offset, d.path) for d in diags if d.code in DECODE_CODES]
+        if expect.fault is None:
+            problems = [faults, planted - found]
+        else:
+            fault = expect.fault
+            problems = [faults != [(fault.code, fault.offset, fault.path)], planted - found]
+            planted.add((fault.code, fault.path))
+        # the planted codes exactly where planted, no more often
+        codes = {code for code, _ in planted}
+        problems.append({(d.code, d.path) for d in diags if d.code in codes} - planted)
+        if not expect.others:
+            problems.append({(d.code, d.path) for d in diags
+                             if d.severity >= Severity.WARNING} - planted)
+        if any(problems):
+            wrong.append((entry.file, entry.description, problems))
+    assert wrong == []
+
+
+def test_readers_accept_exactly_the_decodable_files(generated):
+    folder, manifest = generated
+    for entry in manifest.entries:
+        data = (folder / entry.file).read_bytes()
+        fault = entry.expect.fault
+        if fault is None:
+            assert rtmschema.loads(data).format == "RTM_0101"
+        else:
+            with pytest.raises(rtmschema.DecodeError) as caught:
+                rtmschema.loads(data)
+            assert (caught.value.offset, caught.value.path) == (fault.offset, fault.path), entry
+
+
+def test_every_kind_rule_and_damage_is_made(generated):
+    _, manifest = generated
+    kinds = [e.kind for e in manifest.entries]
+    assert kinds == [SCHEDULE[i % len(SCHEDULE)] for i in range(COUNT)]
+    rule_codes = {e.file.split("-")[-1].removesuffix(".rtm") for e in manifest.entries if e.kind == "rule"}
+    assert rule_codes == set(rules())
+    damages = {e.file.split("-damage-")[1].removesuffix(".rtm") for e in manifest.entries
+               if e.kind == "damage"}
+    assert damages == set(DAMAGES)
+    # each rule's file breaks it: the rule's own code is among the expected outcomes
+    for e in manifest.entries:
+        if e.kind == "rule":
+            code = e.file.split("-")[-1].removesuffix(".rtm")
+            fault = [e.expect.fault.code] if e.expect.fault else []
+            assert code in [f.code for f in e.expect.findings] + fault
+
+
+def test_valid_files_cover_the_domains(generated):
+    folder, manifest = generated
+    anims = [rtmschema.load(folder / e.file) for e in manifest.entries if e.kind == "valid"]
+    bones = [a.n_bones for a in anims]
+    frames = [a.n_frames for a in anims]
+    names = [len(b) for a in anims for b in a.bones]
+    assert min(bones) == 1 and max(bones) == 256 and max(frames) > 1000
+    assert min(names) == 1 and max(names) == 31
+    assert any(a.properties for a in anims) and not all(a.properties for a in anims)
+    values = np.concatenate([a.transforms.reshape(-1) for a in anims])
+    assert (np.signbit(values) & (values == 0)).any()  # -0.0
+    assert ((values != 0) & (np.abs(values) < np.finfo(np.float32).tiny)).any()  # subnormals
+    assert (np.abs(values) > 1e38).any()  # huge translations
+
+
+def test_damage_descriptions_name_the_field(generated):
+    _, manifest = generated
+    for e in manifest.entries:
+        if e.kind == "damage" and e.file.endswith("truncate-boundary.rtm"):
+            assert e.expect.fault.path in e.description and e.expect.others is False
+
+
+def test_same_seed_same_files_and_a_larger_count_extends(tmp_path):
+    a, b, c = (generate(tmp_path / name, count=n, seed=s)
+               for name, n, s in (("a", 30, 5), ("b", 40, 5), ("c", 30, 6)))
+    for entry in a.entries:
+        assert (tmp_path / "a" / entry.file).read_bytes() == (tmp_path / "b" / entry.file).read_bytes()
+    assert b.entries[:30] == a.entries
+    assert (tmp_path / "a" / "manifest.json").read_bytes() != (tmp_path / "c" / "manifest.json").read_bytes()
+    assert Manifest.load(tmp_path / "a" / "manifest.json") == a
+
+
+def test_manifest_json_is_plain(generated):
+    folder, manifest = generated
+    doc = json.loads((folder / "manifest.json").read_text())
+    assert (doc["format"], doc["version"], doc["seed"], doc["count"]) == ("rtmschema-fuzz-manifest", 1, 1, COUNT)
+    assert doc["rules"]["RTM101"] == {"slug": "time-order", "severity": "error"}
+    shapes = {json.dumps(sorted(f["expect"]) if isinstance(f["expect"], dict) else f["expect"])
+              for f in doc["files"]}
+    assert shapes == {'"valid"', '["codes"]', '["also", "others", "undecodable"]'}
+    for f in doc["files"]:
+        assert set(f) <= {"file", "kind", "expect", "description", "skeleton"}
+        assert (folder / f["file"]).is_file()
+
+
+def test_cli_writes_the_folder_and_manifest(tmp_path, capsys):
+    assert main(["fuzz", "-o", str(tmp_path / "out"), "--count", "12", "--seed", "3"]) == 0
+    doc = json.loads((tmp_path / "out" / "manifest.json").read_text())
+    assert len(doc["files"]) == 12 and doc["seed"] == 3
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == sorted(
+        [f["file"] for f in doc["files"]] + ["manifest.json"])
+    assert "12 files" in capsys.readouterr().out
+
+
+def test_cli_refuses_a_negative_count(tmp_path, capsys):
+    with pytest.raises(SystemExit) as caught:
+        main(["fuzz", "-o", str(tmp_path), "--count", "-1"])
+    assert caught.value.code == 2 and "below 0" in capsys.readouterr().err
+
+
+def test_generate_is_exported():
+    assert rtmschema.generate is generate
+
+
+@pytest.mark.parametrize("times", [[0, "inf", 1], [0, 0.5, "inf"], ["-inf", 0.5, 1],
+                                   [0, "inf", "inf", 1]])
+def test_infinite_times_are_rtm104s_alone(times):
+    # found by the generator: an infinity was also out of order, a duplicate or out of range
+    diags = check(build_example({"times": times}))
+    assert {d.code for d in diags} == {"RTM104"}
+    assert [d.path for d in diags] == [f"frames[{i}].time" for i, t in enumerate(times)
+                                       if t in ("inf", "-inf")]
