@@ -5,7 +5,7 @@ STAMP  := $(VENV)/.installed
 # The Kaitai Struct compiler (npm) that the Kaitai export tests run.
 KSC    := tools/kaitai/node_modules/.installed
 
-.PHONY: demo test examples bench clean
+.PHONY: demo test examples bench fuzz clean
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || python3 -m venv $(VENV)
@@ -31,6 +31,11 @@ examples: $(STAMP)
 bench: $(STAMP)
 	$(PY) -m pip install -q armaio==0.1.0
 	$(PY) tools/bench.py
+
+# Coverage-guided fuzzing for FUZZ_SECONDS; what breaks something lands in tests/data/regressions/.
+FUZZ_SECONDS ?= 600
+fuzz: $(STAMP)
+	$(PY) tools/fuzz_atheris.py -max_total_time=$(FUZZ_SECONDS) -report_slow_units=1 -print_final_stats=1
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis
