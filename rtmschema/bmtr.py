@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import struct
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -22,6 +22,7 @@ from .animation import Property
 from .layout import dtype_of
 from .skeleton import Skeleton
 from .errors import (
+    CorruptError,
     DecodeError,
     PathPart,
     SignatureError,
@@ -61,55 +62,74 @@ class ArraySpan(NamedTuple):
     data_offset: int  # of its first data byte
     stored_size: int  # bytes of data in the file (compressed or not)
     compressed: bool
+    n_elements: int  # its own count
 
 
 @dataclass(frozen=True, eq=False)
 class BmtrData:
     """A decoded BMTR file, values as stored (transforms relative to the parent).
 
-    ``quaternions`` are x y z w; ``offsets`` maps rendered data paths of the
-    header, ``bones[b]`` and ``keystones[i].*`` to their byte offsets (see
-    :meth:`offset_of` for frames).
+    What a file cannot agree on is kept as read, for the checker: the two
+    bone counts (``n_bones``; ``bones`` are as many as ``NoOfBones``),
+    ``header_frames`` against the count of ``times``, each frame's own bone
+    count (``frame_bones``), bytes after the last frame (``trailing``).
+    ``quaternions`` (x y z w) and ``translations`` hold the frames before the
+    first whose bone count differs from ``len(bones)``. A partial result (the
+    file has a fault) keeps the defaults for what was not reached.
+    ``offsets`` maps rendered data paths of the header, ``bones[b]`` and
+    ``keystones[i].*`` to their byte offsets (see :meth:`offset_of` for frames).
     """
 
-    version: int
-    always1: int
-    displacement: np.ndarray  # float32 (3,)
-    generally0: int
-    n_bones: int  # the header's first bone count (NoOfBones counts the names)
-    bones: tuple[str, ...]
-    zero: int | None  # v4 and later: the u32 before the keystone count
-    keystones: tuple[Keystone, ...]
-    times: np.ndarray  # float32 (F,)
-    quaternions: np.ndarray  # float32 (F, B, 4)
-    translations: np.ndarray  # float32 (F, B, 3)
-    times_span: ArraySpan
-    frame_spans: tuple[ArraySpan, ...]
-    offsets: Mapping[str, int]
-    end: int  # offset just after the last frame
+    version: int = 0
+    always1: int = 0
+    displacement: np.ndarray = field(default_factory=lambda: np.zeros(3, np.float32))
+    header_frames: int = 0  # nFrames
+    generally0: int = 0
+    n_bones: int = 0  # the header's first bone count (NoOfBones counts the names)
+    bones: tuple[str, ...] = ()
+    zero: int | None = None  # v4 and later: the u32 before the keystone count
+    keystones: tuple[Keystone, ...] = ()
+    times: np.ndarray = field(default_factory=lambda: np.zeros(0, np.float32))  # (T,)
+    quaternions: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 4), np.float32))
+    translations: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 3), np.float32))
+    times_span: ArraySpan | None = None
+    frame_spans: tuple[ArraySpan, ...] = ()
+    frame_bones: tuple[int, ...] = ()  # each frame's nElements, as far as read
+    offsets: Mapping[str, int] = field(default_factory=dict)
+    end: int = 0  # offset just after the last frame (or of the fault)
+    trailing: int = 0  # bytes after the last frame
 
     @property
     def n_frames(self) -> int:
-        return len(self.times)
+        """Frames with both a time and a pose of every bone: the animation's."""
+        return min(len(self.times), len(self.quaternions))
 
     def offset_of(self, parts: Sequence[PathPart]) -> int:
         """Byte offset of a data path; inside LZO1X data, the stream's start.
 
         Knows the paths in ``offsets`` (or their nearest recorded prefix),
-        ``times``, ``frames[f]``, ``frames[f].time`` and
-        ``frames[f].components[b]...``.
+        ``times[.nElements]``, ``frames[f][.nElements|.data]``,
+        ``frames[f].time`` and ``frames[f].components[b][.quaternion|.translation|...]``;
+        ``frames[n]`` past the last frame is where it ends.
         """
         parts = tuple(parts)
         if parts[:1] == ("times",):
-            return self.times_span.offset
+            return self.end if self.times_span is None else self.times_span.offset
         if parts[:1] == ("frames",) and len(parts) > 1:
             frame = int(parts[1])
             if parts[2:3] == ("time",):
+                if self.times_span is None:
+                    return self.end
                 return _element_offset(self.times_span, frame, TIME_DTYPE.itemsize)
+            if frame >= len(self.frame_spans):
+                return self.end
             span = self.frame_spans[frame]
             if parts[2:3] == ("components",) and len(parts) > 3:
-                return _element_offset(span, int(parts[3]), TRANSFORM_DTYPE.itemsize)
-            return span.offset
+                at = _element_offset(span, int(parts[3]), TRANSFORM_DTYPE.itemsize)
+                if not span.compressed and parts[4:5] == ("translation",):
+                    at += TRANSFORM_DTYPE.fields["Translation"][1]
+                return at
+            return span.data_offset if parts[2:3] == ("data",) else span.offset
         for n in range(len(parts), 0, -1):
             key = render_path(parts[:n])
             if key in self.offsets:
@@ -122,7 +142,7 @@ def _element_offset(span: ArraySpan, index: int, size: int) -> int:
 
 
 class _Reader:
-    """A cursor over the file that turns every shortfall into a DecodeError."""
+    """A cursor over the file that turns every shortfall into a TruncatedError."""
 
     def __init__(self, data: bytes) -> None:
         self.data = data
@@ -168,7 +188,7 @@ class _Reader:
         at = self.pos
         n = self.unpack(_U32, parts)
         if n * min_each > self.left():
-            raise DecodeError(
+            raise TruncatedError(
                 f"declares {n} {what}, needing at least {n * min_each} bytes; {self.left()} left",
                 offset=at,
                 parts=parts,
@@ -189,17 +209,25 @@ def _array_prefix_size(version: int) -> int:
 def _array(
     r: _Reader, version: int, parts: tuple[PathPart, ...], item: int, expected: int, what: str
 ) -> tuple[bytes, ArraySpan]:
-    """One compressed array of ``expected`` items of ``item`` bytes: its data and span."""
+    """One compressed array of ``item``-byte items: its data and span.
+
+    Its own count is read even when it differs from the ``expected`` one, as
+    long as the bytes left can hold it (else the count is the fault).
+    """
     at = r.pos
     n = r.unpack(_U32, (*parts, "nElements"), record=False)
-    if n != expected:
-        raise DecodeError(f"holds {n} {what}, the header declares {expected}", offset=at, parts=(*parts, "nElements"))
     size = n * item
     compressed = _is_compressed_by_size(version, size)
+    if n != expected and size > (1 if compressed is False else lzo.MAX_RATIO) * r.left():
+        raise TruncatedError(
+            f"holds {n} {what}, the header declares {expected}; {r.left()} bytes left cannot hold them",
+            offset=at,
+            parts=(*parts, "nElements"),
+        )
     if compressed is None:
         flag = r.unpack(_U8, (*parts, "compressed"), record=False)
         if flag not in (BMTR_RAW, BMTR_LZO):
-            raise DecodeError(
+            raise CorruptError(
                 f"compression flag {flag}, expected {BMTR_RAW} (raw) or {BMTR_LZO} (LZO1X)",
                 offset=r.pos - 1,
                 parts=(*parts, "compressed"),
@@ -207,48 +235,44 @@ def _array(
         compressed = flag == BMTR_LZO
     data_at = r.pos
     if not compressed:
-        return r.take(size, (*parts, "data")), ArraySpan(at, data_at, size, False)
+        return r.take(size, (*parts, "data")), ArraySpan(at, data_at, size, False, n)
     if size > lzo.MAX_RATIO * r.left():
-        raise DecodeError(
+        raise TruncatedError(
             f"declares {size} bytes of LZO1X data, more than the {r.left()} bytes left can hold",
             offset=at,
             parts=(*parts, "nElements"),
         )
     out, used = lzo.decompress(r.data, data_at, size, (*parts, "data"))
     r.pos += used
-    return out, ArraySpan(at, data_at, used, True)
+    return out, ArraySpan(at, data_at, used, True, n)
 
 
-def decode_bmtr(data: bytes, *, allow_trailing: bool = False) -> BmtrData:
-    """Decode a BMTR file (v3, v4 or v5) without converting it.
-
-    Raises :class:`DecodeError` (or a subclass) naming the offset and data
-    path of the first fault; bytes after the last frame are a
-    :class:`TrailingBytesError` unless ``allow_trailing``.
-    """
-    data = bytes(data)
+def _read(r: _Reader, got: dict[str, Any]) -> None:
+    """Read the file into ``got`` field by field, so that a fault keeps what came before."""
+    data = r.data
     if not data.startswith(BMTR_SIGNATURE):
         kind = TruncatedError if BMTR_SIGNATURE.startswith(data) else SignatureError
         raise kind(f"expected {BMTR_SIGNATURE!r}, found {data[:4]!r}", offset=0, parts=("header", "Signature"))
-    r = _Reader(data)
     r.offsets["header.Signature"] = 0
     r.pos = len(BMTR_SIGNATURE)
     version = r.unpack(_U32, ("header", "Version"))
     if version not in BMTR_VERSIONS:
-        raise DecodeError(f"unknown BMTR version {version}", offset=r.pos - 4, parts=("header", "Version"))
-    always1 = r.unpack(_U8, ("header", "Always1"))
-    displacement = np.array(r.unpack(_XYZ, ("displacement",)), dtype=np.float32)
+        raise CorruptError(f"unknown BMTR version {version}", offset=r.pos - 4, parts=("header", "Version"))
+    got["version"] = version
+    got["always1"] = r.unpack(_U8, ("header", "Always1"))
+    got["displacement"] = np.array(r.unpack(_XYZ, ("displacement",)), dtype=np.float32)
     # each frame takes at least its array prefix: a lying count fails here
-    n_frames = r.count(("header", "nFrames"), _array_prefix_size(version), "frames")
-    generally0 = r.unpack(_U32, ("header", "Generally0"))
-    n_bones = r.unpack(_U32, ("header", "nBones"))
+    n_frames = got["header_frames"] = r.count(("header", "nFrames"), _array_prefix_size(version), "frames")
+    got["generally0"] = r.unpack(_U32, ("header", "Generally0"))
+    got["n_bones"] = r.unpack(_U32, ("header", "nBones"))
     n_names = r.count(("header", "NoOfBones"), 1, "bone names")
-    bones = tuple(r.cstring(("bones", b)) for b in range(n_names))
+    got["bones"] = bones = []
+    for b in range(n_names):
+        bones.append(r.cstring(("bones", b)))
 
-    zero = None
-    keystones: list[Keystone] = []
     if version >= 4:
-        zero = r.unpack(_U32, ("header", "Zero"))
+        got["zero"] = r.unpack(_U32, ("header", "Zero"))
+        got["keystones"] = keystones = []
         for i in range(r.count(("header", "nKeystones"), _MIN_KEYSTONE, "keystones")):
             keystones.append(
                 Keystone(
@@ -259,34 +283,86 @@ def decode_bmtr(data: bytes, *, allow_trailing: bool = False) -> BmtrData:
                 )
             )
 
-    times_raw, times_span = _array(r, version, ("times",), TIME_DTYPE.itemsize, n_frames, "frame times")
-    chunks: list[bytes] = []
-    spans: list[ArraySpan] = []
+    times_raw, got["times_span"] = _array(r, version, ("times",), TIME_DTYPE.itemsize, n_frames, "frame times")
+    got["times"] = np.frombuffer(times_raw, dtype=TIME_DTYPE).astype(np.float32)
+    got["chunks"] = chunks = []
+    got["frame_spans"] = spans = []
     for f in range(n_frames):
         chunk, span = _array(r, version, ("frames", f), TRANSFORM_DTYPE.itemsize, n_names, "bones")
-        chunks.append(chunk)
         spans.append(span)
-    if r.left() and not allow_trailing:
-        raise TrailingBytesError(f"{r.left()} bytes after the last frame", offset=r.pos, parts=("frames", n_frames))
+        if len(spans) == len(chunks) + 1 and span.n_elements == n_names:
+            chunks.append(chunk)  # poses only up to the first frame of another bone count
 
-    records = np.frombuffer(b"".join(chunks), dtype=TRANSFORM_DTYPE).reshape(n_frames, n_names)
+
+def read_bmtr(data: bytes) -> tuple[BmtrData, DecodeError | None]:
+    """Decode a BMTR file (v3, v4 or v5) as far as its bytes allow, without
+    converting it: never raises :class:`DecodeError`, returns it (the first
+    fault, or the bytes after the last frame) beside what came before it."""
+    r = _Reader(bytes(data))
+    got: dict[str, Any] = {}
+    error: DecodeError | None = None
+    try:
+        _read(r, got)
+    except DecodeError as exc:
+        error = exc
+    else:
+        if r.left():
+            n = len(got["frame_spans"])
+            error = TrailingBytesError(f"{r.left()} bytes after the last frame", offset=r.pos, parts=("frames", n))
+    chunks = got.pop("chunks", [])
+    bones = tuple(got.pop("bones", ()))
+    records = np.frombuffer(b"".join(chunks), dtype=TRANSFORM_DTYPE).reshape(len(chunks), len(bones))
+    spans = tuple(got.pop("frame_spans", ()))
+    keystones = tuple(got.pop("keystones", ()))
     return BmtrData(
-        version=version,
-        always1=always1,
-        displacement=displacement,
-        generally0=generally0,
-        n_bones=n_bones,
+        **got,
         bones=bones,
-        zero=zero,
-        keystones=tuple(keystones),
-        times=np.frombuffer(times_raw, dtype=TIME_DTYPE).astype(np.float32),
+        keystones=keystones,
         quaternions=records["Quaternion"].astype(np.float32) / np.float32(grammar.BMTR_QUATERNION_SCALE),
         translations=records["Translation"].astype(np.float32),
-        times_span=times_span,
-        frame_spans=tuple(spans),
+        frame_spans=spans,
+        frame_bones=tuple(s.n_elements for s in spans),
         offsets=r.offsets,
         end=r.pos,
-    )
+        trailing=r.left() if error is None or isinstance(error, TrailingBytesError) else 0,
+    ), error
+
+
+def count_error(bmtr: BmtrData) -> DecodeError | None:
+    """The first count that keeps ``bmtr`` from one unambiguous animation: a
+    frame-time count other than nFrames (which time goes with which frame?),
+    a frame of another bone count than the names (which bones are missing?)."""
+    if bmtr.times_span is not None and len(bmtr.times) != bmtr.header_frames:
+        return DecodeError(
+            f"holds {len(bmtr.times)} frame times, the header declares {bmtr.header_frames} frames",
+            offset=bmtr.times_span.offset,
+            parts=("times", "nElements"),
+        )
+    for f, n in enumerate(bmtr.frame_bones):
+        if n != len(bmtr.bones):
+            return DecodeError(
+                f"holds {n} bones, the header declares {len(bmtr.bones)}",
+                offset=bmtr.frame_spans[f].offset,
+                parts=("frames", f, "nElements"),
+            )
+    return None
+
+
+def decode_bmtr(data: bytes, *, allow_trailing: bool = False) -> BmtrData:
+    """Decode a whole BMTR file strictly.
+
+    Raises the first fault (by offset): a :class:`DecodeError` (or subclass)
+    naming its offset and data path, a count :func:`count_error` reports, or
+    bytes after the last frame (a :class:`TrailingBytesError`, unless
+    ``allow_trailing``).
+    """
+    bmtr, error = read_bmtr(data)
+    if allow_trailing and isinstance(error, TrailingBytesError):
+        error = None
+    faults = [e for e in (error, count_error(bmtr)) if e is not None]
+    if faults:
+        raise min(faults, key=lambda e: e.offset)
+    return bmtr
 
 
 # --- conversion to absolute matrices ----------------------------------------
@@ -395,17 +471,29 @@ class BmtrArrays(NamedTuple):
     unknown_bones: tuple[str, ...]  # bones the skeleton lacks, converted as roots
 
 
-def bmtr_to_arrays(data: bytes, skeleton: Skeleton) -> BmtrArrays:
-    """Decode a BMTR file and convert it through ``skeleton``'s hierarchy
-    (bones matched ignoring case)."""
-    bmtr = decode_bmtr(data)
-    mapping = [skeleton.index(name) if name in skeleton else -1 for name in bmtr.bones]
+def skeleton_indices(bones: Sequence[str], skeleton: Skeleton) -> list[int]:
+    """Each bone's index in ``skeleton`` (matched ignoring case), -1 where it lacks it."""
+    return [skeleton.index(name) if name in skeleton else -1 for name in bones]
+
+
+def convert(bmtr: BmtrData, skeleton: Skeleton) -> BmtrArrays:
+    """``bmtr``'s first :attr:`~BmtrData.n_frames` frames as plain absolute
+    transforms, through ``skeleton``'s hierarchy; a bone it lacks is a root."""
+    mapping = skeleton_indices(bmtr.bones, skeleton)
+    n = bmtr.n_frames
+    transforms = to_matrices(bmtr, skeleton.parent_indices, mapping)[:n]
     return BmtrArrays(
         bones=bmtr.bones,
-        times=bmtr.times,
-        transforms=to_matrices(bmtr, skeleton.parent_indices, mapping),
+        times=bmtr.times[:n],
+        transforms=np.ascontiguousarray(transforms),
         displacement=bmtr.displacement,
         properties=tuple(Property(k.phase, k.name, k.value) for k in bmtr.keystones),
         version=bmtr.version,
         unknown_bones=tuple(name for name, s in zip(bmtr.bones, mapping) if s < 0),
     )
+
+
+def bmtr_to_arrays(data: bytes, skeleton: Skeleton) -> BmtrArrays:
+    """Decode a BMTR file strictly and convert it through ``skeleton``'s
+    hierarchy (bones matched ignoring case)."""
+    return convert(decode_bmtr(data), skeleton)

@@ -1,5 +1,8 @@
 """bytes <-> Animation for plain RTM files (``RTM_0101``, optionally after ``RTM_MDAT``).
 
+Binarised files (``BMTR``, told by their first 4 bytes) are read by
+:mod:`rtmschema.bmtr_codec` into the same model; :func:`dumps` writes plain RTM.
+
 Decoding reads the header with the grammar-derived dtypes, checks every count
 against the data's size before anything is allocated, then views the frames
 through one structured dtype: no per-value Python work.
@@ -9,6 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.lib.recfunctions import structured_to_unstructured
@@ -26,6 +30,9 @@ from .errors import (
 from .fileio import Source, Target, read_source, write_target
 from .walk import Walk
 
+if TYPE_CHECKING:
+    from .bmtr_codec import BmtrSource, SkeletonSpec
+
 NAME = grammar.NAME_SIZE
 SIGNATURES = (grammar.SIGNATURE, grammar.MDAT_SIGNATURE)
 
@@ -36,16 +43,20 @@ class Decoded:
 
     ``animation`` holds every complete frame before a fault (its
     ``preserved`` holds the raw name fields); ``error`` is the fault (None for
-    a good file).
+    a good file). For a BMTR file ``bmtr`` holds the file as stored (and
+    data paths are its own: ``times``, ``frames[f].components[b].quaternion``).
     """
 
     animation: Animation
     error: DecodeError | None
     plain_offset: int = 0  # where RTM_0101 starts (after any MDAT block)
     mdat_offsets: dict[tuple[PathPart, ...], int] = field(default_factory=dict)
+    bmtr: BmtrSource | None = None
 
     def offset_of(self, parts: Sequence[PathPart]) -> int:
         """Byte offset of a data path such as ``("frames", 3, "time")``."""
+        if self.bmtr is not None:
+            return self.bmtr.offset_of(parts)
         parts = tuple(parts)
         if parts in self.mdat_offsets:
             return self.mdat_offsets[parts]
@@ -105,9 +116,22 @@ def _signature_error(data: bytes, at: int) -> DecodeError:
         offset=at, parts=("header", "Signature"))
 
 
-def decode(data: bytes | bytearray | memoryview) -> Decoded:
-    """Decode as much as the bytes allow; never raises on bad data."""
+def _is_bmtr(data: bytes) -> bool:
+    return data[:len(grammar.BMTR_SIGNATURE)] == grammar.BMTR_SIGNATURE
+
+
+def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None) -> Decoded:
+    """Decode as much as the bytes allow; never raises on bad data.
+
+    ``skeleton`` (a :class:`~rtmschema.Skeleton`, a builtin name or a
+    ``model.cfg[:Class]`` spec; default ``OFP2_ManSkeleton``) converts BMTR
+    files to absolute matrices; plain files do not need it.
+    """
     data = bytes(data)
+    if _is_bmtr(data):
+        from . import bmtr_codec
+
+        return bmtr_codec.decode(data, skeleton)
     empty = Animation((), np.zeros(0, np.float32), np.zeros((0, 0, 4, 3), np.float32))
     walk = Walk(data)
     properties: tuple[Property, ...] = ()
@@ -180,17 +204,23 @@ def decode(data: bytes | bytearray | memoryview) -> Decoded:
     return Decoded(animation, error, start, walk.offsets)
 
 
-def loads(data: bytes | bytearray | memoryview) -> Animation:
-    """Decode a whole RTM file; raises :class:`~rtmschema.DecodeError` on any fault."""
+def loads(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None) -> Animation:
+    """Decode a whole RTM file, plain or BMTR (``skeleton`` as for :func:`decode`);
+    raises :class:`~rtmschema.DecodeError` on any fault."""
+    data = bytes(data)
+    if _is_bmtr(data):
+        from . import bmtr_codec
+
+        return bmtr_codec.loads(data, skeleton)
     decoded = decode(data)
     if decoded.error is not None:
         raise decoded.error
     return decoded.animation
 
 
-def load(source: Source) -> Animation:
+def load(source: Source, skeleton: SkeletonSpec = None) -> Animation:
     """:func:`loads` of a path or a binary file object."""
-    return loads(read_source(source))
+    return loads(read_source(source), skeleton)
 
 
 def _kept_frames(anim: Animation, frame: np.dtype) -> np.ndarray | None:

@@ -48,3 +48,8 @@ class SignatureError(DecodeError):
 
 class TrailingBytesError(DecodeError):
     """Bytes after the last declared frame."""
+
+
+class CorruptError(DecodeError):
+    """Bytes that are there but cannot be decoded: a corrupt compressed stream,
+    an unknown version or flag."""

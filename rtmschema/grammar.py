@@ -17,6 +17,7 @@ from construct import (
     Array,
     Bytes,
     Const,
+    Construct,
     CString,
     Float16l,
     Float32l,
@@ -28,7 +29,13 @@ from construct import (
     Optional,
     PascalString,
     Struct,
+    SizeofError,
     Terminated,
+    evaluate,
+    stream_read,
+    stream_seek,
+    stream_tell,
+    stream_write,
     this,
 )
 
@@ -157,4 +164,69 @@ BmtrArrayPrefix = Struct(
 BmtrTransform = Struct(
     "Quaternion" / Array(4, Int16sl) * "x y z w, divide by BMTR_QUATERNION_SCALE",
     "Translation" / Array(3, Float16l) * "x y z, half floats",
+)
+
+
+class BmtrPayload(Construct):
+    """The data of a compressed array: ``nElements`` items of ``item`` bytes,
+    raw or as an LZO1X stream (which carries no length: it ends with its
+    end-of-stream instruction). Parses and builds the raw bytes; the LZO1X
+    work is ``rtmschema.lzo``'s (imported on use, so that this module needs
+    only construct for the plain format).
+    """
+
+    def __init__(self, item: int) -> None:
+        super().__init__()
+        self.item = item
+
+    def compressed(self, context) -> bool:
+        if context._.Version >= 5:
+            return context.Compressed == BMTR_LZO
+        return context.nElements * self.item >= BMTR_LZO_THRESHOLD
+
+    def _parse(self, stream, context, path):
+        size = context.nElements * self.item
+        if not self.compressed(context):
+            return stream_read(stream, size, path)
+        from .lzo import decompress
+
+        start = stream_tell(stream, path)
+        rest = stream.read()
+        out, used = decompress(rest, 0, size, ())
+        stream_seek(stream, start + used, 0, path)
+        return out
+
+    def _build(self, obj, stream, context, path):
+        data = bytes(obj)
+        if self.compressed(context):
+            import lzokay
+
+            data = lzokay.compress(data)
+        stream_write(stream, data, len(data), path)
+        return obj
+
+    def _sizeof(self, context, path):
+        raise SizeofError("an LZO1X stream has no size of its own", path=path)
+
+
+def BmtrArray(item: int) -> Struct:
+    """wiki "FrameTimes" / "FramePosition": one compressed array of ``item``-byte items."""
+    return Struct(
+        "nElements" / Int32ul * "frame times: nFrames; frame transforms: nBones",
+        "Compressed" / If(this._.Version >= 5, Int8ul) * "BMTR_RAW or BMTR_LZO",
+        "Data" / BmtrPayload(item) * "raw, or LZO1X: by Compressed in v5, by BMTR_LZO_THRESHOLD before",
+    )
+
+
+#: The frame times: f32 each.
+BmtrTimes = BmtrArray(4)
+#: One frame: a BmtrTransform per bone.
+BmtrFrame = BmtrArray(14)
+
+# The whole binarised file: the header, the times, the frames, nothing after.
+BmtrFile = Struct(
+    *BmtrHeader.subcons,
+    "FrameTimes" / BmtrTimes,
+    "Frames" / Array(this.nFrames, BmtrFrame),
+    Terminated,
 )

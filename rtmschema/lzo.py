@@ -25,7 +25,7 @@ import re
 
 import lzokay
 
-from .errors import DecodeError, PathPart, TruncatedError
+from .errors import CorruptError, DecodeError, PathPart, TruncatedError
 
 #: Most output one input byte can give: a zero length-extension byte adds 255.
 MAX_RATIO = 256
@@ -56,7 +56,7 @@ def decompress(data: bytes, start: int, size: int, parts: Sequence[PathPart]) ->
 
     Returns the output and the number of input bytes the stream took. Raises
     :class:`TruncatedError` when the data ends inside the stream and
-    :class:`DecodeError` for a corrupt stream or one of another output size.
+    :class:`CorruptError` for a corrupt stream or one of another output size.
     """
     window = data[start : start + max_stream_size(size)]
     ends = _end_candidates(window)
@@ -85,13 +85,13 @@ def _check_not_short(stream: bytes, start: int, size: int, parts: Sequence[PathP
         lzokay.decompress(stream, size - 1)
     except lzokay.OutputOverrunError:
         return  # it needs all `size` bytes: not short
-    raise DecodeError(f"LZO1X stream gives fewer than the {size} bytes declared", offset=start, parts=parts)
+    raise CorruptError(f"LZO1X stream gives fewer than the {size} bytes declared", offset=start, parts=parts)
 
 
 def _corrupt(exc: Exception, start: int, size: int, parts: Sequence[PathPart]) -> DecodeError:
     if isinstance(exc, lzokay.OutputOverrunError):
-        return DecodeError(f"LZO1X stream gives more than the {size} bytes declared", offset=start, parts=parts)
-    return DecodeError(f"corrupt LZO1X stream ({exc})", offset=start, parts=parts)
+        return CorruptError(f"LZO1X stream gives more than the {size} bytes declared", offset=start, parts=parts)
+    return CorruptError(f"corrupt LZO1X stream ({exc})", offset=start, parts=parts)
 
 
 def _failure(window: bytes, data: bytes, start: int, size: int, parts: Sequence[PathPart]) -> DecodeError:
@@ -103,7 +103,7 @@ def _failure(window: bytes, data: bytes, start: int, size: int, parts: Sequence[
             return TruncatedError("data ends inside the LZO1X stream", offset=len(data), parts=parts)
     except lzokay.LzokayError as exc:
         return _corrupt(exc, start, size, parts)
-    return DecodeError(
+    return CorruptError(
         f"no LZO1X end of stream within {len(window)} bytes (the most {size} bytes can take)",
         offset=start,
         parts=parts,
