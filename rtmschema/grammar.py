@@ -132,6 +132,13 @@ BmtrKeystone = Struct(
     "Value" / CString("ascii"),
 )
 
+# wiki "RTMB" (v4 and later): the keystones block.
+BmtrKeystones = Struct(
+    "Zero" / Int32ul * "0 in every file seen",
+    "nFrameProperties" / Int32ul,
+    "FrameProperties" / Array(this.nFrameProperties, BmtrKeystone),
+)
+
 # wiki "RTMB" up to the frame times: header, bone names, keystones.
 BmtrHeader = Struct(
     "Type" / Const(BMTR_SIGNATURE),
@@ -143,21 +150,7 @@ BmtrHeader = Struct(
     "nBones" / Int32ul,
     "NoOfBones" / Int32ul * "same value as nBones; counts BoneNames",
     "BoneNames" / Array(this.NoOfBones, CString("ascii")) * "NUL-terminated, one after another; ASCII in every file seen",
-    "Keystones" / If(
-        this.Version >= 4,
-        Struct(
-            "Zero" / Int32ul,
-            "nFrameProperties" / Int32ul,
-            "FrameProperties" / Array(this.nFrameProperties, BmtrKeystone),
-        ),
-    ),
-)
-
-# wiki "FrameTimes" / "FramePosition": the prefix of every compressed array.
-# ``Compressed`` exists only in version 5; before it, BMTR_LZO_THRESHOLD decides.
-BmtrArrayPrefix = Struct(
-    "nElements" / Int32ul * "frame times: nFrames; frame transforms: nBones",
-    "Compressed" / If(this._.Version >= 5, Int8ul) * "BMTR_RAW or BMTR_LZO",
+    "Keystones" / If(this.Version >= 4, BmtrKeystones),
 )
 
 # format-facts: one bone's pose relative to its parent, 14 bytes.

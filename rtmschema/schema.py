@@ -1,4 +1,5 @@
-"""The schema (``schemas/rtm.yaml``) as typed objects: the layout, the value domains, the rules.
+"""The schema (``schemas/rtm.yaml``, the plain format, and ``schemas/bmtr.yaml``, the
+binarised one) as typed objects: the layouts, the value domains, the rules of both.
 
 The file is read once and checked as it is read, so a broken schema fails with
 a :class:`SchemaError` naming the key, not later in the checker or the docs::
@@ -6,6 +7,7 @@ a :class:`SchemaError` naming the key, not later in the checker or the docs::
     from rtmschema.schema import layout, rules
     rules()["RTM101"].severity          # 'error'
     layout().type("rtm_frame").field("frame_time").grammar   # 'FrameTime'
+    layout("bmtr").root.grammar                               # 'BmtrFile'
 
 The file's own header documents its keys and the example language; examples
 are turned into bytes by :func:`rtmschema.examples.build_example`.
@@ -15,7 +17,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cache
 from importlib.resources import files
 from types import MappingProxyType
@@ -27,7 +29,9 @@ SEVERITIES = ("error", "warning", "info")
 FLOAT_CLASSES = ("zero", "-0.0", "subnormal", "huge", "nan", "inf", "-inf")
 CHARSETS = ("ascii-name",)
 EXAMPLE_KEYS = ("bones", "times", "transforms", "displacement", "properties", "frame_names",
-                "name_bytes", "raw", "skeleton", "expect")  # fmt: skip
+                "name_bytes", "bmtr", "raw", "skeleton", "expect")  # fmt: skip
+#: The files of the shipped schema, in order; the first is the plain format.
+FILES = ("rtm.yaml", "bmtr.yaml")
 
 _CODE = re.compile(r"RTM\d{3}")
 _SLUG = re.compile(r"[a-z]+(-[a-z]+)*")
@@ -36,7 +40,7 @@ _ROOT_KEYS = {"meta", "doc", "doc-ref", "-grammar", "-terminated", "seq", "insta
 _META_KEYS = {"id", "title", "application", "file-extension", "license", "ks-version", "endian"}
 _TYPE_KEYS = {"-grammar", "doc", "doc-ref", "seq"}
 _FIELD_KEYS = {"id", "-grammar", "type", "size", "contents", "encoding", "repeat", "repeat-expr",
-               "if", "valid", "doc", "doc-ref", "-rules", "-domain"}  # fmt: skip
+               "if", "valid", "doc", "doc-ref", "-rules", "-domain", "-size"}  # fmt: skip
 _INSTANCE_KEYS = {"pos", "size", "type", "encoding", "doc", "doc-ref"}
 _DOMAIN_KEYS = {"range", "length", "charset", "floats", "doc"}
 _RULE_KEYS = {"code", "slug", "severity", "summary", "path", "doc", "parameters", "examples"}
@@ -64,7 +68,8 @@ class Domain:
 @dataclass(frozen=True)
 class Field:
     """One ``seq`` entry. ``grammar`` is the construct field's name
-    (``Name.length`` for the length prefix of the PascalString ``Name``)."""
+    (``Name.length`` for the length prefix of the PascalString ``Name``);
+    ``size_text`` (``-size``) describes a size Kaitai cannot compute (an LZO1X stream)."""
 
     id: str
     grammar: str
@@ -79,6 +84,7 @@ class Field:
     valid: Mapping[str, Any] | None = None
     rules: tuple[str, ...] = ()
     domain: Domain | None = None
+    size_text: str | None = None
 
 
 @dataclass(frozen=True)
@@ -153,7 +159,11 @@ class Layout:
             return Size(0, (f"|{f.id}|",))
         if f.contents is not None:
             return Size(len(f.contents.encode("latin-1")))
-        if isinstance(f.size, int):
+        if f.size_text is not None:
+            return Size(0, (f.size_text,))
+        if f.size is None and f.type == "strz":
+            one = Size(0, (f"|{f.id}|",))  # NUL-terminated
+        elif isinstance(f.size, int):
             one = Size(f.size)
         elif isinstance(f.size, str):
             one = Size(0, (f.size,))
@@ -243,8 +253,9 @@ def _path_pattern(pattern: str) -> re.Pattern[str]:
 
 @dataclass(frozen=True)
 class Schema:
-    layout: Layout
-    rules: Mapping[str, Rule]  # by code, in file order
+    layout: Layout  # the plain format's
+    rules: Mapping[str, Rule]  # by code, in file order, of every file
+    layouts: Mapping[str, Layout] = field(default_factory=dict)  # by meta id: "rtm", "bmtr"
 
 
 # --- reading --------------------------------------------------------------------------------
@@ -308,7 +319,7 @@ def _field(value: Any, where: str) -> Field:
     f = _mapping(value, where, _FIELD_KEYS, ("id", "-grammar", "doc"))
     if ("repeat" in f) != ("repeat-expr" in f) or f.get("repeat", "expr") != "expr":
         raise SchemaError(f"{where}: repeat must be 'expr', with a repeat-expr")
-    if ("type" in f or "size" in f) == ("contents" in f):
+    if ("type" in f or "size" in f or "-size" in f) == ("contents" in f):
         raise SchemaError(f"{where}: give either contents, or a type and/or size")
     return Field(
         id=_text(f["id"], f"{where}.id"),
@@ -324,6 +335,7 @@ def _field(value: Any, where: str) -> Field:
         valid=f.get("valid"),
         rules=tuple(f.get("-rules", ())),
         domain=_domain(f["-domain"], f"{where}.-domain") if "-domain" in f else None,
+        size_text=_text(f["-size"], f"{where}.-size") if "-size" in f else None,
     )
 
 
@@ -362,15 +374,15 @@ def _layout(top: dict) -> Layout:
     )
     for t in (lay.root, *types.values()):
         for f in t.seq:
-            if f.type in _STRINGS and f.size is None:
-                raise SchemaError(f"{t.name}.{f.id}: a {f.type} needs a size")
+            if f.type == "str" and f.size is None:
+                raise SchemaError(f"{t.name}.{f.id}: a str needs a size")
             if f.type is not None and f.type not in (*_PRIMITIVES, *_STRINGS, *types):
                 raise SchemaError(f"{t.name}.{f.id}: unknown type {f.type!r}")
     return lay
 
 
 #: Kaitai's primitive types used here -> their size in bytes (strings: the field's ``size``).
-_PRIMITIVES: dict[str, int] = {"u1": 1, "u4": 4, "f4": 4}
+_PRIMITIVES: dict[str, int] = {"u1": 1, "u2": 2, "s2": 2, "u4": 4, "s4": 4, "f4": 4}
 _STRINGS = ("str", "strz")
 
 
@@ -416,36 +428,52 @@ def _rule(value: Any, where: str) -> Rule:
     return rule
 
 
-def parse(text: str) -> Schema:
-    """A schema from its YAML text; raises :class:`SchemaError` on any fault."""
+def _file(text: str, first: bool) -> tuple[Layout, list[tuple[str, Rule]]]:
+    """A file's layout and its rules, each with its key path (prefixed by the
+    file's ``meta.id`` but in the first file)."""
     top = _mapping(yaml.safe_load(text), "schema", _ROOT_KEYS, ("meta", "doc", "seq", "types", "rules"))
     lay = _layout(top)
-    rule_list = [_rule(r, f"rules[{i}]") for i, r in enumerate(top["rules"])]
+    prefix = "" if first else f"{lay.meta['id']}."
+    wheres = [f"{prefix}rules[{i}]" for i in range(len(top["rules"]))]
+    return lay, [(where, _rule(r, where)) for where, r in zip(wheres, top["rules"])]
+
+
+def parse(*texts: str) -> Schema:
+    """A schema from the YAML text of its files (the plain format's first); raises
+    :class:`SchemaError` on any fault. Rule codes and slugs are unique across the
+    files, and a file's ``-rules`` may name another file's rules."""
+    files_ = [_file(text, i == 0) for i, text in enumerate(texts)]
     by_code: dict[str, Rule] = {}
     slugs: set[str] = set()
-    for i, rule in enumerate(rule_list):
+    for where, rule in (pair for _, pairs in files_ for pair in pairs):
         if rule.code in by_code:
-            raise SchemaError(f"rules[{i}].code: {rule.code} appears twice")
+            raise SchemaError(f"{where}.code: {rule.code} appears twice")
         if rule.slug in slugs:
-            raise SchemaError(f"rules[{i}].slug: {rule.slug!r} appears twice")
+            raise SchemaError(f"{where}.slug: {rule.slug!r} appears twice")
         by_code[rule.code] = rule
         slugs.add(rule.slug)
-    for t in (lay.root, *lay.types.values()):
-        for f in t.seq:
-            for code in f.rules:
-                if code not in by_code:
-                    raise SchemaError(f"{t.name}.{f.id}.-rules: no rule {code}")
-    for rule in rule_list:
+    layouts: dict[str, Layout] = {}
+    for lay, _ in files_:
+        if lay.meta["id"] in layouts:
+            raise SchemaError(f"meta.id: {lay.meta['id']!r} appears twice")
+        layouts[lay.meta["id"]] = lay
+        for t in (lay.root, *lay.types.values()):
+            for f in t.seq:
+                for code in f.rules:
+                    if code not in by_code:
+                        raise SchemaError(f"{t.name}.{f.id}.-rules: no rule {code}")
+    for rule in by_code.values():
         for finding in rule.examples["fail"].findings(rule.code):
             if finding.code not in by_code:
                 raise SchemaError(f"{rule.code}.examples.fail.expect.also: no rule {finding.code}")
-    return Schema(lay, MappingProxyType(by_code))
+    return Schema(files_[0][0], MappingProxyType(by_code), MappingProxyType(layouts))
 
 
 @cache
 def load() -> Schema:
-    """The schema shipped with the package (``schemas/rtm.yaml``), read once."""
-    return parse(files("rtmschema.schemas").joinpath("rtm.yaml").read_text(encoding="utf-8"))
+    """The schema shipped with the package (``schemas/*.yaml``, :data:`FILES`), read once."""
+    folder = files("rtmschema.schemas")
+    return parse(*(folder.joinpath(name).read_text(encoding="utf-8") for name in FILES))
 
 
 def rules() -> dict[str, Rule]:
@@ -453,5 +481,6 @@ def rules() -> dict[str, Rule]:
     return dict(load().rules)
 
 
-def layout() -> Layout:
-    return load().layout
+def layout(name: str = "rtm") -> Layout:
+    """A format's layout by its ``meta.id``: ``"rtm"`` (plain) or ``"bmtr"``."""
+    return load().layouts[name]

@@ -123,8 +123,11 @@ def test_grammar_agrees_with_the_decoder(path):
     props = header.Keystones.FrameProperties if header.Keystones else []
     assert [(k.Type, k.Name, k.Value) for k in props] == [(k.type, k.name, k.value) for k in bmtr.keystones]
     assert len(grammar.BmtrHeader.build(header)) == bmtr.times_span.offset
-    prefix = grammar.BmtrArrayPrefix.parse(data[bmtr.times_span.offset :], Version=bmtr.version)
-    assert prefix.nElements == bmtr.n_frames
+    times = grammar.BmtrTimes.parse(data[bmtr.times_span.offset :], Version=bmtr.version)
+    assert times.nElements == bmtr.n_frames
+    assert np.frombuffer(times.Data, "<f4").tolist() == bmtr.times.tolist()
+    tree = grammar.BmtrFile.parse(data)
+    assert [len(f.Data) for f in tree.Frames] == [14 * len(bmtr.bones)] * bmtr.n_frames
     assert TRANSFORM_DTYPE.itemsize == grammar.BmtrTransform.sizeof() == 14
     if not bmtr.frame_spans[0].compressed:
         first = grammar.BmtrTransform.parse(data[bmtr.frame_spans[0].data_offset :])

@@ -18,7 +18,7 @@ ROOT = Path(__file__).resolve().parent.parent
 SCHEMA = ROOT / "schemas" / "rtm.yaml"
 SHARED = ROOT.parent / "shared"
 
-# Issue 3's table: code, slug, default severity. Codes are stable: this list only grows.
+# Issue 3's table (then issue 5's BMTR rules): code, slug, default severity. Codes are stable: this list only grows.
 TABLE = """
 RTM001 signature error | RTM002 truncated error | RTM003 trailing-bytes error
 RTM101 time-order error | RTM102 time-duplicate warning | RTM103 time-range warning
@@ -32,6 +32,9 @@ RTM304 transform-mirror warning | RTM306 displacement-nonfinite error
 RTM401 skeleton-unknown-bone error | RTM402 skeleton-bone-case warning
 RTM403 skeleton-missing-bone info
 RTM501 property-phase warning | RTM502 property-name-empty warning
+RTM601 bmtr-bone-counts warning | RTM602 bmtr-frame-bones error | RTM603 bmtr-time-count error
+RTM604 bmtr-quaternion-length warning | RTM605 bmtr-unknown-bone warning
+RTM606 bmtr-trailing-bytes error | RTM607 bmtr-undecodable error
 """
 ISSUE_RULES = [tuple(entry.split()) for entry in TABLE.replace("\n", "|").split("|") if entry.strip()]
 
@@ -42,7 +45,7 @@ def test_the_rules_are_the_issues_table() -> None:
 
 def test_codes_slugs_and_severities_are_valid_and_unique() -> None:
     all_rules = list(rules().values())
-    assert len({r.code for r in all_rules}) == len({r.slug for r in all_rules}) == 27
+    assert len({r.code for r in all_rules}) == len({r.slug for r in all_rules}) == 34
     for r in all_rules:
         assert re.fullmatch(r"RTM\d{3}", r.code)
         assert re.fullmatch(r"[a-z]+(-[a-z]+)*", r.slug)
@@ -53,7 +56,8 @@ def test_codes_slugs_and_severities_are_valid_and_unique() -> None:
 
 def test_tolerances_have_defaults_and_measured_docs() -> None:
     params = {code: r.parameters for code, r in rules().items() if r.parameters}
-    assert sorted(params) == ["RTM302", "RTM303"]
+    assert sorted(params) == ["RTM302", "RTM303", "RTM604"]
+    assert params["RTM604"]["tolerance"].default == 0.01 and "37,284 poses" in params["RTM604"]["tolerance"].doc
     skew, scale = params["RTM302"]["tolerance"], params["RTM303"]["tolerance"]
     assert (skew.default, scale.default) == (0.05, 0.02)
     assert "68,194 matrices" in skew.doc and "0.0151" in skew.doc
@@ -97,6 +101,11 @@ def test_doc_refs_name_real_sections() -> None:
     for t in (lay.root, *lay.types.values()):
         refs += [*t.doc_ref, *(ref for f in t.seq for ref in f.doc_ref)]
     refs += [ref for i in lay.instances for ref in i.doc_ref]
+    bmtr = layout("bmtr")
+    bmtr_refs = [*bmtr.doc_ref, *(ref for t in (bmtr.root, *bmtr.types.values())
+                                  for ref in (*t.doc_ref, *(r for f in t.seq for r in f.doc_ref)))]
+    assert bmtr_refs and all(r.startswith(("format-facts.md: ", "wiki: ")) for r in bmtr_refs)
+    refs += [r for r in bmtr_refs if r.startswith("format-facts.md: ")]
     for ref in refs:
         if ref.startswith("format-facts.md: "):
             assert ref.removeprefix("format-facts.md: ") in facts, ref

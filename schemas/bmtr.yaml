@@ -1,0 +1,425 @@
+# schemas/bmtr.yaml: the binarised RTM format (BMTR versions 3, 4, 5) and the rules
+# `rtmschema check` applies to binarised files. Same keys as schemas/rtm.yaml (see its header);
+# read together with it by rtmschema.schema (rule codes are unique across both files). The
+# generated docs: docs/bmtr.md (the layout) and docs/rules.md (all rules).
+#
+# Differences from rtm.yaml:
+# - `doc-ref` names a section of the facts note (`format-facts.md: ...`) or of the community
+#   wiki page "Rtm Binarised File Format" (`wiki: ...`,
+#   https://community.bistudio.com/wiki/Rtm_Binarised_File_Format).
+# - Our key `-size` (on a field): a size Kaitai cannot compute, as text. The data of a
+#   compressed array is either raw or an LZO1X stream that carries no length of its own (it
+#   ends with its end-of-stream instruction), so Kaitai can only describe it with a custom
+#   process; rtmschema.lzo finds its end.
+# - Half floats have no Kaitai type: they are `u2` here, read as IEEE 754 binary16.
+#
+# The example language of rtm.yaml, plus (for these rules) the key
+#   bmtr: {version: 3|4|5, compress: bool, n_bones: N, n_times: N,
+#          frame_bones: [{frame: f, count: n}],
+#          quaternions: [{frame: f, bone: b, xyzw: [x, y, z, w]}],
+#          translations: [{frame: f, bone: b, xyz: [x, y, z]}]}
+# which writes a BMTR file instead (rtmschema.bmtr_writer; default version 5, raw arrays) of
+# the example's bones (default pelvis, spine, spine1: lower case, as binarised files spell
+# them), times, displacement and properties (written as keystones of type -1), every bone
+# at rest (unit quaternion, no translation) unless `quaternions` / `translations` set one
+# relative pose. `n_bones` is the header's first bone count, `n_times` the frame-time count
+# (times cut or padded with 1.0), `frame_bones` a frame's own bone count (records cut or
+# padded with rest poses). `raw` works on the BMTR bytes too, and takes
+# `overwrite: [{at: offset, hex: "..."}]` (applied before `truncate`). Without `skeleton` the
+# file is converted through OFP2_ManSkeleton and the skeleton rules (RTM4xx) do not run.
+
+meta:
+  id: bmtr
+  title: RTM skeletal animation, binarised (BMTR versions 3, 4, 5)
+  application: Arma 2, Arma 3 (Bohemia Interactive)
+  file-extension: rtm
+  license: MIT
+  endian: le
+doc: |
+  What the game ships (about 99% of its own animation files): the bones by name, the frame
+  times, then per frame one compressed array of 14-byte poses, each bone's rotation (a
+  quaternion) and translation relative to its parent bone. Converting to the plain format's
+  absolute 4x3 matrices needs the skeleton's hierarchy (rtmschema uses OFP2_ManSkeleton unless
+  told otherwise). Arrays of 1024 bytes or more are LZO1X-compressed in versions 3 and 4; in
+  version 5 a flag byte says. Version 4 added keystones (the plain format's properties).
+doc-ref:
+  - "format-facts.md: BMTR, the binarised form (what the game ships)"
+  - "wiki: Binarised format"
+  - "format-facts.md: Files are what their bytes say"
+-grammar: BmtrFile
+-terminated: true
+seq:
+  - id: type
+    -grammar: Type
+    contents: BMTR
+    doc: The format's signature.
+    doc-ref: "wiki: RTMBHeader"
+    -rules: [RTM001]
+  - id: version
+    -grammar: Version
+    type: u4
+    valid: {any-of: [3, 4, 5]}
+    doc: 3 = Arma 2 (also in Arma 3 mods), 4 and 5 = Arma 3. Another version cannot be read.
+    doc-ref: "wiki: Binarised format"
+    -rules: [RTM607]
+  - id: always1
+    -grammar: Always1
+    type: u1
+    valid: {eq: 1}
+    doc: 1 in every file seen; meaning unknown. Not checked.
+  - id: displacement
+    -grammar: Displacement
+    type: xyz_triplet
+    doc: Displacement of the whole animation per cycle, the plain format's Vertex.
+    doc-ref: "format-facts.md: Displacement (the spec's `Vertex`)"
+    -rules: [RTM306]
+    -domain:
+      range: [-5.0, 5.0]
+      floats: {inside: [zero, "-0.0"], outside: [nan, inf, -inf]}
+  - id: n_frames
+    -grammar: nFrames
+    type: u4
+    valid: {min: 1}
+    doc: Number of frames; frame_times holds as many times.
+    -rules: [RTM603]
+    -domain:
+      range: [1, 400]
+      doc: The corpus has 2 to 304 frames.
+  - id: generally0
+    -grammar: Generally0
+    type: u4
+    valid: {any-of: [0, 1]}
+    doc: 0, or 1 in some 2-frame files; meaning unknown. Not checked.
+  - id: n_bones
+    -grammar: nBones
+    type: u4
+    doc: >-
+      Number of bones, the same value as no_of_bones in every file seen. rtmschema reads
+      no_of_bones names and poses; this one is only compared.
+    -rules: [RTM601]
+  - id: no_of_bones
+    -grammar: NoOfBones
+    type: u4
+    valid: {expr: "_ == n_bones"}
+    doc: Number of bone names, and of poses in every frame.
+    -rules: [RTM601]
+    -domain:
+      range: [1, 256]
+      doc: The corpus has 4 to 128 bones (67 in most Arma 3 files).
+  - id: bone_names
+    -grammar: BoneNames
+    type: strz
+    encoding: ASCII
+    repeat: expr
+    repeat-expr: no_of_bones
+    doc: >-
+      NUL-terminated, one after another (no final double NUL: the count is known), lower
+      case in every file seen. The game matches them to the skeleton ignoring case.
+    doc-ref: ["wiki: Binarised format", "format-facts.md: Bone names"]
+    -rules: [RTM605, RTM607]
+    -domain:
+      length: [1, 31]
+      charset: ascii-name
+      doc: At most 32 bytes fit a plain name field; longer names cannot be converted.
+  - id: keystones
+    -grammar: Keystones
+    type: bmtr_keystones
+    if: version >= 4
+    doc: The keystones block, from version 4 on.
+    doc-ref: "wiki: FrameProperty"
+  - id: frame_times
+    -grammar: FrameTimes
+    type: bmtr_times
+    doc: The frame times, a compressed array of nFrames floats.
+    doc-ref: "wiki: FrameTimes (compressed)"
+    -rules: [RTM603]
+  - id: frames
+    -grammar: Frames
+    type: bmtr_frame
+    repeat: expr
+    repeat-expr: n_frames
+    doc: One compressed array of poses per frame, in time order.
+    doc-ref: "wiki: FramePosition (compressed)"
+    -rules: [RTM002, RTM606, RTM607]
+types:
+  xyz_triplet:
+    -grammar: XYZTriplet
+    doc: Three floats.
+    seq:
+      - id: x
+        -grammar: x
+        type: f4
+        doc: X.
+      - id: y
+        -grammar: y
+        type: f4
+        doc: Y (up).
+      - id: z
+        -grammar: z
+        type: f4
+        doc: Z.
+  bmtr_keystones:
+    -grammar: BmtrKeystones
+    doc: The keystones (version 4 and later), the plain format's RTM_MDAT properties.
+    doc-ref: "wiki: FrameProperty"
+    seq:
+      - id: zero
+        -grammar: Zero
+        type: u4
+        valid: {eq: 0}
+        doc: 0 in every file seen (probably an empty list). Not checked.
+      - id: n_frame_properties
+        -grammar: nFrameProperties
+        type: u4
+        doc: Number of keystones.
+        -domain:
+          range: [0, 16]
+      - id: frame_properties
+        -grammar: FrameProperties
+        type: bmtr_keystone
+        repeat: expr
+        repeat-expr: n_frame_properties
+        doc: The keystones, in file order.
+  bmtr_keystone:
+    -grammar: BmtrKeystone
+    doc: One timed event, e.g. a step sound; converted to a property (phase, name, value).
+    doc-ref: "wiki: FrameProperty"
+    seq:
+      - id: type
+        -grammar: Type
+        type: s4
+        doc: 0 = step sound, -1 = by name. Not kept by the conversion (plain properties have none).
+      - id: name
+        -grammar: Name
+        type: strz
+        encoding: ASCII
+        doc: The keystone's name, NUL-terminated.
+        -domain:
+          length: [1, 32]
+          charset: ascii-name
+      - id: phase
+        -grammar: Phase
+        type: f4
+        valid: {expr: "_ >= 0.0 and _ <= 1.0"}
+        doc: The point of the animation (a fraction) the keystone is tied to.
+        -rules: [RTM501]
+        -domain:
+          range: [0.0, 1.0]
+      - id: value
+        -grammar: Value
+        type: strz
+        encoding: ASCII
+        doc: The keystone's value, NUL-terminated; often empty.
+        -domain:
+          length: [0, 32]
+  bmtr_times:
+    -grammar: BmtrTimes
+    doc: A compressed array of f4, the frame times.
+    doc-ref: ["wiki: FrameTimes (compressed)", "format-facts.md: BMTR, the binarised form (what the game ships)"]
+    seq:
+      - id: n_elements
+        -grammar: nElements
+        type: u4
+        valid: {expr: "_ == _parent.n_frames"}
+        doc: Number of times, nFrames in a good file.
+        -rules: [RTM603]
+      - id: compressed
+        -grammar: Compressed
+        type: u1
+        if: _parent.version >= 5
+        valid: {any-of: [0, 2]}
+        doc: Version 5 only. 0 = raw, 2 = LZO1X; before version 5 the data is LZO1X exactly when raw it takes 1024 bytes or more.
+        -rules: [RTM607]
+      - id: data
+        -grammar: Data
+        -size: "4 × n_elements raw, or an LZO1X stream"
+        doc: n_elements f4, raw or LZO1X-compressed. Times are fractions of the animation, as in plain files.
+        -rules: [RTM002, RTM607]
+  bmtr_frame:
+    -grammar: BmtrFrame
+    doc: A compressed array of bmtr_transform, one frame's poses in bone order.
+    doc-ref: ["wiki: FramePosition (compressed)", "format-facts.md: BMTR, the binarised form (what the game ships)"]
+    seq:
+      - id: n_elements
+        -grammar: nElements
+        type: u4
+        valid: {expr: "_ == _parent.no_of_bones"}
+        doc: Number of poses. The wiki says the engine ignores it and it must be nBones.
+        -rules: [RTM602]
+      - id: compressed
+        -grammar: Compressed
+        type: u1
+        if: _parent.version >= 5
+        valid: {any-of: [0, 2]}
+        doc: As in bmtr_times.
+        -rules: [RTM607]
+      - id: data
+        -grammar: Data
+        -size: "14 × n_elements raw, or an LZO1X stream"
+        doc: n_elements bmtr_transform records, raw or LZO1X-compressed.
+        -rules: [RTM002, RTM604, RTM607]
+  bmtr_transform:
+    -grammar: BmtrTransform
+    doc: >-
+      One bone's pose relative to its parent. Converted to a plain absolute matrix as public
+      readers do: the rotation conjugated and turned half a turn about Y, the translation
+      (-x, y, -z), then composed down the skeleton's hierarchy (child @ parent).
+    doc-ref: "format-facts.md: BMTR, the binarised form (what the game ships)"
+    seq:
+      - id: quaternion
+        -grammar: Quaternion
+        type: s2
+        repeat: expr
+        repeat-expr: 4
+        doc: x y z w, each divided by 16384; a unit quaternion.
+        -rules: [RTM604]
+        -domain:
+          range: [-16384, 16384]
+      - id: translation
+        -grammar: Translation
+        type: u2
+        repeat: expr
+        repeat-expr: 3
+        doc: x y z in metres, IEEE 754 binary16 (half floats).
+        -domain:
+          range: [-2.0, 2.0]
+
+rules:
+  # --- 6xx: binarised files (BMTR) ----------------------------------------------------------
+  - code: RTM601
+    slug: bmtr-bone-counts
+    severity: warning
+    summary: The header's two bone counts (nBones, NoOfBones) disagree.
+    path: header.nBones
+    doc: >-
+      A BMTR header gives the number of bones twice, and every file seen has them equal.
+      rtmschema (like the other readers) reads NoOfBones names and poses; a reader that takes
+      nBones instead reads the wrong number of names and loses its place, so other tools may
+      fail or show garbage. It is a sign of a broken or hand-edited file. Re-binarise the
+      animation from its plain source.
+    examples:
+      pass:
+        bmtr: {}
+      fail:
+        bmtr: {n_bones: 4}
+        expect: {path: header.nBones}
+  - code: RTM602
+    slug: bmtr-frame-bones
+    severity: error
+    summary: A frame holds another number of poses than the header has bones.
+    path: "frames[*].nElements"
+    doc: >-
+      Each frame's array must hold one pose per bone, in header order (the wiki: the count
+      "always must be the nBones value"). With fewer or more poses it is not known which bones
+      they belong to, so `rtmschema.loads` refuses the file; the checker reports every such
+      frame and checks the frames before the first one. The game's behaviour is undefined. It
+      comes from a broken binariser or a damaged file. Re-binarise the animation.
+    examples:
+      pass:
+        bmtr: {}
+      fail:
+        bmtr:
+          frame_bones: [{frame: 2, count: 2}]
+        expect: {path: "frames[2].nElements"}
+  - code: RTM603
+    slug: bmtr-time-count
+    severity: error
+    summary: The frame-time array holds another count than nFrames.
+    path: times.nElements
+    doc: >-
+      The frame times must be as many as the frames; otherwise the frames cannot be paired
+      with their times, so `rtmschema.loads` refuses the file and the checker checks only the
+      frames that have a time. The game may play the frames at the wrong moments or read past
+      the times. Re-binarise the animation.
+    examples:
+      pass:
+        bmtr: {}
+      fail:
+        times: [0, 0.5, 1, 1]
+        bmtr: {n_times: 3}
+        expect: {path: times.nElements}
+  - code: RTM604
+    slug: bmtr-quaternion-length
+    severity: warning
+    summary: A pose's quaternion is far from unit length.
+    path: "frames[*].components[*].quaternion"
+    parameters:
+      tolerance:
+        default: 0.01
+        doc: >-
+          The largest | |q| - 1 | allowed. The 16-bit components alone give errors below
+          1e-4; the 8 corpus BMTR files (37,284 poses) reach 0.0019 (a rope animation), 99.9%
+          of them below 0.0015. 0.01, five times the worst real file, keeps them quiet and
+          catches a quaternion that is not a rotation.
+    doc: >-
+      A rotation is a unit quaternion. One far from unit length scales or shears the bone
+      when converted (the formula assumes unit length; rtmschema converts it as stored, as
+      other readers do, so the plain transform rules RTM302/RTM303 may report the matrix as
+      well), and the game's interpolation between frames goes wrong. It comes from a
+      binariser that did not normalise, or from damaged data. Reported once per frame and
+      bone; on LZO1X-compressed frames the offset is the frame's stream. Normalise the
+      rotations and re-binarise.
+    examples:
+      pass:
+        bmtr:
+          quaternions: [{frame: 1, bone: 2, xyzw: [0, 0.7071068, 0, 0.7071068]}]
+      fail:
+        bmtr:
+          quaternions: [{frame: 1, bone: 2, xyzw: [0, 0, 0, 0.9]}]
+        expect: {path: "frames[1].components[2].quaternion"}
+  - code: RTM605
+    slug: bmtr-unknown-bone
+    severity: warning
+    summary: A bone the conversion's skeleton lacks, converted as a root.
+    path: "bones[*]"
+    doc: >-
+      BMTR poses are relative to the parent bone, so converting them to the plain format's
+      absolute matrices needs the skeleton's hierarchy (OFP2_ManSkeleton unless `--skeleton`
+      names another). A bone the skeleton does not have, ignoring case, is converted as if it
+      had no parent: right for a proxy such as `camera` that hangs on the model's origin,
+      wrong for a bone of another skeleton (a vehicle's, a custom rig's), whose converted
+      pose then misses its parents' motion. Check with the model's skeleton
+      (`--skeleton model.cfg:Class`).
+    examples:
+      pass:
+        bmtr: {}
+      fail:
+        bones: [pelvis, spine, tail]
+        bmtr: {}
+        expect: {path: "bones[2]"}
+  - code: RTM606
+    slug: bmtr-trailing-bytes
+    severity: error
+    summary: Bytes after the last frame of a BMTR file.
+    path: "frames[*]"
+    doc: >-
+      The frames end the file; bytes after the last one mean that a count or an LZO1X stream
+      does not say what the writer meant (a frame lost, a stream cut short) or that another
+      file was appended. `rtmschema.loads` refuses the file; the checker checks what the
+      counts describe. The BMTR counterpart of RTM003. Re-binarise the animation.
+    examples:
+      pass:
+        bmtr: {}
+      fail:
+        bmtr: {}
+        raw: {append_hex: "00000000"}
+        expect: {path: "frames[3]"}
+  - code: RTM607
+    slug: bmtr-undecodable
+    severity: error
+    summary: BMTR data that cannot be decoded or converted.
+    path: "*"
+    doc: >-
+      The bytes are there but cannot be read: an unknown version (not 3, 4 or 5), a
+      compression flag other than 0 or 2, a corrupt LZO1X stream or one that gives another
+      size than declared, or a bone name (keystone text) longer than the plain format holds
+      (32 and 255 bytes). The finding gives the offset and field; the checker checks what came
+      before it. Usually a damaged file, or a newer format than rtmschema knows.
+    examples:
+      pass:
+        bmtr: {version: 4}
+      fail:
+        bmtr: {}
+        raw:
+          overwrite: [{at: 4, hex: "06000000"}]
+        expect: {path: header.Version}
