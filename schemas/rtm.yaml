@@ -335,8 +335,8 @@ rules:
     path: header.Signature
     doc: >-
       Every plain RTM file starts with the 8 bytes `RTM_0101`, or with `RTM_MDAT` when a
-      properties block comes first (the binarised form starts with `BMTR`, which rtmschema
-      does not read yet). Anything else is not an animation the game or the tools can load:
+      properties block comes first; a binarised one starts with `BMTR` (schemas/bmtr.yaml,
+      rules RTM6xx). Anything else is not an animation the game or the tools can load:
       often a file saved by another program under an `.rtm` name, a text file, or a file
       damaged at its start. Nothing else is checked. Re-export the animation, or check that
       the file is what its name says (detect formats by their first bytes, not by the name).

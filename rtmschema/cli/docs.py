@@ -1,4 +1,4 @@
-"""``rtmschema docs [-o DIR]``: write docs/format.md and docs/rules.md from the schema."""
+"""``rtmschema docs [-o DIR]``: write docs/format.md, docs/bmtr.md and docs/rules.md from the schema."""
 
 from __future__ import annotations
 
@@ -10,9 +10,10 @@ from ..docs import write_docs
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
         "docs",
-        help="write the format and rule docs generated from schemas/rtm.yaml",
-        description="Write format.md (the layout as tables) and rules.md (every check rule "
-        "with its doc and examples), generated from schemas/rtm.yaml.",
+        help="write the format and rule docs generated from schemas/*.yaml",
+        description="Write format.md and bmtr.md (the plain and binarised layouts as tables) "
+        "and rules.md (every check rule with its doc and examples), generated from "
+        "schemas/rtm.yaml and schemas/bmtr.yaml.",
     )
     parser.add_argument("-o", "--output", metavar="DIR", default="docs",
                         help="folder to write into (default: docs)")
