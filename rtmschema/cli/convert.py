@@ -1,0 +1,31 @@
+"""``rtmschema convert IN -o OUT [--skeleton NAME|model.cfg[:Class]]``: any readable file as plain RTM."""
+
+from __future__ import annotations
+
+import argparse
+
+from ..codec import dump, load
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "convert",
+        help="write the plain RTM of a file (binarised BMTR or plain)",
+        description="Read IN (plain RTM_0101 / RTM_MDAT, or binarised BMTR v3, v4, v5) and write "
+        "it to OUT as a plain RTM file, atomically (OUT holds its old bytes or the new, never "
+        "half). Binarised poses are relative to their parent bone: --skeleton gives the "
+        "hierarchy that turns them into the plain format's absolute matrices.",
+    )
+    p.add_argument("input", metavar="IN")
+    p.add_argument("-o", "--output", metavar="OUT", required=True)
+    p.add_argument(
+        "--skeleton",
+        metavar="NAME|model.cfg[:Class]",
+        help="the skeleton for binarised files: a builtin name or a model.cfg (default OFP2_ManSkeleton)",
+    )
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    dump(load(args.input, args.skeleton), args.output)
+    return 0
