@@ -49,6 +49,20 @@ def test_text_lines_and_summary(tree, capsys):
     assert len(lines) == 3
 
 
+def test_info_is_counted_and_listed_only_on_request(tree, capsys):
+    (tree / "info.rtm").write_bytes(INFO)
+    code, out, _ = run(["info.rtm"], capsys)
+    assert code == 0
+    assert out.splitlines() == ["1 file checked, 0 clean: 0 errors, 0 warnings, 1 info "
+                                "(not shown: --show-info)"]
+    code, out, _ = run(["--show-info", "info.rtm"], capsys)
+    lines = out.splitlines()
+    assert len(lines) == 2 and lines[0].startswith("info.rtm:0x")
+    assert " RTM105 info " in lines[0]
+    _, out, _ = run(["--format", "json", "info.rtm"], capsys)
+    assert [d["code"] for d in json.loads(out)["files"][0]["diagnostics"]] == ["RTM105"]
+
+
 def test_exit_codes_and_strict(tree, capsys):
     assert run(["clean.rtm"], capsys)[0] == 0
     assert run(["sub/deeper"], capsys)[0] == 0             # a warning only

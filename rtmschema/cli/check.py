@@ -39,6 +39,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="comma-separated codes or prefixes to check (RTM1 = RTM1xx); default all")
     p.add_argument("--ignore", metavar="CODES", help="comma-separated codes or prefixes to skip")
     p.add_argument("--strict", action="store_true", help="warnings fail too (exit 1)")
+    p.add_argument("--show-info", action="store_true",
+                   help="list info findings in the text report too (they are always counted, "
+                        "and always in json and sarif)")
     p.add_argument("-j", "--jobs", type=int, default=1, metavar="N",
                    help="worker processes (default 1)")
     p.add_argument("-o", "--output", metavar="FILE", help="write the report here, not to stdout")
@@ -118,7 +121,10 @@ def run(args: argparse.Namespace) -> int:
     for r in results:
         if r.error is not None:
             print(f"rtmschema: error: {r.path}: {r.error}", file=sys.stderr)
-    report = {"text": text, "json": to_json, "sarif": to_sarif}[args.format](results)
+    if args.format == "text":
+        report = text(results, show_info=args.show_info)
+    else:
+        report = {"json": to_json, "sarif": to_sarif}[args.format](results)
     if args.output:
         atomic_write(args.output, report.encode("utf-8"))
     else:
