@@ -85,7 +85,8 @@ class BmtrData:
     displacement: np.ndarray = field(default_factory=lambda: np.zeros(3, np.float32))
     header_frames: int = 0  # nFrames
     generally0: int = 0
-    n_bones: int = 0  # the header's first bone count (NoOfBones counts the names)
+    n_bones: int = 0  # the header's first bone count, nBones
+    n_names: int = 0  # its second, NoOfBones: the names (``bones``, when all were read)
     bones: tuple[str, ...] = ()
     zero: int | None = None  # v4 and later: the u32 before the keystone count
     keystones: tuple[Keystone, ...] = ()
@@ -110,9 +111,12 @@ class BmtrData:
         Knows the paths in ``offsets`` (or their nearest recorded prefix),
         ``times[.nElements]``, ``frames[f][.nElements|.data]``,
         ``frames[f].time`` and ``frames[f].components[b][.quaternion|.translation|...]``;
-        ``frames[n]`` past the last frame is where it ends.
+        ``frames[n]`` past the last frame is where it ends. The plain model's
+        ``properties[i]...`` are the keystones.
         """
         parts = tuple(parts)
+        if parts[:1] == ("properties",):
+            parts = ("keystones", *parts[1:])
         if parts[:1] == ("times",):
             return self.end if self.times_span is None else self.times_span.offset
         if parts[:1] == ("frames",) and len(parts) > 1:
@@ -265,7 +269,8 @@ def _read(r: _Reader, got: dict[str, Any]) -> None:
     n_frames = got["header_frames"] = r.count(("header", "nFrames"), _array_prefix_size(version), "frames")
     got["generally0"] = r.unpack(_U32, ("header", "Generally0"))
     got["n_bones"] = r.unpack(_U32, ("header", "nBones"))
-    n_names = r.count(("header", "NoOfBones"), 1, "bone names")
+    n_names = got["n_names"] = r.count(("header", "NoOfBones"), 1, "bone names")
+    r.offsets["bones"] = r.pos
     got["bones"] = bones = []
     for b in range(n_names):
         bones.append(r.cstring(("bones", b)))
@@ -273,7 +278,9 @@ def _read(r: _Reader, got: dict[str, Any]) -> None:
     if version >= 4:
         got["zero"] = r.unpack(_U32, ("header", "Zero"))
         got["keystones"] = keystones = []
-        for i in range(r.count(("header", "nKeystones"), _MIN_KEYSTONE, "keystones")):
+        n_keystones = r.count(("header", "nKeystones"), _MIN_KEYSTONE, "keystones")
+        r.offsets["keystones"] = r.pos
+        for i in range(n_keystones):
             keystones.append(
                 Keystone(
                     r.unpack(_I32, ("keystones", i, "type")),
@@ -436,6 +443,15 @@ def to_matrices(
     child @ parent down the hierarchy, one depth level at a time for all
     frames.
     """
+    with np.errstate(invalid="ignore", over="ignore"):  # damaged values give NaN, as they should
+        return _to_matrices(bmtr, parent_indices, bone_to_skeleton)
+
+
+def _to_matrices(
+    bmtr: BmtrData,
+    parent_indices: Sequence[int] | np.ndarray,
+    bone_to_skeleton: Sequence[int] | np.ndarray,
+) -> np.ndarray:
     x, y, z, w = np.moveaxis(bmtr.quaternions, -1, 0)
     rotation = np.stack(
         [

@@ -67,7 +67,7 @@ class Checker:
 
     def __call__(self, source: Source) -> list[Diagnostic]:
         data = read_source(source)
-        decoded = decode(data)
+        decoded = decode(data, self.skeleton)  # a BMTR file is converted through it
         ctx = _rules.Context(decoded, data, self.skeleton)
         metadata = schema_rules()
         found = []

@@ -320,7 +320,8 @@ rules:
       fail:
         bmtr:
           frame_bones: [{frame: 2, count: 2}]
-        expect: {path: "frames[2].nElements"}
+        # the frames before frame 2 are checked: their last time is 0.5, not 1
+        expect: {path: "frames[2].nElements", also: [{code: RTM105, path: "frames[1].time"}]}
   - code: RTM603
     slug: bmtr-time-count
     severity: error
@@ -378,8 +379,8 @@ rules:
       names another). A bone the skeleton does not have, ignoring case, is converted as if it
       had no parent: right for a proxy such as `camera` that hangs on the model's origin,
       wrong for a bone of another skeleton (a vehicle's, a custom rig's), whose converted
-      pose then misses its parents' motion. Check with the model's skeleton
-      (`--skeleton model.cfg:Class`).
+      pose then misses its parents' motion. With `--skeleton`, RTM401 reports these bones
+      instead. Check with the model's skeleton (`--skeleton model.cfg:Class`).
     examples:
       pass:
         bmtr: {}

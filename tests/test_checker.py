@@ -156,7 +156,9 @@ def test_skeleton_rules_need_a_skeleton_and_take_a_name():
 
 def test_undecodable_bytes_give_their_fault():
     assert found(b"") == {("RTM002", "header.Signature")}
-    assert found(b"BMTR\x05\0\0\0junk") == {("RTM001", "header.Signature")}
+    assert found(b"BMTR\x05\0\0\0junk") == {("RTM002", "displacement")}  # binarised, cut short
+    assert found(b"BMTR\x07\0\0\0junk") == {("RTM607", "header.Version")}
+    assert found(b"BMTX\x05\0\0\0junk") == {("RTM001", "header.Signature")}
     assert found(b"RTM_MDAT\0\0\0\0\x05\0\0\0") == {("RTM002", "properties[0].phase")}
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterator, Mapping
 from typing import Any
 
-from ..errors import DecodeError, TrailingBytesError, TruncatedError
+from ..errors import CorruptError, DecodeError, TrailingBytesError, TruncatedError
 from .base import Context, Finding, rule
 
 
@@ -19,8 +19,8 @@ def _fault(ctx: Context, kind: type[DecodeError]) -> Iterator[Finding]:
 def signature(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
     err = ctx.decoded.error
     # SignatureError, or the bare DecodeError the walker raises for a failed
-    # Const: the grammar's only constants are signatures.
-    if err is not None and not isinstance(err, (TruncatedError, TrailingBytesError)):
+    # Const: the grammar's only constants are signatures. (Corrupt BMTR data is RTM607's.)
+    if err is not None and not isinstance(err, (TruncatedError, TrailingBytesError, CorruptError)):
         yield Finding(err.parts, err.reason, err.offset)
 
 
@@ -31,7 +31,8 @@ def truncated(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
 
 @rule("RTM003")
 def trailing_bytes(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
-    return _fault(ctx, TrailingBytesError)
+    if ctx.decoded.bmtr is None:  # a BMTR file's are RTM606's
+        yield from _fault(ctx, TrailingBytesError)
 
 
 @rule("RTM208")
