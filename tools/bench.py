@@ -5,7 +5,8 @@
 For each file: ``loads`` and ``dumps`` against armaio 0.1.0 (``RtmFile.read`` /
 ``.write``; skipped with a note when it is not installed), against construct's
 own parse of our grammar, and against a plain ``bytearray`` copy of the same
-bytes (the limit). Times are the best of several runs; the machine is shared
+bytes (the limit); ``load`` of the largest corpus BMTR file against armaio's
+``read_rtm_file`` with the same skeleton (target 20x). Times are the best of several runs; the machine is shared
 and noisy, so compare the ratios, which come from the same run.
 """
 
@@ -28,9 +29,10 @@ ROOT = Path(__file__).resolve().parent.parent
 CORPUS = ROOT.parent / "shared" / "corpus"
 
 try:
+    from armaio import rtm as armaio_rtm
     from armaio.rtm import RtmFile as ArmaioRtm
 except ImportError:  # optional peer
-    ArmaioRtm = None
+    armaio_rtm = ArmaioRtm = None
 
 
 def best(fn: Callable[[], object], budget: float = 2.0, most: int = 50) -> float:
@@ -95,6 +97,29 @@ def bench_check(quick: bool) -> None:
     print(f"  check vs armaio read:   {t_read / t_check:.0f}x faster (limit 30x): {verdict}")
 
 
+def bench_bmtr(quick: bool) -> None:
+    """rtmschema.load of the largest corpus BMTR file (decode, LZO1X, conversion
+    through OFP2_ManSkeleton) against armaio's read_rtm_file: target 20x."""
+    binarised = [p for p in CORPUS.glob("*.rtm") if p.read_bytes()[:4] == b"BMTR"]
+    if not binarised:
+        return
+    path = max(binarised, key=lambda p: p.stat().st_size)
+    budget = 0.5 if quick else 2.0
+    anim = rtmschema.load(path)
+    print(f"\nlargest BMTR corpus file {path.name}: {path.stat().st_size / 1e6:.2f} MB, "
+          f"v{anim.version}, {anim.n_frames} frames x {anim.n_bones} bones")
+    t_load = best(lambda: rtmschema.load(path), budget)
+    row("rtmschema.load", t_load, path.stat().st_size)
+    if armaio_rtm is None:
+        print("  armaio not installed (pip install armaio==0.1.0): peer skipped")
+        return
+    skeleton = armaio_rtm.OFP2_MANSKELETON_LOWERCASE
+    t_peer = best(lambda: armaio_rtm.read_rtm_file(str(path), skeleton), budget, most=1 if quick else 5)
+    row("armaio read_rtm_file", t_peer, path.stat().st_size, t_load)
+    verdict = "ok" if t_peer / t_load >= 20 else "TOO SLOW"
+    print(f"  BMTR load vs armaio:    {t_peer / t_load:.0f}x faster (target 20x): {verdict}")
+
+
 def peak_memory(fn: Callable[[], object]) -> int:
     tracemalloc.start()
     try:
@@ -153,6 +178,7 @@ def main() -> None:
         largest = max(plain, key=lambda p: p.stat().st_size)
         bench_file(f"largest plain corpus file {largest.name}", largest.read_bytes(), args.quick)
     bench_file("generated 65 bones x 2000 frames", generated(), args.quick)
+    bench_bmtr(args.quick)
     bench_check(args.quick)
 
 
