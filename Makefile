@@ -9,7 +9,7 @@ KSC    := tools/kaitai/node_modules/.installed
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || python3 -m venv $(VENV)
-	$(PY) -m pip install -q -e '.[test]'
+	$(PY) -m pip install -q -e '.[test,peers]'
 	touch $(STAMP)
 
 $(KSC): tools/kaitai/package-lock.json
@@ -29,7 +29,6 @@ examples: $(STAMP)
 	$(PY) tools/make_examples.py examples
 
 bench: $(STAMP)
-	$(PY) -m pip install -q armaio==0.1.0
 	$(PY) tools/bench.py
 
 clean:
