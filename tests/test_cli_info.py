@@ -37,3 +37,12 @@ def test_info_bad_file_is_one_line_exit_2(tmp_path):
     assert len(lines) == 2 and "Traceback" not in run.stderr
     assert "frames[0].components[0].name at offset 100 (0x64)" in lines[0]
     assert "No such file" in lines[1]
+
+
+def test_broken_pipe_is_quiet(tmp_path):
+    path = tmp_path / "a.rtm"
+    rtmschema.dump(make_animation(2, 2), path)
+    run = subprocess.run(f"'{sys.executable}' -m rtmschema info {' '.join([str(path)] * 2000)} | head -1",
+                         shell=True, capture_output=True, text=True)
+    assert run.stdout == f"{path}:\n"
+    assert run.stderr == ""
