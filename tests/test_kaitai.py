@@ -1,4 +1,4 @@
-"""schemas/rtm.ksy compiled by the real Kaitai Struct compiler reads what the grammar reads.
+"""schemas/rtm.ksy compiled by the real Kaitai Struct compiler reads what ``rtmschema.load`` reads.
 
 Needs Node.js and the compiler installed from tools/kaitai/package-lock.json:
 ``npm ci --prefix tools/kaitai``. Skips only when node or npm is not on PATH.
@@ -11,29 +11,21 @@ import shutil
 import struct
 import subprocess
 from pathlib import Path
-from types import ModuleType, SimpleNamespace
+from types import ModuleType
 from typing import Any
 
 import kaitaistruct
 import numpy as np
 import pytest
 
-from rtmschema.grammar import RtmFile
-from rtmschema.ksy import snake_case
+import rtmschema
+from rtmschema.grammar import MDAT_SIGNATURE, RtmFile
+
+from conftest import CORPUS, PLAIN, needs_corpus, plain_params
 
 ROOT = Path(__file__).resolve().parents[1]
 KSY = ROOT / "schemas" / "rtm.ksy"
 TOOLS = ROOT / "tools" / "kaitai"
-CORPUS = ROOT.parent / "shared" / "corpus"
-
-
-def plain_corpus() -> list[str]:
-    """Names of the corpus files in the plain format (RTM_0101, with or without RTM_MDAT)."""
-    manifest = CORPUS / "MANIFEST.tsv"
-    if not manifest.exists():
-        return []
-    rows = [line.split("\t") for line in manifest.read_text(encoding="utf-8").splitlines()[1:]]
-    return [row[0] for row in rows if not row[6].startswith("BMTR")]
 
 
 @pytest.fixture(scope="session")
@@ -63,24 +55,16 @@ def f32(values: Any) -> bytes:
     return np.asarray(values, dtype=np.float32).tobytes()
 
 
-def snake_tree(tree: Any) -> Any:
-    """A construct parse tree with the Kaitai ids as attribute names."""
-    if isinstance(tree, dict):
-        return SimpleNamespace(**{snake_case(k): snake_tree(v) for k, v in tree.items() if not k.startswith("_")})
-    if isinstance(tree, list):
-        return [snake_tree(v) for v in tree]
-    return tree
-
-
-def values(rtm: Any) -> dict[str, Any]:
-    """What a reader gets out of a file, from either parser's tree (Kaitai ids)."""
-    mdat = getattr(rtm, "mdat", None)  # Kaitai leaves an absent block unset, construct sets None
+def kaitai_values(rtm: Any) -> dict[str, Any]:
+    """What a reader gets out of a file through the Kaitai-generated parser."""
+    mdat = getattr(rtm, "mdat", None)  # Kaitai leaves an absent block unset
     return {
         "counts": (rtm.n_frames, rtm.n_bones),
         "displacement": f32([rtm.vertex.x, rtm.vertex.y, rtm.vertex.z]),
-        "bones": list(rtm.bone_names),
+        "bones": [name.split(b"\0", 1)[0].decode("latin-1") for name in rtm.bone_names],
+        "raw_names": list(rtm.bone_names),
         "times": f32([frame.frame_time for frame in rtm.frames]),
-        "names": [[c.bone_name for c in frame.components] for frame in rtm.frames],
+        "frame_names": [[c.bone_name for c in frame.components] for frame in rtm.frames],
         "transforms": f32(
             [[[(t.x, t.y, t.z) for t in c.transform.triplet] for c in frame.components] for frame in rtm.frames]
         ),
@@ -89,17 +73,36 @@ def values(rtm: Any) -> dict[str, Any]:
     }
 
 
+def rtmschema_values(data: bytes) -> dict[str, Any]:
+    """The same facts from ``rtmschema.loads``: the expected side."""
+    anim = rtmschema.loads(data)
+    kept = anim.preserved
+    mdat = None
+    if kept.mdat is not None:  # the raw block: Reserved is not part of the Animation
+        reserved, count = struct.unpack_from("<II", kept.mdat, len(MDAT_SIGNATURE))
+        mdat = (reserved, count)
+    return {
+        "counts": (anim.n_frames, anim.n_bones),
+        "displacement": anim.displacement.tobytes(),
+        "bones": list(anim.bones),
+        "raw_names": [row.tobytes() for row in kept.names],
+        "times": anim.times.tobytes(),
+        "frame_names": [[field.tobytes() for field in frame] for frame in kept.frame_names],
+        "transforms": anim.transforms.tobytes(),
+        "mdat": mdat,
+        "properties": [(f32(p.phase), p.name, p.value) for p in anim.properties],
+    }
+
+
+@needs_corpus
 def test_corpus_has_plain_files() -> None:
-    names = plain_corpus()
-    if not names:
-        pytest.skip(f"no corpus at {CORPUS}")
-    assert "MrClock8163__armaio__animation.rtm" in names  # the one with an RTM_MDAT block
+    assert CORPUS / "MrClock8163__armaio__animation.rtm" in PLAIN  # the one with an RTM_MDAT block
 
 
-@pytest.mark.parametrize("name", plain_corpus())
-def test_generated_parser_reads_corpus_like_the_grammar(rtm_parser: Any, name: str) -> None:
-    data = (CORPUS / name).read_bytes()
-    assert values(rtm_parser.from_bytes(data)) == values(snake_tree(RtmFile.parse(data)))
+@plain_params()
+def test_generated_parser_reads_corpus_like_rtmschema(rtm_parser: Any, path: Path) -> None:
+    data = path.read_bytes()
+    assert kaitai_values(rtm_parser.from_bytes(data)) == rtmschema_values(data)
 
 
 def small_file(*, properties: int) -> bytes:
@@ -120,7 +123,7 @@ def small_file(*, properties: int) -> bytes:
 def test_generated_parser_reads_built_files(rtm_parser: Any, properties: int) -> None:
     data = small_file(properties=properties)
     rtm = rtm_parser.from_bytes(data)
-    assert values(rtm) == values(snake_tree(RtmFile.parse(data)))
+    assert kaitai_values(rtm) == rtmschema_values(data)
     assert hasattr(rtm, "mdat") == bool(properties)
 
 

@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import argparse
 from pathlib import Path
 
 import pytest
 import yaml
 
-from rtmschema.cli import ksy as ksy_cli
+from rtmschema.cli import main
 from rtmschema.ksy import dump_ksy, ksy_text, snake_case, to_ksy
 
 COMMITTED = Path(__file__).resolve().parents[1] / "schemas" / "rtm.ksy"
@@ -99,19 +98,24 @@ def test_dump_ksy_writes_the_text(tmp_path: Path) -> None:
     assert out.read_bytes() == ksy_text().encode("utf-8")
 
 
-def _run_cli(argv: list[str]) -> int:
-    parser = argparse.ArgumentParser()
-    ksy_cli.register(parser.add_subparsers())
-    args = parser.parse_args(argv)
-    return args.func(args)
-
-
 def test_cli_writes_the_file(tmp_path: Path) -> None:
     out = tmp_path / "out.ksy"
-    assert _run_cli(["ksy", "-o", str(out)]) == 0
+    assert main(["ksy", "-o", str(out)]) == 0
     assert out.read_text(encoding="utf-8") == ksy_text()
 
 
 def test_cli_writes_stdout_by_default(capsys: pytest.CaptureFixture[str]) -> None:
-    assert _run_cli(["ksy"]) == 0
+    assert main(["ksy"]) == 0
     assert capsys.readouterr().out == ksy_text()
+
+
+def test_cli_lists_ksy(capsys: pytest.CaptureFixture[str]) -> None:
+    with pytest.raises(SystemExit):
+        main(["--help"])
+    assert "ksy" in capsys.readouterr().out
+
+
+def test_cli_unwritable_output_is_one_line_exit_2(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["ksy", "-o", str(tmp_path / "missing" / "rtm.ksy")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("rtmschema: error: ") and err.count("\n") == 1
