@@ -25,6 +25,9 @@ _EXPORTS = {
     "Skeleton": "skeleton",
     "SkeletonError": "skeleton",
     "ConfigError": "modelcfg",
+    "TextError": "textschema",
+    "from_text": "text",
+    "to_text": "text",
 }
 
 __all__ = sorted(_EXPORTS)
@@ -35,6 +38,8 @@ if TYPE_CHECKING:
     from .errors import DecodeError, RtmError
     from .modelcfg import ConfigError
     from .skeleton import Skeleton, SkeletonError
+    from .text import from_text, to_text
+    from .textschema import TextError
 
 
 def __getattr__(name: str) -> Any:

@@ -15,7 +15,7 @@ from collections.abc import Sequence
 from ..errors import RtmError
 
 #: Sub-command modules, in the order ``--help`` lists them.
-COMMANDS = ("info", "ksy")
+COMMANDS = ("info", "dump", "build", "ksy")
 
 
 def build_parser() -> argparse.ArgumentParser:

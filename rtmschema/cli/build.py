@@ -1,0 +1,34 @@
+"""``rtmschema build TEXT -o FILE.rtm``: the binary file a text form describes."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from ..codec import dump
+from ..fileio import read_source
+from ..text import FORMATS, decode_text, from_text
+from .dump import EXTENSIONS
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "build",
+        help="turn a text form (from `rtmschema dump`) back into an RTM file",
+        description="Check a text form against schemas/text.yaml and write the RTM file it "
+        "describes; a fault is reported with its line and key, and nothing is written.",
+    )
+    p.add_argument("text", metavar="TEXT", help="the text form, YAML or JSON ('-' for stdin)")
+    p.add_argument("-o", "--output", metavar="FILE.rtm", required=True, help="file to write")
+    p.add_argument("--format", choices=FORMATS,
+                   help="insist on this format (default: from the extension of TEXT; "
+                   "YAML reads JSON too)")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    source = sys.stdin.buffer if args.text == "-" else args.text
+    fmt = args.format or EXTENSIONS.get(Path(args.text).suffix.lower())
+    dump(from_text(decode_text(read_source(source)), fmt), args.output)
+    return 0
