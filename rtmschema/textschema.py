@@ -126,7 +126,7 @@ class Reader:
         return value
 
     def _object(self, node: MappingNode, sch: dict[str, Any], parts: tuple[PathPart, ...]) -> dict:
-        self.lines[parts] = _line(node)
+        self.lines.setdefault(parts, _line(node))  # a member's line is its key's
         props = sch.get("properties", {})
         extra = sch.get("additionalProperties", True)
         names = sch.get("propertyNames")
@@ -156,7 +156,7 @@ class Reader:
         return out
 
     def _array(self, node: SequenceNode, sch: dict[str, Any], parts: tuple[PathPart, ...]) -> list:
-        self.lines[parts] = _line(node)
+        self.lines.setdefault(parts, _line(node))  # a member's line is its key's
         n = len(node.value)
         if n < sch.get("minItems", 0) or n > sch.get("maxItems", n):
             raise self.fail(node, parts, f"has {n} items, the schema allows "

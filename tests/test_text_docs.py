@@ -1,0 +1,35 @@
+"""schemas/text.yaml ships with the package, and docs/text.md is generated from it."""
+
+from pathlib import Path
+
+import yaml
+
+from rtmschema import from_text, textdocs, textschema
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_packaged_schema_is_schemas_text_yaml() -> None:
+    assert textschema.SCHEMA_PATH.read_bytes() == (ROOT / "schemas" / "text.yaml").read_bytes()
+
+
+def test_docs_text_md_is_current() -> None:
+    assert (ROOT / "docs" / "text.md").read_text(encoding="utf-8") == textdocs.markdown(), (
+        "docs/text.md is stale: run `python -m rtmschema.textdocs docs/text.md`"
+    )
+
+
+def test_docs_list_every_key_of_the_schema() -> None:
+    md = textdocs.markdown()
+    for key in ("rtm_text", "mdat.reserved", "mdat.properties[].phase", "frames[].raw_names",
+                "frames[].transforms"):
+        assert f"| `{key}` |" in md
+    for name in textschema.schema()["$defs"]:
+        assert f"### {name.replace('_', '-')}" in md
+
+
+def test_the_example_in_the_docs_builds() -> None:
+    md = textdocs.markdown()
+    example = md.split("```yaml\n", 1)[1].split("```", 1)[0]
+    assert from_text(example) == textdocs.example()
+    assert yaml.safe_load(example)["raw_names"] == {1: "5370696e6500007474506163"}
