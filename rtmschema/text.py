@@ -14,6 +14,7 @@ from __future__ import annotations
 import json
 import re
 import struct
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -22,7 +23,7 @@ from yaml.resolver import Resolver
 
 from . import grammar
 from .animation import ENCODING, Animation, Preserved, Property
-from .codec import _mdat_block, _name_fields
+from .codec import _fresh_names, decode, dumps
 from .errors import PathPart, render_path
 from .floattext import format_f32, parse_f32
 from .textschema import Reader, TextError, compose, schema
@@ -46,12 +47,6 @@ _RESOLVER = Resolver()
 _STR = "tag:yaml.org,2002:str"
 
 
-def padded_names(bones: tuple[str, ...]) -> np.ndarray:
-    """(B, 32) uint8: each name zero-padded, the name fields a fresh writer emits."""
-    raw = b"".join(name.encode(ENCODING).ljust(NAME, b"\0") for name in bones)
-    return np.frombuffer(raw, np.uint8).reshape(len(bones), NAME)
-
-
 def _field_hex(field: np.ndarray) -> str:
     return field.tobytes().rstrip(b"\0").hex()
 
@@ -63,11 +58,8 @@ def _raw_fields(fields: np.ndarray, padded: np.ndarray) -> list[tuple[int, ...]]
     return list(zip(*np.nonzero((fields != padded).any(axis=-1))))
 
 
-def _mdat(anim: Animation) -> dict[str, Any] | None:
-    """The RTM_MDAT block that :func:`rtmschema.dumps` writes, as text values."""
-    block = _mdat_block(anim)
-    if not block:
-        return None
+def _mdat(block: bytes) -> dict[str, Any]:
+    """An RTM_MDAT block as text values."""
     walk = Walk(block)
     tree, _ = walk.read(grammar.RtmMdat, 0)
     bits = [block[walk.offsets[("properties", i, "phase")]:][:4] for i in range(tree.nProperties)]
@@ -79,8 +71,10 @@ def _mdat(anim: Animation) -> dict[str, Any] | None:
 
 def _document(anim: Animation) -> dict[str, Any]:
     """Every value of the text form, numbers already as text."""
-    header_names, frame_names = _name_fields(anim)
-    padded = padded_names(anim.bones)
+    # The name fields and the block exactly as dumps() writes them, read back.
+    written = decode(dumps(anim)).animation.preserved
+    header_names, frame_names = written.names, written.frame_names
+    padded = _fresh_names(anim.bones)
     frame_raw: list[dict[int, str]] = [{} for _ in range(anim.n_frames)]
     for f, b in _raw_fields(frame_names, padded[None]):
         frame_raw[f][int(b)] = _field_hex(frame_names[f, b])
@@ -89,7 +83,7 @@ def _document(anim: Animation) -> dict[str, Any]:
         "format": anim.format,
         "version": anim.version,
         "displacement": " ".join(format_f32(anim.displacement)),
-        "mdat": _mdat(anim),
+        "mdat": None if written.mdat is None else _mdat(written.mdat),
         "bones": anim.bones,
         "raw_names": {int(b): _field_hex(header_names[b]) for (b,) in _raw_fields(header_names, padded)},
         "times": format_f32(anim.times),
@@ -239,30 +233,28 @@ class _Build:
         doc = self.doc
         bones, frames = tuple(doc["bones"]), doc["frames"]
         n_frames, n_bones = len(frames), len(bones)
-        padded = padded_names(bones)
-        header = padded.copy()
-        self.names(("raw_names",), doc.get("raw_names", {}), header, bones)
-        frame_names = np.broadcast_to(padded, (n_frames, n_bones, NAME))
-        if any("raw_names" in frame for frame in frames):
-            frame_names = frame_names.copy()
-            for f, frame in enumerate(frames):
-                self.names(("frames", f, "raw_names"), frame.get("raw_names", {}), frame_names[f], None)
         rows = " ".join(row for frame in frames for row in frame["transforms"])
-        transforms = parse_f32(rows.split()).reshape(n_frames, n_bones, 4, 3)
+        fresh = Animation(
+            bones=bones,
+            times=parse_f32([frame["time"] for frame in frames]),
+            transforms=parse_f32(rows.split()).reshape(n_frames, n_bones, 4, 3),
+            displacement=parse_f32(doc["displacement"].split()),
+            format=doc["format"],
+            version=doc.get("version"),
+        )
+        # The raw records of the file a fresh writer makes, then the text's raw name fields.
+        records = decode(dumps(fresh)).animation.preserved
+        names, frame_records = records.names.copy(), records.frames.copy()
+        self.names(("raw_names",), doc.get("raw_names", {}), names, bones)
+        frame_names = frame_records["Components"]["BoneName"]
+        for f, frame in enumerate(frames):
+            self.names(("frames", f, "raw_names"), frame.get("raw_names", {}), frame_names[f], None)
         properties: tuple[Property, ...] = ()
         block = None
         if "mdat" in doc:
             properties, block = _mdat_from_text(doc["mdat"])
-        return Animation(
-            bones=bones,
-            times=parse_f32([frame["time"] for frame in frames]),
-            transforms=transforms,
-            displacement=parse_f32(doc["displacement"].split()),
-            properties=properties,
-            format=doc["format"],
-            version=doc.get("version"),
-            preserved=Preserved(header, frame_names, block, properties),
-        )
+        return replace(fresh, properties=properties,
+                       preserved=Preserved(names, frame_records, block, properties))
 
 
 def _mdat_from_text(mdat: dict[str, Any]) -> tuple[tuple[Property, ...], bytes]:

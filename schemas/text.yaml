@@ -1,7 +1,7 @@
 # schemas/text.yaml: the text form of an RTM animation, which `rtmschema dump` writes and
 # `rtmschema build` reads back into the binary file, byte for byte. The one source for the
 # checks `build` (rtmschema.from_text) applies and for docs/text.md; after an edit, run
-# `python -m rtmschema.textdocs docs/text.md`.
+# `rtmschema docs -o docs/`.
 #
 # The vocabulary is a subset of JSON Schema, written in YAML:
 #   type                  object | array | string | integer, or one of three scalar types of

@@ -15,7 +15,6 @@ from rtmschema import Animation, Property, TextError, from_text, to_text
 from rtmschema.animation import Preserved
 from rtmschema.cli import main
 from rtmschema.grammar import RtmFile
-from rtmschema.text import padded_names
 
 from conftest import make_animation, needs_corpus, plain_params
 
@@ -361,11 +360,11 @@ def test_cli_build_reads_stdin(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) 
 def test_ten_megabytes_in_seconds() -> None:
     """65 bones x 2000 frames (10.4 MB), junk after every frame name's NUL (the worst case)."""
     rng = np.random.default_rng(3)
-    anim = make_animation(2000, 65, seed=3)
-    frame_names = np.broadcast_to(padded_names(anim.bones), (2000, 65, 32)).copy()
-    frame_names[:, :, 20:] = rng.integers(1, 256, (2000, 65, 12), dtype=np.uint8)
+    anim = rtmschema.loads(rtmschema.dumps(make_animation(2000, 65, seed=3)))
+    records = anim.preserved.frames.copy()
+    records["Components"]["BoneName"][:, :, 20:] = rng.integers(1, 256, (2000, 65, 12), dtype=np.uint8)
     anim = Animation(anim.bones, anim.times, anim.transforms,
-                     preserved=Preserved(padded_names(anim.bones), frame_names))
+                     preserved=Preserved(anim.preserved.names, records))
     data = rtmschema.dumps(anim)
     assert len(data) > 10_000_000
     loaded = rtmschema.loads(data)
