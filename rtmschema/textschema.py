@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 from functools import cache, lru_cache
-from pathlib import Path
+from importlib.resources import files
 from typing import Any
 
 import yaml
@@ -20,8 +20,8 @@ from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 from . import floattext
 from .errors import PathPart, RtmError, render_path
 
-#: The schema file, also installed with the package (``rtmschema/data/text.yaml``).
-SCHEMA_PATH = Path(__file__).resolve().parent / "data" / "text.yaml"
+#: The schema file, installed with the package as ``rtmschema.schemas``.
+SCHEMA = files("rtmschema.schemas").joinpath("text.yaml")
 
 Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
@@ -66,8 +66,7 @@ class TextError(RtmError):
 
 @cache
 def schema() -> dict[str, Any]:
-    with open(SCHEMA_PATH, encoding="utf-8") as f:
-        return yaml.load(f, Loader=Loader)
+    return yaml.load(SCHEMA.read_text(encoding="utf-8"), Loader=Loader)
 
 
 def compose(text: str) -> Node:

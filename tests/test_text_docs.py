@@ -10,7 +10,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def test_packaged_schema_is_schemas_text_yaml() -> None:
-    assert textschema.SCHEMA_PATH.read_bytes() == (ROOT / "schemas" / "text.yaml").read_bytes()
+    assert textschema.SCHEMA.read_bytes() == (ROOT / "schemas" / "text.yaml").read_bytes()
 
 
 def test_docs_list_every_key_of_the_schema() -> None:
