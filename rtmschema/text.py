@@ -25,7 +25,7 @@ from . import grammar
 from .animation import ENCODING, Animation, Preserved, Property
 from .codec import _fresh_names, decode, dumps
 from .errors import PathPart, render_path
-from .floattext import format_f32, parse_f32
+from .floattext import NUMBER, format_f32, parse_f32
 from .textschema import Reader, TextError, compose, schema
 from .walk import Walk
 
@@ -42,6 +42,7 @@ _YAML_HEAD = (
 )
 _ROWS_NOTE = "# transforms: one row per bone, M11 M12 M13  M21 M22 M23  M31 M32 M33  M41 M42 M43\n"
 _PLAIN = re.compile(r"[A-Za-z_][A-Za-z0-9_.\-]*|[0-9a-f]+")
+_NUMBER = re.compile(NUMBER)  # also a number to YAML 1.2 readers: quote such strings
 _JSON_NUMBER = re.compile(r"-?(?:0|[1-9][0-9]*)(?:\.[0-9]+)?(?:[eE][-+]?[0-9]+)?")
 _RESOLVER = Resolver()
 _STR = "tag:yaml.org,2002:str"
@@ -92,11 +93,18 @@ def _document(anim: Animation) -> dict[str, Any]:
     }
 
 
+def _quoted(text: str) -> str:
+    """A JSON string (ASCII, every control character escaped), which is also a YAML
+    double-quoted scalar."""
+    return json.dumps(text)
+
+
 def _yaml_str(text: str) -> str:
-    """A YAML scalar that reads back as the string ``text``."""
-    if _PLAIN.fullmatch(text) and _RESOLVER.resolve(ScalarNode, text, (True, False)) == _STR:
+    """A YAML scalar that reads back as the string ``text``, for YAML 1.1 and 1.2 readers."""
+    if (_PLAIN.fullmatch(text) and not _NUMBER.fullmatch(text)
+            and _RESOLVER.resolve(ScalarNode, text, (True, False)) == _STR):
         return text
-    return json.dumps(text)  # a JSON string is a YAML double-quoted scalar
+    return _quoted(text)
 
 
 def _bone_comment(b: int, name: str) -> str:
@@ -138,7 +146,7 @@ def _yaml_raw(raw: dict[int, str], indent: str) -> list[str]:
 
 
 def _json_float(token: str) -> str:
-    return token if _JSON_NUMBER.fullmatch(token) else json.dumps(token)
+    return token if _JSON_NUMBER.fullmatch(token) else _quoted(token)
 
 
 def _json_raw(raw: dict[int, str]) -> str:
@@ -147,18 +155,18 @@ def _json_raw(raw: dict[int, str]) -> str:
 
 def _json(doc: dict[str, Any]) -> str:
     bones = doc["bones"]
-    head: list[str] = [f'"rtm_text": {VERSION}', f'"format": {json.dumps(doc["format"])}']
+    head: list[str] = [f'"rtm_text": {VERSION}', f'"format": {_quoted(doc["format"])}']
     if doc["version"] is not None:
         head.append(f'"version": {doc["version"]}')
     head += [f'"n_frames": {len(doc["times"])}', f'"n_bones": {len(bones)}',
              f'"displacement": "{doc["displacement"]}"']
     if doc["mdat"] is not None:
         props = ",\n".join(
-            f'    {{"phase": {_json_float(p["phase"])}, "name": {json.dumps(p["name"])}, '
-            f'"value": {json.dumps(p["value"])}}}' for p in doc["mdat"]["properties"])
+            f'    {{"phase": {_json_float(p["phase"])}, "name": {_quoted(p["name"])}, '
+            f'"value": {_quoted(p["value"])}}}' for p in doc["mdat"]["properties"])
         head.append(f'"mdat": {{"reserved": {doc["mdat"]["reserved"]}, "properties": ['
                     + (f"\n{props}\n  ]}}" if props else "]}"))
-    head.append(f'"bones": {json.dumps(list(bones))}')
+    head.append('"bones": [' + ", ".join(map(_quoted, bones)) + "]")
     if doc["raw_names"]:
         head.append(f'"raw_names": {_json_raw(doc["raw_names"])}')
     rows = doc["rows"]
