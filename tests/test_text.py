@@ -126,6 +126,8 @@ def test_awkward_names_and_values(fmt: str) -> None:
     assert back.properties == props
     assert rtmschema.dumps(back) == rtmschema.dumps(anim)
     assert yaml.safe_load(to_text(anim, fmt))["bones"] == list(bones)
+    if fmt == "yaml":  # quoted where a YAML 1.2 reader would see a number, a bool, a comment
+        assert all(f'\n- {quoted}\n' in to_text(anim) for quoted in ('"1e3"', '"yes"', '"#x"', '"007"'))
 
 
 @pytest.mark.parametrize("fmt", FORMATS)
