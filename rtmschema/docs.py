@@ -1,5 +1,6 @@
-"""Markdown docs generated from the schema: ``docs/format.md`` (the plain layout),
-``docs/bmtr.md`` (the binarised layout) and ``docs/rules.md`` (the rules of both).
+"""Markdown docs generated from the schemas: ``docs/format.md`` (the plain layout),
+``docs/bmtr.md`` (the binarised layout), ``docs/rules.md`` (the rules of both) and
+``docs/text.md`` (the text form, from ``schemas/text.yaml``).
 
 The output depends on the schema alone (no dates, no paths of this machine),
 so the committed files can be compared with a fresh run.
@@ -195,11 +196,19 @@ def rules_md(schema: Schema) -> str:
 
 # --- files ----------------------------------------------------------------------------------
 
+def text_md(schema: Schema) -> str:
+    """The text form has its own schema, schemas/text.yaml."""
+    from .textdocs import markdown  # imported here: it needs the codec and numpy
+
+    return markdown()
+
+
 #: The generated files, by name, and what makes each.
 DOCS = {
     "format.md": format_md,
     "bmtr.md": lambda schema: format_md(schema, "bmtr"),
     "rules.md": rules_md,
+    "text.md": text_md,
 }
 
 

@@ -1,4 +1,4 @@
-"""docs/format.md, docs/bmtr.md and docs/rules.md: generated from the schema, committed, never stale."""
+"""docs/format.md, bmtr.md, rules.md and text.md: generated from the schemas, committed, never stale."""
 
 from __future__ import annotations
 
@@ -22,7 +22,7 @@ def test_committed_docs_are_current(name: str) -> None:
 def test_cli_writes_every_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     out = tmp_path / "new" / "docs"
     assert main(["docs", "-o", str(out)]) == 0
-    assert sorted(p.name for p in out.iterdir()) == ["bmtr.md", "format.md", "rules.md"]
+    assert sorted(p.name for p in out.iterdir()) == ["bmtr.md", "format.md", "rules.md", "text.md"]
     assert (out / "rules.md").read_text(encoding="utf-8") == generate()["rules.md"]
     assert capsys.readouterr().out.split() == [str(out / name) for name in DOCS]
 
