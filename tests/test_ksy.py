@@ -8,6 +8,7 @@ import pytest
 import yaml
 
 from rtmschema.cli import main
+from rtmschema.schema import layout
 from rtmschema.ksy import dump_ksy, ksy_text, snake_case, to_ksy
 
 COMMITTED = Path(__file__).resolve().parents[1] / "schemas" / "rtm.ksy"
@@ -46,10 +47,9 @@ def test_ids_are_the_spec_names_in_snake_case() -> None:
     ]  # fmt: skip
     assert ids(types["rtm_frame"]["seq"]) == ["frame_time", "components"]
     assert ids(types["rtm_component"]["seq"]) == ["bone_name", "transform"]
-    assert types["transform"]["seq"] == [
-        {"id": "triplet", "type": "xyz_triplet", "repeat": "expr", "repeat-expr": 4,
-         "doc": "rows M1x..M4x; the last is the translation"},
-    ]  # fmt: skip
+    (triplet,) = types["transform"]["seq"]
+    assert {k: triplet[k] for k in ("id", "type", "repeat", "repeat-expr")} == {
+        "id": "triplet", "type": "xyz_triplet", "repeat": "expr", "repeat-expr": 4}
     assert ids(types["xyz_triplet"]["seq"]) == ["x", "y", "z"]
     assert ids(types["rtm_mdat"]["seq"]) == ["signature", "reserved", "n_properties", "properties"]
     assert ids(types["rtm_property"]["seq"]) == ["phase", "len_name", "name", "len_value", "value"]
@@ -59,10 +59,8 @@ def test_layout_follows_the_grammar() -> None:
     spec = to_ksy()
     seq = {entry["id"]: entry for entry in spec["seq"]}
     assert seq["signature"]["contents"] == "RTM_0101"
-    assert seq["bone_names"] == {
-        "id": "bone_names", "size": 32, "repeat": "expr", "repeat-expr": "n_bones",
-        "doc": "asciiz, 32-byte records",
-    }  # fmt: skip
+    names = {key: seq["bone_names"][key] for key in ("id", "size", "repeat", "repeat-expr")}
+    assert names == {"id": "bone_names", "size": 32, "repeat": "expr", "repeat-expr": "n_bones"}
     assert seq["frames"]["repeat-expr"] == "n_frames"
     components = spec["types"]["rtm_frame"]["seq"][1]
     assert components["repeat-expr"] == "_parent.n_bones"  # construct's this._.nBones
@@ -80,16 +78,24 @@ def test_mdat_is_read_only_when_the_file_starts_with_it() -> None:
     assert spec["types"]["rtm_mdat"]["seq"][0]["contents"] == "RTM_MDAT"
 
 
-def test_docs_come_from_the_grammar_and_a_mapping() -> None:
+def test_meta_and_docs_come_from_the_schema_then_the_grammar_then_notes() -> None:
+    lay = layout()
     plain = to_ksy()
-    assert plain["seq"][2]["doc"] == "displacement of the whole animation per cycle"
-    assert "doc" not in plain["types"]["rtm_frame"]
-    spec = to_ksy(docs={"rtm_frame": "One frame.", "rtm_frame.frame_time": "Time.", "rtm": "Root."})
+    assert plain["meta"] == {**lay.meta, "ks-version": "0.9"}
+    vertex = lay.root.field("vertex")
+    assert plain["seq"][2]["doc"] == " ".join(vertex.doc.split())
+    assert plain["seq"][2]["doc-ref"] == list(vertex.doc_ref)
+    assert plain["types"]["rtm_frame"]["doc"] == lay.types["rtm_frame"].doc.strip()
+    assert plain["doc-ref"] == list(lay.root.doc_ref)
+    # Where the schema has no doc the grammar's stands: the end-of-file check.
+    assert plain["seq"][-1]["doc"] == "no bytes: the file must end here"
+    assert "valid" not in plain["types"]["rtm_frame"]["seq"][0]  # advisory in the schema
+    spec = to_ksy({"rtm_frame": "One frame.", "rtm_frame.frame_time": {"doc": "Time.", "doc-ref": "X"},
+                   "rtm": "Root."})
     frame = spec["types"]["rtm_frame"]
     assert frame["doc"] == "One frame."
-    assert frame["seq"][0]["doc"] == "Time."
+    assert (frame["seq"][0]["doc"], frame["seq"][0]["doc-ref"]) == ("Time.", "X")
     assert spec["doc"] == "Root."
-    assert spec["doc-ref"].endswith("Rtm_(Animation)_File_Format")
 
 
 def test_dump_ksy_writes_the_text(tmp_path: Path) -> None:
