@@ -233,7 +233,7 @@ def _kept_frames(anim: Animation, frame: np.dtype) -> np.ndarray | None:
     return None
 
 
-def _fresh_names(bones: tuple[str, ...]) -> np.ndarray:
+def padded_names(bones: tuple[str, ...]) -> np.ndarray:
     """(B, 32) zero-padded name fields."""
     fresh = np.zeros((len(bones), NAME), np.uint8)
     for b, name in enumerate(bones):
@@ -277,7 +277,7 @@ def dumps(anim: Animation) -> bytes:
         out[names_at:frames_at] = anim.preserved.names.reshape(-1)
         out[frames_at:] = kept.view(np.uint8)  # as bytes: a structured copy goes field by field
     else:
-        names = _fresh_names(anim.bones)
+        names = padded_names(anim.bones)
         out[names_at:frames_at] = names.reshape(-1)
         frames["Components"]["BoneName"] = names
     frames["FrameTime"] = anim.times

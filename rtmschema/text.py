@@ -23,7 +23,7 @@ from yaml.resolver import Resolver
 
 from . import grammar
 from .animation import ENCODING, Animation, Preserved, Property
-from .codec import _fresh_names, decode, dumps
+from .codec import decode, dumps, padded_names
 from .errors import PathPart, render_path
 from .floattext import NUMBER, format_f32, parse_f32
 from .textschema import Reader, TextError, compose, schema
@@ -75,7 +75,7 @@ def _document(anim: Animation) -> dict[str, Any]:
     # The name fields and the block exactly as dumps() writes them, read back.
     written = decode(dumps(anim)).animation.preserved
     header_names, frame_names = written.names, written.frame_names
-    padded = _fresh_names(anim.bones)
+    padded = padded_names(anim.bones)
     frame_raw: list[dict[int, str]] = [{} for _ in range(anim.n_frames)]
     for f, b in _raw_fields(frame_names, padded[None]):
         frame_raw[f][int(b)] = _field_hex(frame_names[f, b])
