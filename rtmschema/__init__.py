@@ -28,6 +28,9 @@ _EXPORTS = {
     "Skeleton": "skeleton",
     "SkeletonError": "skeleton",
     "ConfigError": "modelcfg",
+    "TextError": "textschema",
+    "from_text": "text",
+    "to_text": "text",
     "generate": "fuzz",
 }
 
@@ -42,6 +45,8 @@ if TYPE_CHECKING:
     from .fuzz import generate
     from .modelcfg import ConfigError
     from .skeleton import Skeleton, SkeletonError
+    from .text import from_text, to_text
+    from .textschema import TextError
 
 
 def __getattr__(name: str) -> Any:
