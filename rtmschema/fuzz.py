@@ -9,8 +9,8 @@ writes ``count`` files and ``manifest.json``. Three kinds, in turn:
   charsets, frame-time conventions, realistic rotations, axis-aligned ones with
   -0.0 and subnormals, tiny and huge translations, with and without
   properties): :mod:`rtmschema.draw`;
-- ``rule``: each rule's schema fail example, moved and varied with the seed
-  (:mod:`rtmschema.variants`); every rule gets its turn;
+- ``rule``: each plain-format rule's schema fail example, moved and varied
+  with the seed (:mod:`rtmschema.variants`); every such rule gets its turn;
 - ``damage``: a valid file truncated at or inside a field, with a lying count
   (nFrames, nBones, mdat.nProperties: 0, 1, off by one, 2^31-1, 2^32-1), a
   flipped bit, inserted or removed bytes, a wrong signature or appended bytes
@@ -57,11 +57,18 @@ from . import draw
 from .codec import dumps
 from .damage import DAMAGES, damage
 from .manifest import Entry, Expect, Manifest
-from .schema import rules
+from .schema import Rule, rules
 from .variants import rule_file
 
 #: The kinds in turn: two rule and two damage files for every valid one.
 SCHEDULE = ("valid", "rule", "damage", "rule", "damage")
+
+
+def plain_rules() -> list[Rule]:
+    """The rules whose fail examples are plain files: the ones varied here. BMTR
+    examples (the ``bmtr`` key) are not varied yet; tests/test_bmtr*.py and the
+    atheris harness cover the BMTR reader."""
+    return [r for r in rules().values() if "bmtr" not in r.examples["fail"].spec]
 
 
 def _entry(i: int, seed: int) -> tuple[bytes, Entry]:
@@ -74,7 +81,8 @@ def _entry(i: int, seed: int) -> tuple[bytes, Entry]:
         data = dumps(draw.animation(rng, budget=16384 if turn % 10 == 9 else 4096))
         return data, Entry(f"{i:04d}-valid.rtm", kind, Expect(), "drawn from the value domains")
     if kind == "rule":
-        rule = list(rules().values())[turn % len(rules())]
+        plain = plain_rules()
+        rule = plain[turn % len(plain)]
         made = rule_file(rule, rng)
         return made.data, Entry(f"{i:04d}-rule-{rule.code}.rtm", kind, made.expect,
                                 made.description, made.skeleton)

@@ -25,4 +25,5 @@ def test_a_short_fuzz_pass_finds_nothing():
     assert re.search(rf"Done {runs} runs in \d+ second", log), log[-2000:]
     assert runs >= 500, log[-2000:]  # ~100 a second here; far fewer means the harness is stuck
     # the harness keeps atheris's leaking compare hook off numpy arrays: flat at ~80 MB
-    assert int(re.search(r"stat::peak_rss_mb: (\d+)", log)[1]) < 400, log[-2000:]
+    rss = [int(mb) for mb in re.findall(r" rss: (\d+)Mb", log)]
+    assert rss and max(rss) < 400, log[-2000:]

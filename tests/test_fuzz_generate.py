@@ -12,7 +12,7 @@ from rtmschema import Severity, Skeleton, check
 from rtmschema.cli import main
 from rtmschema.damage import DAMAGES
 from rtmschema.examples import build_example
-from rtmschema.fuzz import SCHEDULE, generate
+from rtmschema.fuzz import SCHEDULE, generate, plain_rules
 from rtmschema.manifest import Entry, Manifest
 from rtmschema.schema import rules
 
@@ -77,7 +77,8 @@ def test_every_kind_rule_and_damage_is_made(generated):
     kinds = [e.kind for e in manifest.entries]
     assert kinds == [SCHEDULE[i % len(SCHEDULE)] for i in range(COUNT)]
     rule_codes = {e.file.split("-")[-1].removesuffix(".rtm") for e in manifest.entries if e.kind == "rule"}
-    assert rule_codes == set(rules())
+    assert rule_codes == {r.code for r in plain_rules()}
+    assert {c for c in rules() if c < "RTM600"} <= rule_codes  # every plain-format rule
     damages = {e.file.split("-damage-")[1].removesuffix(".rtm") for e in manifest.entries
                if e.kind == "damage"}
     assert damages == set(DAMAGES)
