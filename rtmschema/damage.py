@@ -207,7 +207,8 @@ def _properties_lie(data: bytes, decoded: Decoded, value: int) -> Expect | None:
 
 
 # Float leaves -> (the field holding the value, the element field of its triplet).
-_FLOATS = {"displacement": ("vertex", "xyz_triplet"), "transform": ("transform.triplet", "xyz_triplet"),
+_FLOATS = {"displacement": ("vertex", "xyz_triplet"),
+           "transform": ("transform.triplet", "xyz_triplet"),
            "phase": ("rtm_property.phase", None), "time": ("rtm_frame.frame_time", None)}
 
 
@@ -246,7 +247,8 @@ def wrong_signature(rng: np.random.Generator, like: bytes) -> bytes:
             return bytes(sig)
 
 
-def truncate(rng: np.random.Generator, data: bytes, decoded: Decoded, inside: bool) -> Damage | None:
+def truncate(rng: np.random.Generator, data: bytes, decoded: Decoded,
+             inside: bool) -> Damage | None:
     candidates = [leaf for leaf in leaves(decoded) if leaf.size > 1 or not inside]
     leaf = candidates[rng.integers(len(candidates))]
     cut = leaf.start + (int(rng.integers(1, leaf.size)) if inside else 0)
@@ -260,7 +262,8 @@ def count_lie(rng: np.random.Generator, data: bytes, decoded: Decoded, count: st
         return None
     at = decoded.offset_of(("mdat" if count == "nProperties" else "header", count))
     truth = struct.unpack_from("<I", data, at)[0]
-    lies = [v for v in (truth + d if d in (-1, 1) else d for d in LIES) if v != truth and 0 <= v < 2**32]
+    lies = [v for v in (truth + d if d in (-1, 1) else d for d in LIES)
+            if v != truth and 0 <= v < 2**32]
     value = int(rng.choice(lies))
     expect = lie(data, decoded, count, value)
     if expect is None:

@@ -126,11 +126,17 @@ def _between(rng: np.random.Generator, a: float, b: float, n: int) -> list[float
     return [v for v in picks if a < v < b]
 
 
+def _every_slot(items: list[Any]) -> list[int]:
+    """Where items can go: anywhere, but never into an empty list (counts of 0 are rules')."""
+    return list(range(len(items) + 1)) if items else []
+
+
 def _move(path: str, moved: Mapping[str, list[int]]) -> str:
     return _INDEX.sub(lambda m: f"{m[1]}[{moved[_AXIS[m[1]]][int(m[2])]}]", path)
 
 
-def _rotate(rng: np.random.Generator, matrix: list[list[Any]], turn: np.ndarray) -> list[list[float]]:
+def _rotate(rng: np.random.Generator, matrix: list[list[Any]],
+            turn: np.ndarray) -> list[list[float]]:
     rows = np.array([[float(v) for v in row] for row in matrix], np.float64)
     with np.errstate(invalid="ignore", over="ignore"):  # NaN and infinity stay non-finite
         axes = rows[:3] @ turn
@@ -158,8 +164,9 @@ class _Variation:
         skeleton = [[self.rename(b), self.rename(p)] for b, p in self.old.get("skeleton", ())]
         taken = {n.lower() for n in old + [b for pair in skeleton for b in pair]}
         taken |= {self.rename(e["name"]).lower() for e in self.old.get("frame_names", ())}
+        slots = _slots(self.rng, _every_slot(old), 6)
         inserts = {slot: [draw.text(self.rng, draw.field("bone_names"), taken) for _ in range(k)]
-                   for slot, k in _slots(self.rng, list(range(len(old) + 1)) if old else [], 6).items()}
+                   for slot, k in slots.items()}
         bones, self.moved["bones"] = _merge(old, inserts)
         self.spec["bones"] = bones
         if "skeleton" in self.old:
@@ -182,14 +189,13 @@ class _Variation:
         if old is None:
             self.moved["properties"] = []
             return
-        phase_field, value_field = draw.field("rtm_property.phase"), draw.field("rtm_property.value")
-        phases = _remap(self.rng, [float(p) for p, _, _ in old], phase_field)
+        value_field = draw.field("rtm_property.value")
+        phases = _remap(self.rng, [float(p) for p, _, _ in old], draw.field("rtm_property.phase"))
         old = [[phase, self.rename(name),
                 value if value_field.rules else draw.text(self.rng, value_field)]
                for phase, (_, name, value) in zip(phases, old)]
-        clean = lambda: [list(p) for p in draw.properties(self.rng, 1)][0]  # noqa: E731
-        inserts = {slot: [clean() for _ in range(k)]
-                   for slot, k in _slots(self.rng, list(range(len(old) + 1)) if old else [], 3).items()}
+        inserts = {slot: [list(p) for p in draw.properties(self.rng, k)]
+                   for slot, k in _slots(self.rng, _every_slot(old), 3).items()}
         self.spec["properties"], self.moved["properties"] = _merge(old, inserts)
 
     def _components(self) -> None:
@@ -206,7 +212,8 @@ class _Variation:
                 at = (int(self.rng.integers(n_frames)), int(self.rng.integers(n_bones)))
                 if at not in used:
                     used.add(at)
-                    pose = np.vstack([draw.rotations(self.rng, 1)[0], draw.translations(self.rng, 1)])
+                    pose = np.vstack([draw.rotations(self.rng, 1)[0],
+                                      draw.translations(self.rng, 1)])
                     transforms.append({"frame": at[0], "bone": at[1],
                                        "matrix": [[float(v) for v in np.float32(r)] for r in pose]})
         self.spec["transforms"] = transforms
@@ -238,13 +245,14 @@ def _damaged(rng: np.random.Generator, raw: Mapping[str, Any], old_spec: Mapping
              v: _Variation, clean: bytes) -> tuple[dict[str, Any], Fault]:
     """The example's byte damage, moved to the varied file, and the fault it makes."""
     if "signature" in raw:
-        return {"signature": wrong_signature(rng, raw["signature"].encode("latin-1")).decode("latin-1")}, \
-            Fault(SIGNATURE_CODE, 0, "header.Signature")
+        sig = wrong_signature(rng, raw["signature"].encode("latin-1"))
+        return {"signature": sig.decode("latin-1")}, Fault(SIGNATURE_CODE, 0, "header.Signature")
     if "truncate" in raw:
         before = decode(build_example({k: x for k, x in old_spec.items() if k != "raw"}))
         cut = raw["truncate"]
         leaf = next(leaf for leaf in leaves(before) if leaf.start <= cut < leaf.start + leaf.size)
-        cut = decode(clean).offset_of(_moved_parts(leaf.parts, v.moved)) + int(rng.integers(leaf.size))
+        at = decode(clean).offset_of(_moved_parts(leaf.parts, v.moved))
+        cut = at + int(rng.integers(leaf.size))
         return {"truncate": cut}, Fault(TRUNCATED_CODE, cut, v.path(leaf.path))
     extra = rng.integers(0, 256, int(rng.integers(1, 65)), np.uint8).tobytes()
     n_frames = decode(clean).animation.n_frames
