@@ -69,8 +69,13 @@ def test_time_and_memory_are_bounded(data):
     assert peak < 64 * len(data) + 4_000_000, f"{peak} bytes on {len(data)} bytes"
 
 
-def test_lying_counts_in_every_count_field():
-    base = bytearray(SEEDS[2])  # with an MDAT block: three u32 counts and more
+LYING_BASES = [SEEDS[2]] + [p.read_bytes() for p in BMTR if p.name.endswith("animation_bmtr.rtm")]
+
+
+@pytest.mark.parametrize("base", LYING_BASES, ids=["plain-with-mdat", "bmtr-v5"][:len(LYING_BASES)])
+def test_lying_counts_in_every_count_field(base):
+    """Every 4 bytes read as a u32 count that lies: MDAT, header, BMTR arrays."""
+    base = bytearray(base)
     for at in range(0, len(base) - 3):
         for lie in (0, 1, 2**31 - 1, 2**32 - 1):
             data = bytearray(base)
