@@ -62,11 +62,12 @@ class BmtrSource:
         return self.data.offset_of(parts)
 
 
-def _fit(text: str, size: int, parts: tuple[PathPart, ...], offset: int, what: str) -> tuple[str, DecodeError | None]:
+def _fit(text: str, size: int, parts: tuple[PathPart, ...], bmtr: BmtrData, what: str) -> tuple[str, DecodeError | None]:
     if len(text.encode(ENCODING)) <= size:
         return text, None
     return text[:size], CorruptError(
-        f"{what} of {len(text)} bytes; the plain format holds at most {size}", offset=offset, parts=parts
+        f"{what} of {len(text)} bytes; the plain format holds at most {size}",
+        offset=bmtr.offset_of(parts), parts=parts,
     )
 
 
@@ -76,7 +77,7 @@ def _plain_fields(bmtr: BmtrData) -> tuple[tuple[str, ...], tuple[Property, ...]
     bones = []
     for b, name in enumerate(bmtr.bones):
         parts = ("bones", b)
-        name, cut = _fit(name, NAME_SIZE, parts, bmtr.offset_of(parts), "a bone name")
+        name, cut = _fit(name, NAME_SIZE, parts, bmtr, "a bone name")
         bones.append(name)
         cuts.append(cut)
     props = []
@@ -84,7 +85,7 @@ def _plain_fields(bmtr: BmtrData) -> tuple[tuple[str, ...], tuple[Property, ...]
         texts = []
         for key in ("name", "value"):
             parts = ("keystones", i, key)
-            text, cut = _fit(getattr(k, key), _PROPERTY_TEXT, parts, bmtr.offset_of(parts), f"a keystone {key}")
+            text, cut = _fit(getattr(k, key), _PROPERTY_TEXT, parts, bmtr, f"a keystone {key}")
             texts.append(text)
             cuts.append(cut)
         props.append(Property(k.phase, *texts))

@@ -380,7 +380,8 @@ rules:
       had no parent: right for a proxy such as `camera` that hangs on the model's origin,
       wrong for a bone of another skeleton (a vehicle's, a custom rig's), whose converted
       pose then misses its parents' motion. With `--skeleton`, RTM401 reports these bones
-      instead. Check with the model's skeleton (`--skeleton model.cfg:Class`).
+      instead. Check with the model's skeleton (`--skeleton model.cfg:Class`). One finding
+      a file, at the first such bone, naming the first eight and counting the rest.
     examples:
       pass:
         bmtr: {}

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import csv
+import time
+import tracemalloc
 from pathlib import Path
 
 import numpy as np
@@ -43,3 +45,24 @@ def make_animation(n_frames: int = 3, n_bones: int = 2, seed: int = 0, **kw) -> 
             "transforms", rng.standard_normal((n_frames, n_bones, 4, 3)).astype(np.float32)),
         **kw,
     )
+
+
+def assert_bounded(data: bytes) -> None:
+    """check_invariants on ``data`` within generous time and memory bounds for a
+    shared machine; a lying count or a finding per byte would blow them by orders.
+    Time is taken without tracemalloc (which slows allocation), memory in a second
+    run; the first call in a process also loads the schema, so warm up first."""
+    from rtmschema.invariants import check_invariants
+
+    check_invariants(b"")
+    start = time.perf_counter()
+    check_invariants(data)
+    elapsed = time.perf_counter() - start
+    tracemalloc.start()
+    try:
+        check_invariants(data)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert elapsed < 0.5, f"{elapsed:.3f} s on {len(data)} bytes"
+    assert peak < 64 * len(data) + 4_000_000, f"{peak} bytes on {len(data)} bytes"

@@ -2,8 +2,6 @@
 check, byte-exact round trips, bounded time and memory."""
 
 import struct
-import time
-import tracemalloc
 
 import numpy as np
 import pytest
@@ -13,7 +11,7 @@ from hypothesis import strategies as st
 import rtmschema
 from rtmschema.invariants import check_invariants
 
-from conftest import BMTR, PLAIN, make_animation
+from conftest import BMTR, PLAIN, assert_bounded, make_animation
 
 SMALL_BMTR = [p.read_bytes() for p in BMTR if p.stat().st_size < 4000]
 SEEDS = [rtmschema.dumps(make_animation(f, b, seed=f + b, properties=[(0.5, "StepSound", "")] * (f % 2)))
@@ -56,17 +54,7 @@ def test_loads_and_check_keep_their_promises(data):
 @fast
 @given(mutated())
 def test_time_and_memory_are_bounded(data):
-    tracemalloc.start()
-    start = time.perf_counter()
-    try:
-        check_invariants(data)
-        elapsed = time.perf_counter() - start
-        peak = tracemalloc.get_traced_memory()[1]
-    finally:
-        tracemalloc.stop()
-    # Generous bounds for a shared machine; a lying count would blow them by orders.
-    assert elapsed < 0.5, f"{elapsed:.3f} s on {len(data)} bytes"
-    assert peak < 64 * len(data) + 4_000_000, f"{peak} bytes on {len(data)} bytes"
+    assert_bounded(data)
 
 
 LYING_BASES = [SEEDS[2]] + [p.read_bytes() for p in BMTR if p.name.endswith("animation_bmtr.rtm")]

@@ -4,7 +4,7 @@ from pathlib import Path
 
 import pytest
 
-from rtmschema.invariants import check_invariants
+from conftest import assert_bounded
 
 FOUND = sorted(p for p in (Path(__file__).parent / "data" / "regressions").iterdir()
                if p.is_file() and p.name != "README.md")
@@ -12,4 +12,4 @@ FOUND = sorted(p for p in (Path(__file__).parent / "data" / "regressions").iterd
 
 @pytest.mark.parametrize("path", FOUND, ids=[p.name for p in FOUND])
 def test_regression(path):
-    check_invariants(path.read_bytes())
+    assert_bounded(path.read_bytes())

@@ -66,9 +66,20 @@ def bmtr_unknown_bone(ctx: Context, params: Mapping[str, Any]) -> Iterator[Findi
     src = _source(ctx)
     if src is None or ctx.skeleton is not None:  # with a skeleton to check against: RTM401's
         return
-    for b in src.unknown_bones:
-        yield Finding(("bones", b), f"{ctx.anim.bones[b]!r} is not a bone of the skeleton "
-                                    f"{src.skeleton.name!r}; converted as a root")
+    unknown = src.unknown_bones
+    if not unknown:
+        return
+    # One finding a file, at the first such bone: a rig of another skeleton
+    # lacks dozens, and a line (and memory) for each would drown the rest.
+    names = ", ".join(repr(ctx.anim.bones[b]) for b in unknown[:LISTED])
+    more = f" and {len(unknown) - LISTED} more" if len(unknown) > LISTED else ""
+    count = "a bone" if len(unknown) == 1 else f"{len(unknown)} bones"
+    yield Finding(("bones", unknown[0]), f"{count} the skeleton {src.skeleton.name!r} lacks, "
+                                         f"converted as roots: {names}{more}")
+
+
+#: How many unknown bones RTM605 names before it only counts.
+LISTED = 8
 
 
 @rule("RTM606")
