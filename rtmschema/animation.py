@@ -109,7 +109,9 @@ class Animation:
     bones: tuple[str, ...]
     times: np.ndarray
     transforms: np.ndarray
-    displacement: np.ndarray | None = None
+    # None (the default) is accepted and becomes zeros; after
+    # __post_init__ it is always an array, which is what the type says.
+    displacement: np.ndarray = None  # type: ignore[assignment]
     properties: tuple[Property, ...] = ()
     format: str = "RTM_0101"
     version: int | None = None

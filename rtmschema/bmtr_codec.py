@@ -76,7 +76,7 @@ def _plain_fields(bmtr: BmtrData) -> tuple[tuple[str, ...], tuple[Property, ...]
     cuts: list[DecodeError | None] = []
     bones = []
     for b, name in enumerate(bmtr.bones):
-        parts = ("bones", b)
+        parts: tuple[PathPart, ...] = ("bones", b)
         name, cut = _fit(name, NAME_SIZE, parts, bmtr, "a bone name")
         bones.append(name)
         cuts.append(cut)

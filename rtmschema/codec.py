@@ -223,13 +223,13 @@ def load(source: Source, skeleton: SkeletonSpec = None) -> Animation:
     return loads(read_source(source), skeleton)
 
 
-def _kept_frames(anim: Animation, frame: np.dtype) -> np.ndarray | None:
-    """The source's raw frame records, while the header names still spell
-    ``bones`` and the shapes fit; their name fields are then written again."""
+def _kept(anim: Animation, frame: np.dtype) -> Preserved | None:
+    """The source's raw fields, while the header names still spell ``bones``
+    and the shapes fit; their name fields are then written again."""
     kept = anim.preserved
     if (kept is not None and kept.frames.dtype == frame and len(kept.frames) == anim.n_frames
             and tuple(_name(row) for row in kept.names) == anim.bones):
-        return kept.frames
+        return kept
     return None
 
 
@@ -271,11 +271,11 @@ def dumps(anim: Animation) -> bytes:
     structured_to_unstructured(header["Vertex"])[...] = anim.displacement
 
     frames = out[frames_at:].view(frame)
-    kept = _kept_frames(anim, frame)
+    kept = _kept(anim, frame)
     if kept is not None:
         # One block copy brings the raw name fields; times and matrices follow.
-        out[names_at:frames_at] = anim.preserved.names.reshape(-1)
-        out[frames_at:] = kept.view(np.uint8)  # as bytes: a structured copy goes field by field
+        out[names_at:frames_at] = kept.names.reshape(-1)
+        out[frames_at:] = kept.frames.view(np.uint8)  # as bytes: a structured copy goes field by field
     else:
         names = padded_names(anim.bones)
         out[names_at:frames_at] = names.reshape(-1)

@@ -247,7 +247,7 @@ def to_ksy(notes: Notes | None = None) -> dict[str, Any]:
 
     exporter = _Exporter({**schema_notes(), **(notes or {})})
     root = exporter.body(grammar.RtmFile, KSY_ID)
-    head = {key: root.pop(key) for key in ("doc", "doc-ref") if key in root}
+    head: dict[str, Any] = {key: root.pop(key) for key in ("doc", "doc-ref") if key in root}
     meta = {**layout().meta, "ks-version": KS_VERSION}
     return {"meta": meta, **head, **root, "types": exporter.types}
 

@@ -70,10 +70,16 @@ def _mdat(block: bytes) -> dict[str, Any]:
     return {"reserved": tree.Reserved, "properties": props}
 
 
+def _as_written(anim: Animation) -> Preserved:
+    """The raw name fields and MDAT block exactly as dumps() writes them, read back."""
+    written = decode(dumps(anim)).animation.preserved
+    assert written is not None  # a plain file read back always keeps them
+    return written
+
+
 def _document(anim: Animation) -> dict[str, Any]:
     """Every value of the text form, numbers already as text."""
-    # The name fields and the block exactly as dumps() writes them, read back.
-    written = decode(dumps(anim)).animation.preserved
+    written = _as_written(anim)
     header_names, frame_names = written.names, written.frame_names
     padded = padded_names(anim.bones)
     frame_raw: list[dict[int, str]] = [{} for _ in range(anim.n_frames)]
@@ -251,7 +257,7 @@ class _Build:
             version=doc.get("version"),
         )
         # The raw records of the file a fresh writer makes, then the text's raw name fields.
-        records = decode(dumps(fresh)).animation.preserved
+        records = _as_written(fresh)
         names, frame_records = records.names.copy(), records.frames.copy()
         self.names(("raw_names",), doc.get("raw_names", {}), names, bones)
         frame_names = frame_records["Components"]["BoneName"]
