@@ -10,6 +10,7 @@ through one structured dtype: no per-value Python work.
 
 from __future__ import annotations
 
+import io
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
@@ -255,15 +256,12 @@ def _mdat_block(anim: Animation) -> bytes:
     ))
 
 
-def dumps(anim: Animation) -> bytes:
-    """Encode an animation as a plain RTM file."""
-    if not isinstance(anim, Animation):
-        raise TypeError(f"expected an Animation, got {type(anim).__name__}")
+def _encode_plain(anim: Animation, out: np.ndarray) -> None:
+    """Write the RTM_0101 part of ``anim`` into ``out`` (uint8, exactly its size)."""
     n_frames, n_bones = anim.n_frames, anim.n_bones
     frame = layout.frame_dtype(n_bones)
     names_at = layout.HEADER.itemsize
     frames_at = names_at + NAME * n_bones
-    out = np.empty(frames_at + n_frames * frame.itemsize, np.uint8)  # every byte is written below
 
     header = out[:names_at].view(layout.HEADER)
     header["Signature"] = np.frombuffer(grammar.SIGNATURE, np.uint8)
@@ -282,7 +280,27 @@ def dumps(anim: Animation) -> bytes:
         frames["Components"]["BoneName"] = names
     frames["FrameTime"] = anim.times
     _records(_matrices(frames["Components"]))[...] = _records(anim.transforms)
-    return _mdat_block(anim) + out.tobytes()
+
+
+def dumps(anim: Animation) -> bytes:
+    """Encode an animation as a plain RTM file."""
+    if not isinstance(anim, Animation):
+        raise TypeError(f"expected an Animation, got {type(anim).__name__}")
+    mdat = _mdat_block(anim)
+    size = (layout.HEADER.itemsize + NAME * anim.n_bones
+            + anim.n_frames * layout.frame_size(anim.n_bones))
+    # numpy writes straight into the BytesIO's own buffer, which getvalue()
+    # then hands over without a copy (CPython, while no view is left): one
+    # buffer of the file's size instead of two, which on files of a few MB
+    # costs more in page faults than the encoding itself.
+    out = io.BytesIO()
+    out.write(mdat)
+    out.seek(len(mdat) + size - 1)
+    out.write(b"\0")
+    view = out.getbuffer()
+    _encode_plain(anim, np.frombuffer(view, np.uint8, offset=len(mdat)))
+    del view  # not release(): should a view survive, getvalue() copies instead of failing
+    return out.getvalue()
 
 
 def dump(anim: Animation, target: Target) -> None:
