@@ -145,6 +145,7 @@ def test_mdat_lying_property_count():
 def test_new_animation_writes_zero_padding_and_mdat_only_with_properties():
     anim = Animation(("Pelvis",), np.zeros(1, np.float32), np.zeros((1, 1, 4, 3), np.float32))
     data = rtmschema.dumps(anim)
+    assert type(data) is bytes
     assert data[:8] == b"RTM_0101" and data[28:60] == b"Pelvis" + bytes(26)
     with_props = rtmschema.dumps(Animation(anim.bones, anim.times, anim.transforms,
                                            properties=[Property(0.5, "StepSound", "")]))
