@@ -187,10 +187,15 @@ class _Reader:
         self.pos = end + 1
         return text
 
-    def count(self, parts: Sequence[PathPart], min_each: int, what: str) -> int:
-        """A u32 count whose items take at least ``min_each`` bytes each."""
+    def count(self, parts: Sequence[PathPart], min_each: int, what: str,
+              keep: tuple[dict[str, Any], str] | None = None) -> int:
+        """A u32 count whose items take at least ``min_each`` bytes each; kept
+        in ``keep`` (a dict and key) before that check, so that a count too
+        large for the data is still reported with its value."""
         at = self.pos
         n = self.unpack(_U32, parts)
+        if keep is not None:
+            keep[0][keep[1]] = n
         if n * min_each > self.left():
             raise TruncatedError(
                 f"declares {n} {what}, needing at least {n * min_each} bytes; {self.left()} left",
@@ -266,10 +271,10 @@ def _read(r: _Reader, got: dict[str, Any]) -> None:
     got["always1"] = r.unpack(_U8, ("header", "Always1"))
     got["displacement"] = np.array(r.unpack(_XYZ, ("displacement",)), dtype=np.float32)
     # each frame takes at least its array prefix: a lying count fails here
-    n_frames = got["header_frames"] = r.count(("header", "nFrames"), _array_prefix_size(version), "frames")
+    n_frames = r.count(("header", "nFrames"), _array_prefix_size(version), "frames", (got, "header_frames"))
     got["generally0"] = r.unpack(_U32, ("header", "Generally0"))
     got["n_bones"] = r.unpack(_U32, ("header", "nBones"))
-    n_names = got["n_names"] = r.count(("header", "NoOfBones"), 1, "bone names")
+    n_names = r.count(("header", "NoOfBones"), 1, "bone names", (got, "n_names"))
     r.offsets["bones"] = r.pos
     got["bones"] = bones = []
     for b in range(n_names):

@@ -137,3 +137,15 @@ def test_check_cli_on_bmtr(tmp_path, capsys):
     assert ("RTM602", "frames[2].nElements") in codes
     assert main(["check", "--select", "RTM6", str(broken), "--skeleton", "OFP2_ManSkeleton"]) == 1
     assert "RTM602" in capsys.readouterr().out
+
+
+def test_a_bone_name_count_too_large_for_the_data_is_reported_with_its_value():
+    # found by the fuzz generator: RTM601 said "NoOfBones is 0" for a NoOfBones
+    # of 2^32-1, the reader having dropped the count when it failed its check
+    data = bytearray(_file())
+    struct.pack_into("<I", data, 33, 2**32 - 1)
+    diags = {d.code: d for d in check(bytes(data))}
+    assert set(diags) == {"RTM601", "RTM002"}
+    assert diags["RTM601"].message == ("nBones is 3, NoOfBones is 4294967295; "
+                                       "expected the same count twice")
+    assert (diags["RTM002"].path, diags["RTM002"].offset) == ("header.NoOfBones", 33)
