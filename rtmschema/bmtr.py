@@ -43,7 +43,7 @@ _F32 = struct.Struct("<f")
 _XYZ = struct.Struct("<3f")
 
 #: Smallest keystone: i32 type, empty name, f32 phase, empty value.
-_MIN_KEYSTONE = 4 + 1 + 4 + 1
+MIN_KEYSTONE = 4 + 1 + 4 + 1
 
 
 class Keystone(NamedTuple):
@@ -210,7 +210,7 @@ def _is_compressed_by_size(version: int, size: int) -> bool | None:
     return None if version >= 5 else size >= BMTR_LZO_THRESHOLD
 
 
-def _array_prefix_size(version: int) -> int:
+def array_prefix_size(version: int) -> int:
     """Bytes before an array's data: the count, and the flag in v5."""
     return 4 if version < 5 else 5
 
@@ -271,7 +271,7 @@ def _read(r: _Reader, got: dict[str, Any]) -> None:
     got["always1"] = r.unpack(_U8, ("header", "Always1"))
     got["displacement"] = np.array(r.unpack(_XYZ, ("displacement",)), dtype=np.float32)
     # each frame takes at least its array prefix: a lying count fails here
-    n_frames = r.count(("header", "nFrames"), _array_prefix_size(version), "frames", (got, "header_frames"))
+    n_frames = r.count(("header", "nFrames"), array_prefix_size(version), "frames", (got, "header_frames"))
     got["generally0"] = r.unpack(_U32, ("header", "Generally0"))
     got["n_bones"] = r.unpack(_U32, ("header", "nBones"))
     n_names = r.count(("header", "NoOfBones"), 1, "bone names", (got, "n_names"))
@@ -283,7 +283,7 @@ def _read(r: _Reader, got: dict[str, Any]) -> None:
     if version >= 4:
         got["zero"] = r.unpack(_U32, ("header", "Zero"))
         got["keystones"] = keystones = []
-        n_keystones = r.count(("header", "nKeystones"), _MIN_KEYSTONE, "keystones")
+        n_keystones = r.count(("header", "nKeystones"), MIN_KEYSTONE, "keystones")
         r.offsets["keystones"] = r.pos
         for i in range(n_keystones):
             keystones.append(

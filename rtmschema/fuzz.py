@@ -53,7 +53,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import draw
+from . import bmtr_damage, bmtr_draw, bmtr_variants, draw
 from .codec import dumps
 from .damage import DAMAGES, damage
 from .manifest import Entry, Expect, Manifest
@@ -62,13 +62,20 @@ from .variants import rule_file
 
 #: The kinds in turn: two rule and two damage files for every valid one.
 SCHEDULE = ("valid", "rule", "damage", "rule", "damage")
+#: Every valid file of a turn divisible by this is a BMTR file.
+BMTR_VALID_EVERY = 4
+#: Files written by default: every rule of both schemas gets one.
+DEFAULT_COUNT = 100
 
 
-def plain_rules() -> list[Rule]:
-    """The rules whose fail examples are plain files: the ones varied here. BMTR
-    examples (the ``bmtr`` key) are not varied yet; tests/test_bmtr*.py and the
-    atheris harness cover the BMTR reader."""
-    return [r for r in rules().values() if "bmtr" not in r.examples["fail"].spec]
+def is_bmtr(rule: Rule) -> bool:
+    """Whether the rule's fail example is a BMTR file (the ``bmtr`` key)."""
+    return "bmtr" in rule.examples["fail"].spec
+
+
+def damage_names() -> list[str]:
+    """The plain damages, then the BMTR ones, taking turns in this order."""
+    return list(DAMAGES) + list(bmtr_damage.DAMAGES)
 
 
 def _entry(i: int, seed: int) -> tuple[bytes, Entry]:
@@ -78,26 +85,33 @@ def _entry(i: int, seed: int) -> tuple[bytes, Entry]:
     turn = cycles * SCHEDULE.count(kind) + SCHEDULE[:at].count(kind)
     rng = np.random.default_rng([seed, i])
     if kind == "valid":
+        if turn % BMTR_VALID_EVERY == BMTR_VALID_EVERY - 1:
+            made = bmtr_draw.draft(rng)
+            return made.build(), Entry(f"{i:04d}-valid-bmtr.rtm", kind, Expect(),
+                                       f"drawn from the value domains: {made.describe()}")
         data = dumps(draw.animation(rng, budget=16384 if turn % 10 == 9 else 4096))
         return data, Entry(f"{i:04d}-valid.rtm", kind, Expect(), "drawn from the value domains")
     if kind == "rule":
-        plain = plain_rules()
-        rule = plain[turn % len(plain)]
-        made = rule_file(rule, rng)
+        every = list(rules().values())
+        rule = every[turn % len(every)]
+        made = (bmtr_variants.rule_file if is_bmtr(rule) else rule_file)(rule, rng)
         return made.data, Entry(f"{i:04d}-rule-{rule.code}.rtm", kind, made.expect,
                                 made.description, made.skeleton)
-    names = list(DAMAGES)
+    names = damage_names()
     name = names[turn % len(names)]
     while True:  # a damage that does not apply to the drawn file: draw another file
-        base = dumps(draw.animation(rng, budget=1024,
-                                    with_properties=True if name == "lie-nProperties" else None))
-        made = damage(name, rng, base)
+        if name in bmtr_damage.DAMAGES:
+            made = bmtr_damage.damage(name, rng, bmtr_draw.draft(rng, budget=1024).build())
+        else:
+            base = dumps(draw.animation(rng, budget=1024,
+                                        with_properties=True if name == "lie-nProperties" else None))
+            made = damage(name, rng, base)
         if made is not None:
             data, expect, description = made
             return data, Entry(f"{i:04d}-damage-{name}.rtm", kind, expect, description)
 
 
-def generate(folder: str | os.PathLike[str], *, count: int = 100, seed: int = 0) -> Manifest:
+def generate(folder: str | os.PathLike[str], *, count: int = DEFAULT_COUNT, seed: int = 0) -> Manifest:
     """Write ``count`` fuzz files and ``manifest.json`` into ``folder`` (created)."""
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)

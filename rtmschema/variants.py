@@ -61,7 +61,7 @@ def _renamer(rng: np.random.Generator) -> Callable[[str], str]:
     return lambda name: name.translate(table)
 
 
-def _merge(items: list[Any], inserts: Mapping[int, list[Any]]) -> tuple[list[Any], list[int]]:
+def merge(items: list[Any], inserts: Mapping[int, list[Any]]) -> tuple[list[Any], list[int]]:
     """``items`` with ``inserts[i]`` placed before item i (i == len: at the end), and
     where each old index went (one more entry: the old end)."""
     merged: list[Any] = []
@@ -74,7 +74,7 @@ def _merge(items: list[Any], inserts: Mapping[int, list[Any]]) -> tuple[list[Any
     return merged, moved
 
 
-def _slots(rng: np.random.Generator, allowed: list[int], most: int) -> dict[int, int]:
+def slots(rng: np.random.Generator, allowed: list[int], most: int) -> dict[int, int]:
     """How many items go into each of a few random ``allowed`` slots."""
     out: dict[int, int] = {}
     if allowed:
@@ -112,26 +112,38 @@ def _increasing_map(rng: np.random.Generator, lo: float, hi: float) -> Callable[
     return remap
 
 
-def _remap(rng: np.random.Generator, values: list[float], f: Any) -> list[float]:
+def remap(rng: np.random.Generator, values: list[float], f: Any) -> list[float]:
     """``values`` through one increasing map of ``f``'s domain, if that keeps their pattern."""
     lo, hi = f.domain.range
-    remap = _increasing_map(rng, lo, hi)
-    new = [float(np.float32(remap(v))) for v in values]
+    turn = _increasing_map(rng, lo, hi)
+    new = [float(np.float32(turn(v))) for v in values]
     return new if _pattern(new, lo, hi) == _pattern(values, lo, hi) else values
 
 
-def _between(rng: np.random.Generator, a: float, b: float, n: int) -> list[float]:
+def between(rng: np.random.Generator, a: float, b: float, n: int) -> list[float]:
     """Up to n float32 values strictly between a < b, increasing."""
     picks = sorted({float(np.float32(v)) for v in rng.uniform(a, b, n)})
     return [v for v in picks if a < v < b]
 
 
-def _every_slot(items: list[Any]) -> list[int]:
+def vary_times(rng: np.random.Generator, times: list[float]) -> tuple[list[float], list[int]]:
+    """Frame times through one increasing map, with frames inserted between
+    increasing neighbours that keep to ``valid``; and where each old index went."""
+    f = draw.field("rtm_frame.frame_time")
+    old = remap(rng, [float(t) for t in times], f)
+    good = [i for i in range(1, len(old)) if old[i - 1] < old[i]
+            and draw.satisfies(f, old[i - 1]) and draw.satisfies(f, old[i])]
+    inserts = {i: between(rng, old[i - 1], old[i], k) for i, k in slots(rng, good, 12).items()}
+    return merge(old, inserts)
+
+
+def every_slot(items: list[Any]) -> list[int]:
     """Where items can go: anywhere, but never into an empty list (counts of 0 are rules')."""
     return list(range(len(items) + 1)) if items else []
 
 
-def _move(path: str, moved: Mapping[str, list[int]]) -> str:
+def move_path(path: str, moved: Mapping[str, list[int]]) -> str:
+    """A data path with its indexes moved (``moved``: old -> new index per axis)."""
     return _INDEX.sub(lambda m: f"{m[1]}[{moved[_AXIS[m[1]]][int(m[2])]}]", path)
 
 
@@ -164,10 +176,10 @@ class _Variation:
         skeleton = [[self.rename(b), self.rename(p)] for b, p in self.old.get("skeleton", ())]
         taken = {n.lower() for n in old + [b for pair in skeleton for b in pair]}
         taken |= {self.rename(e["name"]).lower() for e in self.old.get("frame_names", ())}
-        slots = _slots(self.rng, _every_slot(old), 6)
+        counts = slots(self.rng, every_slot(old), 6)
         inserts = {slot: [draw.text(self.rng, draw.field("bone_names"), taken) for _ in range(k)]
-                   for slot, k in slots.items()}
-        bones, self.moved["bones"] = _merge(old, inserts)
+                   for slot, k in counts.items()}
+        bones, self.moved["bones"] = merge(old, inserts)
         self.spec["bones"] = bones
         if "skeleton" in self.old:
             parents = [b for b, _ in skeleton] + [""]
@@ -176,13 +188,8 @@ class _Variation:
             self.spec["skeleton"] = skeleton
 
     def _times(self) -> None:
-        f = draw.field("rtm_frame.frame_time")
-        old = _remap(self.rng, [float(t) for t in self.old.get("times", DEFAULT_TIMES)], f)
-        good = [i for i in range(1, len(old)) if old[i - 1] < old[i]
-                and draw.satisfies(f, old[i - 1]) and draw.satisfies(f, old[i])]
-        inserts = {i: _between(self.rng, old[i - 1], old[i], k)
-                   for i, k in _slots(self.rng, good, 12).items()}
-        self.spec["times"], self.moved["frames"] = _merge(old, inserts)
+        self.spec["times"], self.moved["frames"] = vary_times(
+            self.rng, self.old.get("times", DEFAULT_TIMES))
 
     def _properties(self) -> None:
         old = self.old.get("properties")
@@ -190,13 +197,13 @@ class _Variation:
             self.moved["properties"] = []
             return
         value_field = draw.field("rtm_property.value")
-        phases = _remap(self.rng, [float(p) for p, _, _ in old], draw.field("rtm_property.phase"))
+        phases = remap(self.rng, [float(p) for p, _, _ in old], draw.field("rtm_property.phase"))
         old = [[phase, self.rename(name),
                 value if value_field.rules else draw.text(self.rng, value_field)]
                for phase, (_, name, value) in zip(phases, old)]
         inserts = {slot: [list(p) for p in draw.properties(self.rng, k)]
-                   for slot, k in _slots(self.rng, _every_slot(old), 3).items()}
-        self.spec["properties"], self.moved["properties"] = _merge(old, inserts)
+                   for slot, k in slots(self.rng, every_slot(old), 3).items()}
+        self.spec["properties"], self.moved["properties"] = merge(old, inserts)
 
     def _components(self) -> None:
         frames, bones = self.moved["frames"], self.moved["bones"]
@@ -238,7 +245,7 @@ class _Variation:
                                      for v in (old[i] for i in self.rng.permutation(3))]
 
     def path(self, path: str) -> str:
-        return _move(path, self.moved)
+        return move_path(path, self.moved)
 
 
 def _damaged(rng: np.random.Generator, raw: Mapping[str, Any], old_spec: Mapping[str, Any],

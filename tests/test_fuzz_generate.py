@@ -10,20 +10,30 @@ import pytest
 import rtmschema
 from rtmschema import Severity, Skeleton, check
 from rtmschema.cli import main
-from rtmschema.damage import DAMAGES
+from rtmschema.bmtr import read_bmtr
+from rtmschema.bmtr_draw import skeleton_bones
+from rtmschema.bmtr_variants import REFUSED
+from rtmschema.bmtr_variants import rule_file as bmtr_rule_file
 from rtmschema.examples import build_example
-from rtmschema.fuzz import SCHEDULE, generate, plain_rules
+from rtmschema.fuzz import DEFAULT_COUNT, SCHEDULE, damage_names, generate, is_bmtr
 from rtmschema.manifest import Entry, Manifest
 from rtmschema.schema import rules
 
 COUNT = 300  # every rule and damage several times over
-DECODE_CODES = {"RTM001", "RTM002", "RTM003"}  # the faults that make a file undecodable
+# the faults that make a file undecodable: plain files' and BMTR files'
+DECODE_CODES = {"RTM001", "RTM002", "RTM003", *REFUSED}
 
 
 @pytest.fixture(scope="module")
 def generated(tmp_path_factory):
     folder = tmp_path_factory.mktemp("fuzz")
     return folder, generate(folder, count=COUNT, seed=1)
+
+
+def _is_bmtr(entry: Entry) -> bool:
+    if entry.kind == "rule":
+        return is_bmtr(rules()[entry.file.split("-")[-1].removesuffix(".rtm")])
+    return "bmtr" in entry.file
 
 
 def _check(folder, entry: Entry):
@@ -65,7 +75,7 @@ def test_readers_accept_exactly_the_decodable_files(generated):
         data = (folder / entry.file).read_bytes()
         fault = entry.expect.fault
         if fault is None:
-            assert rtmschema.loads(data).format == "RTM_0101"
+            assert rtmschema.loads(data).format == ("BMTR" if _is_bmtr(entry) else "RTM_0101")
         else:
             with pytest.raises(rtmschema.DecodeError) as caught:
                 rtmschema.loads(data)
@@ -77,11 +87,10 @@ def test_every_kind_rule_and_damage_is_made(generated):
     kinds = [e.kind for e in manifest.entries]
     assert kinds == [SCHEDULE[i % len(SCHEDULE)] for i in range(COUNT)]
     rule_codes = {e.file.split("-")[-1].removesuffix(".rtm") for e in manifest.entries if e.kind == "rule"}
-    assert rule_codes == {r.code for r in plain_rules()}
-    assert {c for c in rules() if c < "RTM600"} <= rule_codes  # every plain-format rule
+    assert rule_codes == set(rules())  # every rule of both schemas, RTM6xx too
     damages = {e.file.split("-damage-")[1].removesuffix(".rtm") for e in manifest.entries
                if e.kind == "damage"}
-    assert damages == set(DAMAGES)
+    assert damages == set(damage_names())
     # each rule's file breaks it: the rule's own code is among the expected outcomes
     for e in manifest.entries:
         if e.kind == "rule":
@@ -92,7 +101,8 @@ def test_every_kind_rule_and_damage_is_made(generated):
 
 def test_valid_files_cover_the_domains(generated):
     folder, manifest = generated
-    anims = [rtmschema.load(folder / e.file) for e in manifest.entries if e.kind == "valid"]
+    anims = [rtmschema.load(folder / e.file) for e in manifest.entries
+             if e.kind == "valid" and not _is_bmtr(e)]
     bones = [a.n_bones for a in anims]
     frames = [a.n_frames for a in anims]
     names = [len(b) for a in anims for b in a.bones]
@@ -103,6 +113,47 @@ def test_valid_files_cover_the_domains(generated):
     assert (np.signbit(values) & (values == 0)).any()  # -0.0
     assert ((values != 0) & (np.abs(values) < np.finfo(np.float32).tiny)).any()  # subnormals
     assert (np.abs(values) > 1e38).any()  # huge translations
+
+
+def test_bmtr_valid_files_cover_the_domains(generated):
+    folder, manifest = generated
+    read = [read_bmtr((folder / e.file).read_bytes()) for e in manifest.entries
+            if e.kind == "valid" and _is_bmtr(e)]
+    assert all(error is None for _, error in read) and len(read) >= 10
+    files = [b for b, _ in read]
+    assert {b.version for b in files} == {3, 4, 5}
+    spans = [s.compressed for b in files for s in b.frame_spans]
+    assert any(spans) and not all(spans)  # LZO1X and raw
+    assert any(b.keystones for b in files)
+    skeleton = set(skeleton_bones())
+    assert all(set(b.bones) <= skeleton for b in files)
+    assert max(len(b.bones) for b in files) == len(skeleton) and min(len(b.bones) for b in files) <= 3
+    lengths = np.concatenate([np.linalg.norm(b.quaternions, axis=-1).ravel() for b in files])
+    assert np.abs(lengths - 1).max() < 1e-3  # unit quaternions, as stored in 16 bits
+
+
+def test_bmtr_rule_files_vary():
+    made = {code: [bmtr_rule_file(rules()[code], np.random.default_rng([7, i])) for i in range(30)]
+            for code in ("RTM602", "RTM604", "RTM607")}
+    for code, files in made.items():
+        assert len({repr(f.expect.to_json()) for f in files}) > 5, code
+        if code != "RTM607":  # whose version may be the planted fault
+            assert {f.data[4] for f in files} == {3, 4, 5}
+    corruptions = {f.expect.fault.path.rsplit(".", 1)[-1] for f in made["RTM607"]}
+    assert corruptions == {"Version", "compressed", "data"}  # version, flag, LZO1X stream
+    for f in made["RTM607"]:  # the planted corruption is what the reader reports
+        with pytest.raises(rtmschema.DecodeError) as caught:
+            rtmschema.loads(f.data)
+        assert (caught.value.offset, caught.value.path) == (f.expect.fault.offset, f.expect.fault.path)
+
+
+def test_every_rule_has_a_file_at_the_default_count(tmp_path):
+    manifest = generate(tmp_path, count=DEFAULT_COUNT, seed=0)
+    planted = {f.code for e in manifest.entries for f in e.expect.findings}
+    planted |= {e.expect.fault.code for e in manifest.entries if e.expect.fault}
+    planted |= {e.file.split("-")[-1].removesuffix(".rtm") for e in manifest.entries
+                if e.kind == "rule"}
+    assert set(rules()) <= planted
 
 
 def test_damage_descriptions_name_the_field(generated):

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from ..fuzz import generate
+from ..fuzz import DEFAULT_COUNT, generate
 
 
 def _count(text: str) -> int:
@@ -18,7 +18,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("fuzz", help="write valid, rule-breaking and damaged files with a "
                                     "manifest of what a checker must report")
     p.add_argument("-o", "--output", required=True, metavar="DIR", help="folder to write (created)")
-    p.add_argument("--count", type=_count, default=100, metavar="N", help="files to write (100)")
+    p.add_argument("--count", type=_count, default=DEFAULT_COUNT, metavar="N",
+                   help=f"files to write ({DEFAULT_COUNT})")
     p.add_argument("--seed", type=int, default=0, metavar="S", help="the same seed, the same files (0)")
     p.set_defaults(func=run)
 
