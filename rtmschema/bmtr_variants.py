@@ -146,7 +146,7 @@ def _corrupt(rng: np.random.Generator, v: _Variation, clean: bytes,
     out = bytearray(clean)
     if kind == "example":
         path, at = example
-        value = _other(rng, -1, [0, 1, 2, 6, 7, 2**32 - 1, int(rng.integers(6, 2**32))])
+        value = int(rng.choice([0, 1, 2, 6, 7, 2**32 - 1, int(rng.integers(6, 2**32))]))
         out[at:at + 4] = value.to_bytes(4, "little")
         return bytes(out), Fault(RULE_CODE, at, path), f"version {value}"
     if kind == "flag":

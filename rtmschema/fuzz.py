@@ -8,13 +8,18 @@ writes ``count`` files and ``manifest.json``. Three kinds, in turn:
 - ``valid``: drawn from the schema's value domains (counts, name lengths and
   charsets, frame-time conventions, realistic rotations, axis-aligned ones with
   -0.0 and subnormals, tiny and huge translations, with and without
-  properties): :mod:`rtmschema.draw`;
-- ``rule``: each plain-format rule's schema fail example, moved and varied
-  with the seed (:mod:`rtmschema.variants`); every such rule gets its turn;
+  properties): :mod:`rtmschema.draw`; every fourth one a BMTR file
+  (``-valid-bmtr``: skeleton bones, unit quaternions, versions 3/4/5, raw and
+  LZO1X arrays, keystones): :mod:`rtmschema.bmtr_draw`;
+- ``rule``: each rule's schema fail example, moved and varied with the seed,
+  every rule of both schemas in turn: plain ones by :mod:`rtmschema.variants`,
+  BMTR ones (RTM6xx) by :mod:`rtmschema.bmtr_variants`;
 - ``damage``: a valid file truncated at or inside a field, with a lying count
   (nFrames, nBones, mdat.nProperties: 0, 1, off by one, 2^31-1, 2^32-1), a
   flipped bit, inserted or removed bytes, a wrong signature or appended bytes
-  (:mod:`rtmschema.damage`).
+  (:mod:`rtmschema.damage`); a valid BMTR file truncated at or inside a field,
+  or with nFrames, NoOfBones or nKeystones beyond what the bytes left hold
+  (``-damage-bmtr-...``, :mod:`rtmschema.bmtr_damage`).
 
 File ``i`` depends only on ``seed`` and ``i``: the same seed gives the same
 bytes, and a larger ``count`` adds files after the same ones.
@@ -36,14 +41,17 @@ holds ``seed``, ``count``, ``rules`` (code -> ``slug``, ``severity``) and
   reports each of these, and nothing else at warning or error level;
 - ``{"undecodable": {"code", "offset", "path"}, "also": [...], "others": "none" | "any"}``:
   a reader rejects the file; the fault is ``code`` (RTM001 signature, RTM002
-  truncated, RTM003 trailing bytes) at byte ``offset`` in the field at
-  ``path``; ``also`` lists findings a checker must report besides (e.g.
+  truncated, RTM003 trailing bytes; in a BMTR file RTM002, RTM602 a frame's
+  bone count, RTM603 the frame-time count, RTM606 trailing bytes, RTM607
+  undecodable data) at byte ``offset`` in the field at ``path``; ``also`` lists findings a checker must report besides (e.g.
   RTM208 when nFrames lies 0); with ``"others": "none"`` nothing else is
   reported at warning or error level, with ``"any"`` the damage made the
   bytes after it misread, and a checker may report anything about them.
 
 An entry may carry ``"skeleton": [[bone, parent], ...]`` (parent ``""`` for a
-root): check that file against this skeleton (the RTM4xx rules).
+root): check that file against this skeleton (the RTM4xx rules). BMTR files
+(``BMTR`` signature) carry none: they are converted through OFP2_ManSkeleton,
+the default. Info-level findings are never listed.
 """
 
 from __future__ import annotations
