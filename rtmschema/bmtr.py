@@ -43,7 +43,7 @@ _F32 = struct.Struct("<f")
 _XYZ = struct.Struct("<3f")
 
 #: Smallest keystone: i32 type, empty name, f32 phase, empty value.
-_MIN_KEYSTONE = 4 + 1 + 4 + 1
+MIN_KEYSTONE = 4 + 1 + 4 + 1
 
 
 class Keystone(NamedTuple):
@@ -187,10 +187,15 @@ class _Reader:
         self.pos = end + 1
         return text
 
-    def count(self, parts: Sequence[PathPart], min_each: int, what: str) -> int:
-        """A u32 count whose items take at least ``min_each`` bytes each."""
+    def count(self, parts: Sequence[PathPart], min_each: int, what: str,
+              keep: tuple[dict[str, Any], str] | None = None) -> int:
+        """A u32 count whose items take at least ``min_each`` bytes each; kept
+        in ``keep`` (a dict and key) before that check, so that a count too
+        large for the data is still reported with its value."""
         at = self.pos
         n = self.unpack(_U32, parts)
+        if keep is not None:
+            keep[0][keep[1]] = n
         if n * min_each > self.left():
             raise TruncatedError(
                 f"declares {n} {what}, needing at least {n * min_each} bytes; {self.left()} left",
@@ -205,7 +210,7 @@ def _is_compressed_by_size(version: int, size: int) -> bool | None:
     return None if version >= 5 else size >= BMTR_LZO_THRESHOLD
 
 
-def _array_prefix_size(version: int) -> int:
+def array_prefix_size(version: int) -> int:
     """Bytes before an array's data: the count, and the flag in v5."""
     return 4 if version < 5 else 5
 
@@ -266,10 +271,10 @@ def _read(r: _Reader, got: dict[str, Any]) -> None:
     got["always1"] = r.unpack(_U8, ("header", "Always1"))
     got["displacement"] = np.array(r.unpack(_XYZ, ("displacement",)), dtype=np.float32)
     # each frame takes at least its array prefix: a lying count fails here
-    n_frames = got["header_frames"] = r.count(("header", "nFrames"), _array_prefix_size(version), "frames")
+    n_frames = r.count(("header", "nFrames"), array_prefix_size(version), "frames", (got, "header_frames"))
     got["generally0"] = r.unpack(_U32, ("header", "Generally0"))
     got["n_bones"] = r.unpack(_U32, ("header", "nBones"))
-    n_names = got["n_names"] = r.count(("header", "NoOfBones"), 1, "bone names")
+    n_names = r.count(("header", "NoOfBones"), 1, "bone names", (got, "n_names"))
     r.offsets["bones"] = r.pos
     got["bones"] = bones = []
     for b in range(n_names):
@@ -278,7 +283,7 @@ def _read(r: _Reader, got: dict[str, Any]) -> None:
     if version >= 4:
         got["zero"] = r.unpack(_U32, ("header", "Zero"))
         got["keystones"] = keystones = []
-        n_keystones = r.count(("header", "nKeystones"), _MIN_KEYSTONE, "keystones")
+        n_keystones = r.count(("header", "nKeystones"), MIN_KEYSTONE, "keystones")
         r.offsets["keystones"] = r.pos
         for i in range(n_keystones):
             keystones.append(
