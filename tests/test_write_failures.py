@@ -95,3 +95,46 @@ def test_success_keeps_mode(target):
     assert rtmschema.load(target) == anim
     assert os.stat(target).st_mode & 0o777 == 0o640
     assert sorted(p.name for p in target.parent.iterdir()) == [target.name]
+
+
+@pytest.fixture
+def sources(tmp_path):
+    """An RTM file and its text form, to be written elsewhere by the CLI."""
+    rtm = tmp_path / "in.rtm"
+    rtmschema.dump(make_animation(3, 2), rtm)
+    text = tmp_path / "in.yaml"
+    text.write_text(rtmschema.to_text(rtmschema.load(rtm)))
+    return rtm, text
+
+
+def _commands(rtm, text, out):
+    return [["convert", str(rtm), "-o", out], ["build", str(text), "-o", out],
+            ["check", str(rtm), "-o", out]]
+
+
+def test_cli_write_into_a_refusing_folder_is_one_line_exit_2(sources, capsys):
+    from rtmschema.cli import main
+
+    for argv in _commands(*sources, "/sys/out.rtm"):
+        assert main(argv) == 2, argv
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and "Permission denied" in err and "Traceback" not in err
+        assert not os.path.exists("/sys/out.rtm")
+
+
+def test_cli_failed_write_keeps_the_old_file(sources, tmp_path, monkeypatch, capsys):
+    from rtmschema.cli import main
+
+    target = tmp_path / "out.rtm"
+
+    def full(fd):
+        raise OSError(28, "No space left on device")
+
+    for argv in _commands(*sources, str(target)):
+        target.write_bytes(OLD)
+        monkeypatch.setattr(fileio.os, "fsync", full)
+        assert main(argv) == 2, argv
+        monkeypatch.undo()
+        assert "No space left on device" in capsys.readouterr().err
+        assert target.read_bytes() == OLD
+        assert sorted(p.name for p in tmp_path.iterdir()) == ["in.rtm", "in.yaml", "out.rtm"]
