@@ -117,6 +117,11 @@ def _signature_error(data: bytes, at: int) -> DecodeError:
         offset=at, parts=("header", "Signature"))
 
 
+def _empty() -> Animation:
+    """What a file holds when its fault comes before the first bone name."""
+    return Animation((), np.zeros(0, np.float32), np.zeros((0, 0, 4, 3), np.float32))
+
+
 def _is_bmtr(data: bytes) -> bool:
     return data[:len(grammar.BMTR_SIGNATURE)] == grammar.BMTR_SIGNATURE
 
@@ -133,7 +138,6 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None) 
         from . import bmtr_codec
 
         return bmtr_codec.decode(data, skeleton)
-    empty = Animation((), np.zeros(0, np.float32), np.zeros((0, 0, 4, 3), np.float32))
     walk = Walk(data)
     properties: tuple[Property, ...] = ()
     mdat: bytes | None = None
@@ -142,15 +146,15 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None) 
         try:
             tree, start = walk.read(grammar.RtmMdat, 0)
         except DecodeError as exc:
-            return Decoded(empty, exc, 0, walk.offsets)
+            return Decoded(_empty(), exc, 0, walk.offsets)
         properties = tuple(Property(p.Phase, p.Name, p.Value) for p in tree.Properties)
         mdat = data[:start]
     if data[start:start + 8] != grammar.SIGNATURE:
-        return Decoded(empty, _signature_error(data, start), start, walk.offsets)
+        return Decoded(_empty(), _signature_error(data, start), start, walk.offsets)
     head_end = start + layout.HEADER.itemsize
     if len(data) < head_end:
         err = _truncated(data, layout.HEADER, start, [], "the header is 28 bytes")
-        return Decoded(empty, err, start, walk.offsets)
+        return Decoded(_empty(), err, start, walk.offsets)
 
     header = np.frombuffer(data, layout.HEADER, count=1, offset=start)[0]
     n_frames, n_bones = int(header["nFrames"]), int(header["nBones"])

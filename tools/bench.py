@@ -35,7 +35,7 @@ except ImportError:  # optional peer
     armaio_rtm = ArmaioRtm = None
 
 
-def best(fn: Callable[[], object], budget: float = 2.0, most: int = 50) -> float:
+def best(fn: Callable[[], object], budget: float = 2.0, most: int = 1000) -> float:
     """Best wall time of ``fn`` over repeated runs within about ``budget`` seconds."""
     times: list[float] = []
     deadline = time.perf_counter() + budget
