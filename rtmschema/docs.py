@@ -9,6 +9,7 @@ so the committed files can be compared with a fresh run.
 from __future__ import annotations
 
 import os
+from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
@@ -27,7 +28,8 @@ def _cell(text: Any) -> str:
     return " ".join(str(text).split()).replace("|", "\\|")
 
 
-def _table(header: list[str], rows: list[list[Any]]) -> list[str]:
+def table(header: list[str], rows: Iterable[list[Any]]) -> list[str]:
+    """A Markdown table, then a blank line."""
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     lines += ["| " + " | ".join(_cell(c) for c in row) + " |" for row in rows]
     return lines + [""]
@@ -96,13 +98,13 @@ def _type_section(lay: Layout, t: Type, rule_links: dict[str, str]) -> list[str]
         rows.append([str(offset), str(lay.size_of(f)), _type_cell(lay, f), f"`{f.id}`",
                      f"`{f.grammar}`", doc])  # fmt: skip
         offset = offset + lay.size_of(f)
-    lines += _table(["offset", "size", "type", "id", "grammar", "doc"], rows)
+    lines += table(["offset", "size", "type", "id", "grammar", "doc"], rows)
     if t is lay.root and lay.terminated:
         lines += ["The data ends right after the last frame: bytes after it are an error.", ""]
     domains = [f for f in t.seq if f.valid or f.domain or f.rules or f.contents]
     if domains:
         lines += ["Value domains:", ""]
-        lines += _table(["id", "valid", "domain (for generators)", "checked by"], [
+        lines += table(["id", "valid", "domain (for generators)", "checked by"], [
             [f"`{f.id}`", _valid(f.valid) if f.valid else (f'= "{f.contents}"' if f.contents else ""),
              _domain(f.domain) if f.domain else "", ", ".join(rule_links[c] for c in f.rules)]
             for f in domains
@@ -116,7 +118,7 @@ def format_md(schema: Schema, name: str = "rtm") -> str:
     rule_links = {code: f"[{code}](rules.md#{rule_anchor(r)})" for code, r in schema.rules.items()}
     meta = lay.meta
     lines = [f"# {meta['title']}", "", GENERATED.format(source=f"schemas/{name}.yaml"), ""]
-    lines += _table(["meta", "value"], [[k, ", ".join(v) if isinstance(v, list) else v]
+    lines += table(["meta", "value"], [[k, ", ".join(v) if isinstance(v, list) else v]
                                         for k, v in meta.items()])  # fmt: skip
     lines += [
         f"References: {_refs(lay.doc_ref)}. Section names refer to the spec "
@@ -137,7 +139,7 @@ def format_md(schema: Schema, name: str = "rtm") -> str:
         lines += _type_section(lay, t, rule_links)
         if t is lay.root and lay.instances:
             lines += ["Instances (read at a fixed position, outside the sequence):", ""]
-            lines += _table(["id", "pos", "size", "type", "doc"], [
+            lines += table(["id", "pos", "size", "type", "doc"], [
                 [f"`{i.id}`", i.pos, i.size, i.type if i.encoding is None else f"{i.type} ({i.encoding})",
                  i.doc] for i in lay.instances
             ])  # fmt: skip
@@ -163,7 +165,7 @@ def _rule_section(rule: Rule) -> list[str]:
              f"**{rule.severity}** · path `{rule.path}` · {rule.summary}", "", rule.doc, ""]  # fmt: skip
     if rule.parameters:
         lines += ["Parameters:", ""]
-        lines += _table(["name", "default", "doc"],
+        lines += table(["name", "default", "doc"],
                         [[f"`{p.name}`", p.default, p.doc] for p in rule.parameters.values()])
     lines += _example("Passes (no finding)", rule.examples["pass"].spec)
     lines += _example("Fails", rule.examples["fail"].spec)
@@ -186,7 +188,7 @@ def rules_md(schema: Schema) -> str:
         "`expect` gives the path reported (and `also` any other finding the same bytes give).",
         "",
     ]  # fmt: skip
-    lines += _table(["code", "slug", "severity", "summary"], [
+    lines += table(["code", "slug", "severity", "summary"], [
         [f"[{r.code}](#{rule_anchor(r)})", r.slug, r.severity, r.summary] for r in rules
     ])  # fmt: skip
     for rule in rules:

@@ -11,6 +11,7 @@ from typing import Any
 
 from .animation import Animation
 from .codec import loads
+from .docs import table
 from .grammar import RtmFile
 from .text import to_text
 from .textschema import Reader, schema
@@ -49,7 +50,7 @@ def _type_name(reader: Reader, sch: dict[str, Any]) -> str:
     return f"[{name}](#{ref.replace('_', '-')})" if ref else name
 
 
-def _rows(reader: Reader, sch: dict[str, Any], path: str) -> Iterator[str]:
+def _rows(reader: Reader, sch: dict[str, Any], path: str) -> Iterator[list[str]]:
     """One table row per key, depth first; list items appear as ``key[]``."""
     sch = reader.resolve(sch)
     if sch["type"] == "array":
@@ -59,10 +60,10 @@ def _rows(reader: Reader, sch: dict[str, Any], path: str) -> Iterator[str]:
     for key, sub in sch.get("properties", {}).items():
         full = f"{path}.{key}" if path else key
         resolved = reader.resolve(sub)
-        doc = " ".join((sub.get("description") or resolved.get("description", "")).split())
+        doc = sub.get("description") or resolved.get("description", "")
         if "enum" in resolved:
             doc += " One of " + ", ".join(f"`{v}`" for v in resolved["enum"]) + "."
-        yield f"| `{full}` | {_type_name(reader, sub)} | {'yes' if key in required else 'no'} | {doc} |"
+        yield [f"`{full}`", _type_name(reader, sub), "yes" if key in required else "no", doc]
         yield from _rows(reader, sub, full)
 
 
@@ -91,10 +92,7 @@ def markdown() -> str:
         "",
         "## Keys",
         "",
-        "| key | type | required | meaning |",
-        "|---|---|---|---|",
-        *_rows(reader, root, ""),
-        "",
+        *table(["key", "type", "required", "meaning"], _rows(reader, root, "")),
         "## Rules across keys",
         "",
         *[f"- {rule}" for rule in root["constraints"]],

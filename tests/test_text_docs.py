@@ -27,3 +27,14 @@ def test_the_example_in_the_docs_builds() -> None:
     example = md.split("```yaml\n", 1)[1].split("```", 1)[0]
     assert from_text(example) == textdocs.example()
     assert yaml.safe_load(example)["raw_names"] == {1: "5370696e6500007474506163"}
+
+
+def test_key_table_escapes_pipes(monkeypatch):
+    import copy
+
+    patched = copy.deepcopy(textdocs.schema())
+    first = next(iter(patched["properties"]))
+    patched["properties"][first]["description"] = "this | or\n that"
+    monkeypatch.setattr(textdocs, "schema", lambda: patched)
+    rows = [line for line in textdocs.markdown().splitlines() if line.startswith(f"| `{first}` |")]
+    assert rows and rows[0].endswith("| this \\| or that |")
