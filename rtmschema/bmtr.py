@@ -30,7 +30,7 @@ from .errors import (
     TruncatedError,
     render_path,
 )
-from .grammar import BMTR_LZO, BMTR_LZO_THRESHOLD, BMTR_RAW, BMTR_SIGNATURE, BMTR_VERSIONS
+from .grammar import BMTR_LZO, BMTR_RAW, BMTR_SIGNATURE, BMTR_VERSIONS, bmtr_compressed
 
 #: One ``grammar.BmtrTransform`` as a numpy record, for vectorised decoding.
 TRANSFORM_DTYPE = dtype_of(grammar.BmtrTransform)
@@ -205,11 +205,6 @@ class _Reader:
         return n
 
 
-def _is_compressed_by_size(version: int, size: int) -> bool | None:
-    """Before v5 the size decides; v5 has a flag byte instead (None)."""
-    return None if version >= 5 else size >= BMTR_LZO_THRESHOLD
-
-
 def array_prefix_size(version: int) -> int:
     """Bytes before an array's data: the count, and the flag in v5."""
     return 4 if version < 5 else 5
@@ -226,14 +221,16 @@ def _array(
     at = r.pos
     n = r.unpack(_U32, (*parts, "nElements"), record=False)
     size = n * item
-    compressed = _is_compressed_by_size(version, size)
-    if n != expected and size > (1 if compressed is False else lzo.MAX_RATIO) * r.left():
+    # Before its flag is read, a v5 array may be LZO1X, so its data may be that much smaller.
+    may_be_lzo = bmtr_compressed(version, size, BMTR_LZO)
+    if n != expected and size > (lzo.MAX_RATIO if may_be_lzo else 1) * r.left():
         raise TruncatedError(
             f"holds {n} {what}, the header declares {expected}; {r.left()} bytes left cannot hold them",
             offset=at,
             parts=(*parts, "nElements"),
         )
-    if compressed is None:
+    flag = None
+    if version >= 5:
         flag = r.unpack(_U8, (*parts, "compressed"), record=False)
         if flag not in (BMTR_RAW, BMTR_LZO):
             raise CorruptError(
@@ -241,7 +238,7 @@ def _array(
                 offset=r.pos - 1,
                 parts=(*parts, "compressed"),
             )
-        compressed = flag == BMTR_LZO
+    compressed = bmtr_compressed(version, size, flag)
     data_at = r.pos
     if not compressed:
         return r.take(size, (*parts, "data")), ArraySpan(at, data_at, size, False, n)

@@ -121,6 +121,14 @@ BMTR_LZO_THRESHOLD = 1024
 BMTR_RAW = 0
 BMTR_LZO = 2
 
+
+
+def bmtr_compressed(version: int, size: int, flag: int | None) -> bool:
+    """Whether an array's ``size`` raw bytes are stored as LZO1X: from version
+    5 on its ``flag`` says so, before that its size does."""
+    return flag == BMTR_LZO if version >= 5 else size >= BMTR_LZO_THRESHOLD
+
+
 #: Quaternion components are stored as i16 scaled by this (facts note).
 BMTR_QUATERNION_SCALE = 16384
 
@@ -173,9 +181,7 @@ class BmtrPayload(Construct):
         self.item = item
 
     def compressed(self, context) -> bool:
-        if context._.Version >= 5:
-            return context.Compressed == BMTR_LZO
-        return context.nElements * self.item >= BMTR_LZO_THRESHOLD
+        return bmtr_compressed(context._.Version, context.nElements * self.item, context.Compressed)
 
     def _parse(self, stream, context, path):
         size = context.nElements * self.item
