@@ -9,7 +9,7 @@ find.
 from __future__ import annotations
 
 from collections.abc import Iterable
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 from . import rules as _rules
 from .codec import decode
@@ -64,28 +64,29 @@ class Checker:
             skeleton = Skeleton.resolve(skeleton)
         self.skeleton = skeleton
         self.codes = select_codes(select, ignore)
+        metadata = schema_rules()
+        # What each selected rule needs, worked out once rather than for every file.
+        self._rules = [
+            (code, _rules.IMPLEMENTATIONS[code], metadata[code].slug,
+             Severity.parse(metadata[code].severity),
+             {name: p.default for name, p in metadata[code].parameters.items()})
+            for code in self.codes
+        ]
 
     def __call__(self, source: Source) -> list[Diagnostic]:
         data = read_source(source)
         decoded = decode(data, self.skeleton)  # a BMTR file is converted through it
         ctx = _rules.Context(decoded, data, self.skeleton)
-        metadata = schema_rules()
         found = []
-        for code in self.codes:
-            meta = metadata[code]
-            severity = Severity.parse(meta.severity)
-            for finding in _rules.IMPLEMENTATIONS[code](ctx, _defaults(meta)):
+        for code, implementation, slug, severity, params in self._rules:
+            for finding in implementation(ctx, params):
                 offset = finding.offset
                 if offset is None:
                     offset = decoded.offset_of(finding.parts)
-                found.append(Diagnostic(code, meta.slug, severity, finding.message,
+                found.append(Diagnostic(code, slug, severity, finding.message,
                                         render_path(finding.parts), offset, finding.parts))
         found.sort(key=lambda d: (d.offset, d.code))
         return found
-
-
-def _defaults(meta: Any) -> dict[str, Any]:
-    return {name: param.default for name, param in meta.parameters.items()}
 
 
 def check(source: Source, *, skeleton: Skeleton | str | None = None, select: Codes = None,
