@@ -368,10 +368,17 @@ def decode_bmtr(data: bytes, *, allow_trailing: bool = False) -> BmtrData:
     bmtr, error = read_bmtr(data)
     if allow_trailing and isinstance(error, TrailingBytesError):
         error = None
-    faults = [e for e in (error, count_error(bmtr)) if e is not None]
-    if faults:
-        raise min(faults, key=lambda e: e.offset)
+    error = first_fault(error, bmtr)
+    if error is not None:
+        raise error
     return bmtr
+
+
+def first_fault(error: DecodeError | None, bmtr: BmtrData) -> DecodeError | None:
+    """What a strict reader refuses ``bmtr`` for: the first, by offset, of the
+    decoding ``error`` and the counts :func:`count_error` finds."""
+    faults = [e for e in (error, count_error(bmtr)) if e is not None]
+    return min(faults, key=lambda e: e.offset, default=None)
 
 
 # --- conversion to absolute matrices ----------------------------------------
@@ -494,10 +501,12 @@ def skeleton_indices(bones: Sequence[str], skeleton: Skeleton) -> list[int]:
     return [skeleton.index(name) if name in skeleton else -1 for name in bones]
 
 
-def convert(bmtr: BmtrData, skeleton: Skeleton) -> BmtrArrays:
+def convert(bmtr: BmtrData, skeleton: Skeleton, mapping: Sequence[int] | None = None) -> BmtrArrays:
     """``bmtr``'s first :attr:`~BmtrData.n_frames` frames as plain absolute
-    transforms, through ``skeleton``'s hierarchy; a bone it lacks is a root."""
-    mapping = skeleton_indices(bmtr.bones, skeleton)
+    transforms, through ``skeleton``'s hierarchy; a bone it lacks is a root.
+    ``mapping`` is :func:`skeleton_indices` of the bones, when the caller has it."""
+    if mapping is None:
+        mapping = skeleton_indices(bmtr.bones, skeleton)
     n = bmtr.n_frames
     transforms = to_matrices(bmtr, skeleton.parent_indices, mapping)[:n]
     return BmtrArrays(

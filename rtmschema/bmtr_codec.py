@@ -30,7 +30,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from .animation import ENCODING, Animation, Property
-from .bmtr import BmtrData, convert, count_error, read_bmtr, skeleton_indices
+from .bmtr import BmtrData, convert, first_fault, read_bmtr, skeleton_indices
 from .codec import Decoded
 from .errors import CorruptError, DecodeError, PathPart
 from .grammar import NAME_SIZE
@@ -96,7 +96,8 @@ def decode(data: bytes, skeleton: SkeletonSpec = None) -> Decoded:
     """Decode a BMTR file as far as it goes; raises only for a bad ``skeleton``."""
     skel = resolve_skeleton(skeleton)
     bmtr, error = read_bmtr(data)
-    arrays = convert(bmtr, skel)
+    mapping = skeleton_indices(bmtr.bones, skel)
+    arrays = convert(bmtr, skel, mapping)
     bones, properties, cut = _plain_fields(bmtr)
     if cut is not None and (error is None or cut.offset < error.offset):
         error = cut
@@ -109,15 +110,14 @@ def decode(data: bytes, skeleton: SkeletonSpec = None) -> Decoded:
         format="BMTR",
         version=bmtr.version or None,
     )
-    unknown = tuple(b for b, s in enumerate(skeleton_indices(bmtr.bones, skel)) if s < 0)
+    unknown = tuple(b for b, s in enumerate(mapping) if s < 0)
     return Decoded(animation, error, bmtr=BmtrSource(bmtr, skel, unknown))
 
 
 def strict_error(decoded: Decoded) -> DecodeError | None:
     """What makes ``loads`` refuse a decoded BMTR file: the first fault by offset."""
     assert decoded.bmtr is not None
-    faults = [e for e in (decoded.error, count_error(decoded.bmtr.data)) if e is not None]
-    return min(faults, key=lambda e: e.offset, default=None)
+    return first_fault(decoded.error, decoded.bmtr.data)
 
 
 def loads(data: bytes, skeleton: SkeletonSpec = None) -> Animation:
