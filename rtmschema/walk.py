@@ -25,7 +25,7 @@ from construct import (
     Struct,
 )
 
-from .errors import DecodeError, PathPart, TruncatedError
+from .errors import PathPart, SignatureError, TruncatedError
 from .layout import PATH_NAMES, unwrap
 
 
@@ -73,9 +73,9 @@ class Walk:
             return items, offset
         if isinstance(con, Const):
             value, end = self.read(con.subcon, offset, parts, ctx)
-            if value != con.value:
-                raise DecodeError(f"expected {con.value!r}, found {value!r}",
-                                  offset=offset, parts=parts)
+            if value != con.value:  # the grammar's only constants are signatures
+                raise SignatureError(f"expected {con.value!r}, found {value!r}",
+                                     offset=offset, parts=parts)
             return value, end
         if isinstance(con, FormatField):
             raw = self.take(con.length, offset, parts)

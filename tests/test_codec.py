@@ -208,3 +208,13 @@ def test_dump_is_atomic(tmp_path, monkeypatch):
     rtmschema.dump(anim, target)
     assert rtmschema.load(target) == anim
     assert [p.name for p in tmp_path.iterdir()] == ["a.rtm"]
+
+
+def test_walker_reports_a_wrong_constant_as_a_signature_error():
+    from rtmschema import grammar
+    from rtmschema.walk import Walk
+
+    with pytest.raises(SignatureError) as info:
+        Walk(b"RTM_MDAX" + bytes(8)).read(grammar.RtmMdat, 0)
+    assert (info.value.offset, info.value.path) == (0, "header.Signature")
+    assert "b'RTM_MDAX'" in str(info.value)

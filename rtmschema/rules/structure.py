@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterator, Mapping
 from typing import Any
 
-from ..errors import CorruptError, DecodeError, TrailingBytesError, TruncatedError
+from ..errors import DecodeError, SignatureError, TrailingBytesError, TruncatedError
 from .base import Context, Finding, rule
 
 
@@ -17,11 +17,7 @@ def _fault(ctx: Context, kind: type[DecodeError]) -> Iterator[Finding]:
 
 @rule("RTM001")
 def signature(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
-    err = ctx.decoded.error
-    # SignatureError, or the bare DecodeError the walker raises for a failed
-    # Const: the grammar's only constants are signatures. (Corrupt BMTR data is RTM607's.)
-    if err is not None and not isinstance(err, (TruncatedError, TrailingBytesError, CorruptError)):
-        yield Finding(err.parts, err.reason, err.offset)
+    return _fault(ctx, SignatureError)
 
 
 @rule("RTM002")
