@@ -68,8 +68,6 @@ class Decoded:
             frame = layout.frame_dtype(self.animation.n_bones)
             base = self.plain_offset + layout.HEADER.itemsize + NAME * self.animation.n_bones
             return base + frame.itemsize * int(parts[1]) + layout.field_offset(frame, parts[2:])
-        if parts == ("properties",):
-            return 0
         return self.plain_offset + layout.field_offset(layout.HEADER, parts)
 
 
