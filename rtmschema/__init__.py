@@ -7,17 +7,21 @@ RtmFile`` pulls in construct and nothing else (no numpy, no yaml).
 from __future__ import annotations
 
 import importlib
+from importlib import metadata as _metadata
 from typing import TYPE_CHECKING, Any
 
-__version__ = "0.1.0"
+try:
+    __version__ = _metadata.version("rtmschema")
+except _metadata.PackageNotFoundError:  # run from a source tree that was never installed
+    __version__ = "0+unknown"
 
 # public name -> the module that defines it
 _EXPORTS = {
     "Animation": "animation",
     "Property": "animation",
-    "check": "checker",
-    "Diagnostic": "diagnostics",
-    "Severity": "diagnostics",
+    "check": "checks.checker",
+    "Diagnostic": "checks.diagnostics",
+    "Severity": "checks.diagnostics",
     "decode": "codec",
     "dump": "codec",
     "dumps": "codec",
@@ -27,26 +31,26 @@ _EXPORTS = {
     "RtmError": "errors",
     "Skeleton": "skeleton",
     "SkeletonError": "skeleton",
-    "ConfigError": "modelcfg",
-    "TextError": "textschema",
-    "from_text": "text",
-    "to_text": "text",
-    "generate": "fuzz",
+    "ConfigError": "config.modelcfg",
+    "TextError": "text.schema",
+    "from_text": "text.form",
+    "to_text": "text.form",
+    "generate": "fuzz.generator",
 }
 
 __all__ = sorted(_EXPORTS)
 
 if TYPE_CHECKING:
     from .animation import Animation, Property
-    from .checker import check
+    from .checks.checker import check
     from .codec import decode, dump, dumps, load, loads
-    from .diagnostics import Diagnostic, Severity
+    from .checks.diagnostics import Diagnostic, Severity
     from .errors import DecodeError, RtmError
-    from .fuzz import generate
-    from .modelcfg import ConfigError
+    from .fuzz.generator import generate
+    from .config.modelcfg import ConfigError
     from .skeleton import Skeleton, SkeletonError
-    from .text import from_text, to_text
-    from .textschema import TextError
+    from .text.form import from_text, to_text
+    from .text.schema import TextError
 
 
 def __getattr__(name: str) -> Any:

@@ -1,7 +1,7 @@
 """bytes <-> Animation for plain RTM files (``RTM_0101``, optionally after ``RTM_MDAT``).
 
 Binarised files (``BMTR``, told by their first 4 bytes) are read by
-:mod:`rtmschema.bmtr_codec` into the same model; :func:`dumps` writes plain RTM.
+:mod:`rtmschema.bmtr.codec` into the same model; :func:`dumps` writes plain RTM.
 
 Decoding reads the header with the grammar-derived dtypes, checks every count
 against the data's size before anything is allocated, then views the frames
@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import io
 from collections.abc import Sequence
-from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -28,47 +27,15 @@ from .errors import (
     TruncatedError,
     render_path,
 )
+from .decoded import Decoded
 from .fileio import Source, Target, read_source, write_target
 from .walk import Walk
 
 if TYPE_CHECKING:
-    from .bmtr_codec import BmtrSource, SkeletonSpec
+    from .bmtr.codec import BmtrSource, SkeletonSpec
 
 NAME = grammar.NAME_SIZE
 SIGNATURES = (grammar.SIGNATURE, grammar.MDAT_SIGNATURE)
-
-
-@dataclass(frozen=True)
-class Decoded:
-    """What :func:`decode` could read, and where.
-
-    ``animation`` holds every complete frame before a fault (its
-    ``preserved`` holds the raw name fields); ``error`` is the fault (None for
-    a good file). For a BMTR file ``bmtr`` holds the file as stored (and
-    data paths are its own: ``times``, ``frames[f].components[b].quaternion``).
-    """
-
-    animation: Animation
-    error: DecodeError | None
-    plain_offset: int = 0  # where RTM_0101 starts (after any MDAT block)
-    mdat_offsets: dict[tuple[PathPart, ...], int] = field(default_factory=dict)
-    bmtr: BmtrSource | None = None
-
-    def offset_of(self, parts: Sequence[PathPart]) -> int:
-        """Byte offset of a data path such as ``("frames", 3, "time")``."""
-        if self.bmtr is not None:
-            return self.bmtr.offset_of(parts)
-        parts = tuple(parts)
-        if parts in self.mdat_offsets:
-            return self.mdat_offsets[parts]
-        if parts[:1] == ("bones",):
-            base = self.plain_offset + layout.HEADER.itemsize
-            return base + layout.field_offset(layout.names_dtype(self.animation.n_bones), parts[1:])
-        if parts[:1] == ("frames",):
-            frame = layout.frame_dtype(self.animation.n_bones)
-            base = self.plain_offset + layout.HEADER.itemsize + NAME * self.animation.n_bones
-            return base + frame.itemsize * int(parts[1]) + layout.field_offset(frame, parts[2:])
-        return self.plain_offset + layout.field_offset(layout.HEADER, parts)
 
 
 def _name(raw: np.ndarray) -> str:
@@ -133,7 +100,7 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None) 
     """
     data = bytes(data)
     if _is_bmtr(data):
-        from . import bmtr_codec
+        from .bmtr import codec as bmtr_codec
 
         return bmtr_codec.decode(data, skeleton)
     walk = Walk(data)
@@ -212,7 +179,7 @@ def loads(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None) -
     raises :class:`~rtmschema.DecodeError` on any fault."""
     data = bytes(data)
     if _is_bmtr(data):
-        from . import bmtr_codec
+        from .bmtr import codec as bmtr_codec
 
         return bmtr_codec.loads(data, skeleton)
     decoded = decode(data)

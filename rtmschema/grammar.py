@@ -172,7 +172,7 @@ class BmtrPayload(Construct):
     """The data of a compressed array: ``nElements`` items of ``item`` bytes,
     raw or as an LZO1X stream (which carries no length: it ends with its
     end-of-stream instruction). Parses and builds the raw bytes; the LZO1X
-    work is ``rtmschema.lzo``'s (imported on use, so that this module needs
+    work is ``rtmschema.bmtr.lzo``'s (imported on use, so that this module needs
     only construct for the plain format).
     """
 
@@ -187,7 +187,7 @@ class BmtrPayload(Construct):
         size = context.nElements * self.item
         if not self.compressed(context):
             return stream_read(stream, size, path)
-        from .lzo import decompress
+        from .bmtr.lzo import decompress
 
         start = stream_tell(stream, path)
         rest = stream.read()

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import numpy.typing as npt
 
-from . import modelcfg
+from .config import modelcfg
 from .errors import RtmError
 
 #: Builtin skeletons: lower-case name -> (name, package data file).

@@ -10,7 +10,7 @@
 # - Our key `-size` (on a field): a size Kaitai cannot compute, as text. The data of a
 #   compressed array is either raw or an LZO1X stream that carries no length of its own (it
 #   ends with its end-of-stream instruction), so Kaitai can only describe it with a custom
-#   process; rtmschema.lzo finds its end.
+#   process; rtmschema.bmtr.lzo finds its end.
 # - Half floats have no Kaitai type: they are `u2` here, read as IEEE 754 binary16.
 #
 # The example language of rtm.yaml, plus (for these rules) the key
@@ -18,7 +18,7 @@
 #          frame_bones: [{frame: f, count: n}],
 #          quaternions: [{frame: f, bone: b, xyzw: [x, y, z, w]}],
 #          translations: [{frame: f, bone: b, xyz: [x, y, z]}]}
-# which writes a BMTR file instead (rtmschema.bmtr_writer; default version 5, raw arrays) of
+# which writes a BMTR file instead (rtmschema.bmtr.writer; default version 5, raw arrays) of
 # the example's bones (default pelvis, spine, spine1: lower case, as binarised files spell
 # them), times, displacement and properties (written as keystones of type -1), every bone
 # at rest (unit quaternion, no translation) unless `quaternions` / `translations` set one

@@ -52,7 +52,7 @@ def assert_bounded(data: bytes) -> None:
     shared machine; a lying count or a finding per byte would blow them by orders.
     Time is taken without tracemalloc (which slows allocation), memory in a second
     run; the first call in a process also loads the schema, so warm up first."""
-    from rtmschema.invariants import check_invariants
+    from rtmschema.fuzz.invariants import check_invariants
 
     check_invariants(b"")
     start = time.perf_counter()

@@ -9,7 +9,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import rtmschema
-from rtmschema.invariants import check_invariants
+from rtmschema.fuzz.invariants import check_invariants
 
 from conftest import BMTR, PLAIN, assert_bounded, make_animation
 

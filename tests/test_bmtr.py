@@ -13,7 +13,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from rtmschema import grammar
-from rtmschema.bmtr import (
+from rtmschema.bmtr.reader import (
     TRANSFORM_DTYPE,
     animation_parents,
     bmtr_to_arrays,

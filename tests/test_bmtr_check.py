@@ -15,9 +15,9 @@ from test_bmtr import needs_bmtr
 
 import rtmschema
 from rtmschema import check
-from rtmschema.bmtr_writer import build_bmtr, rest_pose
+from rtmschema.bmtr.writer import build_bmtr, rest_pose
 from rtmschema.cli import main
-from rtmschema.examples import build_example
+from rtmschema.schema.examples import build_example
 
 BONES = ["pelvis", "spine", "spine1"]
 

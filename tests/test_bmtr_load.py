@@ -13,8 +13,8 @@ from hypothesis import strategies as st
 from test_bmtr import COUNTS, LZO, MAN, ORACLE_SKELETON, SMALL, V3, needs_bmtr
 
 import rtmschema
-from rtmschema.bmtr import Keystone, decode_bmtr
-from rtmschema.bmtr_writer import build_bmtr, rest_pose
+from rtmschema.bmtr.reader import Keystone, decode_bmtr
+from rtmschema.bmtr.writer import build_bmtr, rest_pose
 from rtmschema.cli import main
 from rtmschema.errors import CorruptError, DecodeError, RtmError, TrailingBytesError, TruncatedError
 from rtmschema.skeleton import SkeletonError

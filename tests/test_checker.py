@@ -14,14 +14,14 @@ from hypothesis import strategies as st
 
 import rtmschema
 from rtmschema import Diagnostic, Severity, Skeleton, check
-from rtmschema.checker import select_codes
-from rtmschema.examples import build_example
-from rtmschema.rules import IMPLEMENTATIONS
-from rtmschema.schema import rules
+from rtmschema.checks.checker import select_codes
+from rtmschema.schema.examples import build_example
+from rtmschema.checks.rules import IMPLEMENTATIONS
+from rtmschema.schema import rule_specs
 
 from conftest import CORPUS, PLAIN, make_animation, needs_corpus
 
-RULES = rules()
+RULES = rule_specs()
 GOLDEN = Path(__file__).parent / "data" / "corpus_findings.json"
 
 

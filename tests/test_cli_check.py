@@ -11,8 +11,8 @@ from pathlib import Path
 import pytest
 
 from rtmschema.cli import main
-from rtmschema.examples import build_example
-from rtmschema.schema import rules
+from rtmschema.schema.examples import build_example
+from rtmschema.schema import rule_specs
 
 CLEAN = build_example({})
 BROKEN = build_example({"times": [0, 0.5, 0.4, 1]})        # RTM101 error at 0x264
@@ -107,8 +107,8 @@ def test_sarif_is_valid_and_carries_the_schema_metadata(tree, capsys):
     (sarif_run,) = log["runs"]
     driver = sarif_run["tool"]["driver"]
     meta = {r["id"]: r for r in driver["rules"]}
-    assert sorted(meta) == sorted(rules())
-    time_order = rules()["RTM101"]
+    assert sorted(meta) == sorted(rule_specs())
+    time_order = rule_specs()["RTM101"]
     assert meta["RTM101"]["name"] == "time-order"
     assert meta["RTM101"]["shortDescription"]["text"] == time_order.summary
     assert meta["RTM101"]["fullDescription"]["text"] == time_order.doc
@@ -125,7 +125,7 @@ def test_sarif_is_valid_and_carries_the_schema_metadata(tree, capsys):
 
 
 def test_sarif_byte_lengths_come_from_the_grammar():
-    from rtmschema.sarif import byte_length
+    from rtmschema.checks.sarif import byte_length
     assert byte_length(("frames", 3, "components", 7, "transform")) == 48
     assert byte_length(("frames", 3, "components", 7, "name")) == 32
     assert byte_length(("bones", 2)) == 32

@@ -7,8 +7,8 @@ from pathlib import Path
 import pytest
 
 from rtmschema.cli import main
-from rtmschema.docs import DOCS, generate
-from rtmschema.schema import layout, rules
+from rtmschema.schema.docs import DOCS, generate
+from rtmschema.schema import format_layout, rule_specs
 
 DOCS_DIR = Path(__file__).resolve().parent.parent / "docs"
 
@@ -29,7 +29,7 @@ def test_cli_writes_every_file(tmp_path: Path, capsys: pytest.CaptureFixture[str
 
 def test_format_md_tables_every_field_with_offsets() -> None:
     text = generate()["format.md"]
-    lay = layout()
+    lay = format_layout()
     for t in (lay.root, *lay.types.values()):
         assert f"\n## {t.name}\n" in text
         for f in t.seq:
@@ -41,7 +41,7 @@ def test_format_md_tables_every_field_with_offsets() -> None:
 
 def test_rules_md_has_every_rule_with_examples() -> None:
     text = generate()["rules.md"]
-    for r in rules().values():
+    for r in rule_specs().values():
         assert f"\n## {r.code} {r.slug}\n\n**{r.severity}** · path `{r.path}`" in text
         assert f"[{r.code}](#{r.code.lower()}-{r.slug})" in text
     assert "times: [0, 0.5, 0.4, 1]\nexpect: {path: 'frames[2].time'}" in text
@@ -50,7 +50,7 @@ def test_rules_md_has_every_rule_with_examples() -> None:
 
 def test_bmtr_md_tables_the_binarised_layout() -> None:
     text = generate()["bmtr.md"]
-    lay = layout("bmtr")
+    lay = format_layout("bmtr")
     for t in (lay.root, *lay.types.values()):
         assert f"\n## {t.name}\n" in text
         for f in t.seq:

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from rtmschema import floattext
-from rtmschema.floattext import format_f32, misread, parse_f32
+from rtmschema.text.floats import format_f32, misread, parse_f32
 
 
 def bits(values) -> np.ndarray:

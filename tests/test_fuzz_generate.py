@@ -10,14 +10,15 @@ import pytest
 import rtmschema
 from rtmschema import Severity, Skeleton, check
 from rtmschema.cli import main
-from rtmschema.bmtr import read_bmtr
-from rtmschema.bmtr_draw import skeleton_bones
-from rtmschema.bmtr_variants import REFUSED
-from rtmschema.bmtr_variants import rule_file as bmtr_rule_file
-from rtmschema.examples import build_example
-from rtmschema.fuzz import DEFAULT_COUNT, SCHEDULE, damage_names, generate, is_bmtr
-from rtmschema.manifest import Entry, Manifest
-from rtmschema.schema import rules
+from rtmschema.bmtr.reader import read_bmtr
+from rtmschema.fuzz.draw_bmtr import skeleton_bones
+from rtmschema.fuzz.variants_bmtr import REFUSED
+from rtmschema.fuzz.variants_bmtr import rule_file as bmtr_rule_file
+from rtmschema.schema.examples import build_example
+from rtmschema.fuzz import DEFAULT_COUNT, generate
+from rtmschema.fuzz.generator import SCHEDULE, damage_names, is_bmtr
+from rtmschema.fuzz.manifest import Entry, Manifest
+from rtmschema.schema import rule_specs
 
 COUNT = 300  # every rule and damage several times over
 # the faults that make a file undecodable: plain files' and BMTR files'
@@ -32,7 +33,7 @@ def generated(tmp_path_factory):
 
 def _is_bmtr(entry: Entry) -> bool:
     if entry.kind == "rule":
-        return is_bmtr(rules()[entry.file.split("-")[-1].removesuffix(".rtm")])
+        return is_bmtr(rule_specs()[entry.file.split("-")[-1].removesuffix(".rtm")])
     return "bmtr" in entry.file
 
 
@@ -87,7 +88,7 @@ def test_every_kind_rule_and_damage_is_made(generated):
     kinds = [e.kind for e in manifest.entries]
     assert kinds == [SCHEDULE[i % len(SCHEDULE)] for i in range(COUNT)]
     rule_codes = {e.file.split("-")[-1].removesuffix(".rtm") for e in manifest.entries if e.kind == "rule"}
-    assert rule_codes == set(rules())  # every rule of both schemas, RTM6xx too
+    assert rule_codes == set(rule_specs())  # every rule of both schemas, RTM6xx too
     damages = {e.file.split("-damage-")[1].removesuffix(".rtm") for e in manifest.entries
                if e.kind == "damage"}
     assert damages == set(damage_names())
@@ -133,7 +134,7 @@ def test_bmtr_valid_files_cover_the_domains(generated):
 
 
 def test_bmtr_rule_files_vary():
-    made = {code: [bmtr_rule_file(rules()[code], np.random.default_rng([7, i])) for i in range(30)]
+    made = {code: [bmtr_rule_file(rule_specs()[code], np.random.default_rng([7, i])) for i in range(30)]
             for code in ("RTM602", "RTM604", "RTM607")}
     for code, files in made.items():
         assert len({repr(f.expect.to_json()) for f in files}) > 5, code
@@ -153,7 +154,7 @@ def test_every_rule_has_a_file_at_the_default_count(tmp_path):
     planted |= {e.expect.fault.code for e in manifest.entries if e.expect.fault}
     planted |= {e.file.split("-")[-1].removesuffix(".rtm") for e in manifest.entries
                 if e.kind == "rule"}
-    assert set(rules()) <= planted
+    assert set(rule_specs()) <= planted
 
 
 def test_damage_descriptions_name_the_field(generated):

@@ -8,8 +8,8 @@ import pytest
 import yaml
 
 from rtmschema.cli import main
-from rtmschema.schema import layout
-from rtmschema.ksy import dump_ksy, ksy_text, snake_case, to_ksy
+from rtmschema.schema import format_layout
+from rtmschema.schema.ksy import dump_ksy, ksy_text, snake_case, to_ksy
 
 COMMITTED = Path(__file__).resolve().parents[1] / "schemas" / "rtm.ksy"
 
@@ -79,7 +79,7 @@ def test_mdat_is_read_only_when_the_file_starts_with_it() -> None:
 
 
 def test_meta_and_docs_come_from_the_schema_then_the_grammar_then_notes() -> None:
-    lay = layout()
+    lay = format_layout()
     plain = to_ksy()
     assert plain["meta"] == {**lay.meta, "ks-version": "0.9"}
     vertex = lay.root.field("vertex")

@@ -3,7 +3,7 @@ from pathlib import Path
 import pytest
 
 from rtmschema.errors import RtmError
-from rtmschema.modelcfg import ConfigError, load, parse, skeleton_bones, skeleton_names
+from rtmschema.config.modelcfg import ConfigError, load, parse, skeleton_bones, skeleton_names
 
 DATA = Path(__file__).parent / "data"
 

@@ -11,8 +11,8 @@ import pytest
 
 from rtmschema import grammar
 from rtmschema.codec import decode, loads
-from rtmschema.examples import build_example, example_animation
-from rtmschema.schema import SEVERITIES, SchemaError, layout, load, parse, rules
+from rtmschema.schema.examples import build_example, example_animation
+from rtmschema.schema import SEVERITIES, SchemaError, format_layout, load, parse, rule_specs
 
 ROOT = Path(__file__).resolve().parent.parent
 SCHEMA = ROOT / "schemas" / "rtm.yaml"
@@ -40,11 +40,11 @@ ISSUE_RULES = [tuple(entry.split()) for entry in TABLE.replace("\n", "|").split(
 
 
 def test_the_rules_are_the_issues_table() -> None:
-    assert [(r.code, r.slug, r.severity) for r in rules().values()] == ISSUE_RULES
+    assert [(r.code, r.slug, r.severity) for r in rule_specs().values()] == ISSUE_RULES
 
 
 def test_codes_slugs_and_severities_are_valid_and_unique() -> None:
-    all_rules = list(rules().values())
+    all_rules = list(rule_specs().values())
     assert len({r.code for r in all_rules}) == len({r.slug for r in all_rules}) == 34
     for r in all_rules:
         assert re.fullmatch(r"RTM\d{3}", r.code)
@@ -55,7 +55,7 @@ def test_codes_slugs_and_severities_are_valid_and_unique() -> None:
 
 
 def test_tolerances_have_defaults_and_measured_docs() -> None:
-    params = {code: r.parameters for code, r in rules().items() if r.parameters}
+    params = {code: r.parameters for code, r in rule_specs().items() if r.parameters}
     assert sorted(params) == ["RTM302", "RTM303", "RTM604"]
     assert params["RTM604"]["tolerance"].default == 0.01 and "37,284 poses" in params["RTM604"]["tolerance"].doc
     skew, scale = params["RTM302"]["tolerance"], params["RTM303"]["tolerance"]
@@ -71,7 +71,7 @@ def test_the_package_reads_the_top_level_file() -> None:
 
 
 def test_rule_path_patterns() -> None:
-    r = rules()
+    r = rule_specs()
     assert r["RTM101"].matches("frames[3].time")
     assert not r["RTM101"].matches("frames[x].time")
     assert not r["RTM101"].matches("frames[3].time.x")
@@ -81,7 +81,7 @@ def test_rule_path_patterns() -> None:
 
 
 def test_field_rules_and_domains() -> None:
-    lay = layout()
+    lay = format_layout()
     time = lay.type("rtm_frame").field("frame_time")
     assert time.rules == ("RTM101", "RTM102", "RTM103", "RTM104", "RTM105")
     assert time.domain.range == (0.0, 1.0) and "nan" in time.domain.floats_outside
@@ -96,12 +96,12 @@ def test_doc_refs_name_real_sections() -> None:
     spec = {line.strip() for line in (SHARED / "spec" / "rtm-format.txt").read_text().splitlines()}
     facts = {line[3:].strip() for line in (SHARED / "notes" / "format-facts.md").read_text().splitlines()
              if line.startswith("## ")}
-    lay = layout()
+    lay = format_layout()
     refs = list(lay.doc_ref)
     for t in (lay.root, *lay.types.values()):
         refs += [*t.doc_ref, *(ref for f in t.seq for ref in f.doc_ref)]
     refs += [ref for i in lay.instances for ref in i.doc_ref]
-    bmtr = layout("bmtr")
+    bmtr = format_layout("bmtr")
     bmtr_refs = [*bmtr.doc_ref, *(ref for t in (bmtr.root, *bmtr.types.values())
                                   for ref in (*t.doc_ref, *(r for f in t.seq for r in f.doc_ref)))]
     assert bmtr_refs and all(r.startswith(("format-facts.md: ", "wiki: ")) for r in bmtr_refs)
@@ -152,33 +152,33 @@ def parts_of(path: str) -> tuple[str | int, ...]:
     return tuple(int(p) if p.isdigit() else p for p in re.findall(r"[^.\[\]]+", path))
 
 
-ALL_EXAMPLES = [(code, kind) for code in rules() for kind in ("pass", "fail")]
+ALL_EXAMPLES = [(code, kind) for code in rule_specs() for kind in ("pass", "fail")]
 
 
 @pytest.mark.parametrize(("code", "kind"), ALL_EXAMPLES)
 def test_every_example_builds(code: str, kind: str) -> None:
-    example = rules()[code].examples[kind]
+    example = rule_specs()[code].examples[kind]
     data = build_example(example)
     decoded = decode(data)
     if kind == "pass":
         assert decoded.error is None
         return
     for finding in example.findings(code):
-        assert rules()[finding.code].matches(finding.path)
+        assert rule_specs()[finding.code].matches(finding.path)
         decoded.offset_of(parts_of(finding.path))  # the path exists in these bytes
-    passing = rules()[code].examples["pass"]
+    passing = rule_specs()[code].examples["pass"]
     assert (data, example.skeleton) != (build_example(passing), passing.skeleton)
 
 
 @pytest.mark.parametrize("code", ["RTM001", "RTM002", "RTM003"])
 def test_byte_damage_examples_fail_decoding_at_the_expected_path(code: str) -> None:
-    example = rules()[code].examples["fail"]
+    example = rule_specs()[code].examples["fail"]
     error = decode(build_example(example)).error
     assert error is not None and error.path == example.spec["expect"]["path"]
 
 
 def _axes(code: str, kind: str) -> np.ndarray:
-    return example_animation(rules()[code].examples[kind].spec).transforms[1, 2, :3].astype(np.float64)
+    return example_animation(rule_specs()[code].examples[kind].spec).transforms[1, 2, :3].astype(np.float64)
 
 
 def test_skew_and_scale_examples_straddle_the_tolerances() -> None:
@@ -189,8 +189,8 @@ def test_skew_and_scale_examples_straddle_the_tolerances() -> None:
     def worst_scale(m: np.ndarray) -> float:
         return float(np.abs(np.linalg.norm(m, axis=1) - 1).max())
 
-    skew = rules()["RTM302"].parameters["tolerance"].default
-    scale = rules()["RTM303"].parameters["tolerance"].default
+    skew = rule_specs()["RTM302"].parameters["tolerance"].default
+    scale = rule_specs()["RTM303"].parameters["tolerance"].default
     assert worst_cos(_axes("RTM302", "pass")) < skew < worst_cos(_axes("RTM302", "fail"))
     assert worst_scale(_axes("RTM302", "fail")) < scale  # the skew example is not scaled
     assert worst_scale(_axes("RTM303", "pass")) < scale < worst_scale(_axes("RTM303", "fail"))
@@ -250,5 +250,5 @@ def test_a_bad_example_names_the_key(spec: dict, message: str) -> None:
 
 
 def test_signature_constant_matches_the_grammar() -> None:
-    assert layout().root.field("signature").contents.encode() == grammar.SIGNATURE
-    assert layout().type("rtm_mdat").field("signature").contents.encode() == grammar.MDAT_SIGNATURE
+    assert format_layout().root.field("signature").contents.encode() == grammar.SIGNATURE
+    assert format_layout().type("rtm_mdat").field("signature").contents.encode() == grammar.MDAT_SIGNATURE

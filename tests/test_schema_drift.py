@@ -2,7 +2,7 @@
 
 Names, order and sizes are checked against the grammar's structs directly;
 types, counts (repeat-expr), contents and encodings against the grammar's
-Kaitai export (:func:`rtmschema.ksy.to_ksy`, itself a walk of the grammar).
+Kaitai export (:func:`rtmschema.schema.ksy.to_ksy`, itself a walk of the grammar).
 """
 
 from __future__ import annotations
@@ -12,9 +12,9 @@ import dataclasses
 from construct import Prefixed, SizeofError, StringEncoded, Struct, Terminated
 
 from rtmschema import grammar
-from rtmschema.ksy import snake_case, to_ksy
+from rtmschema.schema.ksy import snake_case, to_ksy
 from rtmschema.layout import unwrap
-from rtmschema.schema import Layout, layout
+from rtmschema.schema import Layout, format_layout
 
 STRUCTS = {name: value for name, value in vars(grammar).items() if isinstance(value, Struct)}
 STRINGS = ("str", "strz")
@@ -97,7 +97,7 @@ def drift(lay: Layout) -> list[str]:
 
 
 def test_schema_matches_the_grammar() -> None:
-    assert drift(layout()) == []
+    assert drift(format_layout()) == []
 
 
 def _with_type(lay: Layout, name: str, **changes) -> Layout:
@@ -113,7 +113,7 @@ def _with_field(lay: Layout, type_name: str, field_id: str, **changes) -> Layout
 
 
 def test_swapped_fields_are_drift() -> None:
-    lay = layout()
+    lay = format_layout()
     frame = lay.type("rtm_frame")
     problems = drift(_with_type(lay, "rtm_frame", seq=frame.seq[::-1]))
     assert problems == ["rtm_frame: fields ['Components', 'FrameTime'] here, "
@@ -121,29 +121,29 @@ def test_swapped_fields_are_drift() -> None:
 
 
 def test_a_wrong_size_is_drift() -> None:
-    problems = drift(_with_field(layout(), "rtm_component", "bone_name", size=31))
+    problems = drift(_with_field(format_layout(), "rtm_component", "bone_name", size=31))
     assert "rtm_component.bone_name: 31 bytes here, 32 in RtmComponent.BoneName" in problems
     assert "rtm_component: 79 bytes here, 80 in RtmComponent" in problems
     assert "rtm_component.bone_name: size 31 here, 32 in the grammar" in problems
 
 
 def test_a_wrong_count_is_drift() -> None:
-    problems = drift(_with_field(layout(), "transform", "triplet", repeat_expr=3))
+    problems = drift(_with_field(format_layout(), "transform", "triplet", repeat_expr=3))
     assert "transform.triplet: repeat-expr 3 here, 4 in the grammar" in problems
-    problems = drift(_with_field(layout(), "rtm_frame", "components", repeat_expr="n_bones"))
+    problems = drift(_with_field(format_layout(), "rtm_frame", "components", repeat_expr="n_bones"))
     assert problems == ["rtm_frame.components: repeat-expr 'n_bones' here, "
                         "'_parent.n_bones' in the grammar"]
 
 
 def test_a_wrong_type_or_name_is_drift() -> None:
-    problems = drift(_with_field(layout(), "rtm_mdat", "reserved", type="f4"))
+    problems = drift(_with_field(format_layout(), "rtm_mdat", "reserved", type="f4"))
     assert problems == ["rtm_mdat.reserved: type 'f4' here, 'u4' in the grammar"]
-    problems = drift(_with_field(layout(), "rtm_frame", "frame_time", id="time"))
+    problems = drift(_with_field(format_layout(), "rtm_frame", "frame_time", id="time"))
     assert "rtm_frame.time: the id of FrameTime is frame_time" in problems
-    problems = drift(_with_field(layout(), "rtm_frame", "frame_time", grammar="Time"))
+    problems = drift(_with_field(format_layout(), "rtm_frame", "frame_time", grammar="Time"))
     assert problems[0] == "rtm_frame: fields ['Time', 'Components'] here, ['FrameTime', 'Components'] in RtmFrame"
 
 
 def test_dropping_the_end_check_is_drift() -> None:
-    problems = drift(dataclasses.replace(layout(), terminated=False))
+    problems = drift(dataclasses.replace(format_layout(), terminated=False))
     assert problems == ["root: -terminated False, the grammar True"]

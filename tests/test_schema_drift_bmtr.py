@@ -13,9 +13,9 @@ from construct import Array, Const, FormatField, IfThenElse, NullTerminated, Str
 from test_schema_drift import STRUCTS, expected_id, grammar_fields, static_size
 
 from rtmschema import grammar
-from rtmschema.ksy import _KAITAI_NUMBERS, _expression
+from rtmschema.schema.ksy import _KAITAI_NUMBERS, _expression
 from rtmschema.layout import unwrap
-from rtmschema.schema import Field, Layout, layout
+from rtmschema.schema import Field, Layout, format_layout
 
 #: Kaitai has no half float: binary16 fields are u2 in the schema.
 _NUMBERS = {**_KAITAI_NUMBERS, "e": "u2"}
@@ -81,8 +81,8 @@ def drift(lay: Layout) -> list[str]:
 
 
 def test_bmtr_schema_matches_the_grammar() -> None:
-    assert drift(layout("bmtr")) == []
-    assert layout("bmtr").root.grammar == "BmtrFile" and grammar.BmtrTransform.sizeof() == 14
+    assert drift(format_layout("bmtr")) == []
+    assert format_layout("bmtr").root.grammar == "BmtrFile" and grammar.BmtrTransform.sizeof() == 14
 
 
 def _with_field(lay: Layout, type_name: str, field_id: str, **changes) -> Layout:
@@ -94,7 +94,7 @@ def _with_field(lay: Layout, type_name: str, field_id: str, **changes) -> Layout
 
 
 def test_bmtr_drift_is_caught() -> None:
-    lay = layout("bmtr")
+    lay = format_layout("bmtr")
     assert drift(_with_field(lay, "bmtr_transform", "quaternion", repeat_expr=3)) == [
         "bmtr_transform.quaternion: repeat-expr 3 here, 4 in the grammar",
         "bmtr_transform.quaternion: 6 bytes here, 8 in the grammar",

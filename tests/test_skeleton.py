@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from rtmschema.errors import RtmError
-from rtmschema.modelcfg import ConfigError
+from rtmschema.config.modelcfg import ConfigError
 from rtmschema.skeleton import Skeleton, SkeletonError
 
 DATA = Path(__file__).parent / "data"

@@ -6,7 +6,7 @@ Seeds come from the real files in ../shared/corpus, the generated fuzz inputs
 (``rtmschema fuzz``) and every input kept in tests/data/regressions; they and
 the new inputs libFuzzer finds live in .fuzz/corpus (git-ignored), which
 grows from run to run. An input that breaks an invariant
-(:mod:`rtmschema.invariants`), takes too long or too much memory is written to
+(:mod:`rtmschema.fuzz.invariants`), takes too long or too much memory is written to
 tests/data/regressions/ by libFuzzer: fix the bug, keep the file, and the
 tests replay it from then on.
 """
@@ -22,10 +22,10 @@ import atheris
 from atheris.version_dependent import CMP_OP_SHIFT_AMOUNT
 
 with atheris.instrument_imports(include=["rtmschema"]):
-    import rtmschema.bmtr
-    import rtmschema.checker
+    import rtmschema.bmtr.codec
+    import rtmschema.checks.checker
     import rtmschema.codec
-    import rtmschema.invariants
+    import rtmschema.fuzz.invariants
 
 ROOT = Path(__file__).resolve().parent.parent
 REGRESSIONS = ROOT / "tests" / "data" / "regressions"
@@ -53,7 +53,7 @@ def one_input(data: bytes) -> None:
     # starts, so the wrapper goes in on the first input.
     if atheris._trace_cmp is not _compare:
         _native_compare, atheris._trace_cmp = atheris._trace_cmp, _compare
-    rtmschema.invariants.check_invariants(data)
+    rtmschema.fuzz.invariants.check_invariants(data)
 
 
 def seed_folder() -> Path:

@@ -8,7 +8,7 @@ from pathlib import Path
 
 from ..codec import dump
 from ..fileio import read_source
-from ..text import FORMATS, decode_text, from_text
+from ..text.form import FORMATS, decode_text, from_text
 from .dump import EXTENSIONS
 
 

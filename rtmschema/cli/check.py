@@ -12,11 +12,11 @@ from concurrent.futures import ProcessPoolExecutor
 from functools import partial
 from pathlib import Path
 
-from ..checker import Checker
-from ..diagnostics import Severity
+from ..checks.checker import Checker
+from ..checks.diagnostics import Severity
 from ..fileio import atomic_write
-from ..report import FileResult, text, to_json
-from ..sarif import to_sarif
+from ..checks.report import FileResult, text, to_json
+from ..checks.sarif import to_sarif
 
 #: Show a progress bar (on a terminal) from this many files on.
 MANY = 20

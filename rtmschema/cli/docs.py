@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from ..docs import write_docs
+from ..schema.docs import write_docs
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:

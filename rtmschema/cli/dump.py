@@ -8,7 +8,7 @@ from pathlib import Path
 
 from ..codec import load
 from ..fileio import atomic_write
-from ..text import FORMATS, to_text
+from ..text.form import FORMATS, to_text
 
 #: Output extension -> text format, when --format is not given.
 EXTENSIONS = {".yaml": "yaml", ".yml": "yaml", ".json": "json"}

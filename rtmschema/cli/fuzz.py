@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from ..fuzz import DEFAULT_COUNT, generate
+from ..fuzz.generator import DEFAULT_COUNT, generate
 
 
 def _count(text: str) -> int:

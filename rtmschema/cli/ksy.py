@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from ..ksy import dump_ksy, ksy_text
+from ..schema.ksy import dump_ksy, ksy_text
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:

@@ -1,0 +1,122 @@
+"""The rule registry and what every rule gets to look at.
+
+A rule is a small function named for what it checks, registered under its
+code with :func:`rule`. It receives the :class:`Context` (what could be
+decoded) and its parameters (the schema's defaults) and yields a
+:class:`Finding` for every deviation. Its slug, severity and doc live in the
+schema (``schemas/rtm.yaml``), never here.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Iterator, Mapping
+from dataclasses import dataclass, field
+from functools import cached_property
+from typing import TYPE_CHECKING, Any, NamedTuple
+
+import numpy as np
+
+from ... import grammar, layout
+from ...decoded import Decoded
+from ...errors import PathPart
+
+if TYPE_CHECKING:
+    from ...animation import Animation
+    from ...skeleton import Skeleton
+
+
+class Finding(NamedTuple):
+    """A deviation at ``parts``; ``offset`` only where ``parts`` cannot locate it
+    (a decode fault knows its own offset)."""
+
+    parts: tuple[PathPart, ...]
+    message: str
+    offset: int | None = None
+
+
+@dataclass(frozen=True)
+class Context:
+    """The decoded file, its bytes and the skeleton to check against."""
+
+    decoded: Decoded
+    data: bytes
+    skeleton: Skeleton | None = None
+    memo: dict[str, Any] = field(default_factory=dict, compare=False)
+
+    @property
+    def anim(self) -> Animation:
+        return self.decoded.animation
+
+    @cached_property
+    def header(self) -> np.void | None:
+        """The fixed RTM_0101 header (counts as declared), if the bytes hold one."""
+        at = self.decoded.plain_offset
+        if (self.data[at:at + len(grammar.SIGNATURE)] != grammar.SIGNATURE
+                or len(self.data) < at + layout.HEADER.itemsize):
+            return None
+        return np.frombuffer(self.data, layout.HEADER, count=1, offset=at)[0]
+
+    @property
+    def header_names(self) -> np.ndarray:
+        """The raw header name fields, uint8 (B, 32)."""
+        kept = self.anim.preserved
+        return kept.names if kept is not None else np.zeros((0, grammar.NAME_SIZE), np.uint8)
+
+    @property
+    def frame_names(self) -> np.ndarray:
+        """The raw name fields of every frame's components, uint8 (F, B, 32)."""
+        kept = self.anim.preserved
+        if kept is not None:
+            return kept.frame_names
+        return np.zeros((self.anim.n_frames, 0, grammar.NAME_SIZE), np.uint8)
+
+    def shared(self, key: str, compute: Callable[[Context], Any]) -> Any:
+        """``compute(self)``, once per file: analyses several rules read."""
+        if key not in self.memo:
+            self.memo[key] = compute(self)
+        return self.memo[key]
+
+
+RuleFunc = Callable[[Context, Mapping[str, Any]], Iterable[Finding]]
+
+#: code -> the function that implements it; filled by the rule modules.
+IMPLEMENTATIONS: dict[str, RuleFunc] = {}
+
+
+def rule(code: str) -> Callable[[RuleFunc], RuleFunc]:
+    """Register the decorated function as the implementation of ``code``."""
+    def register(func: RuleFunc) -> RuleFunc:
+        if code in IMPLEMENTATIONS:
+            raise ValueError(f"{code} is implemented twice: {IMPLEMENTATIONS[code].__name__} "
+                             f"and {func.__name__}")
+        IMPLEMENTATIONS[code] = func
+        return func
+    return register
+
+
+#: Per-frame analyses run over this many components at a time: their
+#: temporaries then stay in the CPU's cache (measured: ~30% faster than
+#: whole-array passes on a 10 MB file).
+CHUNK = 16384
+
+
+def frame_chunks(n_frames: int, n_bones: int) -> Iterator[slice]:
+    """Slices of frames covering ``range(n_frames)``, about CHUNK components each."""
+    step = max(1, CHUNK // max(n_bones, 1))
+    for start in range(0, n_frames, step):
+        yield slice(start, start + step)
+
+
+def hits(mask: np.ndarray) -> Iterator[tuple[int, ...]]:
+    """The indexes where ``mask`` is set, as ints; a single cheap pass when none
+    is (the usual case: ``np.nonzero`` costs ten times ``any``)."""
+    if mask.any():
+        yield from zip(*(index.tolist() for index in np.nonzero(mask)))
+
+
+def fmt(value: float) -> str:
+    """A float32 as its shortest round-tripping text: ``0.4``, ``nan``, ``-inf``, ``1e+30``."""
+    x = np.float32(value)
+    if np.isfinite(x) and x != 0 and not 1e-4 <= abs(x) < 1e6:
+        return np.format_float_scientific(x, trim="-", exp_digits=1)
+    return np.format_float_positional(x, trim="-")

@@ -1,0 +1,180 @@
+"""Rules on the 32-byte bone-name fields: the header's (``bones[b]``) and each
+frame's copy (``frames[f].components[b].name``).
+
+Names are compared as uint8 arrays. A frame's field matches the header's name
+when it holds the same bytes up to and including the header name's NUL; the
+bytes after that are padding (often junk in real files) and do not count.
+The per-frame fields are compared eight bytes at a time, as uint64 words.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ...animation import ENCODING
+from ...grammar import NAME_SIZE
+from .base import Context, Finding, frame_chunks, rule
+
+_COLUMNS = np.arange(NAME_SIZE)
+
+
+def _lengths(fields: np.ndarray) -> np.ndarray:
+    """Index of each field's first NUL (along the last axis); NAME_SIZE if none."""
+    zero = fields == 0
+    return np.where(zero.any(-1), zero.argmax(-1), NAME_SIZE)
+
+
+def _fold(fields: np.ndarray) -> np.ndarray:
+    """ASCII letters in lower case, as the game compares names."""
+    upper = (fields >= ord("A")) & (fields <= ord("Z"))
+    return np.where(upper, fields + 32, fields).astype(np.uint8)
+
+
+def _key(fields: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+    """The name bytes, zeroed from the NUL on."""
+    return np.where(_COLUMNS < lengths[..., None], fields, 0).astype(np.uint8)
+
+
+def _any_word(words: np.ndarray) -> np.ndarray:
+    """(n, ...) uint64 -> (...) bool: any bit set in a field's words."""
+    out = words[0].copy()
+    for word in words[1:]:
+        out |= word
+    return out != 0
+
+
+def _text(key: np.ndarray) -> str:
+    return repr(key.tobytes().split(b"\0", 1)[0].decode(ENCODING))
+
+
+def _bone(b: int | np.integer) -> tuple[str, int]:
+    return ("bones", int(b))
+
+
+def _component(f: int | np.integer, b: int | np.integer) -> tuple[str, int, str, int, str]:
+    return ("frames", int(f), "components", int(b), "name")
+
+
+@dataclass(frozen=True)
+class _Names:
+    """The header's names and how each frame's fields relate to them."""
+
+    lengths: np.ndarray     # (B,) header name lengths
+    keys: np.ndarray        # (B, 32) header names, zero from the NUL on
+    differs: np.ndarray     # (F, B) the frame's name is not the header's
+    frame_keys: np.ndarray  # (k, 32) names of the differing fields, in np.nonzero(differs) order
+    padded: np.ndarray      # (F, B) non-zero bytes after the frame field's NUL
+
+
+def _analyse(ctx: Context) -> _Names:
+    header, frames = ctx.header_names, ctx.frame_names
+    lengths = _lengths(header)
+    keys = _key(header, lengths)
+    # bytes that must equal the header's: the name and its NUL (if it has one)
+    expect = np.where(_COLUMNS <= lengths[:, None], 0xFF, 0).astype(np.uint8)
+    key_words = keys.view("<u8").T[:, None, :]
+    expect_words = expect.view("<u8").T[:, None, :]
+    # words past every name's NUL cannot differ from the header
+    n_name = min(4, (int(lengths.max(initial=0)) + 8) // 8)
+    differs = np.empty(frames.shape[:2], bool)
+    padded = np.empty(frames.shape[:2], bool)
+    for part in frame_chunks(*frames.shape[:2]):
+        # (4, f, B): word w of every field XOR the header's, laid out contiguous
+        # so that the ops stream. Past the NUL the keys are zero, so there it
+        # is the field's own bytes: a field that does not differ is padded
+        # exactly when any bit is left.
+        words = np.bitwise_xor(np.moveaxis(frames[part].view("<u8"), -1, 0), key_words,
+                               order="C")
+        differs[part] = _any_word(words[:n_name] & expect_words[:n_name])
+        padded[part] = _any_word(words)
+    padded &= ~differs
+    # fields whose name differs: measure from their own NUL
+    odd = frames[differs]
+    odd_lengths = _lengths(odd)
+    padded[differs] = (np.where(_COLUMNS > odd_lengths[:, None], odd, 0) != 0).any(-1)
+    return _Names(lengths, keys, differs, _key(odd, odd_lengths), padded)
+
+
+def _names(ctx: Context) -> _Names:
+    return ctx.shared("names", _analyse)
+
+
+def _renamed(ctx: Context, by_case: bool) -> Iterator[Finding]:
+    """Frame fields naming another bone than the header (``by_case``: only in letter case)."""
+    names = _names(ctx)
+    if not names.differs.any():
+        return
+    f, b = np.nonzero(names.differs)
+    same_folded = (_fold(names.frame_keys) == _fold(names.keys[b])).all(-1)
+    for i in np.nonzero(same_folded == by_case)[0]:
+        found, expected = _text(names.frame_keys[i]), _text(names.keys[b[i]])
+        how = "only in letter case" if by_case else "at this index"
+        yield Finding(_component(f[i], b[i]),
+                      f"{found} differs from the header's name {expected} {how} "
+                      f"(bones[{b[i]}])")
+
+
+@rule("RTM201")
+def component_name(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
+    return _renamed(ctx, by_case=False)
+
+
+@rule("RTM202")
+def component_name_case(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
+    return _renamed(ctx, by_case=True)
+
+
+@rule("RTM203")
+def bone_duplicate(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
+    header = ctx.header_names
+    lengths = _lengths(header)
+    folded = _fold(_key(header, lengths))
+    _, first, group = np.unique(folded, axis=0, return_index=True, return_inverse=True)
+    first_of = first[group.reshape(-1)]
+    for b in np.nonzero((first_of != np.arange(len(header))) & (lengths > 0))[0]:
+        a = first_of[b]
+        yield Finding(_bone(b), f"{_text(header[b])} equals bones[{a}] {_text(header[a])} "
+                                f"ignoring case; expected unique names (the game ignores case)")
+
+
+@rule("RTM204")
+def bone_name_empty(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
+    for b in np.nonzero(ctx.header_names[:, 0] == 0)[0]:
+        yield Finding(_bone(b), "an empty name; expected a bone name")
+
+
+@rule("RTM205")
+def bone_name_unterminated(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
+    for b in np.nonzero(_lengths(ctx.header_names) == NAME_SIZE)[0]:
+        yield Finding(_bone(b), f"the {NAME_SIZE}-byte field holds no NUL; expected a name of "
+                                f"at most {NAME_SIZE - 1} bytes and its terminator")
+
+
+@rule("RTM206")
+def bone_name_padding(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
+    """One finding per bone, at its first field with junk (header, then frames)."""
+    header = ctx.header_names
+    names = _names(ctx)
+    in_header = (np.where(_COLUMNS > names.lengths[:, None], header, 0) != 0).any(-1)
+    in_frames = names.padded.sum(0)
+    fields = len(names.padded) + 1
+    for b in np.nonzero(in_header | (in_frames > 0))[0]:
+        at = _bone(b) if in_header[b] else _component(names.padded[:, b].argmax(), b)
+        count = in_frames[b] + in_header[b]
+        yield Finding(at, f"non-zero bytes after the NUL of {_text(names.keys[b])} in {count} "
+                          f"of its {fields} name fields; expected zero padding")
+
+
+@rule("RTM207")
+def bone_name_charset(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
+    names = _names(ctx)
+    keys = names.keys
+    bad = ((keys < 0x20) | (keys >= 0x7F)) & (_COLUMNS < names.lengths[:, None])
+    for b in np.nonzero(bad.any(-1))[0]:
+        found = ", ".join(f"0x{keys[b, i]:02X} at {i}" for i in np.nonzero(bad[b])[0])
+        yield Finding(_bone(b), f"{_text(keys[b])} holds non-ASCII or control bytes "
+                                f"({found}); expected printable ASCII")

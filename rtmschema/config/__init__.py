@@ -1,0 +1,1 @@
+"""The game's config files: ``model.cfg`` skeletons (:mod:`.modelcfg`)."""

@@ -1,0 +1,49 @@
+"""What decoding could read, and where each field of it lies in the bytes."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+from . import grammar, layout
+from .animation import Animation
+from .errors import DecodeError, PathPart
+
+if TYPE_CHECKING:
+    from .bmtr.codec import BmtrSource
+
+NAME = grammar.NAME_SIZE
+
+
+@dataclass(frozen=True)
+class Decoded:
+    """What :func:`decode` could read, and where.
+
+    ``animation`` holds every complete frame before a fault (its
+    ``preserved`` holds the raw name fields); ``error`` is the fault (None for
+    a good file). For a BMTR file ``bmtr`` holds the file as stored (and
+    data paths are its own: ``times``, ``frames[f].components[b].quaternion``).
+    """
+
+    animation: Animation
+    error: DecodeError | None
+    plain_offset: int = 0  # where RTM_0101 starts (after any MDAT block)
+    mdat_offsets: dict[tuple[PathPart, ...], int] = field(default_factory=dict)
+    bmtr: BmtrSource | None = None
+
+    def offset_of(self, parts: Sequence[PathPart]) -> int:
+        """Byte offset of a data path such as ``("frames", 3, "time")``."""
+        if self.bmtr is not None:
+            return self.bmtr.offset_of(parts)
+        parts = tuple(parts)
+        if parts in self.mdat_offsets:
+            return self.mdat_offsets[parts]
+        if parts[:1] == ("bones",):
+            base = self.plain_offset + layout.HEADER.itemsize
+            return base + layout.field_offset(layout.names_dtype(self.animation.n_bones), parts[1:])
+        if parts[:1] == ("frames",):
+            frame = layout.frame_dtype(self.animation.n_bones)
+            base = self.plain_offset + layout.HEADER.itemsize + NAME * self.animation.n_bones
+            return base + frame.itemsize * int(parts[1]) + layout.field_offset(frame, parts[2:])
+        return self.plain_offset + layout.field_offset(layout.HEADER, parts)
