@@ -1,0 +1,38 @@
+"""How much one input may make rtmschema read and allocate.
+
+Every limit is checked against what a file declares (its size, its counts)
+before anything of that size is read or allocated, so a hostile file is refused
+with a message naming the limit, never with a MemoryError. The defaults fit
+every real animation by a wide margin; the CLI and the library can raise them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+GIB = 1024**3
+
+
+@dataclass(frozen=True)
+class Limits:
+    #: A file (or stream) larger than this is refused before it is read.
+    file_bytes: int = 2 * GIB
+    #: Decoding may allocate at most this many bytes, whatever the file's size.
+    memory_bytes: int = 4 * GIB
+    #: ... and, above ``memory_floor``, at most this many times the file's size
+    #: (a compressed BMTR file can declare far more than it holds).
+    memory_ratio: int = 64
+    #: Allocations up to this size are always allowed, so small files are never refused.
+    memory_floor: int = 64 * 1024**2
+
+    def __post_init__(self) -> None:
+        for name in ("file_bytes", "memory_bytes", "memory_ratio", "memory_floor"):
+            if getattr(self, name) < 1:
+                raise ValueError(f"{name} must be at least 1, not {getattr(self, name)}")
+
+    def memory_for(self, file_size: int) -> int:
+        """The most that decoding a file of ``file_size`` bytes may allocate."""
+        return min(self.memory_bytes, max(self.memory_floor, self.memory_ratio * file_size))
+
+
+DEFAULT = Limits()
