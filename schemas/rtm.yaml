@@ -31,7 +31,9 @@
 #    `slug`, default `severity` (error | warning | info), one-line `summary`, `doc` (what, why
 #    it matters in the game and tools, how to fix), `path` (the data path pattern findings
 #    carry; `[*]` is any index, `|` separates alternatives, `*` alone is any path),
-#    `parameters` (name: {default, doc}) and `examples: {pass, fail}`.
+#    `parameters` (name: {default, doc}), `examples: {pass, fail}` and `explains` (code
+#    prefixes of the rules whose findings in the same file a finding of this one explains: a
+#    report lists it and counts those without listing them).
 #
 # The example language. An example is a mapping of overrides on a default clean animation:
 # bones [Pelvis, Spine, Spine1], 3 frames at times 0, 0.5, 1, identity transforms, zero
@@ -357,7 +359,11 @@ rules:
       misreads such a file. Usually an interrupted copy or download, or a writer that crashed:
       take the file again from its source. The frames before the fault are still checked;
       RTM105 and RTM208 are not reported on a truncated file (its end is missing, not
-      mistimed).
+      mistimed). A count the data does not bear out also misplaces what is read by it: a
+      lying nBones reads frame data as hundreds of empty bone names. So a report lists this
+      finding and counts, but does not list, the file's name, time, matrix and skeleton
+      findings (`rtmschema check --show-explained` lists them).
+    explains: [RTM1, RTM2, RTM3, RTM4]
     examples:
       pass: {}
       fail:

@@ -53,7 +53,8 @@ def test_info_is_counted_and_listed_only_on_request(tree, capsys):
     (tree / "info.rtm").write_bytes(INFO)
     code, out, _ = run(["info.rtm"], capsys)
     assert code == 0
-    assert out.splitlines() == ["1 file checked, 0 clean: 0 errors, 0 warnings, 1 info "
+    # a file whose only findings are not listed counts as clean
+    assert out.splitlines() == ["1 file checked, 1 clean: 0 errors, 0 warnings, 1 info "
                                 "(not shown: --show-info)"]
     code, out, _ = run(["--show-info", "info.rtm"], capsys)
     lines = out.splitlines()
@@ -90,7 +91,7 @@ def test_json_lists_every_file(tree, capsys):
         "message": "0.4 is lower than the previous time 0.5", "path": "frames[2].time",
         "offset": 0x264}]
     assert doc["summary"] == {"files": 3, "clean": 1, "unreadable": 0,
-                              "error": 1, "warning": 1, "info": 0}
+                              "error": 1, "warning": 1, "info": 0, "explained": 0}
 
 
 def _sarif_schema() -> dict:
@@ -154,7 +155,7 @@ def test_skeleton_option(tree, capsys):
     (["nothing*.rtm"], "nothing*.rtm"),
     (["--select", "RTM9", "clean.rtm"], "RTM9"),
     (["--skeleton", "NoSuchSkeleton", "clean.rtm"], "NoSuchSkeleton"),
-    (["-j", "0", "clean.rtm"], "-j"),
+    (["-j", "-1", "clean.rtm"], "-j"),
     (["--format", "xml", "clean.rtm"], "xml"),
 ])
 def test_usage_errors_exit_2_in_one_line(tree, argv, needle):

@@ -22,7 +22,8 @@ def test_committed_docs_are_current(name: str) -> None:
 def test_cli_writes_every_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     out = tmp_path / "new" / "docs"
     assert main(["docs", "-o", str(out)]) == 0
-    assert sorted(p.name for p in out.iterdir()) == ["bmtr.md", "format.md", "rules.md", "text.md"]
+    assert sorted(p.name for p in out.iterdir()) == ["bmtr.md", "format.md", "rules.md", "settings.md",
+                                                      "text.md"]
     assert (out / "rules.md").read_text(encoding="utf-8") == generate()["rules.md"]
     assert capsys.readouterr().out.split() == [str(out / name) for name in DOCS]
 

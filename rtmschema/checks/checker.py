@@ -8,8 +8,8 @@ find.
 
 from __future__ import annotations
 
-from collections.abc import Iterable
-from typing import TYPE_CHECKING
+from collections.abc import Collection, Iterable, Mapping
+from typing import TYPE_CHECKING, NamedTuple
 
 from . import rules as _rules
 from ..codec import decode
@@ -17,6 +17,7 @@ from .diagnostics import Diagnostic, Severity
 from ..errors import render_path
 from ..fileio import Source, read_source
 from ..schema import rule_specs
+from ..schema.settings import selector_codes
 
 if TYPE_CHECKING:
     from ..skeleton import Skeleton
@@ -24,61 +25,90 @@ if TYPE_CHECKING:
 Codes = str | Iterable[str] | None
 
 
-def _prefixes(codes: Codes, known: Iterable[str], what: str) -> list[str]:
+class Selection(NamedTuple):
+    """One level of rule choice (the configuration file's, then the command line's), as
+    ruff's: ``select`` (None: keep the level before's choice) replaces it, ``extend_select``
+    adds, ``ignore`` removes. Entries are selectors: ``ALL``, codes, code prefixes, slugs."""
+
+    select: Codes = None
+    extend_select: Codes = None
+    ignore: Codes = None
+
+
+def _selectors(codes: Codes, what: str) -> list[tuple[int, frozenset[str]]]:
     if codes is None:
         return []
     if isinstance(codes, str):
         codes = codes.split(",")
-    prefixes = [code.strip().upper() for code in codes if code.strip()]
-    for prefix in prefixes:
-        if not any(code.startswith(prefix) for code in known):
-            raise ValueError(f"{what}: {prefix!r} is no rule code or prefix of one "
-                             f"(codes look like RTM101; RTM1 selects RTM1xx)")
-    return prefixes
+    try:
+        return [selector_codes(code.strip()) for code in codes if code.strip()]
+    except ValueError as exc:
+        raise ValueError(f"{what}: {exc}") from None
+
+
+def resolve_codes(levels: Iterable[Selection]) -> list[str]:
+    """The rule codes left on after the levels in order, starting from every rule. Within
+    a level the more specific selector wins (a code over a prefix over ``ALL``), and
+    ``ignore`` on a tie."""
+    known = sorted(rule_specs())
+    on = set(known)
+    for level in levels:
+        entries = [(sel, True) for sel in _selectors(level.select, "select")]
+        entries += [(sel, True) for sel in _selectors(level.extend_select, "extend-select")]
+        entries += [(sel, False) for sel in _selectors(level.ignore, "ignore")]
+        updates: dict[str, bool] = {}
+        for (_, codes), enable in sorted(entries, key=lambda e: (e[0][0], e[1] is False)):
+            updates.update(dict.fromkeys(codes, enable))
+        if level.select is not None:
+            on = {code for code, enable in updates.items() if enable}
+        else:
+            on |= {code for code, enable in updates.items() if enable}
+            on -= {code for code, enable in updates.items() if not enable}
+    return [code for code in known if code in on]
 
 
 def select_codes(select: Codes = None, ignore: Codes = None) -> list[str]:
     """The rule codes that ``select`` and ``ignore`` leave on, as ruff does:
-    codes or prefixes (``"RTM1"`` is every RTM1xx), comma-separated or a list;
-    for each code the longest matching entry wins, ``ignore`` on a tie.
+    codes, prefixes (``"RTM1"`` is every RTM1xx), slugs or ``"ALL"``, comma-separated
+    or a list; for each code the longest matching entry wins, ``ignore`` on a tie.
     ``select=None`` selects every rule."""
-    known = sorted(rule_specs())
-    chosen = _prefixes(select, known, "select") if select is not None else [""]
-    dropped = _prefixes(ignore, known, "ignore")
-
-    def best(code: str, prefixes: list[str]) -> int:
-        return max((len(p) for p in prefixes if code.startswith(p)), default=-1)
-
-    return [code for code in known if best(code, chosen) > best(code, dropped)]
+    return resolve_codes([Selection(select, None, ignore)])
 
 
 class Checker:
     """Checks files with one choice of rules and skeleton (picklable, for worker
     processes). ``skeleton`` is a :class:`~rtmschema.Skeleton` or a spec
-    :meth:`Skeleton.resolve` understands (a builtin name, ``model.cfg[:Class]``)."""
+    :meth:`Skeleton.resolve` understands (a builtin name, ``model.cfg[:Class]``).
+    ``levels`` choose rules before ``select``/``ignore`` do (a configuration's, then the
+    command line's); ``severity`` gives rules (by code) a severity other than their own."""
 
     def __init__(self, *, skeleton: Skeleton | str | None = None, select: Codes = None,
-                 ignore: Codes = None) -> None:
+                 ignore: Codes = None, levels: Iterable[Selection] = (),
+                 severity: Mapping[str, str] | None = None) -> None:
         if skeleton is not None:
             from ..skeleton import Skeleton
             skeleton = Skeleton.resolve(skeleton)
         self.skeleton = skeleton
-        self.codes = select_codes(select, ignore)
+        self.codes = resolve_codes([*levels, Selection(select, None, ignore)])
+        severity = severity or {}
         metadata = rule_specs()
         # What each selected rule needs, worked out once rather than for every file.
         self._rules = [
             (code, _rules.IMPLEMENTATIONS[code], metadata[code].slug,
-             Severity.parse(metadata[code].severity),
+             Severity.parse(severity.get(code, metadata[code].severity)),
              {name: p.default for name, p in metadata[code].parameters.items()})
             for code in self.codes
         ]
 
-    def __call__(self, source: Source) -> list[Diagnostic]:
+    def __call__(self, source: Source, skip: Collection[str] = ()) -> list[Diagnostic]:
+        """The findings on ``source``, by offset; the rules in ``skip`` do not run."""
         data = read_source(source)
         decoded = decode(data, self.skeleton)  # a BMTR file is converted through it
         ctx = _rules.Context(decoded, data, self.skeleton)
         found = []
         for code, implementation, slug, severity, params in self._rules:
+            if code in skip:
+                continue
             for finding in implementation(ctx, params):
                 offset = finding.offset
                 if offset is None:

@@ -1,6 +1,8 @@
-"""The results of checking many files, and their text and JSON forms.
+"""The results of checking many files, and their text, grouped and JSON forms.
 
-(SARIF is in :mod:`rtmschema.checks.sarif`.)
+(SARIF is in :mod:`rtmschema.checks.sarif`.) The text forms are made a file at a
+time (:func:`text_lines`, :func:`grouped_lines`), so ``check`` can print each file's
+findings as soon as it is done, and end with :func:`summary_line`.
 """
 
 from __future__ import annotations
@@ -10,25 +12,36 @@ from collections import Counter
 from collections.abc import Sequence
 from typing import Any, NamedTuple
 
+from ..schema import rule_specs
 from .diagnostics import Diagnostic, Severity
+from .present import Group, explains, group
 
 
 class FileResult(NamedTuple):
-    """One checked file: its findings, or why it could not be read."""
+    """One checked file: its findings, or why it could not be read. ``explained``
+    counts the findings a fault among ``diagnostics`` explains (left out of them)."""
 
     path: str
     diagnostics: list[Diagnostic]
     error: str | None = None
+    explained: int = 0
 
 
-def summary(results: Sequence[FileResult]) -> dict[str, int]:
-    """Files checked, clean and unreadable, and findings by severity."""
+def listed(result: FileResult, show_info: bool = True) -> list[Diagnostic]:
+    """The findings a report lists: without ``show_info``, none of info severity."""
+    return [d for d in result.diagnostics if show_info or d.severity > Severity.INFO]
+
+
+def summary(results: Sequence[FileResult], show_info: bool = True) -> dict[str, int]:
+    """Files checked, clean (nothing listed) and unreadable, findings by severity, and
+    findings explained by a fault (counted, not listed)."""
     counts = Counter(str(d.severity) for r in results for d in r.diagnostics)
     return {
         "files": len(results),
-        "clean": sum(1 for r in results if r.error is None and not r.diagnostics),
+        "clean": sum(1 for r in results if r.error is None and not listed(r, show_info)),
         "unreadable": sum(1 for r in results if r.error is not None),
         **{str(s): counts[str(s)] for s in sorted(Severity, reverse=True)},
+        "explained": sum(r.explained for r in results),
     }
 
 
@@ -36,35 +49,96 @@ def _plural(n: int, word: str) -> str:
     return f"{n} {word}" if n == 1 or word == "info" else f"{n} {word}s"
 
 
-def text(results: Sequence[FileResult], *, show_info: bool = True) -> str:
-    """``path:0x1A4: RTM101 error frames[3].time: message``, a line a finding,
-    then a summary line. Without ``show_info`` info findings are only counted:
-    most real files carry junk after the NUL of every name (RTM206), and a
-    line for each would bury the warnings."""
-    lines = []
-    for r in results:
-        if r.error is not None:
-            lines.append(f"{r.path}: cannot be read: {r.error}")
-        lines.extend(f"{r.path}:0x{d.offset:X}: {d.code} {d.severity} {d.path}: {d.message}"
-                     for d in r.diagnostics if show_info or d.severity > Severity.INFO)
-    s = summary(results)
+def _message(result: FileResult, g: Group, first_fault: bool) -> str:
+    if first_fault and result.explained:
+        return (f"{g.message} [{_plural(result.explained, 'finding')} it explains not listed: "
+                f"--show-explained]")
+    return g.message
+
+
+def _groups(result: FileResult, show_info: bool) -> list[tuple[Group, str]]:
+    """The file's listed findings grouped, each with its message to print."""
+    out, noted = [], False
+    for g in group(listed(result, show_info)):
+        fault = not noted and bool(explains(g.first.code))
+        noted = noted or fault
+        out.append((g, _message(result, g, fault)))
+    return out
+
+
+def text_lines(result: FileResult, show_info: bool = True) -> list[str]:
+    """``path:0x1A4: RTM101 error frames[3].time: message``, a line a finding (one for a
+    rule's findings at one place in many frames: ``frames[3..27]``)."""
+    lines = [f"{result.path}: cannot be read: {result.error}"] if result.error is not None else []
+    lines += [f"{result.path}:0x{g.first.offset:X}: {g.first.code} {g.first.severity} "
+              f"{g.path}: {message}" for g, message in _groups(result, show_info)]
+    return lines
+
+
+def grouped_lines(result: FileResult, show_info: bool = True) -> list[str]:
+    """As ruff's ``grouped``: the file's name, its findings indented under it, a blank
+    line; nothing for a file with nothing listed."""
+    groups = _groups(result, show_info)
+    if result.error is None and not groups:
+        return []
+    width = max((len(f"{g.first.offset:X}") for g, _ in groups), default=0)
+    lines = [f"{result.path}:"]
+    if result.error is not None:
+        lines.append(f"  cannot be read: {result.error}")
+    lines += [f"  0x{g.first.offset:<{width}X} {g.first.code} {g.first.severity} {g.path}: "
+              f"{message}" for g, message in groups]
+    return lines + [""]
+
+
+def summary_line(results: Sequence[FileResult], show_info: bool = True) -> str:
+    """``3 files checked, 1 clean: 1 error, 1 warning, 0 info``, and what was not listed."""
+    s = summary(results, show_info)
     found = ", ".join(_plural(s[str(sev)], str(sev)) for sev in sorted(Severity, reverse=True))
     if s["info"] and not show_info:
         found += " (not shown: --show-info)"
     tail = f"; {_plural(s['unreadable'], 'file')} unreadable" if s["unreadable"] else ""
-    lines.append(f"{_plural(s['files'], 'file')} checked, {s['clean']} clean: {found}{tail}")
-    return "\n".join(lines) + "\n"
+    if s["explained"]:
+        tail += f"; {_plural(s['explained'], 'finding')} explained by a fault, not listed"
+    return f"{_plural(s['files'], 'file')} checked, {s['clean']} clean: {found}{tail}"
+
+
+def text(results: Sequence[FileResult], *, show_info: bool = True) -> str:
+    """The whole text report: every file's :func:`text_lines`, then the summary line.
+    Without ``show_info`` info findings are only counted: most real files carry junk
+    after the NUL of every name (RTM206), and a line for each would bury the warnings."""
+    lines = [line for r in results for line in text_lines(r, show_info)]
+    return "\n".join([*lines, summary_line(results, show_info)]) + "\n"
+
+
+def statistics(results: Sequence[FileResult], show_info: bool = True) -> list[dict[str, Any]]:
+    """As ruff's ``--statistics``: per rule, how many findings were listed, most first."""
+    counts = Counter(d.code for r in results for d in listed(r, show_info))
+    specs = rule_specs()
+    rows = sorted(counts.items(), key=lambda item: (-item[1], item[0]))
+    severities = {d.code: str(d.severity) for r in results for d in r.diagnostics}
+    return [{"code": code, "name": specs[code].slug, "severity": severities[code], "count": n}
+            for code, n in rows]
+
+
+def statistics_text(rows: Sequence[dict[str, Any]]) -> str:
+    """``  25  RTM302  warning  transform-skew``, a line a rule."""
+    width = max((len(str(r["count"])) for r in rows), default=1)
+    sev_w = max((len(r["severity"]) for r in rows), default=0)
+    return "".join(f"{r['count']:>{width}}\t{r['code']}\t{r['severity']:<{sev_w}}\t{r['name']}\n"
+                   for r in rows)
 
 
 def to_json(results: Sequence[FileResult]) -> str:
     """``{"files": [{"path", "diagnostics": [...]}], "summary": {...}}``; every
     file is listed, a clean one with an empty list, an unreadable one with
-    ``"error"``."""
+    ``"error"``, one with findings a fault explains with their count ``"explained"``."""
     files: list[dict[str, Any]] = []
     for r in results:
         entry: dict[str, Any] = {"path": r.path,
                                  "diagnostics": [d.to_dict() for d in r.diagnostics]}
         if r.error is not None:
             entry["error"] = r.error
+        if r.explained:
+            entry["explained"] = r.explained
         files.append(entry)
     return json.dumps({"files": files, "summary": summary(results)}, indent=2) + "\n"

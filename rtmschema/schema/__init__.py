@@ -43,7 +43,8 @@ _FIELD_KEYS = {"id", "-grammar", "type", "size", "contents", "encoding", "repeat
                "if", "valid", "doc", "doc-ref", "-rules", "-domain", "-size"}  # fmt: skip
 _INSTANCE_KEYS = {"pos", "size", "type", "encoding", "doc", "doc-ref"}
 _DOMAIN_KEYS = {"range", "length", "charset", "floats", "doc"}
-_RULE_KEYS = {"code", "slug", "severity", "summary", "path", "doc", "parameters", "examples"}
+_RULE_KEYS = {"code", "slug", "severity", "summary", "path", "doc", "parameters", "examples",
+              "explains"}  # fmt: skip
 
 
 class SchemaError(ValueError):
@@ -237,6 +238,9 @@ class Rule:
     path: str
     parameters: Mapping[str, Parameter]
     examples: Mapping[str, Example]  # "pass" and "fail"
+    #: Code prefixes of the rules whose findings in the same file a finding of this rule
+    #: explains (a report lists this one and counts those).
+    explains: tuple[str, ...] = ()
 
     def matches(self, data_path: str) -> bool:
         """Whether a data path (``frames[3].time``) fits this rule's ``path`` pattern."""
@@ -423,6 +427,8 @@ def _rule(value: Any, where: str) -> Rule:
         parameters=MappingProxyType(params),
         examples=MappingProxyType(
             {k: _example(v, f"{where}.examples.{k}", k) for k, v in examples.items()}),
+        explains=tuple(_text(c, f"{where}.explains[{i}]")
+                       for i, c in enumerate(r.get("explains") or ())),
     )  # fmt: skip
     expected = rule.examples["fail"].spec["expect"]["path"]
     if not rule.matches(expected):
@@ -465,6 +471,10 @@ def parse(*texts: str) -> Schema:
                     if code not in by_code:
                         raise SchemaError(f"{t.name}.{f.id}.-rules: no rule {code}")
     for rule in by_code.values():
+        for i, prefix in enumerate(rule.explains):
+            if not any(code.startswith(prefix) and code != rule.code for code in by_code):
+                raise SchemaError(f"{rule.code}.explains[{i}]: {prefix!r} is no other rule's code "
+                                  f"or prefix")
         for finding in rule.examples["fail"].findings(rule.code):
             if finding.code not in by_code:
                 raise SchemaError(f"{rule.code}.examples.fail.expect.also: no rule {finding.code}")

@@ -156,6 +156,10 @@ def _rule_section(rule: Rule) -> list[str]:
         lines += ["Parameters:", ""]
         lines += table(["name", "default", "doc"],
                         [[f"`{p.name}`", p.default, p.doc] for p in rule.parameters.values()])
+    if rule.explains:
+        lines += [f"Explains: a report lists this finding and only counts the findings of "
+                  f"{', '.join(c.ljust(6, 'x') for c in rule.explains)} in the same file, which "
+                  f"it explains.", ""]
     lines += _example("Passes (no finding)", rule.examples["pass"].spec)
     lines += _example("Fails", rule.examples["fail"].spec)
     return lines
@@ -194,12 +198,44 @@ def text_md(schema: Schema) -> str:
     return markdown()
 
 
+def settings_md(schema: Schema) -> str:
+    """The check settings have their own schema, schemas/settings.yaml."""
+    from .settings import settings_schema, toml_text
+
+    settings = settings_schema().values()
+    lines = [
+        "# Settings", "", GENERATED.format(source="schemas/settings.yaml"), "",
+        "`rtmschema check` reads its settings from `[tool.rtmschema]` in the nearest "
+        "`pyproject.toml` (one without the table is passed over) or from the top level of an "
+        "`rtmschema.toml` (which wins over a pyproject.toml in the same folder), looked for in "
+        "the folder of the checked paths and every folder above it. The command line "
+        "overrides it; `--config FILE` names the file, `--no-config` reads none, and "
+        "`--show-settings` prints every value in force with where it came from. An unknown "
+        "key or a value of the wrong type is an error naming the file and the key.", "",
+        "```toml", "[tool.rtmschema]", 'select = ["ALL"]', 'ignore = ["RTM206"]',
+        'exclude = ["fuzz", "**/old/**"]', 'skeleton = "model.cfg:MySkeleton"', "",
+        "[tool.rtmschema.per-file-ignores]", '"legacy/*.rtm" = ["RTM2", "time-bounds"]', "",
+        "[tool.rtmschema.severity]", 'time-duplicate = "error"', "```", "",
+        "Rule selectors are `ALL`, codes (`RTM101`), code prefixes (`RTM1` is every RTM1xx) "
+        "and slugs (`time-order`); see [rules.md](rules.md).", "",
+    ]  # fmt: skip
+    lines += table(["key", "type", "default", "flag", "summary"], [
+        [f"[`{s.key}`](#{s.key})", s.type, f"`{toml_text(s.default)}`" if s.default is not None else "none",
+         f"`{s.flag}`" if s.flag else "", s.summary] for s in settings
+    ])  # fmt: skip
+    for s in settings:
+        choices = f" One of: {', '.join(f'`{c}`' for c in s.choices)}." if s.choices else ""
+        lines += [f"## {s.key}", "", s.doc + choices, ""]
+    return "\n".join(lines).rstrip() + "\n"
+
+
 #: The generated files, by name, and what makes each.
 DOCS = {
     "format.md": format_md,
     "bmtr.md": lambda schema: format_md(schema, "bmtr"),
     "rules.md": rules_md,
     "text.md": text_md,
+    "settings.md": settings_md,
 }
 
 
