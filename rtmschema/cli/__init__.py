@@ -13,10 +13,11 @@ import os
 import sys
 from collections.abc import Sequence
 
+from .. import __version__
 from ..errors import RtmError
 
 #: Sub-command modules, in the order ``--help`` lists them.
-COMMANDS = ("check", "info", "convert", "dump", "build", "docs", "ksy", "fuzz")
+COMMANDS = ("check", "rule", "info", "convert", "dump", "build", "docs", "ksy", "fuzz")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -24,6 +25,7 @@ def build_parser() -> argparse.ArgumentParser:
         prog="rtmschema",
         description="Read, check and convert RTM animation files (Operation Flashpoint, Arma).",
     )
+    parser.add_argument("--version", action="version", version=f"rtmschema {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name in COMMANDS:
         importlib.import_module(f"{__name__}.{name}").register(sub)

@@ -149,7 +149,7 @@ def _example(label: str, spec: Any) -> list[str]:
     return [f"{label}:", "", "```yaml", _example_yaml(spec).rstrip(), "```", ""]
 
 
-def _rule_section(rule: Rule) -> list[str]:
+def rule_section(rule: Rule) -> list[str]:
     lines = [f"## {rule.code} {rule.slug}", "",
              f"**{rule.severity}** · path `{rule.path}` · {rule.summary}", "", rule.doc, ""]  # fmt: skip
     if rule.parameters:
@@ -185,7 +185,7 @@ def rules_md(schema: Schema) -> str:
         [f"[{r.code}](#{rule_anchor(r)})", r.slug, r.severity, r.summary] for r in rules
     ])  # fmt: skip
     for rule in rules:
-        lines += _rule_section(rule)
+        lines += rule_section(rule)
     return "\n".join(lines).rstrip() + "\n"
 
 
