@@ -32,6 +32,20 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def reason(exc: BaseException) -> str:
+    """What went wrong with an input, without Python's ``[Errno N]``."""
+    if isinstance(exc, OSError) and exc.strerror:
+        return exc.strerror
+    return str(exc)
+
+
+def error_text(exc: BaseException) -> str:
+    """``PATH: No such file or directory`` for a system error on a path, else the message."""
+    if isinstance(exc, OSError) and exc.filename is not None:
+        return f"{exc.filename}: {reason(exc)}"
+    return reason(exc)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
@@ -44,7 +58,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 141
     except (RtmError, OSError) as exc:
         # Bad input or an unreadable/unwritable path: one line, never a traceback.
-        print(f"rtmschema: error: {exc}", file=sys.stderr)
+        print(f"rtmschema: error: {error_text(exc)}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         return 130

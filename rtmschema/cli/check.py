@@ -27,6 +27,7 @@ from ..checks.sarif import to_sarif
 from ..errors import RtmError
 from ..fileio import Source, atomic_write
 from ..schema.settings import SettingsError, settings_schema
+from . import reason
 from .settings import Settings, resolve, show
 
 #: Show a progress bar (on a terminal) from this many files on.
@@ -136,7 +137,7 @@ def check_file(checker: Checker, explained: bool, item: tuple[str, Source, froze
     try:
         found = checker(source, skip)
     except OSError as exc:
-        return FileResult(name, [], exc.strerror or str(exc))
+        return FileResult(name, [], reason(exc))
     if explained:
         return FileResult(name, found)
     kept, n = explain(found)

@@ -1,4 +1,4 @@
-"""``rtmschema info FILE...``: what each file holds."""
+"""``rtmschema info PATH...``: what each file holds."""
 
 from __future__ import annotations
 
@@ -10,12 +10,21 @@ from typing import Any
 from ..animation import Animation
 from ..codec import load
 from ..errors import RtmError
+from . import reason
+from .check import expand
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("info", help="print the format, frames, bones, times and properties of files")
-    p.add_argument("files", nargs="+", metavar="FILE")
-    p.add_argument("--json", action="store_true", help="one JSON document for all files")
+    p.add_argument("paths", nargs="+", metavar="PATH",
+                   help="files, folders (searched recursively for *.rtm) or glob patterns")
+    p.add_argument("--format", choices=("text", "json"), default="text",
+                   help="text (default) or json: one JSON document for all files")
+    p.add_argument("--json", action="store_const", const="json", dest="format",
+                   help="the same as --format json")
+    p.add_argument("--skeleton", metavar="NAME|model.cfg[:Class]",
+                   help="the skeleton binarised files are converted through (default "
+                        "OFP2_ManSkeleton)")
     p.set_defaults(func=run)
 
 
@@ -48,21 +57,35 @@ def _text(path: str, facts: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
+def _failed(path: str, message: str) -> dict[str, str]:
+    print(f"rtmschema: error: {path}: {message}", file=sys.stderr)
+    return {"path": path, "error": message}
+
+
 def run(args: argparse.Namespace) -> int:
-    status, docs = 0, []
-    for path in args.files:
+    skeleton = None
+    if args.skeleton is not None:
+        from ..skeleton import Skeleton
+        skeleton = Skeleton.resolve(args.skeleton)  # once, and a bad one before any file
+    docs, seen = [], set()
+    for arg in args.paths:
         try:
-            facts = summary(load(path))
-        except (RtmError, OSError) as exc:
-            # One line per unreadable file, then go on with the others.
-            print(f"{path}: error: {exc}", file=sys.stderr)
-            docs.append({"path": path, "error": str(exc)})
-            status = 2
+            files = expand([arg])
+        except FileNotFoundError as exc:
+            docs.append(_failed(arg, reason(exc)))
             continue
-        docs.append({"path": path, **facts})
-        if not args.json:
-            print(_text(path, facts))
-    if args.json:
+        for path in (f for f in files if f not in seen):
+            seen.add(path)
+            try:
+                facts = summary(load(path, skeleton))
+            except (RtmError, OSError) as exc:
+                # One line per unreadable file, then go on with the others.
+                docs.append(_failed(path, reason(exc)))
+                continue
+            docs.append({"path": path, **facts})
+            if args.format == "text":
+                print(_text(path, facts))
+    if args.format == "json":
         json.dump({"files": docs}, sys.stdout, indent=2)
         print()
-    return status
+    return 2 if any("error" in d for d in docs) else 0
