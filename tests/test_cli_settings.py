@@ -70,6 +70,7 @@ def test_pyproject_table_is_found_above_the_checked_paths(proj, capsys):
     assert code == 0 and codes(out) == ["RTM102"]
     code, out, _ = check(["--no-config", "anims"], capsys)
     assert code == 1 and sorted(codes(out)) == ["RTM101", "RTM101", "RTM102"]
+    assert check(["--isolated", "anims"], capsys) == (code, out, "")
 
 
 def test_a_pyproject_without_the_table_is_passed_over(proj, capsys):

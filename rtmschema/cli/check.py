@@ -88,7 +88,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--config", metavar="FILE",
                    help="read this configuration file (pyproject.toml or rtmschema.toml) "
                         "rather than looking for one")
-    p.add_argument("--no-config", action="store_true", help="read no configuration file")
+    p.add_argument("--no-config", "--isolated", action="store_true", dest="no_config",
+                   help="read no configuration file (--isolated, as ruff calls it)")
     p.add_argument("--show-settings", action="store_true",
                    help="print the settings in force, each with where it came from, and exit")
     p.set_defaults(func=run, parser=p)
