@@ -262,6 +262,10 @@ def test_exit_zero_quiet_silent(proj, capsys):
     assert code == 1 and out == ""
     code, out, _ = check(["--silent", "--exit-zero", "anims"], capsys)
     assert code == 0 and out == ""
+    # a report asked for with -o is written whole, even when silent
+    code, out, _ = check(["--silent", "-o", "report.txt", "anims"], capsys)
+    assert code == 1 and out == ""
+    assert (proj / "report.txt").read_text().splitlines()[-1].startswith("4 files checked")
     (proj / "missing.rtm").symlink_to(proj / "gone.rtm")
     code, _, err = check(["--exit-zero", "missing.rtm"], capsys)
     assert code == 2 and "missing.rtm" in err              # unreadable input still fails
