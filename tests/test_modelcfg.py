@@ -109,18 +109,23 @@ def test_delete_removes_a_class() -> None:
 
 
 def test_config_error_is_an_rtm_error_with_position() -> None:
-    err = error_of("class A {\n  x = 1\n};")
+    err = error_of("class A {\n  x = 1\n  y = 2;\n};")
     assert isinstance(err, RtmError)
     assert (err.path, err.line, err.column) == ("model.cfg", 2, 8)
-    assert str(err) == "model.cfg:2:8: expected ';' after the value of 'x', found '}'"
+    assert str(err) == "model.cfg:2:8: expected ';' after the value of 'x', found 'y'"
+
+
+def test_the_last_value_of_a_class_may_lack_its_semicolon() -> None:
+    # as the game reads it: class init {postInit=1};
+    assert parse("class A { x = 1 };").find_class("A").get("x") == 1  # type: ignore[union-attr]
 
 
 @pytest.mark.parametrize(
     ("text", "line", "column", "message"),
     [
-        ('#include "cfgSkeletons.hpp"\n', 1, 1, "preprocessor directive '#include' is not supported"),
-        ("class A {\n    #define X 1\n};", 2, 5, "preprocessor directive '#define' is not supported"),
-        ("class A {\n\tv[] = {\n#ifdef B\n", 3, 1, "preprocessor directive '#ifdef' is not supported"),
+        ('#include "cfgSkeletons.hpp"\n', 1, 1, '#include "cfgSkeletons.hpp": names no file'),
+        ("class A {\n    #bogus X 1\n};", 2, 5, "unknown preprocessor directive '#bogus'"),
+        ("class A {\n\tv[] = {\n#ifdef B\n", 3, 1, "#if, #ifdef or #ifndef is not closed"),
         ('class A {\n  s = "open;\n};', 2, 7, "unterminated string"),
         ('s = "never closed', 1, 5, "unterminated string"),
         ("class A { x = 1; }\nclass B {};", 1, 19, "expected ';' after '}' closing class 'A'"),
@@ -155,7 +160,7 @@ def test_load_reads_a_file_and_names_it_in_errors(tmp_path: Path) -> None:
     path.write_bytes(b"\xef\xbb\xbfclass A { name = \"x\"; };\n#include \"y.h\"\n")
     with pytest.raises(ConfigError) as info:
         load(path)
-    assert str(info.value).startswith(f"{path}:2:1: preprocessor directive '#include'")
+    assert str(info.value) == f'{path}:2:1: #include "y.h": names no file'
 
 
 def test_load_falls_back_to_a_single_byte_code_page(tmp_path: Path) -> None:
@@ -220,12 +225,12 @@ def test_skeleton_inherit_loop() -> None:
 def test_skeleton_inherit_of_a_missing_skeleton() -> None:
     err = cfg_error('class A { skeletonInherit = "Nope"; };', "a")
     assert err.reason == "skeletonInherit 'Nope' of 'A' names no class defined in CfgSkeletons"
-    assert (err.line, err.column) == (2, 7)
+    assert (err.line, err.column) == (2, 29)  # the value
 
 
-def test_odd_bone_list() -> None:
-    err = cfg_error('class A { skeletonBones[] = {"a", "", "b"}; };', "A")
-    assert err.reason.startswith("skeletonBones of 'A' has an odd number of names (3)")
+def test_odd_bone_list_is_read_as_pairs_with_the_last_name_a_root() -> None:
+    root = parse('class CfgSkeletons { class A { skeletonBones[] = {"a", "", "b"}; }; };')
+    assert skeleton_bones(root, "A") == ("A", [("a", ""), ("b", "")])
 
 
 def test_bone_list_of_non_strings() -> None:

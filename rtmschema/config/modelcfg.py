@@ -1,328 +1,129 @@
-"""A reader for the game's config syntax as used in ``model.cfg``, and ``CfgSkeletons``.
+"""``model.cfg`` and the skeletons of its ``CfgSkeletons``.
 
-Supported: ``class A { ... };``, ``class B: A { ... };``, ``class A;`` (forward
-declaration), ``delete A;``, ``name = value;``, ``name[] = {...};`` (nested braces),
-``name[] += {...};`` (append to the inherited array), strings with ``""`` escaping,
-numbers, bare words, ``//`` and ``/* */`` comments. Preprocessor lines (``#include``,
-``#define``, ...) are not: run the file through a preprocessor first.
-
-Names are matched ignoring case everywhere, as the game does.
+The file goes through the preprocessor (:mod:`.preprocess`) and the class parser
+(:mod:`.classes`). :func:`parse` and :func:`load` are strict (the first problem
+raises :class:`ConfigError`); :func:`skeleton_pairs` reads a skeleton leniently,
+for the addon checker, which reports every problem and goes on.
 """
 
 from __future__ import annotations
 
 import os
-import re
-from bisect import bisect_right
-from collections.abc import Iterator
-from dataclasses import dataclass, field
+from collections.abc import Callable
 from pathlib import Path
-from typing import NamedTuple, TypeAlias
+from typing import NamedTuple
 
-from ..errors import RtmError
+from .classes import ConfigClass, ConfigError, Property, Value, parse_mapped
+from .preprocess import Loc, Preprocessor, relative_resolver
 
-Value: TypeAlias = "str | int | float | list[Value]"
-
-
-class ConfigError(RtmError):
-    """A model.cfg that cannot be read: ``path:line:column: reason``."""
-
-    def __init__(
-        self, reason: str, *, path: str, line: int | None = None, column: int | None = None
-    ) -> None:
-        self.reason = reason
-        self.path = path
-        self.line = line
-        self.column = column
-        where = path if line is None else f"{path}:{line}:{column}"
-        super().__init__(f"{where}: {reason}")
+__all__ = ["ConfigClass", "ConfigError", "Property", "Value", "load", "parse",
+           "skeleton_bones", "skeleton_names", "skeleton_pairs"]
 
 
-class Property(NamedTuple):
-    name: str
-    value: Value
-    append: bool  # ``name[] += {...}``: extends the array inherited from the base class
-    line: int
-
-
-@dataclass(eq=False)
-class ConfigClass:
-    """One ``class`` (the file itself is an unnamed one). ``base`` is the resolved ``: A``."""
-
-    name: str
-    line: int = 0
-    column: int = 0
-    outer: ConfigClass | None = None
-    base: ConfigClass | None = None
-    defined: bool = True  # False for a class only forward-declared with ``class A;``
-    members: dict[str, Property | ConfigClass] = field(default_factory=dict)  # by lower name
-
-    def get(self, name: str, default: Value | None = None) -> Value | None:
-        """The value of a property, looked up through the base classes; ``+=`` resolved."""
-        member = self.members.get(name.lower())
-        if isinstance(member, Property):
-            if not member.append:
-                return member.value
-            inherited = self.base.get(name) if self.base is not None else None
-            assert isinstance(member.value, list)
-            return (inherited if isinstance(inherited, list) else []) + member.value
-        if member is None and self.base is not None:
-            return self.base.get(name, default)
-        return default
-
-    def find_class(self, name: str) -> ConfigClass | None:
-        """A nested class by name, looked up through the base classes."""
-        member = self.members.get(name.lower())
-        if isinstance(member, ConfigClass):
-            return member
-        if member is None and self.base is not None:
-            return self.base.find_class(name)
-        return None
-
-    def classes(self) -> Iterator[ConfigClass]:
-        """The classes declared directly in this one, in file order."""
-        return (m for m in self.members.values() if isinstance(m, ConfigClass))
-
-
-_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
-_INT = re.compile(r"[+-]?(?:0[xX][0-9a-fA-F]+|[0-9]+)")
-_FLOAT = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
-_BARE_END = re.compile(r'[;,{}="\n]|//|/\*')
-_DIRECTIVE = re.compile(r"#\s*\w*")
-
-
-class _Parser:
-    """Recursive descent over the text; positions become line:column only for errors."""
-
-    def __init__(self, text: str, path: str) -> None:
-        self.text = text
-        self.path = path
-        self.pos = 0
-        self.line_starts = [0] + [m.end() for m in re.finditer("\n", text)]
-
-    def where(self, pos: int) -> tuple[int, int]:
-        line = bisect_right(self.line_starts, pos)
-        return line, pos - self.line_starts[line - 1] + 1
-
-    def error(self, reason: str, pos: int | None = None) -> ConfigError:
-        line, column = self.where(self.pos if pos is None else pos)
-        return ConfigError(reason, path=self.path, line=line, column=column)
-
-    def found(self) -> str:
-        if self.pos >= len(self.text):
-            return "the end of the file"
-        match = _IDENT.match(self.text, self.pos)
-        return repr(match.group() if match else self.text[self.pos])
-
-    def skip(self) -> None:
-        """Skip blanks and comments; stop with an error at a preprocessor line."""
-        text = self.text
-        while self.pos < len(text):
-            if text[self.pos].isspace():
-                self.pos += 1
-            elif text.startswith("//", self.pos):
-                end = text.find("\n", self.pos)
-                self.pos = len(text) if end < 0 else end
-            elif text.startswith("/*", self.pos):
-                end = text.find("*/", self.pos + 2)
-                if end < 0:
-                    raise self.error("unterminated /* comment")
-                self.pos = end + 2
-            else:
-                break
-        if text.startswith("#", self.pos) and self.first_on_line():
-            directive = _DIRECTIVE.match(text, self.pos)
-            assert directive is not None
-            raise self.error(
-                f"preprocessor directive {directive.group()!r} is not supported; "
-                "preprocess the file first (e.g. with CfgConvert)"
-            )
-
-    def first_on_line(self) -> bool:
-        line_start = self.text.rfind("\n", 0, self.pos) + 1
-        return not self.text[line_start : self.pos].strip()
-
-    def peek(self, token: str) -> bool:
-        self.skip()
-        return self.text.startswith(token, self.pos)
-
-    def expect(self, token: str, context: str) -> None:
-        after_previous = self.pos  # where the token is missing, e.g. the end of a line
-        if not self.peek(token):
-            raise self.error(f"expected {token!r} {context}, found {self.found()}", after_previous)
-        self.pos += len(token)
-
-    def ident(self, what: str) -> str:
-        self.skip()
-        match = _IDENT.match(self.text, self.pos)
-        if match is None:
-            raise self.error(f"expected {what}, found {self.found()}")
-        self.pos = match.end()
-        return match.group()
-
-    def parse_file(self) -> ConfigClass:
-        root = ConfigClass("")
-        while True:
-            self.skip()
-            if self.pos >= len(self.text):
-                return root
-            self.statement(root)
-
-    def body(self, cls: ConfigClass) -> None:
-        while not self.peek("}"):
-            if self.pos >= len(self.text):
-                raise self.error(f"class {cls.name!r} (line {cls.line}) is not closed with '}}'")
-            self.statement(cls)
-        self.pos += 1
-        self.expect(";", f"after '}}' closing class {cls.name!r}")
-
-    def statement(self, cls: ConfigClass) -> None:
-        start = self.pos
-        word = self.ident("'class', 'delete' or a property name")
-        if word == "class":
-            self.class_statement(cls)
-        elif word == "delete":
-            cls.members.pop(self.ident("a class name after 'delete'").lower(), None)
-            self.expect(";", "after 'delete'")
-        else:
-            self.property_statement(cls, word, start)
-
-    def class_statement(self, outer: ConfigClass) -> None:
-        self.skip()
-        start = self.pos
-        name = self.ident("a class name")
-        line, column = self.where(start)
-        existing = outer.members.get(name.lower())
-        if isinstance(existing, Property):
-            raise self.error(f"{name!r} is already a property (line {existing.line})", start)
-        if self.peek(";"):  # forward declaration
-            self.pos += 1
-            if existing is None:
-                outer.members[name.lower()] = ConfigClass(name, line, column, outer, defined=False)
-            return
-        if existing is not None and existing.defined:
-            raise self.error(f"class {name!r} is already defined (line {existing.line})", start)
-        cls = existing or ConfigClass(name, line, column, outer)
-        cls.name, cls.line, cls.column, cls.defined = name, line, column, True
-        if self.peek(":"):
-            self.pos += 1
-            self.skip()
-            base_pos = self.pos
-            cls.base = self.resolve_base(outer, self.ident("a base class name"), cls, base_pos)
-        self.expect("{", f"to open class {name!r}")
-        outer.members[name.lower()] = cls
-        self.body(cls)
-
-    def resolve_base(self, outer: ConfigClass, name: str, cls: ConfigClass, pos: int) -> ConfigClass:
-        """The base class by name, searched in the enclosing class, then further out."""
-        scope: ConfigClass | None = outer
-        while scope is not None:
-            base = scope.find_class(name)
-            if base is not None:
-                ancestor: ConfigClass | None = base
-                while ancestor is not None:
-                    if ancestor is cls:
-                        raise self.error(f"class {cls.name!r} would inherit from itself", pos)
-                    ancestor = ancestor.base
-                return base
-            scope = scope.outer
-        raise self.error(f"base class {name!r} of {cls.name!r} is not defined before it", pos)
-
-    def property_statement(self, cls: ConfigClass, name: str, start: int) -> None:
-        line = self.where(start)[0]
-        is_array = self.peek("[")
-        if is_array:
-            self.pos += 1
-            self.expect("]", f"after '{name}['")
-        append = is_array and self.peek("+=")
-        if append:
-            self.pos += 2
-        else:
-            self.expect("=", f"after {name + '[]' if is_array else name!r}")
-        if is_array:
-            self.expect("{", f"to open the array {name}[]")
-            value: Value = self.array()
-        else:
-            if self.peek("{"):
-                raise self.error(f"an array value needs '{name}[]'")
-            value = self.scalar()
-        self.expect(";", f"after the value of {name!r}")
-        key = name.lower()
-        existing = cls.members.get(key)
-        if isinstance(existing, Property) and append and isinstance(existing.value, list):
-            assert isinstance(value, list)
-            value = existing.value + value
-            append = existing.append
-        elif existing is not None:
-            raise self.error(f"{name!r} is already defined (line {existing.line})", start)
-        cls.members[key] = Property(name, value, append, line)
-
-    def array(self) -> list[Value]:
-        """The elements after an opening '{', up to and including the closing '}'."""
-        start = self.pos - 1
-        items: list[Value] = []
-        while not self.peek("}"):
-            if self.pos >= len(self.text):
-                raise self.error("array is not closed with '}'", start)
-            if self.peek("{"):
-                self.pos += 1
-                items.append(self.array())
-            else:
-                items.append(self.scalar())
-            if not self.peek(","):
-                self.expect("}", "or ',' in the array")
-                return items
-            self.pos += 1  # a trailing comma before '}' is tolerated
-        self.pos += 1
-        return items
-
-    def scalar(self) -> str | int | float:
-        self.skip()
-        if self.peek('"'):
-            return self.string()
-        match = _BARE_END.search(self.text, self.pos)
-        end = len(self.text) if match is None else match.start()
-        word = self.text[self.pos : end].strip()
-        if not word:
-            raise self.error(f"expected a value, found {self.found()}")
-        self.pos += len(self.text[self.pos : end].rstrip())
-        if _INT.fullmatch(word):
-            return int(word, 16) if "x" in word.lower() else int(word)
-        if _FLOAT.fullmatch(word):
-            return float(word)
-        return word
-
-    def string(self) -> str:
-        start = self.pos
-        self.pos += 1
-        parts = []
-        while True:
-            end = self.text.find('"', self.pos)
-            newline = self.text.find("\n", self.pos)
-            if end < 0 or 0 <= newline < end:
-                raise self.error("unterminated string", start)
-            parts.append(self.text[self.pos : end])
-            self.pos = end + 1
-            if not self.text.startswith('"', self.pos):  # '""' is an escaped quote
-                return '"'.join(parts)
-            self.pos += 1
+def _strict(pre: Preprocessor, path: Path, text: str | None) -> ConfigClass:
+    mapped = pre.run(path, text)
+    root, errors = parse_mapped(mapped, path=str(path))
+    problems = [ConfigError(p.message, path=p.loc.file, line=p.loc.line, column=p.loc.column,
+                            code=p.code) for p in pre.problems]
+    if problems or errors:
+        raise (problems + errors)[0]
+    return root
 
 
 def parse(text: str, path: str = "<string>") -> ConfigClass:
-    """The file as an unnamed root class; ``path`` is used in error messages."""
-    return _Parser(text, path).parse_file()
+    """Config text as an unnamed root class (includes relative to ``path``'s folder);
+    raises :class:`ConfigError` at the first problem."""
+    return _strict(Preprocessor(relative_resolver), Path(path), text)
 
 
 def load(path: str | os.PathLike[str]) -> ConfigClass:
-    data = Path(path).read_bytes()
-    try:
-        text = data.decode("utf-8-sig")
-    except UnicodeDecodeError:  # older files are in a Windows code page; names are ASCII
-        text = data.decode("latin-1")
-    return parse(text, os.fspath(path))
+    """A config file (with what it includes) as an unnamed root class; strict."""
+    return _strict(Preprocessor(relative_resolver), Path(path), None)
 
 
 # --- CfgSkeletons -------------------------------------------------------------------------
+
+
+class SkeletonProblem(NamedTuple):
+    code: str  # RTM703 (unknown skeletonInherit), RTM704 (odd), RTM705 (loop), RTM710
+    loc: Loc
+    message: str
+
+
+#: A skeleton outside this CfgSkeletons by name: its bones, or None if there is none.
+Outside = Callable[[str], "list[tuple[str, str]] | None"]
+
+
+def skeleton_pairs(skeletons: ConfigClass, cls: ConfigClass, outside: Outside | None = None
+                   ) -> tuple[list[tuple[str, str]], list[SkeletonProblem]]:
+    """The (bone, parent) pairs of skeleton class ``cls`` of ``skeletons``: those of
+    the skeleton ``skeletonInherit`` names (in this CfgSkeletons, else ``outside``),
+    then its own ``skeletonBones``; both properties follow ``class B: A``. An odd
+    list is read as pairs with the last name a root. Never raises."""
+    problems: list[SkeletonProblem] = []
+    out: list[tuple[str, str]] = []
+    chain: list[str] = []
+    node: ConfigClass | None = cls
+    layers: list[list[tuple[str, str]]] = []
+    while node is not None:
+        chain.append(node.name.lower())
+        layers.append(_own_pairs(node, problems))
+        inherit = node.get("skeletonInherit", "")
+        where = node.lookup("skeletonInherit")
+        loc = where.value_loc if where is not None else node.loc
+        if not isinstance(inherit, str):
+            problems.append(SkeletonProblem("RTM710", loc, f"skeletonInherit of {node.name!r} "
+                                                           "is not a string"))
+            break
+        if not inherit:
+            break
+        if inherit.lower() in chain:
+            problems.append(SkeletonProblem("RTM705", loc, "skeletonInherit loops: "
+                                            + " -> ".join(chain + [inherit.lower()])))
+            break
+        base = skeletons.find_class(inherit)
+        if base is None or not base.defined:
+            found = outside(inherit) if outside is not None else None
+            if found is None:
+                problems.append(SkeletonProblem(
+                    "RTM703", loc, f"skeletonInherit {inherit!r} of {node.name!r} names no "
+                                   "class defined in CfgSkeletons"))
+            else:
+                layers.append(found)
+            break
+        node = base
+    for layer in reversed(layers):
+        out.extend(layer)
+    return out, problems
+
+
+def _own_pairs(cls: ConfigClass, problems: list[SkeletonProblem]) -> list[tuple[str, str]]:
+    own = cls.get("skeletonBones", [])
+    prop = cls.lookup("skeletonBones")
+    loc = prop.value_loc if prop is not None else cls.loc
+    names = [b for b in own if isinstance(b, str)] if isinstance(own, list) else []
+    if not isinstance(own, list) or len(names) != len(own):
+        problems.append(SkeletonProblem("RTM710", loc, f"skeletonBones of {cls.name!r} is not "
+                                                       "an array of strings"))
+    if len(names) % 2:
+        problems.append(SkeletonProblem("RTM704", loc, _odd_message(cls.name, names)))
+        names = names + [""]
+    return list(zip(names[0::2], names[1::2]))
+
+
+def _odd_message(name: str, names: list[str]) -> str:
+    """Which names look unparented: from the first pair whose parent is neither empty
+    nor a bone the list names, the pairing has slipped."""
+    bones = {b.lower() for b in names[0::2]}
+    start = len(names) - 1
+    for i in range(1, len(names), 2):
+        if names[i] and names[i].lower() not in bones:
+            start = i - 1
+            break
+    tail = ", ".join(repr(n) for n in names[start:])
+    return (f"skeletonBones of {name!r} holds an odd number of names ({len(names)}); it lists "
+            f"bone, parent pairs. These look unparented: {tail}. Read as pairs with the last "
+            f"name a root")
 
 
 def _cfg_skeletons(root: ConfigClass, path: str) -> ConfigClass:
@@ -340,38 +141,10 @@ def skeleton_names(root: ConfigClass, path: str = "<string>") -> list[str]:
 def skeleton_bones(
     root: ConfigClass, name: str, path: str = "<string>"
 ) -> tuple[str, list[tuple[str, str]]]:
-    """``(class name as spelled, [(bone, parent), ...])`` of one skeleton.
-
-    The bones are those of the skeleton named by ``skeletonInherit`` (recursively),
-    then the class's own ``skeletonBones``; both properties follow ``class B: A``.
-    """
+    """``(class name as spelled, [(bone, parent), ...])`` of one skeleton; raises
+    :class:`ConfigError` on a problem other than an odd list (RTM704, read as pairs
+    with the last name a root)."""
     skeletons = _cfg_skeletons(root, path)
-
-    def fail(reason: str, cls: ConfigClass) -> ConfigError:
-        return ConfigError(reason, path=path, line=cls.line, column=cls.column)
-
-    def bones(cls: ConfigClass, chain: tuple[str, ...]) -> list[tuple[str, str]]:
-        inherit = cls.get("skeletonInherit", "")
-        own = cls.get("skeletonBones", [])
-        if not isinstance(inherit, str):
-            raise fail(f"skeletonInherit of {cls.name!r} is not a string", cls)
-        names = [b for b in own if isinstance(b, str)] if isinstance(own, list) else []
-        if not isinstance(own, list) or len(names) != len(own):
-            raise fail(f"skeletonBones of {cls.name!r} is not an array of strings", cls)
-        if len(names) % 2:
-            raise fail(f"skeletonBones of {cls.name!r} has an odd number of names "
-                       f"({len(names)}); it lists bone, parent pairs", cls)
-        pairs = list(zip(names[0::2], names[1::2]))
-        if not inherit:
-            return pairs
-        if inherit.lower() in chain:
-            raise fail(f"skeletonInherit loops: {' -> '.join(chain + (inherit.lower(),))}", cls)
-        base = skeletons.find_class(inherit)
-        if base is None or not base.defined:
-            raise fail(f"skeletonInherit {inherit!r} of {cls.name!r} names no class "
-                       "defined in CfgSkeletons", cls)
-        return bones(base, chain + (inherit.lower(),)) + pairs
-
     cls = skeletons.find_class(name)
     if cls is None or not cls.defined:
         raise ConfigError(
@@ -379,4 +152,9 @@ def skeleton_bones(
             f"{', '.join(skeleton_names(root, path)) or 'none'}",
             path=path,
         )
-    return cls.name, bones(cls, (cls.name.lower(),))
+    pairs, problems = skeleton_pairs(skeletons, cls)
+    for p in problems:
+        if p.code != "RTM704":
+            raise ConfigError(p.message, path=p.loc.file, line=p.loc.line, column=p.loc.column,
+                              code=p.code)
+    return cls.name, pairs

@@ -1,0 +1,456 @@
+"""The game's config language (``config.cpp``, ``model.cfg``, ``.hpp``) after the
+preprocessor: ``class A { ... };``, ``class B: A { ... };``, ``class A;`` (forward
+declaration), ``delete A;``, ``name = value;``, ``name[] = {...};`` (nested braces),
+``name[] += {...};`` (append to the inherited array), strings with ``""`` escaping,
+numbers and bare words.
+
+Names are matched ignoring case everywhere, as the game does. Every class and value
+keeps its :class:`~rtmschema.config.preprocess.Loc` (file, line, column) through the
+preprocessor. The parser goes on after a syntax error (it skips to the end of the
+statement), so one run reports every error, each at its place.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+from typing import NamedTuple, TypeAlias
+
+from ..errors import RtmError
+from .preprocess import Loc, Mapped, _Source
+
+Value: TypeAlias = "str | int | float | list[Value]"
+
+#: Classes nest at most this deep (real configs: about 10).
+MAX_NESTING = 128
+#: After this many syntax errors in one config the rest of it is skipped.
+MAX_ERRORS = 50
+
+
+class ConfigError(RtmError):
+    """A config that cannot be read: ``path:line:column: reason``."""
+
+    def __init__(self, reason: str, *, path: str, line: int | None = None,
+                 column: int | None = None, code: str = "RTM710") -> None:
+        self.reason = reason
+        self.path = path
+        self.line = line
+        self.column = column
+        self.code = code
+        where = path if line is None else f"{path}:{line}:{column}"
+        super().__init__(f"{where}: {reason}")
+
+    @property
+    def loc(self) -> Loc:
+        return Loc(self.path, self.line or 1, self.column or 1)
+
+
+class Property(NamedTuple):
+    name: str
+    value: Value
+    append: bool  # ``name[] += {...}``: extends the array inherited from the base class
+    loc: Loc  # of the name
+    value_loc: Loc
+    item_positions: tuple[int, ...] = ()  # an array's elements (top level), in ``mapped``
+    mapped: Mapped | None = None
+
+    @property
+    def line(self) -> int:
+        return self.loc.line
+
+    def item_loc(self, i: int) -> Loc:
+        """Where element ``i`` of the array (top level) is written."""
+        if self.mapped is None or i >= len(self.item_positions):
+            return self.value_loc
+        return self.mapped.locate(self.item_positions[i]) or self.value_loc
+
+
+@dataclass(eq=False)
+class ConfigClass:
+    """One ``class`` (a file itself is an unnamed one). ``base`` is the resolved ``: A``
+    (None for none, or a base outside the configs read: ``base_name`` keeps its name)."""
+
+    name: str
+    loc: Loc = Loc("", 0, 0)
+    outer: ConfigClass | None = None
+    base: ConfigClass | None = None
+    base_name: str = ""
+    defined: bool = True  # False for a class only forward-declared with ``class A;``
+    unit: int = 0  # which config (config.cpp with its includes) defined it
+    members: dict[str, Property | ConfigClass] = field(default_factory=dict)  # by lower name
+
+    @property
+    def line(self) -> int:
+        return self.loc.line
+
+    @property
+    def column(self) -> int:
+        return self.loc.column
+
+    @property
+    def path(self) -> str:
+        """``CfgMovesBasic.States.Walk``: the names from the root."""
+        names = []
+        cls: ConfigClass | None = self
+        while cls is not None and cls.outer is not None:
+            names.append(cls.name)
+            cls = cls.outer
+        return ".".join(reversed(names))
+
+    def ancestors(self) -> Iterator[ConfigClass]:
+        """This class, then its base, its base's base...; stops at a loop."""
+        seen: set[int] = set()
+        cls: ConfigClass | None = self
+        while cls is not None and id(cls) not in seen:
+            seen.add(id(cls))
+            yield cls
+            cls = cls.base
+
+    def lookup(self, name: str) -> Property | None:
+        """The property that gives ``name`` its value here (through the base classes)."""
+        for cls in self.ancestors():
+            member = cls.members.get(name.lower())
+            if isinstance(member, Property):
+                return member
+            if member is not None:
+                return None
+        return None
+
+    def get(self, name: str, default: Value | None = None) -> Value | None:
+        """The value of a property, looked up through the base classes; ``+=`` resolved."""
+        key = name.lower()
+        appended: list[Value] = []
+        for cls in self.ancestors():
+            member = cls.members.get(key)
+            if isinstance(member, Property):
+                if not member.append:
+                    if not appended:
+                        return member.value
+                    base = member.value if isinstance(member.value, list) else []
+                    return base + appended
+                assert isinstance(member.value, list)
+                appended = member.value + appended
+            elif member is not None:
+                break
+        return appended if appended else default
+
+    def find_class(self, name: str) -> ConfigClass | None:
+        """A nested class by name, looked up through the base classes."""
+        for cls in self.ancestors():
+            member = cls.members.get(name.lower())
+            if isinstance(member, ConfigClass):
+                return member
+            if member is not None:
+                return None
+        return None
+
+    def classes(self) -> Iterator[ConfigClass]:
+        """The classes declared directly in this one, in file order."""
+        return (m for m in self.members.values() if isinstance(m, ConfigClass))
+
+
+_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+_INT = re.compile(r"[+-]?(?:0[xX][0-9a-fA-F]+|[0-9]+)")
+_FLOAT = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
+_BARE_END = re.compile(r'[;,{}="\n]')
+_BLANKS = re.compile(r"\s*")
+
+
+# An array element that is a whole string or bare word, with the ',' or '}' after it.
+_ITEM = re.compile(r'"((?:[^"\n]|"")*)"\s*([,}])|([^;,{}="\s](?:[^;,{}="\n]*[^;,{}="\s])?)\s*([,}])')
+
+
+def _number(word: str) -> str | int | float:
+    """A bare word as the number it spells, else the word."""
+    if _INT.fullmatch(word):
+        return int(word, 16) if "x" in word.lower() else int(word)
+    if _FLOAT.fullmatch(word):
+        return float(word)
+    return word
+
+
+class _Parser:
+    """Recursive descent over the preprocessed text; positions become locations
+    through the source map only where something is kept or reported."""
+
+    def __init__(self, mapped: Mapped, root: ConfigClass, unit: int, path: str) -> None:
+        self.mapped = mapped
+        self.text = mapped.text
+        self.root = root
+        self.unit = unit
+        self.path = path
+        self.pos = 0
+        self.errors: list[ConfigError] = []
+        self.depth = 0
+        self.seen: set[tuple[int, str]] = set()  # (class, property) defined by this unit
+
+    def loc(self, pos: int) -> Loc:
+        return self.mapped.locate(pos) or Loc(self.path, 1, 1)
+
+    def error(self, reason: str, pos: int | None = None) -> ConfigError:
+        loc = self.loc(self.pos if pos is None else pos)
+        return ConfigError(reason, path=loc.file, line=loc.line, column=loc.column)
+
+    def found(self) -> str:
+        if self.pos >= len(self.text):
+            return "the end of the file"
+        match = _IDENT.match(self.text, self.pos)
+        return repr(match.group() if match else self.text[self.pos])
+
+    def skip(self) -> None:
+        self.pos = _BLANKS.match(self.text, self.pos).end()  # type: ignore[union-attr]
+
+    def peek(self, token: str) -> bool:
+        self.skip()
+        return self.text.startswith(token, self.pos)
+
+    def expect(self, token: str, context: str) -> None:
+        after_previous = self.pos  # where the token is missing, e.g. the end of a line
+        if not self.peek(token):
+            raise self.error(f"expected {token!r} {context}, found {self.found()}", after_previous)
+        self.pos += len(token)
+
+    def ident(self, what: str) -> str:
+        self.skip()
+        match = _IDENT.match(self.text, self.pos)
+        if match is None:
+            raise self.error(f"expected {what}, found {self.found()}")
+        self.pos = match.end()
+        return match.group()
+
+    def parse_file(self) -> None:
+        while True:
+            self.skip()
+            if self.pos >= len(self.text):
+                return
+            self.guarded(self.root)
+
+    def guarded(self, cls: ConfigClass) -> None:
+        """One statement; on a syntax error, note it and skip to the statement's end."""
+        start = self.pos
+        try:
+            self.statement(cls)
+        except ConfigError as exc:
+            self.errors.append(exc)
+            if len(self.errors) >= MAX_ERRORS:
+                self.errors.append(self.error(f"{MAX_ERRORS} syntax errors; the rest of the "
+                                              "config is not read"))
+                self.pos = len(self.text)
+                return
+            self.recover(start)
+
+    def recover(self, start: int) -> None:
+        """Skip from ``start`` past the next ';' outside braces and strings, or to a
+        '}' that closes the enclosing class (left for it)."""
+        text, depth, i = self.text, 0, start
+        while i < len(text):
+            c = text[i]
+            if c == '"':
+                close = text.find('"', i + 1)
+                newline = text.find("\n", i + 1)
+                i = close if 0 <= close and (newline < 0 or close < newline) else max(i, newline)
+                if i < 0:
+                    break
+            elif c == "{":
+                depth += 1
+            elif c == "}":
+                if depth == 0:
+                    self.pos = i if i > start else i + 1
+                    return
+                depth -= 1
+            elif c == ";" and depth == 0:
+                self.pos = i + 1
+                return
+            i += 1
+        self.pos = len(text)
+
+    def body(self, cls: ConfigClass) -> None:
+        while not self.peek("}"):
+            if self.pos >= len(self.text):
+                raise self.error(f"class {cls.name!r} (line {cls.line}) is not closed with '}}'")
+            self.guarded(cls)
+        self.pos += 1
+        self.expect(";", f"after '}}' closing class {cls.name!r}")
+
+    def statement(self, cls: ConfigClass) -> None:
+        start = self.pos
+        word = self.ident("'class', 'delete' or a property name")
+        if word == "class":
+            self.class_statement(cls)
+        elif word == "delete":
+            cls.members.pop(self.ident("a class name after 'delete'").lower(), None)
+            self.expect(";", "after 'delete'")
+        else:
+            self.property_statement(cls, word, start)
+
+    def class_statement(self, outer: ConfigClass) -> None:
+        self.skip()
+        start = self.pos
+        name = self.ident("a class name")
+        loc = self.loc(start)
+        existing = outer.members.get(name.lower())
+        if isinstance(existing, Property):
+            raise self.error(f"{name!r} is already a property (line {existing.line})", start)
+        if self.peek(";"):  # forward declaration
+            self.pos += 1
+            if existing is None:
+                outer.members[name.lower()] = ConfigClass(name, loc, outer, defined=False,
+                                                          unit=self.unit)
+            return
+        if existing is not None and existing.defined and existing.unit == self.unit:
+            raise self.error(f"class {name!r} is already defined (line {existing.line})", start)
+        cls = existing or ConfigClass(name, loc, outer, unit=self.unit)
+        declared = existing is not None and not existing.defined
+        if self.peek(":"):
+            self.pos += 1
+            self.skip()
+            base_pos = self.pos
+            base_name = self.ident("a base class name")
+            cls.base = self.resolve_base(outer, base_name, cls, base_pos, declared)
+            cls.base_name = base_name
+        if self.depth >= MAX_NESTING:
+            raise self.error(f"classes nest deeper than {MAX_NESTING}")
+        self.expect("{", f"to open class {name!r}")
+        cls.name, cls.loc, cls.defined, cls.unit = name, loc, True, self.unit
+        outer.members[name.lower()] = cls
+        self.depth += 1
+        try:
+            self.body(cls)
+        finally:
+            self.depth -= 1
+
+    def resolve_base(self, outer: ConfigClass, name: str, cls: ConfigClass, pos: int,
+                     declared: bool) -> ConfigClass | None:
+        """The base class by name, searched in the enclosing class (through its bases),
+        then further out. ``class A: A`` names the A the enclosing class inherits; a
+        base never defined in the configs read is outside them (the game's) when it
+        is forward-declared, else an error."""
+        scope: ConfigClass | None = outer
+        while scope is not None:
+            base = scope.find_class(name)
+            if base is cls:  # ``class A; class A: A``: the inherited A, outside the configs
+                base = scope.base.find_class(name) if scope.base is not None else None
+                if base is None:
+                    return None
+            if base is not None:
+                if any(ancestor is cls for ancestor in base.ancestors()):
+                    raise self.error(f"class {cls.name!r} would inherit from itself", pos)
+                return base
+            scope = scope.outer
+        if declared:
+            return None
+        raise self.error(f"base class {name!r} of {cls.name!r} is not defined before it", pos)
+
+    def property_statement(self, cls: ConfigClass, name: str, start: int) -> None:
+        loc = self.loc(start)
+        is_array = self.peek("[")
+        if is_array:
+            self.pos += 1
+            self.expect("]", f"after '{name}['")
+        append = is_array and self.peek("+=")
+        if append:
+            self.pos += 2
+        else:
+            self.expect("=", f"after {name + '[]' if is_array else name!r}")
+        value_loc = self.loc(_BLANKS.match(self.text, self.pos).end())  # type: ignore[union-attr]
+        item_positions: list[int] = []
+        if is_array:
+            self.expect("{", f"to open the array {name}[]")
+            value: Value = self.array(item_positions)
+        else:
+            if self.peek("{"):
+                raise self.error(f"an array value needs '{name}[]'")
+            value = self.scalar()
+        after_value = self.pos
+        if not self.peek("}"):  # the game takes a class's last value without its ';'
+            self.pos = after_value
+            self.expect(";", f"after the value of {name!r}")
+        key = name.lower()
+        existing = cls.members.get(key)
+        if isinstance(existing, Property) and append and isinstance(existing.value, list):
+            assert isinstance(value, list)
+            value = existing.value + value
+            item_positions = list(existing.item_positions) + item_positions
+            append = existing.append
+        elif isinstance(existing, ConfigClass) or (id(cls), key) in self.seen:
+            assert existing is not None
+            raise self.error(f"{name!r} is already defined (line {existing.line})", start)
+        self.seen.add((id(cls), key))
+        cls.members[key] = Property(name, value, append, loc, value_loc, tuple(item_positions),
+                                    self.mapped)
+
+    def array(self, positions: list[int] | None = None) -> list[Value]:
+        """The elements after an opening '{', up to and including the closing '}'."""
+        start = self.pos - 1
+        items: list[Value] = []
+        while not self.peek("}"):
+            if self.pos >= len(self.text):
+                raise self.error("array is not closed with '}'", start)
+            if positions is not None:
+                positions.append(self.pos)
+            simple = _ITEM.match(self.text, self.pos)  # the common case, in one match
+            if simple is not None:
+                quoted, quoted_end, bare, bare_end = simple.groups()
+                end = quoted_end or bare_end
+                items.append(quoted.replace('""', '"') if quoted is not None else _number(bare))
+                self.pos = simple.end()
+                if end == "}":
+                    return items
+                continue
+            if self.peek("{"):
+                self.pos += 1
+                items.append(self.array())
+            else:
+                items.append(self.scalar())
+            if not self.peek(","):
+                self.expect("}", "or ',' in the array")
+                return items
+            self.pos += 1  # a trailing comma before '}' is tolerated
+        self.pos += 1
+        return items
+
+    def scalar(self) -> str | int | float:
+        self.skip()
+        if self.peek('"'):
+            return self.string()
+        match = _BARE_END.search(self.text, self.pos)
+        end = len(self.text) if match is None else match.start()
+        word = self.text[self.pos : end].strip()
+        if not word:
+            raise self.error(f"expected a value, found {self.found()}")
+        self.pos += len(self.text[self.pos : end].rstrip())
+        return _number(word)
+
+    def string(self) -> str:
+        start = self.pos
+        self.pos += 1
+        parts = []
+        while True:
+            end = self.text.find('"', self.pos)
+            newline = self.text.find("\n", self.pos)
+            if end < 0 or 0 <= newline < end:
+                raise self.error("unterminated string", start)
+            parts.append(self.text[self.pos : end])
+            self.pos = end + 1
+            if not self.text.startswith('"', self.pos):  # '""' is an escaped quote
+                return '"'.join(parts)
+            self.pos += 1
+
+
+def parse_mapped(mapped: Mapped, root: ConfigClass | None = None, unit: int = 0,
+                 path: str = "<string>") -> tuple[ConfigClass, list[ConfigError]]:
+    """Preprocessed text into ``root`` (a new one by default): every config read into
+    the same root makes the game's one tree (a later unit may reopen a class). Returns
+    the root and the syntax errors, in order."""
+    root = root if root is not None else ConfigClass("", Loc(path, 1, 1))
+    parser = _Parser(mapped, root, unit, path)
+    parser.parse_file()
+    return root, parser.errors
+
+
+def mapped_text(text: str, path: str) -> Mapped:
+    """Text that needs no preprocessing, mapped to itself."""
+    mapped = Mapped()
+    mapped.add(text, _Source(path, text), 0, True)
+    return mapped

@@ -1,0 +1,489 @@
+"""The game's config preprocessor: ``#include``, ``#define`` (with and without
+arguments, ``#`` and ``##``), ``#undef``, ``#ifdef``/``#ifndef``/``#if``/``#else``/``#endif``,
+line continuations and comments, with every output character traced back to its
+file, line and column.
+
+Written here rather than taken from pcpp (a C99 preprocessor): the game's lexical
+rules are not C's (strings escape quotes as ``""`` and keep backslashes, as in
+``"\\A3\\data\\"``; ``'`` is an ordinary character), includes are game paths resolved
+through addon prefixes, macro arguments keep their spaces, and a value from a macro
+must be located at the macro's use, not its definition. Everything is bounded:
+include depth and cycles, macro nesting, and the total output, so a hostile file
+gives a finding in bounded time and memory.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from bisect import bisect_right
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import NamedTuple
+
+#: A config larger than this is not read (the largest real ones are a few MB).
+MAX_FILE_BYTES = 32 * 1024**2
+#: The preprocessed text of one config, includes and macros expanded, at most.
+MAX_OUTPUT_CHARS = 64 * 1024**2
+MAX_INCLUDE_DEPTH = 32
+MAX_MACRO_DEPTH = 64
+
+
+class Loc(NamedTuple):
+    """A place in a source file; line and column count from 1."""
+
+    file: str
+    line: int
+    column: int
+
+    def __str__(self) -> str:
+        return f"{self.file}:{self.line}:{self.column}"
+
+
+class Problem(NamedTuple):
+    """Something the preprocessor could not do: ``code`` is the rule (RTM708/710/711)."""
+
+    code: str
+    loc: Loc
+    message: str
+
+
+class _Source:
+    """One file's text and where its lines start."""
+
+    __slots__ = ("path", "text", "line_starts")
+
+    def __init__(self, path: str, text: str) -> None:
+        self.path = path
+        self.text = text
+        self.line_starts = [0] + [m.end() for m in re.finditer("\n", text)]
+
+    def loc(self, offset: int) -> Loc:
+        line = bisect_right(self.line_starts, offset)
+        return Loc(self.path, line, offset - self.line_starts[line - 1] + 1)
+
+
+@dataclass
+class Mapped:
+    """Preprocessed text and, for every run of it, where it came from.
+
+    A span ``(start, source, offset, literal)`` covers the output from ``start`` to the
+    next span: a literal span copies the source from ``offset`` on, character for
+    character; another (a macro's expansion) is located as a whole at ``offset``, the
+    macro's use.
+    """
+
+    parts: list[str] = field(default_factory=list)
+    starts: list[int] = field(default_factory=list)
+    spans: list[tuple[_Source, int, bool]] = field(default_factory=list)
+    size: int = 0
+
+    def add(self, text: str, source: _Source, offset: int, literal: bool) -> None:
+        if text:
+            self.parts.append(text)
+            self.starts.append(self.size)
+            self.spans.append((source, offset, literal))
+            self.size += len(text)
+
+    @property
+    def text(self) -> str:
+        return "".join(self.parts)
+
+    def locate(self, pos: int) -> Loc | None:
+        """The source place of output character ``pos`` (the end maps to the last one)."""
+        if not self.starts:
+            return None
+        i = max(0, bisect_right(self.starts, pos) - 1)
+        source, offset, literal = self.spans[i]
+        if literal:
+            offset += min(pos - self.starts[i], len(self.parts[i]) - (pos >= self.size))
+        return source.loc(offset)
+
+
+#: Game path resolution: (path as written, the including file) -> a file, or a reason.
+Resolver = Callable[[str, str], "Path | str"]
+
+# The lexical pieces of a source file, in order of precedence.
+_PIECES = re.compile(
+    r'(?P<str>"(?:[^"\n]|"")*"?)'
+    r"|(?P<line>//[^\n]*)"
+    r"|(?P<block>/\*(?:.|\n)*?(?:\*/|\Z))"
+    r"|(?P<cont>\\\r?\n)"
+    r"|(?P<nl>\r?\n)"
+    r'|(?P<text>[^"/\\\r\n]+|[/\\\r])'
+)
+_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+_DIRECTIVE = re.compile(r"\s*#\s*([A-Za-z_]*)\s*")
+_DEFINE = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)(\([^)]*\))?")
+# Inside macro text: strings, identifiers, the operators # and ##, everything else.
+_MACRO_TOKENS = re.compile(r'"(?:[^"]|"")*"?|[A-Za-z_][A-Za-z0-9_]*|##|#|[^"A-Za-z_#]+')
+
+
+class _Macro(NamedTuple):
+    params: tuple[str, ...] | None  # None: an object-like macro
+    body: str
+
+
+class _Abort(Exception):
+    """The output limit was hit: the rest of the config is not read."""
+
+
+class _Line(NamedTuple):
+    """A logical line: its text (comments removed, continuations joined) and, per
+    piece of it, ``(start in text, offset in the source)``."""
+
+    text: str
+    pieces: list[tuple[int, int]]
+    start: int  # source offset of its first character
+    end: int  # source offset of the newline after it (or of the end of the file)
+
+    def offset(self, i: int) -> int:
+        """The source offset of character ``i`` of the text."""
+        k = max(0, bisect_right([p[0] for p in self.pieces], i) - 1)
+        start, at = self.pieces[k]
+        return at + i - start
+
+
+def _lines(source: _Source, problems: list[Problem]) -> list[_Line]:
+    lines: list[_Line] = []
+    text_parts: list[str] = []
+    pieces: list[tuple[int, int]] = []
+    length = 0
+    first = 0
+    for m in _PIECES.finditer(source.text):
+        kind = m.lastgroup
+        if kind == "nl":
+            lines.append(_Line("".join(text_parts), pieces, first, m.start()))
+            text_parts, pieces, length, first = [], [], 0, m.end()
+            continue
+        if kind == "cont":
+            continue
+        piece = m.group()
+        if kind == "line":
+            continue
+        if kind == "block":
+            if not piece.endswith("*/") or len(piece) < 4:
+                problems.append(Problem("RTM710", source.loc(m.start()), "unterminated /* comment"))
+            piece = " "
+        if not text_parts:
+            first = m.start()
+        pieces.append((length, m.start()))
+        text_parts.append(piece)
+        length += len(piece)
+    lines.append(_Line("".join(text_parts), pieces, first, len(source.text)))
+    return lines
+
+
+def decode_text(data: bytes) -> str:
+    """Config text: UTF-8 (with or without BOM), else a single-byte code page."""
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError:  # older files are in a Windows code page; names are ASCII
+        return data.decode("latin-1")
+
+
+def read_config(path: Path, shown: str) -> str | Problem:
+    """A config file's text, or why it is not one (too large, binary, unreadable)."""
+    where = Loc(shown, 1, 1)
+    try:
+        size = path.stat().st_size
+        if size > MAX_FILE_BYTES:
+            return Problem("RTM710", where, f"{size} bytes; configs over {MAX_FILE_BYTES} bytes "
+                                            "are not read")
+        with open(path, "rb") as f:
+            data = f.read(MAX_FILE_BYTES + 1)
+    except OSError as exc:
+        return Problem("RTM710", where, f"cannot be read: {exc.strerror or exc}")
+    if data.startswith(b"\0raP"):
+        return Problem("RTM710", where, "a rapified (binarised) config, not config text; "
+                                        "check the source it was made from")
+    nul = data.find(b"\0")
+    if nul >= 0:
+        return Problem("RTM710", where, f"binary data (a NUL byte at offset {nul}), not "
+                                        "config text")
+    return decode_text(data)
+
+
+class Preprocessor:
+    """Preprocesses one config (and what it includes) into :class:`Mapped` text.
+
+    ``resolve`` turns an ``#include`` path into a file, or a reason it names none:
+    ``"outside"`` (a prefix no checked root provides: RTM708) or a message (RTM711).
+    ``shown`` renders a file's path in findings.
+    """
+
+    def __init__(self, resolve: Resolver, shown: Callable[[Path], str] = str) -> None:
+        self.resolve = resolve
+        self.shown = shown
+        self.macros: dict[str, _Macro] = {}
+        self.problems: list[Problem] = []
+        self.out = Mapped()
+        self.files: list[Path] = []
+        self.aborted = False
+
+    def run(self, path: Path, text: str | None = None) -> Mapped:
+        """The file at ``path`` (or ``text`` as if it were that file) preprocessed."""
+        if text is None:
+            read = read_config(path, self.shown(path))
+            if isinstance(read, Problem):
+                self.problems.append(read)
+                self.aborted = True
+                return self.out
+            text = read
+        try:
+            self._file(path, text, ())
+        except _Abort:
+            self.aborted = True
+        return self.out
+
+    # --- files and directives -----------------------------------------------------------
+
+    def _file(self, path: Path, text: str, chain: tuple[Path, ...]) -> None:
+        source = _Source(self.shown(path), text)
+        self.files.append(path)
+        chain = chain + (path,)
+        conditions: list[tuple[bool, bool, Loc]] = []  # (active, taken, where it opened)
+        for line in _lines(source, self.problems):
+            active = all(c[0] for c in conditions)
+            directive = _DIRECTIVE.match(line.text)
+            if directive is None:
+                if active:
+                    self._emit(line, source)
+                    self.out.add("\n", source, line.end, True)
+                continue
+            name, rest = directive.group(1), line.text[directive.end():].strip()
+            where = source.loc(line.offset(line.text.index("#")))
+            if name in ("ifdef", "ifndef", "if"):
+                truth = self._condition(name, rest, where) if active else False
+                conditions.append((truth, truth, where))
+            elif name in ("else", "elif"):
+                if not conditions:
+                    self._problem("RTM710", where, f"#{name} without #if, #ifdef or #ifndef")
+                    continue
+                _, taken, opened = conditions[-1]
+                truth = not taken and (name == "else" or self._condition("if", rest, where))
+                conditions[-1] = (truth, taken or truth, opened)
+            elif name == "endif":
+                if conditions:
+                    conditions.pop()
+                else:
+                    self._problem("RTM710", where, "#endif without #if, #ifdef or #ifndef")
+            elif not active:
+                continue
+            elif name == "include":
+                self._include(rest, where, chain)
+            elif name == "define":
+                self._define(rest, where)
+            elif name == "undef":
+                self.macros.pop(rest.split()[0] if rest else "", None)
+            elif name not in ("pragma", "line"):
+                self._problem("RTM710", where, f"unknown preprocessor directive '#{name}'")
+        for _, _, opened in conditions:
+            self._problem("RTM710", opened, "#if, #ifdef or #ifndef is not closed with #endif")
+
+    def _problem(self, code: str, loc: Loc, message: str) -> None:
+        self.problems.append(Problem(code, loc, message))
+
+    def _condition(self, name: str, rest: str, where: Loc) -> bool:
+        if name != "if":
+            word = _IDENT.match(rest)
+            if word is None:
+                self._problem("RTM710", where, f"#{name} needs a macro name")
+                return False
+            return (word.group() in self.macros) == (name == "ifdef")
+        value = self._expand(rest, frozenset(), 0, where).strip()
+        try:
+            return int(value, 0) != 0
+        except ValueError:
+            self._problem("RTM710", where, f"#if {rest}: cannot evaluate {value!r}; "
+                                           "expected an integer")
+            return False
+
+    def _include(self, rest: str, where: Loc, chain: tuple[Path, ...]) -> None:
+        m = re.fullmatch(r'"([^"]*)"|<([^>]*)>', rest)
+        if m is None:
+            self._problem("RTM711", where, f"#include {rest}: expected \"file\" or <file>")
+            return
+        written = m.group(1) if m.group(1) is not None else m.group(2)
+        target = self.resolve(written, str(chain[-1]))
+        if isinstance(target, str):
+            if target == "outside":
+                self._problem("RTM708", where, f"#include \"{written}\" is outside the checked "
+                                               "tree; not read (macros it defines stay undefined)")
+            else:
+                self._problem("RTM711", where, f"#include \"{written}\": {target}")
+            return
+        if target in chain:
+            loop = " -> ".join(self.shown(p) for p in chain[chain.index(target):] + (target,))
+            self._problem("RTM711", where, f"#include \"{written}\" includes itself: {loop}")
+            return
+        if len(chain) > MAX_INCLUDE_DEPTH:
+            self._problem("RTM711", where, f"#include \"{written}\": includes nested deeper than "
+                                           f"{MAX_INCLUDE_DEPTH}")
+            return
+        text = read_config(target, self.shown(target))
+        if isinstance(text, Problem):
+            self._problem(text.code, where, f"#include \"{written}\": {text.message}")
+            return
+        self._file(target, text, chain)
+
+    def _define(self, rest: str, where: Loc) -> None:
+        m = _DEFINE.match(rest)
+        if m is None:
+            self._problem("RTM710", where, "#define needs a macro name")
+            return
+        params = None
+        if m.group(2) is not None:
+            params = tuple(p.strip() for p in m.group(2)[1:-1].split(",")) if m.group(2) != "()" else ()
+        self.macros[m.group(1)] = _Macro(params, rest[m.end():].strip())
+
+    # --- macro expansion ----------------------------------------------------------------
+
+    def _emit(self, line: _Line, source: _Source) -> None:
+        text = line.text
+        if not self.macros or not any(w in self.macros for w in _IDENT.findall(text)):
+            for k, (start, at) in enumerate(line.pieces):
+                end = line.pieces[k + 1][0] if k + 1 < len(line.pieces) else len(text)
+                self.out.add(text[start:end], source, at, True)
+            self._check_size()
+            return
+        done = 0  # text before this is written
+        for m in _MACRO_TOKENS.finditer(text):
+            word = m.group()
+            if m.start() < done or word not in self.macros:
+                continue
+            where = source.loc(line.offset(m.start()))
+            expansion, end = self._invoke(word, text, m.end(), frozenset(), 0, where)
+            if end is None:
+                continue
+            self._copy(line, source, done, m.start())
+            self.out.add(expansion, source, line.offset(m.start()), False)
+            done = end
+            self._check_size()
+        self._copy(line, source, done, len(text))
+
+    def _copy(self, line: _Line, source: _Source, start: int, end: int) -> None:
+        """Characters start..end of the line, located piece by piece."""
+        for k, (p_start, at) in enumerate(line.pieces):
+            p_end = line.pieces[k + 1][0] if k + 1 < len(line.pieces) else len(line.text)
+            lo, hi = max(start, p_start), min(end, p_end)
+            if lo < hi:
+                self.out.add(line.text[lo:hi], source, at + lo - p_start, True)
+
+    def _check_size(self) -> None:
+        if self.out.size > MAX_OUTPUT_CHARS:
+            raise _Abort
+
+    def _expand(self, text: str, disabled: frozenset[str], depth: int, where: Loc) -> str:
+        """``text`` with its macros expanded (they are located at ``where``)."""
+        out: list[str] = []
+        done = 0
+        for m in _MACRO_TOKENS.finditer(text):
+            if m.start() < done:  # inside a macro call's arguments, already consumed
+                continue
+            word = m.group()
+            if word not in self.macros or word in disabled:
+                continue
+            expansion, end = self._invoke(word, text, m.end(), disabled, depth, where)
+            if end is None:
+                continue
+            out.append(text[done:m.start()])
+            out.append(expansion)
+            done = end
+        out.append(text[done:])
+        return "".join(out)
+
+    def _invoke(self, name: str, text: str, after: int, disabled: frozenset[str], depth: int,
+                where: Loc) -> tuple[str, int | None]:
+        """Expand macro ``name`` used at ``text[...after]``: its text and where the use ends
+        (None: not a use, e.g. a macro with arguments named without them)."""
+        if depth >= MAX_MACRO_DEPTH:
+            self._problem("RTM710", where, f"macros nest deeper than {MAX_MACRO_DEPTH} "
+                                           f"(at {name!r}); expansion stopped")
+            raise _Abort
+        macro = self.macros[name]
+        end = after
+        body = macro.body
+        if macro.params is not None:
+            args = _arguments(text, after)
+            if args is None:
+                return "", None
+            values, end = args
+            if len(values) != len(macro.params) and not (not macro.params and values == [""]):
+                self._problem("RTM710", where, f"macro {name} takes {len(macro.params)} "
+                                               f"arguments, given {len(values)}")
+            body = _substitute(body, dict(zip(macro.params, values)))
+        result = self._expand(body, disabled | {name}, depth + 1, where)
+        if len(result) > MAX_OUTPUT_CHARS - self.out.size:
+            self._problem("RTM710", where, f"macro {name} expands to more than "
+                                           f"{MAX_OUTPUT_CHARS} characters; expansion stopped")
+            raise _Abort
+        return result, end
+
+
+def _arguments(text: str, at: int) -> tuple[list[str], int] | None:
+    """The arguments of a macro call whose '(' follows ``at`` (after blanks), split at
+    top-level commas and kept with their spaces; and where the call ends."""
+    i = at
+    while i < len(text) and text[i] in " \t":
+        i += 1
+    if i >= len(text) or text[i] != "(":
+        return None
+    depth, start, values = 0, i + 1, []
+    j = i
+    while j < len(text):
+        c = text[j]
+        if c == '"':
+            close = text.find('"', j + 1)
+            j = len(text) if close < 0 else close
+        elif c == "(":
+            depth += 1
+        elif c == ")":
+            depth -= 1
+            if depth == 0:
+                values.append(text[start:j])
+                return values, j + 1
+        elif c == "," and depth == 1:
+            values.append(text[start:j])
+            start = j + 1
+        j += 1
+    return None
+
+
+def _substitute(body: str, args: dict[str, str]) -> str:
+    """The body with parameters replaced, ``#p`` stringified and ``##`` pasted."""
+    out: list[str] = []
+    tokens = [m.group() for m in _MACRO_TOKENS.finditer(body)]
+    i = 0
+    while i < len(tokens):
+        token = tokens[i]
+        if token == "#" and i + 1 < len(tokens) and tokens[i + 1] in args:
+            out.append(f'"{args[tokens[i + 1]]}"')
+            i += 2
+            continue
+        if token == "##":
+            if out:
+                out[-1] = out[-1].rstrip()
+            i += 1
+            while i < len(tokens) and tokens[i].isspace():
+                i += 1
+            continue
+        out.append(args.get(token, token))
+        i += 1
+    return "".join(out)
+
+
+def preprocess(path: str | os.PathLike[str], resolve: Resolver | None = None,
+               shown: Callable[[Path], str] = str) -> tuple[Mapped, list[Problem]]:
+    """One config preprocessed: the text with its source map, and the problems met.
+    Without ``resolve``, includes are found relative to the including file only."""
+    pre = Preprocessor(resolve or relative_resolver, shown)
+    out = pre.run(Path(path))
+    return out, pre.problems
+
+
+def relative_resolver(written: str, including: str) -> Path | str:
+    """An ``#include`` relative to the including file's folder (backslashes allowed)."""
+    target = Path(including).parent / written.replace("\\", "/").lstrip("/")
+    return target if target.is_file() else "names no file"
