@@ -63,8 +63,9 @@ class Checker:
             from ..skeleton import Skeleton
             skeleton = Skeleton.resolve(skeleton)
         self.skeleton = skeleton
-        self.codes = select_codes(select, ignore)
         metadata = rule_specs()
+        # The rules on one file; those on a tree (configs, scope "addon") run in checks.addon.
+        self.codes = [c for c in select_codes(select, ignore) if metadata[c].scope != "addon"]
         # What each selected rule needs, worked out once rather than for every file.
         self._rules = [
             (code, _rules.IMPLEMENTATIONS[code], metadata[code].slug,

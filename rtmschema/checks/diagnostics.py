@@ -32,9 +32,14 @@ class Severity(enum.IntEnum):
 class Diagnostic:
     """One finding: which rule, how bad, what was expected and found, and where.
 
-    ``path`` is the data path rendered (``frames[3].time``), ``parts`` the same
-    as a tuple (``("frames", 3, "time")``), ``offset`` the byte offset in the
-    file of the field at ``path``.
+    An animation's finding: ``path`` is the data path rendered
+    (``frames[3].time``), ``parts`` the same as a tuple (``("frames", 3, "time")``),
+    ``offset`` the byte offset in the file of the field at ``path``.
+
+    A config's finding (RTM7xx): ``path`` is the class path of the value
+    (``CfgMovesDogs.States.Walk.file``), ``line`` and ``column`` (from 1) where the
+    config file writes it, ``offset`` None. ``file`` is the file a finding is in,
+    when it comes from checking a folder.
     """
 
     code: str
@@ -42,16 +47,32 @@ class Diagnostic:
     severity: Severity
     message: str
     path: str
-    offset: int
+    offset: int | None
     parts: tuple[PathPart, ...] = ()
+    line: int | None = None
+    column: int | None = None
+    file: str | None = None
+
+    @property
+    def where(self) -> str:
+        """``0x1A4`` (an animation's byte offset), ``123:17`` (a config's line and
+        column), or empty for a finding on a file as a whole."""
+        if self.line is not None:
+            return f"{self.line}:{self.column}"
+        return "" if self.offset is None else f"0x{self.offset:X}"
 
     def to_dict(self) -> dict[str, Any]:
-        """The JSON form: code, rule, severity, message, path, offset."""
-        return {
+        """The JSON form: code, rule, severity, message, path, then offset (an
+        animation's finding) or line and column (a config's)."""
+        out: dict[str, Any] = {
             "code": self.code,
             "rule": self.rule,
             "severity": str(self.severity),
             "message": self.message,
             "path": self.path,
-            "offset": self.offset,
         }
+        if self.offset is not None:
+            out["offset"] = self.offset
+        if self.line is not None:
+            out["line"], out["column"] = self.line, self.column
+        return out

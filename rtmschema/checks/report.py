@@ -37,15 +37,17 @@ def _plural(n: int, word: str) -> str:
 
 
 def text(results: Sequence[FileResult], *, show_info: bool = True) -> str:
-    """``path:0x1A4: RTM101 error frames[3].time: message``, a line a finding,
-    then a summary line. Without ``show_info`` info findings are only counted:
+    """``path:0x1A4: RTM101 error frames[3].time: message`` (a config's finding:
+    ``config.cpp:123:17: RTM701 error Cfg.States.Walk.file: message``), a line a
+    finding, then a summary line. Without ``show_info`` info findings are only counted:
     most real files carry junk after the NUL of every name (RTM206), and a
     line for each would bury the warnings."""
     lines = []
     for r in results:
         if r.error is not None:
             lines.append(f"{r.path}: cannot be read: {r.error}")
-        lines.extend(f"{r.path}:0x{d.offset:X}: {d.code} {d.severity} {d.path}: {d.message}"
+        lines.extend(f"{r.path}:{d.where + ':' if d.where else ''} {d.code} {d.severity} "
+                     f"{d.path}: {d.message}"
                      for d in r.diagnostics if show_info or d.severity > Severity.INFO)
     s = summary(results)
     found = ", ".join(_plural(s[str(sev)], str(sev)) for sev in sorted(Severity, reverse=True))

@@ -1,7 +1,8 @@
 """Findings as a SARIF 2.1.0 log, for GitHub code scanning and other viewers.
 
-Rule metadata comes from the schema. A finding's region is its field's bytes
-(``byteOffset``/``byteLength``); its data path is the logical location.
+Rule metadata comes from the schema. An animation finding's region is its field's
+bytes (``byteOffset``/``byteLength``), a config finding's its line and column
+(``startLine``/``startColumn``); the data or class path is the logical location.
 """
 
 from __future__ import annotations
@@ -101,10 +102,14 @@ def to_sarif(results: Sequence[FileResult]) -> str:
                           "locations": [{"physicalLocation": {
                               "artifactLocation": {**_location(uri, base), "index": i}}}]})
         for d in r.diagnostics:
-            region: dict[str, int] = {"byteOffset": d.offset}
-            size = byte_length(d.parts)
-            if size is not None:
-                region["byteLength"] = size
+            region: dict[str, int] = {}
+            if d.line is not None:  # a config's finding: a text region
+                region = {"startLine": d.line, "startColumn": d.column or 1}
+            elif d.offset is not None:
+                region = {"byteOffset": d.offset}
+                size = byte_length(d.parts)
+                if size is not None:
+                    region["byteLength"] = size
             found.append({
                 "ruleId": d.code,
                 "ruleIndex": index[d.code],
@@ -113,7 +118,7 @@ def to_sarif(results: Sequence[FileResult]) -> str:
                 "locations": [{
                     "physicalLocation": {
                         "artifactLocation": {**_location(uri, base), "index": i},
-                        "region": region,
+                        **({"region": region} if region else {}),
                     },
                     "logicalLocations": [{"fullyQualifiedName": d.path}],
                 }],

@@ -1,18 +1,14 @@
-"""``rtmschema check PATH...``: every deviation of RTM files from the format and the rules."""
+"""``rtmschema check PATH...``: every deviation of RTM files from the format and the rules,
+and of the addons' configs in folders (:mod:`rtmschema.checks.addon`)."""
 
 from __future__ import annotations
 
 import argparse
-import errno
-import glob
-import os
 import sys
-from collections.abc import Iterable, Iterator
-from concurrent.futures import ProcessPoolExecutor
-from functools import partial
-from pathlib import Path
+from collections.abc import Iterator
 
-from ..checks.checker import Checker
+from ..checks.addon import check_tree
+from ..checks.checker import select_codes
 from ..checks.diagnostics import Severity
 from ..fileio import atomic_write
 from ..checks.report import FileResult, text, to_json
@@ -31,10 +27,15 @@ def register(sub: argparse._SubParsersAction) -> None:
                     "warning either); 1: findings at that level; 2: usage error or a path "
                     "that cannot be read.")
     p.add_argument("paths", nargs="+", metavar="PATH",
-                   help="files, folders (searched recursively for *.rtm) or glob patterns")
+                   help="files, folders (searched recursively for *.rtm; with the configs of "
+                        "the addons in them) or glob patterns")
+    p.add_argument("--no-config", action="store_true",
+                   help="check the animations of folders alone, without their configs "
+                        "(config.cpp, model.cfg: rules RTM7xx, and the skeletons they choose)")
     p.add_argument("--format", choices=_FORMATS, default="text", help="report format (text)")
     p.add_argument("--skeleton", metavar="NAME|model.cfg[:Class]",
-                   help="check the bones against a skeleton (rules RTM4xx)")
+                   help="check the bones of every animation against this skeleton (rules "
+                        "RTM4xx), whatever the configs choose")
     p.add_argument("--select", metavar="CODES",
                    help="comma-separated codes or prefixes to check (RTM1 = RTM1xx); default all")
     p.add_argument("--ignore", metavar="CODES", help="comma-separated codes or prefixes to skip")
@@ -48,39 +49,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run, parser=p)
 
 
-def _is_rtm(path: Path) -> bool:
-    # not is_file(): a dangling link is listed, then reported as unreadable
-    return path.suffix.lower() == ".rtm" and not path.is_dir()
-
-
-def expand(paths: Iterable[str]) -> list[str]:
-    """Files named, found in folders (recursively, ``*.rtm`` in any case) or
-    matched by globs, in order, each once. A path that names nothing raises
-    FileNotFoundError."""
-    found: dict[str, None] = {}
-    for arg in paths:
-        if os.path.isdir(arg):
-            hits = sorted(str(p) for p in Path(arg).rglob("*") if _is_rtm(p))
-        elif os.path.exists(arg):
-            hits = [arg]
-        else:
-            hits = sorted(glob.glob(arg, recursive=True)) if glob.has_magic(arg) else []
-            hits = [h for h in hits if os.path.isfile(h)]
-            if not hits:
-                raise FileNotFoundError(errno.ENOENT, "no such file, folder or match", arg)
-        found.update(dict.fromkeys(hits))
-    return list(found)
-
-
-def check_file(checker: Checker, path: str) -> FileResult:
-    try:
-        return FileResult(path, checker(path))
-    except OSError as exc:
-        return FileResult(path, [], exc.strerror or str(exc))
-
-
 def _progress(results: Iterator[FileResult], total: int) -> Iterator[FileResult]:
-    """Pass results through, drawing a bar on stderr."""
+    """Pass results through, drawing a bar on stderr (from MANY files on)."""
+    if total < MANY:
+        yield from results
+        return
     width = 30
     for done, result in enumerate(results, 1):
         filled = width * done // total
@@ -101,23 +74,13 @@ def run(args: argparse.Namespace) -> int:
     if args.jobs < 1:
         args.parser.error("-j must be at least 1")
     try:
-        checker = Checker(skeleton=args.skeleton, select=args.select, ignore=args.ignore)
+        select_codes(args.select, args.ignore)
     except ValueError as exc:
         args.parser.error(str(exc))
-    files = expand(args.paths)
-    one = partial(check_file, checker)
-    if args.jobs > 1 and len(files) > 1:
-        pool = ProcessPoolExecutor(max_workers=min(args.jobs, len(files)))
-        results_iter: Iterator[FileResult] = pool.map(one, files, chunksize=4)
-    else:
-        pool, results_iter = None, map(one, files)
-    try:
-        if sys.stderr.isatty() and len(files) >= MANY:
-            results_iter = _progress(results_iter, len(files))
-        results = list(results_iter)
-    finally:
-        if pool is not None:
-            pool.shutdown(cancel_futures=True)
+    progress = _progress if sys.stderr.isatty() else None
+    results = check_tree(args.paths, skeleton=args.skeleton, select=args.select,
+                         ignore=args.ignore, configs=not args.no_config, jobs=args.jobs,
+                         progress=progress)
     for r in results:
         if r.error is not None:
             print(f"rtmschema: error: {r.path}: {r.error}", file=sys.stderr)

@@ -38,6 +38,7 @@ class ConfigError(RtmError):
         self.line = line
         self.column = column
         self.code = code
+        self.class_path = ""  # the class whose body holds the error (set by the parser)
         where = path if line is None else f"{path}:{line}:{column}"
         super().__init__(f"{where}: {reason}")
 
@@ -232,6 +233,7 @@ class _Parser:
         try:
             self.statement(cls)
         except ConfigError as exc:
+            exc.class_path = cls.path
             self.errors.append(exc)
             if len(self.errors) >= MAX_ERRORS:
                 self.errors.append(self.error(f"{MAX_ERRORS} syntax errors; the rest of the "

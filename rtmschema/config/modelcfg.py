@@ -2,7 +2,7 @@
 
 The file goes through the preprocessor (:mod:`.preprocess`) and the class parser
 (:mod:`.classes`). :func:`parse` and :func:`load` are strict (the first problem
-raises :class:`ConfigError`); :func:`skeleton_pairs` reads a skeleton leniently,
+raises :class:`ConfigError`); :func:`skeleton_pairs_located` reads a skeleton leniently,
 for the addon checker, which reports every problem and goes on.
 """
 
@@ -17,7 +17,7 @@ from .classes import ConfigClass, ConfigError, Property, Value, parse_mapped
 from .preprocess import Loc, Preprocessor, relative_resolver
 
 __all__ = ["ConfigClass", "ConfigError", "Property", "Value", "load", "parse",
-           "skeleton_bones", "skeleton_names", "skeleton_pairs"]
+           "skeleton_bones", "skeleton_names", "skeleton_pairs_located"]
 
 
 def _strict(pre: Preprocessor, path: Path, text: str | None) -> ConfigClass:
@@ -54,17 +54,16 @@ class SkeletonProblem(NamedTuple):
 Outside = Callable[[str], "list[tuple[str, str]] | None"]
 
 
-def skeleton_pairs(skeletons: ConfigClass, cls: ConfigClass, outside: Outside | None = None
-                   ) -> tuple[list[tuple[str, str]], list[SkeletonProblem]]:
-    """The (bone, parent) pairs of skeleton class ``cls`` of ``skeletons``: those of
+def skeleton_pairs_located(skeletons: ConfigClass, cls: ConfigClass, outside: Outside | None = None
+                           ) -> tuple[list[tuple[str, str, Loc]], list[SkeletonProblem]]:
+    """The (bone, parent, where) of skeleton class ``cls`` of ``skeletons``: those of
     the skeleton ``skeletonInherit`` names (in this CfgSkeletons, else ``outside``),
     then its own ``skeletonBones``; both properties follow ``class B: A``. An odd
-    list is read as pairs with the last name a root. Never raises."""
+    list is read as pairs with the last name a root (RTM704). Never raises."""
     problems: list[SkeletonProblem] = []
-    out: list[tuple[str, str]] = []
     chain: list[str] = []
     node: ConfigClass | None = cls
-    layers: list[list[tuple[str, str]]] = []
+    layers: list[list[tuple[str, str, Loc]]] = []
     while node is not None:
         chain.append(node.name.lower())
         layers.append(_own_pairs(node, problems))
@@ -89,26 +88,26 @@ def skeleton_pairs(skeletons: ConfigClass, cls: ConfigClass, outside: Outside | 
                     "RTM703", loc, f"skeletonInherit {inherit!r} of {node.name!r} names no "
                                    "class defined in CfgSkeletons"))
             else:
-                layers.append(found)
+                layers.append([(bone, parent, loc) for bone, parent in found])
             break
         node = base
-    for layer in reversed(layers):
-        out.extend(layer)
-    return out, problems
+    return [triple for layer in reversed(layers) for triple in layer], problems
 
 
-def _own_pairs(cls: ConfigClass, problems: list[SkeletonProblem]) -> list[tuple[str, str]]:
+def _own_pairs(cls: ConfigClass, problems: list[SkeletonProblem]) -> list[tuple[str, str, Loc]]:
     own = cls.get("skeletonBones", [])
     prop = cls.lookup("skeletonBones")
     loc = prop.value_loc if prop is not None else cls.loc
     names = [b for b in own if isinstance(b, str)] if isinstance(own, list) else []
-    if not isinstance(own, list) or len(names) != len(own):
+    located = prop is not None and isinstance(own, list) and len(names) == len(own)
+    if not located:
         problems.append(SkeletonProblem("RTM710", loc, f"skeletonBones of {cls.name!r} is not "
                                                        "an array of strings"))
     if len(names) % 2:
         problems.append(SkeletonProblem("RTM704", loc, _odd_message(cls.name, names)))
         names = names + [""]
-    return list(zip(names[0::2], names[1::2]))
+    return [(names[i], names[i + 1], prop.item_loc(i) if located and prop is not None else loc)
+            for i in range(0, len(names) - 1, 2)]
 
 
 def _odd_message(name: str, names: list[str]) -> str:
@@ -152,9 +151,9 @@ def skeleton_bones(
             f"{', '.join(skeleton_names(root, path)) or 'none'}",
             path=path,
         )
-    pairs, problems = skeleton_pairs(skeletons, cls)
+    triples, problems = skeleton_pairs_located(skeletons, cls)
     for p in problems:
         if p.code != "RTM704":
             raise ConfigError(p.message, path=p.loc.file, line=p.loc.line, column=p.loc.column,
                               code=p.code)
-    return cls.name, pairs
+    return cls.name, [(bone, parent) for bone, parent, _ in triples]

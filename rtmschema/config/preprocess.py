@@ -42,11 +42,13 @@ class Loc(NamedTuple):
 
 
 class Problem(NamedTuple):
-    """Something the preprocessor could not do: ``code`` is the rule (RTM708/710/711)."""
+    """Something the preprocessor could not do: ``code`` is the rule (RTM708/710/711),
+    ``path`` the directive (``#include``), empty for the file as a whole."""
 
     code: str
     loc: Loc
     message: str
+    path: str = ""
 
 
 class _Source:
@@ -164,7 +166,8 @@ def _lines(source: _Source, problems: list[Problem]) -> list[_Line]:
             continue
         if kind == "block":
             if not piece.endswith("*/") or len(piece) < 4:
-                problems.append(Problem("RTM710", source.loc(m.start()), "unterminated /* comment"))
+                problems.append(Problem("RTM710", source.loc(m.start()), "unterminated /* comment",
+                                        "comment"))
             piece = " "
         if not text_parts:
             first = m.start()
@@ -259,7 +262,7 @@ class Preprocessor:
                 conditions.append((truth, truth, where))
             elif name in ("else", "elif"):
                 if not conditions:
-                    self._problem("RTM710", where, f"#{name} without #if, #ifdef or #ifndef")
+                    self._problem("RTM710", where, f"#{name} without #if, #ifdef or #ifndef", name)
                     continue
                 _, taken, opened = conditions[-1]
                 truth = not taken and (name == "else" or self._condition("if", rest, where))
@@ -268,7 +271,7 @@ class Preprocessor:
                 if conditions:
                     conditions.pop()
                 else:
-                    self._problem("RTM710", where, "#endif without #if, #ifdef or #ifndef")
+                    self._problem("RTM710", where, "#endif without #if, #ifdef or #ifndef", name)
             elif not active:
                 continue
             elif name == "include":
@@ -278,18 +281,18 @@ class Preprocessor:
             elif name == "undef":
                 self.macros.pop(rest.split()[0] if rest else "", None)
             elif name not in ("pragma", "line"):
-                self._problem("RTM710", where, f"unknown preprocessor directive '#{name}'")
+                self._problem("RTM710", where, f"unknown preprocessor directive '#{name}'", name)
         for _, _, opened in conditions:
-            self._problem("RTM710", opened, "#if, #ifdef or #ifndef is not closed with #endif")
+            self._problem("RTM710", opened, "#if, #ifdef or #ifndef is not closed with #endif", "if")
 
-    def _problem(self, code: str, loc: Loc, message: str) -> None:
-        self.problems.append(Problem(code, loc, message))
+    def _problem(self, code: str, loc: Loc, message: str, directive: str = "") -> None:
+        self.problems.append(Problem(code, loc, message, f"#{directive}" if directive else "macro"))
 
     def _condition(self, name: str, rest: str, where: Loc) -> bool:
         if name != "if":
             word = _IDENT.match(rest)
             if word is None:
-                self._problem("RTM710", where, f"#{name} needs a macro name")
+                self._problem("RTM710", where, f"#{name} needs a macro name", name)
                 return False
             return (word.group() in self.macros) == (name == "ifdef")
         value = self._expand(rest, frozenset(), 0, where).strip()
@@ -297,41 +300,43 @@ class Preprocessor:
             return int(value, 0) != 0
         except ValueError:
             self._problem("RTM710", where, f"#if {rest}: cannot evaluate {value!r}; "
-                                           "expected an integer")
+                                           "expected an integer", "if")
             return False
 
     def _include(self, rest: str, where: Loc, chain: tuple[Path, ...]) -> None:
         m = re.fullmatch(r'"([^"]*)"|<([^>]*)>', rest)
         if m is None:
-            self._problem("RTM711", where, f"#include {rest}: expected \"file\" or <file>")
+            self._problem("RTM711", where, f"#include {rest}: expected \"file\" or <file>", "include")
             return
         written = m.group(1) if m.group(1) is not None else m.group(2)
         target = self.resolve(written, str(chain[-1]))
         if isinstance(target, str):
             if target == "outside":
                 self._problem("RTM708", where, f"#include \"{written}\" is outside the checked "
-                                               "tree; not read (macros it defines stay undefined)")
+                                               "tree; not read (macros it defines stay undefined)",
+                              "include")
             else:
-                self._problem("RTM711", where, f"#include \"{written}\": {target}")
+                self._problem("RTM711", where, f"#include \"{written}\": {target}", "include")
             return
         if target in chain:
             loop = " -> ".join(self.shown(p) for p in chain[chain.index(target):] + (target,))
-            self._problem("RTM711", where, f"#include \"{written}\" includes itself: {loop}")
+            self._problem("RTM711", where, f"#include \"{written}\" includes itself: {loop}",
+                          "include")
             return
         if len(chain) > MAX_INCLUDE_DEPTH:
             self._problem("RTM711", where, f"#include \"{written}\": includes nested deeper than "
-                                           f"{MAX_INCLUDE_DEPTH}")
+                                           f"{MAX_INCLUDE_DEPTH}", "include")
             return
         text = read_config(target, self.shown(target))
         if isinstance(text, Problem):
-            self._problem(text.code, where, f"#include \"{written}\": {text.message}")
+            self._problem(text.code, where, f"#include \"{written}\": {text.message}", "include")
             return
         self._file(target, text, chain)
 
     def _define(self, rest: str, where: Loc) -> None:
         m = _DEFINE.match(rest)
         if m is None:
-            self._problem("RTM710", where, "#define needs a macro name")
+            self._problem("RTM710", where, "#define needs a macro name", "define")
             return
         params = None
         if m.group(2) is not None:

@@ -20,6 +20,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import cache
 from importlib.resources import files
+from pathlib import Path
 from types import MappingProxyType
 from typing import Any
 
@@ -29,9 +30,10 @@ SEVERITIES = ("error", "warning", "info")
 FLOAT_CLASSES = ("zero", "-0.0", "subnormal", "huge", "nan", "inf", "-inf")
 CHARSETS = ("ascii-name",)
 EXAMPLE_KEYS = ("bones", "times", "transforms", "displacement", "properties", "frame_names",
-                "name_bytes", "bmtr", "raw", "skeleton", "expect")  # fmt: skip
-#: The files of the shipped schema, in order; the first is the plain format.
-FILES = ("rtm.yaml", "bmtr.yaml")
+                "name_bytes", "bmtr", "raw", "skeleton", "tree", "expect")  # fmt: skip
+#: The files of the shipped schema, in order; the first is the plain format. A file
+#: without a layout (``seq``) holds rules only: addon.yaml, whose rules read configs.
+FILES = ("rtm.yaml", "bmtr.yaml", "addon.yaml")
 
 _CODE = re.compile(r"RTM\d{3}")
 _SLUG = re.compile(r"[a-z]+(-[a-z]+)*")
@@ -237,6 +239,7 @@ class Rule:
     path: str
     parameters: Mapping[str, Parameter]
     examples: Mapping[str, Example]  # "pass" and "fail"
+    scope: str = "rtm"  # the ``meta.id`` of its file: "addon" rules read configs, not one file
 
     def matches(self, data_path: str) -> bool:
         """Whether a data path (``frames[3].time``) fits this rule's ``path`` pattern."""
@@ -391,7 +394,7 @@ _STRINGS = ("str", "strz")
 def _example(value: Any, where: str, kind: str) -> Example:
     e = _mapping(value, where, set(EXAMPLE_KEYS))
     if kind == "fail":
-        expect = _mapping(e.get("expect"), f"{where}.expect", {"path", "also"}, ("path",))
+        expect = _mapping(e.get("expect"), f"{where}.expect", {"path", "at", "also"}, ("path",))
         for i, a in enumerate(expect.get("also", ())):
             _mapping(a, f"{where}.expect.also[{i}]", {"code", "path"}, ("code", "path"))
     elif "expect" in e:
@@ -399,7 +402,7 @@ def _example(value: Any, where: str, kind: str) -> Example:
     return Example(MappingProxyType(e))
 
 
-def _rule(value: Any, where: str) -> Rule:
+def _rule(value: Any, where: str, scope: str) -> Rule:
     r = _mapping(value, where, _RULE_KEYS, ("code", "slug", "severity", "summary", "path", "doc",
                                              "examples"))  # fmt: skip
     code, slug, severity = r["code"], r["slug"], r["severity"]
@@ -420,7 +423,7 @@ def _rule(value: Any, where: str) -> Rule:
     rule = Rule(
         code=code, slug=slug, severity=severity, summary=summary,
         doc=_text(r["doc"], f"{where}.doc"), path=_text(r["path"], f"{where}.path"),
-        parameters=MappingProxyType(params),
+        parameters=MappingProxyType(params), scope=scope,
         examples=MappingProxyType(
             {k: _example(v, f"{where}.examples.{k}", k) for k, v in examples.items()}),
     )  # fmt: skip
@@ -430,14 +433,18 @@ def _rule(value: Any, where: str) -> Rule:
     return rule
 
 
-def _file(text: str, first: bool) -> tuple[Layout, list[tuple[str, Rule]]]:
-    """A file's layout and its rules, each with its key path (prefixed by the
-    file's ``meta.id`` but in the first file)."""
-    top = _mapping(yaml.safe_load(text), "schema", _ROOT_KEYS, ("meta", "doc", "seq", "types", "rules"))
-    lay = _layout(top)
-    prefix = "" if first else f"{lay.meta['id']}."
+def _file(text: str, first: bool) -> tuple[Layout | None, list[tuple[str, Rule]]]:
+    """A file's layout (None for a rules-only file) and its rules, each with its key
+    path (prefixed by the file's ``meta.id`` but in the first file)."""
+    top = _mapping(yaml.safe_load(text), "schema", _ROOT_KEYS, ("meta", "doc", "rules"))
+    meta = _mapping(top["meta"], "meta", _META_KEYS, ("id", "title"))
+    lay = None
+    if first or "seq" in top:
+        _mapping(top, "schema", _ROOT_KEYS, ("meta", "doc", "seq", "types", "rules"))
+        lay = _layout(top)
+    prefix = "" if first else f"{meta['id']}."
     wheres = [f"{prefix}rules[{i}]" for i in range(len(top["rules"]))]
-    return lay, [(where, _rule(r, where)) for where, r in zip(wheres, top["rules"])]
+    return lay, [(where, _rule(r, where, meta["id"])) for where, r in zip(wheres, top["rules"])]
 
 
 def parse(*texts: str) -> Schema:
@@ -456,6 +463,8 @@ def parse(*texts: str) -> Schema:
         slugs.add(rule.slug)
     layouts: dict[str, Layout] = {}
     for lay, _ in files_:
+        if lay is None:
+            continue
         if lay.meta["id"] in layouts:
             raise SchemaError(f"meta.id: {lay.meta['id']!r} appears twice")
         layouts[lay.meta["id"]] = lay
@@ -468,13 +477,18 @@ def parse(*texts: str) -> Schema:
         for finding in rule.examples["fail"].findings(rule.code):
             if finding.code not in by_code:
                 raise SchemaError(f"{rule.code}.examples.fail.expect.also: no rule {finding.code}")
-    return Schema(files_[0][0], MappingProxyType(by_code), MappingProxyType(layouts))
+    first = files_[0][0]
+    assert first is not None  # the first file's layout is required
+    return Schema(first, MappingProxyType(by_code), MappingProxyType(layouts))
 
 
 @cache
 def load() -> Schema:
-    """The schema shipped with the package (``schemas/*.yaml``, :data:`FILES`), read once."""
-    folder = files("rtmschema.schemas")
+    """The schema shipped with the package (``schemas/*.yaml``, :data:`FILES`), read once.
+    Run from a source tree, the tree's own ``schemas/`` (an editable install elsewhere
+    would map ``rtmschema.schemas`` to its own checkout)."""
+    beside = Path(__file__).resolve().parents[2] / "schemas"
+    folder: Any = beside if (beside / FILES[0]).is_file() else files("rtmschema.schemas")
     return parse(*(folder.joinpath(name).read_text(encoding="utf-8") for name in FILES))
 
 

@@ -1,0 +1,162 @@
+"""Checking a tree: the animations, and (for folders) the addons' configs with them.
+
+:func:`check_tree` is what ``rtmschema check PATH...`` runs. Files named alone are
+checked alone; in folders, the configs of every addon root (``config.cpp`` with its
+includes, ``model.cfg``) are read (:class:`~rtmschema.config.model.Addons`), the
+RTM7xx rules run on them, and every animation is checked with the RTM4xx rules
+against the skeleton of every class that plays it, each such finding naming the
+class and the place that chose the skeleton. ``skeleton`` overrides that choice.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Iterable, Iterator
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import replace
+from functools import lru_cache
+from pathlib import Path
+from typing import Any
+
+from ..codec import decode
+from ..config.model import Addons
+from ..schema import rule_specs
+from ..skeleton import Skeleton
+from . import rules as _rules
+from .checker import Checker, Codes, select_codes
+from .diagnostics import Diagnostic, Severity
+from .files import expand
+from .report import FileResult
+from .rules.addon import AddonContext
+
+#: What one animation is checked with: (skeleton, note naming who chose it) pairs;
+#: the first gets every rule, the others the RTM4xx rules only.
+Plan = list[tuple["Skeleton | None", str]]
+#: Results passed through as they come, e.g. to draw a progress bar: (results, how many).
+Progress = Callable[[Iterator[FileResult], int], Iterator[FileResult]]
+
+
+@lru_cache(maxsize=64)
+def _checker(skeleton: Skeleton | None, codes: tuple[str, ...]) -> Checker:
+    return Checker(skeleton=skeleton, select=list(codes))
+
+
+def check_animation(path: str, plan: Plan, codes: tuple[str, ...]) -> FileResult:
+    """One animation checked as ``plan`` says (a module function: it runs in workers)."""
+    found: list[Diagnostic] = []
+    try:
+        for i, (skeleton, note) in enumerate(plan):
+            chosen = codes if i == 0 else tuple(c for c in codes if c.startswith("RTM4"))
+            if not chosen:
+                continue
+            for d in _checker(skeleton, chosen)(path):
+                if note and d.code.startswith("RTM4"):
+                    d = replace(d, message=f"{d.message} ({note})")
+                found.append(d)
+    except OSError as exc:
+        return FileResult(path, found, exc.strerror or str(exc))
+    found.sort(key=lambda d: (d.offset or 0, d.code))
+    return FileResult(path, found)
+
+
+def _plans(files: list[str], addons: Addons | None, override: Skeleton | None) -> list[Plan]:
+    plans: list[Plan] = []
+    for path in files:
+        if override is not None or addons is None:
+            plans.append([(override, "")])
+            continue
+        plan: Plan = []
+        uses = addons.uses_of(path)
+        for choice, skeleton in addons.skeletons_of(path):
+            if skeleton is None:  # RTM703 says so
+                continue
+            user = next(r.user for r in uses if r.choice == choice)
+            plan.append((skeleton, f"{choice}, for {user}"))
+        plans.append(plan or [(None, "")])
+    return plans
+
+
+def _addon_diagnostics(addons: Addons, codes: Iterable[str]) -> list[Diagnostic]:
+    specs = rule_specs()
+    cache: dict[Path, Any] = {}
+
+    def animation(path: Path) -> Any:
+        if path not in cache:
+            try:
+                cache[path] = decode(path.read_bytes(), None).animation
+            except (OSError, ValueError):
+                cache[path] = None
+        return cache[path]
+
+    ctx = AddonContext(addons, animation)
+    out = []
+    for code in codes:
+        spec = specs[code]
+        params = {name: p.default for name, p in spec.parameters.items()}
+        for f in _rules.IMPLEMENTATIONS[code](ctx, params):  # type: ignore[arg-type]
+            loc = f.loc
+            out.append(Diagnostic(code, spec.slug, Severity.parse(spec.severity), f.message,
+                                  f.path, None, (), loc.line if loc else None,
+                                  loc.column if loc else None, loc.file if loc else f.file))
+    return out
+
+
+def check_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | str | None = None,
+               select: Codes = None, ignore: Codes = None, configs: bool = True,
+               jobs: int = 1, progress: Progress | None = None) -> list[FileResult]:
+    """Every finding on the files and folders named: one :class:`FileResult` per
+    animation and per config file read, animations in the order named, configs
+    after them. Raises FileNotFoundError for a path that names nothing, ValueError
+    for unknown codes, SkeletonError for a ``skeleton`` that cannot be found."""
+    paths = [os.fspath(p) for p in paths]
+    override = Skeleton.resolve(skeleton) if skeleton is not None else None
+    chosen = select_codes(select, ignore)
+    specs = rule_specs()
+    file_codes = tuple(c for c in chosen if specs[c].scope != "addon")
+    addon_codes = [c for c in chosen if specs[c].scope == "addon"]
+    files = expand(paths)
+    folders = [p for p in paths if os.path.isdir(p)]
+    addons = Addons.read(folders) if configs and folders else None
+    plans = _plans(files, addons, override)
+    pool = ProcessPoolExecutor(max_workers=min(jobs, len(files))) if jobs > 1 and len(files) > 1 \
+        else None
+    try:
+        codes = [file_codes] * len(files)
+        done: Iterator[FileResult] = (pool.map(check_animation, files, plans, codes, chunksize=4)
+                                      if pool is not None else map(check_animation, files, plans, codes))
+        results = list(progress(done, len(files)) if progress is not None else done)
+    finally:
+        if pool is not None:
+            pool.shutdown(cancel_futures=True)
+    if addons is None:
+        return results
+    return _merge(results, addons, _addon_diagnostics(addons, addon_codes))
+
+
+def _merge(results: list[FileResult], addons: Addons, found: list[Diagnostic]
+           ) -> list[FileResult]:
+    """The config findings put with their files (the animations' own, or a result for
+    each config file read)."""
+    by_file: dict[str, list[Diagnostic]] = {}
+    for d in found:
+        by_file.setdefault(d.file or "", []).append(d)
+    out = []
+    for r in results:
+        extra = by_file.pop(r.path, [])
+        out.append(r._replace(diagnostics=r.diagnostics + extra) if extra else r)
+    for path in addons.files_read:
+        out.append(FileResult(str(path), _sorted(by_file.pop(str(path), []))))
+    for path, diagnostics in by_file.items():  # e.g. a config.bin, an unreadable include
+        out.append(FileResult(path, _sorted(diagnostics)))
+    return out
+
+
+def _sorted(found: list[Diagnostic]) -> list[Diagnostic]:
+    return sorted(found, key=lambda d: (d.line or 0, d.column or 0, d.code))
+
+
+def diagnostics(results: Iterable[FileResult]) -> Iterator[Diagnostic]:
+    """Every finding of ``results``, each with its ``file``."""
+    for r in results:
+        for d in r.diagnostics:
+            yield d if d.file else replace(d, file=r.path)

@@ -1,0 +1,162 @@
+"""Addons as the game sees them: roots, prefixes and game paths.
+
+An addon root is a folder with a ``config.cpp``; a ``config.cpp`` below one belongs
+to it, as in a PBO. Its prefix comes from a ``$PBOPREFIX$`` (or ``$PBOPREFIX$.txt``)
+file, else the folder's name. A game path (``\\MFR_Dogs\\anims\\Walk.rtm``) names a file
+of the root whose prefix it starts with: case-insensitive, backslashed, with or
+without the leading ``\\``. A path into a prefix that no checked root provides (the
+game's own ``\\A3\\...``) is outside the checked tree.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import NamedTuple
+
+PREFIX_FILES = ("$pboprefix$", "$pboprefix$.txt")
+
+
+def _walk(folder: Path) -> Iterator[tuple[Path, list[str]]]:
+    """Every folder under ``folder`` with its file names; links to folders are not followed."""
+    for dirpath, dirnames, filenames in os.walk(folder):
+        dirnames.sort()
+        yield Path(dirpath), sorted(filenames)
+
+
+@dataclass
+class Root:
+    """One addon: its folder, prefix (lower case, ``\\``-separated) and files."""
+
+    folder: Path
+    prefix: str
+    prefix_file: Path | None = None
+    #: every file below the folder: lower-case relative path ('/'-separated) -> real one
+    files: dict[str, str] = field(default_factory=dict)
+
+    def configs(self) -> list[Path]:
+        """Its config.cpp files, the root's first."""
+        found = [self.folder / real for low, real in self.files.items()
+                 if low.rsplit("/", 1)[-1] == "config.cpp"]
+        return sorted(found, key=lambda p: (p.parent != self.folder, str(p)))
+
+
+def read_prefix(path: Path) -> str:
+    """The prefix a ``$PBOPREFIX$`` file gives: its first line, or a ``prefix=`` line."""
+    try:
+        text = path.read_bytes()[:4096].decode("utf-8-sig", "replace")
+    except OSError:
+        return ""
+    lines = [line.strip() for line in text.splitlines() if line.strip()]
+    for line in lines:
+        key, eq, value = line.partition("=")
+        if eq and key.strip().lower() == "prefix":
+            return value.strip()
+    return lines[0] if lines and "=" not in lines[0] else ""
+
+
+def normalize(game_path: str) -> str:
+    """``\\MFR_Dogs\\anims\\x.rtm`` -> ``mfr_dogs\\anims\\x.rtm`` (no leading or doubled ``\\``)."""
+    parts = [p for p in game_path.replace("/", "\\").split("\\") if p and p != "."]
+    return "\\".join(parts).lower()
+
+
+class Resolved(NamedTuple):
+    """A game path looked up: ``kind`` is ``found``, ``case`` (only ignoring letter
+    case), ``missing`` (in a checked root, no such file) or ``outside``."""
+
+    kind: str
+    root: Root | None = None
+    path: Path | None = None  # the file, for found and case
+    real: str = ""  # its path in the root as the folder spells it, backslashed
+
+
+class Tree:
+    """The addon roots under the checked folders."""
+
+    def __init__(self, roots: Iterable[Root]) -> None:
+        self.roots = list(roots)
+        # longest prefixes first, so x\cba\addons\main wins over x\cba
+        self._by_prefix = sorted(((normalize(r.prefix), r) for r in self.roots),
+                                 key=lambda pr: -len(pr[0]))
+
+    @classmethod
+    def find(cls, folders: Iterable[str | os.PathLike[str]]) -> Tree:
+        """The roots at or below each folder (the topmost folder with a config.cpp)."""
+        roots: list[Root] = []
+        for folder in folders:
+            current: Root | None = None
+            for dirpath, filenames in _walk(Path(folder)):
+                lower = {name.lower(): name for name in filenames}
+                if current is not None and dirpath.is_relative_to(current.folder):
+                    rel = dirpath.relative_to(current.folder).as_posix()
+                    for name in filenames:
+                        key = f"{rel}/{name}" if rel != "." else name
+                        current.files[key.lower()] = key
+                    continue
+                if "config.cpp" not in lower and "config.bin" not in lower:
+                    continue
+                prefix_file = next((dirpath / lower[n] for n in PREFIX_FILES if n in lower), None)
+                prefix = read_prefix(prefix_file) if prefix_file is not None else ""
+                current = Root(dirpath, prefix or dirpath.name, prefix_file)
+                current.files.update({name.lower(): name for name in filenames})
+                roots.append(current)
+        return cls(roots)
+
+    def root_of(self, path: Path) -> Root | None:
+        for root in self.roots:
+            if path.is_relative_to(root.folder):
+                return root
+        return None
+
+    def resolve(self, game_path: str) -> Resolved:
+        """The file a game path names."""
+        key = normalize(game_path)
+        for prefix, root in self._by_prefix:
+            if key == prefix or key.startswith(prefix + "\\"):
+                rel = key[len(prefix) + 1:].replace("\\", "/")
+                real = root.files.get(rel)
+                if real is None:
+                    return Resolved("missing", root)
+                written = game_path.replace("\\", "/").rstrip("/")
+                kind = "found" if written.endswith(real) else "case"
+                return Resolved(kind, root, root.folder / real, real.replace("/", "\\"))
+        return Resolved("outside")
+
+    def resolve_include(self, written: str, including: str) -> Path | str:
+        """An ``#include``: relative to the including file, else a game path."""
+        here = Path(including).parent
+        relative = written.replace("\\", "/")
+        if not written.startswith("\\"):
+            candidate = here / relative
+            if candidate.is_file():
+                return candidate
+            root = self.root_of(here)
+            if root is not None:  # the same file in other letter case, as Windows finds it
+                rel = (candidate.relative_to(root.folder).as_posix()
+                       if candidate.is_relative_to(root.folder) else "")
+                real = root.files.get(os.path.normpath(rel).replace("\\", "/").lower()) if rel else None
+                if real is not None:
+                    return root.folder / real
+        found = self.resolve(written)
+        if found.kind in ("found", "case"):
+            assert found.path is not None
+            return found.path
+        if found.kind == "outside" and written.startswith("\\"):
+            return "outside"
+        return "names no file"
+
+    def rtm_files(self) -> list[Path]:
+        """Every .rtm under the roots."""
+        return [root.folder / real for root in self.roots for low, real in root.files.items()
+                if low.endswith(".rtm")]
+
+    def model_cfgs(self) -> list[Path]:
+        return [root.folder / real for root in self.roots for low, real in root.files.items()
+                if low.rsplit("/", 1)[-1] == "model.cfg"]
+
+    def binarised_configs(self) -> list[Path]:
+        return [root.folder / real for root in self.roots for low, real in root.files.items()
+                if low.rsplit("/", 1)[-1] == "config.bin"]

@@ -1,0 +1,314 @@
+"""What an addon's configs say about its animations, read once for all the checks.
+
+:meth:`Addons.read` finds the addon roots under some folders, reads every
+``config.cpp`` (with its includes) into the game's one class tree and every
+``model.cfg``'s ``CfgSkeletons``, then works out:
+
+- the references: the ``file`` of every state of every ``CfgMoves*`` and
+  ``CfgGestures*`` class (inherited; ``.rtm`` added when missing), and the
+  skeleton/file pairs of ``handAnim[]`` in ``CfgWeapons``, each resolved to a file;
+- for each, the skeleton chosen (:class:`Choice`): the ``skeletonName`` of its moves or
+  gestures class (inherited), or for the game's own classes the data file
+  ``rtmschema/data/game_skeletons.yaml``; ``handAnim[]`` names its own;
+- the skeletons: ``CfgSkeletons`` classes of the model.cfg files (``skeletonInherit``
+  followed), then the built-ins;
+- every problem met on the way (:class:`Issue`, with its rule code and place).
+
+:meth:`Addons.skeletons_of` answers, for one animation, which skeletons the
+configs choose for it (what a preview needs).
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from functools import cache
+from pathlib import Path
+from typing import NamedTuple
+
+import yaml
+
+from ..skeleton import Skeleton, SkeletonError
+from .addon import Resolved, Tree
+from .classes import ConfigClass, Property, parse_mapped
+from .modelcfg import skeleton_pairs_located
+from .preprocess import Loc, Preprocessor
+
+GAME_SKELETONS = Path(__file__).resolve().parents[1] / "data" / "game_skeletons.yaml"
+
+
+class Issue(NamedTuple):
+    """A problem of the configs: its rule, where, the class path and what."""
+
+    code: str
+    loc: Loc
+    path: str
+    message: str
+
+
+@dataclass(frozen=True)
+class Choice:
+    """A skeleton a config chooses: its name as written, what chose it and where."""
+
+    name: str
+    chooser: str  # "CfgMovesDogs.skeletonName", or "the game's CfgMovesMaleSdr"
+    loc: Loc
+
+    def __str__(self) -> str:
+        return f"skeleton {self.name!r} chosen by {self.chooser} at {self.loc}"
+
+
+@dataclass(frozen=True)
+class Reference:
+    """A config value naming an animation."""
+
+    path: str  # the value's class path: CfgMovesDogs.States.StandIdle.file
+    user: str  # the class that plays it: CfgMovesDogs.States.StandIdle
+    written: str  # as the config writes it
+    loc: Loc
+    choice: Choice | None
+    looped: Loc | None  # where ``looped`` is set true, for a looped state
+    resolved: Resolved
+
+
+@dataclass
+class SkeletonDef:
+    """A ``CfgSkeletons`` class, built once: the skeleton (None when unusable)."""
+
+    name: str
+    skeleton: Skeleton | None
+    loc: Loc
+
+
+@cache
+def game_skeletons() -> dict[str, tuple[str, str, Loc]]:
+    """The data file: lower class name -> (class, skeleton, where the file says so)."""
+    text = GAME_SKELETONS.read_text(encoding="utf-8")
+    node = yaml.compose(text)
+    shown = os.path.relpath(GAME_SKELETONS) if GAME_SKELETONS.is_relative_to(Path.cwd()) \
+        else str(GAME_SKELETONS)
+    out = {}
+    for key, value in node.value if node is not None else ():
+        out[key.value.lower()] = (key.value, value.value,
+                                  Loc(shown, key.start_mark.line + 1, key.start_mark.column + 1))
+    return out
+
+
+def _truthy(value: object) -> bool:
+    if isinstance(value, (int, float)):
+        return value != 0
+    return isinstance(value, str) and value.strip().lower() in ("1", "true")
+
+
+@dataclass
+class Addons:
+    """The configs of the addon roots under some folders, read together."""
+
+    tree: Tree
+    root: ConfigClass = field(default_factory=lambda: ConfigClass("", Loc("", 1, 1)))
+    issues: list[Issue] = field(default_factory=list)
+    files_read: list[Path] = field(default_factory=list)
+    references: list[Reference] = field(default_factory=list)
+    skeleton_defs: dict[str, SkeletonDef] = field(default_factory=dict)  # by lower name
+
+    @classmethod
+    def read(cls, folders: Iterable[str | os.PathLike[str]]) -> Addons:
+        self = cls(Tree.find(folders))
+        for unit, config in enumerate(c for r in self.tree.roots for c in r.configs()):
+            self._read_config(config, unit)
+        for binarised in self.tree.binarised_configs():
+            self.issues.append(Issue("RTM712", Loc(str(binarised), 1, 1), self.game_path(binarised),
+                                     "a rapified (binarised) config; not checked: check the "
+                                     "config.cpp it was made from"))
+        for model_cfg in self.tree.model_cfgs():
+            self._read_model_cfg(model_cfg)
+        self._find_references()
+        return self
+
+    def _preprocess(self, path: Path, into: ConfigClass, unit: int) -> None:
+        pre = Preprocessor(self.tree.resolve_include)
+        mapped = pre.run(path)
+        self.files_read.extend(p for p in pre.files if p not in self.files_read)
+        self.issues.extend(Issue(p.code, p.loc, p.path or self.game_path(path), p.message)
+                           for p in pre.problems)
+        if pre.aborted:
+            return
+        _, errors = parse_mapped(mapped, into, unit, str(path))
+        self.issues.extend(Issue("RTM710", e.loc, e.class_path or self.game_path(path), e.reason)
+                           for e in errors)
+
+    def _read_config(self, path: Path, unit: int) -> None:
+        self._preprocess(path, self.root, unit)
+
+    def _read_model_cfg(self, path: Path) -> None:
+        root = ConfigClass("", Loc(str(path), 1, 1))
+        self._preprocess(path, root, 0)
+        skeletons = root.find_class("CfgSkeletons")
+        if skeletons is None:
+            return
+        for cls in skeletons.classes():
+            if cls.defined and cls.name.lower() not in self.skeleton_defs:
+                self.skeleton_defs[cls.name.lower()] = SkeletonDef(cls.name, None, cls.loc)
+        for cls in skeletons.classes():
+            key = cls.name.lower()
+            if cls.defined and self.skeleton_defs[key].loc == cls.loc:
+                self.skeleton_defs[key] = self._build(skeletons, cls)
+
+    def _build(self, skeletons: ConfigClass, cls: ConfigClass) -> SkeletonDef:
+        path = f"CfgSkeletons.{cls.name}"
+
+        def outside(name: str) -> list[tuple[str, str]] | None:
+            if name.lower() in self.skeleton_defs:
+                found = self.skeleton_defs[name.lower()].skeleton
+                return [] if found is None else list(zip(found.bones, (p or "" for p in found.parents)))
+            try:
+                builtin = Skeleton.builtin(name)
+            except SkeletonError:
+                return None
+            return list(zip(builtin.bones, (p or "" for p in builtin.parents)))
+
+        triples, problems = skeleton_pairs_located(skeletons, cls, outside)
+        self.issues.extend(Issue(p.code, p.loc, path, p.message) for p in problems)
+        if any(p.code == "RTM705" for p in problems):
+            return SkeletonDef(cls.name, None, cls.loc)
+        return SkeletonDef(cls.name, self._tree_of(cls.name, triples, path), cls.loc)
+
+    def _tree_of(self, name: str, triples: list[tuple[str, str, Loc]], path: str) -> Skeleton:
+        """A skeleton from (bone, parent, where) even when they do not make a tree: a
+        parent that is no bone (RTM706) or closes a loop (RTM705) makes a root."""
+        parent_of: dict[str, str] = {}
+        spelled: dict[str, str] = {}
+        where: dict[str, Loc] = {}
+        for bone, parent, loc in triples:
+            if bone and bone.lower() not in parent_of:
+                parent_of[bone.lower()] = parent.lower()
+                spelled[bone.lower()] = bone
+                where[bone.lower()] = loc
+        for key, parent in parent_of.items():
+            if parent and parent not in parent_of:
+                self.issues.append(Issue("RTM706", where[key], path,
+                                         f"the parent {parent!r} of bone {spelled[key]!r} is not a "
+                                         f"bone of the skeleton {name!r}; read as a root"))
+                parent_of[key] = ""
+        done: set[str] = set()
+        for key in parent_of:
+            chain: list[str] = []
+            node = key
+            while node and node not in done:
+                if node in chain:
+                    loop = chain[chain.index(node):] + [node]
+                    self.issues.append(Issue("RTM705", where[node], path,
+                                             f"the bone parents of skeleton {name!r} loop: "
+                                             f"{' -> '.join(spelled[k] for k in loop)}; "
+                                             f"{spelled[node]!r} read as a root"))
+                    parent_of[node] = ""
+                    break
+                chain.append(node)
+                node = parent_of[node]
+            done.update(chain)
+        return Skeleton(name, ((spelled[k], spelled.get(p, "") if p else "")
+                               for k, p in parent_of.items()))
+
+    # --- references -----------------------------------------------------------------
+
+    def _choice(self, top: ConfigClass) -> Choice | None:
+        """The skeleton of a moves or gestures class: its skeletonName (inherited), or
+        the game's for the game's classes."""
+        game = game_skeletons()
+        for cls in top.ancestors():
+            own = cls.members.get("skeletonname")
+            if isinstance(own, Property) and isinstance(own.value, str):
+                return Choice(own.value, f"{cls.path}.skeletonName", own.value_loc)
+            if cls.name.lower() in game:
+                spelled, skeleton, loc = game[cls.name.lower()]
+                return Choice(skeleton, f"the game's {spelled}", loc)
+        return None
+
+    def _find_references(self) -> None:
+        for top in self.root.classes():
+            low = top.name.lower()
+            if top.defined and (low.startswith("cfgmoves") or low.startswith("cfggestures")):
+                states = top.members.get("states")
+                if isinstance(states, ConfigClass) and states.defined:
+                    choice = self._choice(top)
+                    for state in states.classes():
+                        if state.defined:
+                            self._state(state, choice)
+            elif top.defined and low == "cfgweapons":
+                for weapon in top.classes():
+                    self._hand_anims(weapon)
+
+    def _state(self, state: ConfigClass, choice: Choice | None) -> None:
+        prop = state.lookup("file")
+        if prop is None or not isinstance(prop.value, str) or not prop.value.strip():
+            return
+        written = prop.value
+        target = written if written.lower().endswith(".rtm") else written + ".rtm"
+        looped = None
+        looped_prop = state.lookup("looped")
+        if looped_prop is not None and _truthy(looped_prop.value):
+            looped = looped_prop.value_loc
+        self.references.append(Reference(f"{state.path}.file", state.path, written,
+                                         prop.value_loc, choice, looped,
+                                         self.tree.resolve(target)))
+
+    def _hand_anims(self, weapon: ConfigClass) -> None:
+        prop = weapon.members.get("handanim")
+        if not isinstance(prop, Property) or not isinstance(prop.value, list):
+            return
+        values = prop.value
+        for i in range(0, len(values) - 1, 2):
+            skeleton, written = values[i], values[i + 1]
+            if not isinstance(skeleton, str) or not isinstance(written, str) or not written:
+                continue
+            target = written if written.lower().endswith(".rtm") else written + ".rtm"
+            choice = Choice(skeleton, f"{weapon.path}.handAnim[{i}]", prop.item_loc(i))
+            self.references.append(Reference(f"{weapon.path}.handAnim[{i + 1}]", weapon.path,
+                                             written, prop.item_loc(i + 1), choice, None,
+                                             self.tree.resolve(target)))
+
+    # --- answers --------------------------------------------------------------------
+
+    def game_path(self, path: Path) -> str:
+        """A file's game path (``prefix\\rel\\file``), or its name outside every root."""
+        root = self.tree.root_of(path)
+        if root is None:
+            return path.name
+        rel = path.relative_to(root.folder).as_posix().replace("/", "\\")
+        return f"{root.prefix.strip(chr(92))}\\{rel}"
+
+    def skeleton(self, name: str) -> Skeleton | None:
+        """A skeleton by name: a model.cfg's under the tree, else a built-in; None if neither
+        (or it is unusable)."""
+        found = self.skeleton_defs.get(name.lower())
+        if found is not None:
+            return found.skeleton
+        try:
+            return Skeleton.builtin(name)
+        except SkeletonError:
+            return None
+
+    def knows_skeleton(self, name: str) -> bool:
+        return name.lower() in self.skeleton_defs or name.lower() in (
+            n.lower() for n in Skeleton.builtin_names())
+
+    def uses_of(self, rtm: str | os.PathLike[str]) -> list[Reference]:
+        """The references that resolve to this animation file."""
+        target = Path(rtm).resolve()
+        return [r for r in self.references
+                if r.resolved.path is not None and r.resolved.path.resolve() == target]
+
+    def skeletons_of(self, rtm: str | os.PathLike[str]) -> list[tuple[Choice, Skeleton | None]]:
+        """Each distinct skeleton the configs choose for this animation, with the first
+        choice of it (None for a skeleton no model.cfg nor built-in defines)."""
+        out: dict[str, tuple[Choice, Skeleton | None]] = {}
+        for ref in self.uses_of(rtm):
+            if ref.choice is not None and ref.choice.name.lower() not in out:
+                out[ref.choice.name.lower()] = (ref.choice, self.skeleton(ref.choice.name))
+        return list(out.values())
+
+    def unused(self) -> list[Path]:
+        """The .rtm files under the roots that no reference names."""
+        used = {r.resolved.path.resolve() for r in self.references if r.resolved.path is not None}
+        return [p for p in self.tree.rtm_files() if p.resolve() not in used]
