@@ -119,6 +119,46 @@ class Skeleton:
         return Skeleton, (self.name, list(zip(self.bones, self.parents)))
 
     @classmethod
+    def repaired(cls, name: str, bones: Iterable[tuple[str, str | None]]
+                 ) -> tuple[Skeleton, list[tuple[str, int, str]]]:
+        """A skeleton even from pairs that make no tree, as the game reads them: an
+        empty or repeated bone is skipped, a parent that is no bone (RTM706) or that
+        closes a loop (RTM705) makes a root. Also the problems: (code, index of the
+        pair, message)."""
+        problems: list[tuple[str, int, str]] = []
+        parent_of: dict[str, str] = {}
+        spelled: dict[str, str] = {}
+        index: dict[str, int] = {}
+        for i, (bone, parent) in enumerate(bones):
+            if bone and bone.lower() not in parent_of:
+                parent_of[bone.lower()] = (parent or "").lower()
+                spelled[bone.lower()] = bone
+                index[bone.lower()] = i
+        for key, parent in parent_of.items():
+            if parent and parent not in parent_of:
+                problems.append(("RTM706", index[key], f"the parent {parent!r} of bone "
+                                 f"{spelled[key]!r} is not a bone of the skeleton {name!r}; "
+                                 "read as a root"))
+                parent_of[key] = ""
+        done: set[str] = set()
+        for key in parent_of:
+            chain: list[str] = []
+            node = key
+            while node and node not in done:
+                if node in chain:
+                    loop = chain[chain.index(node):] + [node]
+                    problems.append(("RTM705", index[node], f"the bone parents of skeleton "
+                                     f"{name!r} loop: {' -> '.join(spelled[k] for k in loop)}; "
+                                     f"{spelled[node]!r} read as a root"))
+                    parent_of[node] = ""
+                    break
+                chain.append(node)
+                node = parent_of[node]
+            done.update(chain)
+        pairs = ((spelled[k], spelled[p] if p else None) for k, p in parent_of.items())
+        return cls(name, pairs), problems
+
+    @classmethod
     def builtin(cls, name: str) -> Skeleton:
         """A skeleton shipped with rtmschema, by name ignoring case."""
         try:
@@ -148,10 +188,8 @@ class Skeleton:
                                     f"CfgSkeletons defines: {', '.join(names) or 'none'}")
             name = with_bones[0]
         spelled, pairs = modelcfg.skeleton_bones(root, name, where)
-        try:
-            return cls(spelled, pairs)
-        except SkeletonError as exc:
-            raise SkeletonError(f"{where}: {exc}") from exc
+        # as the game reads it: a checked folder reports its problems (RTM704-RTM706)
+        return cls.repaired(spelled, pairs)[0]
 
     @classmethod
     def resolve(cls, spec: str | Skeleton) -> Skeleton:

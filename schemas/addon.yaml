@@ -82,7 +82,7 @@ rules:
                     class Run { file = "\A\anims\run"; looped = 0; };
                 };
             };
-        expect: {path: CfgMovesA.States.Run.file, at: "A/config.cpp:8:29"}
+        expect: {path: CfgMovesA.States.Run.file, at: "A/config.cpp:8:28"}
   - code: RTM702
     slug: animation-path-case
     severity: warning
@@ -106,7 +106,7 @@ rules:
                 skeletonName = "A_Skeleton";
                 class States { class Walk { file = "\a\Anims\Walk.rtm"; looped = 0; }; };
             };
-        expect: {path: CfgMovesA.States.Walk.file, at: "A/config.cpp:5:39"}
+        expect: {path: CfgMovesA.States.Walk.file, at: "A/config.cpp:5:40"}
   - code: RTM703
     slug: skeleton-unknown
     severity: error
@@ -183,7 +183,7 @@ rules:
                     skeletonBones[] = {"Pelvis", "Spine1", "Spine", "Pelvis", "Spine1", "Spine"};
                 };
             };
-        expect: {path: CfgSkeletons.A_Skeleton, at: "A/model.cfg:5:27"}
+        expect: {path: CfgSkeletons.A_Skeleton, at: "A/model.cfg:5:28"}
   - code: RTM706
     slug: skeleton-parent-missing
     severity: warning
@@ -208,7 +208,7 @@ rules:
                     skeletonBones[] = {"Pelvis", "", "Spine", "Pelvis", "Spine1", "Chest"};
                 };
             };
-        expect: {path: CfgSkeletons.A_Skeleton, at: "A/model.cfg:5:63"}
+        expect: {path: CfgSkeletons.A_Skeleton, at: "A/model.cfg:5:61"}
   - code: RTM707
     slug: animation-unused
     severity: info
@@ -254,7 +254,7 @@ rules:
                     class Stand { file = "\A3\anims_f\data\anim\sdr\stand.rtm"; looped = 0; };
                 };
             };
-        expect: {path: CfgMovesA.States.Stand.file, at: "A/config.cpp:8:31"}
+        expect: {path: CfgMovesA.States.Stand.file, at: "A/config.cpp:8:30"}
   - code: RTM709
     slug: loop-seam
     severity: warning
@@ -311,7 +311,7 @@ rules:
                 - {frame: 1, bone: 0, matrix: [[1, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0.1, 0]]}
                 - {frame: 2, bone: 0, matrix: [[1, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0.2, 0]]}
                 - {frame: 3, bone: 0, matrix: [[1, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0.3, 0]]}
-        expect: {path: CfgMovesA.States.Walk.file, at: "A/config.cpp:5:41"}
+        expect: {path: CfgMovesA.States.Walk.file, at: "A/config.cpp:5:40"}
   - code: RTM710
     slug: config-syntax
     severity: error

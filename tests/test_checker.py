@@ -17,7 +17,7 @@ from rtmschema import Diagnostic, Severity, Skeleton, check
 from rtmschema.checks.checker import select_codes
 from rtmschema.schema.examples import build_example
 from rtmschema.checks.rules import IMPLEMENTATIONS
-from rtmschema.schema import rule_specs
+from rtmschema.schema import file_rule_specs, rule_specs
 
 from conftest import CORPUS, PLAIN, make_animation, needs_corpus
 
@@ -44,7 +44,10 @@ def test_implementation_is_named_for_its_slug(code):
     assert IMPLEMENTATIONS[code].__name__ == RULES[code].slug.replace("-", "_")
 
 
-@pytest.mark.parametrize("code", sorted(RULES))
+FILE_RULES = sorted(file_rule_specs())  # the addon rules' examples are trees: test_addon.py
+
+
+@pytest.mark.parametrize("code", FILE_RULES)
 def test_fail_example_gives_exactly_its_findings(code):
     example = RULES[code].examples["fail"]
     diags = check(build_example(example), skeleton=example_skeleton(example))
@@ -55,7 +58,7 @@ def test_fail_example_gives_exactly_its_findings(code):
         assert d.message and d.path == rtmschema.errors.render_path(d.parts)
 
 
-@pytest.mark.parametrize("code", sorted(RULES))
+@pytest.mark.parametrize("code", FILE_RULES)
 def test_pass_example_gives_nothing(code):
     example = RULES[code].examples["pass"]
     assert check(build_example(example), skeleton=example_skeleton(example)) == []

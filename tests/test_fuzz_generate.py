@@ -18,7 +18,7 @@ from rtmschema.schema.examples import build_example
 from rtmschema.fuzz import DEFAULT_COUNT, generate
 from rtmschema.fuzz.generator import SCHEDULE, damage_names, is_bmtr
 from rtmschema.fuzz.manifest import Entry, Manifest
-from rtmschema.schema import rule_specs
+from rtmschema.schema import file_rule_specs, rule_specs
 
 COUNT = 300  # every rule and damage several times over
 # the faults that make a file undecodable: plain files' and BMTR files'
@@ -88,7 +88,7 @@ def test_every_kind_rule_and_damage_is_made(generated):
     kinds = [e.kind for e in manifest.entries]
     assert kinds == [SCHEDULE[i % len(SCHEDULE)] for i in range(COUNT)]
     rule_codes = {e.file.split("-")[-1].removesuffix(".rtm") for e in manifest.entries if e.kind == "rule"}
-    assert rule_codes == set(rule_specs())  # every rule of both schemas, RTM6xx too
+    assert rule_codes == set(file_rule_specs())  # every rule of both file schemas, RTM6xx too
     damages = {e.file.split("-damage-")[1].removesuffix(".rtm") for e in manifest.entries
                if e.kind == "damage"}
     assert damages == set(damage_names())
@@ -154,7 +154,7 @@ def test_every_rule_has_a_file_at_the_default_count(tmp_path):
     planted |= {e.expect.fault.code for e in manifest.entries if e.expect.fault}
     planted |= {e.file.split("-")[-1].removesuffix(".rtm") for e in manifest.entries
                 if e.kind == "rule"}
-    assert set(rule_specs()) <= planted
+    assert set(file_rule_specs()) <= planted
 
 
 def test_damage_descriptions_name_the_field(generated):

@@ -12,7 +12,7 @@ import pytest
 from rtmschema import grammar
 from rtmschema.codec import decode, loads
 from rtmschema.schema.examples import build_example, example_animation
-from rtmschema.schema import SEVERITIES, SchemaError, format_layout, load, parse, rule_specs
+from rtmschema.schema import SEVERITIES, SchemaError, file_rule_specs, format_layout, load, parse, rule_specs
 
 ROOT = Path(__file__).resolve().parent.parent
 SCHEMA = ROOT / "schemas" / "rtm.yaml"
@@ -35,6 +35,11 @@ RTM501 property-phase warning | RTM502 property-name-empty warning
 RTM601 bmtr-bone-counts warning | RTM602 bmtr-frame-bones error | RTM603 bmtr-time-count error
 RTM604 bmtr-quaternion-length warning | RTM605 bmtr-unknown-bone warning
 RTM606 bmtr-trailing-bytes error | RTM607 bmtr-undecodable error
+RTM701 animation-missing error | RTM702 animation-path-case warning | RTM703 skeleton-unknown error
+RTM704 skeleton-bones-odd warning | RTM705 skeleton-cycle error
+RTM706 skeleton-parent-missing warning | RTM707 animation-unused info
+RTM708 animation-outside info | RTM709 loop-seam warning | RTM710 config-syntax error
+RTM711 include-missing error | RTM712 config-binarised info
 """
 ISSUE_RULES = [tuple(entry.split()) for entry in TABLE.replace("\n", "|").split("|") if entry.strip()]
 
@@ -45,7 +50,7 @@ def test_the_rules_are_the_issues_table() -> None:
 
 def test_codes_slugs_and_severities_are_valid_and_unique() -> None:
     all_rules = list(rule_specs().values())
-    assert len({r.code for r in all_rules}) == len({r.slug for r in all_rules}) == 34
+    assert len({r.code for r in all_rules}) == len({r.slug for r in all_rules}) == 46
     for r in all_rules:
         assert re.fullmatch(r"RTM\d{3}", r.code)
         assert re.fullmatch(r"[a-z]+(-[a-z]+)*", r.slug)
@@ -56,7 +61,10 @@ def test_codes_slugs_and_severities_are_valid_and_unique() -> None:
 
 def test_tolerances_have_defaults_and_measured_docs() -> None:
     params = {code: r.parameters for code, r in rule_specs().items() if r.parameters}
-    assert sorted(params) == ["RTM302", "RTM303", "RTM604"]
+    assert sorted(params) == ["RTM302", "RTM303", "RTM604", "RTM709"]
+    seam = params["RTM709"]
+    assert (seam["seam_ratio"].default, seam["min_seam"].default) == (1.0, 0.05)
+    assert "0.38" in seam["seam_ratio"].doc and "2.0" in seam["seam_ratio"].doc
     assert params["RTM604"]["tolerance"].default == 0.01 and "37,284 poses" in params["RTM604"]["tolerance"].doc
     skew, scale = params["RTM302"]["tolerance"], params["RTM303"]["tolerance"]
     assert (skew.default, scale.default) == (0.05, 0.02)
@@ -152,7 +160,8 @@ def parts_of(path: str) -> tuple[str | int, ...]:
     return tuple(int(p) if p.isdigit() else p for p in re.findall(r"[^.\[\]]+", path))
 
 
-ALL_EXAMPLES = [(code, kind) for code in rule_specs() for kind in ("pass", "fail")]
+# The rules on one file; the addon rules' tree examples run in test_addon.py.
+ALL_EXAMPLES = [(code, kind) for code in file_rule_specs() for kind in ("pass", "fail")]
 
 
 @pytest.mark.parametrize(("code", "kind"), ALL_EXAMPLES)

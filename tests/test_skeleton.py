@@ -143,11 +143,20 @@ def test_from_model_cfg_takes_the_only_skeleton_with_bones(tmp_path: Path) -> No
     assert (sk.name, sk.bones, sk.parents) == ("Door_Skeleton", ("door", "handle"), (None, "door"))
 
 
-def test_from_model_cfg_reports_skeleton_errors_with_the_file(tmp_path: Path) -> None:
+def test_from_model_cfg_reads_a_broken_skeleton_as_the_game_does(tmp_path: Path) -> None:
+    # a checked folder reports these as RTM704-RTM706; --skeleton still uses the skeleton
     path = tmp_path / "model.cfg"
-    path.write_text('class CfgSkeletons { class A { skeletonBones[] = {"a", "", "A", ""}; }; };')
-    with pytest.raises(SkeletonError, match=r"model\.cfg: skeleton 'A': bone 'A' is listed twice"):
-        Skeleton.from_model_cfg(path, "A")
+    path.write_text('class CfgSkeletons { class A { skeletonBones[] = '
+                    '{"a", "", "A", "", "b", "nope", "c"}; }; };')
+    sk = Skeleton.from_model_cfg(path, "A")
+    assert (sk.bones, sk.parents) == (("a", "b", "c"), (None, None, None))
+
+
+def test_repaired_says_what_it_repaired() -> None:
+    sk, problems = Skeleton.repaired("S", [("a", "c"), ("b", "a"), ("c", "b"), ("d", "x")])
+    assert [(code, i) for code, i, _ in problems] == [("RTM706", 3), ("RTM705", 0)]
+    assert "loop: a -> c -> b -> a" in problems[1][2]
+    assert sk.parent_indices.tolist().count(-1) == 2  # a and d are roots
 
 
 def test_man_skeleton_written_as_model_cfg_matches_the_builtin(tmp_path: Path) -> None:

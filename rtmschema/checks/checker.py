@@ -8,6 +8,7 @@ find.
 
 from __future__ import annotations
 
+import os
 from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
@@ -95,5 +96,14 @@ def check(source: Source, *, skeleton: Skeleton | str | None = None, select: Cod
     """Every finding on ``source`` (a path, a binary file object or bytes),
     sorted by offset; ``[]`` for a clean file. Bad bytes never raise: a fault
     is reported as RTM001..RTM003 and what was read before it is checked too.
-    Skeleton rules (RTM4xx) run only with a ``skeleton``."""
+    Skeleton rules (RTM4xx) run only with a ``skeleton``.
+
+    A folder is checked as ``rtmschema check FOLDER`` does: its animations, and the
+    configs of the addons in it (RTM7xx; each animation against the skeletons the
+    configs choose, unless ``skeleton`` is given). Every finding then has its ``file``."""
+    if isinstance(source, (str, os.PathLike)) and os.path.isdir(source):
+        from .addon import check_tree, diagnostics
+
+        return list(diagnostics(check_tree([source], skeleton=skeleton, select=select,
+                                           ignore=ignore)))
     return Checker(skeleton=skeleton, select=select, ignore=ignore)(source)

@@ -1,1 +1,52 @@
-"""The game's config files: ``model.cfg`` skeletons (:mod:`.modelcfg`)."""
+"""The game's config files: the preprocessor (:mod:`.preprocess`), the class language
+(:mod:`.classes`), ``model.cfg`` skeletons (:mod:`.modelcfg`), addon roots and game paths
+(:mod:`.addon`), and what an addon's configs say about its animations (:mod:`.model`).
+
+:func:`load` reads one config on its own::
+
+    root = rtmschema.config.load("MFR_Dogs/config.cpp")
+    moves = root.find_class("CfgMovesDogs")
+    moves.get("skeletonName"), moves.lookup("skeletonName").loc   # value, file:line:column
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from .addon import Tree
+from .classes import ConfigClass, ConfigError, Property, parse_mapped
+from .preprocess import Loc, Preprocessor
+
+__all__ = ["ConfigClass", "ConfigError", "Loc", "Property", "load", "read"]
+
+
+def _tree_around(path: Path) -> Tree:
+    """The addon holding ``path``: its topmost ancestor folder with a config.cpp."""
+    top = None
+    for folder in path.resolve().parents:
+        if (folder / "config.cpp").is_file():
+            top = folder
+    return Tree.find([top]) if top is not None else Tree([])
+
+
+def read(path: str | os.PathLike[str]) -> tuple[ConfigClass, list[ConfigError]]:
+    """A config file with what it includes (relative paths, and game paths into the
+    addon it is in) as an unnamed root class, inheritance resolved, every class and
+    value with its :class:`Loc`; and every problem met (the reading goes on after each)."""
+    path = Path(path)
+    tree = _tree_around(path)
+    pre = Preprocessor(tree.resolve_include)
+    mapped = pre.run(path)
+    problems = [ConfigError(p.message, path=p.loc.file, line=p.loc.line, column=p.loc.column,
+                            code=p.code) for p in pre.problems]
+    root, errors = parse_mapped(mapped, path=str(path))
+    return root, problems + errors
+
+
+def load(path: str | os.PathLike[str]) -> ConfigClass:
+    """:func:`read`, raising the first problem as :class:`ConfigError`."""
+    root, problems = read(path)
+    if problems:
+        raise problems[0]
+    return root

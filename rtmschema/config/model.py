@@ -175,40 +175,11 @@ class Addons:
         return SkeletonDef(cls.name, self._tree_of(cls.name, triples, path), cls.loc)
 
     def _tree_of(self, name: str, triples: list[tuple[str, str, Loc]], path: str) -> Skeleton:
-        """A skeleton from (bone, parent, where) even when they do not make a tree: a
-        parent that is no bone (RTM706) or closes a loop (RTM705) makes a root."""
-        parent_of: dict[str, str] = {}
-        spelled: dict[str, str] = {}
-        where: dict[str, Loc] = {}
-        for bone, parent, loc in triples:
-            if bone and bone.lower() not in parent_of:
-                parent_of[bone.lower()] = parent.lower()
-                spelled[bone.lower()] = bone
-                where[bone.lower()] = loc
-        for key, parent in parent_of.items():
-            if parent and parent not in parent_of:
-                self.issues.append(Issue("RTM706", where[key], path,
-                                         f"the parent {parent!r} of bone {spelled[key]!r} is not a "
-                                         f"bone of the skeleton {name!r}; read as a root"))
-                parent_of[key] = ""
-        done: set[str] = set()
-        for key in parent_of:
-            chain: list[str] = []
-            node = key
-            while node and node not in done:
-                if node in chain:
-                    loop = chain[chain.index(node):] + [node]
-                    self.issues.append(Issue("RTM705", where[node], path,
-                                             f"the bone parents of skeleton {name!r} loop: "
-                                             f"{' -> '.join(spelled[k] for k in loop)}; "
-                                             f"{spelled[node]!r} read as a root"))
-                    parent_of[node] = ""
-                    break
-                chain.append(node)
-                node = parent_of[node]
-            done.update(chain)
-        return Skeleton(name, ((spelled[k], spelled.get(p, "") if p else "")
-                               for k, p in parent_of.items()))
+        """The skeleton as the game reads it (:meth:`Skeleton.repaired`), its problems
+        located at the bones' places."""
+        skeleton, problems = Skeleton.repaired(name, ((b, p) for b, p, _ in triples))
+        self.issues.extend(Issue(code, triples[i][2], path, message) for code, i, message in problems)
+        return skeleton
 
     # --- references -----------------------------------------------------------------
 

@@ -100,7 +100,7 @@ def _own_pairs(cls: ConfigClass, problems: list[SkeletonProblem]) -> list[tuple[
     loc = prop.value_loc if prop is not None else cls.loc
     names = [b for b in own if isinstance(b, str)] if isinstance(own, list) else []
     located = prop is not None and isinstance(own, list) and len(names) == len(own)
-    if not located:
+    if prop is not None and not located:
         problems.append(SkeletonProblem("RTM710", loc, f"skeletonBones of {cls.name!r} is not "
                                                        "an array of strings"))
     if len(names) % 2:

@@ -25,7 +25,7 @@ from typing import NamedTuple
 #: A config larger than this is not read (the largest real ones are a few MB).
 MAX_FILE_BYTES = 32 * 1024**2
 #: The preprocessed text of one config, includes and macros expanded, at most.
-MAX_OUTPUT_CHARS = 64 * 1024**2
+MAX_OUTPUT_CHARS = 16 * 1024**2
 MAX_INCLUDE_DEPTH = 32
 MAX_MACRO_DEPTH = 64
 
@@ -224,6 +224,7 @@ class Preprocessor:
         self.out = Mapped()
         self.files: list[Path] = []
         self.aborted = False
+        self.expanded = 0  # characters made by macro expansion, at every nesting level
 
     def run(self, path: Path, text: str | None = None) -> Mapped:
         """The file at ``path`` (or ``text`` as if it were that file) preprocessed."""
@@ -415,12 +416,15 @@ class Preprocessor:
             if args is None:
                 return "", None
             values, end = args
+            # the game expands arguments first, # operands too: QUOTE(PATHTO(x)) works
+            values = [self._expand(v, disabled, depth + 1, where) for v in values]
             if len(values) != len(macro.params) and not (not macro.params and values == [""]):
                 self._problem("RTM710", where, f"macro {name} takes {len(macro.params)} "
                                                f"arguments, given {len(values)}")
             body = _substitute(body, dict(zip(macro.params, values)))
         result = self._expand(body, disabled | {name}, depth + 1, where)
-        if len(result) > MAX_OUTPUT_CHARS - self.out.size:
+        self.expanded += len(result)  # every level counts, so a doubling stops early
+        if self.expanded + self.out.size > MAX_OUTPUT_CHARS:
             self._problem("RTM710", where, f"macro {name} expands to more than "
                                            f"{MAX_OUTPUT_CHARS} characters; expansion stopped")
             raise _Abort

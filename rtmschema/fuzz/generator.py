@@ -65,7 +65,7 @@ from . import damage_bmtr as bmtr_damage, draw_bmtr as bmtr_draw, variants_bmtr 
 from ..codec import dumps
 from .damage import DAMAGES, damage
 from .manifest import Entry, Expect, Manifest
-from ..schema import Rule, rule_specs
+from ..schema import Rule, file_rule_specs
 from .variants import rule_file
 
 #: The kinds in turn: two rule and two damage files for every valid one.
@@ -100,7 +100,7 @@ def _entry(i: int, seed: int) -> tuple[bytes, Entry]:
         data = dumps(draw.animation(rng, budget=16384 if turn % 10 == 9 else 4096))
         return data, Entry(f"{i:04d}-valid.rtm", kind, Expect(), "drawn from the value domains")
     if kind == "rule":
-        every = list(rule_specs().values())
+        every = list(file_rule_specs().values())  # a rule on configs needs no bytes
         rule = every[turn % len(every)]
         made = (bmtr_variants.rule_file if is_bmtr(rule) else rule_file)(rule, rng)
         return made.data, Entry(f"{i:04d}-rule-{rule.code}.rtm", kind, made.expect,

@@ -497,6 +497,11 @@ def rule_specs() -> dict[str, Rule]:
     return dict(load().rules)
 
 
+def file_rule_specs() -> dict[str, Rule]:
+    """The rules on one animation file (not those on an addon's configs, scope "addon")."""
+    return {code: r for code, r in load().rules.items() if r.scope != "addon"}
+
+
 def format_layout(name: str = "rtm") -> Layout:
     """A format's layout by its ``meta.id``: ``"rtm"`` (plain) or ``"bmtr"``."""
     return load().layouts[name]

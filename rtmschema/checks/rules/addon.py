@@ -134,7 +134,7 @@ def loop_seam(ctx: AddonContext, params: Mapping[str, Any]) -> Iterator[AddonFin
         wrap, step = seam(anim.transforms)
         if wrap > floor and wrap > ratio * step:
             yield AddonFinding(ref.path, f"looped (looped = 1 at {ref.looped}), but "
-                                         f"{ref.resolved.real!r} ends {wrap:.3g} from its first "
+                                         f"\"{ref.resolved.real}\" ends {wrap:.3g} from its first "
                                          f"pose, {wrap / step if step else float('inf'):.3g} "
                                          f"times its largest step between frames ({step:.3g}); "
                                          f"expected at most {ratio:g} times", ref.loc)

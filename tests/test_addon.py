@@ -1,0 +1,268 @@
+"""Checking addons: configs, skeletons and animations together (rules RTM7xx)."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import rtmschema
+import rtmschema.config
+from rtmschema.checks.addon import check_tree, diagnostics
+from rtmschema.config.model import Addons
+from rtmschema.schema import rule_specs
+from rtmschema.schema.examples import write_tree
+
+ROOT = Path(__file__).resolve().parent.parent
+ADDONS = ROOT.parent / "shared" / "addons"
+GOLDEN = Path(__file__).parent / "data" / "addon_findings.json"
+needs_addons = pytest.mark.skipif(not (ADDONS / "MFR_Dogs").is_dir(),
+                                  reason="../shared/addons is not there")
+ADDON_RULES = sorted(code for code, r in rule_specs().items() if r.scope == "addon")
+
+
+def findings(folder: Path, **kw) -> list[rtmschema.Diagnostic]:
+    return list(diagnostics(check_tree([folder], **kw)))
+
+
+def where(d: rtmschema.Diagnostic, folder: Path) -> str:
+    name = Path(d.file or "").relative_to(folder).as_posix()
+    return f"{name}:{d.line}:{d.column}" if d.line is not None else name
+
+
+# --- the schema's examples ----------------------------------------------------------------
+
+
+@pytest.mark.parametrize("code", ADDON_RULES)
+def test_pass_example_tree_gives_nothing(code, tmp_path):
+    write_tree(rule_specs()[code].examples["pass"].spec["tree"], tmp_path)
+    assert findings(tmp_path) == []
+
+
+@pytest.mark.parametrize("code", ADDON_RULES)
+def test_fail_example_tree_gives_exactly_its_findings(code, tmp_path):
+    example = rule_specs()[code].examples["fail"]
+    write_tree(example.spec["tree"], tmp_path)
+    found = findings(tmp_path)
+    assert {(d.code, d.path) for d in found} == {(f.code, f.path) for f in example.findings(code)}
+    (own,) = [d for d in found if d.code == code]
+    assert where(own, tmp_path) == example.spec["expect"]["at"]
+    assert own.rule == rule_specs()[code].slug and own.message
+
+
+# --- the real addons ----------------------------------------------------------------------
+
+
+def golden_rows(folder: Path) -> list[list]:
+    """Every config finding, and the animation findings at warning or worse, as rows."""
+    rows = []
+    for d in findings(folder):
+        if d.code.startswith("RTM7") or d.severity >= rtmschema.Severity.WARNING:
+            name = Path(d.file or "").relative_to(folder).as_posix()
+            message = d.message.replace(f"{folder}/", "")  # the same on every machine
+            rows.append([name, d.where, d.code, str(d.severity), d.path, message])
+    return rows
+
+
+@needs_addons
+def test_the_real_addons_give_the_golden_findings():
+    rows = golden_rows(ADDONS)
+    assert rows == json.loads(GOLDEN.read_text(encoding="utf-8"))["findings"]
+
+
+@needs_addons
+def test_the_real_addons_read_as_the_readme_says():
+    addons = Addons.read([ADDONS])
+    prefixes = sorted(r.prefix for r in addons.tree.roots)
+    assert prefixes == ["AR_AdvancedRappelling", "MFR_Dogs"]  # one from $PBOPREFIX$
+    dogs = addons.skeletons_of(ADDONS / "MFR_Dogs" / "anims" / "StandIdle.rtm")
+    ((choice, skeleton),) = dogs
+    assert choice.name == "MFR_Dogs_Skeleton" and choice.chooser == "CfgMovesDogs.skeletonName"
+    assert (Path(choice.loc.file).name, choice.loc.line) == ("CfgMovesDogs.hpp", 13)
+    assert skeleton is not None and len(skeleton) == 49  # 97 names: 48 pairs and a root
+    ((choice, skeleton),) = addons.skeletons_of(
+        ADDONS / "AR_AdvancedRappelling" / "anims" / "Rup_RopeFX_01_aim.rtm")
+    assert (choice.name, choice.chooser) == ("OFP2_ManSkeleton", "the game's CfgMovesMaleSdr")
+    assert Path(choice.loc.file).name == "game_skeletons.yaml"
+    # the 97-name skeleton is a finding at its line, and the check goes on
+    odd = [i for i in addons.issues if i.code == "RTM704"]
+    assert [(Path(i.loc.file).name, i.loc.line) for i in odd] == [("model.cfg", 14)]
+    assert "'weapon', 'launcher', 'head'" in odd[0].message
+
+
+@needs_addons
+def test_every_animation_is_checked_against_its_skeleton_and_says_who_chose_it():
+    found = findings(ADDONS / "AR_AdvancedRappelling", select="RTM401")
+    assert found and all(d.file and d.file.endswith(".rtm") for d in found)
+    assert all("chosen by the game's CfgMovesMaleSdr at" in d.message
+               and "for CfgMovesMaleSdr.States." in d.message for d in found)
+
+
+# --- small trees --------------------------------------------------------------------------
+
+MOVES = """\
+class CfgMovesBasic;
+class CfgMovesA: CfgMovesBasic
+{
+    skeletonName = "A_Skeleton";
+    class States
+    {
+        class Base { file = "\\A\\anims\\walk.rtm"; looped = 0; };
+        class Child: Base {};
+    };
+};
+"""
+SKELETON = ('class CfgSkeletons { class A_Skeleton { skeletonBones[] = '
+            '{"Pelvis", "", "Spine", "Pelvis", "Spine1", "Spine"}; }; };\n')
+
+
+def tree(tmp_path: Path, config: str = MOVES) -> Path:
+    write_tree({"A/config.cpp": config, "A/model.cfg": SKELETON, "A/anims/walk.rtm": {"rtm": {}}},
+               tmp_path)
+    return tmp_path
+
+
+def test_a_state_inherits_its_file_and_both_are_checked(tmp_path):
+    write_tree({"A/config.cpp": MOVES.replace("walk.rtm", "gone.rtm"), "A/model.cfg": SKELETON},
+               tmp_path)
+    missing = [d for d in findings(tmp_path) if d.code == "RTM701"]
+    assert [d.path for d in missing] == ["CfgMovesA.States.Base.file", "CfgMovesA.States.Child.file"]
+    assert {(d.line, d.column) for d in missing} == {(7, 29)}  # both at the value in Base
+
+
+def test_prefix_file_and_includes_by_game_path(tmp_path):
+    write_tree({
+        "src/$PBOPREFIX$": "x\\mod\\addons\\a\n",
+        "src/config.cpp": '#include "\\x\\mod\\addons\\a\\cfg\\moves.hpp"\n',
+        "src/cfg/moves.hpp": MOVES.replace("\\\\A\\\\anims", "\\\\x\\\\mod\\\\addons\\\\a\\\\anims")
+                                   .replace('"\\A\\anims', '"\\x\\mod\\addons\\a\\anims'),
+        "src/model.cfg": SKELETON,
+        "src/anims/walk.rtm": {"rtm": {}},
+    }, tmp_path)
+    assert findings(tmp_path) == []
+
+
+def test_macros_give_values_located_at_their_use(tmp_path):
+    config = ('#define ANIM(name) \\A\\anims\\##name.rtm\n'
+              '#define QUOTE(x) #x\n'
+              'class CfgMovesBasic;\n'
+              'class CfgMovesA: CfgMovesBasic {\n'
+              '    skeletonName = "A_Skeleton";\n'
+              '    class States { class W { file = QUOTE(ANIM(nope)); looped = 0; }; };\n'
+              '};\n')
+    (d,) = [d for d in findings(tree(tmp_path, config)) if d.code == "RTM701"]
+    assert (d.line, d.column) == (6, 37)
+    assert '"\\A\\anims\\nope.rtm" names no file' in d.message
+
+
+def test_handanim_pairs_name_their_skeleton(tmp_path):
+    config = ('class CfgWeapons { class Rifle; class Gun: Rifle {\n'
+              '  handAnim[] = {"A_Skeleton", "\\A\\anims\\walk.rtm", "Other", "\\A\\anims\\x.rtm"};\n'
+              '}; };\n')
+    found = findings(tree(tmp_path, config))
+    assert {(d.code, d.path, d.line, d.column) for d in found} == {
+        ("RTM703", "CfgWeapons.Gun.handAnim[2]", 2, 52),
+        ("RTM701", "CfgWeapons.Gun.handAnim[3]", 2, 61),
+    }
+
+
+def test_include_cycle_and_depth_are_findings(tmp_path):
+    write_tree({"A/config.cpp": '#include "a.hpp"\n', "A/a.hpp": '#include "b.hpp"\n',
+                "A/b.hpp": '#include "a.hpp"\n'}, tmp_path)
+    (d,) = findings(tmp_path)
+    assert (d.code, Path(d.file).name, d.line) == ("RTM711", "b.hpp", 1)
+    assert "includes itself" in d.message and "a.hpp -> " in d.message
+
+
+def test_macros_that_expand_without_end_are_bounded(tmp_path, monkeypatch):
+    from rtmschema.config import preprocess
+    monkeypatch.setattr(preprocess, "MAX_OUTPUT_CHARS", 100_000)  # the default takes ~2 s
+    doubling = "".join(f"#define M{i + 1} M{i} M{i}\n" for i in range(40))
+    write_tree({"A/config.cpp": "#define M0 x\n#define SELF SELF SELF\n" + doubling
+                + "a = SELF;\nb = M40;\n"}, tmp_path)
+    found = findings(tmp_path)
+    assert [(d.code, d.line) for d in found] == [("RTM710", 44)]
+    assert "expands to more than" in found[0].message
+
+
+def test_binary_and_huge_configs_and_config_bin_are_findings(tmp_path, monkeypatch):
+    from rtmschema.config import preprocess
+    monkeypatch.setattr(preprocess, "MAX_FILE_BYTES", 1000)
+    write_tree({"A/config.cpp": {"hex": "0072615000000000"}, "B/config.cpp": "x = 1;\n" * 200,
+                "C/config.bin": {"hex": "0072615000"}}, tmp_path)
+    got = {(Path(d.file).parent.name, d.code): d.message for d in findings(tmp_path)}
+    assert "rapified" in got["A", "RTM710"]
+    assert "configs over 1000 bytes are not read" in got["B", "RTM710"]
+    assert "rapified" in got["C", "RTM712"]
+
+
+def test_syntax_errors_are_reported_and_the_rest_is_read(tmp_path):
+    config = MOVES.replace('class Child: Base {};', 'class Child: Base { a[] = {1,,2}; };\n'
+                           '        class Other { file = "\\A\\anims\\none.rtm"; };')
+    found = findings(tree(tmp_path, config))
+    assert [(d.code, d.path, d.line) for d in found if d.severity == rtmschema.Severity.ERROR] == [
+        ("RTM710", "CfgMovesA.States.Child", 8), ("RTM701", "CfgMovesA.States.Other.file", 9)]
+
+
+def test_no_config_and_a_file_named_alone_check_animations_alone(tmp_path):
+    folder = tree(tmp_path, MOVES.replace("walk.rtm", "gone.rtm"))
+    assert findings(folder, configs=False) == []
+    alone = check_tree([str(folder / "A" / "anims" / "walk.rtm")])
+    assert [(r.path, r.diagnostics) for r in alone] == [(str(folder / "A/anims/walk.rtm"), [])]
+
+
+def test_skeleton_overrides_the_configs_choice(tmp_path):
+    folder = tree(tmp_path)
+    found = findings(folder, skeleton="OFP2_ManSkeleton", select="RTM403")  # 3 bones of many
+    assert found and all("chosen by" not in d.message for d in found)
+
+
+def test_config_load_resolves_inheritance_with_locations(tmp_path):
+    folder = tree(tmp_path)
+    root = rtmschema.config.load(folder / "A" / "config.cpp")
+    child = root.find_class("CfgMovesA").find_class("States").find_class("child")
+    assert child.get("file") == "\\A\\anims\\walk.rtm"
+    prop = child.lookup("file")
+    assert (Path(prop.loc.file).name, prop.loc.line, prop.loc.column) == ("config.cpp", 7, 22)
+    assert child.base is not None and child.base.name == "Base"
+
+
+# --- the command line ---------------------------------------------------------------------
+
+
+def cli(*args: str, cwd: Path) -> subprocess.CompletedProcess:
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    return subprocess.run([sys.executable, "-m", "rtmschema", "check", *args], cwd=cwd,
+                          env=env, capture_output=True, text=True, timeout=120)
+
+
+def test_cli_text_json_and_sarif_locate_config_findings(tmp_path):
+    tree(tmp_path, MOVES.replace("walk.rtm", "gone.rtm"))
+    done = cli("A", "--select", "RTM701", cwd=tmp_path)
+    assert done.returncode == 1, done.stderr
+    assert done.stdout.splitlines()[0] == (
+        'A/config.cpp:7:29: RTM701 error CfgMovesA.States.Base.file: "\\A\\anims\\gone.rtm" '
+        "names no file: the addon 'A' (A) has none there")
+    report = json.loads(cli("A", "--format", "json", "--select", "RTM701,RTM707", cwd=tmp_path).stdout)
+    config = next(f for f in report["files"] if f["path"] == "A/config.cpp")
+    assert {(d["line"], d["column"]) for d in config["diagnostics"]} == {(7, 29)}
+    assert all("offset" not in d for d in config["diagnostics"])
+    sarif = json.loads(cli("A", "--format", "sarif", "--select", "RTM1,RTM701", cwd=tmp_path).stdout)
+    regions = {r["ruleId"]: r["locations"][0]["physicalLocation"].get("region")
+               for r in sarif["runs"][0]["results"]}
+    assert regions["RTM701"] == {"startLine": 7, "startColumn": 29}
+    ignored = cli("A", "--ignore", "RTM7", cwd=tmp_path)
+    assert ignored.returncode == 0 and "RTM7" not in ignored.stdout
+
+
+@needs_addons
+def test_cli_the_97_name_skeleton_is_a_finding_not_a_refusal(tmp_path):
+    dogs = ADDONS / "MFR_Dogs"
+    done = cli(str(dogs), "--skeleton", f"{dogs}/model.cfg:MFR_Dogs_Skeleton", "--select",
+               "RTM704,RTM401", cwd=tmp_path)
+    assert done.returncode in (0, 1), done.stderr
+    assert f"{dogs}/model.cfg:14:3: RTM704 warning CfgSkeletons.MFR_Dogs_Skeleton:" in done.stdout
