@@ -270,7 +270,8 @@ rules:
       measured on the 30 corpus files and the 59 animations of the two real addons
       (tools/corpus_loop_seams.py): every cycle (walks, runs, trots, sprints, swims, turns,
       idles) has a seam of at most 0.38 times its largest step, every transition (stand to
-      sit, dying, weapon raises) 2 to 13 times. Make the last frame match the first, or set
+      sit, dying, weapon raises) 2 to 13 times; a held pose (a carry, 0.99) moves less than
+      `min_seam` (0.027). Make the last frame match the first, or set
       `looped = 0` for an animation that is not a cycle.
     parameters:
       seam_ratio:

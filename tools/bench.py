@@ -6,7 +6,9 @@ For each file: ``loads`` and ``dumps`` against armaio 0.1.0 (``RtmFile.read`` /
 ``.write``; skipped with a note when it is not installed), against construct's
 own parse of our grammar, and against a plain ``bytearray`` copy of the same
 bytes (the limit); ``load`` of the largest corpus BMTR file against armaio's
-``read_rtm_file`` with the same skeleton (target 20x). Times are the best of several runs; the machine is shared
+``read_rtm_file`` with the same skeleton (target 20x); ``rtmschema check`` of the real
+addons in ../shared/addons as a fresh process (limit 2 s wall, startup included). Times are
+the best of several runs; the machine is shared
 and noisy, so compare the ratios, which come from the same run.
 """
 
@@ -14,6 +16,9 @@ from __future__ import annotations
 
 import argparse
 import io
+import os
+import subprocess
+import sys
 import time
 import tracemalloc
 from collections.abc import Callable
@@ -95,6 +100,27 @@ def bench_check(quick: bool) -> None:
     row("armaio RtmFile.read", t_read, len(data), t_check)
     verdict = "ok" if t_read / t_check >= 30 else "TOO SLOW"
     print(f"  check vs armaio read:   {t_read / t_check:.0f}x faster (limit 30x): {verdict}")
+
+
+def bench_addons(quick: bool) -> None:
+    """``rtmschema check ../shared/addons/`` (configs and 60 animations), as a user runs it:
+    a fresh process, startup included; limit 2 s wall."""
+    addons = ROOT.parent / "shared" / "addons"
+    if not addons.is_dir():
+        print("\ncheck addons: ../shared/addons is not there; skipped")
+        return
+    command = [sys.executable, "-m", "rtmschema", "check", str(addons)]
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    size = sum(p.stat().st_size for p in addons.rglob("*") if p.is_file())
+    print(f"\ncheck addons, {addons.name}/: {size / 1e6:.2f} MB in "
+          f"{sum(1 for p in addons.rglob('*.rtm'))} animations and their configs")
+    t_cli = best(lambda: subprocess.run(command, env=env, capture_output=True), 2.0 if quick else 10.0,
+                 most=3 if quick else 10)
+    row("rtmschema check FOLDER (process)", t_cli, size)
+    t_copy = best(lambda: [p.read_bytes() for p in addons.rglob("*") if p.is_file()], 0.5)
+    row("read every file (the limit)", t_copy, size, t_cli)
+    verdict = "ok" if t_cli < 2.0 else "TOO SLOW"
+    print(f"  wall, startup included:  {t_cli:.2f} s (limit 2 s): {verdict}")
 
 
 def bench_bmtr(quick: bool) -> None:
@@ -180,6 +206,7 @@ def main() -> None:
     bench_file("generated 65 bones x 2000 frames", generated(), args.quick)
     bench_bmtr(args.quick)
     bench_check(args.quick)
+    bench_addons(args.quick)
 
 
 if __name__ == "__main__":

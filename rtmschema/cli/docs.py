@@ -13,7 +13,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="write the format, rule and text-form docs generated from the schemas",
         description="Write format.md and bmtr.md (the plain and binarised layouts as tables) "
         "and rules.md (every check rule with its doc and examples), generated from "
-        "schemas/rtm.yaml and schemas/bmtr.yaml, and text.md (the text form of "
+        "schemas/rtm.yaml, schemas/bmtr.yaml and schemas/addon.yaml, and text.md (the text form of "
         "`rtmschema dump`), generated from schemas/text.yaml.",
     )
     parser.add_argument("-o", "--output", metavar="DIR", default="docs",

@@ -111,6 +111,7 @@ class Addons:
     files_read: list[Path] = field(default_factory=list)
     references: list[Reference] = field(default_factory=list)
     skeleton_defs: dict[str, SkeletonDef] = field(default_factory=dict)  # by lower name
+    _uses: dict[Path, list[Reference]] = field(default_factory=dict, repr=False)
 
     @classmethod
     def read(cls, folders: Iterable[str | os.PathLike[str]]) -> Addons:
@@ -266,9 +267,14 @@ class Addons:
 
     def uses_of(self, rtm: str | os.PathLike[str]) -> list[Reference]:
         """The references that resolve to this animation file."""
-        target = Path(rtm).resolve()
-        return [r for r in self.references
-                if r.resolved.path is not None and r.resolved.path.resolve() == target]
+        return self._by_file().get(Path(rtm).resolve(), [])
+
+    def _by_file(self) -> dict[Path, list[Reference]]:
+        if not self._uses:
+            for r in self.references:
+                if r.resolved.path is not None:
+                    self._uses.setdefault(r.resolved.path.resolve(), []).append(r)
+        return self._uses
 
     def skeletons_of(self, rtm: str | os.PathLike[str]) -> list[tuple[Choice, Skeleton | None]]:
         """Each distinct skeleton the configs choose for this animation, with the first
@@ -281,5 +287,5 @@ class Addons:
 
     def unused(self) -> list[Path]:
         """The .rtm files under the roots that no reference names."""
-        used = {r.resolved.path.resolve() for r in self.references if r.resolved.path is not None}
+        used = self._by_file()
         return [p for p in self.tree.rtm_files() if p.resolve() not in used]

@@ -48,6 +48,10 @@ _DOMAIN_KEYS = {"range", "length", "charset", "floats", "doc"}
 _RULE_KEYS = {"code", "slug", "severity", "summary", "path", "doc", "parameters", "examples"}
 
 
+#: libyaml's safe loader where PyYAML has it: reading the schemas is then ~10x faster.
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
 class SchemaError(ValueError):
     """The schema breaks its own rules; the message starts with the key's path."""
 
@@ -436,7 +440,7 @@ def _rule(value: Any, where: str, scope: str) -> Rule:
 def _file(text: str, first: bool) -> tuple[Layout | None, list[tuple[str, Rule]]]:
     """A file's layout (None for a rules-only file) and its rules, each with its key
     path (prefixed by the file's ``meta.id`` but in the first file)."""
-    top = _mapping(yaml.safe_load(text), "schema", _ROOT_KEYS, ("meta", "doc", "rules"))
+    top = _mapping(yaml.load(text, Loader=_LOADER), "schema", _ROOT_KEYS, ("meta", "doc", "rules"))
     meta = _mapping(top["meta"], "meta", _META_KEYS, ("id", "title"))
     lay = None
     if first or "seq" in top:

@@ -1,5 +1,6 @@
 """Markdown docs generated from the schemas: ``docs/format.md`` (the plain layout),
-``docs/bmtr.md`` (the binarised layout), ``docs/rules.md`` (the rules of both) and
+``docs/bmtr.md`` (the binarised layout), ``docs/rules.md`` (the rules of all three
+schemas, the addon rules of ``schemas/addon.yaml`` too) and
 ``docs/text.md`` (the text form, from ``schemas/text.yaml``).
 
 The output depends on the schema alone (no dates, no paths of this machine),
@@ -146,7 +147,27 @@ def _example_yaml(spec: Any) -> str:
 def _example(label: str, spec: Any) -> list[str]:
     if not spec:
         return [f"{label}: `{{}}`, the default clean animation.", ""]
+    if "tree" in spec:
+        return [f"{label}:", ""] + _tree(spec["tree"]) + _expect(spec.get("expect"))
     return [f"{label}:", "", "```yaml", _example_yaml(spec).rstrip(), "```", ""]
+
+
+def _tree(tree: Any) -> list[str]:
+    """An addon rule's example files: each text file as a code block."""
+    lines = []
+    for name, content in tree.items():
+        if isinstance(content, str):
+            lines += [f"`{name}`:", "", "```cpp", content.rstrip(), "```", ""]
+        else:
+            flow = yaml.safe_dump(dict(content), default_flow_style=True, width=10**6).strip()
+            lines += [f"`{name}`: `{flow}`", ""]
+    return lines
+
+
+def _expect(expect: Any) -> list[str]:
+    if not expect:
+        return []
+    return [f"Expected: `{yaml.safe_dump(dict(expect), default_flow_style=True, width=10**6).strip()}`", ""]
 
 
 def _rule_section(rule: Rule) -> list[str]:
@@ -164,17 +185,22 @@ def _rule_section(rule: Rule) -> list[str]:
 def rules_md(schema: Schema) -> str:
     rules = schema.rules.values()
     lines = [
-        "# Check rules", "", GENERATED.format(source="schemas/rtm.yaml and schemas/bmtr.yaml"), "",
+        "# Check rules", "",
+        GENERATED.format(source="schemas/rtm.yaml, schemas/bmtr.yaml and schemas/addon.yaml"), "",
         "What `rtmschema check` reports. Each finding has a code (stable: a code is never "
         "reused), a slug, a severity (`error`, `warning`, `info`), a data path and a byte "
-        "offset. In a rule's path pattern `[*]` is any index and `|` separates alternatives.",
+        "offset; the addon rules (RTM7xx) a class path and a config file, line and column. In "
+        "a rule's path pattern `[*]` is any index and `|` separates alternatives.",
         "",
         "Examples are overrides on a default clean animation: bones Pelvis, Spine, Spine1; 3 "
         "frames at times 0, 0.5, 1; identity transforms; zero displacement; no properties. The "
         "language is described at the top of `schemas/rtm.yaml` (and its `bmtr:` key, which "
         "writes a binarised file instead, at the top of `schemas/bmtr.yaml`); "
         "`rtmschema.schema.examples.build_example` writes an example's bytes. A fail example's "
-        "`expect` gives the path reported (and `also` any other finding the same bytes give).",
+        "`expect` gives the path reported (and `also` any other finding the same bytes give). "
+        "The addon rules' examples are file trees (`tree`: text files, `{rtm: ...}` "
+        "animations in the language above, `{hex: ...}` bytes), described at the top of "
+        "`schemas/addon.yaml`; their `expect` gives the path and `at`, the file:line:column.",
         "",
     ]  # fmt: skip
     lines += table(["code", "slug", "severity", "summary"], [
