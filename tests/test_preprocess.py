@@ -1,0 +1,115 @@
+"""The config preprocessor: directives, macros, and where every output character came from."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from rtmschema.config.classes import parse_mapped
+from rtmschema.config.preprocess import Preprocessor, preprocess, relative_resolver
+
+
+def run(tmp_path: Path, text: str, **files: str):
+    for name, content in files.items():
+        (tmp_path / name).write_text(content)
+    path = tmp_path / "config.cpp"
+    path.write_text(text)
+    mapped, problems = preprocess(path)
+    return mapped, problems
+
+
+def values(tmp_path: Path, text: str, **files: str) -> dict:
+    mapped, problems = run(tmp_path, text, **files)
+    assert problems == []
+    root, errors = parse_mapped(mapped)
+    assert errors == []
+    return {p.name: (p.value, p.value_loc.line, p.value_loc.column)
+            for p in root.members.values() if hasattr(p, "value")}
+
+
+def test_object_and_function_macros_stringify_and_paste(tmp_path):
+    got = values(tmp_path,
+                 "#define ONE 1\n"
+                 "#define PAIR(a,b) a##b\n"
+                 "#define QUOTE(x) #x\n"
+                 "#define PATH(f) \\A\\anims\\##f.rtm\n"
+                 "a = ONE;\n"
+                 "b = PAIR(1,2);\n"
+                 "c = QUOTE(PATH(walk));\n")
+    assert got["a"] == (1, 5, 5)
+    assert got["b"] == (12, 6, 5)
+    assert got["c"] == ("\\A\\anims\\walk.rtm", 7, 5)
+
+
+def test_conditionals_undef_and_continuations(tmp_path):
+    got = values(tmp_path,
+                 "#define X\n"
+                 "#ifdef X\n"
+                 "a = 1;\n"
+                 "#else\n"
+                 "a = 2;\n"
+                 "#endif\n"
+                 "#undef X\n"
+                 "#ifndef X\n"
+                 "b = \\\n"
+                 "   3;\n"
+                 "#endif\n"
+                 "#if 0\n"
+                 "c = 1;\n"
+                 "#endif\n"
+                 "// d = 1;\n"
+                 "/* e = 1;\n"
+                 "   f = 1; */ g = 4;\n")
+    assert got == {"a": (1, 3, 5), "b": (3, 10, 4), "g": (4, 17, 18)}
+
+
+def test_a_quoted_backslash_path_is_text_not_an_escape(tmp_path):
+    got = values(tmp_path, '#define A 1\np = "\\A3\\";\nq = "say ""hi"" A";\n')
+    assert got["p"][0] == "\\A3\\" and got["q"][0] == 'say "hi" A'  # no expansion in strings
+
+
+def test_relative_includes_keep_their_own_file_and_lines(tmp_path):
+    (tmp_path / "sub").mkdir()
+    mapped, problems = run(tmp_path, 'x = 1;\n#include "sub\\inc.hpp"\n',
+                           **{"sub/inc.hpp": "\n\ny = 2;\n"})
+    assert problems == []
+    root, _ = parse_mapped(mapped)
+    loc = root.members["y"].value_loc
+    assert (Path(loc.file).name, loc.line, loc.column) == ("inc.hpp", 3, 5)
+
+
+@pytest.mark.parametrize(("text", "code", "line", "message"), [
+    ("#include \"nope.hpp\"\n", "RTM711", 1, 'names no file'),
+    ("#ifdef A\n", "RTM710", 1, "is not closed with #endif"),
+    ("#endif\n", "RTM710", 1, "#endif without #if"),
+    ("\n  #frobnicate\n", "RTM710", 2, "unknown preprocessor directive '#frobnicate'"),
+    ("#define F(a,b) a\nx = F(1);\n", "RTM710", 2, "macro F takes 2 arguments, given 1"),
+    ("#if FOO\n#endif\n", "RTM710", 1, "cannot evaluate 'FOO'"),
+    ("x = 1; /* never closed\n", "RTM710", 1, "unterminated /* comment"),
+    ("#define A B\n#define B A\nx = A;\n", None, 0, ""),  # each stops at itself
+])
+def test_problems_name_their_line(tmp_path, text, code, line, message):
+    _, problems = run(tmp_path, text)
+    if code is None:
+        assert problems == []
+        return
+    (p,) = problems
+    assert (p.code, p.loc.line) == (code, line) and message in p.message
+
+
+def test_deep_macro_nesting_is_a_finding_not_a_recursion_error(tmp_path):
+    chain = "".join(f"#define M{i} M{i + 1}\n" for i in range(200))
+    _, problems = run(tmp_path, chain + "x = M0;\n")
+    assert [p.code for p in problems] == ["RTM710"] and "nest deeper" in problems[0].message
+
+
+def test_include_depth_is_bounded(tmp_path):
+    for i in range(40):
+        (tmp_path / f"i{i}.hpp").write_text(f'#include "i{i + 1}.hpp"\n')
+    (tmp_path / "i40.hpp").write_text("x = 1;\n")
+    pre = Preprocessor(relative_resolver)
+    (tmp_path / "config.cpp").write_text('#include "i0.hpp"\n')
+    pre.run(tmp_path / "config.cpp")
+    assert [p.code for p in pre.problems] == ["RTM711"]
+    assert "nested deeper than" in pre.problems[0].message
