@@ -266,3 +266,17 @@ def test_cli_the_97_name_skeleton_is_a_finding_not_a_refusal(tmp_path):
                "RTM704,RTM401", cwd=tmp_path)
     assert done.returncode in (0, 1), done.stderr
     assert f"{dogs}/model.cfg:14:3: RTM704 warning CfgSkeletons.MFR_Dogs_Skeleton:" in done.stdout
+
+
+def test_macros_from_outside_includes_are_said_not_guessed(tmp_path):
+    config = ('#include "\\x\\cba\\addons\\main\\script_macros_common.hpp"\n'
+              'class CfgMovesBasic;\n'
+              'class CfgMovesA: CfgMovesBasic {\n'
+              '    skeletonName = "A_Skeleton";\n'
+              '    class States { class W { file = QUOTE(PATHTOF(anims\\walk.rtm)); looped = 0; };\n'
+              '        class GVAR(x) {}; };\n'
+              '};\n')
+    found = findings(tree(tmp_path, config))
+    got = [(d.code, d.line) for d in found if d.code != "RTM707"]
+    assert got == [("RTM708", 1), ("RTM708", 5), ("RTM710", 6)]
+    assert "its macros are undefined" in next(d.message for d in found if d.code == "RTM710")

@@ -108,15 +108,19 @@ class ConfigClass:
             yield cls
             cls = cls.base
 
+    def member(self, name: str) -> Property | ConfigClass | None:
+        """What ``name`` is here: the nearest definition along the base classes."""
+        key = name.lower()
+        for cls in self.ancestors():
+            found = cls.members.get(key)
+            if found is not None:
+                return found
+        return None
+
     def lookup(self, name: str) -> Property | None:
         """The property that gives ``name`` its value here (through the base classes)."""
-        for cls in self.ancestors():
-            member = cls.members.get(name.lower())
-            if isinstance(member, Property):
-                return member
-            if member is not None:
-                return None
-        return None
+        found = self.member(name)
+        return found if isinstance(found, Property) else None
 
     def get(self, name: str, default: Value | None = None) -> Value | None:
         """The value of a property, looked up through the base classes; ``+=`` resolved."""
@@ -138,13 +142,8 @@ class ConfigClass:
 
     def find_class(self, name: str) -> ConfigClass | None:
         """A nested class by name, looked up through the base classes."""
-        for cls in self.ancestors():
-            member = cls.members.get(name.lower())
-            if isinstance(member, ConfigClass):
-                return member
-            if member is not None:
-                return None
-        return None
+        found = self.member(name)
+        return found if isinstance(found, ConfigClass) else None
 
     def classes(self) -> Iterator[ConfigClass]:
         """The classes declared directly in this one, in file order."""

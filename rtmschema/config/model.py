@@ -21,6 +21,7 @@ configs choose for it (what a preview needs).
 from __future__ import annotations
 
 import os
+import re
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 from functools import cache
@@ -95,6 +96,12 @@ def game_skeletons() -> dict[str, tuple[str, str, Loc]]:
     return out
 
 
+def _unexpanded(value: str) -> bool:
+    """``QUOTE(PATHTOF(anims\\x.rtm))`` left as a bare word: a macro the configs read do
+    not define."""
+    return bool(re.match(r"[A-Za-z_]\w*\(", value)) and value.rstrip().endswith(")")
+
+
 def _truthy(value: object) -> bool:
     if isinstance(value, (int, float)):
         return value != 0
@@ -136,8 +143,11 @@ class Addons:
         if pre.aborted:
             return
         _, errors = parse_mapped(mapped, into, unit, str(path))
-        self.issues.extend(Issue("RTM710", e.loc, e.class_path or self.game_path(path), e.reason)
-                           for e in errors)
+        # macros from an include that was not read (e.g. CBA's) leave their uses unexpanded
+        hint = ("; an #include outside the checked tree was not read, so its macros are "
+                "undefined" if any(p.code == "RTM708" for p in pre.problems) else "")
+        self.issues.extend(Issue("RTM710", e.loc, e.class_path or self.game_path(path),
+                                 e.reason + hint) for e in errors)
 
     def _read_config(self, path: Path, unit: int) -> None:
         self._preprocess(path, self.root, unit)
@@ -216,6 +226,11 @@ class Addons:
         if prop is None or not isinstance(prop.value, str) or not prop.value.strip():
             return
         written = prop.value
+        if _unexpanded(written):
+            self.issues.append(Issue("RTM708", prop.value_loc, f"{state.path}.file",
+                                     f"{written} is a macro use that was not expanded (its "
+                                     "#define is outside the checked tree); not checked"))
+            return
         target = written if written.lower().endswith(".rtm") else written + ".rtm"
         looped = None
         looped_prop = state.lookup("looped")
