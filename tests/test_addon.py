@@ -280,3 +280,14 @@ def test_macros_from_outside_includes_are_said_not_guessed(tmp_path):
     got = [(d.code, d.line) for d in found if d.code != "RTM707"]
     assert got == [("RTM708", 1), ("RTM708", 5), ("RTM710", 6)]
     assert "its macros are undefined" in next(d.message for d in found if d.code == "RTM710")
+
+
+def test_the_library_checks_a_folder_and_answers_skeletons(tmp_path):
+    from rtmschema.config.model import skeletons_for
+    folder = tree(tmp_path, MOVES.replace("walk.rtm\"; looped = 0; };", "walk.rtm\"; };\n        "
+                                          "class Gone { file = \"\\\\A\\\\anims\\\\gone.rtm\"; };"))
+    (d,) = [d for d in rtmschema.check(folder) if d.code == "RTM701"]
+    assert (Path(d.file).name, d.line, d.path) == ("config.cpp", 8, "CfgMovesA.States.Gone.file")
+    ((choice, skeleton),) = skeletons_for(folder / "A" / "anims" / "walk.rtm")
+    assert (choice.name, choice.chooser, choice.loc.line) == ("A_Skeleton", "CfgMovesA.skeletonName", 4)
+    assert skeleton is not None and skeleton.bones == ("Pelvis", "Spine", "Spine1")

@@ -304,3 +304,15 @@ class Addons:
         """The .rtm files under the roots that no reference names."""
         used = self._by_file()
         return [p for p in self.tree.rtm_files() if p.resolve() not in used]
+
+
+def skeletons_for(rtm: str | os.PathLike[str], folders: Iterable[str | os.PathLike[str]] | None = None
+                  ) -> list[tuple[Choice, Skeleton | None]]:
+    """The skeletons the configs choose for one animation (e.g. to preview it), each with
+    the choice (class, file and line) that made it: :meth:`Addons.skeletons_of` over
+    ``folders``, by default the addon the file is in (its topmost folder with a config.cpp)."""
+    path = Path(rtm).resolve()
+    if folders is None:
+        tops = [f for f in path.parents if (f / "config.cpp").is_file()]
+        folders = tops[-1:]
+    return Addons.read(folders).skeletons_of(path)
