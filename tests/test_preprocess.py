@@ -113,3 +113,12 @@ def test_include_depth_is_bounded(tmp_path):
     pre.run(tmp_path / "config.cpp")
     assert [p.code for p in pre.problems] == ["RTM711"]
     assert "nested deeper than" in pre.problems[0].message
+
+
+def test_deep_nesting_is_a_syntax_error_not_a_recursion_error(tmp_path):
+    mapped, _ = run(tmp_path, "x[] = " + "{" * 5000 + "}" * 5000 + ";\n"
+                    + "class A { " * 5000 + "};" * 5000 + "\ny = 1;\n")
+    root, errors = parse_mapped(mapped)
+    assert [e.line for e in errors] == [1, 2]
+    assert all("nest deeper than" in e.reason for e in errors)
+    assert root.get("y") == 1  # and the rest is read

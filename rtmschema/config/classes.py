@@ -22,7 +22,7 @@ from .preprocess import Loc, Mapped, _Source
 
 Value: TypeAlias = "str | int | float | list[Value]"
 
-#: Classes nest at most this deep (real configs: about 10).
+#: Classes (and arrays) nest at most this deep (real configs: about 10).
 MAX_NESTING = 128
 #: After this many syntax errors in one config the rest of it is skipped.
 MAX_ERRORS = 50
@@ -400,8 +400,14 @@ class _Parser:
                     return items
                 continue
             if self.peek("{"):
+                if self.depth >= MAX_NESTING:
+                    raise self.error(f"arrays and classes nest deeper than {MAX_NESTING}")
                 self.pos += 1
-                items.append(self.array())
+                self.depth += 1
+                try:
+                    items.append(self.array())
+                finally:
+                    self.depth -= 1
             else:
                 items.append(self.scalar())
             if not self.peek(","):
