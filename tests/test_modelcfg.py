@@ -246,3 +246,8 @@ def test_unknown_skeleton_lists_the_defined_ones() -> None:
 def test_no_cfg_skeletons() -> None:
     with pytest.raises(ConfigError, match="no class CfgSkeletons"):
         skeleton_names(parse("class CfgModels {};"))
+
+
+def test_enum_blocks_are_skipped() -> None:
+    root = parse("enum {\n  DESTRUCTNO = 0,\n  DESTRUCTBUILDING = 1\n};\nclass A { x = 1; };\n")
+    assert [c.name for c in root.classes()] == ["A"] and "enum" not in root.members

@@ -2,7 +2,7 @@
 preprocessor: ``class A { ... };``, ``class B: A { ... };``, ``class A;`` (forward
 declaration), ``delete A;``, ``name = value;``, ``name[] = {...};`` (nested braces),
 ``name[] += {...};`` (append to the inherited array), strings with ``""`` escaping,
-numbers and bare words.
+numbers and bare words; ``enum {...};`` blocks (constants for the engine) are skipped.
 
 Names are matched ignoring case everywhere, as the game does. Every class and value
 keeps its :class:`~rtmschema.config.preprocess.Loc` (file, line, column) through the
@@ -282,6 +282,13 @@ class _Parser:
         elif word == "delete":
             cls.members.pop(self.ident("a class name after 'delete'").lower(), None)
             self.expect(";", "after 'delete'")
+        elif word == "enum" and self.peek("{"):  # ``enum { DESTRUCTNO = 0, ... };``: constants
+            self.pos += 1
+            close = self.text.find("}", self.pos)
+            if close < 0:
+                raise self.error("enum is not closed with '}'", start)
+            self.pos = close + 1
+            self.expect(";", "after the enum")
         else:
             self.property_statement(cls, word, start)
 
