@@ -291,3 +291,8 @@ def test_the_library_checks_a_folder_and_answers_skeletons(tmp_path):
     ((choice, skeleton),) = skeletons_for(folder / "A" / "anims" / "walk.rtm")
     assert (choice.name, choice.chooser, choice.loc.line) == ("A_Skeleton", "CfgMovesA.skeletonName", 4)
     assert skeleton is not None and skeleton.bones == ("Pelvis", "Spine", "Spine1")
+
+
+def test_a_model_cfg_outside_every_addon_is_read_too(tmp_path):
+    write_tree({"anims/model.cfg": SKELETON.replace('"Spine1", "Spine"', '"Spine1"')}, tmp_path)
+    assert [(d.code, d.path) for d in findings(tmp_path)] == [("RTM704", "CfgSkeletons.A_Skeleton")]

@@ -76,8 +76,9 @@ class Resolved(NamedTuple):
 class Tree:
     """The addon roots under the checked folders."""
 
-    def __init__(self, roots: Iterable[Root]) -> None:
+    def __init__(self, roots: Iterable[Root], loose_model_cfgs: Iterable[Path] = ()) -> None:
         self.roots = list(roots)
+        self.loose_model_cfgs = list(loose_model_cfgs)  # model.cfg files outside every root
         # longest prefixes first, so x\cba\addons\main wins over x\cba
         self._by_prefix = sorted(((normalize(r.prefix), r) for r in self.roots),
                                  key=lambda pr: -len(pr[0]))
@@ -86,6 +87,7 @@ class Tree:
     def find(cls, folders: Iterable[str | os.PathLike[str]]) -> Tree:
         """The roots at or below each folder (the topmost folder with a config.cpp)."""
         roots: list[Root] = []
+        loose: list[Path] = []
         for folder in folders:
             current: Root | None = None
             for dirpath, filenames in _walk(Path(folder)):
@@ -97,13 +99,15 @@ class Tree:
                         current.files[key.lower()] = key
                     continue
                 if "config.cpp" not in lower and "config.bin" not in lower:
+                    if "model.cfg" in lower:  # skeletons outside any addon are read too
+                        loose.append(dirpath / lower["model.cfg"])
                     continue
                 prefix_file = next((dirpath / lower[n] for n in PREFIX_FILES if n in lower), None)
                 prefix = read_prefix(prefix_file) if prefix_file is not None else ""
                 current = Root(dirpath, prefix or dirpath.name, prefix_file)
                 current.files.update({name.lower(): name for name in filenames})
                 roots.append(current)
-        return cls(roots)
+        return cls(roots, loose)
 
     def root_of(self, path: Path) -> Root | None:
         for root in self.roots:
@@ -154,8 +158,9 @@ class Tree:
                 if low.endswith(".rtm")]
 
     def model_cfgs(self) -> list[Path]:
+        """Every model.cfg: those of the roots, then those outside them."""
         return [root.folder / real for root in self.roots for low, real in root.files.items()
-                if low.rsplit("/", 1)[-1] == "model.cfg"]
+                if low.rsplit("/", 1)[-1] == "model.cfg"] + self.loose_model_cfgs
 
     def binarised_configs(self) -> list[Path]:
         return [root.folder / real for root in self.roots for low, real in root.files.items()
