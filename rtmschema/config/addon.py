@@ -32,7 +32,6 @@ class Root:
 
     folder: Path
     prefix: str
-    prefix_file: Path | None = None
     #: every file below the folder: lower-case relative path ('/'-separated) -> real one
     files: dict[str, str] = field(default_factory=dict)
 
@@ -104,7 +103,7 @@ class Tree:
                     continue
                 prefix_file = next((dirpath / lower[n] for n in PREFIX_FILES if n in lower), None)
                 prefix = read_prefix(prefix_file) if prefix_file is not None else ""
-                current = Root(dirpath, prefix or dirpath.name, prefix_file)
+                current = Root(dirpath, prefix or dirpath.name)
                 current.files.update({name.lower(): name for name in filenames})
                 roots.append(current)
         return cls(roots, loose)

@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 from typing import NamedTuple, TypeAlias
 
 from ..errors import RtmError
-from .preprocess import Loc, Mapped, _Source
+from .preprocess import Loc, Mapped
 
 Value: TypeAlias = "str | int | float | list[Value]"
 
@@ -461,10 +461,3 @@ def parse_mapped(mapped: Mapped, root: ConfigClass | None = None, unit: int = 0,
     parser = _Parser(mapped, root, unit, path)
     parser.parse_file()
     return root, parser.errors
-
-
-def mapped_text(text: str, path: str) -> Mapped:
-    """Text that needs no preprocessing, mapped to itself."""
-    mapped = Mapped()
-    mapped.add(text, _Source(path, text), 0, True)
-    return mapped

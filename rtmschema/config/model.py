@@ -124,7 +124,7 @@ class Addons:
     def read(cls, folders: Iterable[str | os.PathLike[str]]) -> Addons:
         self = cls(Tree.find(folders))
         for unit, config in enumerate(c for r in self.tree.roots for c in r.configs()):
-            self._read_config(config, unit)
+            self._preprocess(config, self.root, unit)
         for binarised in self.tree.binarised_configs():
             self.issues.append(Issue("RTM712", Loc(str(binarised), 1, 1), self.game_path(binarised),
                                      "a rapified (binarised) config; not checked: check the "
@@ -148,9 +148,6 @@ class Addons:
                 "undefined" if any(p.code == "RTM708" for p in pre.problems) else "")
         self.issues.extend(Issue("RTM710", e.loc, e.class_path or self.game_path(path),
                                  e.reason + hint) for e in errors)
-
-    def _read_config(self, path: Path, unit: int) -> None:
-        self._preprocess(path, self.root, unit)
 
     def _read_model_cfg(self, path: Path) -> None:
         root = ConfigClass("", Loc(str(path), 1, 1))
