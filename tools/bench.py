@@ -118,8 +118,9 @@ def bench_addons(quick: bool) -> None:
                  most=3 if quick else 10)
     row("rtmschema check FOLDER (process)", t_cli, size)
     t_copy = best(lambda: [p.read_bytes() for p in addons.rglob("*") if p.is_file()], 0.5)
-    row("read every file (the limit)", t_copy, size, t_cli)
+    row("read every file (the limit)", t_copy, size)
     verdict = "ok" if t_cli < 2.0 else "TOO SLOW"
+    print(f"  check vs reading:        {t_cli / t_copy:.0f}x the time")
     print(f"  wall, startup included:  {t_cli:.2f} s (limit 2 s): {verdict}")
 
 
