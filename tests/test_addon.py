@@ -296,3 +296,10 @@ def test_the_library_checks_a_folder_and_answers_skeletons(tmp_path):
 def test_a_model_cfg_outside_every_addon_is_read_too(tmp_path):
     write_tree({"anims/model.cfg": SKELETON.replace('"Spine1", "Spine"', '"Spine1"')}, tmp_path)
     assert [(d.code, d.path) for d in findings(tmp_path)] == [("RTM704", "CfgSkeletons.A_Skeleton")]
+
+
+def test_a_class_defined_twice_is_reported_and_nothing_of_it_is_lost(tmp_path):
+    config = MOVES + ('class CfgMovesA: CfgMovesBasic {\n'
+                      '    class States { class Later { file = "\\A\\anims\\none.rtm"; }; };\n};\n')
+    found = [(d.code, d.line) for d in findings(tree(tmp_path, config))]
+    assert found == [("RTM710", 11), ("RTM710", 12), ("RTM701", 12)]  # CfgMovesA, States twice

@@ -232,14 +232,18 @@ class _Parser:
         try:
             self.statement(cls)
         except ConfigError as exc:
-            exc.class_path = cls.path
-            self.errors.append(exc)
+            self.note(exc, cls)
             if len(self.errors) >= MAX_ERRORS:
                 self.errors.append(self.error(f"{MAX_ERRORS} syntax errors; the rest of the "
                                               "config is not read"))
                 self.pos = len(self.text)
                 return
             self.recover(start)
+
+    def note(self, error: ConfigError, cls: ConfigClass) -> None:
+        """Keep a syntax error found in the body of ``cls``."""
+        error.class_path = cls.path
+        self.errors.append(error)
 
     def recover(self, start: int) -> None:
         """Skip from ``start`` past the next ';' outside braces and strings, or to a
@@ -307,7 +311,9 @@ class _Parser:
                                                           unit=self.unit)
             return
         if existing is not None and existing.defined and existing.unit == self.unit:
-            raise self.error(f"class {name!r} is already defined (line {existing.line})", start)
+            # reported, and read into the first definition: nothing of it is lost
+            self.note(self.error(f"class {name!r} is already defined (line {existing.line})",
+                                 start), outer)
         cls = existing or ConfigClass(name, loc, outer, unit=self.unit)
         declared = existing is not None and not existing.defined
         if self.peek(":"):
@@ -381,9 +387,11 @@ class _Parser:
             value = existing.value + value
             item_positions = list(existing.item_positions) + item_positions
             append = existing.append
-        elif isinstance(existing, ConfigClass) or (id(cls), key) in self.seen:
-            assert existing is not None
-            raise self.error(f"{name!r} is already defined (line {existing.line})", start)
+        elif isinstance(existing, ConfigClass):
+            raise self.error(f"{name!r} is already a class (line {existing.line})", start)
+        elif (id(cls), key) in self.seen and existing is not None:
+            self.note(self.error(f"{name!r} is already defined (line {existing.line}); the "
+                                 "later value is used", start), cls)
         self.seen.add((id(cls), key))
         cls.members[key] = Property(name, value, append, loc, value_loc, tuple(item_positions),
                                     self.mapped)
