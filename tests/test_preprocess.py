@@ -122,3 +122,32 @@ def test_deep_nesting_is_a_syntax_error_not_a_recursion_error(tmp_path):
     assert [e.line for e in errors] == [1, 2]
     assert all("nest deeper than" in e.reason for e in errors)
     assert root.get("y") == 1  # and the rest is read
+
+
+def test_mangled_configs_never_raise_nor_hang(tmp_path):
+    """Random damage to a config with macros, includes and classes: findings, never an
+    exception (2000 seeds were run while writing this; 150 here)."""
+    import random
+    import time
+
+    base = ('#define A(x,y) x##y\n#define Q(x) #x\n#include "inc.hpp"\n'
+            'class CfgMovesBasic;\nclass CfgMovesA: CfgMovesBasic {\n  skeletonName = "S";\n'
+            '  class States {\n    class W { file = Q(A(\\a\\b, .rtm)); v[] = {1, {2, "x"}}; };\n'
+            '    class V: W { v[] += {3}; };\n  };\n};\n/* tail */ delete X;\n')
+    (tmp_path / "inc.hpp").write_text("#define B A(1,2)\nclass X { y = B; };\n")
+    pieces = list('{};=",#\n/*\\()[]+:\'a1 ') + ["#define ", '#include "config.cpp"\n', "#ifdef A\n",
+                                                "#endif\n", "class ", "A(", "Q(", "enum {"]
+    for seed in range(150):
+        rng = random.Random(seed)
+        text = list(base)
+        for _ in range(rng.randint(1, 30)):
+            i = rng.randrange(len(text))
+            if rng.random() < 0.4:
+                del text[i]
+            else:
+                text.insert(i, rng.choice(pieces))
+        (tmp_path / "config.cpp").write_text("".join(text))
+        start = time.perf_counter()
+        mapped, _ = preprocess(tmp_path / "config.cpp")
+        parse_mapped(mapped)
+        assert time.perf_counter() - start < 2, seed
