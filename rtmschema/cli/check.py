@@ -23,9 +23,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "check", help="report every deviation from the format and the rules",
         description="Check RTM files: every finding with its code, severity, data path, byte "
-                    "offset and what was expected. Exit 0: no error (with --strict: no "
-                    "warning either); 1: findings at that level; 2: usage error or a path "
-                    "that cannot be read.")
+                    "offset and what was expected. In folders, the configs of every addon "
+                    "(config.cpp with its includes, model.cfg) are checked with the "
+                    "animations: rules RTM7xx at file:line:column, and each animation "
+                    "against the skeleton of every class that plays it. Exit 0: no error "
+                    "(with --strict: no warning either); 1: findings at that level; 2: usage "
+                    "error or a path that cannot be read.")
     p.add_argument("paths", nargs="+", metavar="PATH",
                    help="files, folders (searched recursively for *.rtm; with the configs of "
                         "the addons in them) or glob patterns")
