@@ -133,7 +133,7 @@ class Tree:
         here = Path(including).parent
         relative = written.replace("\\", "/")
         if not written.startswith("\\"):
-            candidate = here / relative
+            candidate = Path(os.path.normpath(here / relative))  # "..\common.hpp" too
             if candidate.is_file():
                 return candidate
             root = self.root_of(here)
