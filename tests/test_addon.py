@@ -255,6 +255,8 @@ def test_cli_text_json_and_sarif_locate_config_findings(tmp_path):
     regions = {r["ruleId"]: r["locations"][0]["physicalLocation"].get("region")
                for r in sarif["runs"][0]["results"]}
     assert regions["RTM701"] == {"startLine": 7, "startColumn": 29}
+    parallel = cli("A", "--format", "json", "--select", "RTM701,RTM707", "-j", "2", cwd=tmp_path)
+    assert json.loads(parallel.stdout) == report
     ignored = cli("A", "--ignore", "RTM7", cwd=tmp_path)
     assert ignored.returncode == 0 and "RTM7" not in ignored.stdout
 
