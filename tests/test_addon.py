@@ -242,6 +242,7 @@ def cli(*args: str, cwd: Path) -> subprocess.CompletedProcess:
 
 def test_cli_text_json_and_sarif_locate_config_findings(tmp_path):
     tree(tmp_path, MOVES.replace("walk.rtm", "gone.rtm"))
+    write_tree({"A/anims/other.rtm": {"rtm": {}}}, tmp_path)  # two animations: -j 2 splits them
     done = cli("A", "--select", "RTM701", cwd=tmp_path)
     assert done.returncode == 1, done.stderr
     assert done.stdout.splitlines()[0] == (
