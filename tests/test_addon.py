@@ -306,3 +306,9 @@ def test_a_class_defined_twice_is_reported_and_nothing_of_it_is_lost(tmp_path):
                       '    class States { class Later { file = "\\A\\anims\\none.rtm"; }; };\n};\n')
     found = [(d.code, d.line) for d in findings(tree(tmp_path, config))]
     assert found == [("RTM710", 11), ("RTM710", 12), ("RTM701", 12)]  # CfgMovesA, States twice
+
+
+@needs_addons
+def test_folders_named_twice_or_nested_give_each_addon_once():
+    addons = Addons.read([ADDONS / "MFR_Dogs", ADDONS, ADDONS / "MFR_Dogs"])
+    assert sorted(r.prefix for r in addons.tree.roots) == ["AR_AdvancedRappelling", "MFR_Dogs"]

@@ -97,6 +97,10 @@ class Tree:
                         key = f"{rel}/{name}" if rel != "." else name
                         current.files[key.lower()] = key
                     continue
+                known = next((r for r in roots if r.folder.resolve() == dirpath.resolve()), None)
+                if known is not None:  # a folder named twice, or inside another one named
+                    current = known
+                    continue
                 if "config.cpp" not in lower and "config.bin" not in lower:
                     if "model.cfg" in lower:  # skeletons outside any addon are read too
                         loose.append(dirpath / lower["model.cfg"])
