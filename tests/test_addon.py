@@ -312,3 +312,16 @@ def test_a_class_defined_twice_is_reported_and_nothing_of_it_is_lost(tmp_path):
 def test_folders_named_twice_or_nested_give_each_addon_once():
     addons = Addons.read([ADDONS / "MFR_Dogs", ADDONS, ADDONS / "MFR_Dogs"])
     assert sorted(r.prefix for r in addons.tree.roots) == ["AR_AdvancedRappelling", "MFR_Dogs"]
+
+
+@pytest.mark.parametrize("patches", ["class CfgPatches { class RebalanceMod { units[] = {}; }; };\n", ""])
+def test_a_folder_named_otherwise_than_its_prefix_is_found(tmp_path, patches):
+    # by its CfgPatches name (the PBO's, usually), else by the rest of the path
+    config = patches + MOVES.replace('"\\A\\anims\\walk.rtm"', '"RebalanceMod\\anims\\walk.rtm"')
+    write_tree({"repo/config.cpp": config, "repo/model.cfg": SKELETON,
+                "repo/anims/walk.rtm": {"rtm": {}}}, tmp_path)
+    assert findings(tmp_path) == []
+    moved = config.replace("anims\\walk.rtm", "anims\\run.rtm")
+    write_tree({"repo/config.cpp": moved}, tmp_path)
+    codes = sorted(d.code for d in findings(tmp_path))
+    assert codes == (["RTM701"] * 2 + ["RTM707"] if patches else ["RTM707"] + ["RTM708"] * 2)

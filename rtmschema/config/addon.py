@@ -4,8 +4,10 @@ An addon root is a folder with a ``config.cpp``; a ``config.cpp`` below one belo
 to it, as in a PBO. Its prefix comes from a ``$PBOPREFIX$`` (or ``$PBOPREFIX$.txt``)
 file, else the folder's name. A game path (``\\MFR_Dogs\\anims\\Walk.rtm``) names a file
 of the root whose prefix it starts with: case-insensitive, backslashed, with or
-without the leading ``\\``. A path into a prefix that no checked root provides (the
-game's own ``\\A3\\...``) is outside the checked tree.
+without the leading ``\\``. When no prefix matches, a root also answers to its
+CfgPatches class names (the PBO's name, usually), and a path whose rest names a file of
+exactly one root is taken as that root's: repositories name folders otherwise than the
+PBO. Any other path (the game's own ``\\A3\\...``) is outside the checked tree.
 """
 
 from __future__ import annotations
@@ -81,6 +83,7 @@ class Tree:
         # longest prefixes first, so x\cba\addons\main wins over x\cba
         self._by_prefix = sorted(((normalize(r.prefix), r) for r in self.roots),
                                  key=lambda pr: -len(pr[0]))
+        self._aliases: list[tuple[str, Root]] = []
 
     @classmethod
     def find(cls, folders: Iterable[str | os.PathLike[str]]) -> Tree:
@@ -118,19 +121,34 @@ class Tree:
                 return root
         return None
 
+    def add_alias(self, name: str, root: Root) -> None:
+        """Another name the root answers to when no prefix matches: the PBO's name, which
+        is usually its CfgPatches class when the folder is named otherwise."""
+        self._aliases.append((normalize(name), root))
+        self._aliases.sort(key=lambda pr: -len(pr[0]))
+
     def resolve(self, game_path: str) -> Resolved:
-        """The file a game path names."""
+        """The file a game path names: by prefix; else by a root's alias; else, when the
+        rest of the path after its first part is a file of exactly one root, that one
+        (a folder named neither as the prefix nor as the PBO)."""
         key = normalize(game_path)
-        for prefix, root in self._by_prefix:
+        for prefix, root in self._by_prefix + self._aliases:
             if key == prefix or key.startswith(prefix + "\\"):
-                rel = key[len(prefix) + 1:].replace("\\", "/")
-                real = root.files.get(rel)
-                if real is None:
-                    return Resolved("missing", root)
-                written = game_path.replace("\\", "/").rstrip("/")
-                kind = "found" if written.endswith(real) else "case"
-                return Resolved(kind, root, root.folder / real, real.replace("/", "\\"))
+                return self._in(root, key[len(prefix) + 1:], game_path)
+        head, _, rest = key.partition("\\")
+        holders = [r for r in self.roots if rest.replace("\\", "/") in r.files]
+        if rest and len(holders) == 1:
+            return self._in(holders[0], rest, game_path)
         return Resolved("outside")
+
+    @staticmethod
+    def _in(root: Root, rel: str, game_path: str) -> Resolved:
+        real = root.files.get(rel.replace("\\", "/"))
+        if real is None:
+            return Resolved("missing", root)
+        written = game_path.replace("\\", "/").rstrip("/")
+        kind = "found" if written.endswith(real) else "case"
+        return Resolved(kind, root, root.folder / real, real.replace("/", "\\"))
 
     def resolve_include(self, written: str, including: str) -> Path | str:
         """An ``#include``: relative to the including file, else a game path."""

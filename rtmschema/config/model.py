@@ -123,8 +123,14 @@ class Addons:
     @classmethod
     def read(cls, folders: Iterable[str | os.PathLike[str]]) -> Addons:
         self = cls(Tree.find(folders))
-        for unit, config in enumerate(c for r in self.tree.roots for c in r.configs()):
+        units = [(root, config) for root in self.tree.roots for config in root.configs()]
+        for unit, (_, config) in enumerate(units):
             self._preprocess(config, self.root, unit)
+        patches = self.root.members.get("cfgpatches")
+        if isinstance(patches, ConfigClass):
+            for addon in patches.classes():
+                if addon.defined and addon.unit < len(units):
+                    self.tree.add_alias(addon.name, units[addon.unit][0])
         for binarised in self.tree.binarised_configs():
             self.issues.append(Issue("RTM712", Loc(str(binarised), 1, 1), self.game_path(binarised),
                                      "a rapified (binarised) config; not checked: check the "
