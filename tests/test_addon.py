@@ -247,7 +247,7 @@ def test_cli_text_json_and_sarif_locate_config_findings(tmp_path):
     assert done.returncode == 1, done.stderr
     assert done.stdout.splitlines()[0] == (
         'A/config.cpp:7:29: RTM701 error CfgMovesA.States.Base.file: "\\A\\anims\\gone.rtm" '
-        "names no file: the addon 'A' (A) has none there")
+        'names no file: the addon "A" (A) has none there')
     report = json.loads(cli("A", "--format", "json", "--select", "RTM701,RTM707", cwd=tmp_path).stdout)
     config = next(f for f in report["files"] if f["path"] == "A/config.cpp")
     assert {(d["line"], d["column"]) for d in config["diagnostics"]} == {(7, 29)}
@@ -325,3 +325,35 @@ def test_a_folder_named_otherwise_than_its_prefix_is_found(tmp_path, patches):
     write_tree({"repo/config.cpp": moved}, tmp_path)
     codes = sorted(d.code for d in findings(tmp_path))
     assert codes == (["RTM701"] * 2 + ["RTM707"] if patches else ["RTM707"] + ["RTM708"] * 2)
+
+
+def test_cba_style_macros_name_classes_and_files(tmp_path):
+    """The macros bigger mods use (CBA's QUOTE, DOUBLES, GVAR, QPATHTOF) from another
+    addon's include, by game path."""
+    write_tree({
+        "addons/main/$PBOPREFIX$": "z\\ace\\addons\\main\n",
+        "addons/main/config.cpp": "class CfgPatches { class ace_main { units[] = {}; }; };\n",
+        "addons/main/script_mod.hpp": (
+            "#define MAINPREFIX z\n#define PREFIX ace\n"
+            "#define DOUBLES(var1,var2) var1##_##var2\n#define QUOTE(var1) #var1\n"
+            "#define ADDON DOUBLES(PREFIX,COMPONENT)\n"
+            "#define PATHTOF(var1) \\MAINPREFIX\\PREFIX\\addons\\COMPONENT\\var1\n"
+            "#define QPATHTOF(var1) QUOTE(PATHTOF(var1))\n#define GVAR(var1) DOUBLES(ADDON,var1)\n"),
+        "addons/gestures/$PBOPREFIX$": "z\\ace\\addons\\gestures\n",
+        "addons/gestures/script_component.hpp": (
+            '#define COMPONENT gestures\n#include "\\z\\ace\\addons\\main\\script_mod.hpp"\n'),
+        "addons/gestures/config.cpp": (
+            '#include "script_component.hpp"\n'
+            "class CfgPatches { class ADDON { units[] = {}; name = QUOTE(ADDON); }; };\n"
+            "class CfgGesturesMale {\n    class Default;\n    class States {\n"
+            "        class GVAR(wave): Default { file = QPATHTOF(anims\\wave.rtm); looped = 0; };\n"
+            "        class GVAR(point): Default { file = QPATHTOF(anims\\point.rtm); looped = 0; };\n"
+            "    };\n};\n"),
+        "addons/gestures/anims/wave.rtm": {"rtm": {}},
+    }, tmp_path)
+    found = [d for d in findings(tmp_path, select="RTM7")]
+    assert [(d.code, d.path, d.line, d.column) for d in found] == [
+        ("RTM701", "CfgGesturesMale.States.ace_gestures_point.file", 7, 45)]
+    assert '"\\z\\ace\\addons\\gestures\\anims\\point.rtm" names no file' in found[0].message
+    root = rtmschema.config.load(tmp_path / "addons" / "gestures" / "config.cpp")
+    assert root.find_class("CfgPatches").find_class("ace_gestures").get("name") == "ace_gestures"

@@ -12,6 +12,7 @@
 from __future__ import annotations
 
 import os
+from collections.abc import Iterable
 from pathlib import Path
 
 from .addon import Tree
@@ -22,20 +23,23 @@ __all__ = ["ConfigClass", "ConfigError", "Loc", "Property", "load", "read"]
 
 
 def _tree_around(path: Path) -> Tree:
-    """The addon holding ``path``: its topmost ancestor folder with a config.cpp."""
+    """The addons beside the one holding ``path`` (the folder holding its topmost ancestor
+    with a config.cpp): mods include their other addons' macros by game path."""
     top = None
     for folder in path.resolve().parents:
         if (folder / "config.cpp").is_file():
             top = folder
-    return Tree.find([top]) if top is not None else Tree([])
+    return Tree.find([top.parent]) if top is not None else Tree([])
 
 
-def read(path: str | os.PathLike[str]) -> tuple[ConfigClass, list[ConfigError]]:
+def read(path: str | os.PathLike[str], folders: Iterable[str | os.PathLike[str]] | None = None
+         ) -> tuple[ConfigClass, list[ConfigError]]:
     """A config file with what it includes (relative paths, and game paths into the
-    addon it is in) as an unnamed root class, inheritance resolved, every class and
-    value with its :class:`Loc`; and every problem met (the reading goes on after each)."""
+    addons under ``folders``, by default the addon it is in and those beside it) as an
+    unnamed root class, inheritance resolved, every class and value with its
+    :class:`Loc`; and every problem met (the reading goes on after each)."""
     path = Path(path)
-    tree = _tree_around(path)
+    tree = _tree_around(path) if folders is None else Tree.find(folders)
     pre = Preprocessor(tree.resolve_include)
     mapped = pre.run(path)
     problems = [ConfigError(p.message, path=p.loc.file, line=p.loc.line, column=p.loc.column,
@@ -44,9 +48,12 @@ def read(path: str | os.PathLike[str]) -> tuple[ConfigClass, list[ConfigError]]:
     return root, problems + errors
 
 
-def load(path: str | os.PathLike[str]) -> ConfigClass:
-    """:func:`read`, raising the first problem as :class:`ConfigError`."""
-    root, problems = read(path)
-    if problems:
-        raise problems[0]
+def load(path: str | os.PathLike[str], folders: Iterable[str | os.PathLike[str]] | None = None
+         ) -> ConfigClass:
+    """:func:`read`, raising the first error as :class:`ConfigError` (an include outside
+    the addons, RTM708, is not one: it is left out)."""
+    root, problems = read(path, folders)
+    errors = [p for p in problems if p.code != "RTM708"]
+    if errors:
+        raise errors[0]
     return root

@@ -50,7 +50,7 @@ def animation_missing(ctx: AddonContext, params: Mapping[str, Any]) -> Iterator[
         if ref.resolved.kind == "missing":
             assert ref.resolved.root is not None
             yield AddonFinding(ref.path, f"\"{ref.written}\" names no file: the addon "
-                                         f"{ref.resolved.root.prefix!r} "
+                                         f"\"{ref.resolved.root.prefix}\" "
                                          f"({ref.resolved.root.folder}) has none there", ref.loc)
 
 
