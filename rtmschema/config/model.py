@@ -313,9 +313,10 @@ def skeletons_for(rtm: str | os.PathLike[str], folders: Iterable[str | os.PathLi
                   ) -> list[tuple[Choice, Skeleton | None]]:
     """The skeletons the configs choose for one animation (e.g. to preview it), each with
     the choice (class, file and line) that made it: :meth:`Addons.skeletons_of` over
-    ``folders``, by default the addon the file is in (its topmost folder with a config.cpp)."""
+    ``folders``, by default the addon the file is in (its topmost folder with a config.cpp)
+    and those beside it, whose macros and skeletons it may use."""
     path = Path(rtm).resolve()
     if folders is None:
         tops = [f for f in path.parents if (f / "config.cpp").is_file()]
-        folders = tops[-1:]
+        folders = [tops[-1].parent] if tops else []
     return Addons.read(folders).skeletons_of(path)
