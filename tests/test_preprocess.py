@@ -151,3 +151,9 @@ def test_mangled_configs_never_raise_nor_hang(tmp_path):
         mapped, _ = preprocess(tmp_path / "config.cpp")
         parse_mapped(mapped)
         assert time.perf_counter() - start < 2, seed
+
+
+def test_a_skipped_block_takes_no_branch_and_evaluates_none(tmp_path):
+    got = values(tmp_path, "#ifdef NOPE\n#ifdef ALSO_NOPE\na = 1;\n#elif WHAT\na = 2;\n#else\n"
+                           "a = 3;\n#endif\n#endif\n#\nb = 4;\n")
+    assert got == {"b": (4, 11, 5)}

@@ -260,7 +260,8 @@ class Preprocessor:
             where = source.loc(line.offset(line.text.index("#")))
             if name in ("ifdef", "ifndef", "if"):
                 truth = self._condition(name, rest, where) if active else False
-                conditions.append((truth, truth, where))
+                conditions.append((truth, truth or not active, where))  # inside a skipped
+                # block no branch is taken, nor evaluated
             elif name in ("else", "elif"):
                 if not conditions:
                     self._problem("RTM710", where, f"#{name} without #if, #ifdef or #ifndef", name)
@@ -281,7 +282,7 @@ class Preprocessor:
                 self._define(rest, where)
             elif name == "undef":
                 self.macros.pop(rest.split()[0] if rest else "", None)
-            elif name not in ("pragma", "line"):
+            elif name not in ("pragma", "line", ""):  # "#" alone is the null directive
                 self._problem("RTM710", where, f"unknown preprocessor directive '#{name}'", name)
         for _, _, opened in conditions:
             self._problem("RTM710", opened, "#if, #ifdef or #ifndef is not closed with #endif", "if")
