@@ -350,9 +350,7 @@ class Preprocessor:
     def _emit(self, line: _Line, source: _Source) -> None:
         text = line.text
         if not self.macros or not any(w in self.macros for w in _IDENT.findall(text)):
-            for k, (start, at) in enumerate(line.pieces):
-                end = line.pieces[k + 1][0] if k + 1 < len(line.pieces) else len(text)
-                self.out.add(text[start:end], source, at, True)
+            self._copy(line, source, 0, len(text))  # the common case: no macro on the line
             self._check_size()
             return
         done = 0  # text before this is written
