@@ -357,3 +357,11 @@ def test_cba_style_macros_name_classes_and_files(tmp_path):
     assert '"\\z\\ace\\addons\\gestures\\anims\\point.rtm" names no file' in found[0].message
     root = rtmschema.config.load(tmp_path / "addons" / "gestures" / "config.cpp")
     assert root.find_class("CfgPatches").find_class("ace_gestures").get("name") == "ace_gestures"
+
+
+def test_a_config_named_alone_is_checked_alone(tmp_path):
+    # as a pre-commit hook passes changed files: no RTM001 on a config, its own problems
+    folder = tree(tmp_path, MOVES.replace("looped = 0;", "looped 0;"))
+    results = check_tree([str(folder / "A" / "config.cpp"), str(folder / "A" / "model.cfg")])
+    got = {Path(r.path).name: [(d.code, d.line) for d in r.diagnostics] for r in results}
+    assert got == {"config.cpp": [("RTM710", 7)], "model.cfg": []}

@@ -29,6 +29,11 @@ from .files import expand
 from .report import FileResult
 from .rules.addon import AddonContext
 
+#: A file named alone with one of these suffixes is a config (config.cpp, an include,
+#: model.cfg, description.ext), checked alone with the rules that need no references.
+CONFIG_SUFFIXES = (".cpp", ".hpp", ".h", ".hh", ".inc", ".cfg", ".ext")
+ALONE_CODES = ("RTM703", "RTM704", "RTM705", "RTM706", "RTM708", "RTM710", "RTM711")
+
 #: What one animation is checked with: (skeleton, note naming who chose it) pairs;
 #: the first gets every rule, the others the RTM4xx rules only.
 Plan = list[tuple["Skeleton | None", str]]
@@ -114,7 +119,9 @@ def check_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | 
     specs = rule_specs()
     file_codes = tuple(c for c in chosen if specs[c].scope != "addon")
     addon_codes = [c for c in chosen if specs[c].scope == "addon"]
-    files = expand(paths)
+    named_configs = [p for p in paths if os.path.isfile(p)
+                     and Path(p).suffix.lower() in CONFIG_SUFFIXES] if configs else []
+    files = [f for f in expand(paths) if f not in named_configs]
     folders = [p for p in paths if os.path.isdir(p)]
     addons = Addons.read(folders) if configs and folders else None
     plans = _plans(files, addons, override)
@@ -128,6 +135,10 @@ def check_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | 
     finally:
         if pool is not None:
             pool.shutdown(cancel_futures=True)
+    for config in named_configs:  # checked alone: its own problems, no references
+        alone = Addons.read_alone(config)
+        results += _merge([], alone, _addon_diagnostics(alone, [c for c in addon_codes
+                                                                if c in ALONE_CODES]))
     if addons is None:
         return results
     return _merge(results, addons, _addon_diagnostics(addons, addon_codes))

@@ -22,16 +22,6 @@ from .preprocess import Loc, Preprocessor
 __all__ = ["ConfigClass", "ConfigError", "Loc", "Property", "load", "read"]
 
 
-def _tree_around(path: Path) -> Tree:
-    """The addons beside the one holding ``path`` (the folder holding its topmost ancestor
-    with a config.cpp): mods include their other addons' macros by game path."""
-    top = None
-    for folder in path.resolve().parents:
-        if (folder / "config.cpp").is_file():
-            top = folder
-    return Tree.find([top.parent]) if top is not None else Tree([])
-
-
 def read(path: str | os.PathLike[str], folders: Iterable[str | os.PathLike[str]] | None = None
          ) -> tuple[ConfigClass, list[ConfigError]]:
     """A config file with what it includes (relative paths, and game paths into the
@@ -39,7 +29,7 @@ def read(path: str | os.PathLike[str], folders: Iterable[str | os.PathLike[str]]
     unnamed root class, inheritance resolved, every class and value with its
     :class:`Loc`; and every problem met (the reading goes on after each)."""
     path = Path(path)
-    tree = _tree_around(path) if folders is None else Tree.find(folders)
+    tree = Tree.around(path) if folders is None else Tree.find(folders)
     pre = Preprocessor(tree.resolve_include)
     mapped = pre.run(path)
     problems = [ConfigError(p.message, path=p.loc.file, line=p.loc.line, column=p.loc.column,

@@ -115,6 +115,13 @@ class Tree:
                 roots.append(current)
         return cls(roots, loose)
 
+    @classmethod
+    def around(cls, path: Path) -> Tree:
+        """The addons beside the one holding ``path`` (the folder holding its topmost
+        ancestor with a config.cpp): mods include their other addons' macros by game path."""
+        tops = [f for f in path.resolve().parents if (f / "config.cpp").is_file()]
+        return cls.find([tops[-1].parent]) if tops else cls([])
+
     def root_of(self, path: Path) -> Root | None:
         for root in self.roots:
             if path.is_relative_to(root.folder):

@@ -140,6 +140,18 @@ class Addons:
         self._find_references()
         return self
 
+    @classmethod
+    def read_alone(cls, path: str | os.PathLike[str]) -> Addons:
+        """One config file named alone (a config.cpp, an .hpp, a model.cfg): its own
+        problems only, its includes found in the addons around it."""
+        path = Path(path)
+        self = cls(Tree.around(path))
+        if path.name.lower() == "model.cfg":
+            self._read_model_cfg(path)
+        else:
+            self._preprocess(path, self.root, 0)
+        return self
+
     def _preprocess(self, path: Path, into: ConfigClass, unit: int) -> None:
         pre = Preprocessor(self.tree.resolve_include)
         mapped = pre.run(path)
