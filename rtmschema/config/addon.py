@@ -58,6 +58,13 @@ def read_prefix(path: Path) -> str:
     return lines[0] if lines and "=" not in lines[0] else ""
 
 
+def folders_around(path: Path) -> list[Path]:
+    """The folder holding the addon a file is in (the topmost ancestor with a config.cpp)
+    and so the addons beside it: mods include their other addons' macros by game path."""
+    tops = [f for f in path.resolve().parents if (f / "config.cpp").is_file()]
+    return [tops[-1].parent] if tops else []
+
+
 def normalize(game_path: str) -> str:
     """``\\MFR_Dogs\\anims\\x.rtm`` -> ``mfr_dogs\\anims\\x.rtm`` (no leading or doubled ``\\``)."""
     parts = [p for p in game_path.replace("/", "\\").split("\\") if p and p != "."]
@@ -117,10 +124,8 @@ class Tree:
 
     @classmethod
     def around(cls, path: Path) -> Tree:
-        """The addons beside the one holding ``path`` (the folder holding its topmost
-        ancestor with a config.cpp): mods include their other addons' macros by game path."""
-        tops = [f for f in path.resolve().parents if (f / "config.cpp").is_file()]
-        return cls.find([tops[-1].parent]) if tops else cls([])
+        """The addons around a file (:func:`folders_around`)."""
+        return cls.find(folders_around(path))
 
     def root_of(self, path: Path) -> Root | None:
         for root in self.roots:

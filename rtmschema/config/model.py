@@ -31,7 +31,7 @@ from typing import NamedTuple
 import yaml
 
 from ..skeleton import Skeleton, SkeletonError
-from .addon import Resolved, Tree
+from .addon import Resolved, Tree, folders_around
 from .classes import ConfigClass, Property, parse_mapped
 from .modelcfg import skeleton_pairs_located
 from .preprocess import Loc, Preprocessor
@@ -328,7 +328,4 @@ def skeletons_for(rtm: str | os.PathLike[str], folders: Iterable[str | os.PathLi
     ``folders``, by default the addon the file is in (its topmost folder with a config.cpp)
     and those beside it, whose macros and skeletons it may use."""
     path = Path(rtm).resolve()
-    if folders is None:
-        tops = [f for f in path.parents if (f / "config.cpp").is_file()]
-        folders = [tops[-1].parent] if tops else []
-    return Addons.read(folders).skeletons_of(path)
+    return Addons.read(folders_around(path) if folders is None else folders).skeletons_of(path)
