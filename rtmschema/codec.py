@@ -29,10 +29,11 @@ from .errors import (
 )
 from .decoded import Decoded
 from .fileio import Source, Target, read_source, write_target
+from .limits import Limits
 from .walk import Walk
 
 if TYPE_CHECKING:
-    from .bmtr.codec import BmtrSource, SkeletonSpec
+    from .bmtr.codec import SkeletonSpec
 
 NAME = grammar.NAME_SIZE
 SIGNATURES = (grammar.SIGNATURE, grammar.MDAT_SIGNATURE)
@@ -91,18 +92,23 @@ def _is_bmtr(data: bytes) -> bool:
     return data[:len(grammar.BMTR_SIGNATURE)] == grammar.BMTR_SIGNATURE
 
 
-def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None) -> Decoded:
+def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, *,
+           limits: Limits | None = None) -> Decoded:
     """Decode as much as the bytes allow; never raises on bad data.
 
     ``skeleton`` (a :class:`~rtmschema.Skeleton`, a builtin name or a
     ``model.cfg[:Class]`` spec; default ``OFP2_ManSkeleton``) converts BMTR
-    files to absolute matrices; plain files do not need it.
+    files to absolute matrices; plain files do not need it. ``limits``
+    (default :data:`rtmschema.limits.DEFAULT`) bounds the memory a BMTR file's
+    declared counts may take: beyond it ``error`` is a
+    :class:`~rtmschema.errors.LimitError` (a plain file takes a fixed multiple
+    of its size, see the README).
     """
     data = bytes(data)
     if _is_bmtr(data):
         from .bmtr import codec as bmtr_codec
 
-        return bmtr_codec.decode(data, skeleton)
+        return bmtr_codec.decode(data, skeleton, limits=limits)
     walk = Walk(data)
     properties: tuple[Property, ...] = ()
     mdat: bytes | None = None
@@ -174,23 +180,24 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None) 
     return Decoded(animation, error, start, walk.offsets)
 
 
-def loads(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None) -> Animation:
-    """Decode a whole RTM file, plain or BMTR (``skeleton`` as for :func:`decode`);
-    raises :class:`~rtmschema.DecodeError` on any fault."""
+def loads(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, *,
+          limits: Limits | None = None) -> Animation:
+    """Decode a whole RTM file, plain or BMTR (``skeleton`` and ``limits`` as
+    for :func:`decode`); raises :class:`~rtmschema.DecodeError` on any fault."""
     data = bytes(data)
     if _is_bmtr(data):
         from .bmtr import codec as bmtr_codec
 
-        return bmtr_codec.loads(data, skeleton)
+        return bmtr_codec.loads(data, skeleton, limits=limits)
     decoded = decode(data)
     if decoded.error is not None:
         raise decoded.error
     return decoded.animation
 
 
-def load(source: Source, skeleton: SkeletonSpec = None) -> Animation:
+def load(source: Source, skeleton: SkeletonSpec = None, *, limits: Limits | None = None) -> Animation:
     """:func:`loads` of a path or a binary file object."""
-    return loads(read_source(source), skeleton)
+    return loads(read_source(source), skeleton, limits=limits)
 
 
 def _kept(anim: Animation, frame: np.dtype) -> Preserved | None:

@@ -4,16 +4,22 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 from . import grammar, layout
 from .animation import Animation
 from .errors import DecodeError, PathPart
 
-if TYPE_CHECKING:
-    from .bmtr.codec import BmtrSource
-
 NAME = grammar.NAME_SIZE
+
+
+class Source(Protocol):
+    """Where the fields of a file read by another reader lie (a BMTR file's
+    ``rtmschema.bmtr.codec.BmtrSource``), by data path."""
+
+    def offset_of(self, parts: Sequence[PathPart]) -> int: ...
+
+    def span_of(self, parts: Sequence[PathPart]) -> tuple[int, int]: ...
 
 
 @dataclass(frozen=True)
@@ -30,7 +36,7 @@ class Decoded:
     error: DecodeError | None
     plain_offset: int = 0  # where RTM_0101 starts (after any MDAT block)
     mdat_offsets: dict[tuple[PathPart, ...], int] = field(default_factory=dict)
-    bmtr: BmtrSource | None = None
+    bmtr: Source | None = None
 
     def offset_of(self, parts: Sequence[PathPart]) -> int:
         """Byte offset of a data path such as ``("frames", 3, "time")``."""

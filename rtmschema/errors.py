@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Any
 
 PathPart = str | int
 
@@ -28,7 +29,11 @@ class DecodeError(RtmError):
     ``offset`` is where decoding failed (for a truncated file: where the data
     ran out); ``parts`` is the data path as a list (jsonschema style) and
     ``path`` the same rendered, e.g. ``frames[3].components[7].name``.
+    ``partial`` is what a :class:`~rtmschema.walk.Walk` had read of the
+    enclosing struct or array when it met the fault.
     """
+
+    partial: Any = None
 
     def __init__(self, message: str, *, offset: int, parts: Sequence[PathPart]) -> None:
         self.offset = offset
@@ -53,3 +58,8 @@ class TrailingBytesError(DecodeError):
 class CorruptError(DecodeError):
     """Bytes that are there but cannot be decoded: a corrupt compressed stream,
     an unknown version or flag."""
+
+
+class LimitError(DecodeError):
+    """A file whose declared counts would take more memory than the limit
+    (:class:`rtmschema.limits.Limits`) allows; nothing of that size was allocated."""

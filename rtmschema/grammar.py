@@ -13,25 +13,30 @@ Bone-name fields are kept as their raw 32 bytes (``Bytes(32)``): real files
 carry junk after the NUL, and a byte-exact round trip must keep it.
 """
 
+from typing import Protocol
+
 from construct import (
     Array,
     Bytes,
     Const,
     Construct,
-    CString,
+    ExplicitError,
     Float16l,
+    GreedyBytes,
     Float32l,
     If,
     Int8ul,
     Int16sl,
     Int32sl,
     Int32ul,
+    NullTerminated,
     Optional,
     PascalString,
     Struct,
     SizeofError,
+    StringEncoded,
     Terminated,
-    evaluate,
+    Validator,
     stream_read,
     stream_seek,
     stream_tell,
@@ -104,8 +109,8 @@ RtmFile = Struct(
 # Sources: ``format-facts.md`` ("BMTR, the binarised form") and the community
 # wiki page "Rtm Binarised File Format"; field names are the wiki's. The LZO1X
 # streams carry no length of their own (they end with their end-of-stream
-# marker), so the arrays are described here up to their data; decoding the
-# data is ``rtmschema.bmtr``'s job.
+# marker), so finding an array's end takes an LZO1X decoder, which the
+# caller hands in (``BmtrPayload``).
 # ---------------------------------------------------------------------------
 
 BMTR_SIGNATURE = b"BMTR"
@@ -123,6 +128,17 @@ BMTR_LZO = 2
 
 
 
+class OneOf(Validator):
+    """construct's ``OneOf``, keeping its ``values`` for whoever reports a miss."""
+
+    def __init__(self, subcon: Construct, values: tuple) -> None:
+        super().__init__(subcon)
+        self.values = values
+
+    def _validate(self, obj, context, path) -> bool:
+        return obj in self.values
+
+
 def bmtr_compressed(version: int, size: int, flag: int | None) -> bool:
     """Whether an array's ``size`` raw bytes are stored as LZO1X: from version
     5 on its ``flag`` says so, before that its size does."""
@@ -132,12 +148,16 @@ def bmtr_compressed(version: int, size: int, flag: int | None) -> bool:
 #: Quaternion components are stored as i16 scaled by this (facts note).
 BMTR_QUATERNION_SCALE = 16384
 
+#: A NUL-terminated string, as construct's CString, but latin-1 (which CString
+#: does not offer), so that every byte reads as one character, as in plain files.
+Asciiz = StringEncoded(NullTerminated(GreedyBytes), "latin-1")
+
 # format-facts / wiki "FrameProperty" (v4 and later): a keystone, e.g. a step sound.
 BmtrKeystone = Struct(
     "Type" / Int32sl * "0 = step sound, -1 = by name",
-    "Name" / CString("ascii"),
+    "Name" / Asciiz * "ASCII in every file seen; latin-1 reads any byte",
     "Phase" / Float32l * "fraction 0.0 .. 1.0 the keystone is tied to",
-    "Value" / CString("ascii"),
+    "Value" / Asciiz,
 )
 
 # wiki "RTMB" (v4 and later): the keystones block.
@@ -150,14 +170,14 @@ BmtrKeystones = Struct(
 # wiki "RTMB" up to the frame times: header, bone names, keystones.
 BmtrHeader = Struct(
     "Type" / Const(BMTR_SIGNATURE),
-    "Version" / Int32ul * "3 == Arma 2; 4, 5 == Arma 3",
+    "Version" / OneOf(Int32ul, BMTR_VERSIONS) * "3 == Arma 2; 4, 5 == Arma 3",
     "Always1" / Int8ul,
     "Displacement" / XYZTriplet,
     "nFrames" / Int32ul,
     "Generally0" / Int32ul * "0, or 1 in some 2-frame files; meaning unknown",
     "nBones" / Int32ul,
     "NoOfBones" / Int32ul * "same value as nBones; counts BoneNames",
-    "BoneNames" / Array(this.NoOfBones, CString("ascii")) * "NUL-terminated, one after another; ASCII in every file seen",
+    "BoneNames" / Array(this.NoOfBones, Asciiz) * "NUL-terminated, one after another; ASCII in every file seen",
     "Keystones" / If(this.Version >= 4, BmtrKeystones),
 )
 
@@ -168,12 +188,24 @@ BmtrTransform = Struct(
 )
 
 
+class LzoCodec(Protocol):
+    """What parsing and building LZO1X payloads needs (``rtmschema.bmtr.lzo`` is one)."""
+
+    def decompress(self, data: bytes, start: int, size: int, parts: tuple) -> tuple[bytes, int]:
+        """The ``size`` bytes the stream at ``data[start:]`` gives, and its length."""
+
+    def compress(self, data: bytes) -> bytes: ...
+
+
 class BmtrPayload(Construct):
     """The data of a compressed array: ``nElements`` items of ``item`` bytes,
     raw or as an LZO1X stream (which carries no length: it ends with its
-    end-of-stream instruction). Parses and builds the raw bytes; the LZO1X
-    work is ``rtmschema.bmtr.lzo``'s (imported on use, so that this module needs
-    only construct for the plain format).
+    end-of-stream instruction). Parses and builds the raw bytes. The LZO1X work
+    comes from outside, as the ``lzo`` parameter (an :class:`LzoCodec`), so that
+    this module needs only construct::
+
+        from rtmschema.bmtr import lzo
+        tree = BmtrFile.parse(data, lzo=lzo)
     """
 
     def __init__(self, item: int) -> None:
@@ -183,24 +215,27 @@ class BmtrPayload(Construct):
     def compressed(self, context) -> bool:
         return bmtr_compressed(context._.Version, context.nElements * self.item, context.Compressed)
 
+    @staticmethod
+    def codec(context, path) -> LzoCodec:
+        codec = context._params.get("lzo")
+        if codec is None:
+            raise ExplicitError("LZO1X data needs a codec: pass lzo=rtmschema.bmtr.lzo", path=path)
+        return codec
+
     def _parse(self, stream, context, path):
         size = context.nElements * self.item
         if not self.compressed(context):
             return stream_read(stream, size, path)
-        from .bmtr.lzo import decompress
-
         start = stream_tell(stream, path)
         rest = stream.read()
-        out, used = decompress(rest, 0, size, ())
+        out, used = self.codec(context, path).decompress(rest, 0, size, ())
         stream_seek(stream, start + used, 0, path)
         return out
 
     def _build(self, obj, stream, context, path):
         data = bytes(obj)
         if self.compressed(context):
-            import lzokay
-
-            data = lzokay.compress(data)
+            data = self.codec(context, path).compress(data)
         stream_write(stream, data, len(data), path)
         return obj
 

@@ -57,6 +57,35 @@ PATH_NAMES: dict[str, tuple[str, ...]] = {
     "Value": ("value",),
 }
 
+# The same for the binarised format. The keys are grammar field names, or a
+# grammar field itself where one name means two things (a keystone's Type is
+# not the file's); a field without segments belongs to its parent's path.
+BMTR_PATH_NAMES: dict[Any, tuple[str, ...]] = {
+    "Type": ("header", "Signature"),
+    "Version": ("header", "Version"),
+    "Always1": ("header", "Always1"),
+    "Displacement": ("displacement",),
+    "x": (), "y": (), "z": (),  # the displacement is one field, as in plain files
+    "nFrames": ("header", "nFrames"),
+    "Generally0": ("header", "Generally0"),
+    "nBones": ("header", "nBones"),
+    "NoOfBones": ("header", "NoOfBones"),
+    "BoneNames": ("bones",),
+    "Keystones": (),
+    "Zero": ("header", "Zero"),
+    "nFrameProperties": ("header", "nKeystones"),
+    "FrameProperties": ("keystones",),
+    grammar.BmtrKeystone.Type: ("type",),
+    "Name": ("name",),
+    "Phase": ("phase",),
+    "Value": ("value",),
+    "FrameTimes": ("times",),
+    "Frames": ("frames",),
+    "nElements": ("nElements",),
+    "Compressed": ("compressed",),
+    "Data": ("data",),
+}  # fmt: skip
+
 # Data paths stop at these fields: nobody needs `transform.Triplet[2].y`.
 _LEAVES = frozenset({"Vertex", "Transform", "BoneName", "Signature"})
 

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import os
 import re
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from functools import cache
+from itertools import repeat
 from pathlib import Path
 
 import numpy as np
@@ -103,6 +104,12 @@ class Skeleton:
             return self._index[name.lower()]
         except KeyError:
             raise KeyError(f"no bone {name!r} in skeleton {self.name!r}") from None
+
+    def indices(self, names: Sequence[str]) -> npt.NDArray[np.intp]:
+        """Each name's position (ignoring case), -1 where the skeleton lacks it;
+        in bulk, for files of many names."""
+        lowered = "\0".join(names).lower().split("\0") if names else []
+        return np.fromiter(map(self._index.get, lowered, repeat(-1)), np.intp, len(lowered))
 
     def canonical(self, name: str) -> str | None:
         """The skeleton's spelling of ``name`` (matched ignoring case), or None."""

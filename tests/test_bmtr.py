@@ -12,14 +12,10 @@ from conftest import BMTR, CORPUS
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+import rtmschema
 from rtmschema import grammar
-from rtmschema.bmtr.reader import (
-    TRANSFORM_DTYPE,
-    animation_parents,
-    bmtr_to_arrays,
-    decode_bmtr,
-    to_matrices,
-)
+from rtmschema.bmtr import lzo
+from rtmschema.bmtr.reader import TRANSFORM_DTYPE, BmtrData, animation_parents, to_matrices
 from rtmschema.errors import DecodeError, SignatureError, TrailingBytesError, TruncatedError
 from rtmschema.skeleton import Skeleton
 
@@ -70,6 +66,17 @@ def _v5(bones: list[str], frames: list[bytes], *, lzo: bool = False, version: in
     for raw in frames:
         out += array(len(bones), raw)
     return bytes(out)
+
+
+def decode_bmtr(data: bytes) -> BmtrData:
+    """The file as stored, once ``loads`` accepted it (it raises what a strict read refuses)."""
+    rtmschema.loads(data)
+    return rtmschema.decode(data).bmtr.data
+
+
+def _unknown(data: bytes, skeleton) -> tuple[str, ...]:
+    decoded = rtmschema.decode(data, skeleton)
+    return tuple(decoded.animation.bones[b] for b in decoded.bmtr.unknown_bones)
 
 
 def _identity_frame(n_bones: int) -> bytes:
@@ -123,10 +130,10 @@ def test_grammar_agrees_with_the_decoder(path):
     props = header.Keystones.FrameProperties if header.Keystones else []
     assert [(k.Type, k.Name, k.Value) for k in props] == [(k.type, k.name, k.value) for k in bmtr.keystones]
     assert len(grammar.BmtrHeader.build(header)) == bmtr.times_span.offset
-    times = grammar.BmtrTimes.parse(data[bmtr.times_span.offset :], Version=bmtr.version)
+    times = grammar.BmtrTimes.parse(data[bmtr.times_span.offset :], Version=bmtr.version, lzo=lzo)
     assert times.nElements == bmtr.n_frames
     assert np.frombuffer(times.Data, "<f4").tolist() == bmtr.times.tolist()
-    tree = grammar.BmtrFile.parse(data)
+    tree = grammar.BmtrFile.parse(data, lzo=lzo)
     assert [len(f.Data) for f in tree.Frames] == [14 * len(bmtr.bones)] * bmtr.n_frames
     assert TRANSFORM_DTYPE.itemsize == grammar.BmtrTransform.sizeof() == 14
     if not bmtr.frame_spans[0].compressed:
@@ -158,7 +165,7 @@ def test_oracle_pair_matches_within_1e3():
         [[[[v.x, v.y, v.z] for v in c.Transform.Triplet] for c in f.Components] for f in tree.Frames],
         dtype=np.float32,
     )
-    arrays = bmtr_to_arrays(_read(SMALL), ORACLE_SKELETON)
+    arrays = rtmschema.loads(_read(SMALL), ORACLE_SKELETON)
     assert [n.split(b"\0")[0].decode().lower() for n in tree.BoneNames] == list(arrays.bones)
     assert np.abs(arrays.transforms - plain).max() < 1e-3
     assert np.abs(arrays.transforms[1] - plain[1]).max() > 0  # the oracle is not trivial ...
@@ -168,13 +175,13 @@ def test_oracle_pair_matches_within_1e3():
     assert [(p.phase, p.name, p.value) for p in arrays.properties] == [
         (p.Phase, p.Name, p.Value) for p in tree.Mdat.Properties
     ]
-    assert arrays.version == 5 and arrays.unknown_bones == ()
+    assert arrays.version == 5 and _unknown(_read(SMALL), ORACLE_SKELETON) == ()
 
 
 @needs_bmtr
 def test_bone_the_skeleton_lacks_is_a_root():
-    arrays = bmtr_to_arrays(_read(SMALL), MAN)  # MAN has no "torso"
-    assert arrays.unknown_bones == ("torso",)
+    arrays = rtmschema.loads(_read(SMALL), MAN)  # MAN has no "torso"
+    assert _unknown(_read(SMALL), MAN) == ("torso",)
     bmtr = decode_bmtr(_read(SMALL))
     alone = to_matrices(bmtr, [-1], [-1, -1, -1, -1])  # every bone a root: its own relative pose
     assert np.array_equal(arrays.transforms[:, 1], alone[:, 1])
@@ -223,7 +230,7 @@ def test_child_composes_onto_its_parent():
 def test_agrees_with_armaio_on_v5(path):
     armaio_rtm = pytest.importorskip("armaio.rtm")
     theirs = armaio_rtm.read_rtm_file(str(path), armaio_rtm.OFP2_MANSKELETON_LOWERCASE)
-    ours = bmtr_to_arrays(_read(path), MAN)
+    ours = rtmschema.loads(_read(path), MAN)
     expected = np.array([[np.array(f.transforms[b])[:, :3] for b in ours.bones] for f in theirs.frames])
     assert np.abs(ours.transforms - expected).max() < 1e-3
     assert np.allclose([f.phase for f in theirs.frames], ours.times)
@@ -340,11 +347,11 @@ def test_bad_flag_signature_version_and_trailing_bytes():
     bad_flag = bytearray(good)
     bad_flag[flag_at] = 7
     assert _assert_decode_error(bytes(bad_flag)).path == "frames[0].compressed"
-    assert isinstance(_assert_decode_error(b"RTM_0101" + good[8:]), SignatureError)
+    assert isinstance(_assert_decode_error(b"BMTX" + good[4:]), SignatureError)
     assert _assert_decode_error(good[:4] + struct.pack("<I", 6) + good[8:]).path == "header.Version"
     err = _assert_decode_error(good + b"xx")
     assert isinstance(err, TrailingBytesError) and err.offset == len(good)
-    assert decode_bmtr(good + b"xx", allow_trailing=True).end == len(good)
+    assert rtmschema.decode(good + b"xx").bmtr.data.end == len(good)
 
 
 def test_frame_bone_count_must_match_header():

@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 from test_bmtr import COUNTS, LZO, MAN, ORACLE_SKELETON, SMALL, V3, needs_bmtr
 
 import rtmschema
-from rtmschema.bmtr.reader import Keystone, decode_bmtr
+from rtmschema.bmtr.reader import Keystone
 from rtmschema.bmtr.writer import build_bmtr, rest_pose
 from rtmschema.cli import main
 from rtmschema.errors import CorruptError, DecodeError, RtmError, TrailingBytesError, TruncatedError
@@ -187,7 +187,8 @@ def test_writer_round_trip(version, compress):
     data = build_bmtr([f"b{i}" for i in range(80)], [0, 0.25, 0.5, 1], q, t, version=version,
                       compress=compress, keystones=[Keystone(0, "StepSound", 0.5, "")],
                       displacement=(0, 0, -1.5))  # fmt: skip
-    bmtr = decode_bmtr(data)
+    rtmschema.loads(data)  # a whole good file
+    bmtr = rtmschema.decode(data).bmtr.data
     assert bmtr.version == version and bmtr.n_frames == 4
     # 80 bones x 14 bytes >= 1024: v3/v4 compress by size; v5 as told
     assert all(s.compressed == (compress or version < 5) for s in bmtr.frame_spans)

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 
-from construct import Array, Const, FormatField, IfThenElse, NullTerminated, StringEncoded, Terminated
+from construct import Array, Const, FormatField, IfThenElse, NullTerminated, StringEncoded, Terminated, Validator
 from test_schema_drift import STRUCTS, expected_id, grammar_fields, static_size
 
 from rtmschema import grammar
@@ -27,6 +27,8 @@ def _grammar_type(con) -> tuple[str | None, object]:
     count = None
     if isinstance(con, IfThenElse):
         con = unwrap(con.thensubcon)
+    if isinstance(con, Validator):  # the values it allows are the schema's `valid`
+        con = unwrap(con.subcon)
     if isinstance(con, Array):
         count, con = _expression(con.count), unwrap(con.subcon)
     if isinstance(con, FormatField):

@@ -29,11 +29,14 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import numpy as np
+
 from ..animation import ENCODING, Animation, Property
-from .reader import BmtrData, convert, first_fault, read_bmtr, skeleton_indices
+from .reader import BmtrData, convert, first_fault, read_bmtr
 from ..decoded import Decoded
 from ..errors import CorruptError, DecodeError, PathPart
 from ..grammar import NAME_SIZE
+from ..limits import Limits
 from ..skeleton import Skeleton
 
 #: The game's default character skeleton, which binarised files are converted through.
@@ -61,68 +64,78 @@ class BmtrSource:
     def offset_of(self, parts: Sequence[PathPart]) -> int:
         return self.data.offset_of(parts)
 
+    def span_of(self, parts: Sequence[PathPart]) -> tuple[int, int]:
+        """Byte offset and length of the field at a data path, the length cut
+        to the end of the data (see :meth:`BmtrData.span_of`)."""
+        return self.data.span_of(parts)
 
-def _fit(text: str, size: int, parts: tuple[PathPart, ...], bmtr: BmtrData, what: str) -> tuple[str, DecodeError | None]:
-    if len(text.encode(ENCODING)) <= size:
-        return text, None
-    return text[:size], CorruptError(
-        f"{what} of {len(text)} bytes; the plain format holds at most {size}",
+
+def _fit(texts: Sequence[str], size: int, path: tuple[PathPart, ...], bmtr: BmtrData,
+         what: str) -> tuple[list[str], DecodeError | None]:
+    """``texts`` cut to ``size`` bytes, and the first cut (at ``path``, its
+    ``None`` the text's index); in bulk: only the long ones cost Python work."""
+    lengths = np.fromiter(map(len, texts), np.intp, len(texts))  # latin-1: a byte per character
+    long = np.flatnonzero(lengths > size)
+    if not len(long):
+        return list(texts), None
+    out = list(texts)
+    for i in long:
+        out[i] = out[i][:size]
+    first = int(long[0])
+    parts = tuple(first if p is None else p for p in path)
+    return out, CorruptError(
+        f"{what} of {lengths[first]} bytes; the plain format holds at most {size}",
         offset=bmtr.offset_of(parts), parts=parts,
     )
 
 
 def _plain_fields(bmtr: BmtrData) -> tuple[tuple[str, ...], tuple[Property, ...], DecodeError | None]:
     """Bone names and properties cut to what plain RTM holds, and the first cut."""
-    cuts: list[DecodeError | None] = []
-    bones = []
-    for b, name in enumerate(bmtr.bones):
-        parts: tuple[PathPart, ...] = ("bones", b)
-        name, cut = _fit(name, NAME_SIZE, parts, bmtr, "a bone name")
-        bones.append(name)
+    bones, cut = _fit(bmtr.bones, NAME_SIZE, ("bones", None), bmtr, "a bone name")
+    cuts = [cut]
+    texts = {}
+    for key in ("name", "value"):
+        values = [getattr(k, key) for k in bmtr.keystones]
+        texts[key], cut = _fit(values, _PROPERTY_TEXT, ("keystones", None, key), bmtr, f"a keystone {key}")
         cuts.append(cut)
-    props = []
-    for i, k in enumerate(bmtr.keystones):
-        texts = []
-        for key in ("name", "value"):
-            parts = ("keystones", i, key)
-            text, cut = _fit(getattr(k, key), _PROPERTY_TEXT, parts, bmtr, f"a keystone {key}")
-            texts.append(text)
-            cuts.append(cut)
-        props.append(Property(k.phase, *texts))
-    return tuple(bones), tuple(props), next((c for c in cuts if c is not None), None)
+    props = tuple(Property(k.phase, name, value)
+                  for k, name, value in zip(bmtr.keystones, texts["name"], texts["value"]))
+    found = [c for c in cuts if c is not None]
+    return tuple(bones), props, min(found, key=lambda c: c.offset, default=None)
 
 
-def decode(data: bytes, skeleton: SkeletonSpec = None) -> Decoded:
-    """Decode a BMTR file as far as it goes; raises only for a bad ``skeleton``."""
+def decode(data: bytes, skeleton: SkeletonSpec = None, *, limits: Limits | None = None) -> Decoded:
+    """Decode a BMTR file as far as it goes; raises only for a bad ``skeleton``.
+    ``limits`` bounds the memory its declared counts may take."""
     skel = resolve_skeleton(skeleton)
-    bmtr, error = read_bmtr(data)
-    mapping = skeleton_indices(bmtr.bones, skel)
-    arrays = convert(bmtr, skel, mapping)
+    bmtr, error = read_bmtr(data, limits)
+    mapping = skel.indices(bmtr.bones)
+    transforms = convert(bmtr, skel.parent_indices, mapping)
     bones, properties, cut = _plain_fields(bmtr)
     if cut is not None and (error is None or cut.offset < error.offset):
         error = cut
     animation = Animation(
         bones,
-        arrays.times,
-        arrays.transforms,
-        arrays.displacement,
+        bmtr.times[:bmtr.n_frames],
+        transforms,
+        bmtr.displacement,
         properties,
         format="BMTR",
         version=bmtr.version or None,
     )
-    unknown = tuple(b for b, s in enumerate(mapping) if s < 0)
+    unknown = tuple(np.flatnonzero(mapping < 0).tolist())
     return Decoded(animation, error, bmtr=BmtrSource(bmtr, skel, unknown))
 
 
 def strict_error(decoded: Decoded) -> DecodeError | None:
     """What makes ``loads`` refuse a decoded BMTR file: the first fault by offset."""
-    assert decoded.bmtr is not None
+    assert isinstance(decoded.bmtr, BmtrSource)
     return first_fault(decoded.error, decoded.bmtr.data)
 
 
-def loads(data: bytes, skeleton: SkeletonSpec = None) -> Animation:
+def loads(data: bytes, skeleton: SkeletonSpec = None, *, limits: Limits | None = None) -> Animation:
     """A whole BMTR file as an :class:`Animation`; raises on any fault (see above)."""
-    decoded = decode(data, skeleton)
+    decoded = decode(data, skeleton, limits=limits)
     error = strict_error(decoded)
     if error is not None:
         raise error

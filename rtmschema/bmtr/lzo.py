@@ -108,3 +108,8 @@ def _failure(window: bytes, data: bytes, start: int, size: int, parts: Sequence[
         offset=start,
         parts=parts,
     )
+
+
+def compress(data: bytes) -> bytes:
+    """``data`` as a raw LZO1X stream (with its end-of-stream instruction)."""
+    return lzokay.compress(data)

@@ -1,50 +1,53 @@
-"""BMTR, the binarised RTM: decoding (versions 3, 4, 5) and conversion to the
+"""BMTR, the binarised RTM: reading (versions 3, 4, 5) and conversion to the
 plain model's absolute 4x3 matrices.
 
-The layout is ``grammar.BmtrHeader`` and its neighbours (sources named there).
-The decoder reads by hand rather than through construct so that each failure
-names its byte offset and data path, and so that every declared count is
-checked against the bytes left before anything is decompressed or allocated.
-The per-bone records are decoded with numpy, all frames at once.
+The file is read through the grammar (``grammar.BmtrFile``) by the walker
+that reads plain files' ``RTM_MDAT`` block (:class:`rtmschema.walk.Walk`), with
+the data paths of ``layout.BMTR_PATH_NAMES``. The compressed arrays (frame
+times, one per frame) go through a hook here: each count is checked against
+the bytes left and the memory limit before anything is decompressed or
+allocated, and an LZO1X stream's end is found by :mod:`.lzo`. The per-bone
+records are decoded with numpy, all frames at once.
 """
 
 from __future__ import annotations
 
 import struct
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from functools import cache
 from typing import Any, NamedTuple
 
 import numpy as np
+from construct import Container, FormatField, IfThenElse, evaluate
 
 from .. import grammar
 from . import lzo
-from ..animation import Property
-from ..layout import dtype_of
-from ..skeleton import Skeleton
+from ..layout import BMTR_PATH_NAMES, dtype_of, unwrap
+from ..limits import DEFAULT, Limits
+from ..walk import Parts, Walk
 from ..errors import (
     CorruptError,
     DecodeError,
+    LimitError,
     PathPart,
-    SignatureError,
     TrailingBytesError,
     TruncatedError,
     render_path,
 )
-from ..grammar import BMTR_LZO, BMTR_RAW, BMTR_SIGNATURE, BMTR_VERSIONS, bmtr_compressed
+from ..grammar import BMTR_LZO, BMTR_RAW, BMTR_VERSIONS, bmtr_compressed
 
 #: One ``grammar.BmtrTransform`` as a numpy record, for vectorised decoding.
 TRANSFORM_DTYPE = dtype_of(grammar.BmtrTransform)
 TIME_DTYPE = np.dtype("<f4")
 
-_U8 = struct.Struct("<B")
-_U32 = struct.Struct("<I")
-_I32 = struct.Struct("<i")
-_F32 = struct.Struct("<f")
-_XYZ = struct.Struct("<3f")
-
-#: Smallest keystone: i32 type, empty name, f32 phase, empty value.
-MIN_KEYSTONE = 4 + 1 + 4 + 1
+#: Bytes of memory decoding takes, beyond the file itself: per pose (the
+#: record, its float quaternion and translation, the conversion's matrices and
+#: temporaries, the animation's matrix), per bone name and per keystone (their
+#: Python objects). Measured with tracemalloc on the corpus (see README).
+POSE_BYTES = 288
+NAME_BYTES = 128
+KEYSTONE_BYTES = 512
 
 
 class Keystone(NamedTuple):
@@ -76,18 +79,18 @@ class BmtrData:
     count (``frame_bones``), bytes after the last frame (``trailing``).
     ``quaternions`` (x y z w) and ``translations`` hold the frames before the
     first whose bone count differs from ``len(bones)``. A partial result (the
-    file has a fault) keeps the defaults for what was not reached.
-    ``offsets`` maps rendered data paths of the header, ``bones[b]`` and
-    ``keystones[i].*`` to their byte offsets (see :meth:`offset_of` for frames).
+    file has a fault) keeps the defaults for what was not reached; ``walk``
+    knows where each field of the header, bones and keystones lies.
     """
 
+    walk: Walk
     version: int = 0
     always1: int = 0
     displacement: np.ndarray = field(default_factory=lambda: np.zeros(3, np.float32))
     header_frames: int = 0  # nFrames
     generally0: int = 0
     n_bones: int = 0  # the header's first bone count, nBones
-    n_names: int = 0  # its second, NoOfBones: the names (``bones``, when all were read)
+    n_names: int | None = None  # its second, NoOfBones (None: not reached)
     bones: tuple[str, ...] = ()
     zero: int | None = None  # v4 and later: the u32 before the keystone count
     keystones: tuple[Keystone, ...] = ()
@@ -96,9 +99,7 @@ class BmtrData:
     translations: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 3), np.float32))
     times_span: ArraySpan | None = None
     frame_spans: tuple[ArraySpan, ...] = ()
-    frame_bones: tuple[int, ...] = ()  # each frame's nElements, as far as read
-    offsets: Mapping[str, int] = field(default_factory=dict)
-    end: int = 0  # offset just after the last frame (or of the fault)
+    end: int = 0  # offset just after the last frame (or after the last field before the fault)
     trailing: int = 0  # bytes after the last frame
 
     @property
@@ -106,236 +107,241 @@ class BmtrData:
         """Frames with both a time and a pose of every bone: the animation's."""
         return min(len(self.times), len(self.quaternions))
 
+    @property
+    def frame_bones(self) -> tuple[int, ...]:
+        """Each frame's nElements, as far as read."""
+        return tuple(s.n_elements for s in self.frame_spans)
+
     def offset_of(self, parts: Sequence[PathPart]) -> int:
         """Byte offset of a data path; inside LZO1X data, the stream's start.
 
-        Knows the paths in ``offsets`` (or their nearest recorded prefix),
-        ``times[.nElements]``, ``frames[f][.nElements|.data]``,
-        ``frames[f].time`` and ``frames[f].components[b][.quaternion|.translation|...]``;
+        Knows the header's, ``bones[b]``'s and ``keystones[i]``'s paths (or
+        their nearest prefix read), ``times[.nElements|.compressed|.data]``,
+        ``frames[f][.nElements|.compressed|.data]``, ``frames[f].time`` and
+        ``frames[f].components[b][.quaternion|.translation|...]``;
         ``frames[n]`` past the last frame is where it ends. The plain model's
         ``properties[i]...`` are the keystones.
         """
-        parts = tuple(parts)
+        return self.span_of(parts)[0]
+
+    def span_of(self, parts: Sequence[PathPart]) -> tuple[int, int]:
+        """Byte offset and length of the field at a data path (paths as for
+        :meth:`offset_of`), the length cut to the end of the data: a truncated
+        field's span is the part that is there. Inside LZO1X data, the stream."""
+        size = len(self.walk.data)
+        start, length = self._span(tuple(parts))
+        start = min(start, size)
+        return start, max(0, min(length, size - start))
+
+    def _span(self, parts: Parts) -> tuple[int, int]:
         if parts[:1] == ("properties",):
             parts = ("keystones", *parts[1:])
         if parts[:1] == ("times",):
-            return self.end if self.times_span is None else self.times_span.offset
+            return _array_span(self.times_span, parts[1:], self.end, TIME_DTYPE.itemsize)
         if parts[:1] == ("frames",) and len(parts) > 1:
             frame = int(parts[1])
             if parts[2:3] == ("time",):
-                if self.times_span is None:
-                    return self.end
-                return _element_offset(self.times_span, frame, TIME_DTYPE.itemsize)
-            if frame >= len(self.frame_spans):
-                return self.end
-            span = self.frame_spans[frame]
-            if parts[2:3] == ("components",) and len(parts) > 3:
-                at = _element_offset(span, int(parts[3]), TRANSFORM_DTYPE.itemsize)
-                if not span.compressed and parts[4:5] == ("translation",):
-                    at += TRANSFORM_DTYPE.fields["Translation"][1]
-                return at
-            return span.data_offset if parts[2:3] == ("data",) else span.offset
+                return _array_span(self.times_span, (frame,), self.end, TIME_DTYPE.itemsize)
+            span = self.frame_spans[frame] if frame < len(self.frame_spans) else None
+            if span is not None and parts[2:3] == ("components",) and len(parts) > 3:
+                start, length = _array_span(span, (int(parts[3]),), self.end, TRANSFORM_DTYPE.itemsize)
+                if span.compressed or parts[4:5] not in (("quaternion",), ("translation",)):
+                    return start, length
+                name = parts[4].capitalize()
+                sub, at = TRANSFORM_DTYPE.fields[name][:2]
+                return start + at, sub.itemsize
+            if span is None and not parts[2:]:
+                return self.end, len(self.walk.data) - self.end  # past the last frame: what is left
+            return _array_span(span, parts[2:], self.end, TRANSFORM_DTYPE.itemsize)
         for n in range(len(parts), 0, -1):
-            key = render_path(parts[:n])
-            if key in self.offsets:
-                return self.offsets[key]
+            try:
+                return self.walk.span_of(parts[:n])
+            except KeyError:
+                continue
         raise KeyError(render_path(parts))
 
 
-def _element_offset(span: ArraySpan, index: int, size: int) -> int:
-    return span.data_offset if span.compressed else span.data_offset + index * size
+#: The data-path segments of an array's fields, by grammar name.
+_PREFIX_FIELDS = {sc.name: BMTR_PATH_NAMES[sc.name] for sc in unwrap(grammar.BmtrTimes).subcons}
+
+
+def _array_span(span: ArraySpan | None, rest: Parts, end: int, item: int) -> tuple[int, int]:
+    """The span of ``rest`` (a prefix field, ``data``, an element index or
+    nothing: the whole array) in the compressed array at ``span``."""
+    if span is None:
+        return end, 0
+    if not rest:
+        return span.offset, span.data_offset + span.stored_size - span.offset
+    if isinstance(rest[0], int):
+        if span.compressed:
+            return span.data_offset, span.stored_size
+        return span.data_offset + rest[0] * item, item
+    if rest[:1] == _PREFIX_FIELDS["Data"]:
+        return span.data_offset, span.stored_size
+    count = _prefix(BMTR_VERSIONS[0])[0].format.size
+    if rest[:1] == _PREFIX_FIELDS["nElements"]:
+        return span.offset, count
+    return span.offset + count, span.data_offset - span.offset - count  # the v5 flag
+
+
+class _Field(NamedTuple):
+    segments: tuple[str, ...]
+    format: struct.Struct
+
+
+@cache
+def _prefix(version: int) -> tuple[_Field, ...]:
+    """The fixed fields before an array's data in files of ``version``, from
+    the grammar (``BmtrArray``: its count, and from v5 on its flag)."""
+    fields = []
+    ctx = Container(_=Container(Version=version))
+    for sc in unwrap(grammar.BmtrTimes).subcons:
+        con = unwrap(sc)
+        if isinstance(con, IfThenElse):
+            con = unwrap(con.thensubcon if evaluate(con.condfunc, ctx) else con.elsesubcon)
+        if isinstance(con, FormatField):
+            fields.append(_Field(BMTR_PATH_NAMES[sc.name], struct.Struct(con.fmtstr)))
+        elif isinstance(con, grammar.BmtrPayload):
+            break
+    return tuple(fields)
 
 
 class _Reader:
-    """A cursor over the file that turns every shortfall into a TruncatedError."""
+    """The walk's hooks and count check for one file, within ``budget`` bytes."""
 
-    def __init__(self, data: bytes) -> None:
-        self.data = data
-        self.pos = 0
-        self.offsets: dict[str, int] = {}
+    def __init__(self, data: bytes, budget: int, limits: Limits) -> None:
+        self.budget = budget
+        self.limits = limits
+        self.spent = 0
+        times, frame = unwrap(grammar.BmtrTimes), unwrap(grammar.BmtrFrame)
+        self.walk = Walk(data, BMTR_PATH_NAMES, {
+            times: self.hook(times, "nFrames", "frame times"),
+            frame: self.hook(frame, "NoOfBones", "bones"),
+        }, self.check_count, counts=True)
 
-    def left(self) -> int:
-        return len(self.data) - self.pos
+    def refuse(self, what: str, need: int, offset: int, parts: Parts) -> LimitError:
+        return LimitError(
+            f"{what} would take about {need / 2**20:.1f} MiB to decode; the limit for a file of "
+            f"{len(self.walk.data)} bytes is {self.budget / 2**20:.1f} MiB (Limits: memory_ratio "
+            f"{self.limits.memory_ratio} x its size, at least {self.limits.memory_floor / 2**20:.0f} MiB, "
+            f"at most {self.limits.memory_bytes / 2**20:.0f} MiB)", offset=offset, parts=parts)
 
-    def _need(self, n: int, parts: Sequence[PathPart]) -> None:
-        if n > self.left():
-            raise TruncatedError(
-                f"needs {n} bytes at offset {self.pos}, {self.left()} left",
-                offset=len(self.data),
-                parts=parts,
-            )
+    def check_count(self, walk: Walk, parts: Parts, count: int, count_at: Parts, ctx: Any) -> None:
+        """Charge a counted array to the budget before it is read."""
+        if parts == BMTR_PATH_NAMES["BoneNames"]:
+            cost, what = NAME_BYTES, f"{count} bone names"
+        elif parts == BMTR_PATH_NAMES["FrameProperties"]:
+            cost, what = KEYSTONE_BYTES, f"{count} keystones"
+        else:
+            cost, what = ctx.NoOfBones * POSE_BYTES, f"{count} frames of {ctx.NoOfBones} bones"
+        self.spent += count * cost
+        if self.spent > self.budget:
+            raise self.refuse(what, self.spent, walk.offsets.get(count_at, 0), count_at)
 
-    def unpack(self, fmt: struct.Struct, parts: Sequence[PathPart], *, record: bool = True) -> Any:
-        """Read one field; ``record`` its offset (frames have theirs in ArraySpan)."""
-        self._need(fmt.size, parts)
-        if record:
-            self.offsets[render_path(parts)] = self.pos
-        values = fmt.unpack_from(self.data, self.pos)
-        self.pos += fmt.size
-        return values[0] if len(values) == 1 else values
+    def hook(self, con: Any, expected: str, what: str) -> Callable[[Walk, int, Parts, Any], tuple[Any, int]]:
+        """Reads one compressed array of ``con`` (a ``grammar.BmtrArray``):
+        its raw data and :class:`ArraySpan`."""
+        item = next(unwrap(sc).item for sc in con.subcons if isinstance(unwrap(sc), grammar.BmtrPayload))
 
-    def take(self, n: int, parts: Sequence[PathPart]) -> bytes:
-        self._need(n, parts)
-        self.pos += n
-        return self.data[self.pos - n : self.pos]
+        def read(walk: Walk, offset: int, parts: Parts, ctx: Any) -> tuple[Any, int]:
+            data, version = walk.data, ctx.Version
+            count, *flags = _prefix(version)
+            count_at = parts + count.segments
+            if offset + count.format.size > len(data):
+                walk.take(count.format.size, offset, count_at)  # raises
+            n = count.format.unpack_from(data, offset)[0]
+            at = offset + count.format.size
+            size = n * item
+            # Before its flag is read, a v5 array may be LZO1X, so its data may be that much smaller.
+            may_be_lzo = bmtr_compressed(version, size, BMTR_LZO)
+            if n != ctx[expected] and size > (lzo.MAX_RATIO if may_be_lzo else 1) * (len(data) - at):
+                raise TruncatedError(
+                    f"holds {n} {what}, the header declares {ctx[expected]}; {len(data) - at} bytes "
+                    f"left cannot hold them", offset=offset, parts=count_at)
+            flag = None
+            for f in flags:  # the v5 compression flag
+                if at + f.format.size > len(data):
+                    walk.take(f.format.size, at, parts + f.segments)  # raises
+                flag = f.format.unpack_from(data, at)[0]
+                if flag not in (BMTR_RAW, BMTR_LZO):
+                    raise CorruptError(
+                        f"compression flag {flag}, expected {BMTR_RAW} (raw) or {BMTR_LZO} (LZO1X)",
+                        offset=at, parts=parts + f.segments)
+                at += f.format.size
+            compressed = bmtr_compressed(version, size, flag)
+            if not compressed:
+                raw = walk.take(size, at, parts + _PREFIX_FIELDS["Data"])
+                return (raw, ArraySpan(offset, at, size, False, n)), at + size
+            if size > lzo.MAX_RATIO * (len(data) - at):
+                raise TruncatedError(
+                    f"declares {size} bytes of LZO1X data, more than the {len(data) - at} bytes left "
+                    f"can hold", offset=offset, parts=count_at)
+            if size > self.budget:
+                raise self.refuse(f"an array of {n} {what}", size, offset, count_at)
+            raw, used = lzo.decompress(data, at, size, parts + _PREFIX_FIELDS["Data"])
+            return (raw, ArraySpan(offset, at, used, True, n)), at + used
 
-    def cstring(self, parts: Sequence[PathPart]) -> str:
-        end = self.data.find(b"\0", self.pos)
-        if end < 0:
-            raise TruncatedError("no NUL terminator before the end of the data", offset=len(self.data), parts=parts)
-        self.offsets[render_path(parts)] = self.pos
-        text = self.data[self.pos : end].decode("latin-1")
-        self.pos = end + 1
-        return text
-
-    def count(self, parts: Sequence[PathPart], min_each: int, what: str,
-              keep: tuple[dict[str, Any], str] | None = None) -> int:
-        """A u32 count whose items take at least ``min_each`` bytes each; kept
-        in ``keep`` (a dict and key) before that check, so that a count too
-        large for the data is still reported with its value."""
-        at = self.pos
-        n = self.unpack(_U32, parts)
-        if keep is not None:
-            keep[0][keep[1]] = n
-        if n * min_each > self.left():
-            raise TruncatedError(
-                f"declares {n} {what}, needing at least {n * min_each} bytes; {self.left()} left",
-                offset=at,
-                parts=parts,
-            )
-        return n
-
-
-def array_prefix_size(version: int) -> int:
-    """Bytes before an array's data: the count, and the flag in v5."""
-    return 4 if version < 5 else 5
-
-
-def _array(
-    r: _Reader, version: int, parts: tuple[PathPart, ...], item: int, expected: int, what: str
-) -> tuple[bytes, ArraySpan]:
-    """One compressed array of ``item``-byte items: its data and span.
-
-    Its own count is read even when it differs from the ``expected`` one, as
-    long as the bytes left can hold it (else the count is the fault).
-    """
-    at = r.pos
-    n = r.unpack(_U32, (*parts, "nElements"), record=False)
-    size = n * item
-    # Before its flag is read, a v5 array may be LZO1X, so its data may be that much smaller.
-    may_be_lzo = bmtr_compressed(version, size, BMTR_LZO)
-    if n != expected and size > (lzo.MAX_RATIO if may_be_lzo else 1) * r.left():
-        raise TruncatedError(
-            f"holds {n} {what}, the header declares {expected}; {r.left()} bytes left cannot hold them",
-            offset=at,
-            parts=(*parts, "nElements"),
-        )
-    flag = None
-    if version >= 5:
-        flag = r.unpack(_U8, (*parts, "compressed"), record=False)
-        if flag not in (BMTR_RAW, BMTR_LZO):
-            raise CorruptError(
-                f"compression flag {flag}, expected {BMTR_RAW} (raw) or {BMTR_LZO} (LZO1X)",
-                offset=r.pos - 1,
-                parts=(*parts, "compressed"),
-            )
-    compressed = bmtr_compressed(version, size, flag)
-    data_at = r.pos
-    if not compressed:
-        return r.take(size, (*parts, "data")), ArraySpan(at, data_at, size, False, n)
-    if size > lzo.MAX_RATIO * r.left():
-        raise TruncatedError(
-            f"declares {size} bytes of LZO1X data, more than the {r.left()} bytes left can hold",
-            offset=at,
-            parts=(*parts, "nElements"),
-        )
-    out, used = lzo.decompress(r.data, data_at, size, (*parts, "data"))
-    r.pos += used
-    return out, ArraySpan(at, data_at, used, True, n)
+        return read
 
 
-def _read(r: _Reader, got: dict[str, Any]) -> None:
-    """Read the file into ``got`` field by field, so that a fault keeps what came before."""
-    data = r.data
-    if not data.startswith(BMTR_SIGNATURE):
-        kind = TruncatedError if BMTR_SIGNATURE.startswith(data) else SignatureError
-        raise kind(f"expected {BMTR_SIGNATURE!r}, found {data[:4]!r}", offset=0, parts=("header", "Signature"))
-    r.offsets["header.Signature"] = 0
-    r.pos = len(BMTR_SIGNATURE)
-    version = r.unpack(_U32, ("header", "Version"))
-    if version not in BMTR_VERSIONS:
-        raise CorruptError(f"unknown BMTR version {version}", offset=r.pos - 4, parts=("header", "Version"))
-    got["version"] = version
-    got["always1"] = r.unpack(_U8, ("header", "Always1"))
-    got["displacement"] = np.array(r.unpack(_XYZ, ("displacement",)), dtype=np.float32)
-    # each frame takes at least its array prefix: a lying count fails here
-    n_frames = r.count(("header", "nFrames"), array_prefix_size(version), "frames", (got, "header_frames"))
-    got["generally0"] = r.unpack(_U32, ("header", "Generally0"))
-    got["n_bones"] = r.unpack(_U32, ("header", "nBones"))
-    n_names = r.count(("header", "NoOfBones"), 1, "bone names", (got, "n_names"))
-    r.offsets["bones"] = r.pos
-    got["bones"] = bones = []
-    for b in range(n_names):
-        bones.append(r.cstring(("bones", b)))
-
-    if version >= 4:
-        got["zero"] = r.unpack(_U32, ("header", "Zero"))
-        got["keystones"] = keystones = []
-        n_keystones = r.count(("header", "nKeystones"), MIN_KEYSTONE, "keystones")
-        r.offsets["keystones"] = r.pos
-        for i in range(n_keystones):
-            keystones.append(
-                Keystone(
-                    r.unpack(_I32, ("keystones", i, "type")),
-                    r.cstring(("keystones", i, "name")),
-                    r.unpack(_F32, ("keystones", i, "phase")),
-                    r.cstring(("keystones", i, "value")),
-                )
-            )
-
-    times_raw, got["times_span"] = _array(r, version, ("times",), TIME_DTYPE.itemsize, n_frames, "frame times")
-    got["times"] = np.frombuffer(times_raw, dtype=TIME_DTYPE).astype(np.float32)
-    got["chunks"] = chunks = []
-    got["frame_spans"] = spans = []
-    for f in range(n_frames):
-        chunk, span = _array(r, version, ("frames", f), TRANSFORM_DTYPE.itemsize, n_names, "bones")
-        spans.append(span)
-        if len(spans) == len(chunks) + 1 and span.n_elements == n_names:
-            chunks.append(chunk)  # poses only up to the first frame of another bone count
-
-
-def read_bmtr(data: bytes) -> tuple[BmtrData, DecodeError | None]:
+def read_bmtr(data: bytes, limits: Limits | None = None) -> tuple[BmtrData, DecodeError | None]:
     """Decode a BMTR file (v3, v4 or v5) as far as its bytes allow, without
     converting it: never raises :class:`DecodeError`, returns it (the first
-    fault, or the bytes after the last frame) beside what came before it."""
-    r = _Reader(bytes(data))
-    got: dict[str, Any] = {}
+    fault, or the bytes after the last frame) beside what came before it.
+    ``limits`` bounds the memory the declared counts may take."""
+    data = bytes(data)
+    limits = limits or DEFAULT
+    reader = _Reader(data, limits.memory_for(len(data)), limits)
+    walk = reader.walk
     error: DecodeError | None = None
     try:
-        _read(r, got)
+        tree, end = walk.read(grammar.BmtrFile, 0)
     except DecodeError as exc:
-        error = exc
+        error, tree = exc, exc.partial or Container()
+        end = max(walk.ends.values(), default=0)
     else:
-        if r.left():
-            n = len(got["frame_spans"])
-            error = TrailingBytesError(f"{r.left()} bytes after the last frame", offset=r.pos, parts=("frames", n))
-    chunks = got.pop("chunks", [])
-    bones = tuple(got.pop("bones", ()))
-    records = np.frombuffer(b"".join(chunks), dtype=TRANSFORM_DTYPE).reshape(len(chunks), len(bones))
-    spans = tuple(got.pop("frame_spans", ()))
-    keystones = tuple(got.pop("keystones", ()))
+        if walk.trailing:
+            error = TrailingBytesError(f"{walk.trailing} bytes after the last frame", offset=end,
+                                       parts=("frames", len(tree.Frames)))
+    return _data(walk, tree, end, error), error
+
+
+def _data(walk: Walk, tree: Container, end: int, error: DecodeError | None) -> BmtrData:
+    """What the walk read, as :class:`BmtrData`."""
+    frames = tree.get("Frames") or []
+    spans = tuple(span for _, span in frames)
+    n_names = tree.get("NoOfBones")
+    bones = tuple(tree.get("BoneNames") or ())
+    kept = []
+    for raw, span in frames:  # poses only up to the first frame of another bone count
+        if span.n_elements != n_names:
+            break
+        kept.append(raw)
+    records = np.frombuffer(b"".join(kept), dtype=TRANSFORM_DTYPE).reshape(len(kept), len(bones))
+    times = tree.get("FrameTimes")
+    block = tree.get("Keystones") or Container()
+    keystones = tuple(Keystone(k.Type, k.Name, k.Phase, k.Value) for k in block.get("FrameProperties") or ())
+    disp = tree.get("Displacement") or {}
     return BmtrData(
-        **got,
+        walk=walk,
+        version=tree.get("Version", 0),
+        always1=tree.get("Always1", 0),
+        displacement=np.array([disp.get(k, 0.0) for k in "xyz"], np.float32),
+        header_frames=tree.get("nFrames", 0),
+        generally0=tree.get("Generally0", 0),
+        n_bones=tree.get("nBones", 0),
+        n_names=n_names,
         bones=bones,
+        zero=block.get("Zero"),
         keystones=keystones,
+        times=np.frombuffer(times[0], TIME_DTYPE).astype(np.float32) if times else np.zeros(0, np.float32),
         quaternions=records["Quaternion"].astype(np.float32) / np.float32(grammar.BMTR_QUATERNION_SCALE),
         translations=records["Translation"].astype(np.float32),
+        times_span=times[1] if times else None,
         frame_spans=spans,
-        frame_bones=tuple(s.n_elements for s in spans),
-        offsets=r.offsets,
-        end=r.pos,
-        trailing=r.left() if error is None or isinstance(error, TrailingBytesError) else 0,
-    ), error
+        end=end,
+        trailing=walk.trailing if error is None or isinstance(error, TrailingBytesError) else 0,
+    )
 
 
 def count_error(bmtr: BmtrData) -> DecodeError | None:
@@ -348,31 +354,14 @@ def count_error(bmtr: BmtrData) -> DecodeError | None:
             offset=bmtr.times_span.offset,
             parts=("times", "nElements"),
         )
-    for f, n in enumerate(bmtr.frame_bones):
-        if n != len(bmtr.bones):
+    for f, span in enumerate(bmtr.frame_spans):
+        if span.n_elements != len(bmtr.bones):
             return DecodeError(
-                f"holds {n} bones, the header declares {len(bmtr.bones)}",
-                offset=bmtr.frame_spans[f].offset,
+                f"holds {span.n_elements} bones, the header declares {len(bmtr.bones)}",
+                offset=span.offset,
                 parts=("frames", f, "nElements"),
             )
     return None
-
-
-def decode_bmtr(data: bytes, *, allow_trailing: bool = False) -> BmtrData:
-    """Decode a whole BMTR file strictly.
-
-    Raises the first fault (by offset): a :class:`DecodeError` (or subclass)
-    naming its offset and data path, a count :func:`count_error` reports, or
-    bytes after the last frame (a :class:`TrailingBytesError`, unless
-    ``allow_trailing``).
-    """
-    bmtr, error = read_bmtr(data)
-    if allow_trailing and isinstance(error, TrailingBytesError):
-        error = None
-    error = first_fault(error, bmtr)
-    if error is not None:
-        raise error
-    return bmtr
 
 
 def first_fault(error: DecodeError | None, bmtr: BmtrData) -> DecodeError | None:
@@ -401,44 +390,44 @@ def animation_parents(
     when the skeleton lacks it (a root then); ``parent_indices[s]`` is the
     skeleton parent of skeleton bone ``s``, negative for none. A skeleton
     parent the animation lacks keeps its rest pose (identity relative to its
-    own parent), so the bone hangs on the nearest animated ancestor.
+    own parent), so the bone hangs on the nearest animated ancestor. All bones
+    at once: one step up the skeleton per round.
     """
-    skeleton_parent = [int(p) for p in parent_indices]
-    animated: dict[int, int] = {}
-    for b, s in enumerate(bone_to_skeleton):
-        if s >= 0:
-            animated.setdefault(int(s), b)
-    parents = np.full(len(bone_to_skeleton), -1, dtype=np.intp)
-    for b, s in enumerate(bone_to_skeleton):
-        if s < 0:
-            continue
-        p = skeleton_parent[s]
-        for _ in range(len(skeleton_parent)):
-            if p < 0 or p in animated:
-                break
-            p = skeleton_parent[p]
-        else:
-            raise ValueError("the skeleton's parent indices form a cycle")
-        parents[b] = animated.get(p, -1)
-    return parents
+    mapping = np.asarray(bone_to_skeleton, np.intp).reshape(-1)
+    skeleton_parent = np.asarray(parent_indices, np.intp).reshape(-1)
+    parents = np.full(len(mapping), -1, dtype=np.intp)
+    known = np.flatnonzero(mapping >= 0)
+    animated = np.full(len(skeleton_parent) + 1, -1, dtype=np.intp)  # the last entry: "none"
+    animated[mapping[known][::-1]] = known[::-1]  # the first bone of each skeleton bone
+    up = skeleton_parent[mapping[known]]
+    active = np.arange(len(known))
+    for _ in range(len(skeleton_parent) + 1):
+        up_here = up[active]
+        found = np.where(up_here < 0, -1, animated[up_here])
+        done = (up_here < 0) | (found >= 0)
+        parents[known[active[done]]] = found[done]
+        active = active[~done]
+        if not len(active):
+            return parents
+        up[active] = skeleton_parent[up[active]]
+    raise ValueError("the skeleton's parent indices form a cycle")
 
 
 def _depth_levels(parents: np.ndarray) -> list[np.ndarray]:
     """Bones grouped by depth below their root, depth 1 first (roots left out)."""
-    depth = np.full(len(parents), -1, dtype=np.intp)
-    for b in range(len(parents)):
-        chain = []
-        while depth[b] < 0 and parents[b] >= 0:
-            chain.append(b)
-            b = parents[b]
-            if len(chain) > len(parents):
-                raise ValueError("the parent indices form a cycle")
-        d = max(depth[b], 0)
-        depth[b] = d
-        for c in reversed(chain):
-            d += 1
-            depth[c] = d
-    return [np.flatnonzero(depth == d) for d in range(1, int(depth.max(initial=0)) + 1)]
+    depth = np.zeros(len(parents), dtype=np.intp)
+    up = parents.copy()
+    for _ in range(len(parents) + 1):
+        below = up >= 0
+        if not below.any():
+            break
+        depth[below] += 1
+        up[below] = parents[up[below]]
+    else:
+        raise ValueError("the parent indices form a cycle")
+    order = np.argsort(depth, kind="stable")
+    bounds = np.searchsorted(depth[order], np.arange(1, int(depth.max(initial=0)) + 2))
+    return [order[lo:hi] for lo, hi in zip(bounds[:-1], bounds[1:])]
 
 
 def to_matrices(
@@ -462,66 +451,35 @@ def _to_matrices(
     parent_indices: Sequence[int] | np.ndarray,
     bone_to_skeleton: Sequence[int] | np.ndarray,
 ) -> np.ndarray:
-    x, y, z, w = np.moveaxis(bmtr.quaternions, -1, 0)
-    rotation = np.stack(
-        [
-            1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w),
-            2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w),
-            2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y),
-        ],
-        axis=-1,
-    ).reshape(*x.shape, 3, 3) * _ROTATION_SIGNS  # fmt: skip
-    translation = bmtr.translations * _TRANSLATION_SIGNS
+    # Element-major (4, 3, B, F): each matrix element is one contiguous (B, F)
+    # plane, so the products below run over whole planes, not 3x3 blocks.
+    x, y, z, w = (c.T for c in np.moveaxis(bmtr.quaternions, -1, 0))
+    m = np.empty((4, 3, *x.shape), np.float32)
+    xx, yy, zz = x * x, y * y, z * z
+    xy, xz, yz, xw, yw, zw = x * y, x * z, y * z, x * w, y * w, z * w
+    rotation = (
+        (1 - 2 * (yy + zz), 2 * (xy - zw), 2 * (xz + yw)),
+        (2 * (xy + zw), 1 - 2 * (xx + zz), 2 * (yz - xw)),
+        (2 * (xz - yw), 2 * (yz + xw), 1 - 2 * (xx + yy)),
+    )
+    for i in range(3):
+        for j in range(3):
+            m[i, j] = rotation[i][j] * _ROTATION_SIGNS[i, j]
+    m[3] = (bmtr.translations * _TRANSLATION_SIGNS).transpose(2, 1, 0)
 
     parents = animation_parents(bone_to_skeleton, parent_indices)
     for level in _depth_levels(parents):
         up = parents[level]
-        parent_rotation = rotation[:, up]
-        translation[:, level] = (translation[:, level, None, :] @ parent_rotation)[:, :, 0] + translation[:, up]
-        rotation[:, level] = rotation[:, level] @ parent_rotation
-    return np.concatenate([rotation, translation[:, :, None, :]], axis=2)
+        child = m.take(level, axis=2)
+        parent = m.take(up, axis=2)
+        new = child[:, 0, None] * parent[None, 0] + child[:, 1, None] * parent[None, 1] \
+            + child[:, 2, None] * parent[None, 2]
+        new[3] += parent[3]
+        m[:, :, level] = new
+    return np.ascontiguousarray(m.transpose(3, 2, 0, 1))
 
 
-# --- the plain model's arrays -------------------------------------------------
-
-
-class BmtrArrays(NamedTuple):
-    """A BMTR file as the fields of ``Animation(..., format="BMTR", version=...)``."""
-
-    bones: tuple[str, ...]
-    times: np.ndarray  # float32 (F,)
-    transforms: np.ndarray  # float32 (F, B, 4, 3), absolute
-    displacement: np.ndarray  # float32 (3,)
-    properties: tuple[Property, ...]  # the keystones
-    version: int
-    unknown_bones: tuple[str, ...]  # bones the skeleton lacks, converted as roots
-
-
-def skeleton_indices(bones: Sequence[str], skeleton: Skeleton) -> list[int]:
-    """Each bone's index in ``skeleton`` (matched ignoring case), -1 where it lacks it."""
-    return [skeleton.index(name) if name in skeleton else -1 for name in bones]
-
-
-def convert(bmtr: BmtrData, skeleton: Skeleton, mapping: Sequence[int] | None = None) -> BmtrArrays:
+def convert(bmtr: BmtrData, parent_indices: Sequence[int] | np.ndarray, mapping: Sequence[int] | np.ndarray) -> np.ndarray:
     """``bmtr``'s first :attr:`~BmtrData.n_frames` frames as plain absolute
-    transforms, through ``skeleton``'s hierarchy; a bone it lacks is a root.
-    ``mapping`` is :func:`skeleton_indices` of the bones, when the caller has it."""
-    if mapping is None:
-        mapping = skeleton_indices(bmtr.bones, skeleton)
-    n = bmtr.n_frames
-    transforms = to_matrices(bmtr, skeleton.parent_indices, mapping)[:n]
-    return BmtrArrays(
-        bones=bmtr.bones,
-        times=bmtr.times[:n],
-        transforms=np.ascontiguousarray(transforms),
-        displacement=bmtr.displacement,
-        properties=tuple(Property(k.phase, k.name, k.value) for k in bmtr.keystones),
-        version=bmtr.version,
-        unknown_bones=tuple(name for name, s in zip(bmtr.bones, mapping) if s < 0),
-    )
-
-
-def bmtr_to_arrays(data: bytes, skeleton: Skeleton) -> BmtrArrays:
-    """Decode a BMTR file strictly and convert it through ``skeleton``'s
-    hierarchy (bones matched ignoring case)."""
-    return convert(decode_bmtr(data), skeleton)
+    transforms (arguments as for :func:`animation_parents`); a bone the skeleton lacks is a root."""
+    return to_matrices(bmtr, parent_indices, mapping)[:bmtr.n_frames]

@@ -11,6 +11,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 
 from .. import grammar
+from . import lzo
 from .reader import TRANSFORM_DTYPE, Keystone
 
 #: The rest pose of one bone: the unit quaternion, no translation.
@@ -96,4 +97,4 @@ def build_bmtr(
         "FrameTimes": _array(version, len(time_values), time_values.astype("<f4").tobytes(), compress),
         "Frames": frames,
     }  # fmt: skip
-    return grammar.BmtrFile.build(tree)
+    return grammar.BmtrFile.build(tree, lzo=lzo)

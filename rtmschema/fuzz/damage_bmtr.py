@@ -1,12 +1,12 @@
 """Structural damage to a clean BMTR file, where the outcome can be derived.
 
-The fields' places come from the reader's offsets of the clean file
-(``BmtrData.offsets`` and the arrays' spans); what a cut or a count means
-comes from the reader's documented limits: every count is checked against the
-bytes left before anything is read (``nFrames`` frames of at least an array
-prefix each, ``NoOfBones`` names of at least a byte, ``nKeystones`` keystones
-of at least ``MIN_KEYSTONE`` bytes), an LZO1X array against what the bytes
-left can decompress to (``lzo.MAX_RATIO``). A cut the reader meets first as
+The fields' places come from the walk of the clean file (``BmtrData.walk``
+and the arrays' spans); what a cut or a count means comes from the reader's
+documented limits: every count is checked against the bytes left as soon as
+it is read (``nFrames`` frames of at least an array prefix each,
+``NoOfBones`` names of at least a byte, ``nKeystones`` keystones of at least
+their fixed fields and two NULs: ``Walk.least`` of the grammar), an LZO1X
+array against what the bytes left can decompress to (``lzo.MAX_RATIO``). A cut the reader meets first as
 such a count is reported at the count; any other at the end of the data, in
 the field it falls in. Made here:
 
@@ -26,9 +26,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from construct import Container
+
+from .. import grammar
 from ..bmtr import lzo
-from ..bmtr.reader import (MIN_KEYSTONE, TIME_DTYPE, TRANSFORM_DTYPE, ArraySpan, BmtrData,
-                   array_prefix_size, read_bmtr)
+from ..bmtr.reader import TIME_DTYPE, TRANSFORM_DTYPE, ArraySpan, BmtrData, read_bmtr
+from ..errors import render_path
 from .damage import TRUNCATED_CODE
 from .manifest import Expect, Fault
 from ..schema import Expected
@@ -46,7 +49,12 @@ class Leaf:
 
 def leaves(bmtr: BmtrData) -> list[Leaf]:
     """Every field of a clean file, in file order."""
-    starts = {path: at for path, at in bmtr.offsets.items() if path not in ("bones", "keystones")}
+    walk = bmtr.walk
+    inner = {p[:n] for p in walk.offsets for n in range(len(p))}  # structs and arrays
+    starts = {render_path(p): at for p, at in walk.offsets.items()
+              if p not in inner and p not in walk.elements and p[:1] not in (("times",), ("frames",))}
+    for parts, (elements, _) in walk.elements.items():
+        starts.update((render_path((*parts, i)), int(at)) for i, at in enumerate(elements))
     for prefix, span, _ in _spans(bmtr):
         starts[f"{prefix}.nElements"] = span.offset
         if bmtr.version >= 5:
@@ -60,11 +68,12 @@ def leaves(bmtr: BmtrData) -> list[Leaf]:
 def _counts(bmtr: BmtrData) -> list[tuple[str, int, int, int]]:
     """The counts the reader checks against the bytes left, in file order:
     (path, offset, count, least bytes an item takes)."""
-    out = [("header.nFrames", bmtr.header_frames, array_prefix_size(bmtr.version)),
-           ("header.NoOfBones", bmtr.n_names, 1)]
+    walk, ctx = bmtr.walk, Container(Version=bmtr.version)
+    out = [("header.nFrames", bmtr.header_frames, walk.least(grammar.BmtrFrame, ctx)),
+           ("header.NoOfBones", bmtr.n_names, walk.least(grammar.Asciiz))]
     if bmtr.version >= 4:
-        out.append(("header.nKeystones", len(bmtr.keystones), MIN_KEYSTONE))
-    return [(path, bmtr.offsets[path], n, each) for path, n, each in out]
+        out.append(("header.nKeystones", len(bmtr.keystones), walk.least(grammar.BmtrKeystone)))
+    return [(path, bmtr.offset_of(tuple(path.split("."))), n, each) for path, n, each in out]
 
 
 def _spans(bmtr: BmtrData) -> list[tuple[str, ArraySpan, int]]:

@@ -10,18 +10,19 @@ from typing import Any
 import numpy as np
 
 from ...bmtr.codec import BmtrSource
-from ...errors import CorruptError
+from ...errors import CorruptError, LimitError
 from .base import Context, Finding, fmt, rule
 
 
 def _source(ctx: Context) -> BmtrSource | None:
-    return ctx.decoded.bmtr
+    src = ctx.decoded.bmtr
+    return src if isinstance(src, BmtrSource) else None
 
 
 @rule("RTM601")
 def bmtr_bone_counts(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
     src = _source(ctx)
-    if src is not None and "header.NoOfBones" in src.data.offsets and src.data.n_bones != src.data.n_names:
+    if src is not None and src.data.n_names is not None and src.data.n_bones != src.data.n_names:
         yield Finding(("header", "nBones"), f"nBones is {src.data.n_bones}, NoOfBones is "
                                             f"{src.data.n_names}; expected the same count twice")
 
@@ -95,4 +96,11 @@ def bmtr_trailing_bytes(ctx: Context, params: Mapping[str, Any]) -> Iterator[Fin
 def bmtr_undecodable(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
     err = ctx.decoded.error
     if isinstance(err, CorruptError):
+        yield Finding(err.parts, err.reason, err.offset)
+
+
+@rule("RTM608")
+def bmtr_memory_limit(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
+    err = ctx.decoded.error
+    if isinstance(err, LimitError):
         yield Finding(err.parts, err.reason, err.offset)
