@@ -10,7 +10,8 @@ gaps of that API are closed here without an LZO decoder of our own:
   stream's end) or leaves input over (too long). So the end is found by a
   binary search over the places where that instruction could end.
 * With an output size larger than the stream's, it returns the output padded
-  with zeros; a second decode into one byte less tells a short stream.
+  with zeros; when the output ends in a zero, a second decode into one byte
+  less tells a short stream.
 
 The output buffer is exactly the size the caller expects, and the input
 looked at is capped (``max_stream_size``), so memory stays bounded by the
@@ -58,7 +59,22 @@ def decompress(data: bytes, start: int, size: int, parts: Sequence[PathPart]) ->
     :class:`TruncatedError` when the data ends inside the stream and
     :class:`CorruptError` for a corrupt stream or one of another output size.
     """
-    window = data[start : start + max_stream_size(size)]
+    limit = start + max_stream_size(size)
+    # The first possible end is nearly always the end: try it before searching them all.
+    first = _END.search(data, start, limit)
+    if first is not None:
+        stream = data[start : first.end()]
+        try:
+            out = lzokay.decompress(stream, size)
+        except (lzokay.InputOverrunError, lzokay.InputNotConsumedError):
+            pass  # the stream goes on past it (or is corrupt): the search below tells
+        except lzokay.LzokayError as exc:
+            raise _corrupt(exc, start, size, parts) from None
+        else:
+            if not size or out[-1] == 0:  # zeros at the end may be a short stream's padding
+                _check_not_short(stream, start, size, parts)
+            return out, len(stream)
+    window = data[start:limit]
     ends = _end_candidates(window)
     lo, hi = 0, len(ends)
     while lo < hi:
@@ -73,7 +89,8 @@ def decompress(data: bytes, start: int, size: int, parts: Sequence[PathPart]) ->
         except lzokay.LzokayError as exc:
             raise _corrupt(exc, start, size, parts) from None
         else:
-            _check_not_short(window[:end], start, size, parts)
+            if not size or out[-1] == 0:
+                _check_not_short(window[:end], start, size, parts)
             return out, end
     raise _failure(window, data, start, size, parts)
 

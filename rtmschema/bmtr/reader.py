@@ -243,21 +243,27 @@ class _Reader:
         its raw data and :class:`ArraySpan`."""
         item = next(unwrap(sc).item for sc in con.subcons if isinstance(unwrap(sc), grammar.BmtrPayload))
 
+        seen: dict[int, tuple[int, int, _Field, tuple[_Field, ...]]] = {}
+
         def read(walk: Walk, offset: int, parts: Parts, ctx: Any) -> tuple[Any, int]:
-            data, version = walk.data, ctx.Version
-            count, *flags = _prefix(version)
-            count_at = parts + count.segments
+            # once per array of arrays: what its struct says (Container lookups are slow)
+            known = seen.get(id(ctx))
+            if known is None:
+                count_field, *flags = _prefix(ctx.Version)
+                known = seen[id(ctx)] = (ctx.Version, ctx[expected], count_field, tuple(flags))
+            version, expect, count, flags = known
+            data = walk.data
             if offset + count.format.size > len(data):
-                walk.take(count.format.size, offset, count_at)  # raises
+                walk.take(count.format.size, offset, parts + count.segments)  # raises
             n = count.format.unpack_from(data, offset)[0]
             at = offset + count.format.size
             size = n * item
             # Before its flag is read, a v5 array may be LZO1X, so its data may be that much smaller.
-            may_be_lzo = bmtr_compressed(version, size, BMTR_LZO)
-            if n != ctx[expected] and size > (lzo.MAX_RATIO if may_be_lzo else 1) * (len(data) - at):
+            if n != expect and size > (lzo.MAX_RATIO if bmtr_compressed(version, size, BMTR_LZO) else 1) \
+                    * (len(data) - at):
                 raise TruncatedError(
-                    f"holds {n} {what}, the header declares {ctx[expected]}; {len(data) - at} bytes "
-                    f"left cannot hold them", offset=offset, parts=count_at)
+                    f"holds {n} {what}, the header declares {expect}; {len(data) - at} bytes "
+                    f"left cannot hold them", offset=offset, parts=parts + count.segments)
             flag = None
             for f in flags:  # the v5 compression flag
                 if at + f.format.size > len(data):
@@ -268,16 +274,16 @@ class _Reader:
                         f"compression flag {flag}, expected {BMTR_RAW} (raw) or {BMTR_LZO} (LZO1X)",
                         offset=at, parts=parts + f.segments)
                 at += f.format.size
-            compressed = bmtr_compressed(version, size, flag)
-            if not compressed:
-                raw = walk.take(size, at, parts + _PREFIX_FIELDS["Data"])
-                return (raw, ArraySpan(offset, at, size, False, n)), at + size
+            if not bmtr_compressed(version, size, flag):
+                if at + size > len(data):
+                    walk.take(size, at, parts + _PREFIX_FIELDS["Data"])  # raises
+                return (data[at:at + size], ArraySpan(offset, at, size, False, n)), at + size
             if size > lzo.MAX_RATIO * (len(data) - at):
                 raise TruncatedError(
                     f"declares {size} bytes of LZO1X data, more than the {len(data) - at} bytes left "
-                    f"can hold", offset=offset, parts=count_at)
+                    f"can hold", offset=offset, parts=parts + count.segments)
             if size > self.budget:
-                raise self.refuse(f"an array of {n} {what}", size, offset, count_at)
+                raise self.refuse(f"an array of {n} {what}", size, offset, parts + count.segments)
             raw, used = lzo.decompress(data, at, size, parts + _PREFIX_FIELDS["Data"])
             return (raw, ArraySpan(offset, at, used, True, n)), at + used
 
@@ -380,6 +386,29 @@ def first_fault(error: DecodeError | None, bmtr: BmtrData) -> DecodeError | None
 _ROTATION_SIGNS = np.array([[1, -1, 1], [-1, 1, -1], [1, -1, 1]], dtype=np.float32)
 _TRANSLATION_SIGNS = np.array([-1, 1, -1], dtype=np.float32)
 
+_X, _Y, _Z, _W = range(4)
+#: The rotation matrix of a unit quaternion (x y z w): element [i][j] is the
+#: identity's plus these (coefficient, a, b) terms of q[a] * q[b].
+_ROTATION_TERMS = (
+    (((-2, _Y, _Y), (-2, _Z, _Z)), ((2, _X, _Y), (-2, _Z, _W)), ((2, _X, _Z), (2, _Y, _W))),
+    (((2, _X, _Y), (2, _Z, _W)), ((-2, _X, _X), (-2, _Z, _Z)), ((2, _Y, _Z), (-2, _X, _W))),
+    (((2, _X, _Z), (-2, _Y, _W)), ((2, _Y, _Z), (2, _X, _W)), ((-2, _X, _X), (-2, _Y, _Y))),
+)
+
+
+def _rotation_weights() -> tuple[np.ndarray, np.ndarray]:
+    """The signed rotation as one matrix product: (9, 16) weights of the 16
+    products q[a] * q[b], and the (9, 1) constant (the identity), signs folded in."""
+    weights = np.zeros((9, 16), np.float32)
+    for i, row in enumerate(_ROTATION_TERMS):
+        for j, terms in enumerate(row):
+            for coefficient, a, b in terms:
+                weights[3 * i + j, 4 * a + b] += coefficient * _ROTATION_SIGNS[i, j]
+    return weights, (np.eye(3, dtype=np.float32) * _ROTATION_SIGNS).reshape(9, 1)
+
+
+_ROTATION_WEIGHTS, _ROTATION_ONES = _rotation_weights()
+
 
 def animation_parents(
     bone_to_skeleton: Sequence[int] | np.ndarray, parent_indices: Sequence[int] | np.ndarray
@@ -453,18 +482,11 @@ def _to_matrices(
 ) -> np.ndarray:
     # Element-major (4, 3, B, F): each matrix element is one contiguous (B, F)
     # plane, so the products below run over whole planes, not 3x3 blocks.
-    x, y, z, w = (c.T for c in np.moveaxis(bmtr.quaternions, -1, 0))
-    m = np.empty((4, 3, *x.shape), np.float32)
-    xx, yy, zz = x * x, y * y, z * z
-    xy, xz, yz, xw, yw, zw = x * y, x * z, y * z, x * w, y * w, z * w
-    rotation = (
-        (1 - 2 * (yy + zz), 2 * (xy - zw), 2 * (xz + yw)),
-        (2 * (xy + zw), 1 - 2 * (xx + zz), 2 * (yz - xw)),
-        (2 * (xz - yw), 2 * (yz + xw), 1 - 2 * (xx + yy)),
-    )
-    for i in range(3):
-        for j in range(3):
-            m[i, j] = rotation[i][j] * _ROTATION_SIGNS[i, j]
+    n_frames, n_bones = bmtr.quaternions.shape[:2]
+    q = np.ascontiguousarray(bmtr.quaternions.transpose(2, 1, 0)).reshape(4, -1)
+    products = (q[:, None] * q[None]).reshape(16, -1)  # every q[a] * q[b]
+    m = np.empty((4, 3, n_bones, n_frames), np.float32)
+    m[:3] = (_ROTATION_WEIGHTS @ products + _ROTATION_ONES).reshape(3, 3, n_bones, n_frames)
     m[3] = (bmtr.translations * _TRANSLATION_SIGNS).transpose(2, 1, 0)
 
     parents = animation_parents(bone_to_skeleton, parent_indices)
