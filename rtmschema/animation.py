@@ -73,6 +73,20 @@ def check_name(name: object, what: str) -> None:
         raise ValueError(f"{what} {name!r} contains a NUL")
 
 
+def _names_fit(names: tuple[object, ...]) -> bool:
+    """Whether every name passes :func:`check_name`, in bulk (a file may hold
+    tens of thousands): one join, one encode, one length array."""
+    try:
+        raw = "\0".join(names).encode(ENCODING)  # type: ignore[arg-type]
+    except (TypeError, UnicodeEncodeError):
+        return False
+    nuls = np.flatnonzero(np.frombuffer(raw, np.uint8) == 0)
+    if len(nuls) != max(len(names) - 1, 0):
+        return False  # a name holds a NUL
+    lengths = np.diff(np.concatenate([[-1], nuls, [len(raw)]])) - 1
+    return not (lengths > NAME_SIZE).any()
+
+
 def _check_property(i: int, prop: object) -> Property:
     if not isinstance(prop, tuple) or len(prop) != 3:
         raise ValueError(f"properties[{i}] must be (phase, name, value), got {prop!r}")
@@ -119,8 +133,9 @@ class Animation:
 
     def __post_init__(self) -> None:
         bones = tuple(self.bones)
-        for b, name in enumerate(bones):
-            check_name(name, f"bones[{b}]")
+        if not _names_fit(bones):  # then find the first that does not, and say why
+            for b, name in enumerate(bones):
+                check_name(name, f"bones[{b}]")
         times = _float32("times", self.times, (None,))
         transforms = _float32("transforms", self.transforms, (len(times), len(bones), 4, 3))
         disp = np.zeros(3, np.float32) if self.displacement is None else self.displacement

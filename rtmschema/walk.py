@@ -92,7 +92,7 @@ def _counted(struct: Struct) -> dict[str, list[Renamed]]:
     return out
 
 
-def _strings(con: Construct) -> StringEncoded | None:
+def _cstring(con: Construct) -> StringEncoded | None:
     """``con`` if it is a NUL-terminated string (construct's ``CString``)."""
     con = unwrap(con)
     if isinstance(con, StringEncoded) and isinstance(unwrap(con.subcon), NullTerminated):
@@ -296,7 +296,7 @@ class Walk:
                 offset=self.offsets.get(at, offset), parts=at)
         if self.check_count is not None:
             self.check_count(self, parts, count, at, ctx)
-        strings = _strings(con.subcon)
+        strings = _cstring(con.subcon)
         if strings is not None:
             return self._strings(strings, count, offset, parts)
         items: list[Any] = []
@@ -319,13 +319,16 @@ class Walk:
 
     def _strings(self, con: StringEncoded, count: int, offset: int, parts: Parts) -> tuple[list[str], int]:
         """``count`` NUL-terminated strings from ``offset``, in bulk."""
-        term = unwrap(con.subcon).term
-        pieces = bytes(self.data[offset:]).split(term, count)
-        found = min(len(pieces) - 1, count)  # the strings whose terminator is there
-        sizes = np.fromiter(map(len, pieces[:found]), np.int64, found) + len(term)
-        starts = offset + np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(np.int64)
-        end = offset + int(sizes.sum())
-        values = bytes(self.data[offset:end - len(term)]).decode(con.encoding).split(term.decode()) if found else []
+        term = unwrap(con.subcon).term  # one byte (NUL): found below with numpy
+        rest = bytes(self.data[offset:])
+        tail = rest.split(term, count)[-1]  # what follows the count-th terminator (or the last)
+        end = offset + len(rest) - len(tail)
+        block = self.data[offset:end]
+        terms = np.flatnonzero(np.frombuffer(block, np.uint8) == term[0])
+        found = len(terms)  # the strings whose terminator is there
+        rel = np.concatenate([[0], terms[:-1] + 1]).astype(np.int64)[:found]
+        starts, sizes = offset + rel, terms + 1 - rel
+        values = bytes(block[:-len(term)]).decode(con.encoding).split(term.decode()) if found else []
         if found < count:
             starts = np.append(starts, end)
             sizes = np.append(sizes, len(self.data) - end)

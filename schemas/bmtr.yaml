@@ -425,3 +425,29 @@ rules:
         raw:
           overwrite: [{at: 4, hex: "06000000"}]
         expect: {path: header.Version}
+  - code: RTM608
+    slug: bmtr-memory-limit
+    severity: error
+    summary: A BMTR file whose declared counts would take more memory than the limit.
+    path: "*"
+    doc: >-
+      A binarised file declares its counts up front (bone names, keystones, frames of poses)
+      and its LZO1X arrays can decompress to up to 256 times their size, so a small file can
+      declare gigabytes. rtmschema charges what the counts would take before it allocates
+      anything (about 288 bytes per pose, 128 per name, 512 per keystone, every decompressed
+      array) against the limit, `rtmschema.limits.Limits`: 64 times the file's size, at least
+      64 MiB and at most 4 GiB unless raised. Beyond it the file is refused (a `LimitError`
+      from `rtmschema.loads`) instead of ending in a MemoryError; the finding names the count
+      and the limit, and the checker checks what came before it. Real animations take a few
+      MB; a file that trips this is damaged or hostile. If it is real, raise the limit.
+    examples:
+      pass:
+        bmtr: {}
+      fail:
+        bmtr: {}
+        # 6000 frames of 15000 (empty) names in a 50 kB file: about 24 GiB of poses
+        raw:
+          overwrite: [{at: 21, hex: "70170000"}, {at: 29, hex: "983a0000983a0000"}]
+          truncate: 37
+          append_zeros: 50000
+        expect: {path: header.nFrames, also: [{code: RTM603, path: times.nElements}, {code: RTM605, path: "bones[0]"}]}

@@ -50,7 +50,7 @@
 #   name_bytes: [{frame: header | f, bone: b, hex: "..."}]
 #                                   a raw 32-byte name field (the header's or frame f's): hex
 #                                   gives its first bytes, the rest is zero
-#   raw: {signature: "...", truncate: N, append_hex: "..."}
+#   raw: {signature: "...", truncate: N, append_hex: "...", append_zeros: N}
 #                                   byte damage after writing, in this order: overwrite the
 #                                   first 8 bytes, keep only the first N bytes, append bytes
 #   skeleton: [[bone, parent], ...] not part of the bytes: the skeleton the checker is given

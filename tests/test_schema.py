@@ -35,6 +35,7 @@ RTM501 property-phase warning | RTM502 property-name-empty warning
 RTM601 bmtr-bone-counts warning | RTM602 bmtr-frame-bones error | RTM603 bmtr-time-count error
 RTM604 bmtr-quaternion-length warning | RTM605 bmtr-unknown-bone warning
 RTM606 bmtr-trailing-bytes error | RTM607 bmtr-undecodable error
+RTM608 bmtr-memory-limit error
 """
 ISSUE_RULES = [tuple(entry.split()) for entry in TABLE.replace("\n", "|").split("|") if entry.strip()]
 
@@ -45,7 +46,7 @@ def test_the_rules_are_the_issues_table() -> None:
 
 def test_codes_slugs_and_severities_are_valid_and_unique() -> None:
     all_rules = list(rule_specs().values())
-    assert len({r.code for r in all_rules}) == len({r.slug for r in all_rules}) == 34
+    assert len({r.code for r in all_rules}) == len({r.slug for r in all_rules}) == 35
     for r in all_rules:
         assert re.fullmatch(r"RTM\d{3}", r.code)
         assert re.fullmatch(r"[a-z]+(-[a-z]+)*", r.slug)

@@ -36,6 +36,7 @@ from .reader import BmtrData, convert, first_fault, read_bmtr
 from ..decoded import Decoded
 from ..errors import CorruptError, DecodeError, PathPart
 from ..grammar import NAME_SIZE
+from ..layout import BMTR_PATH_NAMES
 from ..limits import Limits
 from ..skeleton import Skeleton
 
@@ -71,10 +72,11 @@ class BmtrSource:
 
 
 def _fit(texts: Sequence[str], size: int, path: tuple[PathPart, ...], bmtr: BmtrData,
-         what: str) -> tuple[list[str], DecodeError | None]:
+         what: str, lengths: np.ndarray | None = None) -> tuple[list[str], DecodeError | None]:
     """``texts`` cut to ``size`` bytes, and the first cut (at ``path``, its
     ``None`` the text's index); in bulk: only the long ones cost Python work."""
-    lengths = np.fromiter(map(len, texts), np.intp, len(texts))  # latin-1: a byte per character
+    if lengths is None:  # latin-1: a byte per character
+        lengths = np.fromiter(map(len, texts), np.intp, len(texts))
     long = np.flatnonzero(lengths > size)
     if not len(long):
         return list(texts), None
@@ -91,7 +93,9 @@ def _fit(texts: Sequence[str], size: int, path: tuple[PathPart, ...], bmtr: Bmtr
 
 def _plain_fields(bmtr: BmtrData) -> tuple[tuple[str, ...], tuple[Property, ...], DecodeError | None]:
     """Bone names and properties cut to what plain RTM holds, and the first cut."""
-    bones, cut = _fit(bmtr.bones, NAME_SIZE, ("bones", None), bmtr, "a bone name")
+    read = bmtr.walk.elements.get(BMTR_PATH_NAMES["BoneNames"])  # the names' sizes, with their NULs
+    lengths = None if read is None else read[1][:len(bmtr.bones)] - 1
+    bones, cut = _fit(bmtr.bones, NAME_SIZE, ("bones", None), bmtr, "a bone name", lengths)
     cuts = [cut]
     texts = {}
     for key in ("name", "value"):

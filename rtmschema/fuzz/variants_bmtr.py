@@ -46,9 +46,10 @@ from ..schema import Expected, Rule, rule_specs
 from .variants import RuleFile, every_slot, merge, move_path, slots, vary_times
 
 #: The BMTR rules whose files ``loads`` refuses: their code is the manifest's fault.
-REFUSED = ("RTM602", "RTM603", "RTM606", "RTM607")
+REFUSED = ("RTM602", "RTM603", "RTM606", "RTM607", "RTM608")
 _END_OF_STREAM = bytes.fromhex("110000")
 RULE_CODE = "RTM607"  # undecodable BMTR data
+MEMORY_CODE = "RTM608"  # declared counts beyond the memory limit
 _PART = re.compile(r"(\w+)(?:\[(\d+)\])?")
 
 
@@ -165,6 +166,23 @@ def _corrupt(rng: np.random.Generator, v: _Variation, clean: bytes,
         f"the LZO1X stream of {render_path(parts)} ended at its start"
 
 
+def _over_limit(rng: np.random.Generator, clean: bytes, fault: Fault) -> tuple[bytes, str]:
+    """RTM608's damage, as its example: the header of ``clean`` declaring some
+    hundred frames of some ten thousand (empty) names, the names and a
+    frame prefix each there as zeros, and as many (zero) frame times, which the
+    declared poses far outrun. Unlike the example, the times agree with nFrames."""
+    # under 256 frames the times stay raw (under 1024 bytes) in v3 and v4 too
+    n_names, n_frames = int(rng.integers(10_000, 20_000)), int(rng.integers(200, 256))
+    out = bytearray(clean[:fault.offset + 4 + 4 + 8])  # up to NoOfBones, after nFrames, Generally0, nBones
+    out[fault.offset:fault.offset + 4] = n_frames.to_bytes(4, "little")
+    out[-8:] = n_names.to_bytes(4, "little") * 2
+    version = int.from_bytes(clean[4:8], "little")
+    times_at = len(out) + n_names + (8 if version >= 4 else 0)  # after the names and keystones (none)
+    out += bytes(times_at - len(out) + 5 + 4 * n_frames + 5 * n_frames + int(rng.integers(64, 1024)))
+    out[times_at:times_at + 4] = n_frames.to_bytes(4, "little")  # as many (zero) times: no RTM603
+    return bytes(out), f"; {n_frames} frames of {n_names} empty names declared in {len(out)} bytes"
+
+
 def rule_file(rule: Rule, rng: np.random.Generator) -> RuleFile:
     """A BMTR file that breaks ``rule`` (an RTM6xx rule) and nothing else."""
     example = rule.examples["fail"]
@@ -189,8 +207,12 @@ def rule_file(rule: Rule, rng: np.random.Generator) -> RuleFile:
         extra = rng.integers(0, 256, int(rng.integers(1, 65)), np.uint8).tobytes()
         data += extra
         what = f"; {len(extra)} bytes appended"
-    if "overwrite" in raw:
-        assert fault is not None and rule.code == RULE_CODE  # the only example that overwrites
+    if rule.code == MEMORY_CODE:  # a file of its own: its findings stay where the example has them
+        assert fault is not None
+        data, what = _over_limit(rng, clean, fault)
+        others = tuple(f for f in example.findings(rule.code) if f.code not in (rule.code, "RTM603"))
+    elif "overwrite" in raw:
+        assert fault is not None and rule.code == RULE_CODE  # the only other example that overwrites
         data, fault, what = _corrupt(rng, v, data, (fault.path, fault.offset))
         what = f"; {what}"
     expect = Expect(others, fault) if fault is not None else Expect(tuple(findings))

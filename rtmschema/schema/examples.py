@@ -129,7 +129,7 @@ def _name_fields(spec: Mapping[str, Any], data: bytearray) -> None:
 
 def _damage(raw: Mapping[str, Any], data: bytearray) -> None:
     """The ``raw`` byte changes, in place."""
-    unknown = sorted(set(raw) - {"signature", "overwrite", "truncate", "append_hex"})
+    unknown = sorted(set(raw) - {"signature", "overwrite", "truncate", "append_hex", "append_zeros"})
     if unknown:
         raise SchemaError(f"raw: unknown key {unknown[0]!r}")
     if "signature" in raw:
@@ -145,6 +145,8 @@ def _damage(raw: Mapping[str, Any], data: bytearray) -> None:
         del data[raw["truncate"]:]
     if "append_hex" in raw:
         data += bytes.fromhex(raw["append_hex"])
+    if "append_zeros" in raw:
+        data += bytes(int(raw["append_zeros"]))
 
 
 def build_example(example: Example | Mapping[str, Any]) -> bytes:
