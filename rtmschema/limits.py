@@ -4,6 +4,13 @@ Every limit is checked against what a file declares (its size, its counts)
 before anything of that size is read or allocated, so a hostile file is refused
 with a message naming the limit, never with a MemoryError. The defaults fit
 every real animation by a wide margin; the CLI and the library can raise them.
+
+Measured (README, "Memory"): a plain file takes about 0.6 times its size to
+load; a BMTR file about 240 bytes per pose, 17 to 26 times the size of real
+files, charged at 288 (``rtmschema.bmtr.reader.POSE_BYTES``). The largest real
+BMTR files (a few hundred frames of 67 to 128 bones) take a few MB, far under
+the 64 MiB floor; a hostile one declaring 2000 x 2000 poses in 345 kB would
+take about 1.1 GB and is refused.
 """
 
 from __future__ import annotations

@@ -80,6 +80,22 @@ def count_field(count: Any) -> str | None:
     return keys.keys[0] if len(keys.keys) == 1 else None
 
 
+def _find(data: bytes | memoryview, byte: int, start: int, count: int) -> np.ndarray:
+    """Offsets of the first ``count`` occurrences of ``byte`` from ``start``
+    (fewer if the data ends first), found in chunks that double, so that
+    neither a long tail nor many hits costs more than the hits themselves."""
+    view = np.frombuffer(data, np.uint8)
+    found: list[np.ndarray] = []
+    step, need = 1 << 16, count
+    while need and start < len(view):
+        hits = np.flatnonzero(view[start:start + step] == byte)[:need] + start
+        found.append(hits)
+        need -= len(hits)
+        start += step
+        step *= 2
+    return np.concatenate(found) if found else np.zeros(0, np.intp)
+
+
 @cache
 def _counted(struct: Struct) -> dict[str, list[Renamed]]:
     """The arrays of ``struct`` by the sibling field that counts them."""
@@ -147,8 +163,9 @@ class Walk:
         """Where the field at ``parts`` starts; KeyError if it was not reached."""
         if parts in self.offsets:
             return self.offsets[parts]
-        if parts[:-1] in self.elements and isinstance(parts[-1], int):
-            return int(self.elements[parts[:-1]][0][parts[-1]])
+        starts = self.elements.get(parts[:-1], (None,))[0]
+        if starts is not None and isinstance(parts[-1], int) and 0 <= parts[-1] < len(starts):
+            return int(starts[parts[-1]])
         raise KeyError(render_path(parts))
 
     def span_of(self, parts: Parts) -> tuple[int, int]:
@@ -319,15 +336,13 @@ class Walk:
 
     def _strings(self, con: StringEncoded, count: int, offset: int, parts: Parts) -> tuple[list[str], int]:
         """``count`` NUL-terminated strings from ``offset``, in bulk."""
-        term = unwrap(con.subcon).term  # one byte (NUL): found below with numpy
-        rest = bytes(self.data[offset:])
-        tail = rest.split(term, count)[-1]  # what follows the count-th terminator (or the last)
-        end = offset + len(rest) - len(tail)
-        block = self.data[offset:end]
-        terms = np.flatnonzero(np.frombuffer(block, np.uint8) == term[0])
+        term = unwrap(con.subcon).term  # one byte (NUL), found with numpy
+        terms = _find(self.data, term[0], offset, count)
         found = len(terms)  # the strings whose terminator is there
-        rel = np.concatenate([[0], terms[:-1] + 1]).astype(np.int64)[:found]
-        starts, sizes = offset + rel, terms + 1 - rel
+        end = int(terms[-1]) + 1 if found else offset
+        block = self.data[offset:end]
+        rel = np.concatenate([[0], terms[:-1] + 1 - offset]).astype(np.int64)[:found]
+        starts, sizes = offset + rel, terms + 1 - offset - rel
         values = bytes(block[:-len(term)]).decode(con.encoding).split(term.decode()) if found else []
         if found < count:
             starts = np.append(starts, end)

@@ -13,3 +13,39 @@ FOUND = sorted(p for p in (Path(__file__).parent / "data" / "regressions").iterd
 @pytest.mark.parametrize("path", FOUND, ids=[p.name for p in FOUND])
 def test_regression(path):
     assert_bounded(path.read_bytes())
+
+
+# --- slow inputs: ../shared/regressions (issue 9: loads + check within 10 ms + 0.1 s per MB) ---
+
+import time  # noqa: E402
+
+import rtmschema  # noqa: E402
+
+SHARED = Path(__file__).resolve().parent.parent.parent / "shared" / "regressions"
+SLOW = sorted(SHARED.glob("*.rtm")) if SHARED.is_dir() else []
+
+
+def _loads_and_check(data: bytes) -> None:
+    try:
+        rtmschema.loads(data)
+    except rtmschema.DecodeError:
+        pass
+    rtmschema.check(data)
+
+
+@pytest.mark.skipif(not SLOW, reason=f"no slow inputs at {SHARED}")
+@pytest.mark.parametrize("path", SLOW, ids=[p.name for p in SLOW])
+def test_slow_input_within_its_time(path):
+    data = path.read_bytes()
+    _loads_and_check(data)  # warm: the schema loads once per process
+    bound = 0.010 + 0.1 * len(data) / 1e6
+    # best of several: the machine is shared, and only a slow best says the code is slow
+    best = float("inf")
+    for _ in range(15):
+        start = time.perf_counter()
+        _loads_and_check(data)
+        best = min(best, time.perf_counter() - start)
+        if best < bound / 2:
+            break
+    assert best < bound, f"{best * 1e3:.1f} ms on {len(data)} bytes (bound {bound * 1e3:.1f} ms)"
+    assert [d.code for d in rtmschema.check(data) if d.code in ("RTM605", "RTM607")]  # still refused

@@ -5,8 +5,8 @@
 For each file: ``loads`` and ``dumps`` against armaio 0.1.0 (``RtmFile.read`` /
 ``.write``; skipped with a note when it is not installed), against construct's
 own parse of our grammar, and against a plain ``bytearray`` copy of the same
-bytes (the limit); ``load`` of the largest corpus BMTR file against armaio's
-``read_rtm_file`` with the same skeleton (target 20x). Times are the best of several runs; the machine is shared
+bytes (the limit); ``loads`` of the largest corpus BMTR file against armaio's
+``read_rtm_file`` with the same skeleton (target 60x). Times are the best of several runs; the machine is shared
 and noisy, so compare the ratios, which come from the same run.
 """
 
@@ -97,27 +97,36 @@ def bench_check(quick: bool) -> None:
     print(f"  check vs armaio read:   {t_read / t_check:.0f}x faster (limit 30x): {verdict}")
 
 
+#: BMTR ``loads`` against armaio's ``read_rtm_file``: at least this many times faster.
+BMTR_TARGET = 60
+
+
 def bench_bmtr(quick: bool) -> None:
-    """rtmschema.load of the largest corpus BMTR file (decode, LZO1X, conversion
-    through OFP2_ManSkeleton) against armaio's read_rtm_file: target 20x."""
+    """rtmschema.loads of the largest corpus BMTR file (decode, LZO1X, conversion
+    through OFP2_ManSkeleton) against armaio's read_rtm_file: target 60x."""
     binarised = [p for p in CORPUS.glob("*.rtm") if p.read_bytes()[:4] == b"BMTR"]
     if not binarised:
         return
     path = max(binarised, key=lambda p: p.stat().st_size)
+    data = path.read_bytes()
     budget = 0.5 if quick else 2.0
-    anim = rtmschema.load(path)
-    print(f"\nlargest BMTR corpus file {path.name}: {path.stat().st_size / 1e6:.2f} MB, "
+    anim = rtmschema.loads(data)
+    print(f"\nlargest BMTR corpus file {path.name}: {len(data) / 1e6:.2f} MB, "
           f"v{anim.version}, {anim.n_frames} frames x {anim.n_bones} bones")
+    t_loads = best(lambda: rtmschema.loads(data), budget)
     t_load = best(lambda: rtmschema.load(path), budget)
-    row("rtmschema.load", t_load, path.stat().st_size)
+    t_check = best(lambda: rtmschema.check(data), budget)
+    row("rtmschema.loads", t_loads, len(data))
+    row("rtmschema.load (from the path)", t_load, len(data))
+    row("rtmschema.check", t_check, len(data))
     if armaio_rtm is None:
         print("  armaio not installed (pip install armaio==0.1.0): peer skipped")
         return
     skeleton = armaio_rtm.OFP2_MANSKELETON_LOWERCASE
     t_peer = best(lambda: armaio_rtm.read_rtm_file(str(path), skeleton), budget, most=1 if quick else 5)
-    row("armaio read_rtm_file", t_peer, path.stat().st_size, t_load)
-    verdict = "ok" if t_peer / t_load >= 20 else "TOO SLOW"
-    print(f"  BMTR load vs armaio:    {t_peer / t_load:.0f}x faster (target 20x): {verdict}")
+    row("armaio read_rtm_file", t_peer, len(data), t_loads)
+    verdict = "ok" if t_peer / t_loads >= BMTR_TARGET else "TOO SLOW"
+    print(f"  BMTR loads vs armaio:   {t_peer / t_loads:.0f}x faster (target {BMTR_TARGET}x): {verdict}")
 
 
 def peak_memory(fn: Callable[[], object]) -> int:

@@ -133,16 +133,27 @@ class BmtrData:
         start = min(start, size)
         return start, max(0, min(length, size - start))
 
+    def _array(self, parts: Parts, span: ArraySpan | None) -> ArraySpan | None:
+        """``span``, or for the array the data ends in, the part of it that is there."""
+        start = self.walk.offsets.get(parts)
+        if span is not None or start is None or not self.version:
+            return span
+        size = len(self.walk.data)
+        data_at = min(start + sum(f.format.size for f in _prefix(self.version)), size)
+        return ArraySpan(start, data_at, size - data_at, False, 0)
+
     def _span(self, parts: Parts) -> tuple[int, int]:
         if parts[:1] == ("properties",):
             parts = ("keystones", *parts[1:])
         if parts[:1] == ("times",):
-            return _array_span(self.times_span, parts[1:], self.end, TIME_DTYPE.itemsize)
+            return _array_span(self._array(("times",), self.times_span), parts[1:], self.end, TIME_DTYPE.itemsize)
         if parts[:1] == ("frames",) and len(parts) > 1:
             frame = int(parts[1])
             if parts[2:3] == ("time",):
-                return _array_span(self.times_span, (frame,), self.end, TIME_DTYPE.itemsize)
+                times = self._array(("times",), self.times_span)
+                return _array_span(times, (frame,), self.end, TIME_DTYPE.itemsize)
             span = self.frame_spans[frame] if frame < len(self.frame_spans) else None
+            span = self._array(("frames", frame), span)
             if span is not None and parts[2:3] == ("components",) and len(parts) > 3:
                 start, length = _array_span(span, (int(parts[3]),), self.end, TRANSFORM_DTYPE.itemsize)
                 if span.compressed or parts[4:5] not in (("quaternion",), ("translation",)):
