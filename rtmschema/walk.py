@@ -319,14 +319,25 @@ class Walk:
         items: list[Any] = []
         sub = unwrap(con.subcon)
         hook = self.hooks.get(sub)
+        if hook is not None:  # hooked elements keep their own places: only a fault's is noted
+            start = offset
+            try:
+                for i in range(count):
+                    start = offset
+                    value, offset = hook(self, offset, parts + (i,), ctx)
+                    items.append(value)
+            except DecodeError as exc:
+                self.offsets[parts + (len(items),)] = start
+                if items:
+                    self.ends[parts + (len(items) - 1,)] = start
+                exc.partial = items
+                raise
+            return items, offset
         try:
             for i in range(count):
                 at = parts + (i,)
                 self.offsets[at] = offset
-                if hook is not None:
-                    value, offset = hook(self, offset, at, ctx)
-                else:
-                    value, offset = self.read(sub, offset, at, ctx)
+                value, offset = self.read(sub, offset, at, ctx)
                 self.ends[at] = offset
                 items.append(value)
         except DecodeError as exc:

@@ -492,24 +492,33 @@ def _to_matrices(
     bone_to_skeleton: Sequence[int] | np.ndarray,
 ) -> np.ndarray:
     # Element-major (4, 3, B, F): each matrix element is one contiguous (B, F)
-    # plane, so the products below run over whole planes, not 3x3 blocks.
+    # plane, so the products below run over whole planes, not 3x3 blocks; and
+    # bones sorted by depth, so that each level is a slice.
     n_frames, n_bones = bmtr.quaternions.shape[:2]
-    q = np.ascontiguousarray(bmtr.quaternions.transpose(2, 1, 0)).reshape(4, -1)
+    parents = animation_parents(bone_to_skeleton, parent_indices)
+    levels = _depth_levels(parents)
+    order = np.concatenate([np.flatnonzero(parents < 0), *levels]).astype(np.intp)
+    position = np.empty(n_bones, np.intp)
+    position[order] = np.arange(n_bones)
+    q = bmtr.quaternions.transpose(2, 1, 0)[:, order].reshape(4, -1)
     products = (q[:, None] * q[None]).reshape(16, -1)  # every q[a] * q[b]
     m = np.empty((4, 3, n_bones, n_frames), np.float32)
     m[:3] = (_ROTATION_WEIGHTS @ products + _ROTATION_ONES).reshape(3, 3, n_bones, n_frames)
-    m[3] = (bmtr.translations * _TRANSLATION_SIGNS).transpose(2, 1, 0)
+    m[3] = (bmtr.translations.transpose(2, 1, 0)[:, order] * _TRANSLATION_SIGNS[:, None, None])
 
-    parents = animation_parents(bone_to_skeleton, parent_indices)
-    for level in _depth_levels(parents):
-        up = parents[level]
-        child = m.take(level, axis=2)
-        parent = m.take(up, axis=2)
+    lo = n_bones - sum(len(level) for level in levels)  # the roots come first
+    for level in levels:
+        hi = lo + len(level)
+        parent = m.take(position[parents[level]], axis=2)
+        child = m[:, :, lo:hi]
         new = child[:, 0, None] * parent[None, 0] + child[:, 1, None] * parent[None, 1] \
             + child[:, 2, None] * parent[None, 2]
         new[3] += parent[3]
-        m[:, :, level] = new
-    return np.ascontiguousarray(m.transpose(3, 2, 0, 1))
+        child[...] = new
+        lo = hi
+    out = np.empty((n_frames, n_bones, 4, 3), np.float32)
+    out[:, order] = m.transpose(3, 2, 0, 1)
+    return out
 
 
 def convert(bmtr: BmtrData, parent_indices: Sequence[int] | np.ndarray, mapping: Sequence[int] | np.ndarray) -> np.ndarray:
