@@ -6,7 +6,6 @@ import os
 import re
 from collections.abc import Iterable, Sequence
 from functools import cache
-from itertools import repeat
 from pathlib import Path
 
 import numpy as np
@@ -108,8 +107,9 @@ class Skeleton:
     def indices(self, names: Sequence[str]) -> npt.NDArray[np.intp]:
         """Each name's position (ignoring case), -1 where the skeleton lacks it;
         in bulk, for files of many names."""
-        lowered = "\0".join(names).lower().split("\0") if names else []
-        return np.fromiter(map(self._index.get, lowered, repeat(-1)), np.intp, len(lowered))
+        # each distinct name looked up once: files of many names repeat them
+        table = {name: self._index.get(name.lower(), -1) for name in set(names)}
+        return np.fromiter(map(table.__getitem__, names), np.intp, len(names))
 
     def canonical(self, name: str) -> str | None:
         """The skeleton's spelling of ``name`` (matched ignoring case), or None."""

@@ -39,12 +39,13 @@ def test_slow_input_within_its_time(path):
     data = path.read_bytes()
     _loads_and_check(data)  # warm: the schema loads once per process
     bound = 0.010 + 0.1 * len(data) / 1e6
-    # best of several: the machine is shared, and only a slow best says the code is slow
+    # The machine is shared (often 8 jobs on 2 cores): the best of several runs of this
+    # process's own CPU time, which another job's load does not inflate as it does wall time.
     best = float("inf")
     for _ in range(15):
-        start = time.perf_counter()
+        start = time.process_time()
         _loads_and_check(data)
-        best = min(best, time.perf_counter() - start)
+        best = min(best, time.process_time() - start)
         if best < bound / 2:
             break
     assert best < bound, f"{best * 1e3:.1f} ms on {len(data)} bytes (bound {bound * 1e3:.1f} ms)"

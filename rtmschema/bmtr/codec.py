@@ -20,6 +20,9 @@ What ``loads`` accepts, and what only :func:`decode` reads (for the checker):
   them to fit;
 * bytes after the last frame: a :class:`TrailingBytesError` from ``loads``,
   ``decode``'s ``error`` (as for plain files);
+* declared counts that would take more memory than ``limits`` allow
+  (:class:`rtmschema.limits.Limits`): a :class:`~rtmschema.errors.LimitError`
+  from both, before anything of that size is allocated;
 * anything else (truncation, corrupt LZO1X, an unknown version or flag):
   ``decode``'s ``error``, with what came before it.
 """
@@ -31,7 +34,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..animation import ENCODING, Animation, Property
+from ..animation import Animation, Property
 from .reader import BmtrData, convert, first_fault, read_bmtr
 from ..decoded import Decoded
 from ..errors import CorruptError, DecodeError, PathPart

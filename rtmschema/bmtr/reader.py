@@ -455,6 +455,8 @@ def animation_parents(
 
 def _depth_levels(parents: np.ndarray) -> list[np.ndarray]:
     """Bones grouped by depth below their root, depth 1 first (roots left out)."""
+    if not (parents >= 0).any():
+        return []
     depth = np.zeros(len(parents), dtype=np.intp)
     up = parents.copy()
     for _ in range(len(parents) + 1):

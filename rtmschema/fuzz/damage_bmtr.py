@@ -32,6 +32,7 @@ from .. import grammar
 from ..bmtr import lzo
 from ..bmtr.reader import TIME_DTYPE, TRANSFORM_DTYPE, ArraySpan, BmtrData, read_bmtr
 from ..errors import render_path
+from ..layout import BMTR_PATH_NAMES
 from .damage import TRUNCATED_CODE
 from .manifest import Expect, Fault
 from ..schema import Expected
@@ -69,11 +70,12 @@ def _counts(bmtr: BmtrData) -> list[tuple[str, int, int, int]]:
     """The counts the reader checks against the bytes left, in file order:
     (path, offset, count, least bytes an item takes)."""
     walk, ctx = bmtr.walk, Container(Version=bmtr.version)
-    out = [("header.nFrames", bmtr.header_frames, walk.least(grammar.BmtrFrame, ctx)),
-           ("header.NoOfBones", bmtr.n_names, walk.least(grammar.Asciiz))]
+    out = [("nFrames", bmtr.header_frames, walk.least(grammar.BmtrFrame, ctx)),
+           ("NoOfBones", bmtr.n_names, walk.least(grammar.Asciiz))]
     if bmtr.version >= 4:
-        out.append(("header.nKeystones", len(bmtr.keystones), walk.least(grammar.BmtrKeystone)))
-    return [(path, bmtr.offset_of(tuple(path.split("."))), n, each) for path, n, each in out]
+        out.append(("nFrameProperties", len(bmtr.keystones), walk.least(grammar.BmtrKeystone)))
+    return [(render_path(BMTR_PATH_NAMES[name]), bmtr.offset_of(BMTR_PATH_NAMES[name]), n, each)
+            for name, n, each in out]
 
 
 def _spans(bmtr: BmtrData) -> list[tuple[str, ArraySpan, int]]:
