@@ -352,13 +352,22 @@ def _data(walk: Walk, tree: Container, end: int, error: DecodeError | None) -> B
         zero=block.get("Zero"),
         keystones=keystones,
         times=np.frombuffer(times[0], TIME_DTYPE).astype(np.float32) if times else np.zeros(0, np.float32),
-        quaternions=records["Quaternion"].astype(np.float32) / np.float32(grammar.BMTR_QUATERNION_SCALE),
-        translations=records["Translation"].astype(np.float32),
+        quaternions=_element_major(records["Quaternion"], 1 / grammar.BMTR_QUATERNION_SCALE),
+        translations=_element_major(records["Translation"], 1),
         times_span=times[1] if times else None,
         frame_spans=spans,
         end=end,
         trailing=walk.trailing if error is None or isinstance(error, TrailingBytesError) else 0,
     )
+
+
+def _element_major(values: np.ndarray, scale: float) -> np.ndarray:
+    """(F, B, n) ``values`` times ``scale`` as float32, laid out (n, B, F) in
+    memory and seen (F, B, n): the conversion's planes without another copy."""
+    out = np.empty(values.shape[::-1], np.float32)
+    with np.errstate(invalid="ignore", over="ignore"):  # damaged values stay NaN
+        np.multiply(values.transpose(2, 1, 0), np.float32(scale), out=out, casting="unsafe")
+    return out.transpose(2, 1, 0)
 
 
 def count_error(bmtr: BmtrData) -> DecodeError | None:
@@ -502,11 +511,16 @@ def _to_matrices(
     order = np.concatenate([np.flatnonzero(parents < 0), *levels]).astype(np.intp)
     position = np.empty(n_bones, np.intp)
     position[order] = np.arange(n_bones)
-    q = bmtr.quaternions.transpose(2, 1, 0)[:, order].reshape(4, -1)
+    # (Few, large temporaries, written in place: each fresh one costs page faults.)
+    q = np.ascontiguousarray(bmtr.quaternions.transpose(2, 1, 0)).take(order, axis=1).reshape(4, -1)
     products = (q[:, None] * q[None]).reshape(16, -1)  # every q[a] * q[b]
     m = np.empty((4, 3, n_bones, n_frames), np.float32)
-    m[:3] = (_ROTATION_WEIGHTS @ products + _ROTATION_ONES).reshape(3, 3, n_bones, n_frames)
-    m[3] = (bmtr.translations.transpose(2, 1, 0)[:, order] * _TRANSLATION_SIGNS[:, None, None])
+    rotation = m[:3].reshape(9, -1)
+    # einsum, not matmul: BLAS would wake its threads, which on a busy machine costs milliseconds
+    np.einsum("ij,jn->in", _ROTATION_WEIGHTS, products, out=rotation)
+    rotation += _ROTATION_ONES
+    np.take(np.ascontiguousarray(bmtr.translations.transpose(2, 1, 0)), order, axis=1, out=m[3])
+    m[3] *= _TRANSLATION_SIGNS[:, None, None]
 
     lo = n_bones - sum(len(level) for level in levels)  # the roots come first
     for level in levels:
