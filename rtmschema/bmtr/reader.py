@@ -99,6 +99,7 @@ class BmtrData:
     translations: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 3), np.float32))
     times_span: ArraySpan | None = None
     frame_spans: tuple[ArraySpan, ...] = ()
+    frame_bones: tuple[int, ...] = ()  # each frame's nElements, as far as read
     end: int = 0  # offset just after the last frame (or after the last field before the fault)
     trailing: int = 0  # bytes after the last frame
 
@@ -106,11 +107,6 @@ class BmtrData:
     def n_frames(self) -> int:
         """Frames with both a time and a pose of every bone: the animation's."""
         return min(len(self.times), len(self.quaternions))
-
-    @property
-    def frame_bones(self) -> tuple[int, ...]:
-        """Each frame's nElements, as far as read."""
-        return tuple(s.n_elements for s in self.frame_spans)
 
     def offset_of(self, parts: Sequence[PathPart]) -> int:
         """Byte offset of a data path; inside LZO1X data, the stream's start.
@@ -326,14 +322,12 @@ def read_bmtr(data: bytes, limits: Limits | None = None) -> tuple[BmtrData, Deco
 def _data(walk: Walk, tree: Container, end: int, error: DecodeError | None) -> BmtrData:
     """What the walk read, as :class:`BmtrData`."""
     frames = tree.get("Frames") or []
-    spans = tuple(span for _, span in frames)
+    raws, spans = [raw for raw, _ in frames], tuple(span for _, span in frames)
+    counts = tuple(span.n_elements for span in spans)
     n_names = tree.get("NoOfBones")
     bones = tuple(tree.get("BoneNames") or ())
-    kept = []
-    for raw, span in frames:  # poses only up to the first frame of another bone count
-        if span.n_elements != n_names:
-            break
-        kept.append(raw)
+    # poses only up to the first frame of another bone count
+    kept = raws[:next((f for f, n in enumerate(counts) if n != n_names), len(counts))]
     records = np.frombuffer(b"".join(kept), dtype=TRANSFORM_DTYPE).reshape(len(kept), len(bones))
     times = tree.get("FrameTimes")
     block = tree.get("Keystones") or Container()
@@ -356,6 +350,7 @@ def _data(walk: Walk, tree: Container, end: int, error: DecodeError | None) -> B
         translations=_element_major(records["Translation"], 1),
         times_span=times[1] if times else None,
         frame_spans=spans,
+        frame_bones=counts,
         end=end,
         trailing=walk.trailing if error is None or isinstance(error, TrailingBytesError) else 0,
     )
