@@ -68,7 +68,7 @@ def _v5(bones: list[str], frames: list[bytes], *, lzo: bool = False, version: in
     return bytes(out)
 
 
-def decode_bmtr(data: bytes) -> BmtrData:
+def _stored(data: bytes) -> BmtrData:
     """The file as stored, once ``loads`` accepted it (it raises what a strict read refuses)."""
     rtmschema.loads(data)
     return rtmschema.decode(data).bmtr.data
@@ -95,7 +95,7 @@ def test_corpus_lists_every_bmtr_file():
 @needs_bmtr
 @pytest.mark.parametrize("path", BMTR, ids=[p.name for p in BMTR])
 def test_corpus_file_decodes_with_its_counts(path):
-    bmtr = decode_bmtr(_read(path))
+    bmtr = _stored(_read(path))
     version, frames, bones = COUNTS[path.name]
     assert (bmtr.version, bmtr.n_frames, len(bmtr.bones), bmtr.n_bones) == (version, frames, bones, bones)
     assert bmtr.quaternions.shape == (frames, bones, 4) and bmtr.quaternions.dtype == np.float32
@@ -111,7 +111,7 @@ def test_corpus_file_decodes_with_its_counts(path):
 def test_v3_file_uses_the_size_rule_not_a_flag_byte():
     # armaio 0.1.0 never stores the version it reads (its default is 5), so it
     # expects v5 flag bytes in v3 files and loses its place at the first frame.
-    bmtr = decode_bmtr(_read(V3))
+    bmtr = _stored(_read(V3))
     assert bmtr.zero is None and bmtr.keystones == ()
     assert not bmtr.times_span.compressed  # 2 times: 8 bytes < 1024
     assert all(s.compressed for s in bmtr.frame_spans)  # 128 bones: 1792 bytes >= 1024
@@ -123,7 +123,7 @@ def test_v3_file_uses_the_size_rule_not_a_flag_byte():
 @pytest.mark.parametrize("path", BMTR, ids=[p.name for p in BMTR])
 def test_grammar_agrees_with_the_decoder(path):
     data = _read(path)
-    bmtr = decode_bmtr(data)
+    bmtr = _stored(data)
     header = grammar.BmtrHeader.parse(data)
     assert tuple(header.BoneNames) == bmtr.bones
     assert (header.Version, header.nFrames, header.nBones) == (bmtr.version, bmtr.n_frames, bmtr.n_bones)
@@ -145,7 +145,7 @@ def test_grammar_agrees_with_the_decoder(path):
 @needs_bmtr
 def test_offsets_point_at_the_fields():
     data = _read(SMALL)
-    bmtr = decode_bmtr(data)
+    bmtr = _stored(data)
     assert data[bmtr.offset_of(("bones", 2)) :].startswith(b"rightarm\0")
     assert data[bmtr.offset_of(("keystones", 1, "name")) :].startswith(b"Test\0")
     assert bmtr.offset_of(("header", "nFrames")) == 0x15
@@ -182,7 +182,7 @@ def test_oracle_pair_matches_within_1e3():
 def test_bone_the_skeleton_lacks_is_a_root():
     arrays = rtmschema.loads(_read(SMALL), MAN)  # MAN has no "torso"
     assert _unknown(_read(SMALL), MAN) == ("torso",)
-    bmtr = decode_bmtr(_read(SMALL))
+    bmtr = _stored(_read(SMALL))
     alone = to_matrices(bmtr, [-1], [-1, -1, -1, -1])  # every bone a root: its own relative pose
     assert np.array_equal(arrays.transforms[:, 1], alone[:, 1])
 
@@ -193,7 +193,7 @@ def test_parents_skip_unanimated_skeleton_bones():
     assert parents.tolist() == [1, -1, -1]
     with pytest.raises(ValueError, match="cycle"):
         animation_parents([0], [1, 2, 1])
-    bmtr = decode_bmtr(_v5(["a"], [_identity_frame(1)]))
+    bmtr = _stored(_v5(["a"], [_identity_frame(1)]))
     with pytest.raises(ValueError, match="cycle"):
         to_matrices(bmtr, [1, 0], [0])  # bone 0's nearest animated ancestor is itself
 
@@ -203,7 +203,7 @@ def test_single_bone_sign_convention():
     rec = np.zeros((1, 1), TRANSFORM_DTYPE)
     rec["Quaternion"][0, 0] = np.round(np.array([0, np.sqrt(0.5), 0, np.sqrt(0.5)]) * 16384)
     rec["Translation"][0, 0] = (1, 2, 3)
-    bmtr = decode_bmtr(_v5(["a"], [rec.tobytes()]))
+    bmtr = _stored(_v5(["a"], [rec.tobytes()]))
     m = to_matrices(bmtr, [-1], [0])[0, 0]
     # Ry R Ry is R itself for a turn about Y; read as row vectors it turns the
     # other way (the conjugate): X goes to +Z
@@ -217,8 +217,8 @@ def test_child_composes_onto_its_parent():
     rec["Translation"][1] = (0, 1, 0)
     rec["Quaternion"][0] = np.round(np.array([0, 0, np.sqrt(0.5), np.sqrt(0.5)]) * 16384)  # parent: 90 deg about Z
     data = _v5(["p", "c"], [rec.tobytes()])
-    m = to_matrices(decode_bmtr(data), [-1, 0], [0, 1])[0]
-    local_child = to_matrices(decode_bmtr(data), [-1, -1], [0, 1])[0, 1]
+    m = to_matrices(_stored(data), [-1, 0], [0, 1])[0]
+    local_child = to_matrices(_stored(data), [-1, -1], [0, 1])[0, 1]
     # row vectors: child absolute = child local @ parent absolute
     expected_t = local_child[3] @ m[0, :3] + m[0, 3]
     assert np.allclose(m[1, 3], expected_t, atol=1e-4)
@@ -241,7 +241,7 @@ def test_agrees_with_armaio_on_v5(path):
 
 def _assert_decode_error(data: bytes) -> DecodeError:
     with pytest.raises(DecodeError) as info:
-        decode_bmtr(data)
+        _stored(data)
     err = info.value
     assert isinstance(err.offset, int) and 0 <= err.offset <= len(data)
     assert err.path and err.reason
@@ -263,7 +263,7 @@ def test_truncation_at_every_offset_of_the_small_file():
 @pytest.mark.parametrize("path", [V3, LZO], ids=["v3", "v5-lzo"])
 def test_truncation_inside_lzo_streams(path):
     data = _read(path)
-    bmtr = decode_bmtr(data)
+    bmtr = _stored(data)
     cuts = sorted({s.data_offset + k for s in bmtr.frame_spans[:3] for k in (1, s.stored_size // 2, s.stored_size - 1)})
     for n in cuts + list(range(0, len(data), max(1, len(data) // 200))):
         err = _assert_decode_error(data[:n])
@@ -304,12 +304,12 @@ def test_corrupt_lzo_stream():
 @needs_bmtr
 def test_lzo_garbage_in_every_frame_never_escapes_as_another_error():
     rng = np.random.default_rng(5)
-    bmtr = decode_bmtr(_read(LZO))
+    bmtr = _stored(_read(LZO))
     for span in [s for s in bmtr.frame_spans if s.compressed][:40]:
         data = bytearray(_read(LZO))
         data[span.data_offset : span.data_offset + span.stored_size] = rng.integers(0, 256, span.stored_size, np.uint8).tobytes()
         with pytest.raises(DecodeError):
-            decode_bmtr(bytes(data))
+            _stored(bytes(data))
 
 
 def test_lzo_stream_of_the_wrong_size():
@@ -321,7 +321,7 @@ def test_lzo_stream_of_the_wrong_size():
 
 def test_lzo_frames_round_trip():
     frames = [_identity_frame(3), np.arange(42, dtype=np.uint8).tobytes()]
-    raw, packed = decode_bmtr(_v5(list("abc"), frames)), decode_bmtr(_v5(list("abc"), frames, lzo=True))
+    raw, packed = _stored(_v5(list("abc"), frames)), _stored(_v5(list("abc"), frames, lzo=True))
     assert all(s.compressed for s in packed.frame_spans)
     assert np.array_equal(raw.quaternions, packed.quaternions)
     assert np.array_equal(raw.translations, packed.translations, equal_nan=True)
@@ -333,7 +333,7 @@ def test_size_rule_before_v5(version):
     small, big = [f"b{i}" for i in range(73)], [f"b{i}" for i in range(74)]  # 1022 and 1036 bytes
     for bones, packed in ((small, False), (big, True)):
         frames = [rng.integers(0, 256, 14 * len(bones), np.uint8).tobytes() for _ in range(3)]
-        bmtr = decode_bmtr(_v5(bones, frames, version=version))
+        bmtr = _stored(_v5(bones, frames, version=version))
         assert [s.compressed for s in bmtr.frame_spans] == [packed] * 3
         assert bmtr.bones == tuple(bones)
         expected = np.frombuffer(b"".join(frames), TRANSFORM_DTYPE)["Quaternion"] / 16384
@@ -372,6 +372,6 @@ def test_mutated_files_raise_only_decode_error(data):
         at = data.draw(st.integers(0, len(buf) - 1))
         buf[at] = data.draw(st.integers(0, 255))
     try:
-        decode_bmtr(bytes(buf))
+        _stored(bytes(buf))
     except DecodeError:
         pass
