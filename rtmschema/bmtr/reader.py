@@ -191,6 +191,10 @@ def _array_span(span: ArraySpan | None, rest: Parts, end: int, item: int) -> tup
     return span.offset + count, span.data_offset - span.offset - count  # the v5 flag
 
 
+def _size(n: int) -> str:
+    return f"{n / 2**20:.1f} MiB" if n >= 2**20 else f"{n} bytes"
+
+
 class _Field(NamedTuple):
     segments: tuple[str, ...]
     format: struct.Struct
@@ -227,11 +231,12 @@ class _Reader:
         }, self.check_count, counts=True)
 
     def refuse(self, what: str, need: int, offset: int, parts: Parts) -> LimitError:
+        lim = self.limits
         return LimitError(
-            f"{what} would take about {need / 2**20:.1f} MiB to decode; the limit for a file of "
-            f"{len(self.walk.data)} bytes is {self.budget / 2**20:.1f} MiB (Limits: memory_ratio "
-            f"{self.limits.memory_ratio} x its size, at least {self.limits.memory_floor / 2**20:.0f} MiB, "
-            f"at most {self.limits.memory_bytes / 2**20:.0f} MiB)", offset=offset, parts=parts)
+            f"{what} would take about {_size(need)} to decode; the limit for a file of "
+            f"{len(self.walk.data)} bytes is {_size(self.budget)} (Limits: memory_ratio "
+            f"{lim.memory_ratio} x its size, at least memory_floor {_size(lim.memory_floor)}, at most "
+            f"memory_bytes {_size(lim.memory_bytes)})", offset=offset, parts=parts)
 
     def check_count(self, walk: Walk, parts: Parts, count: int, count_at: Parts, ctx: Any) -> None:
         """Charge a counted array to the budget before it is read."""
