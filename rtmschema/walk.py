@@ -143,6 +143,7 @@ class Walk:
         self.ends: dict[Parts, int] = {}
         self.elements: dict[Parts, tuple[np.ndarray, np.ndarray]] = {}
         self.trailing = 0  # bytes after a Terminated
+        self._plans: dict[int, list[tuple[Any, ...]]] = {}
 
     def take(self, size: int, offset: int, parts: Parts) -> bytes:
         end = offset + size
@@ -269,30 +270,55 @@ class Walk:
             return self.take(size, start, parts), start + size
         raise TypeError(f"the walker cannot read {con!r}")
 
+    def _plan(self, con: Struct) -> list[tuple[Any, ...]]:
+        """What reading each field of ``con`` needs, worked out once per walk:
+        (field, name, segments, is optional, arrays it counts, its struct format if a
+        number, its terminator and encoding if a NUL-terminated string)."""
+        plan = self._plans.get(id(con))
+        if plan is None:
+            plan = []
+            for sc in con.subcons:
+                inner = unwrap(sc)
+                number = isinstance(inner, FormatField) and inner not in self.hooks
+                text = _cstring(inner) if inner not in self.hooks else None
+                plan.append((sc, sc.name, self.segments(sc) if sc.name else (),
+                             isinstance(inner, IfThenElse),
+                             tuple(_counted(con).get(sc.name, ())) if self.counts else (),
+                             struct.Struct(inner.fmtstr) if number else None,
+                             None if text is None else (unwrap(text.subcon).term, text.encoding)))
+            self._plans[id(con)] = plan
+        return plan
+
     def _struct(self, con: Struct, obj: Container, offset: int, parts: Parts) -> int:
         """Read ``con``'s fields into ``obj``; a field's partial value is kept on a fault."""
-        for sc in con.subcons:
-            segs = self.segments(sc) if sc.name else ()
+        data = self.data
+        for sc, name, segs, optional, counted, number, text in self._plan(con):
             sub = parts + segs
             if segs:  # a field without segments is part of its parent's
                 self.offsets[sub] = offset
-            try:
-                value, end = self.read(sc, offset, sub, obj, parts)
-            except DecodeError as exc:
-                if sc.name and exc.partial is not None:
-                    obj[sc.name] = exc.partial
-                raise
-            if sc.name:
-                obj[sc.name] = value
+            # numbers and NUL-terminated strings that are all there: inline (the common case)
+            if number is not None and offset + number.size <= len(data):
+                value, end = number.unpack_from(data, offset)[0], offset + number.size
+            elif text is not None and (nul := data.find(text[0], offset)) >= 0:
+                value, end = bytes(data[offset:nul]).decode(text[1]), nul + len(text[0])
+            else:
+                try:
+                    value, end = self.read(sc, offset, sub, obj, parts)
+                except DecodeError as exc:
+                    if name and exc.partial is not None:
+                        obj[name] = exc.partial
+                    raise
+            if name:
+                obj[name] = value
             if not segs:
                 pass
-            elif value is None and isinstance(unwrap(sc), IfThenElse):
+            elif value is None and optional:
                 del self.offsets[sub]  # an optional field that is not there
             else:
                 self.ends[sub] = end
-            for array in _counted(con).get(sc.name, ()) if self.counts else ():
+            for array in counted:
                 # a count the bytes left cannot hold fails at once, at the count
-                need, left = value * self.least(unwrap(array).subcon, obj), len(self.data) - end
+                need, left = value * self.least(unwrap(array).subcon, obj), len(data) - end
                 if need > left:
                     raise TruncatedError(
                         f"declares {value} elements of {render_path(parts + self.segments(array))},"

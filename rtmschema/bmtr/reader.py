@@ -336,7 +336,8 @@ def _data(walk: Walk, tree: Container, end: int, error: DecodeError | None) -> B
     records = np.frombuffer(b"".join(kept), dtype=TRANSFORM_DTYPE).reshape(len(kept), len(bones))
     times = tree.get("FrameTimes")
     block = tree.get("Keystones") or Container()
-    keystones = tuple(Keystone(k.Type, k.Name, k.Phase, k.Value) for k in block.get("FrameProperties") or ())
+    keystones = tuple(Keystone(k["Type"], k["Name"], k["Phase"], k["Value"])  # items: faster than attributes
+                      for k in block.get("FrameProperties") or ())
     disp = tree.get("Displacement") or {}
     return BmtrData(
         walk=walk,
