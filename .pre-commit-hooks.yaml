@@ -12,3 +12,15 @@
   language: python
   files: '(?i)\.rtm$'
   types: [file]
+- id: rtmschema-addons
+  name: rtmschema check (addons)
+  description: >-
+    Check addon folders as the game reads them: config.cpp (with its includes) and model.cfg
+    (rules RTM7xx), and every animation against the skeleton of each class that plays it.
+  # The configs are read from the folders, so the hook checks folders, not the files changed;
+  # it runs when an animation or a config changes. Give your addons' folder in `args`.
+  entry: rtmschema check --force-exclude
+  language: python
+  files: '(?i)\.(rtm|cpp|hpp|h|hh|inc|cfg|ext)$'
+  pass_filenames: false
+  args: [.]

@@ -12,14 +12,10 @@ from conftest import BMTR, CORPUS
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+import rtmschema
 from rtmschema import grammar
-from rtmschema.bmtr.reader import (
-    TRANSFORM_DTYPE,
-    animation_parents,
-    bmtr_to_arrays,
-    decode_bmtr,
-    to_matrices,
-)
+from rtmschema.bmtr import lzo
+from rtmschema.bmtr.reader import TRANSFORM_DTYPE, BmtrData, animation_parents, to_matrices
 from rtmschema.errors import DecodeError, SignatureError, TrailingBytesError, TruncatedError
 from rtmschema.skeleton import Skeleton
 
@@ -72,6 +68,17 @@ def _v5(bones: list[str], frames: list[bytes], *, lzo: bool = False, version: in
     return bytes(out)
 
 
+def _stored(data: bytes) -> BmtrData:
+    """The file as stored, once ``loads`` accepted it (it raises what a strict read refuses)."""
+    rtmschema.loads(data)
+    return rtmschema.decode(data).bmtr.data
+
+
+def _unknown(data: bytes, skeleton) -> tuple[str, ...]:
+    decoded = rtmschema.decode(data, skeleton)
+    return tuple(decoded.animation.bones[b] for b in decoded.bmtr.unknown_bones)
+
+
 def _identity_frame(n_bones: int) -> bytes:
     rec = np.zeros(n_bones, TRANSFORM_DTYPE)
     rec["Quaternion"][:, 3] = grammar.BMTR_QUATERNION_SCALE
@@ -88,7 +95,7 @@ def test_corpus_lists_every_bmtr_file():
 @needs_bmtr
 @pytest.mark.parametrize("path", BMTR, ids=[p.name for p in BMTR])
 def test_corpus_file_decodes_with_its_counts(path):
-    bmtr = decode_bmtr(_read(path))
+    bmtr = _stored(_read(path))
     version, frames, bones = COUNTS[path.name]
     assert (bmtr.version, bmtr.n_frames, len(bmtr.bones), bmtr.n_bones) == (version, frames, bones, bones)
     assert bmtr.quaternions.shape == (frames, bones, 4) and bmtr.quaternions.dtype == np.float32
@@ -104,7 +111,7 @@ def test_corpus_file_decodes_with_its_counts(path):
 def test_v3_file_uses_the_size_rule_not_a_flag_byte():
     # armaio 0.1.0 never stores the version it reads (its default is 5), so it
     # expects v5 flag bytes in v3 files and loses its place at the first frame.
-    bmtr = decode_bmtr(_read(V3))
+    bmtr = _stored(_read(V3))
     assert bmtr.zero is None and bmtr.keystones == ()
     assert not bmtr.times_span.compressed  # 2 times: 8 bytes < 1024
     assert all(s.compressed for s in bmtr.frame_spans)  # 128 bones: 1792 bytes >= 1024
@@ -116,17 +123,17 @@ def test_v3_file_uses_the_size_rule_not_a_flag_byte():
 @pytest.mark.parametrize("path", BMTR, ids=[p.name for p in BMTR])
 def test_grammar_agrees_with_the_decoder(path):
     data = _read(path)
-    bmtr = decode_bmtr(data)
+    bmtr = _stored(data)
     header = grammar.BmtrHeader.parse(data)
     assert tuple(header.BoneNames) == bmtr.bones
     assert (header.Version, header.nFrames, header.nBones) == (bmtr.version, bmtr.n_frames, bmtr.n_bones)
     props = header.Keystones.FrameProperties if header.Keystones else []
     assert [(k.Type, k.Name, k.Value) for k in props] == [(k.type, k.name, k.value) for k in bmtr.keystones]
     assert len(grammar.BmtrHeader.build(header)) == bmtr.times_span.offset
-    times = grammar.BmtrTimes.parse(data[bmtr.times_span.offset :], Version=bmtr.version)
+    times = grammar.BmtrTimes.parse(data[bmtr.times_span.offset :], Version=bmtr.version, lzo=lzo)
     assert times.nElements == bmtr.n_frames
     assert np.frombuffer(times.Data, "<f4").tolist() == bmtr.times.tolist()
-    tree = grammar.BmtrFile.parse(data)
+    tree = grammar.BmtrFile.parse(data, lzo=lzo)
     assert [len(f.Data) for f in tree.Frames] == [14 * len(bmtr.bones)] * bmtr.n_frames
     assert TRANSFORM_DTYPE.itemsize == grammar.BmtrTransform.sizeof() == 14
     if not bmtr.frame_spans[0].compressed:
@@ -138,7 +145,7 @@ def test_grammar_agrees_with_the_decoder(path):
 @needs_bmtr
 def test_offsets_point_at_the_fields():
     data = _read(SMALL)
-    bmtr = decode_bmtr(data)
+    bmtr = _stored(data)
     assert data[bmtr.offset_of(("bones", 2)) :].startswith(b"rightarm\0")
     assert data[bmtr.offset_of(("keystones", 1, "name")) :].startswith(b"Test\0")
     assert bmtr.offset_of(("header", "nFrames")) == 0x15
@@ -158,7 +165,7 @@ def test_oracle_pair_matches_within_1e3():
         [[[[v.x, v.y, v.z] for v in c.Transform.Triplet] for c in f.Components] for f in tree.Frames],
         dtype=np.float32,
     )
-    arrays = bmtr_to_arrays(_read(SMALL), ORACLE_SKELETON)
+    arrays = rtmschema.loads(_read(SMALL), ORACLE_SKELETON)
     assert [n.split(b"\0")[0].decode().lower() for n in tree.BoneNames] == list(arrays.bones)
     assert np.abs(arrays.transforms - plain).max() < 1e-3
     assert np.abs(arrays.transforms[1] - plain[1]).max() > 0  # the oracle is not trivial ...
@@ -168,14 +175,14 @@ def test_oracle_pair_matches_within_1e3():
     assert [(p.phase, p.name, p.value) for p in arrays.properties] == [
         (p.Phase, p.Name, p.Value) for p in tree.Mdat.Properties
     ]
-    assert arrays.version == 5 and arrays.unknown_bones == ()
+    assert arrays.version == 5 and _unknown(_read(SMALL), ORACLE_SKELETON) == ()
 
 
 @needs_bmtr
 def test_bone_the_skeleton_lacks_is_a_root():
-    arrays = bmtr_to_arrays(_read(SMALL), MAN)  # MAN has no "torso"
-    assert arrays.unknown_bones == ("torso",)
-    bmtr = decode_bmtr(_read(SMALL))
+    arrays = rtmschema.loads(_read(SMALL), MAN)  # MAN has no "torso"
+    assert _unknown(_read(SMALL), MAN) == ("torso",)
+    bmtr = _stored(_read(SMALL))
     alone = to_matrices(bmtr, [-1], [-1, -1, -1, -1])  # every bone a root: its own relative pose
     assert np.array_equal(arrays.transforms[:, 1], alone[:, 1])
 
@@ -186,7 +193,7 @@ def test_parents_skip_unanimated_skeleton_bones():
     assert parents.tolist() == [1, -1, -1]
     with pytest.raises(ValueError, match="cycle"):
         animation_parents([0], [1, 2, 1])
-    bmtr = decode_bmtr(_v5(["a"], [_identity_frame(1)]))
+    bmtr = _stored(_v5(["a"], [_identity_frame(1)]))
     with pytest.raises(ValueError, match="cycle"):
         to_matrices(bmtr, [1, 0], [0])  # bone 0's nearest animated ancestor is itself
 
@@ -196,7 +203,7 @@ def test_single_bone_sign_convention():
     rec = np.zeros((1, 1), TRANSFORM_DTYPE)
     rec["Quaternion"][0, 0] = np.round(np.array([0, np.sqrt(0.5), 0, np.sqrt(0.5)]) * 16384)
     rec["Translation"][0, 0] = (1, 2, 3)
-    bmtr = decode_bmtr(_v5(["a"], [rec.tobytes()]))
+    bmtr = _stored(_v5(["a"], [rec.tobytes()]))
     m = to_matrices(bmtr, [-1], [0])[0, 0]
     # Ry R Ry is R itself for a turn about Y; read as row vectors it turns the
     # other way (the conjugate): X goes to +Z
@@ -210,8 +217,8 @@ def test_child_composes_onto_its_parent():
     rec["Translation"][1] = (0, 1, 0)
     rec["Quaternion"][0] = np.round(np.array([0, 0, np.sqrt(0.5), np.sqrt(0.5)]) * 16384)  # parent: 90 deg about Z
     data = _v5(["p", "c"], [rec.tobytes()])
-    m = to_matrices(decode_bmtr(data), [-1, 0], [0, 1])[0]
-    local_child = to_matrices(decode_bmtr(data), [-1, -1], [0, 1])[0, 1]
+    m = to_matrices(_stored(data), [-1, 0], [0, 1])[0]
+    local_child = to_matrices(_stored(data), [-1, -1], [0, 1])[0, 1]
     # row vectors: child absolute = child local @ parent absolute
     expected_t = local_child[3] @ m[0, :3] + m[0, 3]
     assert np.allclose(m[1, 3], expected_t, atol=1e-4)
@@ -223,7 +230,7 @@ def test_child_composes_onto_its_parent():
 def test_agrees_with_armaio_on_v5(path):
     armaio_rtm = pytest.importorskip("armaio.rtm")
     theirs = armaio_rtm.read_rtm_file(str(path), armaio_rtm.OFP2_MANSKELETON_LOWERCASE)
-    ours = bmtr_to_arrays(_read(path), MAN)
+    ours = rtmschema.loads(_read(path), MAN)
     expected = np.array([[np.array(f.transforms[b])[:, :3] for b in ours.bones] for f in theirs.frames])
     assert np.abs(ours.transforms - expected).max() < 1e-3
     assert np.allclose([f.phase for f in theirs.frames], ours.times)
@@ -234,7 +241,7 @@ def test_agrees_with_armaio_on_v5(path):
 
 def _assert_decode_error(data: bytes) -> DecodeError:
     with pytest.raises(DecodeError) as info:
-        decode_bmtr(data)
+        _stored(data)
     err = info.value
     assert isinstance(err.offset, int) and 0 <= err.offset <= len(data)
     assert err.path and err.reason
@@ -256,7 +263,7 @@ def test_truncation_at_every_offset_of_the_small_file():
 @pytest.mark.parametrize("path", [V3, LZO], ids=["v3", "v5-lzo"])
 def test_truncation_inside_lzo_streams(path):
     data = _read(path)
-    bmtr = decode_bmtr(data)
+    bmtr = _stored(data)
     cuts = sorted({s.data_offset + k for s in bmtr.frame_spans[:3] for k in (1, s.stored_size // 2, s.stored_size - 1)})
     for n in cuts + list(range(0, len(data), max(1, len(data) // 200))):
         err = _assert_decode_error(data[:n])
@@ -297,12 +304,12 @@ def test_corrupt_lzo_stream():
 @needs_bmtr
 def test_lzo_garbage_in_every_frame_never_escapes_as_another_error():
     rng = np.random.default_rng(5)
-    bmtr = decode_bmtr(_read(LZO))
+    bmtr = _stored(_read(LZO))
     for span in [s for s in bmtr.frame_spans if s.compressed][:40]:
         data = bytearray(_read(LZO))
         data[span.data_offset : span.data_offset + span.stored_size] = rng.integers(0, 256, span.stored_size, np.uint8).tobytes()
         with pytest.raises(DecodeError):
-            decode_bmtr(bytes(data))
+            _stored(bytes(data))
 
 
 def test_lzo_stream_of_the_wrong_size():
@@ -314,7 +321,7 @@ def test_lzo_stream_of_the_wrong_size():
 
 def test_lzo_frames_round_trip():
     frames = [_identity_frame(3), np.arange(42, dtype=np.uint8).tobytes()]
-    raw, packed = decode_bmtr(_v5(list("abc"), frames)), decode_bmtr(_v5(list("abc"), frames, lzo=True))
+    raw, packed = _stored(_v5(list("abc"), frames)), _stored(_v5(list("abc"), frames, lzo=True))
     assert all(s.compressed for s in packed.frame_spans)
     assert np.array_equal(raw.quaternions, packed.quaternions)
     assert np.array_equal(raw.translations, packed.translations, equal_nan=True)
@@ -326,7 +333,7 @@ def test_size_rule_before_v5(version):
     small, big = [f"b{i}" for i in range(73)], [f"b{i}" for i in range(74)]  # 1022 and 1036 bytes
     for bones, packed in ((small, False), (big, True)):
         frames = [rng.integers(0, 256, 14 * len(bones), np.uint8).tobytes() for _ in range(3)]
-        bmtr = decode_bmtr(_v5(bones, frames, version=version))
+        bmtr = _stored(_v5(bones, frames, version=version))
         assert [s.compressed for s in bmtr.frame_spans] == [packed] * 3
         assert bmtr.bones == tuple(bones)
         expected = np.frombuffer(b"".join(frames), TRANSFORM_DTYPE)["Quaternion"] / 16384
@@ -340,11 +347,11 @@ def test_bad_flag_signature_version_and_trailing_bytes():
     bad_flag = bytearray(good)
     bad_flag[flag_at] = 7
     assert _assert_decode_error(bytes(bad_flag)).path == "frames[0].compressed"
-    assert isinstance(_assert_decode_error(b"RTM_0101" + good[8:]), SignatureError)
+    assert isinstance(_assert_decode_error(b"BMTX" + good[4:]), SignatureError)
     assert _assert_decode_error(good[:4] + struct.pack("<I", 6) + good[8:]).path == "header.Version"
     err = _assert_decode_error(good + b"xx")
     assert isinstance(err, TrailingBytesError) and err.offset == len(good)
-    assert decode_bmtr(good + b"xx", allow_trailing=True).end == len(good)
+    assert rtmschema.decode(good + b"xx").bmtr.data.end == len(good)
 
 
 def test_frame_bone_count_must_match_header():
@@ -365,6 +372,6 @@ def test_mutated_files_raise_only_decode_error(data):
         at = data.draw(st.integers(0, len(buf) - 1))
         buf[at] = data.draw(st.integers(0, 255))
     try:
-        decode_bmtr(bytes(buf))
+        _stored(bytes(buf))
     except DecodeError:
         pass

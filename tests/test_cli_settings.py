@@ -68,9 +68,8 @@ def test_pyproject_table_is_found_above_the_checked_paths(proj, capsys):
     configure(proj, 'ignore = ["RTM101"]\n')
     code, out, _ = check(["anims"], capsys)
     assert code == 0 and codes(out) == ["RTM102"]
-    code, out, _ = check(["--no-config", "anims"], capsys)
+    code, out, _ = check(["--isolated", "anims"], capsys)
     assert code == 1 and sorted(codes(out)) == ["RTM101", "RTM101", "RTM102"]
-    assert check(["--isolated", "anims"], capsys) == (code, out, "")
 
 
 def test_a_pyproject_without_the_table_is_passed_over(proj, capsys):
@@ -316,10 +315,10 @@ def test_streamed_text_and_grouped_format(proj, capsys):
 
 
 def test_the_text_report_streams_as_files_finish(proj, monkeypatch):
-    import rtmschema.cli.check as check_cli
+    import rtmschema.checks.addon as tree
 
     events = []
-    real = check_cli.check_file
+    real = tree.check_animation
 
     def recorded(*args):
         result = real(*args)
@@ -333,7 +332,7 @@ def test_the_text_report_streams_as_files_finish(proj, monkeypatch):
         def flush(self):
             pass
 
-    monkeypatch.setattr(check_cli, "check_file", recorded)
+    monkeypatch.setattr(tree, "check_animation", recorded)
     monkeypatch.setattr(sys, "stdout", Stdout())
     assert main(["check", "anims"]) == 1
     # each file's line is out before the next file is checked

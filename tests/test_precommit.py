@@ -13,18 +13,20 @@ from pathlib import Path
 import pytest
 import yaml
 
-from rtmschema.schema.examples import build_example
+from rtmschema.schema import rule_specs
+from rtmschema.schema.examples import build_example, write_tree
 
 ROOT = Path(__file__).resolve().parent.parent
 HOOKS = ROOT / ".pre-commit-hooks.yaml"
 
 
-def test_hooks_file_names_the_check_hook():
+def test_hooks_file_names_the_check_hooks():
     hooks = {h["id"]: h for h in yaml.safe_load(HOOKS.read_text(encoding="utf-8"))}
-    check = hooks["rtmschema-check"]
-    assert check["entry"].split()[:2] == ["rtmschema", "check"]
-    assert "--force-exclude" in check["entry"].split()
-    assert check["language"] == "python"
+    assert sorted(hooks) == ["rtmschema-addons", "rtmschema-check"]
+    for hook in hooks.values():
+        assert hook["entry"].split() == ["rtmschema", "check", "--force-exclude"]
+        assert hook["language"] == "python"
+    assert hooks["rtmschema-addons"]["pass_filenames"] is False
 
 
 def _git(cwd: Path, *argv: str) -> None:
@@ -43,6 +45,9 @@ def test_pre_commit_try_repo(tmp_path):
     (project / "anims" / "old" / "broken.rtm").write_bytes(build_example({"times": [0, 0.6, 0.5, 1]}))
     (project / "notes.txt").write_text("not an animation\n")
     (project / "pyproject.toml").write_text('[tool.rtmschema]\nexclude = ["old"]\n')
+    # an addon whose config names an animation it does not have (RTM701)
+    addon = rule_specs()["RTM701"].examples["fail"].spec
+    write_tree(addon["tree"], project / "addons")
     _git(project, "init", "-q")
     _git(project, "add", ".")
     _git(project, "commit", "-q", "-m", "animations")
@@ -50,8 +55,9 @@ def test_pre_commit_try_repo(tmp_path):
            # pip builds rtmschema with the environment's setuptools and asks nothing it need not
            "PIP_NO_BUILD_ISOLATION": "0", "PIP_DISABLE_PIP_VERSION_CHECK": "1"}
     env.pop("PYTHONPATH", None)  # the hook runs the copy pre-commit installed, nothing else
+    # both hooks, in one environment
     run = subprocess.run([sys.executable, "-m", "pre_commit", "try-repo", str(ROOT),
-                          "rtmschema-check", "--all-files", "--verbose"],
+                          "--all-files", "--verbose"],
                          cwd=project, env=env, capture_output=True, text=True, timeout=300)
     out = run.stdout + run.stderr
     assert run.returncode == 1, out
@@ -59,4 +65,8 @@ def test_pre_commit_try_repo(tmp_path):
     assert ("anims/broken.RTM:0x264: RTM101 error frames[2].time: "
             "0.4 is lower than the previous time 0.5") in out
     assert "old/broken.rtm" not in out            # excluded by the project's configuration
-    assert "2 files checked, 1 clean: 1 error" in out   # walk.rtm and broken.RTM; not notes.txt
+    # rtmschema-check: walk.rtm and broken.RTM (not notes.txt), and the addon's animations
+    assert "anims/old/broken.rtm" not in out
+    assert "rtmschema check (addons)" in out
+    at = addon["expect"]["at"]                     # the addons hook read the config
+    assert f"addons/{at}: RTM701 error {addon['expect']['path']}: " in out

@@ -67,11 +67,12 @@ def _groups(result: FileResult, show_info: bool) -> list[tuple[Group, str]]:
 
 
 def text_lines(result: FileResult, show_info: bool = True) -> list[str]:
-    """``path:0x1A4: RTM101 error frames[3].time: message``, a line a finding (one for a
-    rule's findings at one place in many frames: ``frames[3..27]``)."""
+    """``path:0x1A4: RTM101 error frames[3].time: message`` (a config's finding:
+    ``config.cpp:123:17: RTM701 error Cfg.States.Walk.file: message``), a line a finding
+    (one for a rule's findings at one place in many frames: ``frames[3..27]``)."""
     lines = [f"{result.path}: cannot be read: {result.error}"] if result.error is not None else []
-    lines += [f"{result.path}:0x{g.first.offset:X}: {g.first.code} {g.first.severity} "
-              f"{g.path}: {message}" for g, message in _groups(result, show_info)]
+    lines += [f"{result.path}:{g.first.where + ':' if g.first.where else ''} {g.first.code} "
+              f"{g.first.severity} {g.path}: {message}" for g, message in _groups(result, show_info)]
     return lines
 
 
@@ -81,11 +82,11 @@ def grouped_lines(result: FileResult, show_info: bool = True) -> list[str]:
     groups = _groups(result, show_info)
     if result.error is None and not groups:
         return []
-    width = max((len(f"{g.first.offset:X}") for g, _ in groups), default=0)
+    width = max((len(g.first.where) for g, _ in groups), default=0)
     lines = [f"{result.path}:"]
     if result.error is not None:
         lines.append(f"  cannot be read: {result.error}")
-    lines += [f"  0x{g.first.offset:<{width}X} {g.first.code} {g.first.severity} {g.path}: "
+    lines += [f"  {g.first.where:<{width}} {g.first.code} {g.first.severity} {g.path}: "
               f"{message}" for g, message in groups]
     return lines + [""]
 

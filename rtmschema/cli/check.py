@@ -1,4 +1,5 @@
-"""``rtmschema check PATH...``: every deviation of RTM files from the format and the rules.
+"""``rtmschema check PATH...``: every deviation of RTM files from the format and the rules,
+and of the addons' configs in folders (:mod:`rtmschema.checks.addon`).
 
 Flags and settings are ruff's where ruff has one (names and meaning); every setting can
 also come from a configuration file (:mod:`rtmschema.cli.settings`).
@@ -7,25 +8,22 @@ also come from a configuration file (:mod:`rtmschema.cli.settings`).
 from __future__ import annotations
 
 import argparse
-import errno
-import glob
 import json
 import os
 import sys
-from collections.abc import Callable, Iterable, Iterator
-from concurrent.futures import ProcessPoolExecutor
-from functools import partial
-from pathlib import Path
+from collections.abc import Iterator
+from dataclasses import replace
 from typing import Any
 
+from ..checks.addon import iter_tree
 from ..checks.checker import Checker
-from ..checks.diagnostics import Severity
+from ..checks.diagnostics import Diagnostic, Severity
 from ..checks.present import explain
 from ..checks.report import (FileResult, grouped_lines, statistics, statistics_text, summary_line,
                              text_lines, to_json)
 from ..checks.sarif import to_sarif
 from ..errors import RtmError
-from ..fileio import Source, atomic_write
+from ..fileio import atomic_write
 from ..schema.settings import SettingsError, settings_schema
 from . import reason
 from .settings import Settings, resolve, show
@@ -46,13 +44,21 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "check", help="report every deviation from the format and the rules",
         description="Check RTM files: every finding with its code, severity, data path, byte "
-                    "offset and what was expected. Exit 0: no error (with --strict: no "
-                    "warning either); 1: findings at that level; 2: usage error or a path "
-                    "that cannot be read. Settings also come from [tool.rtmschema] in the "
-                    "nearest pyproject.toml or an rtmschema.toml (docs/settings.md).")
+                    "offset and what was expected. In folders, the configs of every addon "
+                    "(config.cpp with its includes, model.cfg) are checked with the "
+                    "animations: rules RTM7xx at file:line:column, and each animation "
+                    "against the skeleton of every class that plays it. Exit 0: no error "
+                    "(with --strict: no warning either); 1: findings at that level; 2: usage "
+                    "error or a path that cannot be read. Settings also come from "
+                    "[tool.rtmschema] in the nearest pyproject.toml or an rtmschema.toml "
+                    "(docs/settings.md).")
     p.add_argument("paths", nargs="*", metavar="PATH", default=["."],
-                   help="files, folders (searched recursively for *.rtm), glob patterns, or - "
-                        "for standard input (default: .)")
+                   help="files, folders (searched recursively for *.rtm; with the configs of "
+                        "the addons in them), glob patterns, or - for standard input "
+                        "(default: .)")
+    p.add_argument("--no-config", action="store_true",
+                   help="check the animations of folders alone, without their configs "
+                        "(config.cpp, model.cfg: rules RTM7xx, and the skeletons they choose)")
     codes = "comma-separated rule codes, prefixes (RTM1 = RTM1xx), slugs or ALL; repeatable"
     for key in ("select", "extend-select", "ignore"):
         p.add_argument(f"--{key}", action="append", metavar="RULES",
@@ -62,7 +68,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                        help=f"{_help(key)} (comma-separated; repeatable)")
     p.add_argument("--force-exclude", action="store_true",
                    help="apply the exclusions to files named on the command line too")
-    p.add_argument("--skeleton", metavar="NAME|model.cfg[:Class]", help=_help("skeleton"))
+    p.add_argument("--skeleton", metavar="NAME|model.cfg[:Class]",
+                   help=f"{_help('skeleton')} Overrides what the addons' configs choose.")
     p.add_argument("--format", choices=settings_schema()["format"].choices,
                    help=f"{_help('format')} (default: text)")
     p.add_argument("--strict", action=argparse.BooleanOptionalAction, help=_help("strict"))
@@ -88,61 +95,35 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--config", metavar="FILE",
                    help="read this configuration file (pyproject.toml or rtmschema.toml) "
                         "rather than looking for one")
-    p.add_argument("--no-config", "--isolated", action="store_true", dest="no_config",
-                   help="read no configuration file (--isolated, as ruff calls it)")
+    p.add_argument("--isolated", action="store_true",
+                   help="read no settings file (pyproject.toml, rtmschema.toml), as ruff's")
     p.add_argument("--show-settings", action="store_true",
                    help="print the settings in force, each with where it came from, and exit")
     p.set_defaults(func=run, parser=p)
 
 
-def _is_rtm(name: str) -> bool:
-    return name.lower().endswith(".rtm")
+def _finish(settings: Settings, explained: bool, r: FileResult) -> FileResult:
+    """A result as the report shows it: per-file ignores and severities of the settings
+    applied, and (unless ``explained``) what a fault explains counted, not listed."""
+    overrides = settings["severity"]
+    found: list[Diagnostic] = []
+    for d in r.diagnostics:
+        if d.code in settings.ignored_codes(d.file or r.path):
+            continue
+        if d.code in overrides:
+            d = replace(d, severity=Severity.parse(overrides[d.code]))
+        found.append(d)
+    if explained:
+        return r._replace(diagnostics=found)
+    kept, n = explain(found)
+    return r._replace(diagnostics=kept, explained=n)
 
 
-def _walk(folder: str, excluded: Callable[[str], bool]) -> list[str]:
-    """The ``*.rtm`` files (any case) under ``folder``, not descending into excluded folders."""
-    found = []
-    for root, dirs, names in os.walk(folder):
-        dirs[:] = [d for d in dirs if not excluded(os.path.join(root, d))]
-        # a dangling link is listed, then reported as unreadable
-        found += [p for p in (str(Path(root, n)) for n in names) if _is_rtm(p) and not excluded(p)]
-    return sorted(found)
-
-
-def expand(paths: Iterable[str], excluded: Callable[[str], bool] = lambda path: False,
-           force_exclude: bool = False) -> list[str]:
-    """Files named, found in folders (recursively, ``*.rtm`` in any case) or matched by
-    globs (a matched folder is searched), in order, each once; ``excluded`` paths are
-    left out of folders and globs, and out of files named only with ``force_exclude``.
-    A path that names nothing raises FileNotFoundError."""
-    found: dict[str, None] = {}
-    for arg in paths:
-        if os.path.isdir(arg):
-            hits = [] if force_exclude and excluded(arg) else _walk(arg, excluded)
-        elif os.path.lexists(arg):
-            hits = [] if force_exclude and excluded(arg) else [arg]
-        else:
-            matched = sorted(glob.glob(arg, recursive=True)) if glob.has_magic(arg) else []
-            if not matched:
-                raise FileNotFoundError(errno.ENOENT, "no such file, folder or match", arg)
-            hits = [h for m in matched if not excluded(m)
-                    for h in (_walk(m, excluded) if os.path.isdir(m) else [m])]
-        found.update(dict.fromkeys(hits))
-    return list(found)
-
-
-def check_file(checker: Checker, explained: bool, item: tuple[str, Source, frozenset[str]]
-               ) -> FileResult:
-    """One file's result; ``explained``: keep the findings a fault explains."""
-    name, source, skip = item
+def _stdin(checker: Checker, name: str) -> FileResult:
     try:
-        found = checker(source, skip)
+        return FileResult(name, checker(sys.stdin.buffer))
     except OSError as exc:
         return FileResult(name, [], reason(exc))
-    if explained:
-        return FileResult(name, found)
-    kept, n = explain(found)
-    return FileResult(name, kept, explained=n)
 
 
 def cores() -> int:
@@ -171,8 +152,7 @@ class _Out:
         if self.output is not None:
             self.parts.append(text)
             return
-        if self.bar:
-            sys.stderr.write("\r\033[K")
+        self.clear()
         sys.stdout.write(text)
         sys.stdout.flush()
         self.draw()
@@ -181,8 +161,13 @@ class _Out:
         self.done += 1
         self.draw()
 
-    def draw(self) -> None:
+    def clear(self) -> None:
         if self.bar:
+            sys.stderr.write("\r\033[K")
+            sys.stderr.flush()
+
+    def draw(self) -> None:
+        if self.bar and self.done <= self.total:
             width = 30
             filled = width * self.done // self.total
             sys.stderr.write(f"\rchecking [{'#' * filled}{'.' * (width - filled)}] "
@@ -190,8 +175,6 @@ class _Out:
             sys.stderr.flush()
 
     def close(self) -> None:
-        if self.bar:
-            sys.stderr.write("\r\033[K")
         if self.output is not None:
             atomic_write(self.output, "".join(self.parts).encode("utf-8"))
 
@@ -234,51 +217,50 @@ def run(args: argparse.Namespace) -> int:
     where = [args.stdin_filename or "."] if stdin else args.paths
     try:
         settings = resolve(_flag_values(args), where, config=args.config,
-                           no_config=args.no_config)
+                           no_config=args.isolated)
     except SettingsError as exc:
         return _error(str(exc))
     if args.show_settings:
         sys.stdout.write(show(settings))
         return 0
-    try:
-        checker = Checker(skeleton=settings["skeleton"], levels=settings.levels,
-                          severity=settings["severity"])
-    except RtmError as exc:  # a model.cfg that cannot be read or is no skeleton
-        return _error(str(exc))
+    fmt = settings["format"]
+    out = _Out(args.output, False, 0)
+    quiet = args.quiet or (args.silent and args.output is None)
+
+    def progress(results: Iterator[FileResult], total: int) -> Iterator[FileResult]:
+        out.total, out.bar = total, sys.stderr.isatty() and total >= MANY and not quiet
+        return results
+
     if stdin:
-        name = args.stdin_filename or STDIN
-        items = [(name, sys.stdin.buffer, settings.ignored_codes(name))]
+        checker = Checker(skeleton=settings["skeleton"], select=settings.codes)
+        results: Iterator[FileResult] = iter([_stdin(checker, args.stdin_filename or STDIN)])
     else:
-        files = expand(args.paths, settings.excluded, args.force_exclude)
-        items = [(f, f, settings.ignored_codes(f)) for f in files]
-    return _report(args, settings, checker, items)
+        # a generator: a path that names nothing or a bad skeleton raises at the first result
+        results = iter_tree(args.paths, skeleton=settings["skeleton"], select=settings.codes,
+                            configs=not args.no_config, jobs=workers(args.jobs, sys.maxsize),
+                            excluded=settings.excluded, force_exclude=args.force_exclude,
+                            progress=progress)
+    return _report(args, settings, out, (_finish(settings, args.show_explained, r)
+                                         for r in results))
 
 
-def _report(args: argparse.Namespace, settings: Settings, checker: Checker,
-            items: list[tuple[str, Source, frozenset[str]]]) -> int:
+def _report(args: argparse.Namespace, settings: Settings, out: _Out,
+            results_iter: Iterator[FileResult]) -> int:
     fmt, show_info = settings["format"], settings["show-info"]
     silent = args.silent and args.output is None  # a report asked for is still written
     quiet = args.quiet or silent
-    one = partial(check_file, checker, args.show_explained)
-    n = workers(args.jobs, len(items))
-    pool = ProcessPoolExecutor(max_workers=n) if n > 1 else None
-    results_iter: Iterator[FileResult] = (pool.map(one, items, chunksize=4) if pool is not None
-                                          else map(one, items))
-    bar = sys.stderr.isatty() and len(items) >= MANY and not quiet
-    out = _Out(args.output, bar, len(items))
     streamed = STREAMED.get(fmt) if not (args.statistics or silent) else None
     results = []
-    try:
-        for r in results_iter:
-            results.append(r)
-            if r.error is not None:
-                print(f"rtmschema: error: {r.path}: {r.error}", file=sys.stderr)
-            if streamed is not None:
-                out.write("".join(f"{line}\n" for line in streamed(r, show_info)))
-            out.step()
-    finally:
-        if pool is not None:
-            pool.shutdown(cancel_futures=True)
+    for r in results_iter:
+        results.append(r)
+        if r.error is not None:
+            out.clear()
+            print(f"rtmschema: error: {r.path}: {r.error}", file=sys.stderr)
+        if streamed is not None:
+            out.write("".join(f"{line}\n" for line in streamed(r, show_info)))
+        out.step()
+    out.clear()
+    out.bar = False  # the report's end is printed without it
     if silent:
         pass
     elif args.statistics:

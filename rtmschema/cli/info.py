@@ -11,7 +11,7 @@ from ..animation import Animation
 from ..codec import load
 from ..errors import RtmError
 from . import reason
-from .check import expand
+from ..checks.files import expand
 
 
 def register(sub: argparse._SubParsersAction) -> None:
