@@ -9,7 +9,7 @@ find.
 from __future__ import annotations
 
 import os
-from collections.abc import Collection, Iterable, Mapping
+from collections.abc import Iterable
 from typing import TYPE_CHECKING, NamedTuple
 
 from . import rules as _rules
@@ -80,38 +80,31 @@ class Checker:
     """Checks files with one choice of rules and skeleton (picklable, for worker
     processes). ``skeleton`` is a :class:`~rtmschema.Skeleton` or a spec
     :meth:`Skeleton.resolve` understands (a builtin name, ``model.cfg[:Class]``).
-    ``levels`` choose rules before ``select``/``ignore`` do (a configuration's, then the
-    command line's); ``severity`` gives rules (by code) a severity other than their own."""
+    """
 
     def __init__(self, *, skeleton: Skeleton | str | None = None, select: Codes = None,
-                 ignore: Codes = None, levels: Iterable[Selection] = (),
-                 severity: Mapping[str, str] | None = None) -> None:
+                 ignore: Codes = None) -> None:
         if skeleton is not None:
             from ..skeleton import Skeleton
             skeleton = Skeleton.resolve(skeleton)
         self.skeleton = skeleton
-        severity = severity or {}
         metadata = rule_specs()
         # The rules on one file; those on a tree (configs, scope "addon") run in checks.addon.
-        self.codes = [c for c in resolve_codes([*levels, Selection(select, None, ignore)])
-                      if metadata[c].scope != "addon"]
+        self.codes = [c for c in select_codes(select, ignore) if metadata[c].scope != "addon"]
         # What each selected rule needs, worked out once rather than for every file.
         self._rules = [
             (code, _rules.IMPLEMENTATIONS[code], metadata[code].slug,
-             Severity.parse(severity.get(code, metadata[code].severity)),
+             Severity.parse(metadata[code].severity),
              {name: p.default for name, p in metadata[code].parameters.items()})
             for code in self.codes
         ]
 
-    def __call__(self, source: Source, skip: Collection[str] = ()) -> list[Diagnostic]:
-        """The findings on ``source``, by offset; the rules in ``skip`` do not run."""
+    def __call__(self, source: Source) -> list[Diagnostic]:
         data = read_source(source)
         decoded = decode(data, self.skeleton)  # a BMTR file is converted through it
         ctx = _rules.Context(decoded, data, self.skeleton)
         found = []
         for code, implementation, slug, severity, params in self._rules:
-            if code in skip:
-                continue
             for finding in implementation(ctx, params):
                 offset = finding.offset
                 if offset is None:
