@@ -235,7 +235,7 @@ def settings_md(schema: Schema) -> str:
         "`pyproject.toml` (one without the table is passed over) or from the top level of an "
         "`rtmschema.toml` (which wins over a pyproject.toml in the same folder), looked for in "
         "the folder of the checked paths and every folder above it. The command line "
-        "overrides it; `--config FILE` names the file, `--no-config` reads none, and "
+        "overrides it; `--config FILE` names the file, `--isolated` reads none, and "
         "`--show-settings` prints every value in force with where it came from. An unknown "
         "key or a value of the wrong type is an error naming the file and the key.", "",
         "```toml", "[tool.rtmschema]", 'select = ["ALL"]', 'ignore = ["RTM206"]',
