@@ -4,11 +4,14 @@ from __future__ import annotations
 
 import struct
 from dataclasses import dataclass, field
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
 
 from .grammar import NAME_SIZE
+
+if TYPE_CHECKING:
+    from .bmtr.codec import BmtrSource
 
 ENCODING = "latin-1"  # every byte maps to one character and back
 
@@ -104,6 +107,8 @@ class Animation:
     the spec's ``Vertex``. ``format`` is ``"RTM_0101"`` for plain files and
     ``"BMTR"`` for binarised ones (``version`` then holds the BMTR version).
     Arrays are not copied: treat them as read-only (the decoded ones are).
+    ``preserved`` (plain) and ``bmtr`` (binarised) keep what a decoded file
+    held beyond the arrays, so that it dumps back byte for byte.
     """
 
     bones: tuple[str, ...]
@@ -116,6 +121,7 @@ class Animation:
     format: str = "RTM_0101"
     version: int | None = None
     preserved: Preserved | None = field(default=None, repr=False)
+    bmtr: BmtrSource | None = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
         bones = tuple(self.bones)

@@ -1,7 +1,8 @@
 """bytes <-> Animation for plain RTM files (``RTM_0101``, optionally after ``RTM_MDAT``).
 
 Binarised files (``BMTR``, told by their first 4 bytes) are read by
-:mod:`rtmschema.bmtr.codec` into the same model; :func:`dumps` writes plain RTM.
+:mod:`rtmschema.bmtr.codec` into the same model; :func:`dumps` writes plain RTM,
+or BMTR through :mod:`rtmschema.bmtr.writer` when asked (``format="BMTR"``).
 
 Decoding reads the header with the grammar-derived dtypes, checks every count
 against the data's size before anything is allocated, then views the frames
@@ -251,10 +252,33 @@ def _encode_plain(anim: Animation, out: np.ndarray) -> None:
     _records(_matrices(frames["Components"]))[...] = _records(anim.transforms)
 
 
-def dumps(anim: Animation) -> bytes:
-    """Encode an animation as a plain RTM file."""
+#: What :func:`dumps` writes: the plain format, and the binarised one.
+FORMATS = (grammar.SIGNATURE.decode(), grammar.BMTR_SIGNATURE.decode())
+
+
+def dumps(anim: Animation, format: str = FORMATS[0], version: int | None = None,
+          skeleton: SkeletonSpec = None, *, orthonormalize: bool = False) -> bytes:
+    """Encode an animation: a plain RTM file (``format="RTM_0101"``, the
+    default), or a binarised one (``format="BMTR"``, ``version`` 3, 4 or 5:
+    default the animation's own BMTR version, else 5) through ``skeleton``
+    (as for :func:`decode`; for a decoded BMTR animation, default the one it
+    was converted through). A matrix that is no rotation is refused with an
+    :class:`~rtmschema.errors.EncodeError` naming frame and bone, or with
+    ``orthonormalize`` written as its nearest rotation (see
+    :func:`rtmschema.bmtr.writer.binarise`). ``dumps(anim, anim.format,
+    anim.version)`` keeps a file in its format."""
     if not isinstance(anim, Animation):
         raise TypeError(f"expected an Animation, got {type(anim).__name__}")
+    if format not in FORMATS:
+        raise ValueError(f"format {format!r} is not one of {', '.join(FORMATS)}")
+    if format == grammar.BMTR_SIGNATURE.decode():
+        from .bmtr.writer import binarise
+
+        if version is None:
+            version = anim.version if anim.format == format and anim.version is not None else 5
+        return binarise(anim, version, skeleton, orthonormalize=orthonormalize)
+    if version is not None:
+        raise ValueError(f"the plain format {format} has no version (got {version!r})")
     mdat = _mdat_block(anim)
     size = (layout.HEADER.itemsize + NAME * anim.n_bones
             + anim.n_frames * layout.frame_size(anim.n_bones))
@@ -272,6 +296,7 @@ def dumps(anim: Animation) -> bytes:
     return out.getvalue()
 
 
-def dump(anim: Animation, target: Target) -> None:
+def dump(anim: Animation, target: Target, format: str = FORMATS[0], version: int | None = None,
+         skeleton: SkeletonSpec = None, *, orthonormalize: bool = False) -> None:
     """:func:`dumps` to a path (written atomically) or a binary file object."""
-    write_target(target, dumps(anim))
+    write_target(target, dumps(anim, format, version, skeleton, orthonormalize=orthonormalize))

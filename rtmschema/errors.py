@@ -53,3 +53,16 @@ class TrailingBytesError(DecodeError):
 class CorruptError(DecodeError):
     """Bytes that are there but cannot be decoded: a corrupt compressed stream,
     an unknown version or flag."""
+
+
+class EncodeError(RtmError):
+    """An animation that cannot be written in the format asked for (a matrix that
+    is no rotation, a value out of the format's range). ``parts`` is the data path
+    of the value (``frames[3].components[7].transform``), ``path`` the same
+    rendered; the message names it."""
+
+    def __init__(self, message: str, *, parts: Sequence[PathPart]) -> None:
+        self.parts = tuple(parts)
+        self.path = render_path(self.parts)
+        self.reason = message
+        super().__init__(f"{self.path}: {message}")

@@ -29,6 +29,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import numpy as np
+
 from ..animation import ENCODING, Animation, Property
 from .reader import BmtrData, convert, first_fault, read_bmtr, skeleton_indices
 from ..decoded import Decoded
@@ -57,6 +59,13 @@ class BmtrSource:
     data: BmtrData
     skeleton: Skeleton  # the one the matrices were converted through
     unknown_bones: tuple[int, ...]  # indices of the bones it lacks (converted as roots)
+    # For a byte-exact re-dump (rtmschema.bmtr.writer): the file's bytes (its
+    # arrays are written again as stored while what they decode to is unchanged)
+    # and the animation's arrays as decoded, to tell what changed.
+    raw: bytes = b""
+    transforms: np.ndarray | None = None
+    times: np.ndarray | None = None
+    properties: tuple[Property, ...] = ()
 
     def offset_of(self, parts: Sequence[PathPart]) -> int:
         return self.data.offset_of(parts)
@@ -101,6 +110,10 @@ def decode(data: bytes, skeleton: SkeletonSpec = None) -> Decoded:
     bones, properties, cut = _plain_fields(bmtr)
     if cut is not None and (error is None or cut.offset < error.offset):
         error = cut
+    for arr in (arrays.times, arrays.transforms, arrays.displacement):
+        arr.flags.writeable = False  # as plain files decode: the source below is compared with them
+    unknown = tuple(b for b, s in enumerate(mapping) if s < 0)
+    source = BmtrSource(bmtr, skel, unknown, data, arrays.transforms, arrays.times, properties)
     animation = Animation(
         bones,
         arrays.times,
@@ -109,9 +122,9 @@ def decode(data: bytes, skeleton: SkeletonSpec = None) -> Decoded:
         properties,
         format="BMTR",
         version=bmtr.version or None,
+        bmtr=source,
     )
-    unknown = tuple(b for b, s in enumerate(mapping) if s < 0)
-    return Decoded(animation, error, bmtr=BmtrSource(bmtr, skel, unknown))
+    return Decoded(animation, error, bmtr=source)
 
 
 def strict_error(decoded: Decoded) -> DecodeError | None:

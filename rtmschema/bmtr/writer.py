@@ -1,20 +1,463 @@
-"""A small BMTR writer (v3, v4, v5) through the construct grammar, for tests,
-examples and fuzzing: rtmschema reads binarised files, the game's tools write
-them. It can also write files that lie (other counts than the data), which
-the checker's BMTR rules are about.
+"""Writing BMTR (v3, v4, v5): :func:`binarise` turns an animation's absolute
+matrices into the parent-relative quaternions and half-float translations the
+game reads, the exact inverse of :func:`rtmschema.bmtr.reader.to_matrices`;
+:func:`build_bmtr` lays out given records as they are (also files that lie,
+for the checker's tests and the fuzzer).
+
+Both build the file through the grammar (``grammar.BmtrHeader`` with
+construct, the records through its derived dtype, each array's prefix through
+``grammar.BmtrFrame``'s fields), so the field order is stated once.
+
+The conversion, per frame and bone with parent ``p`` (the nearest ancestor
+the file animates, as the reader hangs bones): the relative matrix is
+``A_b @ inv(A_p)`` (rotation part) and ``(t_b - t_p) @ inv(R_p)``; the
+reader's sign flips are undone (they are their own inverse); the quaternion
+is read off the rotation so that the reader's formula gives the matrix back,
+also for a stored quaternion off unit length (see :func:`quaternions`).
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 
+import lzokay
 import numpy as np
+from construct import Container, IfThenElse
 
 from .. import grammar
-from .reader import TRANSFORM_DTYPE, Keystone
+from ..animation import Animation, Property
+from ..errors import EncodeError, PathPart
+from ..layout import dtype_of, unwrap
+from ..skeleton import Skeleton
+from .codec import SkeletonSpec, resolve_skeleton
+from .reader import (
+    _ROTATION_SIGNS,
+    _TRANSLATION_SIGNS,
+    TIME_DTYPE,
+    TRANSFORM_DTYPE,
+    BmtrData,
+    Keystone,
+    animation_parents,
+    skeleton_indices,
+    to_matrices,
+)
 
 #: The rest pose of one bone: the unit quaternion, no translation.
 REST = (0.0, 0.0, 0.0, 1.0)
+
+#: Keystone type of a property written fresh: "by name" (plain properties carry none).
+KEYSTONE_BY_NAME = -1
+
+#: Version 5's compression rule, measured on the corpus's 564 v5 arrays: an
+#: array is LZO1X when its raw data takes at least V5_MIN_SIZE bytes and the
+#: stream is below V5_RATIO of it. Every compressed one saved at least 4%
+#: (the closest, 887 of 924 bytes), arrays of 56 and 164 bytes stayed raw
+#: though LZO1X shrinks them by 15 to 75%, and the smallest compressed one
+#: takes 924 bytes: the minimum lies in 165..924.
+V5_MIN_SIZE = 512
+V5_RATIO = (24, 25)
+
+#: The largest finite half float.
+HALF_MAX = float(np.finfo(np.float16).max)
+
+#: Below this length of the quaternion's x y z part the rotation part of a
+#: matrix fixes x y z but not w (``1 - 2(y² + z²)`` and the rest hold w only
+#: in products with x, y, z): w is then taken for a unit quaternion.
+SMALL_ROTATION = 0.05
+
+
+# --- the conversion ---------------------------------------------------------------------
+
+
+def nearest_rotations(rotations: np.ndarray) -> np.ndarray:
+    """The nearest rotation (polar decomposition, through the SVD) of each
+    (..., 3, 3) matrix, float64."""
+    u, _, vt = np.linalg.svd(np.asarray(rotations, np.float64))
+    d = np.sign(np.linalg.det(u @ vt))
+    u[..., :, 2] *= d[..., None]  # a mirror's nearest proper rotation
+    return u @ vt
+
+
+def relative_poses(transforms: np.ndarray, parents: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Each bone's (F, B, 3, 3) rotation and (F, B, 3) translation relative to
+    its ``parents`` entry (-1: none), float64, in the plain format's row-vector
+    convention: the inverse of the reader's ``child @ parent`` composition."""
+    m = np.asarray(transforms, np.float64)
+    rotation, translation = m[..., :3, :].copy(), m[..., 3, :].copy()
+    child = np.flatnonzero(parents >= 0)
+    if child.size:
+        up = parents[child]
+        inverse = np.linalg.inv(m[:, up, :3, :])
+        rotation[:, child] = m[:, child, :3, :] @ inverse
+        translation[:, child] = ((m[:, child, 3, :] - m[:, up, 3, :])[..., None, :] @ inverse)[..., 0, :]
+    return rotation, translation
+
+
+def quaternions(rotation: np.ndarray) -> np.ndarray:
+    """x y z w (float64) of (..., 3, 3) matrices as the reader builds them from a
+    quaternion (column-vector form, its signs already undone), with w >= 0.
+
+    The reader's formula gives ``s² R + (1 - s²) I`` for a quaternion of length
+    s, so its diagonal fixes x², y², z² whatever s is: the largest of x, y, z
+    and the products with it recover the quaternion as stored, off unit length
+    too. Where x y z are short (a small rotation) the products with w are all
+    that hold w, and Shepperd's unit-length branch is used instead.
+    """
+    r = rotation
+    m00, m01, m02 = r[..., 0, 0], r[..., 0, 1], r[..., 0, 2]
+    m10, m11, m12 = r[..., 1, 0], r[..., 1, 1], r[..., 1, 2]
+    m20, m21, m22 = r[..., 2, 0], r[..., 2, 1], r[..., 2, 2]
+    # row k: 4 q_k (x, y, z, w) for the branch of the largest q_k
+    rows = np.stack([
+        np.stack([1 + m00 - m11 - m22, m01 + m10, m02 + m20, m21 - m12], -1),
+        np.stack([m01 + m10, 1 - m00 + m11 - m22, m12 + m21, m02 - m20], -1),
+        np.stack([m02 + m20, m12 + m21, 1 - m00 - m11 + m22, m10 - m01], -1),
+        np.stack([m21 - m12, m02 - m20, m10 - m01, 1 + m00 + m11 + m22], -1),
+    ], -2)  # fmt: skip
+    diagonal = np.stack([rows[..., k, k] for k in range(4)], -1)  # 4 q_k² (w²: for s = 1)
+    k = diagonal.argmax(-1)[..., None, None]
+    unit = np.take_along_axis(rows, k, -2)[..., 0, :]
+    unit /= np.linalg.norm(unit, axis=-1, keepdims=True)
+    kv = diagonal[..., :3].argmax(-1)[..., None]
+    d = np.take_along_axis(diagonal[..., :3], kv, -1)
+    exact = np.take_along_axis(rows[..., :3, :], kv[..., None], -2)[..., 0, :] / (2 * np.sqrt(np.maximum(d, 1e-300)))
+    q = np.where(d >= 4 * SMALL_ROTATION**2, exact, unit)
+    return q * np.where(q[..., 3:] < 0, -1.0, 1.0)
+
+
+def half_floats(values: np.ndarray) -> np.ndarray:
+    """float16 of translations as Binarize writes them (the corpus's plain and
+    binarised twin): toward zero, and below the smallest normal half float
+    (2**-14) a plain +0 (no file in the corpus holds a subnormal or -0.0). A
+    value within float32 noise (1/64 of a step) of a half float is that half
+    float, so that a pose read from BMTR is written back as it was stored.
+    Beyond the half-float range: inf, for the caller to refuse."""
+    v = np.asarray(values, np.float64)
+    with np.errstate(over="ignore"):
+        nearest = v.astype(np.float16)
+    step = np.spacing(np.abs(nearest)).astype(np.float64)
+    snapped = np.abs(v - nearest) <= step / 64
+    toward = np.where(np.abs(nearest) > np.abs(v), np.nextafter(nearest, np.float16(0)), nearest)
+    out = np.where(snapped | np.isinf(nearest), nearest, toward)
+    out[np.abs(out) < 2.0**-14] = 0
+    return out
+
+
+def _bone_at(anim: Animation, f: int, b: int, what: str = "transform") -> tuple[PathPart, ...]:
+    return ("frames", int(f), "components", int(b), what)
+
+
+def _refuse_non_rotations(anim: Animation, mask: np.ndarray) -> None:
+    """Raise for the first matrix under ``mask`` (F, B) that the checker's
+    transform rules (RTM301 finite, RTM302 skew, RTM303 scale, RTM304 mirror,
+    with the schema's tolerances) report: it is no rotation."""
+    from ..checks import rules
+    from ..decoded import Decoded
+    from ..schema import rule_specs
+
+    ctx = rules.Context(Decoded(anim, None), b"")
+    specs = rule_specs()
+    for code in ("RTM301", "RTM302", "RTM303", "RTM304"):
+        params = {name: p.default for name, p in specs[code].parameters.items()}
+        for finding in rules.IMPLEMENTATIONS[code](ctx, params):
+            f, b = finding.parts[1], finding.parts[3]
+            if mask[f, b]:
+                advice = "" if code == "RTM301" else "; --orthonormalize writes its nearest rotation"
+                raise EncodeError(f"bone {anim.bones[b]!r} is no rotation ({code}: {finding.message}){advice}",
+                                  parts=finding.parts)
+
+
+def records_from_matrices(anim: Animation, skeleton: Skeleton, *, orthonormalize: bool = False,
+                          mask: np.ndarray | None = None) -> np.ndarray:
+    """(F, B) ``BmtrTransform`` records of ``anim``'s absolute matrices through
+    ``skeleton`` (bones it lacks are roots; a parent the file lacks is skipped,
+    as the reader does). Only the poses under ``mask`` (F, B; default all) are
+    checked: a matrix that is no rotation is refused (or, ``orthonormalize``,
+    replaced by its nearest rotation); a translation beyond half-float range
+    is refused. Raises :class:`EncodeError` naming frame, bone and value."""
+    mapping = skeleton_indices(anim.bones, skeleton)
+    parents = animation_parents(mapping, skeleton.parent_indices)
+    if mask is None:
+        mask = np.ones((anim.n_frames, anim.n_bones), bool)
+    # a pose depends on its parent's matrix too
+    needed = mask.copy()
+    child = np.flatnonzero(parents >= 0)
+    np.logical_or.at(needed, (slice(None), parents[child]), mask[:, child])
+    transforms = anim.transforms
+    if orthonormalize:
+        finite = np.isfinite(transforms).all((-1, -2))
+        if not finite[needed].all():
+            _refuse_non_rotations(anim, needed & ~finite)
+        fixed = np.asarray(transforms, np.float64).copy()
+        fixed[needed, :3, :] = nearest_rotations(fixed[needed, :3, :])
+        transforms = fixed
+    else:
+        _refuse_non_rotations(anim, needed)
+    rotation, translation = relative_poses(transforms, parents)
+    out = np.zeros((anim.n_frames, anim.n_bones), TRANSFORM_DTYPE)
+    q = quaternions(rotation[mask] * _ROTATION_SIGNS)
+    out["Quaternion"][mask] = np.clip(np.rint(q * grammar.BMTR_QUATERNION_SCALE), -32768, 32767)
+    t = translation[mask] * _TRANSLATION_SIGNS
+    half = half_floats(t)
+    if np.isinf(half).any():
+        i, axis = np.argwhere(np.isinf(half))[0]
+        f, b = np.argwhere(mask)[i]
+        raise EncodeError(
+            f"bone {anim.bones[b]!r}: translation {'xyz'[axis]} = {t[i, axis]:g} m relative to its "
+            f"parent is beyond half-float range (at most {HALF_MAX:g} in magnitude)",
+            parts=_bone_at(anim, f, b))
+    out["Translation"][mask] = half
+    return out
+
+
+# --- compressed arrays --------------------------------------------------------------------
+
+
+def _prefix_dtype(version: int) -> np.dtype:
+    """An array's fields before its data (``grammar.BmtrFrame``) in ``version``."""
+    ctx = Container(_=Container(Version=version))
+    fields = []
+    for sc in grammar.BmtrFrame.subcons:
+        con = unwrap(sc)
+        if isinstance(con, grammar.BmtrPayload):
+            break
+        if isinstance(con, IfThenElse):
+            if not con.condfunc(ctx):
+                continue
+            con = con.thensubcon
+        fields.append((sc.name, dtype_of(con)))
+    return np.dtype(fields)
+
+
+def _may_pay(rows: np.ndarray) -> np.ndarray:
+    """For each row of raw bytes (N, n): whether LZO1X could bring it below the
+    v5 ratio. Each match instruction takes at least 2 bytes for the L it
+    copies, and all but the last of those L bytes start a byte pair that
+    occurred before; the stream ends with 3 bytes. So it takes at least
+    n - (repeated pairs) + 3 bytes, and rows that cannot pay are not handed to
+    the compressor (the same result, without the work)."""
+    n = rows.shape[1]
+    if n < 2:
+        return np.zeros(len(rows), bool)
+    pairs = np.sort((rows[:, :-1].astype(np.uint16) << 8) | rows[:, 1:], axis=1)
+    repeated = (np.diff(pairs, axis=1) == 0).sum(1)
+    num, den = V5_RATIO
+    return den * (n - repeated + 3) < num * n
+
+
+def _store(raw: bytes, lzo: bool) -> tuple[int, bytes]:
+    return (grammar.BMTR_LZO, lzokay.compress(raw)) if lzo else (grammar.BMTR_RAW, raw)
+
+
+def encode_arrays(version: int, raws: Sequence[bytes], may_pay: np.ndarray | None = None) -> list[tuple[int, bytes]]:
+    """Each raw array as (flag, stored data) under ``version``'s rule: before
+    v5 LZO1X exactly from BMTR_LZO_THRESHOLD bytes on (what readers assume);
+    in v5 by :data:`V5_MIN_SIZE` and :data:`V5_RATIO`. ``may_pay`` (v5) may
+    rule arrays out beforehand (:func:`_may_pay`)."""
+    out = []
+    num, den = V5_RATIO
+    for i, raw in enumerate(raws):
+        if version < 5:
+            out.append(_store(raw, grammar.bmtr_compressed(version, len(raw), None)))
+            continue
+        if len(raw) >= V5_MIN_SIZE and (may_pay is None or may_pay[i]):
+            stream = lzokay.compress(raw)
+            if den * len(stream) < num * len(raw):
+                out.append((grammar.BMTR_LZO, stream))
+                continue
+        out.append((grammar.BMTR_RAW, raw))
+    return out
+
+
+def _array_bytes(version: int, counts: Sequence[int], stored: Sequence[tuple[int, bytes]]) -> bytes:
+    prefix = np.zeros(len(counts), _prefix_dtype(version))
+    prefix["nElements"] = counts
+    if "Compressed" in prefix.dtype.names:
+        prefix["Compressed"] = [flag for flag, _ in stored]
+    size = prefix.dtype.itemsize
+    heads = prefix.tobytes()
+    return b"".join(part for i, (_, data) in enumerate(stored) for part in (heads[i * size:(i + 1) * size], data))
+
+
+# --- the file -----------------------------------------------------------------------------
+
+
+def _header(version: int, bones: Sequence[str], n_frames: int, displacement: Sequence[float],
+            keystones: Sequence[Keystone], *, always1: int = 1, generally0: int = 0,
+            zero: int = 0, n_bones: int | None = None) -> bytes:
+    return grammar.BmtrHeader.build({
+        "Version": version,
+        "Always1": always1,
+        "Displacement": dict(zip("xyz", map(float, displacement))),
+        "nFrames": n_frames,
+        "Generally0": generally0,
+        "nBones": len(bones) if n_bones is None else n_bones,
+        "NoOfBones": len(bones),
+        "BoneNames": list(bones),
+        "Keystones": None if version < 4 else {
+            "Zero": zero,
+            "nFrameProperties": len(keystones),
+            "FrameProperties": [{"Type": k.type, "Name": k.name, "Phase": k.phase, "Value": k.value}
+                                for k in keystones],
+        },
+    })  # fmt: skip
+
+
+def _ascii(text: str, parts: tuple[PathPart, ...]) -> str:
+    if not text.isascii():
+        raise EncodeError(f"{text!r} is not ASCII, which BMTR's strings are", parts=parts)
+    return text
+
+
+def _keystones(anim: Animation, kept: tuple[Keystone, ...], kept_props: tuple[Property, ...]) -> list[Keystone]:
+    """The properties as keystones; a property the source had keeps its type."""
+    by_name = {k.name: k.type for k in kept}
+    out = []
+    for i, p in enumerate(anim.properties):
+        same = i < len(kept_props) and p == kept_props[i] and i < len(kept)
+        kind = kept[i].type if same else by_name.get(p.name, KEYSTONE_BY_NAME)
+        out.append(Keystone(kind, _ascii(p.name, ("properties", i, "name")), p.phase,
+                            _ascii(p.value, ("properties", i, "value"))))
+    return out
+
+
+@dataclass(frozen=True)
+class _Kept:
+    """What a decoded source lets the writer reuse."""
+
+    records: np.ndarray  # (F, B) the source's records, where ``same`` holds
+    same: np.ndarray  # (F, B) the pose decodes to the matrix the animation holds
+    frames: dict[int, bytes]  # frame -> its stored data, for frames kept whole
+    times: bytes | None  # the stored frame-time data, if the times are the source's
+
+
+def _stored(source, span) -> bytes:
+    return source.raw[span.data_offset:span.data_offset + span.stored_size]
+
+
+def _kept(anim: Animation, version: int, skeleton: Skeleton) -> _Kept | None:
+    """The source's records where they still decode to ``anim``'s matrices: the
+    same bones, the same effective hierarchy, and a pose whose own matrix and
+    its parent's are bit for bit the ones the source decoded to."""
+    source = anim.bmtr
+    if source is None or source.transforms is None or source.data.bones != anim.bones:
+        return None
+    data = source.data
+    mapping = skeleton_indices(anim.bones, skeleton)
+    parents = animation_parents(mapping, skeleton.parent_indices)
+    old = animation_parents(skeleton_indices(anim.bones, source.skeleton), source.skeleton.parent_indices)
+    if not np.array_equal(parents, old):
+        return None
+    n = min(anim.n_frames, data.n_frames)
+    grid = np.zeros((anim.n_frames, anim.n_bones), bool)
+    if anim.transforms is source.transforms:
+        grid[:n] = True
+    else:
+        bits = lambda m: m[:n].reshape(n, anim.n_bones, 12).view(np.uint32)  # noqa: E731
+        grid[:n] = (bits(anim.transforms) == bits(source.transforms)).all(-1)
+    same = grid.copy()
+    child = np.flatnonzero(parents >= 0)
+    same[:, child] &= grid[:, parents[child]]
+    records = np.zeros((anim.n_frames, anim.n_bones), TRANSFORM_DTYPE)
+    records["Quaternion"][:n] = np.rint(data.quaternions[:n] * grammar.BMTR_QUATERNION_SCALE)
+    records["Translation"][:n] = data.translations[:n]
+    reuse = version == data.version
+    frames = {f: _stored(source, data.frame_spans[f]) for f in np.flatnonzero(same[:n].all(1))} if reuse else {}
+    times = None
+    if reuse and data.times_span is not None and anim.n_frames == len(data.times) \
+            and anim.times.tobytes() == data.times.tobytes():
+        times = _stored(source, data.times_span)
+    return _Kept(records, same, frames, times)
+
+
+def binarise(anim: Animation, version: int = 5, skeleton: SkeletonSpec = None, *,
+             orthonormalize: bool = False) -> bytes:
+    """The BMTR file (``version`` 3, 4 or 5) of ``anim`` through ``skeleton``
+    (default OFP2_ManSkeleton; for an animation decoded from BMTR, the one it
+    was converted through). Bone names are written in lower case, as every
+    binarised file spells them. A decoded BMTR animation written unchanged,
+    at its own version and hierarchy, gives back its bytes; what changed is
+    written fresh."""
+    if version not in grammar.BMTR_VERSIONS:
+        raise ValueError(f"BMTR version {version} is not one of {grammar.BMTR_VERSIONS}")
+    source = anim.bmtr
+    if skeleton is None and source is not None:
+        skeleton = source.skeleton
+    skel = resolve_skeleton(skeleton)
+    bones = [_ascii(name, ("bones", b)).lower() for b, name in enumerate(anim.bones)]
+    kept = _kept(anim, version, skel)
+    if kept is None:
+        records = records_from_matrices(anim, skel, orthonormalize=orthonormalize)
+    else:
+        records = kept.records
+        if not kept.same.all():
+            fresh = records_from_matrices(anim, skel, orthonormalize=orthonormalize, mask=~kept.same)
+            records = np.where(kept.same, records, fresh)
+    header = dict(always1=1, generally0=int(anim.n_frames == 2), zero=0)
+    keystones = _keystones(anim, (), ())
+    if source is not None:
+        data = source.data
+        header = dict(always1=data.always1, generally0=data.generally0, zero=data.zero or 0)
+        keystones = _keystones(anim, data.keystones, source.properties)
+    head = _header(version, bones, anim.n_frames, anim.displacement, keystones, **header)
+    frames_kept = kept.frames if kept is not None else {}
+    fresh_frames = [f for f in range(anim.n_frames) if f not in frames_kept]
+    rows = records[fresh_frames].view(np.uint8).reshape(len(fresh_frames), anim.n_bones * TRANSFORM_DTYPE.itemsize)
+    may_pay = _may_pay(rows) if version >= 5 else None
+    stored_fresh = iter(encode_arrays(version, [row.tobytes() for row in rows], may_pay))
+    stored = []
+    for f in range(anim.n_frames):
+        if f in frames_kept:
+            span = source.data.frame_spans[f]
+            flag = grammar.BMTR_LZO if span.compressed else grammar.BMTR_RAW
+            stored.append((flag, frames_kept[f]))
+        else:
+            stored.append(next(stored_fresh))
+    times = np.ascontiguousarray(anim.times, TIME_DTYPE).tobytes()
+    if kept is not None and kept.times is not None:
+        span = source.data.times_span
+        time_array = [(grammar.BMTR_LZO if span.compressed else grammar.BMTR_RAW, kept.times)]
+    else:
+        time_array = encode_arrays(version, [times])
+    return b"".join([
+        head,
+        _array_bytes(version, [anim.n_frames], time_array),
+        _array_bytes(version, [anim.n_bones] * anim.n_frames, stored),
+    ])
+
+
+# --- precision ----------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Precision:
+    """What quantisation cost, per bone: the largest error over the frames of
+    the absolute rotation (degrees; the angle of R_written R_given⁻¹ for
+    rotations) and translation (metres) a reader gets back."""
+
+    bones: tuple[str, ...]
+    rotation_degrees: np.ndarray  # (B,)
+    translation_metres: np.ndarray  # (B,)
+
+
+def precision(anim: Animation, data: bytes, skeleton: Skeleton | str | None = None) -> Precision:
+    """Compare ``anim`` with the BMTR ``data`` written from it, read back through ``skeleton``."""
+    from .reader import decode_bmtr
+    skel = resolve_skeleton(skeleton if skeleton is not None or anim.bmtr is None else anim.bmtr.skeleton)
+    back = decode_bmtr(data)
+    got = to_matrices(back, skel.parent_indices, skeleton_indices(back.bones, skel)).astype(np.float64)
+    want = np.asarray(anim.transforms, np.float64)
+    # ||R1 - R2||_F = 2 sqrt(2) sin(theta / 2) for rotations; no arccos near 1
+    chord = np.linalg.norm(got[..., :3, :] - want[..., :3, :], axis=(-2, -1)) / (2 * np.sqrt(2))
+    angle = np.degrees(2 * np.arcsin(np.clip(chord, 0, 1)))
+    shift = np.linalg.norm(got[..., 3, :] - want[..., 3, :], axis=-1)
+    empty = np.zeros(anim.n_bones)
+    return Precision(anim.bones, angle.max(0, initial=0) if anim.n_frames else empty,
+                     shift.max(0, initial=0) if anim.n_frames else empty)
+
+
+# --- fixtures: records laid out as given ----------------------------------------------------
 
 
 def records(quaternions: np.ndarray, translations: np.ndarray) -> np.ndarray:
@@ -38,11 +481,6 @@ def _resized(rows: np.ndarray, n: int, fill: np.ndarray) -> np.ndarray:
     return np.concatenate([rows, np.repeat(fill[None], n - len(rows), axis=0)])
 
 
-def _array(version: int, n: int, raw: bytes, compress: bool) -> dict:
-    flag = grammar.BMTR_LZO if compress else grammar.BMTR_RAW
-    return {"nElements": n, "Compressed": flag if version >= 5 else None, "Data": raw}
-
-
 def build_bmtr(
     bones: Sequence[str],
     times: Sequence[float] | np.ndarray,
@@ -58,7 +496,7 @@ def build_bmtr(
     n_times: int | None = None,
     frame_bones: Mapping[int, int] | None = None,
 ) -> bytes:
-    """The bytes of a BMTR file.
+    """The bytes of a BMTR file of the records given, as they are.
 
     ``quaternions`` (x y z w) and ``translations`` are (F, B, 4) and (F, B, 3),
     relative to the parent bone as BMTR stores them. ``compress`` makes every
@@ -71,29 +509,14 @@ def build_bmtr(
     if version not in grammar.BMTR_VERSIONS:
         raise ValueError(f"BMTR version {version} is not one of {grammar.BMTR_VERSIONS}")
     recs = records(quaternions, translations)
-    n_frames = len(recs)
     time_values = _resized(np.asarray(times, np.float32), len(times) if n_times is None else n_times, np.float32(1))
     rest = records(np.array(REST), np.zeros(3))
-    frames = []
-    for f, frame in enumerate(recs):
-        count = (frame_bones or {}).get(f, len(bones))
-        frames.append(_array(version, count, _resized(frame, count, rest).tobytes(), compress))
-    tree = {
-        "Type": grammar.BMTR_SIGNATURE,
-        "Version": version,
-        "Always1": 1,
-        "Displacement": dict(zip("xyz", map(float, displacement))),
-        "nFrames": n_frames,
-        "Generally0": generally0,
-        "nBones": len(bones) if n_bones is None else n_bones,
-        "NoOfBones": len(bones),
-        "BoneNames": list(bones),
-        "Keystones": None if version < 4 else {
-            "Zero": 0,
-            "nFrameProperties": len(keystones),
-            "FrameProperties": [{"Type": k.type, "Name": k.name, "Phase": k.phase, "Value": k.value} for k in keystones],
-        },
-        "FrameTimes": _array(version, len(time_values), time_values.astype("<f4").tobytes(), compress),
-        "Frames": frames,
-    }  # fmt: skip
-    return grammar.BmtrFile.build(tree)
+    counts = [(frame_bones or {}).get(f, len(bones)) for f in range(len(recs))]
+    raws = [_resized(frame, n, rest).tobytes() for frame, n in zip(recs, counts)]
+    lzo = (lambda raw: compress) if version >= 5 else (lambda raw: grammar.bmtr_compressed(version, len(raw), None))
+    time_raw = time_values.astype(TIME_DTYPE).tobytes()
+    return b"".join([
+        _header(version, bones, len(recs), displacement, keystones, generally0=generally0, n_bones=n_bones),
+        _array_bytes(version, [len(time_values)], [_store(time_raw, lzo(time_raw))]),
+        _array_bytes(version, counts, [_store(raw, lzo(raw)) for raw in raws]),
+    ])
