@@ -158,14 +158,17 @@ def _refuse_non_rotations(anim: Animation, mask: np.ndarray) -> None:
 
     ctx = rules.Context(Decoded(anim, None), b"")
     specs = rule_specs()
+    first: list[tuple[int, int, str, str]] = []  # per rule, its first finding under the mask
     for code in ("RTM301", "RTM302", "RTM303", "RTM304"):
         params = {name: p.default for name, p in specs[code].parameters.items()}
-        for finding in rules.IMPLEMENTATIONS[code](ctx, params):
-            f, b = finding.parts[1], finding.parts[3]
-            if mask[f, b]:
-                advice = "" if code == "RTM301" else "; --orthonormalize writes its nearest rotation"
-                raise EncodeError(f"bone {anim.bones[b]!r} is no rotation ({code}: {finding.message}){advice}",
-                                  parts=finding.parts)
+        hit = next((fd for fd in rules.IMPLEMENTATIONS[code](ctx, params) if mask[fd.parts[1], fd.parts[3]]), None)
+        if hit is not None:
+            first.append((hit.parts[1], hit.parts[3], code, hit.message))
+    if first:
+        f, b, code, message = min(first)
+        advice = "" if code == "RTM301" else "; --orthonormalize writes its nearest rotation"
+        raise EncodeError(f"bone {anim.bones[b]!r} is no rotation ({code}: {message}){advice}",
+                          parts=_bone_at(anim, f, b))
 
 
 def records_from_matrices(anim: Animation, skeleton: Skeleton, *, orthonormalize: bool = False,

@@ -17,18 +17,24 @@ def register(sub: argparse._SubParsersAction) -> None:
         "build",
         help="turn a text form (from `rtmschema dump`) back into an RTM file",
         description="Check a text form against schemas/text.yaml and write the RTM file it "
-        "describes; a fault is reported with its line and key, and nothing is written.",
+        "describes, in its `format` (a binarised file's text builds a BMTR file of its version); "
+        "a fault is reported with its line and key, and nothing is written.",
     )
     p.add_argument("text", metavar="TEXT", help="the text form, YAML or JSON ('-' for stdin)")
     p.add_argument("-o", "--output", metavar="FILE.rtm", required=True, help="file to write")
     p.add_argument("--format", choices=FORMATS,
                    help="insist on this format (default: from the extension of TEXT; "
                    "YAML reads JSON too)")
+    p.add_argument("--skeleton", metavar="NAME|model.cfg[:Class]",
+                   help="for a text of `format: BMTR`, which is written binarised again: the bone "
+                   "hierarchy (default OFP2_ManSkeleton, as `rtmschema dump` read it)")
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     source = sys.stdin.buffer if args.text == "-" else args.text
     fmt = args.format or EXTENSIONS.get(Path(args.text).suffix.lower())
-    dump(from_text(decode_text(read_source(source)), fmt), args.output)
+    anim = from_text(decode_text(read_source(source)), fmt)
+    # A text of a binarised file builds a binarised file: the format is the text's.
+    dump(anim, args.output, anim.format, anim.version, args.skeleton)
     return 0

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import argparse
 
-from ..codec import dump, load
+from ..codec import FORMATS, dump, load
+from ..grammar import BMTR_VERSIONS
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -23,9 +24,15 @@ def register(sub: argparse._SubParsersAction) -> None:
         metavar="NAME|model.cfg[:Class]",
         help="the skeleton for binarised files: a builtin name or a model.cfg (default OFP2_ManSkeleton)",
     )
-    p.set_defaults(func=run)
+    p.add_argument("--format", choices=FORMATS, default=FORMATS[0],
+                   help="the format to write (default the plain RTM_0101; BMTR as `rtmschema binarize`)")
+    p.add_argument("--version", type=int, choices=BMTR_VERSIONS,
+                   help="with --format BMTR: its version (default IN's own when it is BMTR, else 5)")
+    p.set_defaults(func=run, parser=p)
 
 
 def run(args: argparse.Namespace) -> int:
-    dump(load(args.input, args.skeleton), args.output)
+    if args.version is not None and args.format != "BMTR":
+        args.parser.error("--version is for --format BMTR")
+    dump(load(args.input, args.skeleton), args.output, args.format, args.version, args.skeleton)
     return 0

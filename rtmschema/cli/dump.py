@@ -26,6 +26,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("-o", "--output", metavar="OUT", help="file to write (default: stdout)")
     p.add_argument("--format", choices=FORMATS,
                    help="text format (default: from the extension of OUT, else yaml)")
+    p.add_argument("--skeleton", metavar="NAME|model.cfg[:Class]",
+                   help="for a binarised FILE: the hierarchy its poses are converted through "
+                   "(default OFP2_ManSkeleton); give `build` the same")
     p.set_defaults(func=run)
 
 
@@ -33,7 +36,7 @@ def run(args: argparse.Namespace) -> int:
     fmt = args.format
     if fmt is None and args.output is not None:
         fmt = EXTENSIONS.get(Path(args.output).suffix.lower())
-    text = to_text(load(args.file), fmt or "yaml")
+    text = to_text(load(args.file, args.skeleton), fmt or "yaml")
     if args.output is None:
         sys.stdout.write(text)
     else:
