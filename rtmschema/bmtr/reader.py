@@ -441,6 +441,20 @@ def _depth_levels(parents: np.ndarray) -> list[np.ndarray]:
     return [np.flatnonzero(depth == d) for d in range(1, int(depth.max(initial=0)) + 1)]
 
 
+def quaternion_rotations(quaternions: np.ndarray) -> np.ndarray:
+    """The plain-format (row-vector, signs flipped) 3x3 rotations of (..., 4)
+    x y z w quaternions, as stored: not normalised (the writer inverts this)."""
+    x, y, z, w = np.moveaxis(quaternions, -1, 0)
+    return np.stack(
+        [
+            1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w),
+            2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w),
+            2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y),
+        ],
+        axis=-1,
+    ).reshape(*x.shape, 3, 3) * _ROTATION_SIGNS  # fmt: skip
+
+
 def to_matrices(
     bmtr: BmtrData,
     parent_indices: Sequence[int] | np.ndarray,
@@ -462,15 +476,7 @@ def _to_matrices(
     parent_indices: Sequence[int] | np.ndarray,
     bone_to_skeleton: Sequence[int] | np.ndarray,
 ) -> np.ndarray:
-    x, y, z, w = np.moveaxis(bmtr.quaternions, -1, 0)
-    rotation = np.stack(
-        [
-            1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w),
-            2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w),
-            2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y),
-        ],
-        axis=-1,
-    ).reshape(*x.shape, 3, 3) * _ROTATION_SIGNS  # fmt: skip
+    rotation = quaternion_rotations(bmtr.quaternions)
     translation = bmtr.translations * _TRANSLATION_SIGNS
 
     parents = animation_parents(bone_to_skeleton, parent_indices)

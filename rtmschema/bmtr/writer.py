@@ -36,9 +36,10 @@ from .reader import (
     _TRANSLATION_SIGNS,
     TIME_DTYPE,
     TRANSFORM_DTYPE,
-    BmtrData,
     Keystone,
+    _depth_levels,
     animation_parents,
+    quaternion_rotations,
     skeleton_indices,
     to_matrices,
 )
@@ -61,6 +62,11 @@ V5_RATIO = (24, 25)
 #: The largest finite half float.
 HALF_MAX = float(np.finfo(np.float16).max)
 
+#: How far (any element) the reader's matrix of a recovered quaternion may lie
+#: from the given one for the quaternion to be stored as recovered: float32
+#: noise of decoded BMTR poses stays below 1e-6; exporters' skew is 1e-3 and more.
+IMAGE_TOLERANCE = 1e-5
+
 #: Below this length of the quaternion's x y z part the rotation part of a
 #: matrix fixes x y z but not w (``1 - 2(y² + z²)`` and the rest hold w only
 #: in products with x, y, z): w is then taken for a unit quaternion.
@@ -77,21 +83,6 @@ def nearest_rotations(rotations: np.ndarray) -> np.ndarray:
     d = np.sign(np.linalg.det(u @ vt))
     u[..., :, 2] *= d[..., None]  # a mirror's nearest proper rotation
     return u @ vt
-
-
-def relative_poses(transforms: np.ndarray, parents: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Each bone's (F, B, 3, 3) rotation and (F, B, 3) translation relative to
-    its ``parents`` entry (-1: none), float64, in the plain format's row-vector
-    convention: the inverse of the reader's ``child @ parent`` composition."""
-    m = np.asarray(transforms, np.float64)
-    rotation, translation = m[..., :3, :].copy(), m[..., 3, :].copy()
-    child = np.flatnonzero(parents >= 0)
-    if child.size:
-        up = parents[child]
-        inverse = np.linalg.inv(m[:, up, :3, :])
-        rotation[:, child] = m[:, child, :3, :] @ inverse
-        translation[:, child] = ((m[:, child, 3, :] - m[:, up, 3, :])[..., None, :] @ inverse)[..., 0, :]
-    return rotation, translation
 
 
 def quaternions(rotation: np.ndarray) -> np.ndarray:
@@ -124,6 +115,40 @@ def quaternions(rotation: np.ndarray) -> np.ndarray:
     exact = np.take_along_axis(rows[..., :3, :], kv[..., None], -2)[..., 0, :] / (2 * np.sqrt(np.maximum(d, 1e-300)))
     q = np.where(d >= 4 * SMALL_ROTATION**2, exact, unit)
     return q * np.where(q[..., 3:] < 0, -1.0, 1.0)
+
+
+def stored_quaternions(relative: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The quaternions to store for (..., 3, 3) relative rotations in the plain
+    convention: :func:`quaternions` where the reader's formula gives the matrix
+    back (within :data:`IMAGE_TOLERANCE`: a pose read from BMTR, its length
+    kept, or a rigid one), else the unit quaternion of the nearest rotation (a
+    matrix with some skew or scale, which a quaternion cannot hold); and where
+    it did not (``off``)."""
+    column = relative * _ROTATION_SIGNS
+    q = quaternions(column)
+    off = np.abs(quaternion_rotations(q) - relative).max((-2, -1)) > IMAGE_TOLERANCE
+    if off.any():
+        q[off] = quaternions(_polar(column[off]))
+    return q, off
+
+
+def _inverse3(m: np.ndarray) -> np.ndarray:
+    """Inverses of (..., 3, 3) matrices by their cofactors (numpy's batched
+    inverse is several times slower for 3x3)."""
+    a, b, c = m[..., 0, :], m[..., 1, :], m[..., 2, :]
+    cof = np.stack([np.cross(b, c), np.cross(c, a), np.cross(a, b)], -2)
+    det = (a * cof[..., 0, :]).sum(-1)
+    return np.swapaxes(cof, -1, -2) / det[..., None, None]
+
+
+def _polar(m: np.ndarray, steps: int = 5) -> np.ndarray:
+    """The rotation factor of (..., 3, 3) matrices near a rotation (positive
+    determinant: RTM304 refuses the rest), by Newton's iteration X <- (X + X^-T) / 2,
+    which doubles the correct digits each step (5 steps: from 1% off to exact)."""
+    x = m
+    for _ in range(steps):
+        x = 0.5 * (x + np.swapaxes(_inverse3(x), -1, -2))
+    return x
 
 
 def half_floats(values: np.ndarray) -> np.ndarray:
@@ -197,20 +222,59 @@ def records_from_matrices(anim: Animation, skeleton: Skeleton, *, orthonormalize
         transforms = fixed
     else:
         _refuse_non_rotations(anim, needed)
-    rotation, translation = relative_poses(transforms, parents)
+    m = np.asarray(transforms, np.float64)
+    rotation, translation = m[..., :3, :], m[..., 3, :]
     out = np.zeros((anim.n_frames, anim.n_bones), TRANSFORM_DTYPE)
-    q = quaternions(rotation[mask] * _ROTATION_SIGNS)
-    out["Quaternion"][mask] = np.clip(np.rint(q * grammar.BMTR_QUATERNION_SCALE), -32768, 32767)
-    t = translation[mask] * _TRANSLATION_SIGNS
-    half = half_floats(t)
-    if np.isinf(half).any():
-        i, axis = np.argwhere(np.isinf(half))[0]
-        f, b = np.argwhere(mask)[i]
-        raise EncodeError(
-            f"bone {anim.bones[b]!r}: translation {'xyz'[axis]} = {t[i, axis]:g} m relative to its "
-            f"parent is beyond half-float range (at most {HALF_MAX:g} in magnitude)",
-            parts=_bone_at(anim, f, b))
-    out["Translation"][mask] = half
+    # Level by level from the roots, each pose relative to its parent. A parent
+    # whose matrix its quaternion reproduces (a pose read from BMTR, a rigid
+    # one) is taken as given, which inverts the reader exactly; one with skew
+    # or scale as a reader decodes its written pose (its nearest rotation), so
+    # that its children keep their own absolute pose instead of inheriting the
+    # skew, compounded down the chain.
+    got_rotation, got_translation = rotation.copy(), translation.copy()
+    roots = np.flatnonzero(parents < 0)
+    for level in [roots, *_depth_levels(parents)]:
+        if not level.size:
+            continue
+        if level is roots:
+            rel_rotation, rel_translation = rotation[:, level], translation[:, level]
+        else:
+            up = parents[level]
+            inverse = _inverse3(got_rotation[:, up])
+            rel_rotation = rotation[:, level] @ inverse
+            rel_translation = ((translation[:, level] - got_translation[:, up])[..., None, :] @ inverse)[..., 0, :]
+        part = mask[:, level]
+        q, skewed = stored_quaternions(rel_rotation[part])
+        q = np.rint(q * grammar.BMTR_QUATERNION_SCALE)
+        t = rel_translation[part] * _TRANSLATION_SIGNS
+        half = half_floats(t)
+        if np.isinf(half).any():
+            i, axis = np.argwhere(np.isinf(half))[0]
+            f, b = np.argwhere(part)[i]
+            raise EncodeError(
+                f"bone {anim.bones[level[b]]!r}: translation {'xyz'[axis]} = {t[i, axis]:g} m relative "
+                f"to its parent is beyond half-float range (at most {HALF_MAX:g} in magnitude)",
+                parts=_bone_at(anim, f, level[b]))
+        records = out[:, level]
+        records["Quaternion"][part] = np.clip(q, -32768, 32767)
+        records["Translation"][part] = half
+        out[:, level] = records
+        if not skewed.any():
+            continue
+        # what a reader makes of the skewed ones
+        where = np.zeros(part.shape, bool)
+        where[part] = skewed
+        f, b = np.nonzero(where)
+        written = records[f, b]
+        written_rotation = quaternion_rotations(written["Quaternion"] / grammar.BMTR_QUATERNION_SCALE)
+        written_translation = written["Translation"].astype(np.float64) * _TRANSLATION_SIGNS
+        if level is not roots:
+            parent_rotation = got_rotation[f, up[b]]
+            written_translation = (written_translation[..., None, :] @ parent_rotation)[..., 0, :] \
+                + got_translation[f, up[b]]
+            written_rotation = written_rotation @ parent_rotation
+        got_rotation[f, level[b]] = written_rotation
+        got_translation[f, level[b]] = written_translation
     return out
 
 
