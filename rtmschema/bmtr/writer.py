@@ -159,9 +159,9 @@ def half_floats(values: np.ndarray) -> np.ndarray:
     float, so that a pose read from BMTR is written back as it was stored.
     Beyond the half-float range: inf, for the caller to refuse."""
     v = np.asarray(values, np.float64)
-    with np.errstate(over="ignore"):
+    with np.errstate(over="ignore", invalid="ignore"):
         nearest = v.astype(np.float16)
-    step = np.spacing(np.abs(nearest)).astype(np.float64)
+        step = np.spacing(np.abs(nearest)).astype(np.float64)
     snapped = np.abs(v - nearest) <= step / 64
     toward = np.where(np.abs(nearest) > np.abs(v), np.nextafter(nearest, np.float16(0)), nearest)
     out = np.where(snapped | np.isinf(nearest), nearest, toward)
@@ -448,6 +448,10 @@ def binarise(anim: Animation, version: int = 5, skeleton: SkeletonSpec = None, *
     written fresh."""
     if version not in grammar.BMTR_VERSIONS:
         raise ValueError(f"BMTR version {version} is not one of {grammar.BMTR_VERSIONS}")
+    if version < 4 and anim.properties:
+        raise EncodeError(f"BMTR version {version} holds no keystones, and the animation has "
+                          f"{len(anim.properties)} properties: write version 4 or 5, or drop them",
+                          parts=("properties",))
     source = anim.bmtr
     if skeleton is None and source is not None:
         skeleton = source.skeleton
