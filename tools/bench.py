@@ -6,7 +6,9 @@ For each file: ``loads`` and ``dumps`` against armaio 0.1.0 (``RtmFile.read`` /
 ``.write``; skipped with a note when it is not installed), against construct's
 own parse of our grammar, and against a plain ``bytearray`` copy of the same
 bytes (the limit); ``load`` of the largest corpus BMTR file against armaio's
-``read_rtm_file`` with the same skeleton (target 20x). Times are the best of several runs; the machine is shared
+``read_rtm_file`` with the same skeleton (target 20x); binarising the posed 10 MB
+animation (``dumps(anim, format="BMTR")``, v5) against armaio's plain ``RtmFile.write``
+of it, the nearest operation a peer has (target 3x). Times are the best of several runs; the machine is shared
 and noisy, so compare the ratios, which come from the same run.
 """
 
@@ -120,6 +122,28 @@ def bench_bmtr(quick: bool) -> None:
     print(f"  BMTR load vs armaio:    {t_peer / t_load:.0f}x faster (target 20x): {verdict}")
 
 
+def bench_binarise(quick: bool) -> None:
+    """dumps(anim, format="BMTR") of the posed 10 MB animation (matrices to
+    quaternions and half floats, the v5 compression rule) against armaio's
+    plain RtmFile.write of the same animation: target 3x."""
+    data = posed()
+    anim = rtmschema.loads(data)
+    budget = 0.5 if quick else 2.0
+    out = rtmschema.dumps(anim, format="BMTR")
+    print(f"\nbinarise, posed 65 bones x 2000 frames: {len(data) / 1e6:.2f} MB plain -> "
+          f"{len(out) / 1e6:.2f} MB BMTR v5")
+    t_ours = best(lambda: rtmschema.dumps(anim, format="BMTR"), budget)
+    row("rtmschema.dumps(format='BMTR')", t_ours, len(data))
+    if ArmaioRtm is None:
+        print("  armaio not installed (pip install armaio==0.1.0): peer skipped")
+        return
+    peer = ArmaioRtm.read(io.BytesIO(data))
+    t_peer = best(lambda: peer.write(io.BytesIO()), budget, most=1 if quick else 5)
+    row("armaio RtmFile.write (plain)", t_peer, len(data), t_ours)
+    verdict = "ok" if t_peer / t_ours >= 3 else "TOO SLOW"
+    print(f"  binarise vs armaio write: {t_peer / t_ours:.1f}x faster (target 3x): {verdict}")
+
+
 def peak_memory(fn: Callable[[], object]) -> int:
     tracemalloc.start()
     try:
@@ -179,6 +203,7 @@ def main() -> None:
         bench_file(f"largest plain corpus file {largest.name}", largest.read_bytes(), args.quick)
     bench_file("generated 65 bones x 2000 frames", generated(), args.quick)
     bench_bmtr(args.quick)
+    bench_binarise(args.quick)
     bench_check(args.quick)
 
 

@@ -78,16 +78,62 @@ SMALL_ROTATION = 0.05
 
 def nearest_rotations(rotations: np.ndarray) -> np.ndarray:
     """The nearest rotation (polar decomposition, through the SVD) of each
-    (..., 3, 3) matrix, float64."""
+    (..., 3, 3) matrix, float64; a mirror's nearest proper rotation."""
     u, _, vt = np.linalg.svd(np.asarray(rotations, np.float64))
     d = np.sign(np.linalg.det(u @ vt))
-    u[..., :, 2] *= d[..., None]  # a mirror's nearest proper rotation
+    u[..., :, 2] *= d[..., None]
     return u @ vt
 
 
+# The conversion works on "planes": a (3, 3, n) matrix array holds each element
+# as one contiguous vector of n, so that every step is a few vector operations.
+
+
+def _planes(m: np.ndarray) -> np.ndarray:
+    """(..., r, c) -> (r, c, ...) float32 (the precision of the matrices given), contiguous."""
+    return np.ascontiguousarray(np.moveaxis(np.asarray(m, np.float32), (-2, -1), (0, 1)))
+
+
+def _matmul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """(3, 3, n) @ (3, 3, n), matrix by matrix."""
+    return a[:, 0, None] * b[0][None] + a[:, 1, None] * b[1][None] + a[:, 2, None] * b[2][None]
+
+
+def _vecmat(t: np.ndarray, m: np.ndarray) -> np.ndarray:
+    """(3, n) row vectors times (3, 3, n) matrices."""
+    return t[0] * m[0] + t[1] * m[1] + t[2] * m[2]
+
+
+def _cross(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    return np.stack([u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]])
+
+
+def _cofactors(m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The cofactor matrices (inverse transposed times the determinant) and determinants."""
+    cof = np.stack([_cross(m[1], m[2]), _cross(m[2], m[0]), _cross(m[0], m[1])])
+    return cof, (m[0] * cof[0]).sum(0)
+
+
+def _inverse3(m: np.ndarray) -> np.ndarray:
+    cof, det = _cofactors(m)
+    return np.swapaxes(cof, 0, 1) / det
+
+
+def _polar(m: np.ndarray, steps: int = 2) -> np.ndarray:
+    """The rotation factor of (3, 3, n) matrices near a rotation (RTM302/303:
+    within 2% of one, determinant positive), by Newton's iteration
+    X <- (X + X^-T) / 2, which about squares the error each step (2 steps: 2% -> 2e-8)."""
+    x = m
+    for _ in range(steps):
+        cof, det = _cofactors(x)
+        x = 0.5 * (x + cof / det)
+    return x
+
+
 def quaternions(rotation: np.ndarray) -> np.ndarray:
-    """x y z w (float64) of (..., 3, 3) matrices as the reader builds them from a
-    quaternion (column-vector form, its signs already undone), with w >= 0.
+    """x y z w (4, n) of (3, 3, n) matrices as the reader builds them from a
+    quaternion (:func:`~rtmschema.bmtr.reader.quaternion_rotations`: the plain
+    convention, whose signs flip the elements 01, 10, 12, 21), with w >= 0.
 
     The reader's formula gives ``s² R + (1 - s²) I`` for a quaternion of length
     s, so its diagonal fixes x², y², z² whatever s is: the largest of x, y, z
@@ -95,60 +141,43 @@ def quaternions(rotation: np.ndarray) -> np.ndarray:
     too. Where x y z are short (a small rotation) the products with w are all
     that hold w, and Shepperd's unit-length branch is used instead.
     """
-    r = rotation
-    m00, m01, m02 = r[..., 0, 0], r[..., 0, 1], r[..., 0, 2]
-    m10, m11, m12 = r[..., 1, 0], r[..., 1, 1], r[..., 1, 2]
-    m20, m21, m22 = r[..., 2, 0], r[..., 2, 1], r[..., 2, 2]
-    # row k: 4 q_k (x, y, z, w) for the branch of the largest q_k
-    rows = np.stack([
-        np.stack([1 + m00 - m11 - m22, m01 + m10, m02 + m20, m21 - m12], -1),
-        np.stack([m01 + m10, 1 - m00 + m11 - m22, m12 + m21, m02 - m20], -1),
-        np.stack([m02 + m20, m12 + m21, 1 - m00 - m11 + m22, m10 - m01], -1),
-        np.stack([m21 - m12, m02 - m20, m10 - m01, 1 + m00 + m11 + m22], -1),
-    ], -2)  # fmt: skip
-    diagonal = np.stack([rows[..., k, k] for k in range(4)], -1)  # 4 q_k² (w²: for s = 1)
-    k = diagonal.argmax(-1)[..., None, None]
-    unit = np.take_along_axis(rows, k, -2)[..., 0, :]
-    unit /= np.linalg.norm(unit, axis=-1, keepdims=True)
-    kv = diagonal[..., :3].argmax(-1)[..., None]
-    d = np.take_along_axis(diagonal[..., :3], kv, -1)
-    exact = np.take_along_axis(rows[..., :3, :], kv[..., None], -2)[..., 0, :] / (2 * np.sqrt(np.maximum(d, 1e-300)))
-    q = np.where(d >= 4 * SMALL_ROTATION**2, exact, unit)
-    return q * np.where(q[..., 3:] < 0, -1.0, 1.0)
+    (m00, m01, m02), (m10, m11, m12), (m20, m21, m22) = rotation
+    d0, d1, d2 = 1 + m00 - m11 - m22, 1 - m00 + m11 - m22, 1 - m00 - m11 + m22  # 4x², 4y², 4z²
+    d3 = 1 + m00 + m11 + m22  # 4w², for s = 1
+    a, b, c = -(m01 + m10), m02 + m20, -(m12 + m21)  # 4xy, 4xz, 4yz
+    e, g, h = m12 - m21, m02 - m20, m01 - m10  # 4xw, 4yw, 4zw
+    # the branch of the largest of x, y, z: 4 q_k (x, y, z, w), q_k = sqrt(d_k) / 2
+    over_x = d1 > d0
+    dk = np.where(over_x, d1, d0)
+    over_xy = d2 > dk
+    dk = np.where(over_xy, d2, dk)
+
+    def pick(first: np.ndarray, second: np.ndarray, third: np.ndarray) -> np.ndarray:
+        return np.where(over_xy, third, np.where(over_x, second, first))
+
+    row = np.stack([pick(d0, a, b), pick(a, d1, c), pick(b, c, d2), pick(e, g, h)])
+    exact = row / (2 * np.sqrt(np.maximum(dk, np.float32(1e-30))))
+    # Shepperd: the branch of the largest of x, y, z, w, normalised
+    unit = np.where(d3 > dk, np.stack([e, g, h, d3]), row)
+    unit /= np.sqrt((unit * unit).sum(0))
+    q = np.where(dk >= 4 * SMALL_ROTATION**2, exact, unit)
+    return q * np.where(q[3] < 0, np.float32(-1), np.float32(1))
 
 
 def stored_quaternions(relative: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The quaternions to store for (..., 3, 3) relative rotations in the plain
-    convention: :func:`quaternions` where the reader's formula gives the matrix
-    back (within :data:`IMAGE_TOLERANCE`: a pose read from BMTR, its length
-    kept, or a rigid one), else the unit quaternion of the nearest rotation (a
-    matrix with some skew or scale, which a quaternion cannot hold); and where
-    it did not (``off``)."""
-    column = relative * _ROTATION_SIGNS
-    q = quaternions(column)
-    off = np.abs(quaternion_rotations(q) - relative).max((-2, -1)) > IMAGE_TOLERANCE
+    """The quaternions (4, n) to store for (3, 3, n) relative rotations in the
+    plain convention: :func:`quaternions` where the reader's formula gives the
+    matrix back (within :data:`IMAGE_TOLERANCE`: a pose read from BMTR, its
+    length kept, or a rigid one), else the unit quaternion of the nearest
+    rotation (a matrix with some skew or scale, which a quaternion cannot
+    hold); and where it did not (``off``, (n,))."""
+    q = quaternions(relative)
+    back = quaternion_rotations(q.T)  # (n, 3, 3)
+    off = np.abs(back - np.moveaxis(relative, (0, 1), (-2, -1))).max((-2, -1)) > IMAGE_TOLERANCE
     if off.any():
-        q[off] = quaternions(_polar(column[off]))
+        # the sign flips are D M D with D = diag(1, -1, 1): the polar factor keeps them
+        q[:, off] = quaternions(_polar(relative[:, :, off]))
     return q, off
-
-
-def _inverse3(m: np.ndarray) -> np.ndarray:
-    """Inverses of (..., 3, 3) matrices by their cofactors (numpy's batched
-    inverse is several times slower for 3x3)."""
-    a, b, c = m[..., 0, :], m[..., 1, :], m[..., 2, :]
-    cof = np.stack([np.cross(b, c), np.cross(c, a), np.cross(a, b)], -2)
-    det = (a * cof[..., 0, :]).sum(-1)
-    return np.swapaxes(cof, -1, -2) / det[..., None, None]
-
-
-def _polar(m: np.ndarray, steps: int = 5) -> np.ndarray:
-    """The rotation factor of (..., 3, 3) matrices near a rotation (positive
-    determinant: RTM304 refuses the rest), by Newton's iteration X <- (X + X^-T) / 2,
-    which doubles the correct digits each step (5 steps: from 1% off to exact)."""
-    x = m
-    for _ in range(steps):
-        x = 0.5 * (x + np.swapaxes(_inverse3(x), -1, -2))
-    return x
 
 
 def half_floats(values: np.ndarray) -> np.ndarray:
@@ -158,18 +187,22 @@ def half_floats(values: np.ndarray) -> np.ndarray:
     value within float32 noise (1/64 of a step) of a half float is that half
     float, so that a pose read from BMTR is written back as it was stored.
     Beyond the half-float range: inf, for the caller to refuse."""
-    v = np.asarray(values, np.float64)
-    with np.errstate(over="ignore", invalid="ignore"):
+    v = np.asarray(values, np.float32)  # float32 holds every half float and its neighbours' midpoints
+    with np.errstate(over="ignore"):
         nearest = v.astype(np.float16)
-        step = np.spacing(np.abs(nearest)).astype(np.float64)
-    snapped = np.abs(v - nearest) <= step / 64
-    toward = np.where(np.abs(nearest) > np.abs(v), np.nextafter(nearest, np.float16(0)), nearest)
-    out = np.where(snapped | np.isinf(nearest), nearest, toward)
-    out[np.abs(out) < 2.0**-14] = 0
-    return out
+    bits = nearest.view(np.uint16)
+    magnitude = bits & 0x7FFF
+    # the half float one step nearer zero (a sign-magnitude pattern: one less)
+    down_bits = np.where(magnitude > 0, bits - 1, bits).astype(np.uint16)
+    near, down = nearest.astype(np.float32), down_bits.view(np.float16).astype(np.float32)
+    with np.errstate(invalid="ignore"):
+        away = (np.abs(near) > np.abs(v)) & (np.abs(v - near) > np.abs(near - down) / 64)
+    out = np.where(away & (magnitude < 0x7C00), down_bits, bits)
+    out[(out & 0x7FFF) < 0x0400] = 0  # below 2**-14
+    return out.view(np.float16)
 
 
-def _bone_at(anim: Animation, f: int, b: int, what: str = "transform") -> tuple[PathPart, ...]:
+def _bone_at(f: int | np.integer, b: int | np.integer, what: str = "transform") -> tuple[PathPart, ...]:
     return ("frames", int(f), "components", int(b), what)
 
 
@@ -193,7 +226,48 @@ def _refuse_non_rotations(anim: Animation, mask: np.ndarray) -> None:
         f, b, code, message = min(first)
         advice = "" if code == "RTM301" else "; --orthonormalize writes its nearest rotation"
         raise EncodeError(f"bone {anim.bones[b]!r} is no rotation ({code}: {message}){advice}",
-                          parts=_bone_at(anim, f, b))
+                          parts=_bone_at(f, b))
+
+
+#: Poses converted at a time.
+CHUNK = 16384
+
+
+def _convert(anim: Animation, bones: np.ndarray, f: np.ndarray, root: bool, parents: np.ndarray,
+             has_children: np.ndarray, given: np.ndarray, got: np.ndarray, out: np.ndarray) -> None:
+    """Write the records of the poses (f, bones) of one level into ``out``, and
+    into ``got`` what a reader makes of those it does not get as given
+    (``given`` and ``got``: (F, B, 4, 3) matrices)."""
+    mine = _planes(given[f, bones])
+    if root:
+        rel_rotation, rel_translation = mine[:3], mine[3]
+    else:
+        up = _planes(got[f, parents[bones]])
+        inverse = _inverse3(up[:3])
+        rel_rotation = _matmul(mine[:3], inverse)
+        rel_translation = _vecmat(mine[3] - up[3], inverse)
+    q, skewed = stored_quaternions(rel_rotation)
+    t = rel_translation * _TRANSLATION_SIGNS[:, None]
+    half = half_floats(t)
+    if np.isinf(half).any():
+        axis, i = np.argwhere(np.isinf(half))[0]
+        raise EncodeError(
+            f"bone {anim.bones[bones[i]]!r}: translation {'xyz'[axis]} = {t[axis, i]:g} m relative "
+            f"to its parent is beyond half-float range (at most {HALF_MAX:g} in magnitude)",
+            parts=_bone_at(f[i], bones[i]))
+    quantised = np.clip(np.rint(q * grammar.BMTR_QUATERNION_SCALE), -32768, 32767)
+    out["Quaternion"][f, bones] = quantised.T
+    out["Translation"][f, bones] = half.T
+    skewed &= has_children[bones]
+    if skewed.any():  # what a reader makes of them, for their children
+        rotation = _planes(quaternion_rotations(quantised[:, skewed].T / grammar.BMTR_QUATERNION_SCALE))
+        translation = half[:, skewed].astype(np.float32) * _TRANSLATION_SIGNS[:, None]
+        if not root:
+            parent = up[:, :, skewed]
+            translation = _vecmat(translation, parent[:3]) + parent[3]
+            rotation = _matmul(rotation, parent[:3])
+        got[f[skewed], bones[skewed], :3] = np.moveaxis(rotation, (0, 1), (-2, -1))
+        got[f[skewed], bones[skewed], 3] = translation.T
 
 
 def records_from_matrices(anim: Animation, skeleton: Skeleton, *, orthonormalize: bool = False,
@@ -201,9 +275,10 @@ def records_from_matrices(anim: Animation, skeleton: Skeleton, *, orthonormalize
     """(F, B) ``BmtrTransform`` records of ``anim``'s absolute matrices through
     ``skeleton`` (bones it lacks are roots; a parent the file lacks is skipped,
     as the reader does). Only the poses under ``mask`` (F, B; default all) are
-    checked: a matrix that is no rotation is refused (or, ``orthonormalize``,
-    replaced by its nearest rotation); a translation beyond half-float range
-    is refused. Raises :class:`EncodeError` naming frame, bone and value."""
+    written and checked: a matrix that is no rotation is refused (or,
+    ``orthonormalize``, replaced by its nearest rotation); a translation beyond
+    half-float range is refused. Raises :class:`EncodeError` naming frame,
+    bone and value."""
     mapping = skeleton_indices(anim.bones, skeleton)
     parents = animation_parents(mapping, skeleton.parent_indices)
     if mask is None:
@@ -222,8 +297,7 @@ def records_from_matrices(anim: Animation, skeleton: Skeleton, *, orthonormalize
         transforms = fixed
     else:
         _refuse_non_rotations(anim, needed)
-    m = np.asarray(transforms, np.float64)
-    rotation, translation = m[..., :3, :], m[..., 3, :]
+    given = np.asarray(transforms, np.float32)
     out = np.zeros((anim.n_frames, anim.n_bones), TRANSFORM_DTYPE)
     # Level by level from the roots, each pose relative to its parent. A parent
     # whose matrix its quaternion reproduces (a pose read from BMTR, a rigid
@@ -231,50 +305,15 @@ def records_from_matrices(anim: Animation, skeleton: Skeleton, *, orthonormalize
     # or scale as a reader decodes its written pose (its nearest rotation), so
     # that its children keep their own absolute pose instead of inheriting the
     # skew, compounded down the chain.
-    got_rotation, got_translation = rotation.copy(), translation.copy()
+    got = given.copy()
     roots = np.flatnonzero(parents < 0)
+    has_children = np.zeros(anim.n_bones, bool)
+    has_children[parents[child]] = True
     for level in [roots, *_depth_levels(parents)]:
-        if not level.size:
-            continue
-        if level is roots:
-            rel_rotation, rel_translation = rotation[:, level], translation[:, level]
-        else:
-            up = parents[level]
-            inverse = _inverse3(got_rotation[:, up])
-            rel_rotation = rotation[:, level] @ inverse
-            rel_translation = ((translation[:, level] - got_translation[:, up])[..., None, :] @ inverse)[..., 0, :]
-        part = mask[:, level]
-        q, skewed = stored_quaternions(rel_rotation[part])
-        q = np.rint(q * grammar.BMTR_QUATERNION_SCALE)
-        t = rel_translation[part] * _TRANSLATION_SIGNS
-        half = half_floats(t)
-        if np.isinf(half).any():
-            i, axis = np.argwhere(np.isinf(half))[0]
-            f, b = np.argwhere(part)[i]
-            raise EncodeError(
-                f"bone {anim.bones[level[b]]!r}: translation {'xyz'[axis]} = {t[i, axis]:g} m relative "
-                f"to its parent is beyond half-float range (at most {HALF_MAX:g} in magnitude)",
-                parts=_bone_at(anim, f, level[b]))
-        records = out[:, level]
-        records["Quaternion"][part] = np.clip(q, -32768, 32767)
-        records["Translation"][part] = half
-        out[:, level] = records
-        if not skewed.any():
-            continue
-        # what a reader makes of the skewed ones
-        where = np.zeros(part.shape, bool)
-        where[part] = skewed
-        f, b = np.nonzero(where)
-        written = records[f, b]
-        written_rotation = quaternion_rotations(written["Quaternion"] / grammar.BMTR_QUATERNION_SCALE)
-        written_translation = written["Translation"].astype(np.float64) * _TRANSLATION_SIGNS
-        if level is not roots:
-            parent_rotation = got_rotation[f, up[b]]
-            written_translation = (written_translation[..., None, :] @ parent_rotation)[..., 0, :] \
-                + got_translation[f, up[b]]
-            written_rotation = written_rotation @ parent_rotation
-        got_rotation[f, level[b]] = written_rotation
-        got_translation[f, level[b]] = written_translation
+        f, b = np.nonzero(mask[:, level])
+        for chunk in range(0, len(f), CHUNK):  # temporaries that stay in cache
+            _convert(anim, level[b[chunk:chunk + CHUNK]], f[chunk:chunk + CHUNK], level is roots,
+                     parents, has_children, given, got, out)
     return out
 
 
