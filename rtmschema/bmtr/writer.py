@@ -119,65 +119,66 @@ def _inverse3(m: np.ndarray) -> np.ndarray:
     return np.swapaxes(cof, 0, 1) / det
 
 
-def _polar(m: np.ndarray, steps: int = 2) -> np.ndarray:
-    """The rotation factor of (3, 3, n) matrices near a rotation (RTM302/303:
-    within 2% of one, determinant positive), by Newton's iteration
-    X <- (X + X^-T) / 2, which about squares the error each step (2 steps: 2% -> 2e-8)."""
-    x = m
-    for _ in range(steps):
-        cof, det = _cofactors(x)
-        x = 0.5 * (x + cof / det)
-    return x
-
-
-def quaternions(rotation: np.ndarray) -> np.ndarray:
+def _recover(rotation: np.ndarray) -> tuple[np.ndarray, np.ndarray, list[list[np.ndarray]]]:
     """x y z w (4, n) of (3, 3, n) matrices as the reader builds them from a
     quaternion (:func:`~rtmschema.bmtr.reader.quaternion_rotations`: the plain
-    convention, whose signs flip the elements 01, 10, 12, 21), with w >= 0.
+    convention, whose signs flip the elements 01, 10, 12, 21); also Shepperd's
+    unit quaternion and the symmetric 4x4 matrix ``N`` (4 q qᵀ for a rotation).
 
     The reader's formula gives ``s² R + (1 - s²) I`` for a quaternion of length
     s, so its diagonal fixes x², y², z² whatever s is: the largest of x, y, z
     and the products with it recover the quaternion as stored, off unit length
     too. Where x y z are short (a small rotation) the products with w are all
-    that hold w, and Shepperd's unit-length branch is used instead.
+    that hold w, and the unit quaternion is used instead.
     """
     (m00, m01, m02), (m10, m11, m12), (m20, m21, m22) = rotation
     d0, d1, d2 = 1 + m00 - m11 - m22, 1 - m00 + m11 - m22, 1 - m00 - m11 + m22  # 4x², 4y², 4z²
     d3 = 1 + m00 + m11 + m22  # 4w², for s = 1
     a, b, c = -(m01 + m10), m02 + m20, -(m12 + m21)  # 4xy, 4xz, 4yz
     e, g, h = m12 - m21, m02 - m20, m01 - m10  # 4xw, 4yw, 4zw
-    # the branch of the largest of x, y, z: 4 q_k (x, y, z, w), q_k = sqrt(d_k) / 2
+    n = [[d0, a, b, e], [a, d1, c, g], [b, c, d2, h], [e, g, h, d3]]
+    # the branch of the largest of x, y, z: its row of N is 4 q_k (x, y, z, w), q_k = sqrt(d_k) / 2
     over_x = d1 > d0
     dk = np.where(over_x, d1, d0)
     over_xy = d2 > dk
     dk = np.where(over_xy, d2, dk)
-
-    def pick(first: np.ndarray, second: np.ndarray, third: np.ndarray) -> np.ndarray:
-        return np.where(over_xy, third, np.where(over_x, second, first))
-
-    row = np.stack([pick(d0, a, b), pick(a, d1, c), pick(b, c, d2), pick(e, g, h)])
+    row = np.stack([np.where(over_xy, n[2][i], np.where(over_x, n[1][i], n[0][i])) for i in range(4)])
     exact = row / (2 * np.sqrt(np.maximum(dk, np.float32(1e-30))))
     # Shepperd: the branch of the largest of x, y, z, w, normalised
-    unit = np.where(d3 > dk, np.stack([e, g, h, d3]), row)
+    unit = np.where(d3 > dk, np.stack(n[3]), row)
     unit /= np.sqrt((unit * unit).sum(0))
-    q = np.where(dk >= 4 * SMALL_ROTATION**2, exact, unit)
-    return q * np.where(q[3] < 0, np.float32(-1), np.float32(1))
+    return np.where(dk >= 4 * SMALL_ROTATION**2, exact, unit), unit, n
+
+
+def _top_eigenvector(n: list[list[np.ndarray]], q: np.ndarray, steps: int = 3) -> np.ndarray:
+    """The unit quaternion of the rotation nearest each matrix (Bar-Itzhack:
+    the top eigenvector of N, which is 3K + I of his K), by power iteration from
+    ``q``. For a matrix within 2% of a rotation (RTM302/303) N's eigenvalues are
+    about 4 and 0.1, so each step divides the error by 40 or more."""
+    for _ in range(steps):
+        q = np.stack([n[i][0] * q[0] + n[i][1] * q[1] + n[i][2] * q[2] + n[i][3] * q[3] for i in range(4)])
+        q /= np.sqrt((q * q).sum(0))
+    return q
 
 
 def stored_quaternions(relative: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The quaternions (4, n) to store for (3, 3, n) relative rotations in the
-    plain convention: :func:`quaternions` where the reader's formula gives the
-    matrix back (within :data:`IMAGE_TOLERANCE`: a pose read from BMTR, its
-    length kept, or a rigid one), else the unit quaternion of the nearest
-    rotation (a matrix with some skew or scale, which a quaternion cannot
-    hold); and where it did not (``off``, (n,))."""
-    q = quaternions(relative)
-    back = quaternion_rotations(q.T)  # (n, 3, 3)
-    off = np.abs(back - np.moveaxis(relative, (0, 1), (-2, -1))).max((-2, -1)) > IMAGE_TOLERANCE
+    plain convention, w >= 0: the one recovered (:func:`_recover`) where the
+    reader's formula gives the matrix back (within :data:`IMAGE_TOLERANCE`: a
+    pose read from BMTR, its length kept, or a rigid one), else the unit
+    quaternion of the nearest rotation (a matrix with some skew or scale, which
+    a quaternion cannot hold); and where it did not (``off``, (n,))."""
+    q, unit, n = _recover(relative)
+    # The reader's matrix of q is the given one exactly when N = 4 q qᵀ (but for
+    # N[3][3] = 4 (1 - |xyz|²), which holds no w): each element of the matrix is
+    # a sum of halves of N's, and N's of doubles of the matrix's.
+    off = np.zeros(q.shape[1], bool)
+    for i in range(4):
+        for j in range(i, 4 if i < 3 else 3):
+            off |= np.abs(n[i][j] - 4 * q[i] * q[j]) > 2 * IMAGE_TOLERANCE
     if off.any():
-        # the sign flips are D M D with D = diag(1, -1, 1): the polar factor keeps them
-        q[:, off] = quaternions(_polar(relative[:, :, off]))
-    return q, off
+        q[:, off] = _top_eigenvector([[v[off] for v in r] for r in n], unit[:, off])
+    return q * np.where(q[3] < 0, np.float32(-1), np.float32(1)), off
 
 
 def half_floats(values: np.ndarray) -> np.ndarray:
