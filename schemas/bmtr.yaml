@@ -425,3 +425,79 @@ rules:
         raw:
           overwrite: [{at: 4, hex: "06000000"}]
         expect: {path: header.Version}
+
+# How rtmschema writes BMTR (rtmschema.bmtr.writer): rendered into docs/bmtr.md after the
+# layout. `{NAME}` is the writer's constant of that name.
+-writing:
+  - title: What is written
+    doc: >-
+      `rtmschema binarize IN -o OUT` and `rtmschema.dumps(anim, format="BMTR", version=5,
+      skeleton=None)` write each bone's pose relative to its parent in the skeleton
+      (OFP2_ManSkeleton unless told otherwise): the exact inverse of the conversion above,
+      with its conventions. A bone the skeleton lacks is a root (its pose is its absolute
+      matrix); a skeleton parent the file lacks is skipped, the pose being relative to the
+      nearest ancestor the file has. Bone names are written in lower case, as in every
+      binarised file. The header's unknown fields get the values real files have: Always1 1,
+      Generally0 1 for a 2-frame animation and 0 otherwise (every corpus file), Zero 0. The
+      properties become keystones of type -1 (by name); a property read from a keystone keeps
+      its type. Version 3 has no keystones, so an animation with properties is refused there.
+  - title: The quaternion and its signs
+    doc: >-
+      The reader builds a pose's plain matrix from x y z w as the column-vector rotation of
+      the quaternion with the elements 12, 21, 23 and 32 negated (the rotation conjugated and
+      turned half a turn about Y), and its translation as (-x, y, -z); both flips are their
+      own inverse. The writer reads x², y² and z² off the diagonal, which fixes them whatever
+      the quaternion's length, and the rest from the products with the largest of x, y, z, so
+      a quaternion stored off unit length comes back as stored. Below a length of
+      {SMALL_ROTATION} of x y z the matrix holds w only in products with them, and the unit
+      quaternion is written. Where the reader's formula does not give the matrix back (within
+      {IMAGE_TOLERANCE} an element: skew or scale, which a quaternion cannot hold) the unit
+      quaternion of the nearest rotation is written (Bar-Itzhack's method), and that bone's
+      children are made relative to the pose a reader will decode, so that they keep their own
+      absolute pose instead of inheriting the skew. The sign is chosen so that w >= 0, as in all
+      but 2 of the corpus's 37,284 poses; the components are rounded to the nearest 1/16384, as
+      Binarize does (the corpus's plain and binarised twin).
+  - title: Translations
+    doc: >-
+      Half floats as Binarize writes them (the same twin): toward zero, and a magnitude below
+      the smallest normal half float (2^-14) as +0 (no corpus file holds a subnormal or -0.0).
+      A value within 1/64 of a step of a half float (float32 noise of a pose read from BMTR)
+      is that half float. A translation beyond {HALF_MAX} m relative to its parent is refused,
+      naming frame, bone and value.
+  - title: The compression rule per version
+    doc: >-
+      Versions 3 and 4 have no flag: readers decompress an array exactly when its raw data takes
+      {BMTR_LZO_THRESHOLD} bytes or more, so the writer compresses exactly those. Version 5 has
+      the flag, and real files set it thus: LZO1X when the raw data takes at least
+      {V5_MIN_SIZE} bytes and the stream is below {V5_PERCENT}% of it. Measured on the corpus's
+      564 version-5 arrays: every compressed one saved at least 4% (the closest 887 of 924
+      bytes), arrays of 56 and 164 bytes stayed raw though LZO1X shrinks them by 15 to 75%, and
+      the smallest compressed one takes 924 bytes (so the minimum lies in 165 .. 924). With
+      lzokay's compressor (the library the reader uses) the rule gives 562 of the 564 arrays
+      their flag; Binarize's compressor, a few bytes better on the other two, took them under
+      the ratio. An array that has too few repeated byte pairs to save that much is not handed
+      to the compressor (each LZO1X match costs at least 2 bytes and repeats a pair per byte
+      but one). The streams are lzokay's, which differ from Binarize's by a few bytes.
+  - title: What precision is lost
+    doc: >-
+      A quaternion component is one of 32769 steps of 1/16384: about 0.007 degrees per bone,
+      and the corpus's plain animations of the man skeleton come back within 0.03 degrees of
+      their matrices' nearest rotations. A half float keeps 11 significant bits: a step of 0.49
+      mm from 0.5 to 1 m, 0.98 mm from 1 to 2 m, and rounding toward zero can lose one step; the
+      same animations come back within 1.1 mm. Skew and scale are lost altogether: a matrix
+      beyond the tolerances of RTM302 (skew), RTM303 (scale) or RTM304 (a mirror), or one not
+      finite (RTM301), is refused, naming frame and bone, unless `--orthonormalize` (then its
+      nearest rotation is written); within them, its nearest rotation is written. A BMTR file's
+      matrices binarise again to its quaternions within 1 step (sign aside) and its translations
+      within 1 half-float step, except a quaternion stored off unit length with x y z shorter
+      than {SMALL_ROTATION}, whose w its matrix does not hold (495 poses of one corpus file: w
+      up to 6 steps off). `rtmschema binarize --report` prints, per bone, the largest rotation
+      and translation error a reader will see, and the file sizes.
+  - title: Byte for byte
+    doc: >-
+      A BMTR file loaded and dumped again at its own version through the same hierarchy gives
+      back its bytes: the writer keeps the file's records and stored arrays (LZO1X streams as
+      they are) for every pose that still decodes to the animation's matrix, its parent's
+      unchanged too, and writes the rest fresh. `convert --format BMTR`, `build` of a BMTR
+      file's text form and `dumps(anim, format=anim.format, version=anim.version)` keep a BMTR
+      file BMTR.

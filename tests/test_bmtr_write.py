@@ -409,3 +409,15 @@ def test_cli_convert_and_build_keep_a_bmtr_file_bmtr(tmp_path):
     assert np.abs(again.transforms - rtmschema.load(V3).transforms).max() < 2e-3
     run = _cli("convert", V3, "-o", out, "--version", "4")
     assert run.returncode == 2 and "--version is for --format BMTR" in run.stderr
+
+
+def test_bmtr_md_has_the_writing_side_with_the_writers_numbers():
+    from rtmschema.bmtr import writer
+    from rtmschema.schema.docs import generate
+
+    text = generate()["bmtr.md"]
+    writing = text[text.index("\n## Writing\n"):]
+    for title in ("The quaternion and its signs", "The compression rule per version", "What precision is lost"):
+        assert f"\n### {title}\n" in writing
+    assert f"at least {writer.V5_MIN_SIZE} bytes and the stream is below 96% of it" in writing
+    assert "{" not in writing  # every placeholder filled

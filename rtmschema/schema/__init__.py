@@ -36,7 +36,7 @@ FILES = ("rtm.yaml", "bmtr.yaml")
 _CODE = re.compile(r"RTM\d{3}")
 _SLUG = re.compile(r"[a-z]+(-[a-z]+)*")
 _ROOT_KEYS = {"meta", "doc", "doc-ref", "-grammar", "-terminated", "seq", "instances", "types",
-              "rules"}  # fmt: skip
+              "rules", "-writing"}  # fmt: skip
 _META_KEYS = {"id", "title", "application", "file-extension", "license", "ks-version", "endian"}
 _TYPE_KEYS = {"-grammar", "doc", "doc-ref", "seq"}
 _FIELD_KEYS = {"id", "-grammar", "type", "size", "contents", "encoding", "repeat", "repeat-expr",
@@ -146,6 +146,7 @@ class Layout:
     types: Mapping[str, Type]
     instances: tuple[Instance, ...]
     terminated: bool
+    writing: tuple[tuple[str, str], ...] = ()  # (title, doc): how rtmschema writes the format
 
     def type(self, name: str) -> Type:
         """The root (by ``meta.id``) or a user type."""
@@ -352,6 +353,17 @@ def _type(name: str, value: Any, where: str) -> Type:
     )
 
 
+def _writing(value: Any) -> tuple[tuple[str, str], ...]:
+    if not isinstance(value, list):
+        raise SchemaError(f"-writing: expected a list, got {type(value).__name__}")
+    sections = []
+    for i, section in enumerate(value):
+        where = f"-writing[{i}]"
+        section = _mapping(section, where, {"title", "doc"}, ("title", "doc"))
+        sections.append((_text(section["title"], f"{where}.title"), _text(section["doc"], f"{where}.doc")))
+    return tuple(sections)
+
+
 def _layout(top: dict) -> Layout:
     meta = _mapping(top["meta"], "meta", _META_KEYS, ("id", "title", "file-extension", "endian"))
     root = _type(meta["id"], {k: top[k] for k in _TYPE_KEYS if k in top}, "root")
@@ -373,6 +385,7 @@ def _layout(top: dict) -> Layout:
         types=MappingProxyType(types),
         instances=tuple(instances),
         terminated=bool(top.get("-terminated", False)),
+        writing=_writing(top.get("-writing", [])),
     )
     for t in (lay.root, *types.values()):
         for f in t.seq:

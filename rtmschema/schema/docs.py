@@ -15,6 +15,7 @@ from typing import Any
 
 import yaml
 
+from .. import grammar
 from .markdown import table
 from . import Domain, Field, Layout, Rule, Schema, Size, Type, load
 
@@ -132,7 +133,23 @@ def format_md(schema: Schema, name: str = "rtm") -> str:
                 [f"`{i.id}`", i.pos, i.size, i.type if i.encoding is None else f"{i.type} ({i.encoding})",
                  i.doc] for i in lay.instances
             ])  # fmt: skip
+    if lay.writing:
+        lines += _writing_section(lay)
     return "\n".join(lines).rstrip() + "\n"
+
+
+def _writing_section(lay: Layout) -> list[str]:
+    """How rtmschema writes the format; ``{NAME}`` in the text is the writer's constant."""
+    from ..bmtr import writer  # imported here: it needs numpy and lzokay
+
+    num, den = writer.V5_RATIO
+    values = {"V5_MIN_SIZE": writer.V5_MIN_SIZE, "V5_PERCENT": f"{100 * num / den:g}",
+              "SMALL_ROTATION": writer.SMALL_ROTATION, "IMAGE_TOLERANCE": writer.IMAGE_TOLERANCE,
+              "HALF_MAX": f"{writer.HALF_MAX:g}", "BMTR_LZO_THRESHOLD": grammar.BMTR_LZO_THRESHOLD}
+    lines = ["## Writing", ""]
+    for title, doc in lay.writing:
+        lines += [f"### {title}", "", doc.format(**values), ""]
+    return lines
 
 
 # --- rules.md -------------------------------------------------------------------------------
