@@ -39,7 +39,8 @@ properties:
   format:
     description: >-
       The source file's format: RTM_0101 for a plain file (with or without an RTM_MDAT
-      block), BMTR for a binarised one. `build` always writes a plain file.
+      block), BMTR for a binarised one. `build` writes a file of this format: a BMTR text is
+      binarised again (at its `version`, through `--skeleton`), within the quantisation.
     type: string
     enum: [RTM_0101, BMTR]
   version:
