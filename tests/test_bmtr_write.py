@@ -421,3 +421,30 @@ def test_bmtr_md_has_the_writing_side_with_the_writers_numbers():
         assert f"\n### {title}\n" in writing
     assert f"at least {writer.V5_MIN_SIZE} bytes and the stream is below 96% of it" in writing
     assert "{" not in writing  # every placeholder filled
+
+
+def test_a_scaled_rotation_is_written_as_the_rotation():
+    # 1% larger axes (within RTM303's 2%): a quaternion cannot hold the scale, so the
+    # rotation itself is written: 30° about Y is (0, sin 15°, 0, cos 15°)
+    scaled = replace(TWO, bones=("b0", "b1"), transforms=np.array(
+        [[_pose(1.01 * _rotation_y(30), (0, 0, 0)), _pose(np.eye(3), (0, 0, 0))]] * 2))
+    _, recs = _parsed(rtmschema.dumps(scaled, format="BMTR"))
+    assert recs["q"][0, 0].tolist() == [0, round(S * np.sin(np.radians(15))), 0, round(S * np.cos(np.radians(15)))]
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.floats(0, 0.006))  # within RTM302/303
+def test_skewed_matrices_get_their_nearest_rotations_quaternion(seed, skew):
+    rng = np.random.default_rng(seed)
+    q = rng.standard_normal((40, 4))
+    q /= np.linalg.norm(q, axis=-1, keepdims=True)
+    x, y, z, w = q.T
+    rot = np.stack([1 - 2 * (y * y + z * z), 2 * (x * y + z * w), 2 * (x * z - y * w),
+                    2 * (x * y - z * w), 1 - 2 * (x * x + z * z), 2 * (y * z + x * w),
+                    2 * (x * z + y * w), 2 * (y * z - x * w), 1 - 2 * (x * x + y * y)], -1).reshape(40, 3, 3)
+    noisy = rot @ (np.eye(3) + rng.uniform(-skew, skew, (40, 3, 3)))
+    poses = np.concatenate([noisy, np.zeros((40, 1, 3))], axis=1)[None].astype(np.float32)
+    anim = Animation(tuple(f"b{i}" for i in range(40)), np.array([0], np.float32), poses)
+    back = rtmschema.loads(rtmschema.dumps(anim, format="BMTR"))
+    nearest = nearest_rotations(poses[0, :, :3])
+    assert np.abs(back.transforms[0, :, :3] - nearest).max() < 2.5e-4  # 16-bit components

@@ -176,8 +176,12 @@ def stored_quaternions(relative: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     for i in range(4):
         for j in range(i, 4 if i < 3 else 3):
             off |= np.abs(n[i][j] - 4 * q[i] * q[j]) > 2 * IMAGE_TOLERANCE
-    if off.any():
-        q[:, off] = _top_eigenvector([[v[off] for v in r] for r in n], unit[:, off])
+    if off.all():  # an exporter's matrices: every one a little skewed
+        q = _top_eigenvector(n, unit)
+    elif off.any():
+        (d0, a, b, e), (_, d1, c, g), (_, _, d2, h), (_, _, _, d3) = ([v[off] for v in r] for r in n)
+        n_off = [[d0, a, b, e], [a, d1, c, g], [b, c, d2, h], [e, g, h, d3]]
+        q[:, off] = _top_eigenvector(n_off, unit[:, off])
     return q * np.where(q[3] < 0, np.float32(-1), np.float32(1)), off
 
 
