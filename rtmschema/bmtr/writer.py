@@ -8,12 +8,14 @@ Both build the file through the grammar (``grammar.BmtrHeader`` with
 construct, the records through its derived dtype, each array's prefix through
 ``grammar.BmtrFrame``'s fields), so the field order is stated once.
 
-The conversion, per frame and bone with parent ``p`` (the nearest ancestor
-the file animates, as the reader hangs bones): the relative matrix is
-``A_b @ inv(A_p)`` (rotation part) and ``(t_b - t_p) @ inv(R_p)``; the
-reader's sign flips are undone (they are their own inverse); the quaternion
-is read off the rotation so that the reader's formula gives the matrix back,
-also for a stored quaternion off unit length (see :func:`quaternions`).
+The conversion (:func:`records_from_matrices`), per frame and bone with
+parent ``p`` (the nearest ancestor the file animates, as the reader hangs
+bones): the relative rotation is ``A_b @ inv(A_p)`` and the translation
+``(t_b - t_p) @ inv(A_p)``, the reader's sign flips undone (they are their own
+inverse); the quaternion is read off the rotation so that the reader's formula
+gives the matrix back, also for a stored quaternion off unit length
+(:func:`stored_quaternions`). docs/bmtr.md ("Writing") says what is chosen and
+why, and what precision it costs.
 """
 
 from __future__ import annotations
@@ -30,12 +32,12 @@ from ..animation import Animation, Property
 from ..errors import EncodeError, PathPart
 from ..layout import dtype_of, unwrap
 from ..skeleton import Skeleton
-from .codec import SkeletonSpec, resolve_skeleton
+from .codec import BmtrSource, SkeletonSpec, resolve_skeleton
 from .reader import (
-    _ROTATION_SIGNS,
     _TRANSLATION_SIGNS,
     TIME_DTYPE,
     TRANSFORM_DTYPE,
+    ArraySpan,
     Keystone,
     _depth_levels,
     animation_parents,
@@ -443,7 +445,8 @@ class _Kept:
     times: bytes | None  # the stored frame-time data, if the times are the source's
 
 
-def _stored(source, span) -> bytes:
+def _stored(source: BmtrSource, span: ArraySpan) -> bytes:
+    """An array's data as the source file stores it."""
     return source.raw[span.data_offset:span.data_offset + span.stored_size]
 
 
@@ -464,9 +467,9 @@ def _kept(anim: Animation, version: int, skeleton: Skeleton) -> _Kept | None:
     grid = np.zeros((anim.n_frames, anim.n_bones), bool)
     if anim.transforms is source.transforms:
         grid[:n] = True
-    else:
-        bits = lambda m: m[:n].reshape(n, anim.n_bones, 12).view(np.uint32)  # noqa: E731
-        grid[:n] = (bits(anim.transforms) == bits(source.transforms)).all(-1)
+    else:  # bit for bit, so that -0.0 and NaN payloads count as what they are
+        now, then = (m[:n].reshape(n, anim.n_bones, 12).view(np.uint32) for m in (anim.transforms, source.transforms))
+        grid[:n] = (now == then).all(-1)
     same = grid.copy()
     child = np.flatnonzero(parents >= 0)
     same[:, child] &= grid[:, parents[child]]
@@ -509,9 +512,10 @@ def binarise(anim: Animation, version: int = 5, skeleton: SkeletonSpec = None, *
         if not kept.same.all():
             fresh = records_from_matrices(anim, skel, orthonormalize=orthonormalize, mask=~kept.same)
             records = np.where(kept.same, records, fresh)
-    header = dict(always1=1, generally0=int(anim.n_frames == 2), zero=0)
-    keystones = _keystones(anim, (), ())
-    if source is not None:
+    if source is None:  # the values every corpus file has
+        header = dict(always1=1, generally0=int(anim.n_frames == 2), zero=0)
+        keystones = _keystones(anim, (), ())
+    else:
         data = source.data
         header = dict(always1=data.always1, generally0=data.generally0, zero=data.zero or 0)
         keystones = _keystones(anim, data.keystones, source.properties)
@@ -556,7 +560,7 @@ class Precision:
     translation_metres: np.ndarray  # (B,)
 
 
-def precision(anim: Animation, data: bytes, skeleton: Skeleton | str | None = None) -> Precision:
+def precision(anim: Animation, data: bytes, skeleton: SkeletonSpec = None) -> Precision:
     """Compare ``anim`` with the BMTR ``data`` written from it, read back through ``skeleton``."""
     from .reader import decode_bmtr
     skel = resolve_skeleton(skeleton if skeleton is not None or anim.bmtr is None else anim.bmtr.skeleton)
