@@ -168,19 +168,12 @@ BmtrTransform = Struct(
 )
 
 
-class StoredPayload(bytes):
-    """An array's data already as stored (the LZO1X stream itself when the array
-    is compressed): :class:`BmtrPayload` writes it as it is, so that a writer
-    that compressed it once, or kept it from a source file, builds it unchanged."""
-
-
 class BmtrPayload(Construct):
     """The data of a compressed array: ``nElements`` items of ``item`` bytes,
     raw or as an LZO1X stream (which carries no length: it ends with its
-    end-of-stream instruction). Parses and builds the raw bytes (or a
-    :class:`StoredPayload` as it is); the LZO1X work is ``rtmschema.bmtr.lzo``'s
-    (imported on use, so that this module needs only construct for the plain
-    format).
+    end-of-stream instruction). Parses and builds the raw bytes; the LZO1X
+    work is ``rtmschema.bmtr.lzo``'s (imported on use, so that this module needs
+    only construct for the plain format).
     """
 
     def __init__(self, item: int) -> None:
@@ -204,7 +197,7 @@ class BmtrPayload(Construct):
 
     def _build(self, obj, stream, context, path):
         data = bytes(obj)
-        if self.compressed(context) and not isinstance(obj, StoredPayload):
+        if self.compressed(context):
             import lzokay
 
             data = lzokay.compress(data)

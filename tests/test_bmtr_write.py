@@ -392,6 +392,9 @@ def test_cli_binarize_refuses_and_keeps_the_old_output(tmp_path):
     assert out.read_bytes() == b"old"
     run = _cli("binarize", src, "-o", out, "--version", "4", "--orthonormalize")
     assert run.returncode == 0 and out.read_bytes()[:8] == b"BMTR\4\0\0\0"
+    before = src.read_bytes()
+    run = _cli("binarize", src, "-o", src)
+    assert run.returncode == 2 and "is the input; refusing" in run.stderr and src.read_bytes() == before
 
 
 @needs_bmtr

@@ -4,10 +4,12 @@ any readable animation as a binarised (BMTR) file, as the game's Binarize writes
 from __future__ import annotations
 
 import argparse
+import os
 
 import numpy as np
 
 from ..codec import dumps, load
+from ..errors import RtmError
 from ..fileio import write_target
 from ..grammar import BMTR_VERSIONS
 
@@ -40,6 +42,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    if os.path.exists(args.output) and os.path.samefile(args.input, args.output):
+        raise RtmError(f"the output {args.output} is the input; refusing to overwrite it: write somewhere else")
     anim = load(args.input, args.skeleton)
     data = dumps(anim, "BMTR", args.version, args.skeleton, orthonormalize=args.orthonormalize)
     write_target(args.output, data)
