@@ -492,7 +492,8 @@ rules:
       within 1 half-float step, except a quaternion stored off unit length with x y z shorter
       than {SMALL_ROTATION}, whose w its matrix does not hold (495 poses of one corpus file: w
       up to 6 steps off). `rtmschema binarize --report` prints, per bone, the largest rotation
-      and translation error a reader will see, and the file sizes.
+      error (against the given matrix's nearest rotation) and translation error a reader will
+      see, the skew and scale dropped, and the file sizes.
   - title: Byte for byte
     doc: >-
       A BMTR file loaded and dumped again at its own version through the same hierarchy gives

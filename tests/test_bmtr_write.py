@@ -345,6 +345,16 @@ def test_precision():
     # half floats, turned by that pelvis, land 3.3 m x 5.8e-5 rad away
     assert cost.rotation_degrees.max() < 0.005 and cost.rotation_degrees[0] > 0.003
     assert cost.translation_metres[0] == 0 and 1e-4 < cost.translation_metres[1] < 3e-4
+    assert cost.skew_degrees.max() < 1e-5  # rigid matrices
+
+
+def test_precision_tells_skew_from_quantisation():
+    scaled = TWO.transforms.copy()
+    scaled[:, 1, :3] = np.diag([1.01, 1, 1])  # X 1% long: ||A - I|| = 0.01, a chord of 0.405 degrees
+    anim = replace(TWO, transforms=scaled)
+    cost = precision(anim, rtmschema.dumps(anim, format="BMTR"))
+    assert abs(cost.skew_degrees[1] - 0.405) < 0.001 and cost.skew_degrees[0] < 1e-5
+    assert cost.rotation_degrees.max() < 0.005
 
 
 def test_dump_to_a_file(tmp_path):
@@ -373,10 +383,11 @@ def test_cli_binarize_with_report(tmp_path):
     assert out.read_bytes() == SMALL.read_bytes()
     lines = run.stdout.splitlines()
     assert lines[0] == f"{out}: BMTR v5, 2 frames x 4 bones; 247 bytes (plain RTM: 849 bytes, 29% of it)"
-    assert lines[1].split() == ["bone", "rotation", "(deg)", "translation", "(m)"]
-    rows = {line.split()[0]: (float(line.split()[1]), float(line.split()[2])) for line in lines[2:]}
+    assert lines[1].split() == ["bone", "rotation", "(deg)", "translation", "(m)", "skew", "dropped", "(deg)"]
+    rows = {line.split()[0]: tuple(map(float, line.split()[1:])) for line in lines[2:]}
     assert set(rows) == {"Pelvis", "Torso", "RightArm", "LeftArm"}
-    assert all(0 <= deg < 0.01 and 0 <= m < 1e-3 for deg, m in rows.values())
+    assert all(0 <= deg < 0.01 and 0 <= m < 1e-3 and skew < 1e-3 for deg, m, skew in rows.values())
+    assert rows["Pelvis"] == (0, 0, 0)  # at rest: nothing to lose
 
 
 def test_cli_binarize_refuses_and_keeps_the_old_output(tmp_path):

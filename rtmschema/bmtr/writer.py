@@ -551,29 +551,39 @@ def binarise(anim: Animation, version: int = 5, skeleton: SkeletonSpec = None, *
 
 @dataclass(frozen=True)
 class Precision:
-    """What quantisation cost, per bone: the largest error over the frames of
-    the absolute rotation (degrees; the angle of R_written R_given⁻¹ for
-    rotations) and translation (metres) a reader gets back."""
+    """What binarising cost, per bone, the largest over the frames: the
+    rotation error quantisation made (degrees, against the given matrix's
+    nearest rotation, which is what a quaternion can hold), the skew and scale
+    dropped (degrees, the given matrix against its nearest rotation: 0 for a
+    rigid one) and the translation error (metres), as a reader gets them back."""
 
     bones: tuple[str, ...]
     rotation_degrees: np.ndarray  # (B,)
+    skew_degrees: np.ndarray  # (B,)
     translation_metres: np.ndarray  # (B,)
+
+
+def _angle(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Degrees between (..., 3, 3) rotations: ||A - B||_F = 2 sqrt(2) sin(θ / 2), no arccos near 1."""
+    chord = np.linalg.norm(a - b, axis=(-2, -1)) / (2 * np.sqrt(2))
+    return np.degrees(2 * np.arcsin(np.clip(chord, 0, 1)))
 
 
 def precision(anim: Animation, data: bytes, skeleton: SkeletonSpec = None) -> Precision:
     """Compare ``anim`` with the BMTR ``data`` written from it, read back through ``skeleton``."""
     from .reader import decode_bmtr
+
     skel = resolve_skeleton(skeleton if skeleton is not None or anim.bmtr is None else anim.bmtr.skeleton)
     back = decode_bmtr(data)
     got = to_matrices(back, skel.parent_indices, skeleton_indices(back.bones, skel)).astype(np.float64)
     want = np.asarray(anim.transforms, np.float64)
-    # ||R1 - R2||_F = 2 sqrt(2) sin(theta / 2) for rotations; no arccos near 1
-    chord = np.linalg.norm(got[..., :3, :] - want[..., :3, :], axis=(-2, -1)) / (2 * np.sqrt(2))
-    angle = np.degrees(2 * np.arcsin(np.clip(chord, 0, 1)))
-    shift = np.linalg.norm(got[..., 3, :] - want[..., 3, :], axis=-1)
-    empty = np.zeros(anim.n_bones)
-    return Precision(anim.bones, angle.max(0, initial=0) if anim.n_frames else empty,
-                     shift.max(0, initial=0) if anim.n_frames else empty)
+    nearest = nearest_rotations(want[..., :3, :])
+
+    def worst(per_pose: np.ndarray) -> np.ndarray:
+        return per_pose.max(0) if anim.n_frames else np.zeros(anim.n_bones)
+
+    return Precision(anim.bones, worst(_angle(got[..., :3, :], nearest)), worst(_angle(want[..., :3, :], nearest)),
+                     worst(np.linalg.norm(got[..., 3, :] - want[..., 3, :], axis=-1)))
 
 
 # --- fixtures: records laid out as given ----------------------------------------------------

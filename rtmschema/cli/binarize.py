@@ -37,7 +37,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="write a matrix that is no rotation as its nearest rotation instead of refusing it")
     p.add_argument("--report", action="store_true",
                    help="print the file sizes and, per bone, the largest rotation (degrees) and "
-                   "translation (metres) error that quantisation made")
+                   "translation (metres) error that quantisation made, and the skew and scale "
+                   "(degrees) dropped from matrices that are not quite rotations")
     p.set_defaults(func=run)
 
 
@@ -64,8 +65,8 @@ def report(anim, data: bytes, args: argparse.Namespace) -> str:
              f"{len(data) / plain:.0%} of it)" if plain else f"{args.output}: {len(data)} bytes"]
     if anim.n_bones:
         width = max(len(b) for b in anim.bones)
-        lines.append(f"  {'bone':<{width}}  rotation (deg)  translation (m)")
+        lines.append(f"  {'bone':<{width}}  rotation (deg)  translation (m)  skew dropped (deg)")
         for b in np.lexsort((-cost.translation_metres, -cost.rotation_degrees)):
             lines.append(f"  {anim.bones[b]:<{width}}  {cost.rotation_degrees[b]:14.6f}  "
-                         f"{cost.translation_metres[b]:15.8f}")
+                         f"{cost.translation_metres[b]:15.8f}  {cost.skew_degrees[b]:18.6f}")
     return "\n".join(lines)
