@@ -193,6 +193,8 @@ def test_binarizes_the_plain_twin_to_binarizes_bytes():
 def test_loaded_file_dumps_back_byte_for_byte(path):
     data = path.read_bytes()
     anim = rtmschema.loads(data)
+    # read-only, as plain files decode: the writer compares them with what the file held
+    assert not (anim.transforms.flags.writeable or anim.times.flags.writeable)
     assert rtmschema.dumps(anim, format="BMTR") == data
     # the call check --fix makes to keep a file in its format
     assert rtmschema.dumps(anim, format=anim.format, version=anim.version, skeleton=None) == data
@@ -232,6 +234,9 @@ def test_rebuilt_from_matrices_binarises_to_the_same_records(path):
                 "Keystones"):
         assert ours_tree[key] == theirs_tree[key], key
     assert ours_tree.FrameTimes.Data == theirs_tree.FrameTimes.Data
+    # no BMTR finding on what we wrote but the skeleton's (bones OFP2_ManSkeleton lacks)
+    found = [(d.code, d.path) for d in rtmschema.check(ours, select="RTM6")]
+    assert found == [(d.code, d.path) for d in rtmschema.check(data, select="RTM605")]
     assert (ours_tree.Displacement.x, ours_tree.Displacement.y, ours_tree.Displacement.z) == \
         (theirs_tree.Displacement.x, theirs_tree.Displacement.y, theirs_tree.Displacement.z)
 
