@@ -467,3 +467,14 @@ def test_skewed_matrices_get_their_nearest_rotations_quaternion(seed, skew):
     back = rtmschema.loads(rtmschema.dumps(anim, format="BMTR"))
     nearest = nearest_rotations(poses[0, :, :3])
     assert np.abs(back.transforms[0, :, :3] - nearest).max() < 2.5e-4  # 16-bit components
+
+
+def test_a_missing_parent_is_skipped_and_an_unknown_bone_is_a_root():
+    # spine1's parent spine is not in the file: spine1 is written relative to pelvis, as
+    # spine was in TWO; tail is no bone of the skeleton: its pose is its absolute matrix
+    # (identity at (0, 1, 0): stored (0, 0, 0, 1) and (-0, 1, -0), written +0)
+    expected = _hand_file(5).replace(b"pelvis\0spine\0", b"pelvis\0spine1\0")
+    assert rtmschema.dumps(replace(TWO, bones=("pelvis", "spine1")), format="BMTR") == expected
+    tail = struct.pack("<4h3e", 0, 0, 0, S, 0, 1, 0)
+    out = rtmschema.dumps(replace(TWO, bones=("pelvis", "tail")), format="BMTR")
+    assert out.endswith(TWO_RECORDS[:14] + tail) and out.count(tail) == 2
