@@ -252,10 +252,14 @@ def _encode_plain(anim: Animation, out: np.ndarray) -> None:
     _records(_matrices(frames["Components"]))[...] = _records(anim.transforms)
 
 
+def _rtm_size(anim: Animation) -> int:
+    """Bytes of the RTM_0101 part of ``anim`` as a plain file."""
+    return layout.HEADER.itemsize + NAME * anim.n_bones + anim.n_frames * layout.frame_size(anim.n_bones)
+
+
 def plain_size(anim: Animation) -> int:
     """Bytes of ``anim`` as a plain file."""
-    return (len(_mdat_block(anim)) + layout.HEADER.itemsize + NAME * anim.n_bones
-            + anim.n_frames * layout.frame_size(anim.n_bones))
+    return len(_mdat_block(anim)) + _rtm_size(anim)
 
 
 #: What :func:`dumps` writes: the plain format, and the binarised one.
@@ -286,7 +290,7 @@ def dumps(anim: Animation, format: str = FORMATS[0], version: int | None = None,
     if version is not None:
         raise ValueError(f"the plain format {format} has no version (got {version!r})")
     mdat = _mdat_block(anim)
-    size = plain_size(anim) - len(mdat)
+    size = _rtm_size(anim)
     # numpy writes straight into the BytesIO's own buffer, which getvalue()
     # then hands over without a copy (CPython, while no view is left): one
     # buffer of the file's size instead of two, which on files of a few MB

@@ -61,10 +61,9 @@ class BmtrSource:
     unknown_bones: tuple[int, ...]  # indices of the bones it lacks (converted as roots)
     # For a byte-exact re-dump (rtmschema.bmtr.writer): the file's bytes (its
     # arrays are written again as stored while what they decode to is unchanged)
-    # and the animation's arrays as decoded, to tell what changed.
+    # and the animation's matrices and properties as decoded, to tell what changed.
     raw: bytes = b""
     transforms: np.ndarray | None = None
-    times: np.ndarray | None = None
     properties: tuple[Property, ...] = ()
 
     def offset_of(self, parts: Sequence[PathPart]) -> int:
@@ -113,7 +112,7 @@ def decode(data: bytes, skeleton: SkeletonSpec = None) -> Decoded:
     for arr in (arrays.times, arrays.transforms, arrays.displacement):
         arr.flags.writeable = False  # as plain files decode: the source below is compared with them
     unknown = tuple(b for b, s in enumerate(mapping) if s < 0)
-    source = BmtrSource(bmtr, skel, unknown, data, arrays.transforms, arrays.times, properties)
+    source = BmtrSource(bmtr, skel, unknown, data, arrays.transforms, properties)
     animation = Animation(
         bones,
         arrays.times,
