@@ -393,6 +393,12 @@ def test_cli_binarize_with_report(tmp_path):
     assert set(rows) == {"Pelvis", "Torso", "RightArm", "LeftArm"}
     assert all(0 <= deg < 0.01 and 0 <= m < 1e-3 and skew < 1e-3 for deg, m, skew in rows.values())
     assert rows["Pelvis"] == (0, 0, 0)  # at rest: nothing to lose
+    # the binarised twin through its text form and back, with its skeleton: Binarize's bytes again
+    text, built = tmp_path / "twin.yaml", tmp_path / "built.rtm"
+    assert _cli("dump", SMALL, "-o", text, "--skeleton", f"{cfg}:Oracle").returncode == 0
+    run = _cli("build", text, "-o", built, "--skeleton", f"{cfg}:Oracle")
+    assert run.returncode == 0, run.stderr
+    assert built.read_bytes() == SMALL.read_bytes()
 
 
 def test_cli_binarize_refuses_and_keeps_the_old_output(tmp_path):
