@@ -96,6 +96,11 @@ def _planes(m: np.ndarray) -> np.ndarray:
     return np.ascontiguousarray(np.moveaxis(np.asarray(m, np.float32), (-2, -1), (0, 1)))
 
 
+def _rows(planes: np.ndarray) -> np.ndarray:
+    """(r, c, n) -> (n, r, c), the inverse of :func:`_planes`."""
+    return np.moveaxis(planes, (0, 1), (-2, -1))
+
+
 def _matmul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """(3, 3, n) @ (3, 3, n), matrix by matrix."""
     return a[:, 0, None] * b[0][None] + a[:, 1, None] * b[1][None] + a[:, 2, None] * b[2][None]
@@ -240,16 +245,31 @@ def _refuse_non_rotations(anim: Animation, mask: np.ndarray) -> None:
 CHUNK = 16384
 
 
-def _convert(anim: Animation, bones: np.ndarray, f: np.ndarray, root: bool, parents: np.ndarray,
+Selection = tuple[slice | np.ndarray, np.ndarray]
+
+
+def _pairs(sel: Selection, flat: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Frame and bone of the poses at ``flat`` positions of a selection: the
+    frames ``slice`` by the bones array, frame-major, or (frame, bone) pairs."""
+    frames, bones = sel
+    if isinstance(frames, slice):
+        f, b = np.divmod(flat, len(bones))
+        return frames.start + f, bones[b]
+    return frames[flat], bones[flat]
+
+
+def _convert(anim: Animation, sel: Selection, root: bool, parents: np.ndarray,
              has_children: np.ndarray, given: np.ndarray, got: np.ndarray, out: np.ndarray) -> None:
-    """Write the records of the poses (f, bones) of one level into ``out``, and
+    """Write the records of the poses ``sel`` of one level into ``out``, and
     into ``got`` what a reader makes of those it does not get as given
     (``given`` and ``got``: (F, B, 4, 3) matrices)."""
-    mine = _planes(given[f, bones])
+    frames, bones = sel
+    shape = (frames.stop - frames.start, len(bones)) if isinstance(frames, slice) else (len(bones),)
+    mine = _planes(given[sel].reshape(-1, 4, 3))
     if root:
         rel_rotation, rel_translation = mine[:3], mine[3]
     else:
-        up = _planes(got[f, parents[bones]])
+        up = _planes(got[frames, parents[bones]].reshape(-1, 4, 3))
         inverse = _inverse3(up[:3])
         rel_rotation = _matmul(mine[:3], inverse)
         rel_translation = _vecmat(mine[3] - up[3], inverse)
@@ -258,14 +278,15 @@ def _convert(anim: Animation, bones: np.ndarray, f: np.ndarray, root: bool, pare
     half = half_floats(t)
     if np.isinf(half).any():
         axis, i = np.argwhere(np.isinf(half))[0]
+        (f,), (b,) = _pairs(sel, np.array([i]))
         raise EncodeError(
-            f"bone {anim.bones[bones[i]]!r}: translation {'xyz'[axis]} = {t[axis, i]:g} m relative "
+            f"bone {anim.bones[b]!r}: translation {'xyz'[axis]} = {t[axis, i]:g} m relative "
             f"to its parent is beyond half-float range (at most {HALF_MAX:g} in magnitude)",
-            parts=_bone_at(f[i], bones[i]))
+            parts=_bone_at(f, b))
     quantised = np.clip(np.rint(q * grammar.BMTR_QUATERNION_SCALE), -32768, 32767)
-    out["Quaternion"][f, bones] = quantised.T
-    out["Translation"][f, bones] = half.T
-    skewed &= has_children[bones]
+    out["Quaternion"][sel] = quantised.T.reshape(*shape, 4)
+    out["Translation"][sel] = half.T.reshape(*shape, 3)
+    skewed &= np.broadcast_to(has_children[bones], shape).reshape(-1)
     if skewed.any():  # what a reader makes of them, for their children
         rotation = _planes(quaternion_rotations(quantised[:, skewed].T / grammar.BMTR_QUATERNION_SCALE))
         translation = half[:, skewed].astype(np.float32) * _TRANSLATION_SIGNS[:, None]
@@ -273,8 +294,11 @@ def _convert(anim: Animation, bones: np.ndarray, f: np.ndarray, root: bool, pare
             parent = up[:, :, skewed]
             translation = _vecmat(translation, parent[:3]) + parent[3]
             rotation = _matmul(rotation, parent[:3])
-        got[f[skewed], bones[skewed], :3] = np.moveaxis(rotation, (0, 1), (-2, -1))
-        got[f[skewed], bones[skewed], 3] = translation.T
+        decoded = _rows(np.concatenate([rotation, translation[None]]))
+        if skewed.all():  # an exporter's matrices: the whole selection at once
+            got[sel] = decoded.reshape(*shape, 4, 3)
+        else:
+            got[_pairs(sel, np.flatnonzero(skewed))] = decoded
 
 
 def records_from_matrices(anim: Animation, skeleton: Skeleton, *, orthonormalize: bool = False,
@@ -317,10 +341,19 @@ def records_from_matrices(anim: Animation, skeleton: Skeleton, *, orthonormalize
     has_children = np.zeros(anim.n_bones, bool)
     has_children[parents[child]] = True
     for level in [roots, *_depth_levels(parents)]:
-        f, b = np.nonzero(mask[:, level])
-        for chunk in range(0, len(f), CHUNK):  # temporaries that stay in cache
-            _convert(anim, level[b[chunk:chunk + CHUNK]], f[chunk:chunk + CHUNK], level is roots,
-                     parents, has_children, given, got, out)
+        if not level.size:
+            continue
+        # chunks of about CHUNK poses, whose temporaries stay in cache: whole frames
+        # while every pose of the level is written, else (an edit) the poses one by one
+        if mask[:, level].all():
+            step = max(1, CHUNK // len(level))
+            chunks: list[Selection] = [(slice(f, min(f + step, anim.n_frames)), level)
+                                       for f in range(0, anim.n_frames, step)]
+        else:
+            f, b = np.nonzero(mask[:, level])
+            chunks = [(f[i:i + CHUNK], level[b[i:i + CHUNK]]) for i in range(0, len(f), CHUNK)]
+        for sel in chunks:
+            _convert(anim, sel, level is roots, parents, has_children, given, got, out)
     return out
 
 
