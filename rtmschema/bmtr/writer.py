@@ -32,7 +32,7 @@ from ..animation import Animation, Property
 from ..errors import EncodeError, PathPart
 from ..layout import dtype_of, unwrap
 from ..skeleton import Skeleton
-from .codec import BmtrSource, SkeletonSpec, resolve_skeleton
+from .codec import BmtrSource, SkeletonSpec, loads, resolve_skeleton
 from .reader import (
     _TRANSLATION_SIGNS,
     TIME_DTYPE,
@@ -43,7 +43,6 @@ from .reader import (
     animation_parents,
     quaternion_rotations,
     skeleton_indices,
-    to_matrices,
 )
 
 #: The rest pose of one bone: the unit quaternion, no translation.
@@ -604,11 +603,8 @@ def _angle(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 def precision(anim: Animation, data: bytes, skeleton: SkeletonSpec = None) -> Precision:
     """Compare ``anim`` with the BMTR ``data`` written from it, read back through ``skeleton``."""
-    from .reader import decode_bmtr
-
     skel = resolve_skeleton(skeleton if skeleton is not None or anim.bmtr is None else anim.bmtr.skeleton)
-    back = decode_bmtr(data)
-    got = to_matrices(back, skel.parent_indices, skeleton_indices(back.bones, skel)).astype(np.float64)
+    got = np.asarray(loads(data, skel).transforms, np.float64)
     want = np.asarray(anim.transforms, np.float64)
     nearest = nearest_rotations(want[..., :3, :])
 
