@@ -156,11 +156,12 @@ def _recover(rotation: np.ndarray) -> tuple[np.ndarray, np.ndarray, list[list[np
     return np.where(dk >= 4 * SMALL_ROTATION**2, exact, unit), unit, n
 
 
-def _top_eigenvector(n: list[list[np.ndarray]], q: np.ndarray, steps: int = 3) -> np.ndarray:
+def _top_eigenvector(n: list[list[np.ndarray]], q: np.ndarray, steps: int = 2) -> np.ndarray:
     """The unit quaternion of the rotation nearest each matrix (Bar-Itzhack:
     the top eigenvector of N, which is 3K + I of his K), by power iteration from
-    ``q``. For a matrix within 2% of a rotation (RTM302/303) N's eigenvalues are
-    about 4 and 0.1, so each step divides the error by 40 or more."""
+    ``q``, Shepperd's quaternion, within about ε of it for a matrix ε off a
+    rotation. N's eigenvalues are then 4 and O(ε), so each step multiplies the
+    error by about ε / 4: within RTM302/303's 2%, 2 steps leave 5e-7."""
     for _ in range(steps):
         q = np.stack([n[i][0] * q[0] + n[i][1] * q[1] + n[i][2] * q[2] + n[i][3] * q[3] for i in range(4)])
         q /= np.sqrt((q * q).sum(0))
@@ -178,10 +179,14 @@ def stored_quaternions(relative: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     # The reader's matrix of q is the given one exactly when N = 4 q qᵀ (but for
     # N[3][3] = 4 (1 - |xyz|²), which holds no w): each element of the matrix is
     # a sum of halves of N's, and N's of doubles of the matrix's.
-    off = np.zeros(q.shape[1], bool)
+    worst, term = np.zeros_like(q[0]), np.empty_like(q[0])
     for i in range(4):
         for j in range(i, 4 if i < 3 else 3):
-            off |= np.abs(n[i][j] - 4 * q[i] * q[j]) > 2 * IMAGE_TOLERANCE
+            np.multiply(q[i], q[j], out=term)
+            term *= 4
+            np.subtract(n[i][j], term, out=term)
+            np.maximum(worst, np.abs(term, out=term), out=worst)
+    off = worst > 2 * IMAGE_TOLERANCE
     if off.all():  # an exporter's matrices: every one a little skewed
         q = _top_eigenvector(n, unit)
     elif off.any():
