@@ -22,6 +22,7 @@ from test_bmtr import LZO, MAN, ORACLE_SKELETON, SMALL, V3, needs_bmtr
 
 import rtmschema
 from rtmschema import Animation, grammar
+from rtmschema.bmtr import lzo
 from rtmschema.bmtr.writer import _may_pay, nearest_rotations, precision
 from rtmschema.errors import EncodeError
 
@@ -34,7 +35,7 @@ C45 = 11585  # round(16384 * cos 45°)
 
 def _parsed(data: bytes):
     """A BMTR file's stored values through construct's parse of the grammar."""
-    tree = grammar.BmtrFile.parse(data)
+    tree = grammar.BmtrFile.parse(data, lzo=lzo)
     recs = np.stack([np.frombuffer(f.Data, RECORD) for f in tree.Frames])
     return tree, recs
 

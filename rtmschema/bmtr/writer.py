@@ -23,7 +23,6 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
-import lzokay
 import numpy as np
 from construct import Container, IfThenElse
 
@@ -32,6 +31,7 @@ from ..animation import Animation, Property
 from ..errors import EncodeError, PathPart
 from ..layout import dtype_of, unwrap
 from ..skeleton import Skeleton
+from . import lzo
 from .codec import BmtrSource, SkeletonSpec, loads, resolve_skeleton
 from .reader import (
     _TRANSLATION_SIGNS,
@@ -42,7 +42,6 @@ from .reader import (
     _depth_levels,
     animation_parents,
     quaternion_rotations,
-    skeleton_indices,
 )
 
 #: The rest pose of one bone: the unit quaternion, no translation.
@@ -314,7 +313,7 @@ def records_from_matrices(anim: Animation, skeleton: Skeleton, *, orthonormalize
     ``orthonormalize``, replaced by its nearest rotation); a translation beyond
     half-float range is refused. Raises :class:`EncodeError` naming frame,
     bone and value."""
-    mapping = skeleton_indices(anim.bones, skeleton)
+    mapping = skeleton.indices(anim.bones)
     parents = animation_parents(mapping, skeleton.parent_indices)
     if mask is None:
         mask = np.ones((anim.n_frames, anim.n_bones), bool)
@@ -396,8 +395,8 @@ def _may_pay(rows: np.ndarray) -> np.ndarray:
     return den * (n - repeated + 3) < num * n
 
 
-def _store(raw: bytes, lzo: bool) -> tuple[int, bytes]:
-    return (grammar.BMTR_LZO, lzokay.compress(raw)) if lzo else (grammar.BMTR_RAW, raw)
+def _store(raw: bytes, packed: bool) -> tuple[int, bytes]:
+    return (grammar.BMTR_LZO, lzo.compress(raw)) if packed else (grammar.BMTR_RAW, raw)
 
 
 def encode_arrays(version: int, raws: Sequence[bytes], may_pay: np.ndarray | None = None) -> list[tuple[int, bytes]]:
@@ -412,7 +411,7 @@ def encode_arrays(version: int, raws: Sequence[bytes], may_pay: np.ndarray | Non
             out.append(_store(raw, grammar.bmtr_compressed(version, len(raw), None)))
             continue
         if len(raw) >= V5_MIN_SIZE and (may_pay is None or may_pay[i]):
-            stream = lzokay.compress(raw)
+            stream = lzo.compress(raw)
             if den * len(stream) < num * len(raw):
                 out.append((grammar.BMTR_LZO, stream))
                 continue
@@ -484,7 +483,7 @@ class _Kept:
 
 def _stored(source: BmtrSource, span: ArraySpan) -> bytes:
     """An array's data as the source file stores it."""
-    return source.raw[span.data_offset:span.data_offset + span.stored_size]
+    return bytes(source.data.walk.data[span.data_offset:span.data_offset + span.stored_size])
 
 
 def _kept(anim: Animation, version: int, skeleton: Skeleton) -> _Kept | None:
@@ -495,9 +494,9 @@ def _kept(anim: Animation, version: int, skeleton: Skeleton) -> _Kept | None:
     if source is None or source.transforms is None or source.data.bones != anim.bones:
         return None
     data = source.data
-    mapping = skeleton_indices(anim.bones, skeleton)
+    mapping = skeleton.indices(anim.bones)
     parents = animation_parents(mapping, skeleton.parent_indices)
-    old = animation_parents(skeleton_indices(anim.bones, source.skeleton), source.skeleton.parent_indices)
+    old = animation_parents(source.skeleton.indices(anim.bones), source.skeleton.parent_indices)
     if not np.array_equal(parents, old):
         return None
     n = min(anim.n_frames, data.n_frames)
@@ -676,10 +675,10 @@ def build_bmtr(
     rest = records(np.array(REST), np.zeros(3))
     counts = [(frame_bones or {}).get(f, len(bones)) for f in range(len(recs))]
     raws = [_resized(frame, n, rest).tobytes() for frame, n in zip(recs, counts)]
-    lzo = (lambda raw: compress) if version >= 5 else (lambda raw: grammar.bmtr_compressed(version, len(raw), None))
+    packed = (lambda raw: compress) if version >= 5 else (lambda raw: grammar.bmtr_compressed(version, len(raw), None))
     time_raw = time_values.astype(TIME_DTYPE).tobytes()
     return b"".join([
         _header(version, bones, len(recs), displacement, keystones, generally0=generally0, n_bones=n_bones),
-        _array_bytes(version, [len(time_values)], [_store(time_raw, lzo(time_raw))]),
-        _array_bytes(version, counts, [_store(raw, lzo(raw)) for raw in raws]),
+        _array_bytes(version, [len(time_values)], [_store(time_raw, packed(time_raw))]),
+        _array_bytes(version, counts, [_store(raw, packed(raw)) for raw in raws]),
     ])

@@ -1,0 +1,159 @@
+"""The config preprocessor: directives, macros, and where every output character came from."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from rtmschema.config.classes import parse_mapped
+from rtmschema.config.preprocess import Preprocessor, preprocess, relative_resolver
+
+
+def run(tmp_path: Path, text: str, **files: str):
+    for name, content in files.items():
+        (tmp_path / name).write_text(content)
+    path = tmp_path / "config.cpp"
+    path.write_text(text)
+    mapped, problems = preprocess(path)
+    return mapped, problems
+
+
+def values(tmp_path: Path, text: str, **files: str) -> dict:
+    mapped, problems = run(tmp_path, text, **files)
+    assert problems == []
+    root, errors = parse_mapped(mapped)
+    assert errors == []
+    return {p.name: (p.value, p.value_loc.line, p.value_loc.column)
+            for p in root.members.values() if hasattr(p, "value")}
+
+
+def test_object_and_function_macros_stringify_and_paste(tmp_path):
+    got = values(tmp_path,
+                 "#define ONE 1\n"
+                 "#define PAIR(a,b) a##b\n"
+                 "#define QUOTE(x) #x\n"
+                 "#define PATH(f) \\A\\anims\\##f.rtm\n"
+                 "a = ONE;\n"
+                 "b = PAIR(1,2);\n"
+                 "c = QUOTE(PATH(walk));\n")
+    assert got["a"] == (1, 5, 5)
+    assert got["b"] == (12, 6, 5)
+    assert got["c"] == ("\\A\\anims\\walk.rtm", 7, 5)
+
+
+def test_conditionals_undef_and_continuations(tmp_path):
+    got = values(tmp_path,
+                 "#define X\n"
+                 "#ifdef X\n"
+                 "a = 1;\n"
+                 "#else\n"
+                 "a = 2;\n"
+                 "#endif\n"
+                 "#undef X\n"
+                 "#ifndef X\n"
+                 "b = \\\n"
+                 "   3;\n"
+                 "#endif\n"
+                 "#if 0\n"
+                 "c = 1;\n"
+                 "#endif\n"
+                 "// d = 1;\n"
+                 "/* e = 1;\n"
+                 "   f = 1; */ g = 4;\n")
+    assert got == {"a": (1, 3, 5), "b": (3, 10, 4), "g": (4, 17, 18)}
+
+
+def test_a_quoted_backslash_path_is_text_not_an_escape(tmp_path):
+    got = values(tmp_path, '#define A 1\np = "\\A3\\";\nq = "say ""hi"" A";\n')
+    assert got["p"][0] == "\\A3\\" and got["q"][0] == 'say "hi" A'  # no expansion in strings
+
+
+def test_relative_includes_keep_their_own_file_and_lines(tmp_path):
+    (tmp_path / "sub").mkdir()
+    mapped, problems = run(tmp_path, 'x = 1;\n#include "sub\\inc.hpp"\n',
+                           **{"sub/inc.hpp": "\n\ny = 2;\n"})
+    assert problems == []
+    root, _ = parse_mapped(mapped)
+    loc = root.members["y"].value_loc
+    assert (Path(loc.file).name, loc.line, loc.column) == ("inc.hpp", 3, 5)
+
+
+@pytest.mark.parametrize(("text", "code", "line", "message"), [
+    ("#include \"nope.hpp\"\n", "RTM711", 1, 'names no file'),
+    ("#ifdef A\n", "RTM710", 1, "is not closed with #endif"),
+    ("#endif\n", "RTM710", 1, "#endif without #if"),
+    ("\n  #frobnicate\n", "RTM710", 2, "unknown preprocessor directive '#frobnicate'"),
+    ("#define F(a,b) a\nx = F(1);\n", "RTM710", 2, "macro F takes 2 arguments, given 1"),
+    ("#if FOO\n#endif\n", "RTM710", 1, "cannot evaluate 'FOO'"),
+    ("x = 1; /* never closed\n", "RTM710", 1, "unterminated /* comment"),
+    ("#define A B\n#define B A\nx = A;\n", None, 0, ""),  # each stops at itself
+])
+def test_problems_name_their_line(tmp_path, text, code, line, message):
+    _, problems = run(tmp_path, text)
+    if code is None:
+        assert problems == []
+        return
+    (p,) = problems
+    assert (p.code, p.loc.line) == (code, line) and message in p.message
+
+
+def test_deep_macro_nesting_is_a_finding_not_a_recursion_error(tmp_path):
+    chain = "".join(f"#define M{i} M{i + 1}\n" for i in range(200))
+    _, problems = run(tmp_path, chain + "x = M0;\n")
+    assert [p.code for p in problems] == ["RTM710"] and "nest deeper" in problems[0].message
+
+
+def test_include_depth_is_bounded(tmp_path):
+    for i in range(40):
+        (tmp_path / f"i{i}.hpp").write_text(f'#include "i{i + 1}.hpp"\n')
+    (tmp_path / "i40.hpp").write_text("x = 1;\n")
+    pre = Preprocessor(relative_resolver)
+    (tmp_path / "config.cpp").write_text('#include "i0.hpp"\n')
+    pre.run(tmp_path / "config.cpp")
+    assert [p.code for p in pre.problems] == ["RTM711"]
+    assert "nested deeper than" in pre.problems[0].message
+
+
+def test_deep_nesting_is_a_syntax_error_not_a_recursion_error(tmp_path):
+    mapped, _ = run(tmp_path, "x[] = " + "{" * 5000 + "}" * 5000 + ";\n"
+                    + "class A { " * 5000 + "};" * 5000 + "\ny = 1;\n")
+    root, errors = parse_mapped(mapped)
+    assert [e.line for e in errors] == [1, 2]
+    assert all("nest deeper than" in e.reason for e in errors)
+    assert root.get("y") == 1  # and the rest is read
+
+
+def test_mangled_configs_never_raise_nor_hang(tmp_path):
+    """Random damage to a config with macros, includes and classes: findings, never an
+    exception (2000 seeds were run while writing this; 150 here)."""
+    import random
+    import time
+
+    base = ('#define A(x,y) x##y\n#define Q(x) #x\n#include "inc.hpp"\n'
+            'class CfgMovesBasic;\nclass CfgMovesA: CfgMovesBasic {\n  skeletonName = "S";\n'
+            '  class States {\n    class W { file = Q(A(\\a\\b, .rtm)); v[] = {1, {2, "x"}}; };\n'
+            '    class V: W { v[] += {3}; };\n  };\n};\n/* tail */ delete X;\n')
+    (tmp_path / "inc.hpp").write_text("#define B A(1,2)\nclass X { y = B; };\n")
+    pieces = list('{};=",#\n/*\\()[]+:\'a1 ') + ["#define ", '#include "config.cpp"\n', "#ifdef A\n",
+                                                "#endif\n", "class ", "A(", "Q(", "enum {"]
+    for seed in range(150):
+        rng = random.Random(seed)
+        text = list(base)
+        for _ in range(rng.randint(1, 30)):
+            i = rng.randrange(len(text))
+            if rng.random() < 0.4:
+                del text[i]
+            else:
+                text.insert(i, rng.choice(pieces))
+        (tmp_path / "config.cpp").write_text("".join(text))
+        start = time.perf_counter()
+        mapped, _ = preprocess(tmp_path / "config.cpp")
+        parse_mapped(mapped)
+        assert time.perf_counter() - start < 2, seed
+
+
+def test_a_skipped_block_takes_no_branch_and_evaluates_none(tmp_path):
+    got = values(tmp_path, "#ifdef NOPE\n#ifdef ALSO_NOPE\na = 1;\n#elif WHAT\na = 2;\n#else\n"
+                           "a = 3;\n#endif\n#endif\n#\nb = 4;\n")
+    assert got == {"b": (4, 11, 5)}
