@@ -17,7 +17,7 @@ from .. import __version__
 from ..errors import RtmError
 
 #: Sub-command modules, in the order ``--help`` lists them.
-COMMANDS = ("check", "rule", "info", "convert", "dump", "build", "docs", "ksy", "fuzz")
+COMMANDS = ("check", "rule", "info", "convert", "binarize", "dump", "build", "docs", "ksy", "fuzz")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -27,8 +27,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--format", choices=FORMATS,
                    help="text format (default: from the extension of OUT, else yaml)")
     p.add_argument("--skeleton", metavar="NAME|model.cfg[:Class]",
-                   help="the skeleton a binarised file is converted through (default "
-                        "OFP2_ManSkeleton)")
+                   help="for a binarised FILE: the hierarchy its poses are converted through "
+                   "(default OFP2_ManSkeleton); give `build` the same")
     p.set_defaults(func=run)
 
 
