@@ -14,15 +14,19 @@ soon as its count is read: the count times the fewest bytes an element takes
 (:meth:`Walk.least`). A count the bytes cannot hold is reported at the count's
 own field, before anything of its size is read. An array of
 NUL-terminated strings is read in bulk (one search, one decode), so that a
-file of many short names costs no Python work per name.
+file of many short names costs no Python work per name; so is an array of
+flat records (numbers and latin-1 strings, e.g. properties and keystones):
+one tight pass finds where each record starts, numpy reads every field of
+all of them (:class:`Records`), and the places of their fields are worked
+out only when asked for (:class:`Places`).
 """
 
 from __future__ import annotations
 
 import struct
 from functools import cache
-from collections.abc import Callable, Mapping
-from typing import Any
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from typing import Any, NamedTuple
 
 import numpy as np
 from construct import (
@@ -35,6 +39,7 @@ from construct import (
     IfThenElse,
     NullTerminated,
     Pass,
+    GreedyBytes,
     Prefixed,
     Renamed,
     StringEncoded,
@@ -45,7 +50,7 @@ from construct import (
 )
 
 from .errors import CorruptError, DecodeError, PathPart, SignatureError, TruncatedError, render_path
-from .layout import PATH_NAMES, unwrap
+from .layout import PATH_NAMES, dtype_of, unwrap
 
 Parts = tuple[PathPart, ...]
 #: Reads one value of the construct it is registered for: (walk, offset, parts, ctx) -> (value, end).
@@ -116,6 +121,168 @@ def _cstring(con: Construct) -> StringEncoded | None:
     return None
 
 
+#: Encodings whose every byte is one character: a block of them decodes in one
+#: go, and a character's index is its byte's.
+_ONE_BYTE = frozenset({"latin-1", "latin1", "iso-8859-1", "iso8859-1"})
+
+
+class _Flat(NamedTuple):
+    """One field of a flat record: its name and data-path segments, and either
+    a number's dtype, a NUL-terminated string's terminator, or a length-prefixed
+    string's length format."""
+
+    name: str
+    segments: tuple[str, ...]
+    number: np.dtype | None = None
+    term: int | None = None
+    prefix: struct.Struct | None = None
+    prefix_dtype: np.dtype | None = None
+
+
+def _flat(con: Construct, walk: Walk) -> tuple[_Flat, ...] | None:
+    """``con``'s fields if it is a struct of numbers and one-byte-encoded strings
+    (NUL-terminated, or after a number giving their length) that no hook reads."""
+    con = unwrap(con)
+    if not isinstance(con, Struct) or con in walk.hooks:
+        return None
+    fields = []
+    for sc in con.subcons:
+        inner = unwrap(sc)
+        if inner in walk.hooks or not sc.name:
+            return None
+        segs = walk.segments(sc)
+        if isinstance(inner, FormatField):
+            fields.append(_Flat(sc.name, segs, number=dtype_of(inner)))
+            continue
+        if not (isinstance(inner, StringEncoded) and inner.encoding in _ONE_BYTE):
+            return None
+        raw = unwrap(inner.subcon)
+        if isinstance(raw, NullTerminated) and len(raw.term) == 1 and unwrap(raw.subcon) is GreedyBytes:
+            fields.append(_Flat(sc.name, segs, term=raw.term[0]))
+        elif isinstance(raw, Prefixed) and isinstance(unwrap(raw.lengthfield), FormatField) \
+                and unwrap(raw.subcon) is GreedyBytes:
+            length = unwrap(raw.lengthfield)
+            fields.append(_Flat(sc.name, segs, prefix=struct.Struct(length.fmtstr), prefix_dtype=dtype_of(length)))
+        else:
+            return None
+    return tuple(fields)
+
+
+class Records(Sequence):
+    """An array of flat records read in bulk: a column per field (numbers as
+    numpy arrays, strings as lists) and where each field of each record starts.
+    As a sequence it gives each record as the walker's per-field reading would,
+    a ``Container``, made when asked for."""
+
+    def __init__(self, fields: tuple[_Flat, ...], starts: np.ndarray, ends: np.ndarray,
+                 columns: dict[str, Any]) -> None:
+        self.fields = fields
+        self.starts = starts  # (n, fields): where each field of each record starts
+        self.ends = ends  # (n,): where each record ends
+        self.columns = columns
+
+    def __len__(self) -> int:
+        return len(self.ends)
+
+    def __getitem__(self, i: Any) -> Any:
+        if isinstance(i, slice):
+            return [self[j] for j in range(*i.indices(len(self)))]
+        return Container({f.name: _item(self.columns[f.name][i]) for f in self.fields})
+
+    def field_ends(self) -> np.ndarray:
+        """(n, fields): where each field of each record ends."""
+        return np.concatenate([self.starts[:, 1:], self.ends[:, None]], axis=1)
+
+    def lengths(self, name: str) -> np.ndarray:
+        """The byte length of string field ``name`` in each record (its text alone)."""
+        j = next(j for j, f in enumerate(self.fields) if f.name == name)
+        f = self.fields[j]
+        size = self.field_ends()[:, j] - self.starts[:, j]
+        return size - (1 if f.term is not None else f.prefix.size)
+
+    def place(self, rest: Parts, end: bool) -> int | None:
+        """Where the field at ``rest`` (``(i,)`` or ``(i, *segments)``) starts (or
+        ends), None if these records have none there."""
+        if not rest or not isinstance(rest[0], int) or not 0 <= rest[0] < len(self):
+            return None
+        i = rest[0]
+        if len(rest) == 1:
+            return int(self.ends[i] if end else self.starts[i, 0])
+        for j, f in enumerate(self.fields):
+            if f.segments and rest[1:] == f.segments:
+                if not end:
+                    return int(self.starts[i, j])
+                return int(self.starts[i, j + 1] if j + 1 < len(self.fields) else self.ends[i])
+        return None
+
+    def places(self, prefix: Parts, end: bool) -> Iterator[tuple[Parts, int]]:
+        """Every place :meth:`place` knows, in file order."""
+        ends = self.field_ends()
+        for i in range(len(self)):
+            yield prefix + (i,), int(self.ends[i] if end else self.starts[i, 0])
+            for j, f in enumerate(self.fields):
+                if f.segments:
+                    yield prefix + (i, *f.segments), int((ends if end else self.starts)[i, j])
+
+
+def _item(value: Any) -> Any:
+    return value.item() if isinstance(value, np.generic) else value
+
+
+class Places(dict):
+    """Field offsets (or ends) by data path: a dict, in which the fields of
+    bulk-read :class:`Records` take no entry each until the whole is asked for
+    (iterating, ``len``): a lookup finds them in the records' arrays."""
+
+    def __init__(self, end: bool = False) -> None:
+        super().__init__()
+        self.end = end
+        self.records: dict[Parts, Records] = {}
+
+    def __missing__(self, parts: Parts) -> int:
+        for n in (1, 2):
+            records = self.records.get(parts[:-n])
+            if records is not None:
+                at = records.place(parts[-n:], self.end)
+                if at is not None:
+                    return at
+        raise KeyError(parts)
+
+    def __contains__(self, parts: object) -> bool:
+        return self.get(parts) is not None
+
+    def get(self, parts: Any, default: Any = None) -> Any:
+        try:
+            return self[parts]
+        except KeyError:
+            return default
+
+    def _whole(self) -> None:
+        for prefix, records in self.records.items():
+            self.update(records.places(prefix, self.end))
+        self.records.clear()
+
+    def __iter__(self) -> Iterator[Parts]:
+        self._whole()
+        return super().__iter__()
+
+    def __len__(self) -> int:
+        self._whole()
+        return super().__len__()
+
+    def keys(self):  # type: ignore[override]
+        self._whole()
+        return super().keys()
+
+    def values(self):  # type: ignore[override]
+        self._whole()
+        return super().values()
+
+    def items(self):  # type: ignore[override]
+        self._whole()
+        return super().items()
+
+
 class Walk:
     """One pass over ``data``.
 
@@ -139,11 +306,12 @@ class Walk:
         self.names = names
         self.hooks = hooks or {}
         self.check_count = check_count
-        self.offsets: dict[Parts, int] = {}
-        self.ends: dict[Parts, int] = {}
+        self.offsets = Places()
+        self.ends = Places(end=True)
         self.elements: dict[Parts, tuple[np.ndarray, np.ndarray]] = {}
         self.trailing = 0  # bytes after a Terminated
         self._plans: dict[int, list[tuple[Any, ...]]] = {}
+        self._flats: dict[Construct, tuple[_Flat, ...] | None] = {}
 
     def take(self, size: int, offset: int, parts: Parts) -> bytes:
         end = offset + size
@@ -342,8 +510,13 @@ class Walk:
         strings = _cstring(con.subcon)
         if strings is not None:
             return self._strings(strings, count, offset, parts)
-        items: list[Any] = []
         sub = unwrap(con.subcon)
+        flat = self._flats.get(sub, False)
+        if flat is False:
+            flat = self._flats[sub] = _flat(sub, self)
+        if flat is not None:
+            return self._records(flat, sub, count, offset, parts, ctx)
+        items: list[Any] = []
         hook = self.hooks.get(sub)
         if hook is not None:  # hooked elements keep their own places: only a fault's is noted
             start = offset
@@ -391,3 +564,89 @@ class Walk:
             raise exc
         self.elements[parts] = (starts, sizes)
         return values, end
+
+    def _records(self, fields: tuple[_Flat, ...], con: Construct, count: int, offset: int,
+                 parts: Parts, ctx: Any) -> tuple[Records, int]:
+        """``count`` flat records from ``offset``, in bulk; the first that the data
+        cannot hold is then read field by field, for its fault."""
+        starts, end = self._chain(fields, count, offset)
+        data, n = self.data, len(starts)
+        view = np.frombuffer(data, np.uint8)
+        at = np.array(starts, np.int64)
+        places = np.empty((n, len(fields)), np.int64)
+        numbers: dict[str, np.ndarray] = {}
+        texts: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+        terms: dict[int, np.ndarray] = {}  # every byte value that ends a string, found in one search
+        for j, f in enumerate(fields):
+            places[:, j] = at
+            if f.number is not None:
+                numbers[f.name] = _gather(view, at, f.number)
+                at = at + f.number.itemsize
+            elif f.term is not None:
+                if f.term not in terms:
+                    terms[f.term] = offset + np.flatnonzero(view[offset:end] == f.term)
+                stop = terms[f.term][np.searchsorted(terms[f.term], at)] if n else at
+                texts[f.name] = at, stop
+                at = stop + 1
+            else:
+                text = at + f.prefix.size
+                stop = text + _gather(view, at, f.prefix_dtype).astype(np.int64)
+                texts[f.name] = text, stop
+                at = stop
+        region = bytes(data[offset:end]).decode("latin-1")  # every string, decoded in one go
+        columns: dict[str, Any] = dict(numbers)
+        for name, (text, stop) in texts.items():
+            columns[name] = list(map(region.__getitem__, map(slice, (text - offset).tolist(),
+                                                              (stop - offset).tolist())))
+        records = Records(fields, places, at, columns)
+        self.offsets.records[parts] = records
+        self.ends.records[parts] = records
+        if n < count:  # the record the data ends in: read as the walker reads any, for its fault
+            self.offsets[parts + (n,)] = end
+            try:
+                self.read(con, end, parts + (n,), ctx)
+            except DecodeError as exc:
+                exc.partial = records
+                raise
+            raise AssertionError(f"{render_path(parts + (n,))} was found incomplete, yet reads")
+        return records, end
+
+    def _chain(self, fields: tuple[_Flat, ...], count: int, offset: int) -> tuple[list[int], int]:
+        """Where each of the first ``count`` records from ``offset`` starts, as long
+        as the data holds them whole, and where the last of those ends: one tight
+        Python pass, a step per string (its terminator found by ``bytes.find``)."""
+        data, size = self.data, len(self.data)
+        steps, skip = [], 0  # (fixed bytes before a string, its terminator, its length's format)
+        for f in fields:
+            if f.number is not None:
+                skip += f.number.itemsize
+            else:
+                steps.append((skip, f.term, f.prefix))
+                skip = 0
+        out: list[int] = []
+        append, find = out.append, data.find
+        p = offset
+        for _ in range(count):
+            q = p
+            for fixed, term, prefix in steps:
+                if prefix is None:
+                    q = find(term, q + fixed) + 1
+                    if not q:
+                        return out, p
+                else:
+                    q += fixed
+                    if q + prefix.size > size:
+                        return out, p
+                    q += prefix.size + prefix.unpack_from(data, q)[0]
+            q += skip
+            if q > size:
+                return out, p
+            append(p)
+            p = q
+        return out, p
+
+
+def _gather(view: np.ndarray, at: np.ndarray, dtype: np.dtype) -> np.ndarray:
+    """The ``dtype`` values at byte offsets ``at`` of ``view`` (uint8)."""
+    raw = view[at[:, None] + np.arange(dtype.itemsize)] if len(at) else np.zeros((0, dtype.itemsize), np.uint8)
+    return raw.view(dtype).reshape(len(at))
