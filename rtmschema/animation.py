@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+import gc
 import struct
+from collections.abc import Sequence
 from dataclasses import dataclass, field
+from itertools import repeat
+from operator import itemgetter
 from typing import NamedTuple
 
 import numpy as np
@@ -87,6 +91,41 @@ def _names_fit(names: tuple[object, ...]) -> bool:
     return not (lengths > NAME_SIZE).any()
 
 
+def properties(phases: np.ndarray, names: Sequence[str], values: Sequence[str]) -> tuple[Property, ...]:
+    """Properties from their columns (``phases`` float32), made in bulk: one
+    C-level pass, the cyclic garbage collector paused meanwhile (tuples of
+    floats and strings hold no cycles, and its passes over a growing heap
+    would cost twice the making)."""
+    paused = gc.isenabled()
+    gc.disable()
+    try:
+        return tuple(map(tuple.__new__, repeat(Property), zip(np.asarray(phases, np.float32).tolist(), names, values)))
+    finally:
+        if paused:
+            gc.enable()
+
+
+def _properties_fit(props: tuple[object, ...]) -> bool:
+    """Whether every entry passes :func:`_check_property` as it is, in bulk:
+    each a :class:`Property`, the phases packed as float32 in one call, the
+    texts joined and encoded once, their lengths in one pass."""
+    if not set(map(type, props)) <= {Property}:
+        return False
+    try:
+        struct.pack(f"<{len(props)}f", *map(itemgetter(0), props))
+    except (struct.error, TypeError, OverflowError):
+        return False
+    for column in (1, 2):
+        texts = list(map(itemgetter(column), props))
+        try:
+            "".join(texts).encode(ENCODING)  # each a str, each latin-1
+        except (TypeError, UnicodeEncodeError):
+            return False
+        if max(map(len, texts), default=0) > 255:  # latin-1: a byte per character
+            return False
+    return True
+
+
 def _check_property(i: int, prop: object) -> Property:
     if not isinstance(prop, tuple) or len(prop) != 3:
         raise ValueError(f"properties[{i}] must be (phase, name, value), got {prop!r}")
@@ -141,9 +180,10 @@ class Animation:
         disp = np.zeros(3, np.float32) if self.displacement is None else self.displacement
         disp = _float32("displacement", disp, (3,))
         props = self.properties
-        checked = tuple(_check_property(i, p) for i, p in enumerate(props))
-        if not (isinstance(props, tuple) and all(a is b for a, b in zip(checked, props))):
-            props = checked  # else keep the tuple itself: Preserved.mdat is tied to it
+        if not (type(props) is tuple and _properties_fit(props)):  # then find the first that does not
+            checked = tuple(_check_property(i, p) for i, p in enumerate(props))
+            if not (isinstance(props, tuple) and all(a is b for a, b in zip(checked, props))):
+                props = checked  # else keep the tuple itself: Preserved.mdat is tied to it
         for name, value in (("bones", bones), ("times", times), ("transforms", transforms),
                             ("displacement", disp), ("properties", props)):
             object.__setattr__(self, name, value)

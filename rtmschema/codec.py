@@ -19,6 +19,7 @@ from numpy.lib.recfunctions import structured_to_unstructured
 
 from . import grammar, layout
 from .animation import ENCODING, Animation, Preserved, Property
+from .animation import properties as make_properties
 from .errors import (
     DecodeError,
     PathPart,
@@ -118,7 +119,8 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, 
             tree, start = walk.read(grammar.RtmMdat, 0)
         except DecodeError as exc:
             return Decoded(_empty(), exc, 0, walk.offsets)
-        properties = tuple(Property(p.Phase, p.Name, p.Value) for p in tree.Properties)
+        cols = tree.Properties.columns
+        properties = make_properties(cols["Phase"], cols["Name"], cols["Value"])
         mdat = data[:start]
     if data[start:start + 8] != grammar.SIGNATURE:
         return Decoded(_empty(), _signature_error(data, start), start, walk.offsets)

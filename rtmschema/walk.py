@@ -141,7 +141,7 @@ class _Flat(NamedTuple):
 
 def _flat(con: Construct, walk: Walk) -> tuple[_Flat, ...] | None:
     """``con``'s fields if it is a struct of numbers and one-byte-encoded strings
-    (NUL-terminated, or after a number giving their length) that no hook reads."""
+    (NUL-terminated, or after a u8 giving their length) that no hook reads."""
     con = unwrap(con)
     if not isinstance(con, Struct) or con in walk.hooks:
         return None
@@ -160,7 +160,7 @@ def _flat(con: Construct, walk: Walk) -> tuple[_Flat, ...] | None:
         if isinstance(raw, NullTerminated) and len(raw.term) == 1 and unwrap(raw.subcon) is GreedyBytes:
             fields.append(_Flat(sc.name, segs, term=raw.term[0]))
         elif isinstance(raw, Prefixed) and isinstance(unwrap(raw.lengthfield), FormatField) \
-                and unwrap(raw.subcon) is GreedyBytes:
+                and unwrap(raw.lengthfield).length == 1 and unwrap(raw.subcon) is GreedyBytes:
             length = unwrap(raw.lengthfield)
             fields.append(_Flat(sc.name, segs, prefix=struct.Struct(length.fmtstr), prefix_dtype=dtype_of(length)))
         else:
@@ -614,30 +614,31 @@ class Walk:
     def _chain(self, fields: tuple[_Flat, ...], count: int, offset: int) -> tuple[list[int], int]:
         """Where each of the first ``count`` records from ``offset`` starts, as long
         as the data holds them whole, and where the last of those ends: one tight
-        Python pass, a step per string (its terminator found by ``bytes.find``)."""
+        Python pass, a step per string (a terminator found by ``bytes.find``, a
+        length read by indexing)."""
         data, size = self.data, len(self.data)
-        steps, skip = [], 0  # (fixed bytes before a string, its terminator, its length's format)
+        steps, skip = [], 0  # (fixed bytes before a string, its terminator or -1 for a u8 length)
         for f in fields:
             if f.number is not None:
                 skip += f.number.itemsize
             else:
-                steps.append((skip, f.term, f.prefix))
+                steps.append((skip, -1 if f.term is None else f.term))
                 skip = 0
         out: list[int] = []
         append, find = out.append, data.find
         p = offset
         for _ in range(count):
             q = p
-            for fixed, term, prefix in steps:
-                if prefix is None:
+            for fixed, term in steps:
+                if term >= 0:
                     q = find(term, q + fixed) + 1
                     if not q:
                         return out, p
                 else:
                     q += fixed
-                    if q + prefix.size > size:
+                    if q >= size:
                         return out, p
-                    q += prefix.size + prefix.unpack_from(data, q)[0]
+                    q += 1 + data[q]
             q += skip
             if q > size:
                 return out, p

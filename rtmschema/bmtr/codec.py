@@ -34,7 +34,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..animation import Animation, Property
+from ..animation import Animation, Property, properties
 from .reader import BmtrData, convert, first_fault, read_bmtr
 from ..decoded import Decoded
 from ..errors import CorruptError, DecodeError, PathPart
@@ -75,14 +75,14 @@ class BmtrSource:
 
 
 def _fit(texts: Sequence[str], size: int, path: tuple[PathPart, ...], bmtr: BmtrData,
-         what: str, lengths: np.ndarray | None = None) -> tuple[list[str], DecodeError | None]:
+         what: str, lengths: np.ndarray | None = None) -> tuple[Sequence[str], DecodeError | None]:
     """``texts`` cut to ``size`` bytes, and the first cut (at ``path``, its
     ``None`` the text's index); in bulk: only the long ones cost Python work."""
     if lengths is None:  # latin-1: a byte per character
         lengths = np.fromiter(map(len, texts), np.intp, len(texts))
     long = np.flatnonzero(lengths > size)
     if not len(long):
-        return list(texts), None
+        return texts, None
     out = list(texts)
     for i in long:
         out[i] = out[i][:size]
@@ -100,13 +100,15 @@ def _plain_fields(bmtr: BmtrData) -> tuple[tuple[str, ...], tuple[Property, ...]
     lengths = None if read is None else read[1][:len(bmtr.bones)] - 1
     bones, cut = _fit(bmtr.bones, NAME_SIZE, ("bones", None), bmtr, "a bone name", lengths)
     cuts = [cut]
-    texts = {}
-    for key in ("name", "value"):
-        values = [getattr(k, key) for k in bmtr.keystones]
-        texts[key], cut = _fit(values, _PROPERTY_TEXT, ("keystones", None, key), bmtr, f"a keystone {key}")
-        cuts.append(cut)
-    props = tuple(Property(k.phase, name, value)
-                  for k, name, value in zip(bmtr.keystones, texts["name"], texts["value"]))
+    records = bmtr.keystone_records
+    props: tuple[Property, ...] = ()
+    if records:
+        texts = {}
+        for key, name in (("name", "Name"), ("value", "Value")):
+            texts[key], cut = _fit(records.columns[name], _PROPERTY_TEXT, ("keystones", None, key), bmtr,
+                                   f"a keystone {key}", records.lengths(name))
+            cuts.append(cut)
+        props = properties(records.columns["Phase"], texts["name"], texts["value"])
     found = [c for c in cuts if c is not None]
     return tuple(bones), props, min(found, key=lambda c: c.offset, default=None)
 

@@ -15,7 +15,8 @@ from __future__ import annotations
 import struct
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from functools import cache
+from functools import cache, cached_property
+from itertools import repeat
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -25,7 +26,7 @@ from .. import grammar
 from . import lzo
 from ..layout import BMTR_PATH_NAMES, dtype_of, unwrap
 from ..limits import DEFAULT, Limits
-from ..walk import Parts, Walk
+from ..walk import Parts, Records, Walk
 from ..errors import (
     CorruptError,
     DecodeError,
@@ -93,7 +94,7 @@ class BmtrData:
     n_names: int | None = None  # its second, NoOfBones (None: not reached)
     bones: tuple[str, ...] = ()
     zero: int | None = None  # v4 and later: the u32 before the keystone count
-    keystones: tuple[Keystone, ...] = ()
+    keystone_records: Records | None = None  # the keystones as read, a column per field
     times: np.ndarray = field(default_factory=lambda: np.zeros(0, np.float32))  # (T,)
     quaternions: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 4), np.float32))
     translations: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 3), np.float32))
@@ -102,6 +103,16 @@ class BmtrData:
     frame_bones: tuple[int, ...] = ()  # each frame's nElements, as far as read
     end: int = 0  # offset just after the last frame (or after the last field before the fault)
     trailing: int = 0  # bytes after the last frame
+
+    @cached_property
+    def keystones(self) -> tuple[Keystone, ...]:
+        """The keystones, made from their columns when asked for (the checker needs only those)."""
+        records = self.keystone_records
+        if not records:
+            return ()
+        cols = records.columns
+        return tuple(map(tuple.__new__, repeat(Keystone), zip(cols["Type"].tolist(), cols["Name"],
+                                                               cols["Phase"].tolist(), cols["Value"])))
 
     @property
     def n_frames(self) -> int:
@@ -336,8 +347,6 @@ def _data(walk: Walk, tree: Container, end: int, error: DecodeError | None) -> B
     records = np.frombuffer(b"".join(kept), dtype=TRANSFORM_DTYPE).reshape(len(kept), len(bones))
     times = tree.get("FrameTimes")
     block = tree.get("Keystones") or Container()
-    keystones = tuple(Keystone(k["Type"], k["Name"], k["Phase"], k["Value"])  # items: faster than attributes
-                      for k in block.get("FrameProperties") or ())
     disp = tree.get("Displacement") or {}
     return BmtrData(
         walk=walk,
@@ -350,7 +359,7 @@ def _data(walk: Walk, tree: Container, end: int, error: DecodeError | None) -> B
         n_names=n_names,
         bones=bones,
         zero=block.get("Zero"),
-        keystones=keystones,
+        keystone_records=block.get("FrameProperties"),
         times=np.frombuffer(times[0], TIME_DTYPE).astype(np.float32) if times else np.zeros(0, np.float32),
         quaternions=_element_major(records["Quaternion"], 1 / grammar.BMTR_QUATERNION_SCALE),
         translations=_element_major(records["Translation"], 1),
