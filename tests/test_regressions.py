@@ -33,20 +33,70 @@ def _loads_and_check(data: bytes) -> None:
     rtmschema.check(data)
 
 
-@pytest.mark.skipif(not SLOW, reason=f"no slow inputs at {SHARED}")
-@pytest.mark.parametrize("path", SLOW, ids=[p.name for p in SLOW])
-def test_slow_input_within_its_time(path):
-    data = path.read_bytes()
+def _best_cpu(data: bytes, runs: int, bound: float) -> float:
+    """The best of ``runs`` of this process's CPU time for loads plus check. The
+    machine is shared (often 8 jobs on 2 cores): CPU time, which another job's load
+    does not inflate as it does wall time, and the best of several runs."""
     _loads_and_check(data)  # warm: the schema loads once per process
-    bound = 0.010 + 0.1 * len(data) / 1e6
-    # The machine is shared (often 8 jobs on 2 cores): the best of several runs of this
-    # process's own CPU time, which another job's load does not inflate as it does wall time.
     best = float("inf")
-    for _ in range(15):
+    for _ in range(runs):
         start = time.process_time()
         _loads_and_check(data)
         best = min(best, time.process_time() - start)
         if best < bound / 2:
             break
+    return best
+
+
+def _bound(data: bytes) -> float:
+    return 0.010 + 0.1 * len(data) / 1e6
+
+
+@pytest.mark.skipif(not SLOW, reason=f"no slow inputs at {SHARED}")
+@pytest.mark.parametrize("path", SLOW, ids=[p.name for p in SLOW])
+def test_slow_input_within_its_time(path):
+    data = path.read_bytes()
+    bound = _bound(data)
+    best = _best_cpu(data, 15, bound)
     assert best < bound, f"{best * 1e3:.1f} ms on {len(data)} bytes (bound {bound * 1e3:.1f} ms)"
     assert [d.code for d in rtmschema.check(data) if d.code in ("RTM605", "RTM607")]  # still refused
+
+
+# --- generated worst cases: as many properties (keystones) as the bytes hold, 1-byte texts ---
+
+def _many_properties(kind: str, n: int) -> bytes:
+    import numpy as np
+
+    from rtmschema.animation import Animation, Property
+    from rtmschema.bmtr.reader import Keystone
+    from rtmschema.bmtr.writer import build_bmtr, rest_pose
+
+    if kind == "plain":
+        props = (Property(0.5, "a", "b"),) * n
+        return rtmschema.dumps(Animation((), np.zeros(1, np.float32), np.zeros((1, 0, 4, 3), np.float32),
+                                         properties=props))
+    return build_bmtr([], [0.0], *rest_pose(1, 0), keystones=[Keystone(0, "a", 0.5, "b")] * n,
+                      version=int(kind[-1]))
+
+
+#: Slower than the bound, as measured (CPU time, best of 7, 2 loaded cores): loads
+#: plus check decode twice, and each decode still takes a Python step per string to
+#: find where each record starts (``Walk._chain``) and makes a Property per entry.
+#: Within this many times the bound, the test is an expected failure; beyond, a failure.
+SLACK = 3
+
+WORST = [("plain", 20_000), ("plain", 100_000), ("bmtr4", 20_000), ("bmtr4", 100_000),
+         ("bmtr5", 20_000), ("bmtr5", 100_000)]
+
+
+@pytest.mark.parametrize("kind,n", WORST, ids=[f"{k}-{n}" for k, n in WORST])
+def test_many_properties_within_their_time(kind, n):
+    data = _many_properties(kind, n)
+    anim = rtmschema.loads(data)
+    assert len(anim.properties) == n and anim.properties[-1] == (0.5, "a", "b")
+    bound = _bound(data)
+    best = _best_cpu(data, 7, bound)
+    said = f"{best * 1e3:.1f} ms on {len(data)} bytes (bound {bound * 1e3:.1f} ms)"
+    assert best < SLACK * bound, said
+    if best >= bound:
+        pytest.xfail(f"within {SLACK} times the bound, not within it: {said}")

@@ -83,3 +83,79 @@ def test_a_hook_reads_its_construct():
     with pytest.raises(DecodeError) as info:
         Walk(b"\3\0\0\0\1\xff\3", hooks={Item: hook}).read(Outer, 0)
     assert info.value.partial.Items == [2] and info.value.path == "Items[1]"
+
+
+# --- arrays of flat records (properties, keystones), read in bulk ---
+
+from rtmschema import grammar  # noqa: E402
+from rtmschema.layout import BMTR_PATH_NAMES  # noqa: E402
+from rtmschema.walk import Records  # noqa: E402
+
+PROPS = [(0.25, "Step", "Sound"), (0.5, "", ""), (1.0, "\xe9" * 255, "x\0y")]
+
+
+def _mdat(props=PROPS) -> bytes:
+    return grammar.RtmMdat.build(dict(Reserved=0, nProperties=len(props),
+                                      Properties=[dict(Phase=p, Name=n, Value=v) for p, n, v in props]))
+
+
+def _layout(props=PROPS, at=16) -> list[list[tuple[str, int, int]]]:
+    """Each property's fields as (segment, start, end), laid out by hand."""
+    out = []
+    for _, name, value in props:
+        fields = [("phase", at, at + 4)]
+        at += 4
+        for seg, text in (("name", name), ("value", value)):
+            fields.append((seg, at, at + 1 + len(text)))
+            at += 1 + len(text)
+        out.append(fields)
+    return out
+
+
+def test_records_in_bulk_with_their_places():
+    data = _mdat()
+    walk = Walk(data)
+    tree, end = walk.read(grammar.RtmMdat, 0)
+    assert end == len(data) and isinstance(tree.Properties, Records)
+    assert [(p.Phase, p.Name, p.Value) for p in tree.Properties] == PROPS
+    assert tree.Properties[1] == grammar.RtmMdat.parse(data).Properties[1]
+    listed = {}
+    for i, fields in enumerate(_layout()):
+        assert walk.offset_of(("properties", i)) == fields[0][1]
+        assert walk.span_of(("properties", i)) == (fields[0][1], fields[-1][2] - fields[0][1])
+        listed[("properties", i)] = fields[0][1]
+        for seg, start, stop in fields:
+            assert walk.span_of(("properties", i, seg)) == (start, stop - start)
+            assert ("properties", i, seg) in walk.offsets
+            listed[("properties", i, seg)] = start
+    assert ("properties", 3) not in walk.offsets and ("properties", 0, "other") not in walk.offsets
+    with pytest.raises(KeyError):
+        walk.offset_of(("properties", 3, "name"))
+    # iterated, the offsets list every field, as a field-by-field walk would have
+    assert {k: v for k, v in walk.offsets.items() if k[:1] == ("properties",) and len(k) > 1} == listed
+
+
+@pytest.mark.parametrize("cut", range(16, len(_mdat())))
+def test_a_record_the_data_ends_in_fails_at_its_field(cut):
+    layout = _layout()
+    i, seg = next((i, seg) for i, fields in enumerate(layout) for seg, _, stop in fields if stop > cut)
+    with pytest.raises(TruncatedError) as info:
+        Walk(_mdat()[:cut]).read(grammar.RtmMdat, 0)
+    assert info.value.parts == ("properties", i, seg) and info.value.offset == cut
+    assert [(p.Phase, p.Name, p.Value) for p in info.value.partial.Properties] == PROPS[:i]
+
+
+def test_keystones_in_bulk_and_the_one_the_data_ends_in():
+    keys = [dict(Type=0, Name="a", Phase=0.5, Value=""), dict(Type=-1, Name="", Phase=2.0, Value="b\xff")]
+    data = grammar.BmtrKeystones.build(dict(Zero=0, nFrameProperties=2, FrameProperties=keys))
+    walk = Walk(data, BMTR_PATH_NAMES, counts=True)
+    tree, end = walk.read(grammar.BmtrKeystones, 0)
+    assert end == len(data) and [dict(k) for k in tree.FrameProperties] == keys
+    cols = tree.FrameProperties.columns
+    assert cols["Type"].tolist() == [0, -1] and cols["Name"] == ["a", ""]
+    assert tree.FrameProperties.lengths("Value").tolist() == [0, 2]
+    assert walk.span_of(("keystones", 1, "type")) == (8 + 11, 4)
+    assert walk.span_of(("keystones", 1, "value")) == (8 + 11 + 9, 3)
+    with pytest.raises(TruncatedError) as info:
+        Walk(data[:-1], BMTR_PATH_NAMES).read(grammar.BmtrKeystones, 0)
+    assert info.value.parts == ("keystones", 1, "value") and len(info.value.partial.FrameProperties) == 1
