@@ -64,6 +64,11 @@ class BmtrSource:
     data: BmtrData
     skeleton: Skeleton  # the one the matrices were converted through
     unknown_bones: tuple[int, ...]  # indices of the bones it lacks (converted as roots)
+    # For a byte-exact re-dump (rtmschema.bmtr.writer, which writes the file's
+    # arrays again as stored while what they decode to is unchanged): the
+    # animation's matrices and properties as decoded, to tell what changed.
+    transforms: np.ndarray | None = None
+    properties: tuple[Property, ...] = ()
 
     def offset_of(self, parts: Sequence[PathPart]) -> int:
         return self.data.offset_of(parts)
@@ -123,17 +128,22 @@ def decode(data: bytes, skeleton: SkeletonSpec = None, *, limits: Limits | None 
     bones, properties, cut = _plain_fields(bmtr)
     if cut is not None and (error is None or cut.offset < error.offset):
         error = cut
+    times = bmtr.times[:bmtr.n_frames]
+    for arr in (times, transforms, bmtr.displacement):
+        arr.flags.writeable = False  # as plain files decode: the source below is compared with them
+    unknown = tuple(np.flatnonzero(mapping < 0).tolist())
+    source = BmtrSource(bmtr, skel, unknown, transforms, properties)
     animation = Animation(
         bones,
-        bmtr.times[:bmtr.n_frames],
+        times,
         transforms,
         bmtr.displacement,
         properties,
         format="BMTR",
         version=bmtr.version or None,
+        bmtr=source,
     )
-    unknown = tuple(np.flatnonzero(mapping < 0).tolist())
-    return Decoded(animation, error, bmtr=BmtrSource(bmtr, skel, unknown))
+    return Decoded(animation, error, bmtr=source)
 
 
 def strict_error(decoded: Decoded) -> DecodeError | None:
