@@ -593,10 +593,20 @@ class Walk:
                 stop = text + _gather(view, at, f.prefix_dtype).astype(np.int64)
                 texts[f.name] = text, stop
                 at = stop
-        region = bytes(data[offset:end]).decode("latin-1")  # every string, decoded in one go
         columns: dict[str, Any] = dict(numbers)
-        for name, (text, stop) in texts.items():
-            columns[name] = list(map(region.__getitem__, map(slice, (text - offset).tolist(),
+        region = None
+        for f in fields:
+            if f.number is not None:
+                continue
+            text, stop = texts[f.name]
+            if f.term is not None:  # each with its terminator: gathered, decoded and split in one go
+                size = stop + 1 - text
+                each = np.arange(int(size.sum())) + np.repeat(text - (np.cumsum(size) - size), size)
+                columns[f.name] = view[each].tobytes().decode("latin-1").split(chr(f.term))[:-1]
+                continue
+            if region is None:  # every string, decoded in one go, and sliced
+                region = bytes(data[offset:end]).decode("latin-1")
+            columns[f.name] = list(map(region.__getitem__, map(slice, (text - offset).tolist(),
                                                               (stop - offset).tolist())))
         records = Records(fields, places, at, columns)
         self.offsets.records[parts] = records

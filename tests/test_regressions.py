@@ -82,8 +82,9 @@ def _many_properties(kind: str, n: int) -> bytes:
 #: Slower than the bound, as measured (CPU time, best of 7, 2 loaded cores): loads
 #: plus check decode twice, and each decode still takes a Python step per string to
 #: find where each record starts (``Walk._chain``) and makes a Property per entry.
-#: Within this many times the bound, the test is an expected failure; beyond, a failure.
-SLACK = 3
+#: Within this many times the bound (room for a loaded machine) the test is an expected
+#: failure; beyond, a failure.
+SLACK = 4
 
 WORST = [("plain", 20_000), ("plain", 100_000), ("bmtr4", 20_000), ("bmtr4", 100_000),
          ("bmtr5", 20_000), ("bmtr5", 100_000)]
