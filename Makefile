@@ -5,7 +5,7 @@ STAMP  := $(VENV)/.installed
 # The Kaitai Struct compiler (npm) that the Kaitai export tests run.
 KSC    := tools/kaitai/node_modules/.installed
 
-.PHONY: demo test examples bench fuzz clean
+.PHONY: demo test examples bench fuzz mutate clean
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || python3 -m venv $(VENV)
@@ -36,5 +36,11 @@ FUZZ_SECONDS ?= 600
 fuzz: $(STAMP)
 	$(PY) tools/fuzz_atheris.py -max_total_time=$(FUZZ_SECONDS) -report_slow_units=1 -print_final_stats=1
 
+# Mutation testing (slow: a pytest run per mutant; never in CI): docs/mutation.md.
+# MODULES="rtmschema/fileio.py ..." runs only those (see tools/mutate.py).
+mutate: $(STAMP)
+	$(PY) -m pip install -q -e '.[mutate]'
+	$(PY) tools/mutate.py $(MODULES)
+
 clean:
-	rm -rf $(VENV) .pytest_cache .hypothesis
+	rm -rf $(VENV) .pytest_cache .hypothesis .mutate
