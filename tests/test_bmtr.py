@@ -257,8 +257,12 @@ def test_truncation_at_every_offset_of_the_small_file():
 def test_truncation_inside_lzo_streams(path):
     data = _read(path)
     bmtr = decode_bmtr(data)
-    cuts = sorted({s.data_offset + k for s in bmtr.frame_spans[:3] for k in (1, s.stored_size // 2, s.stored_size - 1)})
-    for n in cuts + list(range(0, len(data), max(1, len(data) // 200))):
+    for i, span in enumerate(bmtr.frame_spans[:3]):
+        for k in (span.stored_size // 2, span.stored_size - 1):
+            n = span.data_offset + k  # inside frame i's stream: it is cut where the data ends
+            err = _assert_decode_error(data[:n])
+            assert (type(err), err.path, err.offset) == (TruncatedError, f"frames[{i}].data", n)
+    for n in range(0, len(data), max(1, len(data) // 200)):
         err = _assert_decode_error(data[:n])
         assert err.path.startswith(("header", "displacement", "bones", "keystones", "times", "frames")), err
 

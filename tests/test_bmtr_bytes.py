@@ -1,0 +1,160 @@
+"""BMTR files whose bytes this test lays out itself (struct and lzokay, never the
+project's writer or grammar), so that a slip shared by the reader and the writer
+cannot cancel out: the 1024-byte LZO1X rule before v5, exact truncation offsets,
+and the conversion of a two-bone hierarchy against hand-computed matrices."""
+
+from __future__ import annotations
+
+import struct
+
+import lzokay
+import numpy as np
+import pytest
+
+import rtmschema
+from rtmschema.errors import DecodeError, TruncatedError
+from rtmschema.grammar import bmtr_compressed
+from rtmschema.skeleton import Skeleton
+
+IDENTITY = (0, 0, 0, 16384)  # x y z w, as i16 scaled by 2**14
+
+
+def cstr(text: str) -> bytes:
+    return text.encode() + b"\0"
+
+
+def header(version: int, n_frames: int, bones: list[str], displacement=(0.0, 0.0, 0.0)) -> bytes:
+    out = b"BMTR" + struct.pack("<IB3fIIII", version, 1, *displacement, n_frames, 0, len(bones), len(bones))
+    out += b"".join(cstr(b) for b in bones)
+    if version >= 4:
+        out += struct.pack("<II", 0, 0)  # Zero, no keystones
+    return out
+
+
+def record(quaternion=IDENTITY, translation=(0.0, 0.0, 0.0)) -> bytes:
+    return struct.pack("<4h3e", *quaternion, *translation)
+
+
+@pytest.mark.parametrize("version", [3, 4])
+def test_the_1024_byte_rule_at_its_boundary(version):
+    assert [bmtr_compressed(version, n, None) for n in (1023, 1024, 1025)] == [False, True, True]
+    assert bmtr_compressed(version, 0, None) is False
+
+
+def test_from_v5_the_flag_decides_whatever_the_size():
+    assert [bmtr_compressed(5, n, 2) for n in (14, 1023, 1024, 1025)] == [True] * 4
+    assert [bmtr_compressed(5, n, 0) for n in (14, 1023, 1024, 1025)] == [False] * 4
+
+
+def _times_file(version: int, n_frames: int, *, lzo: bool) -> tuple[bytes, np.ndarray]:
+    """One bone; the time array (4 bytes a frame) stored as LZO1X or raw as told."""
+    times = np.linspace(0, 1, n_frames, dtype="<f4")
+    raw = times.tobytes()
+    out = header(version, n_frames, ["b"]) + struct.pack("<I", n_frames) + (lzokay.compress(raw) if lzo else raw)
+    out += b"".join(struct.pack("<I", 1) + record(translation=(0.0, 0.0, f / 64)) for f in range(n_frames))
+    return out, times
+
+
+@pytest.mark.parametrize("version", [3, 4])
+@pytest.mark.parametrize(("n_frames", "lzo"), [(255, False), (256, True), (257, True)],
+                         ids=["1020-raw", "1024-lzo", "1028-lzo"])
+def test_time_arrays_around_1024_bytes(version, n_frames, lzo):
+    data, times = _times_file(version, n_frames, lzo=lzo)
+    anim = rtmschema.loads(data)
+    assert (anim.format, anim.version, anim.n_frames) == ("BMTR", version, n_frames)
+    assert anim.times.tobytes() == times.tobytes()
+    assert np.array_equal(anim.transforms[:, 0, 3], np.stack([np.zeros(n_frames), np.zeros(n_frames),
+                                                              -np.arange(n_frames) / 64], -1))
+
+
+@pytest.mark.parametrize(("n_frames", "lzo"), [(255, True), (256, False)], ids=["1020-lzo", "1024-raw"])
+def test_the_other_storage_is_refused(n_frames, lzo):
+    data, _ = _times_file(4, n_frames, lzo=lzo)
+    with pytest.raises(DecodeError):
+        rtmschema.loads(data)
+
+
+def _frames_file(n_bones: int, *, lzo: bool) -> bytes:
+    """v4, two frames of ``n_bones`` (14 bytes a bone) stored as told."""
+    bones = [f"b{i}" for i in range(n_bones)]
+    out = header(4, 2, bones) + struct.pack("<I2f", 2, 0.0, 1.0)
+    for f in range(2):
+        raw = b"".join(record(translation=(0.0, float(f), float(b % 7))) for b in range(n_bones))
+        out += struct.pack("<I", n_bones) + (lzokay.compress(raw) if lzo else raw)
+    return out
+
+
+@pytest.mark.parametrize(("n_bones", "lzo"), [(73, False), (74, True)], ids=["1022-raw", "1036-lzo"])
+def test_frame_arrays_around_1024_bytes(n_bones, lzo):
+    anim = rtmschema.loads(_frames_file(n_bones, lzo=lzo))
+    assert anim.n_bones == n_bones
+    assert np.array_equal(anim.transforms[1, :, 3], [[0.0, 1.0, -(b % 7)] for b in range(n_bones)])
+
+
+# A v5 file of two bones, two frames and one keystone; the offsets are those of this layout.
+V5 = (
+    b"BMTR" + struct.pack("<IB3fIIII", 5, 1, 0.5, 0, 1.5, 2, 0, 2, 2)  # 0..32: ... nBones 29, NoOfBones 33
+    + cstr("Pelvis") + cstr("Xbone")                                    # 37, 44
+    + struct.pack("<II", 0, 1)                                          # Zero 50, nKeystones 54
+    + struct.pack("<i", -1) + cstr("s") + struct.pack("<f", 0.5) + cstr("v")  # keystone 58..69
+    + struct.pack("<IB", 2, 0) + struct.pack("<2f", 0, 1)               # times: n 70, flag 74, data 75..82
+    + struct.pack("<IB", 2, 0) + record((0, 11585, 0, 11585), (1, 2, 3)) + record(translation=(1, 0, 0))  # 83..115
+    + struct.pack("<IB", 2, 0) + record() + record()                   # frames[1]: n 116, flag 120, data 121..148
+)
+
+
+def _truncation(n: int) -> tuple[str, int]:
+    """(path, offset) of the error for ``V5[:n]``, from the layout above: a field
+    cut short is reported where the data ends; a count whose items cannot fit in
+    what is left (at least 5 bytes an array, 1 a name, 10 a keystone) at the count."""
+    spans = [(0, 4, "header.Signature"), (4, 8, "header.Version"), (8, 9, "header.Always1"),
+             (9, 21, "displacement"), (21, 25, "header.nFrames"), (25, 35, "@21 header.nFrames"),
+             (35, 37, "header.NoOfBones"), (37, 39, "@33 header.NoOfBones"), (39, 44, "bones[0]"),
+             (44, 50, "bones[1]"), (50, 54, "header.Zero"), (54, 58, "header.nKeystones"),
+             (58, 68, "@54 header.nKeystones"), (68, 70, "keystones[0].value"),
+             (70, 74, "times.nElements"), (74, 75, "times.compressed"), (75, 83, "times.data"),
+             (83, 87, "frames[0].nElements"), (87, 88, "frames[0].compressed"), (88, 116, "frames[0].data"),
+             (116, 120, "frames[1].nElements"), (120, 121, "frames[1].compressed"), (121, 149, "frames[1].data")]
+    (path,) = [p for start, end, p in spans if start <= n < end]
+    if n < 4:
+        return path, 0  # the signature is compared whole
+    if path.startswith("@"):
+        at, path = path[1:].split(" ")
+        return path, int(at)
+    return path, n
+
+
+def test_the_layout_reads_whole():
+    anim = rtmschema.loads(V5)
+    assert len(V5) == 149
+    assert anim.bones == ("Pelvis", "Xbone") and anim.times.tolist() == [0.0, 1.0]
+    assert [(p.phase, p.name, p.value) for p in anim.properties] == [(0.5, "s", "v")]
+    assert anim.displacement.tolist() == [0.5, 0.0, 1.5]
+
+
+@pytest.mark.parametrize("n", range(len(V5)))
+def test_truncation_at_every_byte_names_the_field_and_offset(n):
+    with pytest.raises(DecodeError) as info:
+        rtmschema.loads(V5[:n])
+    err = info.value
+    assert (err.path, err.offset) == _truncation(n)
+    assert n < 4 or isinstance(err, TruncatedError)
+
+
+def test_conversion_through_a_hierarchy_against_hand_computed_matrices():
+    """Pelvis turned 90 degrees about Y (q = (0, s, 0, s), s = 11585 / 2**14, about
+    sin 45) and moved (1, 2, 3); its child Xbone unturned, 1 along X. BMTR's axes
+    differ from the plain format's in the sign of X and Z, which flips the
+    rotation's X-Y and Y-Z entries (zero in a turn about Y) and the translation's X
+    and Z: the pelvis's rows are the turn's, its translation (-1, 2, -3);
+    the child's rows are its parent's, its translation (-1, 0, 0) turned by the
+    parent, plus the parent's: (-1, 2, -3) + (0, 0, -1)."""
+    skeleton = Skeleton("hand", [("pelvis", None), ("xbone", "pelvis")])
+    anim = rtmschema.loads(V5, skeleton=skeleton)
+    s = 11585 / 16384
+    c = 1 - 2 * s * s  # about 0: cos 90
+    turn = [[c, 0, 2 * s * s], [0, 1, 0], [-2 * s * s, 0, c]]
+    pelvis, child = anim.transforms[0]
+    assert np.allclose(pelvis, turn + [[-1, 2, -3]], atol=1e-6)
+    assert np.allclose(child, turn + [[-1 - c, 2, -3 - 2 * s * s]], atol=1e-6)
+    assert np.array_equal(anim.transforms[1], np.tile(np.eye(4, 3, dtype=np.float32), (2, 1, 1)))
