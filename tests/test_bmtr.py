@@ -6,6 +6,7 @@ import struct
 import time
 
 import lzokay
+from armaio import rtm as armaio_rtm  # the independent reader (make test installs it: .[test,peers])
 import numpy as np
 import pytest
 from conftest import BMTR, CORPUS
@@ -221,7 +222,6 @@ def test_child_composes_onto_its_parent():
 @needs_bmtr
 @pytest.mark.parametrize("path", [p for p in BMTR if COUNTS[p.name][0] == 5], ids=lambda p: p.name)
 def test_agrees_with_armaio_on_v5(path):
-    armaio_rtm = pytest.importorskip("armaio.rtm")
     theirs = armaio_rtm.read_rtm_file(str(path), armaio_rtm.OFP2_MANSKELETON_LOWERCASE)
     ours = bmtr_to_arrays(_read(path), MAN)
     expected = np.array([[np.array(f.transforms[b])[:, :3] for b in ours.bones] for f in theirs.frames])

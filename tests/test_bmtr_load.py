@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import struct
 
+from armaio import rtm as armaio_rtm  # the independent reader (make test installs it: .[test,peers])
 import numpy as np
 import pytest
 from conftest import BMTR, CORPUS
@@ -61,7 +62,6 @@ def test_every_corpus_file_loads_and_converts_to_plain(path):
 @needs_bmtr
 @pytest.mark.parametrize("path", [p for p in BMTR if COUNTS[p.name][0] == 5], ids=lambda p: p.name)
 def test_load_agrees_with_armaio(path):
-    armaio_rtm = pytest.importorskip("armaio.rtm")
     theirs = armaio_rtm.read_rtm_file(str(path), armaio_rtm.OFP2_MANSKELETON_LOWERCASE)
     ours = rtmschema.load(path)
     expected = np.array([[np.array(f.transforms[b])[:, :3] for b in ours.bones] for f in theirs.frames])

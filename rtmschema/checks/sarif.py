@@ -7,6 +7,7 @@ Rule metadata comes from the schema. A finding's region is its field's bytes
 from __future__ import annotations
 
 import json
+import os
 from collections.abc import Sequence
 from functools import cache
 from pathlib import Path
@@ -62,10 +63,11 @@ def byte_length(parts: Sequence[PathPart]) -> int | None:
 
 
 def _uri(path: str) -> tuple[str, str | None]:
-    """The artifact URI: relative to the working folder where possible."""
-    absolute = Path(path).resolve()
+    """The artifact URI: relative to the working folder where possible. Links
+    are not followed: the artifact is the path the findings were reported for."""
+    absolute = Path(os.path.abspath(path))
     try:
-        return quote(absolute.relative_to(Path.cwd().resolve()).as_posix()), _ROOT
+        return quote(absolute.relative_to(Path.cwd()).as_posix()), _ROOT
     except ValueError:
         return absolute.as_uri(), None
 

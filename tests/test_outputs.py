@@ -1,0 +1,124 @@
+"""The three report formats, field by field, for several files at once: each SARIF
+result points at its own artifact (index, uri, uriBaseId), the JSON and text forms
+carry every finding with its file, and an unreadable file is reported in each."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from rtmschema.cli import main
+from rtmschema.schema.examples import build_example
+
+# RTM101 error at 0x264 (frames[2].time) / RTM102 warning at 0x264
+BROKEN = build_example({"times": [0, 0.5, 0.4, 1]})
+WARNS = build_example({"times": [0, 0.5, 0.5, 1]})
+CLEAN = build_example({})
+
+
+@pytest.fixture
+def files(tmp_path, tmp_path_factory, monkeypatch):
+    """In cwd: a.rtm (clean), b c.rtm (an error; a space to quote), sub/d.rtm (a
+    warning), lost/gone.rtm (a dangling link: found in its folder, unreadable);
+    outside cwd: far.rtm (an error). Returns the arguments naming them."""
+    (tmp_path / "sub").mkdir()
+    (tmp_path / "lost").mkdir()
+    (tmp_path / "a.rtm").write_bytes(CLEAN)
+    (tmp_path / "b c.rtm").write_bytes(BROKEN)
+    (tmp_path / "sub" / "d.rtm").write_bytes(WARNS)
+    (tmp_path / "lost" / "gone.rtm").symlink_to(tmp_path / "nowhere.rtm")
+    far = tmp_path_factory.mktemp("elsewhere") / "far.rtm"
+    far.write_bytes(BROKEN)
+    monkeypatch.chdir(tmp_path)
+    return ["a.rtm", "b c.rtm", "sub/d.rtm", "lost", str(far)]
+
+
+def _check(argv, capsys) -> tuple[int, str]:
+    code = main(["check", *argv])
+    return code, capsys.readouterr().out
+
+
+def test_sarif_results_point_at_their_own_artifacts(files, capsys):
+    code, out = _check(["--format", "sarif", *files], capsys)
+    assert code == 2  # lost/gone.rtm cannot be read
+    (run,) = json.loads(out)["runs"]
+    far = Path(files[4])
+    assert run["originalUriBaseIds"] == {"SRCROOT": {"uri": Path.cwd().as_uri() + "/"}}
+    assert [a["location"] for a in run["artifacts"]] == [
+        {"uri": "a.rtm", "uriBaseId": "SRCROOT"},
+        {"uri": "b%20c.rtm", "uriBaseId": "SRCROOT"},
+        {"uri": "sub/d.rtm", "uriBaseId": "SRCROOT"},
+        {"uri": "lost/gone.rtm", "uriBaseId": "SRCROOT"},
+        {"uri": far.as_uri()},  # outside the base: absolute, no uriBaseId
+    ]
+    located = [(r["ruleId"], r["level"], r["locations"][0]["physicalLocation"]) for r in run["results"]]
+    assert located == [
+        ("RTM101", "error", {"artifactLocation": {"uri": "b%20c.rtm", "uriBaseId": "SRCROOT", "index": 1},
+                             "region": {"byteOffset": 0x264, "byteLength": 4}}),
+        ("RTM102", "warning", {"artifactLocation": {"uri": "sub/d.rtm", "uriBaseId": "SRCROOT", "index": 2},
+                               "region": {"byteOffset": 0x264, "byteLength": 4}}),
+        ("RTM101", "error", {"artifactLocation": {"uri": far.as_uri(), "index": 4},
+                             "region": {"byteOffset": 0x264, "byteLength": 4}}),
+    ]
+    for r in run["results"]:
+        assert r["message"]["text"].startswith("frames[2].time: ")
+        assert r["locations"][0]["logicalLocations"] == [{"fullyQualifiedName": "frames[2].time"}]
+        assert run["tool"]["driver"]["rules"][r["ruleIndex"]]["id"] == r["ruleId"]
+    (invocation,) = run["invocations"]
+    assert invocation["executionSuccessful"] is False
+    (note,) = invocation["toolExecutionNotifications"]
+    assert note["level"] == "error" and note["message"]["text"].startswith("lost/gone.rtm: ")
+    assert note["locations"] == [{"physicalLocation": {"artifactLocation": {
+        "uri": "lost/gone.rtm", "uriBaseId": "SRCROOT", "index": 3}}}]
+
+
+def test_sarif_of_readable_files_is_a_successful_execution(files, capsys):
+    _, out = _check(["--format", "sarif", "a.rtm"], capsys)
+    (run,) = json.loads(out)["runs"]
+    assert run["results"] == [] and run["invocations"] == [
+        {"executionSuccessful": True, "toolExecutionNotifications": []}]
+
+
+def test_json_carries_every_file_and_finding(files, capsys):
+    code, out = _check(["--format", "json", *files], capsys)
+    doc = json.loads(out)
+    assert code == 2
+    finding = {"rule": "time-order", "severity": "error", "code": "RTM101", "path": "frames[2].time",
+               "offset": 0x264, "message": "0.4 is lower than the previous time 0.5"}
+    by_path = {f["path"]: f for f in doc["files"]}
+    assert list(by_path) == ["a.rtm", "b c.rtm", "sub/d.rtm", "lost/gone.rtm", files[4]]
+    assert by_path["a.rtm"] == {"path": "a.rtm", "diagnostics": []}
+    assert by_path["b c.rtm"] == {"path": "b c.rtm", "diagnostics": [finding]}
+    assert by_path[files[4]] == {"path": files[4], "diagnostics": [finding]}
+    assert [d["code"] for d in by_path["sub/d.rtm"]["diagnostics"]] == ["RTM102"]
+    assert set(by_path["lost/gone.rtm"]) == {"path", "diagnostics", "error"} and by_path["lost/gone.rtm"]["error"]
+    assert doc["summary"] == {"files": 5, "clean": 1, "unreadable": 1, "error": 2, "warning": 1, "info": 0}
+
+
+def test_text_lines_and_summary(files, capsys):
+    code, out = _check(files, capsys)
+    lines = out.splitlines()
+    assert code == 2
+    assert lines[0] == "b c.rtm:0x264: RTM101 error frames[2].time: 0.4 is lower than the previous time 0.5"
+    assert lines[1].startswith("sub/d.rtm:0x264: RTM102 warning frames[2].time: ")
+    assert lines[2].startswith("lost/gone.rtm: cannot be read: ")
+    assert lines[3] == f"{files[4]}:0x264: RTM101 error frames[2].time: 0.4 is lower than the previous time 0.5"
+    assert lines[4] == "5 files checked, 1 clean: 2 errors, 1 warning, 0 info; 1 file unreadable"
+    assert len(lines) == 5
+
+
+@pytest.mark.parametrize(("argv", "summary"), [
+    (["a.rtm"], "1 file checked, 1 clean: 0 errors, 0 warnings, 0 info"),
+    (["b c.rtm", "b c.rtm"], "1 file checked, 0 clean: 1 error, 0 warnings, 0 info"),
+    (["a.rtm", "b c.rtm", "lost"], "3 files checked, 1 clean: 1 error, 0 warnings, 0 info; 1 file unreadable"),
+])
+def test_summary_plurals(files, capsys, argv, summary):
+    assert _check(argv, capsys)[1].splitlines()[-1] == summary
+
+
+def test_two_unreadable_files(files, capsys, tmp_path):
+    (tmp_path / "lost" / "gone2.rtm").symlink_to(tmp_path / "nowhere2.rtm")
+    out = _check(["lost"], capsys)[1]
+    assert out.splitlines()[-1] == "2 files checked, 0 clean: 0 errors, 0 warnings, 0 info; 2 files unreadable"
