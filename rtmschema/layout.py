@@ -160,6 +160,8 @@ def field_offset(dtype: np.dtype, parts: Sequence[PathPart]) -> int:
     while i < len(parts):
         part = parts[i]
         if isinstance(part, int):
+            if dtype.subdtype is None or not 0 <= part < dtype.shape[0]:
+                raise KeyError(f"index {part} is outside {dtype}")
             base = dtype.subdtype[0]
             offset += part * base.itemsize
             dtype, i = base, i + 1

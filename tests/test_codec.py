@@ -111,10 +111,12 @@ def test_wrong_signature():
         rtmschema.loads(b"RTM_0102" + data[8:])
     assert (info.value.offset, info.value.path) == (0, "header.Signature")
     assert "RTM_0102" in str(info.value)
-    with pytest.raises(SignatureError):
-        rtmschema.loads(b"")  if False else rtmschema.loads(b"XYZ")
-    with pytest.raises(TruncatedError):
-        rtmschema.loads(b"RTM_")
+    for data, error, offset in [(b"XYZ", SignatureError, 0), (b"", TruncatedError, 0),
+                                (b"R", TruncatedError, 1), (b"RTM_", TruncatedError, 4)]:
+        # a short prefix of a signature is a cut file; anything else is not an RTM file
+        with pytest.raises(error) as info:
+            rtmschema.loads(data)
+        assert (type(info.value), info.value.path, info.value.offset) == (error, "header.Signature", offset)
 
 
 @pytest.mark.parametrize("frames,bones", [(2**32 - 1, 1), (1, 2**32 - 1), (2**31 - 1, 2**31 - 1)])

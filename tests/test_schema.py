@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from rtmschema import grammar
+from rtmschema import Skeleton, check, grammar
 from rtmschema.codec import decode, loads
 from rtmschema.schema.examples import build_example, example_animation
 from rtmschema.schema import SEVERITIES, SchemaError, format_layout, load, parse, rule_specs
@@ -152,6 +152,12 @@ def parts_of(path: str) -> tuple[str | int, ...]:
     return tuple(int(p) if p.isdigit() else p for p in re.findall(r"[^.\[\]]+", path))
 
 
+def _skeleton(example) -> Skeleton | None:
+    if example.skeleton is None:
+        return None
+    return Skeleton("example", [(bone, parent or None) for bone, parent in example.skeleton])
+
+
 ALL_EXAMPLES = [(code, kind) for code in rule_specs() for kind in ("pass", "fail")]
 
 
@@ -163,9 +169,15 @@ def test_every_example_builds(code: str, kind: str) -> None:
     if kind == "pass":
         assert decoded.error is None
         return
+    reported = {(d.code, d.path): d.offset for d in check(data, skeleton=_skeleton(example))}
     for finding in example.findings(code):
         assert rule_specs()[finding.code].matches(finding.path)
-        decoded.offset_of(parts_of(finding.path))  # the path exists in these bytes
+        at = decoded.offset_of(parts_of(finding.path))  # the path exists in these bytes
+        assert 0 <= at < len(data)
+        if finding.code == "RTM002":  # a cut field: reported where the data ends
+            assert reported[finding.code, finding.path] == len(data)
+        else:
+            assert reported[finding.code, finding.path] == at
     passing = rule_specs()[code].examples["pass"]
     assert (data, example.skeleton) != (build_example(passing), passing.skeleton)
 

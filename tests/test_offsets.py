@@ -1,0 +1,53 @@
+"""Decoded.offset_of against offsets worked out by hand from the spec's layout,
+and its refusal of paths that are not in the bytes."""
+
+from __future__ import annotations
+
+import pytest
+
+import rtmschema
+from conftest import make_animation
+
+PROPS = (rtmschema.Property(0.0, "ab", "c"), rtmschema.Property(0.5, "d", ""))
+# RTM_MDAT (8) Reserved (4) nProperties (4), then phase (4), u8 length + name, u8 length + value
+# per property: 16 + (4 + 3 + 2) + (4 + 2 + 1) = 32. RTM_0101 at 32: Vertex 40, nFrames 52,
+# nBones 56, 2 names of 32 bytes at 60; frames at 124, 4 + 2 * (32 + 48) = 164 bytes each.
+DATA = rtmschema.dumps(make_animation(3, 2, properties=PROPS))
+HAND = {
+    ("properties", 0, "phase"): 16, ("properties", 0, "name"): 20, ("properties", 0, "value"): 23,
+    ("properties", 1, "phase"): 25, ("properties", 1, "name"): 29, ("properties", 1, "value"): 31,
+    ("mdat", "nProperties"): 12, ("displacement",): 40, ("header", "nFrames"): 52,
+    ("header", "nBones"): 56, ("bones", 0): 60, ("bones", 1): 92,
+    ("frames", 0, "time"): 124, ("frames", 0, "components", 0, "name"): 128,
+    ("frames", 0, "components", 0, "transform"): 160, ("frames", 1, "time"): 288,
+    ("frames", 2, "components", 1, "name"): 452 + 4 + 80, ("frames", 2, "components", 1, "transform"): 568,
+}
+
+
+def test_the_layout_is_as_worked_out():
+    assert len(DATA) == 124 + 3 * 164 == 616
+
+
+@pytest.mark.parametrize("parts", list(HAND), ids=str)
+def test_offsets_worked_out_by_hand(parts):
+    assert rtmschema.decode(DATA).offset_of(parts) == HAND[parts]
+
+
+@pytest.mark.parametrize("parts", [
+    ("frames", 3, "time"), ("frames", 99), ("frames", -1, "time"), ("bones", 2), ("bones", -1),
+    ("frames", 0, "components", 2, "name"), ("frames", 0, "components", -1, "name"),
+    ("properties", 2, "phase"), ("frames", 0, "nothing"), ("nothing",),
+], ids=str)
+def test_paths_outside_the_file_are_refused(parts):
+    with pytest.raises(KeyError):
+        rtmschema.decode(DATA).offset_of(parts)
+
+
+def test_a_frame_cut_short_is_still_in_the_file():
+    cut = DATA[:300]  # inside frames[1]: its time is there, its second bone is not
+    decoded = rtmschema.decode(cut)
+    assert decoded.error is not None
+    assert decoded.offset_of(("frames", 1, "time")) == 288
+    assert decoded.offset_of(("frames", 1, "components", 0, "name")) == 292
+    with pytest.raises(KeyError):
+        decoded.offset_of(("frames", 1, "components", 1, "name"))  # would start at 372
