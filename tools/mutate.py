@@ -1,11 +1,12 @@
 """Mutation testing: plant one small bug at a time in the package and see which the tests catch.
 
     python tools/mutate.py [MODULE ...]      # run the named modules (default: all below)
+    python tools/mutate.py --survivors [MODULE ...]  # only the last survivors, on the tests as they are
     python tools/mutate.py --report          # only rewrite docs/mutation.md from the last runs
 
 `cosmic-ray <https://pypi.org/project/cosmic-ray/>`_ makes the mutants and runs the
 tests; this script gives each module the tests it needs (``MODULES``), runs them in a
-copy of the working tree (``.mutate/repo``, so the tree being edited is never
+copy of the working tree (``.mutate/repo-PID``, so the tree being edited is never
 mutated; ``../shared`` is linked beside the copy, where the tests look for it, and
 tests that run ``python -m rtmschema`` see the mutant through PYTHONPATH), and writes
 ``docs/mutation.md``: per module the mutants killed, survived and judged equivalent.
@@ -26,6 +27,7 @@ import json
 import os
 import re
 import shutil
+import sqlite3
 import subprocess
 import sys
 import time
@@ -36,7 +38,8 @@ import yaml
 
 ROOT = Path(__file__).resolve().parent.parent
 WORK = ROOT / ".mutate"
-COPY = WORK / "repo"
+#: This run's copy of the tree (one per run, so that runs of different modules can overlap).
+COPY = WORK / f"repo-{os.getpid()}"
 EQUIVALENT = ROOT / "tools" / "mutation_equivalent.yaml"
 REPORT = ROOT / "docs" / "mutation.md"
 
@@ -101,9 +104,7 @@ def _git(*args: str) -> str:
 
 
 def make_copy() -> None:
-    """The working tree's files (edits included, ignored files not) in .mutate/repo."""
-    if COPY.exists():
-        shutil.rmtree(COPY)
+    """The working tree's files (edits included, ignored files not) in COPY."""
     for name in _git("ls-files", "-co", "--exclude-standard", "-z").split("\0"):
         src = ROOT / name
         if name and src.is_file() and not name.startswith(".mutate/"):
@@ -125,7 +126,7 @@ def _test_command(tests: tuple[str, ...]) -> list[str]:
             "--deselect", "tests/test_fuzz_atheris.py", *present]
 
 
-def run_module(module: str) -> None:
+def run_module(module: str, again: bool = False) -> None:
     area, tests = MODULES[module]
     slug = _slug(module)
     command = _test_command(tests)
@@ -145,13 +146,22 @@ def run_module(module: str) -> None:
         f"test-command = {json.dumps(' '.join(command))}\n"
         "[cosmic-ray.distributor]\nname = \"local\"\n"
     )
-    subprocess.run([sys.executable, "-m", "cosmic_ray.cli", "init", str(config), str(db), "--force"],
-                   cwd=COPY, env=_env(), check=True)
-    skipped = _skip_unlisted(db, COPY / module)
-    print(f"{module}: baseline {took:.1f} s; {skipped} mutants of unlisted operators or in annotations skipped", flush=True)
+    meta = WORK / f"{slug}.json"
+    same = meta.exists() and db.exists() and json.loads(meta.read_text())["source"] == _sha(COPY / module)
+    if again and same:
+        # the same mutants: only those that survived are tried on the tests as they are now
+        with sqlite3.connect(db) as con:
+            n = con.execute("DELETE FROM work_results WHERE test_outcome = 'SURVIVED'").rowcount
+        print(f"{module}: baseline {took:.1f} s; {n} survivors tried again", flush=True)
+    else:
+        subprocess.run([sys.executable, "-m", "cosmic_ray.cli", "init", str(config), str(db), "--force"],
+                       cwd=COPY, env=_env(), check=True)
+        skipped = _skip_unlisted(db, COPY / module)
+        print(f"{module}: baseline {took:.1f} s; {skipped} mutants of unlisted operators "
+              "or in annotations skipped", flush=True)
     subprocess.run([sys.executable, "-m", "cosmic_ray.cli", "exec", str(config), str(db)],
                    cwd=COPY, env=_env(), check=True)
-    (WORK / f"{slug}.json").write_text(json.dumps({
+    meta.write_text(json.dumps({
         "module": module, "commit": _git("rev-parse", "--short", "HEAD"),
         "dirty": bool(_git("status", "--porcelain", "--untracked-files=no")),
         "source": _sha(COPY / module), "tests": list(tests), "baseline_s": round(took, 1),
@@ -302,6 +312,8 @@ def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("modules", nargs="*", help=f"modules to run (default all): {', '.join(MODULES)}")
     parser.add_argument("--report", action="store_true", help="only rewrite docs/mutation.md")
+    parser.add_argument("--survivors", action="store_true",
+                        help="try only the last run's survivors again (where the module is unchanged)")
     args = parser.parse_args(argv)
     unknown = [m for m in args.modules if m not in MODULES]
     if unknown:
@@ -309,8 +321,11 @@ def main(argv: list[str] | None = None) -> None:
     if not args.report:
         WORK.mkdir(exist_ok=True)
         make_copy()
-        for module in args.modules or MODULES:
-            run_module(module)
+        try:
+            for module in args.modules or MODULES:
+                run_module(module, again=args.survivors)
+        finally:
+            shutil.rmtree(COPY)
     write_report()
 
 
