@@ -126,3 +126,99 @@ def test_case_message():
     data = build_example({"bones": [LONG, "Spine"], "frame_names": [{"frame": 1, "bone": 0, "name": LONG.upper()}]})
     assert findings(data) == [("RTM202", COMPONENT, f"{LONG.upper()!r} differs from the header's name "
                                                     f"{LONG!r} only in letter case (bones[0])")]
+
+
+def _matrices(*entries, **spec) -> list[tuple[str, str, str]]:
+    return findings(build_example({"transforms": [{"frame": f, "bone": b, "matrix": m} for f, b, m in entries],
+                                   **spec}))
+
+
+def _skew(c: float, pair: tuple[int, int], scale: float = 1.0) -> list[list[float]]:
+    """Unit axes but one pair at |cos| ``c``; every axis times ``scale``."""
+    m = np.eye(4, 3)
+    i, j = pair
+    m[j] = 0
+    m[j, i], m[j, j] = c, np.sqrt(1 - c * c)
+    m[:3] *= scale
+    return m.tolist()
+
+
+SKEW = rule_specs()["RTM302"].parameters["tolerance"].default
+
+
+@pytest.mark.parametrize(("pair", "names"), [((0, 1), "X and Y"), ((0, 2), "X and Z"), ((1, 2), "Y and Z")])
+def test_skew_tolerance_per_pair(pair, names):
+    assert SKEW == 0.05
+    assert _matrices((1, 2, _skew(0.049, pair))) == []
+    skew = lambda m: [f for f in _matrices((1, 2, m)) if f[0] == "RTM302"]  # noqa: E731 (scaled: RTM303 too)
+    assert skew(_skew(0.049, pair, scale=2.0)) == []  # lengths do not count
+    assert _matrices((1, 2, _skew(0.051, pair))) == [
+        ("RTM302", TRANSFORM, f"axes {names} meet at 87.1 degrees (|cos| 0.051); expected |cos| at most 0.05")]
+    assert skew(_skew(0.051, pair, scale=0.5)) == [
+        ("RTM302", TRANSFORM, f"axes {names} meet at 87.1 degrees (|cos| 0.051); expected |cos| at most 0.05")]
+
+
+def test_the_worst_pair_is_named():
+    m = np.eye(4, 3)
+    m[1] = [0.1, np.sqrt(1 - 0.01), 0]                 # X-Y: |cos| 0.1
+    m[2] = [0, 0.3, np.sqrt(1 - 0.09)]                 # Y-Z: about 0.3 (the worst)
+    ((code, path, message),) = [f for f in _matrices((1, 2, m.tolist())) if f[0] == "RTM302"]
+    assert (code, path) == ("RTM302", TRANSFORM) and message.startswith("axes Y and Z meet at ")
+
+
+def test_scale_messages_name_each_axis():
+    assert _matrices((0, 1, [[1, 0, 0], [0, 1.03, 0], [0, 0, 1], [0, 0, 0]]),
+                     (2, 0, [[1, 0, 0], [0, 1, 0], [0, 0, 0.97], [0, 0, 0]])) == [
+        ("RTM303", "frames[0].components[1].transform",
+         "axis lengths X 1.0000, Y 1.0300, Z 1.0000; expected 1 within 0.02"),
+        ("RTM303", "frames[2].components[0].transform",
+         "axis lengths X 1.0000, Y 1.0000, Z 0.9700; expected 1 within 0.02")]
+
+
+def test_mirror_zero_and_nonfinite_matrices():
+    assert _matrices((1, 2, [[-1, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0, 0]]),
+                     (1, 1, [[0, 0, 0]] * 4)) == [
+        ("RTM303", "frames[1].components[1].transform", "axis lengths X 0.0000, Y 0.0000, Z 0.0000; "
+                                                        "expected 1 within 0.02"),
+        ("RTM304", TRANSFORM, "determinant -1; expected a positive one (a rotation, not a mirror)")]
+    # a turn (determinant +1) is no mirror; each of the three terms of the determinant counts
+    for turn in ([[0, 0, -1], [0, 1, 0], [1, 0, 0], [0, 0, 0]], [[0, 1, 0], [0, 0, 1], [1, 0, 0], [0, 0, 0]],
+                 [[0, 0, 1], [1, 0, 0], [0, 1, 0], [0, 0, 0]]):
+        assert _matrices((1, 2, turn)) == []
+        mirrored = [row[:] for row in turn]
+        mirrored[0] = [-v for v in mirrored[0]]
+        assert [c for c, _, _ in _matrices((1, 2, mirrored))] == ["RTM304"]
+    # a non-finite matrix is RTM301's alone; a non-finite displacement RTM306's
+    assert _matrices((1, 2, [["inf", 0, 0], [0, 1, 0], [0, 0, 1], [0, 0, "nan"]]),
+                     displacement=[0, "nan", "-inf"]) == [
+        ("RTM306", "displacement", "(x=0, y=nan, z=-inf); expected finite values"),
+        ("RTM301", TRANSFORM, "M11=inf, M43=nan; expected finite values")]
+
+
+def _times(*times) -> list[tuple[str, str, str]]:
+    return findings(build_example({"times": list(times)}))
+
+
+def test_time_rules_at_their_boundaries():
+    assert _times(0.0, 1.0) == [] and _times(-0.0, 0.5, 1.0) == []
+    assert _times(-0.5, 1.0000001, 0.2) == [
+        ("RTM103", "frames[0].time", "-0.5 is outside [0, 1]"),
+        ("RTM105", "frames[0].time", "the first time is -0.5; by the spec's convention it is 0"),
+        ("RTM103", "frames[1].time", "1.0000001 is outside [0, 1]"),
+        ("RTM101", "frames[2].time", "0.2 is lower than the previous time 1.0000001"),
+        ("RTM105", "frames[2].time", "the last time is 0.2; by the spec's convention it is 1")]
+    assert _times(0.0, 0.5, 0.5, 1.0) == [
+        ("RTM102", "frames[2].time", "0.5 equals the previous time; expected a later time")]
+    # a non-finite time is RTM104's alone: not out of order, a duplicate or out of range
+    assert _times(0.0, "inf", "inf", 0.5, 1.0) == [
+        ("RTM104", "frames[1].time", "inf; expected a finite time"),
+        ("RTM104", "frames[2].time", "inf; expected a finite time")]
+    assert _times("-inf", 0.5, "nan") == [("RTM104", "frames[0].time", "-inf; expected a finite time"),
+                                          ("RTM104", "frames[2].time", "nan; expected a finite time")]
+
+
+def test_a_cut_file_is_not_mistimed():
+    data = build_example({"times": [0.0, 0.5, 0.75]})
+    cut = [c for c, _, _ in findings(data[:-10])]
+    assert "RTM002" in cut and "RTM105" not in cut
+    assert [c for c, _, _ in findings(data)] == ["RTM105"]
