@@ -47,22 +47,54 @@ def make_animation(n_frames: int = 3, n_bones: int = 2, seed: int = 0, **kw) -> 
     )
 
 
+def best_time(fn, runs: int = 3) -> float:
+    """Best wall time of ``fn()`` over ``runs`` calls: the least disturbed by a busy machine."""
+    times = []
+    for _ in range(runs):
+        start = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - start)
+    return min(times)
+
+
+def _reference_workload() -> None:
+    a = np.arange(64, dtype=np.float32)
+    for i in range(300):
+        (a * i).sum()
+        sorted(range(30), key=lambda x: -x)
+
+
+def reference_time() -> float:
+    """Seconds of a fixed workload of Python calls and small numpy operations,
+    like decoding and checking a small file (about 1 ms on a quiet machine).
+    Timing bounds are in these units, measured in the same test, so that a busy
+    or slow machine slows both sides: a bound then catches a 10x slowdown of
+    the code under test without failing on a noisy CI machine."""
+    return best_time(_reference_workload, runs=5)
+
+
+#: check_invariants on a mutated seed (up to 3.3 KB) took at most 7 reference units
+#: in 300 hypothesis examples; the regressions, 82 (65 KB) and 196 (48 KB, 15,210
+#: bone names). The bound is about 3x those: 15 units plus 10 per KB.
+UNITS_FIXED, UNITS_PER_KB = 15, 10
+
+
 def assert_bounded(data: bytes) -> None:
-    """check_invariants on ``data`` within generous time and memory bounds for a
-    shared machine; a lying count or a finding per byte would blow them by orders.
-    Time is taken without tracemalloc (which slows allocation), memory in a second
-    run; the first call in a process also loads the schema, so warm up first."""
+    """check_invariants on ``data`` within time and memory bounds that a lying
+    count, a finding per byte or a 10x slowdown would break. Time is taken
+    without tracemalloc (which slows allocation), memory in a second run; the
+    first call in a process also loads the schema, so warm up first."""
     from rtmschema.fuzz.invariants import check_invariants
 
     check_invariants(b"")
-    start = time.perf_counter()
-    check_invariants(data)
-    elapsed = time.perf_counter() - start
+    elapsed = best_time(lambda: check_invariants(data))
+    unit = reference_time()
     tracemalloc.start()
     try:
         check_invariants(data)
         peak = tracemalloc.get_traced_memory()[1]
     finally:
         tracemalloc.stop()
-    assert elapsed < 0.5, f"{elapsed:.3f} s on {len(data)} bytes"
+    bound = UNITS_FIXED + UNITS_PER_KB * len(data) / 1000
+    assert elapsed < bound * unit, f"{elapsed / unit:.1f} reference units on {len(data)} bytes; bound {bound:.0f}"
     assert peak < 64 * len(data) + 4_000_000, f"{peak} bytes on {len(data)} bytes"

@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 import struct
-import time
 
 import lzokay
 from armaio import rtm as armaio_rtm  # the independent reader (make test installs it: .[test,peers])
 import numpy as np
 import pytest
-from conftest import BMTR, CORPUS
+from conftest import BMTR, CORPUS, best_time, reference_time
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -271,9 +270,9 @@ def test_truncation_inside_lzo_streams(path):
 def test_lying_frame_count_fails_at_once():
     data = bytearray(_read(SMALL).ljust(300, b"\0"))
     struct.pack_into("<I", data, 0x15, 2**32 - 1)
-    start = time.perf_counter()
     err = _assert_decode_error(bytes(data))
-    assert time.perf_counter() - start < 0.05
+    # about 0.03 reference units (conftest.reference_time): a 10x slower refusal fails
+    assert best_time(lambda: _assert_decode_error(bytes(data))) < 0.2 * reference_time()
     assert (err.path, err.offset) == ("header.nFrames", 0x15)
 
 

@@ -1,7 +1,6 @@
 """loads/dumps: values, byte-exact round trips, and errors that name offset and path."""
 
 import struct
-import time
 import tracemalloc
 
 import numpy as np
@@ -11,7 +10,7 @@ import rtmschema
 from rtmschema import Animation, DecodeError, Property
 from rtmschema.errors import SignatureError, TrailingBytesError, TruncatedError
 
-from conftest import CORPUS, make_animation, needs_corpus, plain_params
+from conftest import CORPUS, best_time, make_animation, needs_corpus, plain_params, reference_time
 
 
 @needs_corpus
@@ -125,13 +124,18 @@ def test_lying_counts_fail_at_once_without_allocating(frames, bones):
     struct.pack_into("<II", data, 20, frames, bones)
     data = bytes(data[:100])
     tracemalloc.start()
-    start = time.perf_counter()
     with pytest.raises(TruncatedError) as info:
         rtmschema.loads(data)
-    elapsed = time.perf_counter() - start
     peak = tracemalloc.get_traced_memory()[1]
     tracemalloc.stop()
-    assert elapsed < 0.1 and peak < 1_000_000
+    assert peak < 1_000_000
+
+    def refused():
+        with pytest.raises(TruncatedError):
+            rtmschema.loads(data)
+
+    # about 0.1 reference units (conftest.reference_time): a 10x slower refusal fails
+    assert best_time(refused) < 0.5 * reference_time()
     assert info.value.offset == 100
     assert f"says {frames} frames" in str(info.value)
 

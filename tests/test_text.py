@@ -16,7 +16,7 @@ from rtmschema.animation import Preserved
 from rtmschema.cli import main
 from rtmschema.grammar import RtmFile
 
-from conftest import make_animation, needs_corpus, plain_params
+from conftest import make_animation, needs_corpus, plain_params, reference_time
 
 FORMATS = ("yaml", "json")
 
@@ -359,6 +359,13 @@ def test_cli_build_reads_stdin(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) 
 
 # --- speed -----------------------------------------------------------------------------
 
+#: Bounds in conftest.reference_time units, about 3x what was measured on a busy
+#: machine (dump, build: yaml 10,400 and 12,200; json 9,300 and 13,000 units), so
+#: that a 10x slowdown fails.
+DUMP_UNITS = {"yaml": 30_000, "json": 30_000}
+BUILD_UNITS = {"yaml": 40_000, "json": 40_000}
+
+
 def test_ten_megabytes_in_seconds() -> None:
     """65 bones x 2000 frames (10.4 MB), junk after every frame name's NUL (the worst case)."""
     rng = np.random.default_rng(3)
@@ -376,6 +383,9 @@ def test_ten_megabytes_in_seconds() -> None:
         dumped = time.perf_counter()
         back = rtmschema.dumps(from_text(text, fmt))
         built = time.perf_counter()
+        unit = reference_time()  # measured beside, so that a busy machine slows both sides
         assert back == data
-        print(f"{fmt}: dump {dumped - start:.2f} s, build {built - dumped:.2f} s, {len(text) / 1e6:.1f} MB")
-        assert dumped - start < 30 and built - dumped < 30  # about 2-3 s each on a CI machine
+        dump, build = (dumped - start) / unit, (built - dumped) / unit
+        print(f"{fmt}: dump {dumped - start:.2f} s ({dump:.0f} units), build {built - dumped:.2f} s "
+              f"({build:.0f} units), {len(text) / 1e6:.1f} MB")
+        assert dump < DUMP_UNITS[fmt] and build < BUILD_UNITS[fmt]

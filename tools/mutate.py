@@ -43,16 +43,17 @@ COPY = WORK / f"repo-{os.getpid()}"
 EQUIVALENT = ROOT / "tools" / "mutation_equivalent.yaml"
 REPORT = ROOT / "docs" / "mutation.md"
 
-_GRAMMAR = ("test_grammar.py", "test_codec.py", "test_engines.py", "test_schema.py",
-            "test_roundtrip_props.py", "test_schema_drift.py", "test_mutation_kills.py")
-_BMTR = ("test_bmtr.py", "test_bmtr_load.py", "test_bmtr_check.py", "test_bmtr_bytes.py",
+# Test files run in this order with -x, so put the quick ones that kill most first.
+_GRAMMAR = ("test_codec.py", "test_offsets.py", "test_grammar.py", "test_schema_drift.py", "test_schema.py",
+            "test_roundtrip_props.py", "test_engines.py")
+_BMTR = ("test_bmtr_bytes.py", "test_bmtr.py", "test_bmtr_load.py", "test_bmtr_check.py",
          "test_schema_drift_bmtr.py")
-_RULES = ("test_checker.py", "test_bmtr_check.py", "test_rule_boundaries.py", "test_corpus_hand_checked.py")
-_OUTPUTS = ("test_cli_check.py", "test_checker.py", "test_outputs.py")
+_RULES = ("test_rule_boundaries.py", "test_checker.py", "test_bmtr_check.py", "test_corpus_hand_checked.py")
+_OUTPUTS = ("test_outputs.py", "test_cli_check.py", "test_checker.py")
 
 #: module -> (area, the test files it needs). The five areas issue 16 names.
 MODULES: dict[str, tuple[str, tuple[str, ...]]] = {
-    "rtmschema/grammar.py": ("grammar and codec", _GRAMMAR + ("test_bmtr_bytes.py",)),
+    "rtmschema/grammar.py": ("grammar and codec", ("test_bmtr_bytes.py",) + _GRAMMAR),
     "rtmschema/layout.py": ("grammar and codec", _GRAMMAR),
     "rtmschema/walk.py": ("grammar and codec", _GRAMMAR),
     "rtmschema/codec.py": ("grammar and codec", _GRAMMAR),
