@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import os
 import time
 import tracemalloc
 from pathlib import Path
@@ -14,6 +15,14 @@ import rtmschema
 
 ROOT = Path(__file__).resolve().parent.parent
 CORPUS = ROOT.parent / "shared" / "corpus"
+
+
+def tree_env() -> dict[str, str]:
+    """The environment for a subprocess that must run this working tree's
+    rtmschema, not whichever is installed: the tree first on PYTHONPATH."""
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join([str(ROOT), *filter(None, [env.get("PYTHONPATH")])])
+    return env
 
 
 def corpus_files(fmt_prefix: str) -> list[Path]:

@@ -16,6 +16,8 @@ from rtmschema.cli import main
 from rtmschema.schema.examples import build_example
 from rtmschema.schema import rule_specs
 
+from conftest import tree_env
+
 CLEAN = build_example({})
 BROKEN = build_example({"times": [0, 0.5, 0.4, 1]})        # RTM101 error at 0x264
 WARNS = build_example({"times": [0, 0.5, 0.5, 1]})         # RTM102 warning
@@ -159,7 +161,7 @@ def test_skeleton_option(tree, capsys):
 ])
 def test_usage_errors_exit_2_in_one_line(tree, argv, needle):
     proc = subprocess.run([sys.executable, "-m", "rtmschema", "check", *argv],
-                          capture_output=True, text=True, cwd=tree)
+                          capture_output=True, text=True, cwd=tree, env=tree_env())
     assert proc.returncode == 2
     assert "Traceback" not in proc.stderr and needle in proc.stderr
     assert proc.stdout == ""
@@ -181,7 +183,8 @@ def test_unreadable_file_exit_2_others_still_reported(tree, capsys):
 def test_broken_example_shows_its_planted_deviations():
     root = Path(__file__).resolve().parent.parent
     proc = subprocess.run([sys.executable, "-m", "rtmschema", "check", "--format", "json",
-                           "examples"], capture_output=True, text=True, cwd=root)
+                           "examples"], capture_output=True, text=True, cwd=root,
+                          env=tree_env())
     assert proc.returncode == 1
     files = {f["path"]: f["diagnostics"] for f in json.loads(proc.stdout)["files"]}
     assert files["examples/walk.rtm"] == []

@@ -9,7 +9,7 @@ import numpy as np
 import rtmschema
 from rtmschema.cli import main
 
-from conftest import make_animation
+from conftest import make_animation, tree_env
 
 
 def test_info_text_and_json(tmp_path, capsys):
@@ -31,7 +31,7 @@ def test_info_bad_file_is_one_line_exit_2(tmp_path):
     path = tmp_path / "cut.rtm"
     path.write_bytes(rtmschema.dumps(make_animation(2, 2))[:100])
     run = subprocess.run([sys.executable, "-m", "rtmschema", "info", str(path), str(tmp_path / "none.rtm")],
-                         capture_output=True, text=True)
+                         capture_output=True, text=True, env=tree_env())
     assert run.returncode == 2
     lines = run.stderr.strip().splitlines()
     assert len(lines) == 2 and "Traceback" not in run.stderr
@@ -43,6 +43,6 @@ def test_broken_pipe_is_quiet(tmp_path):
     path = tmp_path / "a.rtm"
     rtmschema.dump(make_animation(2, 2), path)
     run = subprocess.run(f"'{sys.executable}' -m rtmschema info {' '.join([str(path)] * 2000)} | head -1",
-                         shell=True, capture_output=True, text=True)
+                         shell=True, capture_output=True, text=True, env=tree_env())
     assert run.stdout == f"{path}:\n"
     assert run.stderr == ""

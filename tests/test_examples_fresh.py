@@ -7,12 +7,14 @@ from pathlib import Path
 import numpy as np
 
 import rtmschema
+from conftest import tree_env
 
 ROOT = Path(__file__).resolve().parent.parent
 
 
 def test_examples_are_regenerated(tmp_path):
-    subprocess.run([sys.executable, str(ROOT / "tools" / "make_examples.py"), str(tmp_path)], check=True)
+    subprocess.run([sys.executable, str(ROOT / "tools" / "make_examples.py"), str(tmp_path)], check=True,
+                   env=tree_env())
     written = sorted(p.name for p in tmp_path.iterdir())
     assert written == ["broken.rtm", "walk.rtm"]
     for name in written:

@@ -7,6 +7,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from conftest import tree_env
+
 ROOT = Path(__file__).resolve().parent.parent
 SECONDS = 60
 
@@ -16,7 +18,7 @@ def test_a_short_fuzz_pass_finds_nothing():
     run = subprocess.run(
         [sys.executable, str(ROOT / "tools" / "fuzz_atheris.py"), f"-max_total_time={SECONDS}",
          "-runs=1000000", "-print_final_stats=1"],
-        cwd=ROOT, capture_output=True, text=True, timeout=SECONDS + 180,
+        cwd=ROOT, capture_output=True, text=True, timeout=SECONDS + 180, env=tree_env(),
     )
     log = run.stderr
     found = set((ROOT / "tests" / "data" / "regressions").iterdir()) - before

@@ -9,7 +9,7 @@ from construct import ConstError, TerminatedError
 from rtmschema import grammar
 from rtmschema.grammar import RtmFile
 
-from conftest import CORPUS, PLAIN, needs_corpus, plain_params
+from conftest import CORPUS, PLAIN, needs_corpus, plain_params, tree_env
 
 
 @needs_corpus
@@ -53,7 +53,8 @@ def test_grammar_refuses_bad_signature_and_trailing_bytes():
 def test_grammar_imports_only_construct():
     code = ("import sys; from rtmschema.grammar import RtmFile; "
             "print(sorted({m.split('.')[0] for m in sys.modules} & {'numpy', 'yaml'}))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
+                         env=tree_env())
     assert out.stdout.strip() == "[]"
 
 

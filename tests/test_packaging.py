@@ -29,3 +29,16 @@ def test_the_test_set_up_installs_every_test_dependency():
         except importlib.metadata.PackageNotFoundError:
             missing.append(requirement)
     assert missing == []
+
+
+def test_subprocesses_run_this_tree(tmp_path):
+    """conftest.tree_env: a subprocess, wherever it runs, imports the rtmschema
+    of this working tree, not an installed one."""
+    import subprocess
+    import sys
+
+    from conftest import tree_env
+
+    done = subprocess.run([sys.executable, "-c", "import rtmschema; print(rtmschema.__file__)"],
+                          cwd=tmp_path, env=tree_env(), capture_output=True, text=True, check=True)
+    assert done.stdout.strip() == str(ROOT / "rtmschema" / "__init__.py")

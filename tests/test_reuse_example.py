@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import CORPUS, needs_corpus
+from conftest import CORPUS, needs_corpus, tree_env
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "examples" / "reuse_grammar.py"
@@ -18,7 +18,7 @@ SCRIPT = ROOT / "examples" / "reuse_grammar.py"
 
 def run(*args: str) -> str:
     done = subprocess.run([sys.executable, str(SCRIPT), *args], capture_output=True, text=True,
-                          timeout=120, cwd=ROOT)
+                          timeout=120, cwd=ROOT, env=tree_env())
     assert done.returncode == 0, done.stderr
     return done.stdout
 
