@@ -122,3 +122,19 @@ def test_two_unreadable_files(files, capsys, tmp_path):
     (tmp_path / "lost" / "gone2.rtm").symlink_to(tmp_path / "nowhere2.rtm")
     out = _check(["lost"], capsys)[1]
     assert out.splitlines()[-1] == "2 files checked, 0 clean: 0 errors, 0 warnings, 0 info; 2 files unreadable"
+
+
+def test_severity_and_diagnostic_values():
+    from rtmschema import Diagnostic, Severity
+
+    assert [Severity.parse(s) for s in ("info", "WARNING", "Error")] == [Severity.INFO, Severity.WARNING,
+                                                                          Severity.ERROR]
+    with pytest.raises(ValueError, match="unknown severity 'fatal'"):
+        Severity.parse("fatal")
+    assert Severity.ERROR > Severity.WARNING > Severity.INFO and str(Severity.WARNING) == "warning"
+    d = Diagnostic("RTM101", "time-order", Severity.ERROR, "m", "frames[1].time", 0x20, ("frames", 1, "time"))
+    assert {d, d} == {d}  # frozen: hashable, and no field can change under a report
+    with pytest.raises(AttributeError):
+        d.offset = 0  # type: ignore[misc]
+    assert d.to_dict() == {"code": "RTM101", "rule": "time-order", "severity": "error", "message": "m",
+                           "path": "frames[1].time", "offset": 0x20}

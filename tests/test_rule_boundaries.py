@@ -222,3 +222,12 @@ def test_a_cut_file_is_not_mistimed():
     cut = [c for c, _, _ in findings(data[:-10])]
     assert "RTM002" in cut and "RTM105" not in cut
     assert [c for c, _, _ in findings(data)] == ["RTM105"]
+
+
+def test_first_and_last_time_each_judged_on_their_own():
+    assert _times(0.5, "nan") == [
+        ("RTM105", "frames[0].time", "the first time is 0.5; by the spec's convention it is 0"),
+        ("RTM104", "frames[1].time", "nan; expected a finite time")]
+    assert _times("nan", 0.5) == [
+        ("RTM104", "frames[0].time", "nan; expected a finite time"),
+        ("RTM105", "frames[1].time", "the last time is 0.5; by the spec's convention it is 1")]
