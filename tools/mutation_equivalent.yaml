@@ -1,0 +1,142 @@
+# Mutants that no input can tell from the original (tools/mutate.py, docs/mutation.md).
+# Keyed by the module, the original line and the mutated line (both stripped), so an
+# entry follows its line when code moves; a changed line drops its entry, and the
+# mutant shows as a survivor until it is judged again.
+#
+# Reasons that recur:
+# - AXIS: the array has two dimensions, so axis +1 is axis -1.
+# - NONZERO: np.nonzero of a 1-D array returns a 1-tuple, so [-1] is [0].
+# - NUL: the byte at a name's length is its NUL (0); including it in a "bytes after
+#   the name" mask or a name key changes nothing (and a 32-byte name has no column 32).
+- module: rtmschema/checks/rules/names.py
+  line: return np.where(zero.any(-1), zero.argmax(-1), NAME_SIZE)
+  mutant: return np.where(zero.any(+1), zero.argmax(-1), NAME_SIZE)
+  reason: AXIS (every array here is (n, 32) name fields).
+- module: rtmschema/checks/rules/names.py
+  line: return np.where(zero.any(-1), zero.argmax(-1), NAME_SIZE)
+  mutant: return np.where(zero.any(-1), zero.argmax(+1), NAME_SIZE)
+  reason: AXIS (every array here is (n, 32) name fields).
+- module: rtmschema/checks/rules/names.py
+  line: padded[differs] = (np.where(_COLUMNS > odd_lengths[:, None], odd, 0) != 0).any(-1)
+  mutant: padded[differs] = (np.where(_COLUMNS > odd_lengths[:, None], odd, 0) != 0).any(+1)
+  reason: AXIS (every array here is (n, 32) name fields).
+- module: rtmschema/checks/rules/names.py
+  line: same_folded = (_fold(names.frame_keys) == _fold(names.keys[b])).all(-1)
+  mutant: same_folded = (_fold(names.frame_keys) == _fold(names.keys[b])).all(+1)
+  reason: AXIS (every array here is (n, 32) name fields).
+- module: rtmschema/checks/rules/names.py
+  line: in_header = (np.where(_COLUMNS > names.lengths[:, None], header, 0) != 0).any(-1)
+  mutant: in_header = (np.where(_COLUMNS > names.lengths[:, None], header, 0) != 0).any(+1)
+  reason: AXIS (every array here is (n, 32) name fields).
+- module: rtmschema/checks/rules/names.py
+  line: 'for b in np.nonzero(bad.any(-1))[0]:'
+  mutant: 'for b in np.nonzero(bad.any(+1))[0]:'
+  reason: AXIS (every array here is (n, 32) name fields).
+- module: rtmschema/checks/rules/names.py
+  line: padded[differs] = (np.where(_COLUMNS > odd_lengths[:, None], odd, 0) != 0).any(-1)
+  mutant: padded[differs] = (np.where(_COLUMNS >= odd_lengths[:, None], odd, 0) != 0).any(-1)
+  reason: NUL.
+- module: rtmschema/checks/rules/names.py
+  line: in_header = (np.where(_COLUMNS > names.lengths[:, None], header, 0) != 0).any(-1)
+  mutant: in_header = (np.where(_COLUMNS >= names.lengths[:, None], header, 0) != 0).any(-1)
+  reason: NUL.
+- module: rtmschema/checks/rules/names.py
+  line: return np.where(_COLUMNS < lengths[..., None], fields, 0).astype(np.uint8)
+  mutant: return np.where(_COLUMNS <= lengths[..., None], fields, 0).astype(np.uint8)
+  reason: NUL (the key then keeps the NUL itself, which is 0 anyway).
+- module: rtmschema/checks/rules/names.py
+  line: 'for i in np.nonzero(same_folded == by_case)[0]:'
+  mutant: 'for i in np.nonzero(same_folded == by_case)[ -1]:'
+  reason: NONZERO.
+- module: rtmschema/checks/rules/names.py
+  line: 'for b in np.nonzero((first_of != np.arange(len(header))) & (lengths > 0))[0]:'
+  mutant: 'for b in np.nonzero((first_of != np.arange(len(header))) & (lengths > 0))[ -1]:'
+  reason: NONZERO.
+- module: rtmschema/checks/rules/names.py
+  line: 'for b in np.nonzero(ctx.header_names[:, 0] == 0)[0]:'
+  mutant: 'for b in np.nonzero(ctx.header_names[:, 0] == 0)[ -1]:'
+  reason: NONZERO.
+- module: rtmschema/checks/rules/names.py
+  line: 'for b in np.nonzero(_lengths(ctx.header_names) == NAME_SIZE)[0]:'
+  mutant: 'for b in np.nonzero(_lengths(ctx.header_names) == NAME_SIZE)[ -1]:'
+  reason: NONZERO.
+- module: rtmschema/checks/rules/names.py
+  line: 'for b in np.nonzero(in_header | (in_frames > 0))[0]:'
+  mutant: 'for b in np.nonzero(in_header | (in_frames > 0))[ -1]:'
+  reason: NONZERO.
+- module: rtmschema/checks/rules/names.py
+  line: 'for b in np.nonzero(bad.any(-1))[0]:'
+  mutant: 'for b in np.nonzero(bad.any(-1))[ -1]:'
+  reason: NONZERO.
+- module: rtmschema/checks/rules/names.py
+  line: found = ", ".join(f"0x{keys[b, i]:02X} at {i}" for i in np.nonzero(bad[b])[0])
+  mutant: found = ", ".join(f"0x{keys[b, i]:02X} at {i}" for i in np.nonzero(bad[b])[ -1])
+  reason: NONZERO.
+- module: rtmschema/checks/rules/names.py
+  line: return repr(key.tobytes().split(b"\0", 1)[0].decode(ENCODING))
+  mutant: return repr(key.tobytes().split(b"\0", 2)[0].decode(ENCODING))
+  reason: The first part of a split is the same for any split count from 1.
+- module: rtmschema/checks/rules/names.py
+  line: first_of = first[group.reshape(-1)]
+  mutant: first_of = first[group.reshape(- 2)]
+  reason: numpy (2.x) takes any negative size as the unknown dimension, as it does -1.
+- module: rtmschema/checks/rules/names.py
+  line: '@dataclass(frozen=True)'
+  mutant: '@dataclass(frozen=False)'
+  reason: _Names is made once per file, never assigned to and never hashed.
+- module: rtmschema/checks/rules/names.py
+  line: 'for word in words[1:]:'
+  mutant: 'for word in words[ 0:]:'
+  reason: The first word is OR-ed in twice; x | x is x.
+- module: rtmschema/checks/rules/names.py
+  line: n_name = min(4, (int(lengths.max(initial=0)) + 8) // 8)
+  mutant: n_name = min(4, (int(lengths.max(initial=0)) + 8) * 8)
+  reason: More words than needed only compare bytes past every NUL, which expect masks to zero; there are 4 words.
+- module: rtmschema/checks/rules/names.py
+  line: n_name = min(4, (int(lengths.max(initial=0)) + 8) // 8)
+  mutant: n_name = min( 5, (int(lengths.max(initial=0)) + 8) // 8)
+  reason: A 32-byte field has 4 words; slicing to 5 takes the same 4.
+- module: rtmschema/checks/rules/names.py
+  line: n_name = min(4, (int(lengths.max(initial=0)) + 8) // 8)
+  mutant: n_name = min(4, (int(lengths.max(initial= 1)) + 8) // 8)
+  reason: (0 + 8) // 8 and (1 + 8) // 8 are both 1; the initial value counts only when every name is empty or there are none.
+- module: rtmschema/checks/rules/names.py
+  line: n_name = min(4, (int(lengths.max(initial=0)) + 8) // 8)
+  mutant: n_name = min(4, (int(lengths.max(initial=0)) + 9) // 8)
+  reason: At most one more word, past every NUL, which expect masks to zero.
+- module: rtmschema/checks/rules/names.py
+  line: n_name = min(4, (int(lengths.max(initial=0)) + 8) // 8)
+  mutant: n_name = min(4, (int(lengths.max(initial=0)) + 8) // 7)
+  reason: At least as many words as // 8; the extra ones lie past every NUL, which expect masks to zero.
+- module: rtmschema/checks/rules/times.py
+  line: 'for i in np.nonzero((t[1:] < t[:-1]) & _finite_pairs(t))[0] + 1:'
+  mutant: 'for i in np.nonzero((t[1:] < t[:-1]) & _finite_pairs(t))[ -1] + 1:'
+  reason: NONZERO.
+- module: rtmschema/checks/rules/times.py
+  line: 'for i in np.nonzero((t[1:] == t[:-1]) & _finite_pairs(t))[0] + 1:'
+  mutant: 'for i in np.nonzero((t[1:] == t[:-1]) & _finite_pairs(t))[ -1] + 1:'
+  reason: NONZERO.
+- module: rtmschema/checks/rules/times.py
+  line: 'for i in np.nonzero(((t < 0) | (t > 1)) & np.isfinite(t))[0]:  # non-finite: RTM104''s'
+  mutant: 'for i in np.nonzero(((t < 0) | (t > 1)) & np.isfinite(t))[ -1]:  # non-finite: RTM104''s'
+  reason: NONZERO.
+- module: rtmschema/checks/rules/times.py
+  line: 'for i in np.nonzero(~np.isfinite(t))[0]:'
+  mutant: 'for i in np.nonzero(~np.isfinite(t))[ -1]:'
+  reason: NONZERO.
+- module: rtmschema/checks/diagnostics.py
+  line: INFO = 0
+  mutant: INFO = -1
+  reason: Only the order of the severities is used (comparisons, sorting); no value is stored or read as a number.
+- module: rtmschema/checks/diagnostics.py
+  line: ERROR = 2
+  mutant: ERROR = 3
+  reason: Only the order of the severities is used (comparisons, sorting); no value is stored or read as a number.
+- module: rtmschema/fileio.py
+  line: umask = os.umask(0)
+  mutant: umask = os.umask( 1)
+  reason: os.umask returns the previous mask, which is what is kept, and the next line restores it; nothing is created in between.
+- module: rtmschema/fileio.py
+  line: umask = os.umask(0)
+  mutant: umask = os.umask( -1)
+  reason: os.umask returns the previous mask, which is what is kept, and the next line restores it; nothing is created in between.
