@@ -138,3 +138,21 @@ def test_severity_and_diagnostic_values():
         d.offset = 0  # type: ignore[misc]
     assert d.to_dict() == {"code": "RTM101", "rule": "time-order", "severity": "error", "message": "m",
                            "path": "frames[1].time", "offset": 0x20}
+
+
+def test_json_layout_and_summary_order(files, capsys):
+    _, out = _check(["--format", "json", "a.rtm"], capsys)
+    assert out.startswith('{\n  "files": [\n    {\n      "path": "a.rtm",') and out.endswith("}\n")
+    assert list(json.loads(out)["summary"]) == ["files", "clean", "unreadable", "error", "warning", "info"]
+
+
+def test_text_report_shows_info_unless_told_not_to():
+    from rtmschema import Diagnostic, Severity
+    from rtmschema.checks import report
+
+    note = Diagnostic("RTM105", "time-bounds", Severity.INFO, "m", "frames[0].time", 4)
+    results = [report.FileResult("x.rtm", [note])]
+    assert report.text(results).splitlines() == ["x.rtm:0x4: RTM105 info frames[0].time: m",
+                                                 "1 file checked, 0 clean: 0 errors, 0 warnings, 1 info"]
+    assert report.text(results, show_info=False).splitlines() == [
+        "1 file checked, 0 clean: 0 errors, 0 warnings, 1 info (not shown: --show-info)"]
