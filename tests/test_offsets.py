@@ -7,6 +7,7 @@ import pytest
 
 import rtmschema
 from conftest import make_animation
+from rtmschema.errors import TrailingBytesError, TruncatedError
 
 PROPS = (rtmschema.Property(0.0, "ab", "c"), rtmschema.Property(0.5, "d", ""))
 # RTM_MDAT (8) Reserved (4) nProperties (4), then phase (4), u8 length + name, u8 length + value
@@ -51,3 +52,32 @@ def test_a_frame_cut_short_is_still_in_the_file():
     assert decoded.offset_of(("frames", 1, "components", 0, "name")) == 292
     with pytest.raises(KeyError):
         decoded.offset_of(("frames", 1, "components", 1, "name"))  # would start at 372
+
+
+# No MDAT: names at 28, frames at 28 + 2 * 32 = 92, 164 bytes a frame, 3 frames: 584 bytes.
+PLAIN3 = rtmschema.dumps(make_animation(3, 2))
+CLAIM = "the header says 3 frames of 2 bones, which take 584 bytes; the data has"
+
+
+@pytest.mark.parametrize(("data", "error", "path", "offset", "reason", "frames", "bones"), [
+    (PLAIN3 + PLAIN3[92:256], TrailingBytesError, "frames[3]", 584,
+     "164 bytes after the last declared frame (the header says 3 frames, the file holds 4)", 3, 2),
+    (PLAIN3 + PLAIN3[92:420] + b"xy", TrailingBytesError, "frames[3]", 584,
+     "330 bytes after the last declared frame (2 whole frames and 2 bytes)", 3, 2),
+    (PLAIN3 + b"xyz", TrailingBytesError, "frames[3]", 584,
+     "3 bytes after the last declared frame (not a whole frame)", 3, 2),
+    (PLAIN3[:30], TruncatedError, "bones[0]", 30,
+     f"the data ends 2 bytes into bones[0] (which starts at 0x1C); {CLAIM} 30", 0, 0),
+    (PLAIN3[:100], TruncatedError, "frames[0].components[0].name", 100,
+     f"the data ends 4 bytes into frames[0].components[0].name (which starts at 0x60); {CLAIM} 100", 0, 2),
+    (PLAIN3[:129], TruncatedError, "frames[0].components[0].transform", 129,
+     f"the data ends 1 bytes into frames[0].components[0].transform (which starts at 0x80); {CLAIM} 129", 0, 2),
+    (PLAIN3[:338], TruncatedError, "frames[1].components[0].transform", 338,
+     f"the data ends 46 bytes into frames[1].components[0].transform (which starts at 0x124); {CLAIM} 338", 1, 2),
+], ids=["one-more-frame", "frames-and-bytes", "bytes", "in-names", "in-name", "in-matrix", "in-second-frame"])
+def test_faults_worked_out_by_hand(data, error, path, offset, reason, frames, bones):
+    decoded = rtmschema.decode(data)
+    err = decoded.error
+    assert (type(err), err.path, err.offset, err.reason) == (error, path, offset, reason)
+    assert (decoded.animation.n_frames, decoded.animation.n_bones) == (frames, bones)
+    assert decoded.animation.times.tolist() == rtmschema.loads(PLAIN3).times[:frames].tolist()
