@@ -158,3 +158,44 @@ def test_conversion_through_a_hierarchy_against_hand_computed_matrices():
     assert np.allclose(pelvis, turn + [[-1, 2, -3]], atol=1e-6)
     assert np.allclose(child, turn + [[-1 - c, 2, -3 - 2 * s * s]], atol=1e-6)
     assert np.array_equal(anim.transforms[1], np.tile(np.eye(4, 3, dtype=np.float32), (2, 1, 1)))
+
+
+def test_the_grammar_parses_and_builds_the_hand_laid_bytes():
+    """rtmschema.grammar's BMTR structs (what other tools reuse) on the layout above."""
+    from rtmschema.grammar import BmtrFile
+
+    tree = BmtrFile.parse(V5)
+    assert (tree.Version, tree.Always1, tree.nFrames, tree.Generally0, tree.nBones, tree.NoOfBones) == (5, 1, 2, 0, 2, 2)
+    assert (tree.Displacement.x, tree.Displacement.y, tree.Displacement.z) == (0.5, 0.0, 1.5)
+    assert tree.BoneNames == ["Pelvis", "Xbone"]
+    assert tree.Keystones.Zero == 0 and tree.Keystones.nFrameProperties == 1
+    (key,) = tree.Keystones.FrameProperties
+    assert (key.Type, key.Name, key.Phase, key.Value) == (-1, "s", 0.5, "v")
+    assert (tree.FrameTimes.nElements, tree.FrameTimes.Compressed) == (2, 0)
+    assert tree.FrameTimes.Data == struct.pack("<2f", 0, 1)
+    assert [(f.nElements, f.Compressed) for f in tree.Frames] == [(2, 0), (2, 0)]
+    assert tree.Frames[0].Data == record((0, 11585, 0, 11585), (1, 2, 3)) + record(translation=(1, 0, 0))
+    assert BmtrFile.build(tree) == V5
+
+
+@pytest.mark.parametrize("version", [3, 4])
+@pytest.mark.parametrize("n_frames", [255, 256])
+def test_the_grammar_follows_the_1024_byte_rule(version, n_frames):
+    from rtmschema.grammar import BmtrFile
+
+    data, times = _times_file(version, n_frames, lzo=n_frames == 256)
+    tree = BmtrFile.parse(data)
+    assert tree.FrameTimes.Compressed is None and tree.FrameTimes.Data == times.tobytes()
+    assert (tree.Keystones is None) == (version == 3)
+    assert BmtrFile.build(tree) == data
+
+
+def test_the_grammar_reads_v5_lzo_by_its_flag():
+    from rtmschema.grammar import BmtrFile
+
+    raw = record(translation=(1, 2, 3))
+    data = (header(5, 1, ["b"]) + struct.pack("<IB", 1, 0) + struct.pack("<f", 0.0)
+            + struct.pack("<IB", 1, 2) + lzokay.compress(raw))
+    tree = BmtrFile.parse(data)
+    assert tree.Frames[0].Compressed == 2 and tree.Frames[0].Data == raw
+    assert BmtrFile.build(tree) == data
