@@ -199,3 +199,46 @@ def test_the_grammar_reads_v5_lzo_by_its_flag():
     tree = BmtrFile.parse(data)
     assert tree.Frames[0].Compressed == 2 and tree.Frames[0].Data == raw
     assert BmtrFile.build(tree) == data
+
+
+def _textbook(q) -> np.ndarray:
+    """The rotation matrix of unit quaternion (x, y, z, w), column-vector convention."""
+    x, y, z, w = q
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
+RY = np.diag([-1.0, 1.0, -1.0])  # BMTR's axes against the plain format's: X and Z flipped
+
+
+def test_a_chain_of_three_bones_against_a_plain_composition():
+    """Quaternions with every component non-zero down a three-bone chain; each
+    bone's local matrix is Ry R Ry and its translation Ry t (format-facts: the
+    readers' convention), composed child @ parent in row-vector form, written out
+    here loop by loop."""
+    quats = [(0.1, 0.2, 0.3, 0.9), (-0.5, 0.1, 0.4, 0.7), (0.3, -0.6, 0.2, 0.5)]
+    stored = [tuple(int(round(c * 16384)) for c in q) for q in quats]
+    moves = [(1.0, 2.0, 3.0), (0.5, -1.0, 0.25), (-2.0, 0.0, 1.5)]
+    recs = b"".join(record(s, t) for s, t in zip(stored, moves))
+    data = (header(5, 1, ["a", "b", "c"]) + struct.pack("<IB", 1, 0) + struct.pack("<f", 0.0)
+            + struct.pack("<IB", 3, 0) + recs)
+    anim = rtmschema.loads(data, skeleton=Skeleton("chain", [("a", None), ("b", "a"), ("c", "b")]))
+    rotation, translation = np.eye(3), np.zeros(3)
+    for b, (s, t) in enumerate(zip(stored, moves)):
+        local = RY @ _textbook(np.array(s) / 16384) @ RY
+        translation = (RY @ np.array(t)) @ rotation + translation
+        rotation = local @ rotation
+        assert np.allclose(anim.transforms[0, b, :3], rotation, atol=1e-5), b
+        assert np.allclose(anim.transforms[0, b, 3], translation, atol=1e-5), b
+
+
+@pytest.mark.parametrize(("quaternion", "rows"), [
+    ((0, 0, 11585, 11585), [[0, 1, 0], [-1, 0, 0], [0, 0, 1]]),   # 90 degrees about Z
+    ((11585, 0, 0, 11585), [[1, 0, 0], [0, 0, 1], [0, -1, 0]]),   # 90 degrees about X
+], ids=["z", "x"])
+def test_turns_whose_signs_flip(quaternion, rows):
+    data = (header(5, 1, ["a"]) + struct.pack("<IB", 1, 0) + struct.pack("<f", 0.0)
+            + struct.pack("<IB", 1, 0) + record(quaternion, (1, 2, 3)))
+    anim = rtmschema.loads(data, skeleton=Skeleton("one", [("a", None)]))
+    assert np.allclose(anim.transforms[0, 0], rows + [[-1, 2, -3]], atol=1e-4)
