@@ -154,5 +154,7 @@ def test_text_report_shows_info_unless_told_not_to():
     results = [report.FileResult("x.rtm", [note])]
     assert report.text(results).splitlines() == ["x.rtm:0x4: RTM105 info frames[0].time: m",
                                                  "1 file checked, 0 clean: 0 errors, 0 warnings, 1 info"]
+    with pytest.raises(TypeError):
+        report.text(results, False)  # show_info is keyword-only
     assert report.text(results, show_info=False).splitlines() == [
         "1 file checked, 0 clean: 0 errors, 0 warnings, 1 info (not shown: --show-info)"]
