@@ -26,6 +26,7 @@ import hashlib
 import json
 import os
 import re
+import shlex
 import shutil
 import sqlite3
 import subprocess
@@ -121,10 +122,16 @@ def _env() -> dict[str, str]:
     return {**os.environ, "PYTHONPATH": str(COPY), "PYTHONDONTWRITEBYTECODE": "1"}
 
 
+#: The largest corpus files (over 240 KB) take most of a run's time and reach no code
+#: the smaller files of the same formats do not, so the mutation runs leave them out.
+BIG_CORPUS = ("SwimFront", "StandIdle", "dogpet", "anim_inspect_assaultrifle", "man_carry",
+              "RopeFX_01_Jump", "m249_reload_stand", "WalkBack")
+
+
 def _test_command(tests: tuple[str, ...]) -> list[str]:
     present = [f"tests/{t}" for t in tests if (COPY / "tests" / t).exists()]
     return [sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider",
-            "--deselect", "tests/test_fuzz_atheris.py", *present]
+            "--deselect", "tests/test_fuzz_atheris.py", "-k", f"not ({' or '.join(BIG_CORPUS)})", *present]
 
 
 def run_module(module: str, again: bool = False) -> None:
@@ -144,7 +151,7 @@ def run_module(module: str, again: bool = False) -> None:
         # a mutant that makes the tests hang (a loop that never ends) counts as killed
         f"timeout = {max(30.0, 4 * took):.0f}\n"
         "excluded-modules = []\n"
-        f"test-command = {json.dumps(' '.join(command))}\n"
+        f"test-command = {json.dumps(shlex.join(command))}\n"
         "[cosmic-ray.distributor]\nname = \"local\"\n"
     )
     meta = WORK / f"{slug}.json"
@@ -160,13 +167,14 @@ def run_module(module: str, again: bool = False) -> None:
         skipped = _skip_unlisted(db, COPY / module)
         print(f"{module}: baseline {took:.1f} s; {skipped} mutants of unlisted operators "
               "or in annotations skipped", flush=True)
-    subprocess.run([sys.executable, "-m", "cosmic_ray.cli", "exec", str(config), str(db)],
-                   cwd=COPY, env=_env(), check=True)
+    # written before the run too, so that an interrupted run can go on with --survivors
     meta.write_text(json.dumps({
         "module": module, "commit": _git("rev-parse", "--short", "HEAD"),
         "dirty": bool(_git("status", "--porcelain", "--untracked-files=no")),
         "source": _sha(COPY / module), "tests": list(tests), "baseline_s": round(took, 1),
     }))
+    subprocess.run([sys.executable, "-m", "cosmic_ray.cli", "exec", str(config), str(db)],
+                   cwd=COPY, env=_env(), check=True)
 
 
 def _annotation_lines(module: Path) -> set[tuple[int, int]]:
