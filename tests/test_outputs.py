@@ -76,6 +76,7 @@ def test_sarif_results_point_at_their_own_artifacts(files, capsys):
 
 def test_sarif_of_readable_files_is_a_successful_execution(files, capsys):
     _, out = _check(["--format", "sarif", "a.rtm"], capsys)
+    assert out.startswith('{\n  "$schema": ') and out.endswith("}\n")
     (run,) = json.loads(out)["runs"]
     assert run["results"] == [] and run["invocations"] == [
         {"executionSuccessful": True, "toolExecutionNotifications": []}]

@@ -222,6 +222,7 @@ def _changed_lines(diff: str) -> tuple[str, str]:
     """The original and the mutated line of a one-line mutant's diff, stripped."""
     old = [ln[1:].strip() for ln in diff.splitlines() if ln.startswith("-") and not ln.startswith("---")]
     new = [ln[1:].strip() for ln in diff.splitlines() if ln.startswith("+") and not ln.startswith("+++")]
+    old, new = [ln for ln in old if ln], [ln for ln in new if ln]  # blank lines a reformat moved
     return " / ".join(old), " / ".join(new)
 
 

@@ -140,3 +140,7 @@
   line: umask = os.umask(0)
   mutant: umask = os.umask( -1)
   reason: os.umask returns the previous mask, which is what is kept, and the next line restores it; nothing is created in between.
+- module: rtmschema/checks/sarif.py
+  line: '@cache'
+  mutant: ''
+  reason: 'A cache of what the grammar fixes: without it the same sizes are worked out again on every call.'
