@@ -242,3 +242,35 @@ def test_turns_whose_signs_flip(quaternion, rows):
             + struct.pack("<IB", 1, 0) + record(quaternion, (1, 2, 3)))
     anim = rtmschema.loads(data, skeleton=Skeleton("one", [("a", None)]))
     assert np.allclose(anim.transforms[0, 0], rows + [[-1, 2, -3]], atol=1e-4)
+
+
+def _one_lzo_frame(stream: bytes) -> bytes:
+    """v5, one bone, one frame whose 14-byte record is flagged LZO1X and stored as ``stream``."""
+    return (header(5, 1, ["a"]) + struct.pack("<IB", 1, 0) + struct.pack("<f", 0.0)
+            + struct.pack("<IB", 1, 2) + stream)  # the stream starts at 61
+
+
+def test_an_empty_lzo_array():
+    # LZO1X's end-of-stream instruction alone (11 00 00) decodes to nothing
+    anim = rtmschema.loads(header(5, 0, ["a"]) + struct.pack("<IB", 0, 2) + b"\x11\x00\x00")
+    assert (anim.n_frames, anim.n_bones) == (0, 1)
+
+
+@pytest.mark.parametrize(("stream", "reason"), [
+    (b"\x00" * 200, "no LZO1X end of stream within 92 bytes (the most 14 bytes can take)"),  # 2 * 14 + 64
+    (b"\x20" * 200, "LZO1X stream gives more than the 14 bytes declared"),
+    (lzokay.compress(record()[:13]), "LZO1X stream gives fewer than the 14 bytes declared"),
+], ids=["no-end", "too-long", "too-short"])
+def test_lzo_streams_that_do_not_fit(stream, reason):
+    with pytest.raises(DecodeError) as info:
+        rtmschema.loads(_one_lzo_frame(stream))
+    assert (info.value.path, info.value.offset, info.value.reason) == ("frames[0].data", 61, reason)
+
+
+def test_a_stream_cut_where_its_data_ends():
+    stream = lzokay.compress(record(translation=(1, 2, 3)))
+    data = _one_lzo_frame(stream)
+    assert rtmschema.loads(data).n_frames == 1
+    with pytest.raises(TruncatedError) as info:
+        rtmschema.loads(data[:-1])
+    assert (info.value.path, info.value.offset) == ("frames[0].data", len(data) - 1)
