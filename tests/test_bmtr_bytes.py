@@ -5,6 +5,7 @@ and the conversion of a two-bone hierarchy against hand-computed matrices."""
 
 from __future__ import annotations
 
+import re
 import struct
 
 import lzokay
@@ -274,3 +275,23 @@ def test_a_stream_cut_where_its_data_ends():
     with pytest.raises(TruncatedError) as info:
         rtmschema.loads(data[:-1])
     assert (info.value.path, info.value.offset) == ("frames[0].data", len(data) - 1)
+
+
+@pytest.mark.parametrize("look_alikes", [1, 2, 3, 4])
+def test_lzo_streams_whose_data_looks_like_their_end(look_alikes):
+    """Records holding 11 0k 00 (the bytes of LZO1X's end-of-stream instruction),
+    each once, so that the compressor keeps them as literals: the stream's true
+    end must be found after that many look-alikes, or the next frame is misread."""
+    rng = np.random.default_rng(look_alikes)
+    n_bones = 40
+    raw = bytearray(rng.integers(0, 256, 14 * n_bones, dtype=np.uint8).tobytes())
+    for k, at in enumerate(sorted(rng.choice(np.arange(0, 14 * n_bones - 10, 20), look_alikes, replace=False))):
+        raw[at:at + 3] = bytes([0x11, k, 0])
+    stream = lzokay.compress(bytes(raw))
+    assert len(re.findall(rb"\x11[\x00-\x03]\x00", stream)) == look_alikes + 1
+    second = b"".join(record(translation=(float(b), 1.0, 2.0)) for b in range(n_bones))
+    data = (header(5, 2, [f"b{b}" for b in range(n_bones)]) + struct.pack("<IB", 2, 0) + struct.pack("<2f", 0, 1)
+            + struct.pack("<IB", n_bones, 2) + stream + struct.pack("<IB", n_bones, 0) + second)
+    with np.errstate(invalid="ignore", over="ignore"):  # the random records: any half floats
+        anim = rtmschema.loads(data, skeleton=Skeleton("flat", [(f"b{b}", None) for b in range(n_bones)]))
+    assert np.array_equal(anim.transforms[1, :, 3], [[-b, 1.0, -2.0] for b in range(n_bones)])

@@ -231,3 +231,18 @@ def test_first_and_last_time_each_judged_on_their_own():
     assert _times("nan", 0.5) == [
         ("RTM104", "frames[0].time", "nan; expected a finite time"),
         ("RTM105", "frames[1].time", "the last time is 0.5; by the spec's convention it is 1")]
+
+
+def test_many_clean_turns_give_no_finding():
+    """24,000 random rotations (a large array, so no stale memory hides in what the
+    rules allocate) and translations: nothing to report."""
+    import rtmschema
+    from conftest import make_animation
+
+    rng = np.random.default_rng(7)
+    q, r = np.linalg.qr(rng.standard_normal((400 * 60, 3, 3)))
+    q *= np.sign(np.diagonal(r, axis1=1, axis2=2))[:, None, :]  # a unique, proper QR
+    q[np.linalg.det(q) < 0, :, 0] *= -1  # rotations only
+    transforms = np.concatenate([q, rng.standard_normal((400 * 60, 1, 3))], axis=1).reshape(400, 60, 4, 3)
+    anim = make_animation(400, 60, transforms=transforms.astype(np.float32))
+    assert check(rtmschema.dumps(anim)) == []
