@@ -166,6 +166,7 @@ def test_the_grammar_parses_and_builds_the_hand_laid_bytes():
     from rtmschema.grammar import BmtrFile
 
     tree = BmtrFile.parse(V5)
+    assert tree.Type == b"BMTR"
     assert (tree.Version, tree.Always1, tree.nFrames, tree.Generally0, tree.nBones, tree.NoOfBones) == (5, 1, 2, 0, 2, 2)
     assert (tree.Displacement.x, tree.Displacement.y, tree.Displacement.z) == (0.5, 0.0, 1.5)
     assert tree.BoneNames == ["Pelvis", "Xbone"]
@@ -295,3 +296,15 @@ def test_lzo_streams_whose_data_looks_like_their_end(look_alikes):
     with np.errstate(invalid="ignore", over="ignore"):  # the random records: any half floats
         anim = rtmschema.loads(data, skeleton=Skeleton("flat", [(f"b{b}", None) for b in range(n_bones)]))
     assert np.array_equal(anim.transforms[1, :, 3], [[-b, 1.0, -2.0] for b in range(n_bones)])
+
+
+@pytest.mark.parametrize(("n", "path", "offset"), [(256, "frames[0].data", 75), (257, "frames[0].nElements", 56)])
+def test_lzo_declared_size_against_the_bytes_left(n, path, offset):
+    """14 bytes of stream left: 256 bones (3,584 bytes) are at most what they can
+    give (256 bytes out per byte in), so the stream is read (and found cut);
+    257 (3,598 bytes) are more, refused at the count before anything is read."""
+    data = (header(5, 1, ["a"]) + struct.pack("<IB", 1, 0) + struct.pack("<f", 0.0)
+            + struct.pack("<IB", n, 2) + b"\x20" * 14)
+    with pytest.raises(TruncatedError) as info:
+        rtmschema.loads(data)
+    assert (info.value.path, info.value.offset) == (path, offset)
