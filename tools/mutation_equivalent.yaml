@@ -144,3 +144,7 @@
   line: '@cache'
   mutant: ''
   reason: 'A cache of what the grammar fixes: without it the same sizes are worked out again on every call.'
+- module: rtmschema/checks/rules/transforms.py
+  line: ratio = abs(dot) / norm if 0 < norm < math.inf else 0.0
+  mutant: ratio = abs(dot) / norm if 0 < norm <= math.inf else 0.0
+  reason: 'An infinite norm gives |dot| / inf, which is 0, or NaN for an infinite dot, which the next line turns into 0: the same 0.0 either way.'
