@@ -246,3 +246,42 @@ def test_many_clean_turns_give_no_finding():
     transforms = np.concatenate([q, rng.standard_normal((400 * 60, 1, 3))], axis=1).reshape(400, 60, 4, 3)
     anim = make_animation(400, 60, transforms=transforms.astype(np.float32))
     assert check(rtmschema.dumps(anim)) == []
+
+
+def test_property_rules_at_their_boundaries():
+    got = findings(build_example({"properties": [[0, "a", "x"], [1, "b", ""], [-0.001, "c", ""],
+                                                 [1.001, "", "v"], ["nan", "d", ""], ["inf", "e", ""]]}))
+    assert got == [
+        ("RTM501", "properties[2].phase", "-0.001; expected a finite phase in [0, 1]"),
+        ("RTM501", "properties[3].phase", "1.001; expected a finite phase in [0, 1]"),
+        ("RTM502", "properties[3].name", "an empty name (value 'v'); expected a property name"),
+        ("RTM501", "properties[4].phase", "nan; expected a finite phase in [0, 1]"),
+        ("RTM501", "properties[5].phase", "inf; expected a finite phase in [0, 1]")]
+
+
+def test_empty_counts():
+    no_frames = ("RTM208", "header.nFrames", "nFrames is 0; expected at least one frame")
+    no_bones = ("RTM209", "header.nBones", "nBones is 0; expected at least one bone")
+    assert findings(build_example({"times": [], "bones": ["A"]})) == [no_frames]
+    assert findings(build_example({"bones": []})) == [no_bones]
+    assert findings(build_example({"times": [], "bones": []})) == [no_frames, no_bones]
+    cut = build_example({"times": [], "bones": ["A", "B"]})[:-40]  # nFrames 0, the names cut
+    assert [c for c, _, _ in findings(cut)] == ["RTM002"]
+
+
+def test_skeleton_rules():
+    from rtmschema import Skeleton
+
+    skeleton = Skeleton("sk", [("Pelvis", None), ("Spine", "Pelvis"), ("Spine1", "Spine"), ("Head", "Spine1")])
+    got = [(d.code, d.path, d.message) for d in check(build_example({"bones": ["pelvis", "Spine", "Tail"]}),
+                                                      skeleton=skeleton)]
+    assert got == [
+        ("RTM402", "bones[0]", "'pelvis' matches the skeleton's 'Pelvis' only ignoring case"),
+        ("RTM403", "bones", "the skeleton 'sk' has 'Spine1', which the file does not animate"),
+        ("RTM403", "bones", "the skeleton 'sk' has 'Head', which the file does not animate"),
+        ("RTM401", "bones[2]", "'Tail' is not a bone of the skeleton 'sk'")]
+    assert check(build_example({"bones": ["Pelvis", "Spine", "Spine1", "Head"]}), skeleton=skeleton) == []
+    assert check(build_example({"bones": ["pelvis", "Tail"]})) == []  # no skeleton, no skeleton rules
+    # the names cut after the first: what the file animates is unknown, so nothing is missing
+    cut = build_example({"bones": ["Pelvis", "Spine"]})[:28 + 40]
+    assert [d.code for d in check(cut, skeleton=skeleton)] == ["RTM002"]
