@@ -308,3 +308,79 @@ def test_lzo_declared_size_against_the_bytes_left(n, path, offset):
     with pytest.raises(TruncatedError) as info:
         rtmschema.loads(data)
     assert (info.value.path, info.value.offset) == (path, offset)
+
+
+# --- the BMTR rules on files laid out here ------------------------------------------
+
+
+def _file(bones, frames, *, n_bones=None, times=None, extra=b"") -> bytes:
+    """v5, raw arrays: ``frames`` a list of record lists (each its own count)."""
+    out = b"BMTR" + struct.pack("<IB3fIIII", 5, 1, 0, 0, 0, len(frames), 0,
+                                len(bones) if n_bones is None else n_bones, len(bones))
+    out += b"".join(cstr(b) for b in bones) + struct.pack("<II", 0, 0)
+    t = [i / max(len(frames) - 1, 1) for i in range(len(frames))] if times is None else times
+    out += struct.pack("<IB", len(t), 0) + struct.pack(f"<{len(t)}f", *t)
+    for recs in frames:
+        out += struct.pack("<IB", len(recs), 0) + b"".join(recs)
+    return out + extra
+
+
+def bmtr_findings(data: bytes) -> list[tuple[str, str, int, str]]:
+    from rtmschema import check
+
+    return [(d.code, d.path, d.offset, d.message) for d in check(data) if d.code.startswith("RTM6")]
+
+
+I = record()
+
+
+def test_bmtr_count_rules():
+    # header 0..36, "pelvis" 37, "spine" 44, keystones 50, times 58, frames from 71 (33 bytes each)
+    assert bmtr_findings(_file(["pelvis", "spine"], [[I, I], [I, I]], n_bones=3)) == [
+        ("RTM601", "header.nBones", 29, "nBones is 3, NoOfBones is 2; expected the same count twice")]
+    assert bmtr_findings(_file(["pelvis", "spine"], [[I, I], [I]])) == [
+        ("RTM602", "frames[1].nElements", 104, "holds 1 poses; expected one per bone, 2")]
+    assert bmtr_findings(_file(["pelvis", "spine"], [[I, I], [I, I]], times=[0.0])) == [
+        ("RTM603", "times.nElements", 58, "holds 1 frame times; expected nFrames, 2")]
+    assert bmtr_findings(_file(["pelvis", "spine"], [[I, I], [I, I]])) == []
+
+
+def test_bmtr_quaternion_length_from_both_sides():
+    """The tolerance is 0.01: w off by 162/16384 (0.0099) is within, by 165 (0.0101) is not."""
+    recs = [record((0, 0, 0, 16384 + 162)), record((0, 0, 0, 16384 - 162)),
+            record((0, 0, 0, 16384 + 165)), record((0, 0, 0, 16384 - 165))]
+    data = _file(["pelvis", "a", "b", "c"], [recs], times=[0.0])
+    at = 37 + 7 + 3 * 2 + 8 + 9 + 5  # names pelvis, a, b, c; keystones; times; the frame's prefix
+    assert bmtr_findings(data) == [
+        ("RTM605", "bones[1]", 44, "3 bones the skeleton 'OFP2_ManSkeleton' lacks, converted as roots: "
+                                   "'a', 'b', 'c'"),
+        ("RTM604", "frames[0].components[2].quaternion", at + 28, "|q| is 1.0100708; expected 1 within 0.01"),
+        ("RTM604", "frames[0].components[3].quaternion", at + 42, "|q| is 0.9899292; expected 1 within 0.01")]
+
+
+def test_bmtr_unknown_bones_one_finding_a_file():
+    one = _file(["pelvis", "xa"], [[I, I]], times=[0.0])
+    assert bmtr_findings(one) == [
+        ("RTM605", "bones[1]", 44, "a bone the skeleton 'OFP2_ManSkeleton' lacks, converted as roots: 'xa'")]
+    eight = _file(["pelvis"] + [f"x{i}" for i in range(8)], [[I] * 9], times=[0.0])
+    assert bmtr_findings(eight)[0][3].endswith("'x6', 'x7'")
+    ten = _file(["pelvis"] + [f"x{i}" for i in range(10)], [[I] * 11], times=[0.0])
+    assert bmtr_findings(ten) == [
+        ("RTM605", "bones[1]", 44, "10 bones the skeleton 'OFP2_ManSkeleton' lacks, converted as roots: "
+                                   "'x0', 'x1', 'x2', 'x3', 'x4', 'x5', 'x6', 'x7' and 2 more")]
+    from rtmschema import Skeleton, check
+
+    with_skeleton = check(one, skeleton=Skeleton("sk", [("pelvis", None)]))
+    assert [d.code for d in with_skeleton if d.code in ("RTM401", "RTM605")] == ["RTM401"]
+
+
+def test_bmtr_trailing_and_corrupt():
+    assert bmtr_findings(_file(["pelvis"], [[I]], times=[0.0], extra=b"ab")) == [
+        ("RTM606", "frames[1]", 80, "2 bytes after the last frame; expected the end of the file")]
+    from rtmschema import check
+
+    assert [d.code for d in check(_file(["pelvis"], [[I]], times=[0.0], extra=b"ab"))] == ["RTM105", "RTM606"]
+    corrupt = _one_lzo_frame(b"\x20" * 200)
+    assert bmtr_findings(corrupt) == [
+        ("RTM605", "bones[0]", 37, "a bone the skeleton 'OFP2_ManSkeleton' lacks, converted as roots: 'a'"),
+        ("RTM607", "frames[0].data", 61, "LZO1X stream gives more than the 14 bytes declared")]
