@@ -49,7 +49,8 @@ _GRAMMAR = ("test_codec.py", "test_offsets.py", "test_grammar.py", "test_schema_
             "test_roundtrip_props.py", "test_engines.py")
 _BMTR = ("test_bmtr_bytes.py", "test_bmtr.py", "test_bmtr_load.py", "test_bmtr_check.py",
          "test_schema_drift_bmtr.py")
-_RULES = ("test_rule_boundaries.py", "test_checker.py", "test_bmtr_check.py", "test_corpus_hand_checked.py")
+_RULES = ("test_rule_boundaries.py", "test_bmtr_bytes.py", "test_checker.py", "test_bmtr_check.py",
+          "test_corpus_hand_checked.py")
 _OUTPUTS = ("test_outputs.py", "test_cli_check.py", "test_checker.py")
 
 #: module -> (area, the test files it needs). The five areas issue 16 names.
