@@ -384,3 +384,38 @@ def test_bmtr_trailing_and_corrupt():
     assert bmtr_findings(corrupt) == [
         ("RTM605", "bones[0]", 37, "a bone the skeleton 'OFP2_ManSkeleton' lacks, converted as roots: 'a'"),
         ("RTM607", "frames[0].data", 61, "LZO1X stream gives more than the 14 bytes declared")]
+
+
+@pytest.mark.parametrize(("length", "fits"), [(32, True), (33, False)])
+def test_bone_names_longer_than_the_plain_format_holds(length, fits):
+    data = _file(["a" * length], [[I]], times=[0.0])
+    if fits:
+        assert rtmschema.loads(data).bones == ("a" * length,)
+        return
+    with pytest.raises(DecodeError) as info:
+        rtmschema.loads(data)
+    assert (info.value.path, info.value.offset, info.value.reason) == (
+        "bones[0]", 37, "a bone name of 33 bytes; the plain format holds at most 32")
+    decoded = rtmschema.decode(data[:-3])  # cut at the end too: the name, earlier, is the fault
+    assert (decoded.error.path, decoded.animation.bones) == ("bones[0]", ("a" * 32,))
+
+
+def _keystone_file(name: str, value: str) -> bytes:
+    return (b"BMTR" + struct.pack("<IB3fIIII", 5, 1, 0, 0, 0, 1, 0, 1, 1) + cstr("a")
+            + struct.pack("<II", 0, 1) + struct.pack("<i", -1) + cstr(name) + struct.pack("<f", 0.5) + cstr(value)
+            + struct.pack("<IB", 1, 0) + struct.pack("<f", 0.0) + struct.pack("<IB", 1, 0) + I)
+
+
+@pytest.mark.parametrize(("name", "value", "fault"), [
+    ("n" * 255, "v" * 255, None),
+    ("n" * 256, "v", ("keystones[0].name", 51, "a keystone name of 256 bytes; the plain format holds at most 255")),
+    ("n", "v" * 256, ("keystones[0].value", 57, "a keystone value of 256 bytes; the plain format holds at most 255")),
+], ids=["255", "name-256", "value-256"])
+def test_keystone_texts_longer_than_the_plain_format_holds(name, value, fault):
+    data = _keystone_file(name, value)
+    if fault is None:
+        assert [(p.name, p.value) for p in rtmschema.loads(data).properties] == [(name, value)]
+        return
+    with pytest.raises(DecodeError) as info:
+        rtmschema.loads(data)
+    assert (info.value.path, info.value.offset, info.value.reason) == fault
