@@ -419,3 +419,14 @@ def test_keystone_texts_longer_than_the_plain_format_holds(name, value, fault):
     with pytest.raises(DecodeError) as info:
         rtmschema.loads(data)
     assert (info.value.path, info.value.offset, info.value.reason) == fault
+
+
+def test_a_file_cut_in_its_header_keeps_empty_defaults():
+    data = rtmschema.decode(V5[:21]).bmtr.data  # up to the displacement
+    assert (data.version, data.always1, data.displacement.tolist()) == (5, 1, [0.5, 0.0, 1.5])
+    assert (data.header_frames, data.generally0, data.n_bones, data.n_names, data.bones) == (0, 0, 0, 0, ())
+    assert (data.zero, data.keystones, data.frame_bones, data.trailing) == (None, (), (), 0)
+    early = rtmschema.decode(V5[:6]).bmtr.data  # in the version
+    assert (early.version, early.always1, early.displacement.tolist()) == (0, 0, [0.0, 0.0, 0.0])
+    assert data.quaternions.shape == (0, 0, 4) and data.translations.shape == (0, 0, 3)
+    assert data.times.shape == (0,) and data.times_span is None and data.frame_spans == ()

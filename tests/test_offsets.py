@@ -81,3 +81,15 @@ def test_faults_worked_out_by_hand(data, error, path, offset, reason, frames, bo
     assert (type(err), err.path, err.offset, err.reason) == (error, path, offset, reason)
     assert (decoded.animation.n_frames, decoded.animation.n_bones) == (frames, bones)
     assert decoded.animation.times.tolist() == rtmschema.loads(PLAIN3).times[:frames].tolist()
+
+
+def test_what_decode_returns_is_frozen():
+    import dataclasses
+
+    from test_bmtr_bytes import V5
+
+    for decoded in (rtmschema.decode(PLAIN3), rtmschema.decode(V5)):
+        with pytest.raises(dataclasses.FrozenInstanceError):
+            decoded.error = None  # type: ignore[misc]
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        rtmschema.decode(V5).bmtr.skeleton = None  # type: ignore[misc]

@@ -285,3 +285,12 @@ def test_skeleton_rules():
     # the names cut after the first: what the file animates is unknown, so nothing is missing
     cut = build_example({"bones": ["Pelvis", "Spine"]})[:28 + 40]
     assert [d.code for d in check(cut, skeleton=skeleton)] == ["RTM002"]
+
+
+def test_a_skewed_matrix_with_a_zero_axis():
+    """X and Y skewed, Z of zero length: the skew names X and Y (the zero axis has
+    no angle to anything), the scale the zero axis."""
+    got = _matrices((1, 2, [[1, 0, 0], [0.2, np.sqrt(1 - 0.04), 0], [0, 0, 0], [0, 0, 0]]))
+    assert got == [
+        ("RTM302", TRANSFORM, "axes X and Y meet at 78.5 degrees (|cos| 0.200); expected |cos| at most 0.05"),
+        ("RTM303", TRANSFORM, "axis lengths X 1.0000, Y 1.0000, Z 0.0000; expected 1 within 0.02")]

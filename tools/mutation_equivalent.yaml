@@ -163,9 +163,21 @@
     line before.'
 - module: rtmschema/bmtr/codec.py
   line: '@dataclass(frozen=True, eq=False)'
-  mutant: '@dataclass(frozen=False, eq=False)'
-  reason: A BmtrSource is made once per decode and never assigned to.
-- module: rtmschema/bmtr/codec.py
-  line: '@dataclass(frozen=True, eq=False)'
   mutant: '@dataclass(frozen=True, eq=True)'
   reason: Nothing in rtmschema compares two Decoded or BmtrSource values (eq=False keeps == from comparing their numpy arrays, by identity instead).
+- module: rtmschema/bmtr/lzo.py
+  line: lo = mid + 1
+  mutant: lo = mid + 0
+  reason: 'The search keeps lo <= t < hi (t the index of the true end); an overrun at mid means mid < t, so hi > mid + 1 and the next mid is larger: it ends at t, a step later.'
+- module: rtmschema/decoded.py
+  line: 'plain_offset: int = 0  # where RTM_0101 starts (after any MDAT block)'
+  mutant: 'plain_offset: int = 1  # where RTM_0101 starts (after any MDAT block)'
+  reason: Only a BMTR Decoded is made without it, and that one answers offset_of from its bmtr, never reading plain_offset.
+- module: rtmschema/bmtr/reader.py
+  line: 'quaternions: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 4), np.float32))'
+  mutant: 'quaternions: np.ndarray = field(default_factory=lambda: np.zeros(( -1, 0, 4), np.float32))'
+  reason: 'read_bmtr, the only maker of BmtrData, always passes quaternions: the default is never made.'
+- module: rtmschema/bmtr/reader.py
+  line: 'translations: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 3), np.float32))'
+  mutant: 'translations: np.ndarray = field(default_factory=lambda: np.zeros(( -1, 0, 3), np.float32))'
+  reason: 'read_bmtr, the only maker of BmtrData, always passes translations: the default is never made.'
