@@ -430,3 +430,20 @@ def test_a_file_cut_in_its_header_keeps_empty_defaults():
     assert (early.version, early.always1, early.displacement.tolist()) == (0, 0, [0.0, 0.0, 0.0])
     assert data.quaternions.shape == (0, 0, 4) and data.translations.shape == (0, 0, 3)
     assert data.times.shape == (0,) and data.times_span is None and data.frame_spans == ()
+
+
+def test_property_findings_on_a_bmtr_file_point_at_its_keystones():
+    from rtmschema import check
+
+    data = _keystone_file("", "v")  # keystone 0: name at 51, phase at 52
+    data = data[:52] + struct.pack("<f", 1.5) + data[56:]
+    assert [(d.code, d.path, d.offset) for d in check(data) if d.code.startswith("RTM5")] == [
+        ("RTM502", "properties[0].name", 51), ("RTM501", "properties[0].phase", 52)]
+
+
+def test_decode_bmtr_allow_trailing_is_keyword_only():
+    from rtmschema.bmtr.reader import decode_bmtr
+
+    assert decode_bmtr(V5 + b"x", allow_trailing=True).trailing == 1
+    with pytest.raises(TypeError):
+        decode_bmtr(V5 + b"x", True)  # type: ignore[misc]

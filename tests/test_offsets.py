@@ -37,7 +37,7 @@ def test_offsets_worked_out_by_hand(parts):
 @pytest.mark.parametrize("parts", [
     ("frames", 3, "time"), ("frames", 99), ("frames", -1, "time"), ("bones", 2), ("bones", -1),
     ("frames", 0, "components", 2, "name"), ("frames", 0, "components", -1, "name"),
-    ("properties", 2, "phase"), ("frames", 0, "nothing"), ("nothing",),
+    ("properties", 2, "phase"), ("frames", 0, "nothing"), ("nothing",), ("frames",),
 ], ids=str)
 def test_paths_outside_the_file_are_refused(parts):
     with pytest.raises(KeyError):

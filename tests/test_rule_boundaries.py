@@ -294,3 +294,10 @@ def test_a_skewed_matrix_with_a_zero_axis():
     assert got == [
         ("RTM302", TRANSFORM, "axes X and Y meet at 78.5 degrees (|cos| 0.200); expected |cos| at most 0.05"),
         ("RTM303", TRANSFORM, "axis lengths X 1.0000, Y 1.0000, Z 0.0000; expected 1 within 0.02")]
+
+
+def test_scale_is_reported_after_a_non_finite_matrix():
+    got = _matrices((0, 1, [["nan", 0, 0], [0, 1, 0], [0, 0, 1], [0, 0, 0]]),
+                    (2, 0, [[1.1, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0, 0]]))
+    assert [(c, p) for c, p, _ in got] == [("RTM301", "frames[0].components[1].transform"),
+                                           ("RTM303", "frames[2].components[0].transform")]

@@ -181,3 +181,47 @@
   line: 'translations: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 3), np.float32))'
   mutant: 'translations: np.ndarray = field(default_factory=lambda: np.zeros(( -1, 0, 3), np.float32))'
   reason: 'read_bmtr, the only maker of BmtrData, always passes translations: the default is never made.'
+- module: rtmschema/checks/rules/transforms.py
+  line: finite = np.isfinite(m).all((-1, -2))
+  mutant: finite = np.isfinite(m).all((-1, +2))
+  reason: 'The matrices are (F, B, 4, 3): axis +2 is axis -2.'
+- module: rtmschema/checks/rules/transforms.py
+  line: '@dataclass(frozen=True)'
+  mutant: '@dataclass(frozen=False)'
+  reason: _Axes is made once per file, never assigned to and never hashed.
+- module: rtmschema/checks/rules/transforms.py
+  line: ratio = abs(dot) / norm if 0 < norm < math.inf else 0.0
+  mutant: ratio = abs(dot) / norm if 0 < norm < math.inf else -1.0
+  reason: Only the largest |cos| of a matrix is reported, and a skewed matrix has a pair above the tolerance, so a -1 for an undefined pair is never the largest, as 0 is not.
+- module: rtmschema/checks/rules/transforms.py
+  line: return ratio if math.isfinite(ratio) else 0.0
+  mutant: return ratio if math.isfinite(ratio) else -1.0
+  reason: Only the largest |cos| of a matrix is reported, and a skewed matrix has a pair above the tolerance, so a -1 for an undefined pair is never the largest, as 0 is not.
+- module: rtmschema/decoded.py
+  line: 'plain_offset: int = 0  # where RTM_0101 starts (after any MDAT block)'
+  mutant: 'plain_offset: int = -1  # where RTM_0101 starts (after any MDAT block)'
+  reason: Only a BMTR Decoded is made without it, and that one answers offset_of from its bmtr, never reading plain_offset.
+- module: rtmschema/bmtr/reader.py
+  line: '@dataclass(frozen=True, eq=False)'
+  mutant: '@dataclass(frozen=True, eq=True)'
+  reason: Nothing in rtmschema compares two BmtrData values (eq=False keeps == from comparing their numpy arrays, by identity instead).
+- module: rtmschema/bmtr/reader.py
+  line: return values[0] if len(values) == 1 else values
+  mutant: return values[ -1] if len(values) == 1 else values
+  reason: 'A one-element tuple: [-1] is [0].'
+- module: rtmschema/bmtr/reader.py
+  line: 'while depth[b] < 0 and parents[b] >= 0:'
+  mutant: 'while depth[b] <= 0 and parents[b] >= 0:'
+  reason: Depth 0 is only ever given to a root, whose parent is -1, so the loop stops there either way.
+- module: rtmschema/bmtr/reader.py
+  line: depth = np.full(len(parents), -1, dtype=np.intp)
+  mutant: depth = np.full(len(parents), - 2, dtype=np.intp)
+  reason: 'Any negative depth means not yet known: it is only compared with < 0 and raised to 0 by max.'
+- module: rtmschema/bmtr/reader.py
+  line: return [np.flatnonzero(depth == d) for d in range(1, int(depth.max(initial=0)) + 1)]
+  mutant: return [np.flatnonzero(depth == d) for d in range(1, int(depth.max(initial= -1)) + 1)]
+  reason: The initial value counts only for no bones, where range(1, 0) and range(1, 1) are both empty.
+- module: rtmschema/bmtr/codec.py
+  line: 'if cut is not None and (error is None or cut.offset < error.offset):'
+  mutant: 'if cut is not None and (error is None or cut.offset <= error.offset):'
+  reason: A cut is at a bone name or keystone text that was read whole; no other fault can start at that offset, since a fault there would have kept it from being read.
