@@ -93,3 +93,25 @@ def test_what_decode_returns_is_frozen():
             decoded.error = None  # type: ignore[misc]
     with pytest.raises(dataclasses.FrozenInstanceError):
         rtmschema.decode(V5).bmtr.skeleton = None  # type: ignore[misc]
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        rtmschema.decode(V5).bmtr.data.end = 0  # type: ignore[misc]
+
+
+def test_bmtr_offsets_of_whole_frames():
+    from test_bmtr_bytes import V5
+
+    decoded = rtmschema.decode(V5)  # frames[0] at 83, frames[1] at 116, the end at 149
+    assert [decoded.offset_of(p) for p in [("frames", 0), ("frames", 0, "components"), ("frames", 1),
+                                           ("frames", 0, "data"), ("frames", 2)]] == [83, 83, 116, 88, 149]
+
+
+@pytest.mark.parametrize(("cut", "path", "reason"), [
+    (14, "mdat.nProperties", "expected 4 bytes, the data ends after 2"),
+    (17, "properties[0].phase", "expected 4 bytes, the data ends after 1"),
+    (20, "properties[0].name", "expected 1 byte, the data ends after 0"),   # its length byte
+    (21, "properties[0].name", "expected 2 bytes, the data ends after 0"),  # 'ab'
+    (22, "properties[0].name", "expected 2 bytes, the data ends after 1"),
+])
+def test_mdat_cut_inside_a_field(cut, path, reason):
+    err = rtmschema.decode(DATA[:cut]).error
+    assert (type(err), err.path, err.offset, err.reason) == (TruncatedError, path, cut, reason)

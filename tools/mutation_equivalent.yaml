@@ -173,14 +173,6 @@
   line: 'plain_offset: int = 0  # where RTM_0101 starts (after any MDAT block)'
   mutant: 'plain_offset: int = 1  # where RTM_0101 starts (after any MDAT block)'
   reason: Only a BMTR Decoded is made without it, and that one answers offset_of from its bmtr, never reading plain_offset.
-- module: rtmschema/bmtr/reader.py
-  line: 'quaternions: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 4), np.float32))'
-  mutant: 'quaternions: np.ndarray = field(default_factory=lambda: np.zeros(( -1, 0, 4), np.float32))'
-  reason: 'read_bmtr, the only maker of BmtrData, always passes quaternions: the default is never made.'
-- module: rtmschema/bmtr/reader.py
-  line: 'translations: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 3), np.float32))'
-  mutant: 'translations: np.ndarray = field(default_factory=lambda: np.zeros(( -1, 0, 3), np.float32))'
-  reason: 'read_bmtr, the only maker of BmtrData, always passes translations: the default is never made.'
 - module: rtmschema/checks/rules/transforms.py
   line: finite = np.isfinite(m).all((-1, -2))
   mutant: finite = np.isfinite(m).all((-1, +2))
@@ -225,3 +217,75 @@
   line: 'if cut is not None and (error is None or cut.offset < error.offset):'
   mutant: 'if cut is not None and (error is None or cut.offset <= error.offset):'
   reason: A cut is at a bone name or keystone text that was read whole; no other fault can start at that offset, since a fault there would have kept it from being read.
+- module: rtmschema/bmtr/reader.py
+  line: 'if end < 0:'
+  mutant: 'if end <= 0:'
+  reason: A C string is never read at offset 0 (the signature is there), so find never returns 0.
+- module: rtmschema/bmtr/reader.py
+  line: 'if len(chain) > len(parents):'
+  mutant: 'if len(chain) >= len(parents):'
+  reason: An acyclic chain holds at most n - 1 bones (the root is not added), so both are false for it; a cycle grows past both, one step apart.
+- module: rtmschema/bmtr/reader.py
+  line: d += 1
+  mutant: d += 2
+  reason: Depths 2, 4, ... keep the levels in order; the levels between are empty and change nothing.
+- module: rtmschema/bmtr/reader.py
+  line: 'end: int = 0  # offset just after the last frame (or of the fault)'
+  mutant: 'end: int = -1  # offset just after the last frame (or of the fault)'
+  reason: read_bmtr, the only maker of BmtrData, always passes end.
+- module: rtmschema/bmtr/reader.py
+  line: 'end: int = 0  # offset just after the last frame (or of the fault)'
+  mutant: 'end: int = 1  # offset just after the last frame (or of the fault)'
+  reason: read_bmtr, the only maker of BmtrData, always passes end.
+- module: rtmschema/bmtr/reader.py
+  line: 'quaternions: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 4), np.float32))'
+  mutant: 'quaternions: np.ndarray = field(default_factory=lambda: np.zeros(( 1, 0, 4), np.float32))'
+  reason: 'read_bmtr, the only maker of BmtrData, always passes quaternions: the default is never made.'
+- module: rtmschema/bmtr/reader.py
+  line: 'quaternions: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 4), np.float32))'
+  mutant: 'quaternions: np.ndarray = field(default_factory=lambda: np.zeros(( -1, 0, 4), np.float32))'
+  reason: 'read_bmtr, the only maker of BmtrData, always passes quaternions: the default is never made.'
+- module: rtmschema/bmtr/reader.py
+  line: 'quaternions: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 4), np.float32))'
+  mutant: 'quaternions: np.ndarray = field(default_factory=lambda: np.zeros((0, 1, 4), np.float32))'
+  reason: 'read_bmtr, the only maker of BmtrData, always passes quaternions: the default is never made.'
+- module: rtmschema/bmtr/reader.py
+  line: 'quaternions: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 4), np.float32))'
+  mutant: 'quaternions: np.ndarray = field(default_factory=lambda: np.zeros((0, -1, 4), np.float32))'
+  reason: 'read_bmtr, the only maker of BmtrData, always passes quaternions: the default is never made.'
+- module: rtmschema/bmtr/reader.py
+  line: 'quaternions: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 4), np.float32))'
+  mutant: 'quaternions: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 5), np.float32))'
+  reason: 'read_bmtr, the only maker of BmtrData, always passes quaternions: the default is never made.'
+- module: rtmschema/bmtr/reader.py
+  line: 'quaternions: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 4), np.float32))'
+  mutant: 'quaternions: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 3), np.float32))'
+  reason: 'read_bmtr, the only maker of BmtrData, always passes quaternions: the default is never made.'
+- module: rtmschema/bmtr/reader.py
+  line: 'translations: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 3), np.float32))'
+  mutant: 'translations: np.ndarray = field(default_factory=lambda: np.zeros(( 1, 0, 3), np.float32))'
+  reason: 'read_bmtr, the only maker of BmtrData, always passes translations: the default is never made.'
+- module: rtmschema/bmtr/reader.py
+  line: 'translations: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 3), np.float32))'
+  mutant: 'translations: np.ndarray = field(default_factory=lambda: np.zeros(( -1, 0, 3), np.float32))'
+  reason: 'read_bmtr, the only maker of BmtrData, always passes translations: the default is never made.'
+- module: rtmschema/bmtr/reader.py
+  line: 'translations: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 3), np.float32))'
+  mutant: 'translations: np.ndarray = field(default_factory=lambda: np.zeros((0, 1, 3), np.float32))'
+  reason: 'read_bmtr, the only maker of BmtrData, always passes translations: the default is never made.'
+- module: rtmschema/bmtr/reader.py
+  line: 'translations: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 3), np.float32))'
+  mutant: 'translations: np.ndarray = field(default_factory=lambda: np.zeros((0, -1, 3), np.float32))'
+  reason: 'read_bmtr, the only maker of BmtrData, always passes translations: the default is never made.'
+- module: rtmschema/bmtr/reader.py
+  line: 'translations: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 3), np.float32))'
+  mutant: 'translations: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 4), np.float32))'
+  reason: 'read_bmtr, the only maker of BmtrData, always passes translations: the default is never made.'
+- module: rtmschema/bmtr/reader.py
+  line: 'translations: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 3), np.float32))'
+  mutant: 'translations: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 2), np.float32))'
+  reason: 'read_bmtr, the only maker of BmtrData, always passes translations: the default is never made.'
+- module: rtmschema/checks/rules/bmtr.py
+  line: 'far = ~(np.abs(length - 1) <= tolerance)  # NaN is far too'
+  mutant: 'far = ~(np.abs(length - 1) < tolerance)  # NaN is far too'
+  reason: The lengths are float32 and the shipped tolerance 0.01 is a float64 that no float32 equals, so < and <= agree.
