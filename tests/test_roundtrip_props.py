@@ -43,9 +43,11 @@ def test_generated_round_trip(anim):
 def test_raw_name_junk_round_trips(anim, data):
     """Any bytes after the NUL, in the header and in every frame, survive."""
     raw = bytearray(rtmschema.dumps(anim))
-    start = raw.index(b"RTM_0101") + 28
-    fields = [start + 32 * b for b in range(anim.n_bones)]
     frame = 4 + 80 * anim.n_bones
+    # the plain part is the file's tail (a property may hold the bytes RTM_0101 too)
+    start = len(raw) - (32 * anim.n_bones + anim.n_frames * frame)
+    assert raw[start - 28:start - 20] == b"RTM_0101"
+    fields = [start + 32 * b for b in range(anim.n_bones)]
     fields += [start + 32 * anim.n_bones + f * frame + 4 + 80 * b
                for f in range(anim.n_frames) for b in range(anim.n_bones)]
     for at in fields:
