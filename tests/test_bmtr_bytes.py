@@ -447,3 +447,21 @@ def test_decode_bmtr_allow_trailing_is_keyword_only():
     assert decode_bmtr(V5 + b"x", allow_trailing=True).trailing == 1
     with pytest.raises(TypeError):
         decode_bmtr(V5 + b"x", True)  # type: ignore[misc]
+
+
+@pytest.mark.parametrize("version", [3, 4])
+def test_before_v5_a_frame_takes_at_least_its_4_byte_count(version):
+    """nFrames 2 and 8 bytes after it: enough for two 4-byte counts, so the count
+    stands and the file is cut later, in NoOfBones (v5 needs 5 bytes a frame)."""
+    with pytest.raises(TruncatedError) as info:
+        rtmschema.loads(header(version, 2, ["a"])[:33])
+    assert (info.value.path, info.value.offset) == ("header.NoOfBones", 33)
+
+
+def test_a_raw_frame_of_another_bone_count_that_the_bytes_cannot_hold():
+    data = (header(4, 2, ["a", "b"]) + struct.pack("<I2f", 2, 0.0, 1.0) + struct.pack("<I", 2) + record() + record()
+            + struct.pack("<I", 3) + b"x" * 30)  # 3 bones are 42 bytes; 30 are left
+    with pytest.raises(TruncatedError) as info:
+        rtmschema.loads(data)
+    assert (info.value.path, info.value.offset, info.value.reason) == (
+        "frames[1].nElements", 93, "holds 3 bones, the header declares 2; 30 bytes left cannot hold them")

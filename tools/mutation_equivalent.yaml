@@ -289,3 +289,31 @@
   line: 'far = ~(np.abs(length - 1) <= tolerance)  # NaN is far too'
   mutant: 'far = ~(np.abs(length - 1) < tolerance)  # NaN is far too'
   reason: The lengths are float32 and the shipped tolerance 0.01 is a float64 that no float32 equals, so < and <= agree.
+- module: rtmschema/layout.py
+  line: '@lru_cache(maxsize=64)'
+  mutant: '@lru_cache(maxsize= 63)'
+  reason: 'A cache''s size: fewer dtypes kept, the same dtypes made.'
+- module: rtmschema/layout.py
+  line: '@lru_cache(maxsize=64)'
+  mutant: '@lru_cache(maxsize= 65)'
+  reason: 'A cache''s size: more dtypes kept, the same dtypes made.'
+- module: rtmschema/layout.py
+  line: sub, start = dtype.fields[name][:2]
+  mutant: 'sub, start = dtype.fields[name][: 3]'
+  reason: No field of the grammar's dtypes has a title, so the tuple has two items and [:3] is [:2].
+- module: rtmschema/bmtr/reader.py
+  line: 'trailing: int = 0  # bytes after the last frame'
+  mutant: 'trailing: int = 1  # bytes after the last frame'
+  reason: read_bmtr, the only maker of BmtrData, always passes trailing.
+- module: rtmschema/bmtr/reader.py
+  line: 'trailing: int = 0  # bytes after the last frame'
+  mutant: 'trailing: int = -1  # bytes after the last frame'
+  reason: read_bmtr, the only maker of BmtrData, always passes trailing.
+- module: rtmschema/bmtr/reader.py
+  line: return [np.flatnonzero(depth == d) for d in range(1, int(depth.max(initial=0)) + 1)]
+  mutant: return [np.flatnonzero(depth == d) for d in range(1, int(depth.max(initial= 1)) + 1)]
+  reason: The initial value counts only for no bones, where the one level it adds is empty and changes nothing.
+- module: rtmschema/bmtr/reader.py
+  line: translation[:, level] = (translation[:, level, None, :] @ parent_rotation)[:, :, 0] + translation[:, up]
+  mutant: translation[:, level] = (translation[:, level, None, :] @ parent_rotation)[:, :, -1] + translation[:, up]
+  reason: 'That axis is the row vector''s singleton (None above): [-1] is [0].'
