@@ -301,3 +301,14 @@ def test_scale_is_reported_after_a_non_finite_matrix():
                     (2, 0, [[1.1, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0, 0]]))
     assert [(c, p) for c, p, _ in got] == [("RTM301", "frames[0].components[1].transform"),
                                            ("RTM303", "frames[2].components[0].transform")]
+
+
+@pytest.mark.parametrize(("x", "y"), [(0.9799999594688416, 0.00019999999494757503),
+                                      (1.0199999809265137, 0.00029999998514540493)], ids=["low", "high"])
+def test_scale_exactly_at_the_tolerance_is_within(x, y):
+    """Axis X = (x, y, 0), float32 values whose squared length is exactly
+    float32((1 -+ 0.02) ** 2), the bound the rule compares with (numpy compares a
+    float32 array with a Python float in float32): at the bound is within."""
+    axis = np.float32(x) * np.float32(x) + np.float32(y) * np.float32(y)
+    assert axis == np.float32((1 + (0.02 if x > 1 else -0.02)) ** 2)
+    assert _matrices((1, 2, [[x, y, 0], [0, 1, 0], [0, 0, 1], [0, 0, 0]])) == []
