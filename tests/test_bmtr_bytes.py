@@ -163,6 +163,7 @@ def test_conversion_through_a_hierarchy_against_hand_computed_matrices():
 
 def test_the_grammar_parses_and_builds_the_hand_laid_bytes():
     """rtmschema.grammar's BMTR structs (what other tools reuse) on the layout above."""
+    from rtmschema.bmtr import lzo
     from rtmschema.grammar import BmtrFile
 
     tree = BmtrFile.parse(V5)
@@ -183,24 +184,26 @@ def test_the_grammar_parses_and_builds_the_hand_laid_bytes():
 @pytest.mark.parametrize("version", [3, 4])
 @pytest.mark.parametrize("n_frames", [255, 256])
 def test_the_grammar_follows_the_1024_byte_rule(version, n_frames):
+    from rtmschema.bmtr import lzo
     from rtmschema.grammar import BmtrFile
 
     data, times = _times_file(version, n_frames, lzo=n_frames == 256)
-    tree = BmtrFile.parse(data)
+    tree = BmtrFile.parse(data, lzo=lzo)
     assert tree.FrameTimes.Compressed is None and tree.FrameTimes.Data == times.tobytes()
     assert (tree.Keystones is None) == (version == 3)
-    assert BmtrFile.build(tree) == data
+    assert BmtrFile.build(tree, lzo=lzo) == data
 
 
 def test_the_grammar_reads_v5_lzo_by_its_flag():
+    from rtmschema.bmtr import lzo
     from rtmschema.grammar import BmtrFile
 
     raw = record(translation=(1, 2, 3))
     data = (header(5, 1, ["b"]) + struct.pack("<IB", 1, 0) + struct.pack("<f", 0.0)
             + struct.pack("<IB", 1, 2) + lzokay.compress(raw))
-    tree = BmtrFile.parse(data)
+    tree = BmtrFile.parse(data, lzo=lzo)
     assert tree.Frames[0].Compressed == 2 and tree.Frames[0].Data == raw
-    assert BmtrFile.build(tree) == data
+    assert BmtrFile.build(tree, lzo=lzo) == data
 
 
 def _textbook(q) -> np.ndarray:
@@ -424,7 +427,7 @@ def test_keystone_texts_longer_than_the_plain_format_holds(name, value, fault):
 def test_a_file_cut_in_its_header_keeps_empty_defaults():
     data = rtmschema.decode(V5[:21]).bmtr.data  # up to the displacement
     assert (data.version, data.always1, data.displacement.tolist()) == (5, 1, [0.5, 0.0, 1.5])
-    assert (data.header_frames, data.generally0, data.n_bones, data.n_names, data.bones) == (0, 0, 0, 0, ())
+    assert (data.header_frames, data.generally0, data.n_bones, data.n_names, data.bones) == (0, 0, 0, None, ())
     assert (data.zero, data.keystones, data.frame_bones, data.trailing) == (None, (), (), 0)
     early = rtmschema.decode(V5[:6]).bmtr.data  # in the version
     assert (early.version, early.always1, early.displacement.tolist()) == (0, 0, [0.0, 0.0, 0.0])
@@ -439,14 +442,6 @@ def test_property_findings_on_a_bmtr_file_point_at_its_keystones():
     data = data[:52] + struct.pack("<f", 1.5) + data[56:]
     assert [(d.code, d.path, d.offset) for d in check(data) if d.code.startswith("RTM5")] == [
         ("RTM502", "properties[0].name", 51), ("RTM501", "properties[0].phase", 52)]
-
-
-def test_decode_bmtr_allow_trailing_is_keyword_only():
-    from rtmschema.bmtr.reader import decode_bmtr
-
-    assert decode_bmtr(V5 + b"x", allow_trailing=True).trailing == 1
-    with pytest.raises(TypeError):
-        decode_bmtr(V5 + b"x", True)  # type: ignore[misc]
 
 
 @pytest.mark.parametrize("version", [3, 4])

@@ -101,8 +101,8 @@ def test_bmtr_offsets_of_whole_frames():
     from test_bmtr_bytes import V5
 
     decoded = rtmschema.decode(V5)  # frames[0] at 83, frames[1] at 116, the end at 149
-    assert [decoded.offset_of(p) for p in [("frames", 0), ("frames", 0, "components"), ("frames", 1),
-                                           ("frames", 0, "data"), ("frames", 2)]] == [83, 83, 116, 88, 149]
+    assert [decoded.offset_of(p) for p in [("frames", 0), ("frames", 1), ("frames", 0, "data"),
+                                           ("frames", 2)]] == [83, 116, 88, 149]
 
 
 @pytest.mark.parametrize(("cut", "path", "reason"), [

@@ -197,46 +197,10 @@
   line: '@dataclass(frozen=True, eq=False)'
   mutant: '@dataclass(frozen=True, eq=True)'
   reason: Nothing in rtmschema compares two BmtrData values (eq=False keeps == from comparing their numpy arrays, by identity instead).
-- module: rtmschema/bmtr/reader.py
-  line: return values[0] if len(values) == 1 else values
-  mutant: return values[ -1] if len(values) == 1 else values
-  reason: 'A one-element tuple: [-1] is [0].'
-- module: rtmschema/bmtr/reader.py
-  line: 'while depth[b] < 0 and parents[b] >= 0:'
-  mutant: 'while depth[b] <= 0 and parents[b] >= 0:'
-  reason: Depth 0 is only ever given to a root, whose parent is -1, so the loop stops there either way.
-- module: rtmschema/bmtr/reader.py
-  line: depth = np.full(len(parents), -1, dtype=np.intp)
-  mutant: depth = np.full(len(parents), - 2, dtype=np.intp)
-  reason: 'Any negative depth means not yet known: it is only compared with < 0 and raised to 0 by max.'
-- module: rtmschema/bmtr/reader.py
-  line: return [np.flatnonzero(depth == d) for d in range(1, int(depth.max(initial=0)) + 1)]
-  mutant: return [np.flatnonzero(depth == d) for d in range(1, int(depth.max(initial= -1)) + 1)]
-  reason: The initial value counts only for no bones, where range(1, 0) and range(1, 1) are both empty.
 - module: rtmschema/bmtr/codec.py
   line: 'if cut is not None and (error is None or cut.offset < error.offset):'
   mutant: 'if cut is not None and (error is None or cut.offset <= error.offset):'
   reason: A cut is at a bone name or keystone text that was read whole; no other fault can start at that offset, since a fault there would have kept it from being read.
-- module: rtmschema/bmtr/reader.py
-  line: 'if end < 0:'
-  mutant: 'if end <= 0:'
-  reason: A C string is never read at offset 0 (the signature is there), so find never returns 0.
-- module: rtmschema/bmtr/reader.py
-  line: 'if len(chain) > len(parents):'
-  mutant: 'if len(chain) >= len(parents):'
-  reason: An acyclic chain holds at most n - 1 bones (the root is not added), so both are false for it; a cycle grows past both, one step apart.
-- module: rtmschema/bmtr/reader.py
-  line: d += 1
-  mutant: d += 2
-  reason: Depths 2, 4, ... keep the levels in order; the levels between are empty and change nothing.
-- module: rtmschema/bmtr/reader.py
-  line: 'end: int = 0  # offset just after the last frame (or of the fault)'
-  mutant: 'end: int = -1  # offset just after the last frame (or of the fault)'
-  reason: read_bmtr, the only maker of BmtrData, always passes end.
-- module: rtmschema/bmtr/reader.py
-  line: 'end: int = 0  # offset just after the last frame (or of the fault)'
-  mutant: 'end: int = 1  # offset just after the last frame (or of the fault)'
-  reason: read_bmtr, the only maker of BmtrData, always passes end.
 - module: rtmschema/bmtr/reader.py
   line: 'quaternions: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 4), np.float32))'
   mutant: 'quaternions: np.ndarray = field(default_factory=lambda: np.zeros(( 1, 0, 4), np.float32))'
@@ -309,11 +273,3 @@
   line: 'trailing: int = 0  # bytes after the last frame'
   mutant: 'trailing: int = -1  # bytes after the last frame'
   reason: read_bmtr, the only maker of BmtrData, always passes trailing.
-- module: rtmschema/bmtr/reader.py
-  line: return [np.flatnonzero(depth == d) for d in range(1, int(depth.max(initial=0)) + 1)]
-  mutant: return [np.flatnonzero(depth == d) for d in range(1, int(depth.max(initial= 1)) + 1)]
-  reason: The initial value counts only for no bones, where the one level it adds is empty and changes nothing.
-- module: rtmschema/bmtr/reader.py
-  line: translation[:, level] = (translation[:, level, None, :] @ parent_rotation)[:, :, 0] + translation[:, up]
-  mutant: translation[:, level] = (translation[:, level, None, :] @ parent_rotation)[:, :, -1] + translation[:, up]
-  reason: 'That axis is the row vector''s singleton (None above): [-1] is [0].'
