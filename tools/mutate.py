@@ -114,6 +114,9 @@ def make_copy() -> None:
             dst = COPY / name
             dst.parent.mkdir(parents=True, exist_ok=True)
             shutil.copy2(src, dst)
+    # schemas/ ships as rtmschema.schemas (package-dir): an editable install elsewhere
+    # would map that name to its own tree's schemas, so the copy's come first
+    (COPY / "rtmschema" / "schemas").symlink_to("../schemas")
     link = WORK / "shared"
     if not link.exists() and (ROOT.parent / "shared").exists():
         link.symlink_to((ROOT.parent / "shared").resolve())
