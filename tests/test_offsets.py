@@ -115,3 +115,23 @@ def test_bmtr_offsets_of_whole_frames():
 def test_mdat_cut_inside_a_field(cut, path, reason):
     err = rtmschema.decode(DATA[:cut]).error
     assert (type(err), err.path, err.offset, err.reason) == (TruncatedError, path, cut, reason)
+
+
+def test_bmtr_spans_worked_out_by_hand():
+    """(offset, length) of fields of test_bmtr_bytes.V5 (its layout is written out
+    there), with two bytes after the last frame."""
+    from test_bmtr_bytes import V5
+
+    data = rtmschema.decode(V5 + b"xy").bmtr.data
+    assert {p: data.span_of(p) for p in [
+        ("header", "nFrames"), ("bones", 1), ("keystones", 0, "name"), ("times",), ("frames", 0, "time"),
+        ("frames", 0), ("frames", 1), ("frames", 0, "nElements"), ("frames", 0, "compressed"),
+        ("frames", 0, "data"), ("frames", 1, "components", 1, "translation"),
+        ("frames", 1, "components", 0, "quaternion"), ("frames", 2)]} == {
+        ("header", "nFrames"): (21, 4), ("bones", 1): (44, 6), ("keystones", 0, "name"): (62, 2),
+        ("times",): (70, 13), ("frames", 0, "time"): (75, 4),
+        ("frames", 0): (83, 33), ("frames", 1): (116, 33), ("frames", 0, "nElements"): (83, 4),
+        ("frames", 0, "compressed"): (87, 1), ("frames", 0, "data"): (88, 28),
+        ("frames", 1, "components", 1, "translation"): (143, 6),
+        ("frames", 1, "components", 0, "quaternion"): (121, 8),
+        ("frames", 2): (149, 2)}  # past the last frame: what is left
