@@ -106,8 +106,14 @@ def _git(*args: str) -> str:
     return subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True, check=True).stdout.strip()
 
 
+#: The commit the copy was made from, and whether it had uncommitted edits.
+COPIED: dict[str, object] = {}
+
+
 def make_copy() -> None:
     """The working tree's files (edits included, ignored files not) in COPY."""
+    COPIED.update(commit=_git("rev-parse", "--short", "HEAD"),
+                  dirty=bool(_git("status", "--porcelain", "--untracked-files=no")))
     for name in _git("ls-files", "-co", "--exclude-standard", "-z").split("\0"):
         src = ROOT / name
         if name and src.is_file() and not name.startswith(".mutate/"):
@@ -173,8 +179,7 @@ def run_module(module: str, again: bool = False) -> None:
               "or in annotations skipped", flush=True)
     # written before the run too, so that an interrupted run can go on with --survivors
     meta.write_text(json.dumps({
-        "module": module, "commit": _git("rev-parse", "--short", "HEAD"),
-        "dirty": bool(_git("status", "--porcelain", "--untracked-files=no")),
+        "module": module, "commit": COPIED["commit"], "dirty": COPIED["dirty"],
         "source": _sha(COPY / module), "tests": list(tests), "baseline_s": round(took, 1),
     }))
     subprocess.run([sys.executable, "-m", "cosmic_ray.cli", "exec", str(config), str(db)],
@@ -287,6 +292,8 @@ def write_report() -> None:
         "needs. *Killed*: a test failed (or hung). *Survived*: every test passed; each one below",
         "is a gap in the tests. *Equivalent*: no input can tell the mutant from the original; the",
         "reason is given (`tools/mutation_equivalent.yaml`). The score is killed / (all - equivalent).",
+        "*Measured on*: the commit whose tree was mutated; *source changed since* marks a module",
+        "that differs now from what was measured; *not run*: mutants the run did not reach.",
         "",
         "| module | area | measured on | mutants | killed | survived | equivalent | score |",
         "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: |",
