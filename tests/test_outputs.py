@@ -159,3 +159,18 @@ def test_text_report_shows_info_unless_told_not_to():
         report.text(results, False)  # show_info is keyword-only
     assert report.text(results, show_info=False).splitlines() == [
         "1 file checked, 0 clean: 0 errors, 0 warnings, 1 info (not shown: --show-info)"]
+
+
+def test_sarif_text_regions_of_config_findings():
+    """A config's finding (RTM7xx) has a line and column, from 1; without a column
+    the region starts at column 1."""
+    from rtmschema import Diagnostic, Severity
+    from rtmschema.checks import report
+    from rtmschema.checks.sarif import to_sarif
+
+    def finding(column):
+        return Diagnostic("RTM701", "x", Severity.ERROR, "m", "CfgMoves.a", None, (), line=3, column=column)
+
+    (run,) = json.loads(to_sarif([report.FileResult("config.cpp", [finding(5), finding(None)])]))["runs"]
+    assert [r["locations"][0]["physicalLocation"]["region"] for r in run["results"]] == [
+        {"startLine": 3, "startColumn": 5}, {"startLine": 3, "startColumn": 1}]
