@@ -95,7 +95,8 @@ def test_json_carries_every_file_and_finding(files, capsys):
     assert by_path[files[4]] == {"path": files[4], "diagnostics": [finding]}
     assert [d["code"] for d in by_path["sub/d.rtm"]["diagnostics"]] == ["RTM102"]
     assert set(by_path["lost/gone.rtm"]) == {"path", "diagnostics", "error"} and by_path["lost/gone.rtm"]["error"]
-    assert doc["summary"] == {"files": 5, "clean": 1, "unreadable": 1, "error": 2, "warning": 1, "info": 0}
+    assert doc["summary"] == {"files": 5, "clean": 1, "unreadable": 1, "error": 2, "warning": 1, "info": 0,
+                              "explained": 0}
 
 
 def test_text_lines_and_summary(files, capsys):
@@ -144,7 +145,8 @@ def test_severity_and_diagnostic_values():
 def test_json_layout_and_summary_order(files, capsys):
     _, out = _check(["--format", "json", "a.rtm"], capsys)
     assert out.startswith('{\n  "files": [\n    {\n      "path": "a.rtm",') and out.endswith("}\n")
-    assert list(json.loads(out)["summary"]) == ["files", "clean", "unreadable", "error", "warning", "info"]
+    assert list(json.loads(out)["summary"]) == ["files", "clean", "unreadable", "error", "warning", "info",
+                                                "explained"]
 
 
 def test_text_report_shows_info_unless_told_not_to():
@@ -157,8 +159,9 @@ def test_text_report_shows_info_unless_told_not_to():
                                                  "1 file checked, 0 clean: 0 errors, 0 warnings, 1 info"]
     with pytest.raises(TypeError):
         report.text(results, False)  # show_info is keyword-only
+    # a file counts as not clean only for what the report shows (issue 14)
     assert report.text(results, show_info=False).splitlines() == [
-        "1 file checked, 0 clean: 0 errors, 0 warnings, 1 info (not shown: --show-info)"]
+        "1 file checked, 1 clean: 0 errors, 0 warnings, 1 info (not shown: --show-info)"]
 
 
 def test_sarif_text_regions_of_config_findings():
