@@ -111,15 +111,15 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None) 
         try:
             tree, start = walk.read(grammar.RtmMdat, 0)
         except DecodeError as exc:
-            return Decoded(_empty(), exc, 0, walk.offsets)
+            return Decoded(_empty(), exc, len(data), 0, walk.spans)
         properties = tuple(Property(p.Phase, p.Name, p.Value) for p in tree.Properties)
         mdat = data[:start]
     if data[start:start + 8] != grammar.SIGNATURE:
-        return Decoded(_empty(), _signature_error(data, start), start, walk.offsets)
+        return Decoded(_empty(), _signature_error(data, start), len(data), start, walk.spans)
     head_end = start + layout.HEADER.itemsize
     if len(data) < head_end:
         err = _truncated(data, layout.HEADER, start, [], "the header is 28 bytes")
-        return Decoded(_empty(), err, start, walk.offsets)
+        return Decoded(_empty(), err, len(data), start, walk.spans)
 
     header = np.frombuffer(data, layout.HEADER, count=1, offset=start)[0]
     n_frames, n_bones = int(header["nFrames"]), int(header["nBones"])
@@ -171,7 +171,7 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None) 
         properties=properties,
         preserved=Preserved(names, frames, mdat, properties),
     )
-    return Decoded(animation, error, start, walk.offsets)
+    return Decoded(animation, error, len(data), start, walk.spans)
 
 
 def loads(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None) -> Animation:

@@ -28,22 +28,49 @@ class Decoded:
 
     animation: Animation
     error: DecodeError | None
+    size: int = 0  # of the file, in bytes
     plain_offset: int = 0  # where RTM_0101 starts (after any MDAT block)
-    mdat_offsets: dict[tuple[PathPart, ...], int] = field(default_factory=dict)
+    mdat_spans: dict[tuple[PathPart, ...], tuple[int, int]] = field(default_factory=dict)
     bmtr: BmtrSource | None = None
 
-    def offset_of(self, parts: Sequence[PathPart]) -> int:
-        """Byte offset of a data path such as ``("frames", 3, "time")``."""
+    def span_of(self, parts: Sequence[PathPart], at: int | None = None) -> tuple[int, int]:
+        """Byte offset and length of a data path such as ``("frames", 3, "time")``.
+
+        The length is what the file holds of the field: it never runs past the
+        end (0 for a field that starts there). ``at``, for a fault that knows
+        its own offset, is a place in the field: the span is then the rest of
+        the field from there (nothing when the data ends there).
+        """
+        if at is not None and at >= self.size:
+            return at, 0
         if self.bmtr is not None:
-            return self.bmtr.offset_of(parts)
-        parts = tuple(parts)
-        if parts in self.mdat_offsets:
-            return self.mdat_offsets[parts]
+            offset, length = self.bmtr.span_of(parts)
+        else:
+            offset, length = self._plain_span(tuple(parts))
+        end = min(offset + length, self.size)
+        if at is None:
+            return offset, max(0, end - offset)
+        return at, max(0, end - at) if offset <= at else 0
+
+    def offset_of(self, parts: Sequence[PathPart]) -> int:
+        """Byte offset of a data path (:meth:`span_of`'s first half)."""
+        return self.span_of(parts)[0]
+
+    def _plain_span(self, parts: tuple[PathPart, ...]) -> tuple[int, int]:
+        if parts in self.mdat_spans:
+            return self.mdat_spans[parts]
         if parts[:1] == ("bones",):
             base = self.plain_offset + layout.HEADER.itemsize
-            return base + layout.field_offset(layout.names_dtype(self.animation.n_bones), parts[1:])
-        if parts[:1] == ("frames",):
+            offset, length = layout.field_span(layout.names_dtype(self.animation.n_bones), parts[1:])
+        elif parts[:1] == ("frames",):
             frame = layout.frame_dtype(self.animation.n_bones)
             base = self.plain_offset + layout.HEADER.itemsize + NAME * self.animation.n_bones
-            return base + frame.itemsize * int(parts[1]) + layout.field_offset(frame, parts[2:])
-        return self.plain_offset + layout.field_offset(layout.HEADER, parts)
+            f = int(parts[1])
+            offset, length = layout.field_span(frame, parts[2:])
+            offset += frame.itemsize * f
+            if len(parts) == 2 and f >= self.animation.n_frames:
+                length = self.size  # past the whole frames: what the file holds from there on
+        else:
+            base = self.plain_offset
+            offset, length = layout.field_span(layout.HEADER, parts)
+        return base + offset, length

@@ -154,8 +154,8 @@ def data_path(dtype: np.dtype, rel: int, prefix: Sequence[PathPart] = ()) -> lis
             raise ValueError(f"offset {rel} is outside {dtype}")
 
 
-def field_offset(dtype: np.dtype, parts: Sequence[PathPart]) -> int:
-    """Inverse of :func:`data_path`: the byte offset of a data path in ``dtype``."""
+def field_span(dtype: np.dtype, parts: Sequence[PathPart]) -> tuple[int, int]:
+    """Inverse of :func:`data_path`: the byte offset and size of a data path in ``dtype``."""
     offset, i = 0, 0
     while i < len(parts):
         part = parts[i]
@@ -173,4 +173,9 @@ def field_offset(dtype: np.dtype, parts: Sequence[PathPart]) -> int:
                 break
         else:
             raise KeyError(f"no field {part!r} in {dtype}")
-    return offset
+    return offset, dtype.itemsize
+
+
+def field_offset(dtype: np.dtype, parts: Sequence[PathPart]) -> int:
+    """The byte offset of a data path in ``dtype``."""
+    return field_span(dtype, parts)[0]

@@ -30,11 +30,12 @@ from .layout import PATH_NAMES, unwrap
 
 
 class Walk:
-    """One pass over ``data``; ``offsets`` maps each data path read to its offset."""
+    """One pass over ``data``; ``spans`` maps each data path read to its offset
+    and length (for a field the data ends in: the part that is there)."""
 
     def __init__(self, data: bytes | memoryview) -> None:
         self.data = data
-        self.offsets: dict[tuple[PathPart, ...], int] = {}
+        self.spans: dict[tuple[PathPart, ...], tuple[int, int]] = {}
 
     def take(self, size: int, offset: int, parts: tuple[PathPart, ...]) -> bytes:
         end = offset + size
@@ -47,6 +48,14 @@ class Walk:
             )
         return bytes(self.data[offset:end])
 
+    def field(self, con: Construct, offset: int, parts: tuple[PathPart, ...],
+              ctx: Any) -> tuple[Any, int]:
+        """:meth:`read` of a named field, recording its span."""
+        self.spans[parts] = (offset, max(len(self.data) - offset, 0))  # until it is read whole
+        value, end = self.read(con, offset, parts, ctx)
+        self.spans[parts] = (offset, end - offset)
+        return value, end
+
     def read(self, con: Construct, offset: int, parts: tuple[PathPart, ...] = (),
              ctx: Any = None) -> tuple[Any, int]:
         """Parse ``con`` at ``offset``; returns the value and the offset after it."""
@@ -54,11 +63,11 @@ class Walk:
         if isinstance(con, Struct):
             obj = Container(_=ctx)
             for sc in con.subcons:
-                sub = parts + PATH_NAMES.get(sc.name, (sc.name,)) if sc.name else parts
-                self.offsets[sub] = offset
-                value, offset = self.read(sc, offset, sub, obj)
                 if sc.name:
-                    obj[sc.name] = value
+                    sub = parts + PATH_NAMES.get(sc.name, (sc.name,))
+                    obj[sc.name], offset = self.field(sc, offset, sub, obj)
+                else:
+                    _, offset = self.read(sc, offset, parts, obj)
             del obj["_"]
             return obj, offset
         if isinstance(con, Array):
@@ -67,13 +76,13 @@ class Walk:
             # a TruncatedError after at most len(data) elements.
             items = []
             for i in range(count):
-                self.offsets[parts + (i,)] = offset
-                value, offset = self.read(con.subcon, offset, parts + (i,), ctx)
+                value, offset = self.field(con.subcon, offset, parts + (i,), ctx)
                 items.append(value)
             return items, offset
         if isinstance(con, Const):
             value, end = self.read(con.subcon, offset, parts, ctx)
             if value != con.value:  # the grammar's only constants are signatures
+                self.spans[parts] = (offset, end - offset)
                 raise SignatureError(f"expected {con.value!r}, found {value!r}",
                                      offset=offset, parts=parts)
             return value, end

@@ -88,7 +88,7 @@ def test_json_lists_every_file(tree, capsys):
     assert doc["files"][1]["diagnostics"] == [{
         "code": "RTM101", "rule": "time-order", "severity": "error",
         "message": "0.4 is lower than the previous time 0.5", "path": "frames[2].time",
-        "offset": 0x264}]
+        "offset": 0x264, "length": 4}]
     assert doc["summary"] == {"files": 3, "clean": 1, "unreadable": 0,
                               "error": 1, "warning": 1, "info": 0}
 
@@ -122,16 +122,6 @@ def test_sarif_is_valid_and_carries_the_schema_metadata(tree, capsys):
     assert loc["physicalLocation"]["region"] == {"byteOffset": 0x264, "byteLength": 4}
     assert loc["logicalLocations"] == [{"fullyQualifiedName": "frames[2].time"}]
     assert len(sarif_run["artifacts"]) == 3
-
-
-def test_sarif_byte_lengths_come_from_the_grammar():
-    from rtmschema.checks.sarif import byte_length
-    assert byte_length(("frames", 3, "components", 7, "transform")) == 48
-    assert byte_length(("frames", 3, "components", 7, "name")) == 32
-    assert byte_length(("bones", 2)) == 32
-    assert byte_length(("displacement",)) == 12
-    assert byte_length(("properties", 0, "phase")) == 4
-    assert byte_length(("properties", 0, "name")) is None   # sized by its prefix
 
 
 def test_workers_give_the_same_report(tree, capsys):

@@ -30,9 +30,18 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from ..animation import ENCODING, Animation, Property
-from .reader import BmtrData, convert, first_fault, read_bmtr, skeleton_indices
+from .reader import (
+    TIME_DTYPE,
+    TRANSFORM_DTYPE,
+    ArraySpan,
+    BmtrData,
+    convert,
+    first_fault,
+    read_bmtr,
+    skeleton_indices,
+)
 from ..decoded import Decoded
-from ..errors import CorruptError, DecodeError, PathPart
+from ..errors import CorruptError, DecodeError, PathPart, render_path
 from ..grammar import NAME_SIZE
 from ..skeleton import Skeleton
 
@@ -60,6 +69,55 @@ class BmtrSource:
 
     def offset_of(self, parts: Sequence[PathPart]) -> int:
         return self.data.offset_of(parts)
+
+    def span_of(self, parts: Sequence[PathPart]) -> tuple[int, int]:
+        """Byte offset (:meth:`BmtrData.offset_of`'s) and length of a data path;
+        a value inside LZO1X data is the whole stream (it has no bytes of its own)."""
+        offset = self.data.offset_of(parts)
+        return offset, self._length(tuple(parts), offset)
+
+    def _length(self, parts: tuple[PathPart, ...], offset: int) -> int:
+        bmtr = self.data
+        if parts[:1] == ("times",):
+            return _array_length(bmtr.times_span, parts[1:], TIME_DTYPE.itemsize)
+        if parts[:1] == ("frames",) and len(parts) > 1:
+            frame = int(parts[1])
+            if parts[2:3] == ("time",):
+                return _array_length(bmtr.times_span, (frame,), TIME_DTYPE.itemsize)
+            if frame >= len(bmtr.frame_spans):  # where the frames end: what follows them
+                return bmtr.trailing if frame == len(bmtr.frame_spans) else 0
+            within = parts[2:]
+            if within[:1] == ("components",):
+                within = within[1:]
+            return _array_length(bmtr.frame_spans[frame], within, TRANSFORM_DTYPE.itemsize)
+        if parts[:1] == ("properties",):
+            parts = ("keystones", *parts[1:])
+        key = render_path(parts)
+        if key in bmtr.sizes:
+            return bmtr.sizes[key]
+        # A record or list (``keystones[1]``, ``bones``): from its first field to its last's end.
+        ends = [bmtr.offsets[k] + bmtr.sizes[k] for k in bmtr.sizes
+                if k.startswith((key + ".", key + "["))]
+        return max(ends, default=offset) - offset
+
+
+def _array_length(span: ArraySpan | None, within: tuple[PathPart, ...], item: int) -> int:
+    """Bytes of what ``within`` names in one compressed array: the whole array
+    (``()``), its ``nElements``, ``compressed`` flag or ``data``, or an element
+    (an index, then for a transform ``quaternion`` or ``translation``)."""
+    if span is None:
+        return 0
+    if not within:
+        return span.data_offset + span.stored_size - span.offset
+    if within[0] == "nElements":
+        return 4
+    if within[0] == "compressed":
+        return 1
+    if within[0] == "data" or span.compressed:
+        return span.stored_size
+    if within[1:2] in (("quaternion",), ("translation",)):
+        return TRANSFORM_DTYPE.fields[str(within[1]).capitalize()][0].itemsize
+    return item
 
 
 def _fit(text: str, size: int, parts: tuple[PathPart, ...], bmtr: BmtrData, what: str) -> tuple[str, DecodeError | None]:
@@ -111,7 +169,7 @@ def decode(data: bytes, skeleton: SkeletonSpec = None) -> Decoded:
         version=bmtr.version or None,
     )
     unknown = tuple(b for b, s in enumerate(mapping) if s < 0)
-    return Decoded(animation, error, bmtr=BmtrSource(bmtr, skel, unknown))
+    return Decoded(animation, error, len(data), bmtr=BmtrSource(bmtr, skel, unknown))
 
 
 def strict_error(decoded: Decoded) -> DecodeError | None:

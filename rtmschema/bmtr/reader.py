@@ -98,6 +98,7 @@ class BmtrData:
     frame_spans: tuple[ArraySpan, ...] = ()
     frame_bones: tuple[int, ...] = ()  # each frame's nElements, as far as read
     offsets: Mapping[str, int] = field(default_factory=dict)
+    sizes: Mapping[str, int] = field(default_factory=dict)  # bytes of each field in ``offsets``
     end: int = 0  # offset just after the last frame (or of the fault)
     trailing: int = 0  # bytes after the last frame
 
@@ -153,6 +154,7 @@ class _Reader:
         self.data = data
         self.pos = 0
         self.offsets: dict[str, int] = {}
+        self.sizes: dict[str, int] = {}  # bytes of each field in ``offsets``
 
     def left(self) -> int:
         return len(self.data) - self.pos
@@ -169,7 +171,8 @@ class _Reader:
         """Read one field; ``record`` its offset (frames have theirs in ArraySpan)."""
         self._need(fmt.size, parts)
         if record:
-            self.offsets[render_path(parts)] = self.pos
+            key = render_path(parts)
+            self.offsets[key], self.sizes[key] = self.pos, fmt.size
         values = fmt.unpack_from(self.data, self.pos)
         self.pos += fmt.size
         return values[0] if len(values) == 1 else values
@@ -183,7 +186,8 @@ class _Reader:
         end = self.data.find(b"\0", self.pos)
         if end < 0:
             raise TruncatedError("no NUL terminator before the end of the data", offset=len(self.data), parts=parts)
-        self.offsets[render_path(parts)] = self.pos
+        key = render_path(parts)
+        self.offsets[key], self.sizes[key] = self.pos, end + 1 - self.pos
         text = self.data[self.pos : end].decode("latin-1")
         self.pos = end + 1
         return text
@@ -260,7 +264,7 @@ def _read(r: _Reader, got: dict[str, Any]) -> None:
     if not data.startswith(BMTR_SIGNATURE):
         kind = TruncatedError if BMTR_SIGNATURE.startswith(data) else SignatureError
         raise kind(f"expected {BMTR_SIGNATURE!r}, found {data[:4]!r}", offset=0, parts=("header", "Signature"))
-    r.offsets["header.Signature"] = 0
+    r.offsets["header.Signature"], r.sizes["header.Signature"] = 0, len(BMTR_SIGNATURE)
     r.pos = len(BMTR_SIGNATURE)
     version = r.unpack(_U32, ("header", "Version"))
     if version not in BMTR_VERSIONS:
@@ -333,6 +337,7 @@ def read_bmtr(data: bytes) -> tuple[BmtrData, DecodeError | None]:
         frame_spans=spans,
         frame_bones=tuple(s.n_elements for s in spans),
         offsets=r.offsets,
+        sizes=r.sizes,
         end=r.pos,
         trailing=r.left() if error is None or isinstance(error, TrailingBytesError) else 0,
     ), error

@@ -80,11 +80,9 @@ class Checker:
         found = []
         for code, implementation, slug, severity, params in self._rules:
             for finding in implementation(ctx, params):
-                offset = finding.offset
-                if offset is None:
-                    offset = decoded.offset_of(finding.parts)
+                offset, length = decoded.span_of(finding.parts, finding.offset)
                 found.append(Diagnostic(code, slug, severity, finding.message,
-                                        render_path(finding.parts), offset, finding.parts))
+                                        render_path(finding.parts), offset, finding.parts, length))
         found.sort(key=lambda d: (d.offset, d.code))
         return found
 

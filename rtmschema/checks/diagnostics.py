@@ -33,8 +33,9 @@ class Diagnostic:
     """One finding: which rule, how bad, what was expected and found, and where.
 
     ``path`` is the data path rendered (``frames[3].time``), ``parts`` the same
-    as a tuple (``("frames", 3, "time")``), ``offset`` the byte offset in the
-    file of the field at ``path``.
+    as a tuple (``("frames", 3, "time")``), ``offset`` and ``length`` the bytes
+    in the file of the field at ``path``: never past the end of the file (a
+    truncated field's are the part that is there; length 0 at the end).
     """
 
     code: str
@@ -44,9 +45,10 @@ class Diagnostic:
     path: str
     offset: int
     parts: tuple[PathPart, ...] = ()
+    length: int = 0
 
     def to_dict(self) -> dict[str, Any]:
-        """The JSON form: code, rule, severity, message, path, offset."""
+        """The JSON form: code, rule, severity, message, path, offset, length."""
         return {
             "code": self.code,
             "rule": self.rule,
@@ -54,4 +56,5 @@ class Diagnostic:
             "message": self.message,
             "path": self.path,
             "offset": self.offset,
+            "length": self.length,
         }

@@ -1,64 +1,25 @@
 """Findings as a SARIF 2.1.0 log, for GitHub code scanning and other viewers.
 
 Rule metadata comes from the schema. A finding's region is its field's bytes
-(``byteOffset``/``byteLength``); its data path is the logical location.
+(the diagnostic's ``offset`` and ``length``); its data path is the logical location.
 """
 
 from __future__ import annotations
 
 import json
 from collections.abc import Sequence
-from functools import cache
 from pathlib import Path
 from typing import Any
 from urllib.parse import quote
 
-from construct import Array, Const, Construct, Select, SizeofError, Struct
-
-from .. import __version__, grammar
+from .. import __version__
 from .diagnostics import Severity
-from ..errors import PathPart
-from ..layout import PATH_NAMES, unwrap
 from .report import FileResult
 from ..schema import rule_specs
 
 SCHEMA_URI = "https://json.schemastore.org/sarif-2.1.0.json"
 _LEVELS = {Severity.ERROR: "error", Severity.WARNING: "warning", Severity.INFO: "note"}
 _ROOT = "SRCROOT"
-
-_Key = tuple[PathPart | None, ...]
-
-
-@cache
-def _sizes() -> dict[_Key, int]:
-    """Size in bytes of every fixed-size field of the grammar, by data path
-    with the indexes left out (None)."""
-    sizes: dict[_Key, int] = {}
-
-    def visit(con: Construct, key: _Key) -> None:
-        con = unwrap(con)
-        try:
-            sizes[key] = con.sizeof()
-        except SizeofError:
-            pass  # sized by a count, or variable (strings)
-        if isinstance(con, Struct):
-            for sc in con.subcons:
-                if sc.name:
-                    visit(sc, key + PATH_NAMES.get(sc.name, (sc.name,)))
-        elif isinstance(con, Array):
-            visit(con.subcon, key + (None,))
-        elif isinstance(con, Select):  # Optional(block)
-            visit(con.subcons[0], key)
-        elif isinstance(con, Const):
-            visit(con.subcon, key)
-
-    visit(grammar.RtmFile, ())
-    return sizes
-
-
-def byte_length(parts: Sequence[PathPart]) -> int | None:
-    """Size of the field at a data path, if the grammar fixes it."""
-    return _sizes().get(tuple(None if isinstance(p, int) else p for p in parts))
 
 
 def _uri(path: str) -> tuple[str, str | None]:
@@ -101,10 +62,7 @@ def to_sarif(results: Sequence[FileResult]) -> str:
                           "locations": [{"physicalLocation": {
                               "artifactLocation": {**_location(uri, base), "index": i}}}]})
         for d in r.diagnostics:
-            region: dict[str, int] = {"byteOffset": d.offset}
-            size = byte_length(d.parts)
-            if size is not None:
-                region["byteLength"] = size
+            region = {"byteOffset": d.offset, "byteLength": d.length}
             found.append({
                 "ruleId": d.code,
                 "ruleIndex": index[d.code],

@@ -1,7 +1,7 @@
 """Structural damage to a clean file, each with the outcome a reader must show.
 
 Where the fields lie comes from the grammar-derived layout (:mod:`rtmschema.layout`
-dtypes and ``data_path``, the walker's offsets for the ``RTM_MDAT`` block); what
+dtypes and ``data_path``, the walker's spans for the ``RTM_MDAT`` block); what
 a changed value means comes from the schema (``valid``, ``-rules``). A damage
 whose outcome cannot be derived so (a bit flip that moves a rotation, a count
 that makes the frames misread into a readable file) is not made: those are the
@@ -130,11 +130,10 @@ def plain(decoded: Decoded) -> Plain:
 
 def leaves(decoded: Decoded) -> list[Leaf]:
     """Every leaf of an intact file, in file order: the MDAT block's, then the rest."""
-    offsets = decoded.mdat_offsets
-    keys = sorted((at, parts) for parts, at in offsets.items()
-                  if not any(other[:len(parts)] == parts and other != parts for other in offsets))
-    ends = [at for at, _ in keys[1:]] + [decoded.plain_offset]
-    mdat = [Leaf(parts, at, end - at) for (at, parts), end in zip(keys, ends) if end > at]
+    spans = decoded.mdat_spans
+    mdat = sorted((Leaf(parts, at, size) for parts, (at, size) in spans.items()
+                   if size and not any(other[:len(parts)] == parts and other != parts
+                                       for other in spans)), key=lambda leaf: leaf.start)
     return mdat + list(plain(decoded).leaves())
 
 
@@ -260,7 +259,7 @@ def truncate(rng: np.random.Generator, data: bytes, decoded: Decoded,
 
 
 def count_lie(rng: np.random.Generator, data: bytes, decoded: Decoded, count: str) -> Damage | None:
-    if count == "nProperties" and not decoded.mdat_offsets:
+    if count == "nProperties" and not decoded.mdat_spans:
         return None
     at = decoded.offset_of(("mdat" if count == "nProperties" else "header", count))
     truth = struct.unpack_from("<I", data, at)[0]

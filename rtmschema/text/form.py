@@ -63,7 +63,7 @@ def _mdat(block: bytes) -> dict[str, Any]:
     """An RTM_MDAT block as text values."""
     walk = Walk(block)
     tree, _ = walk.read(grammar.RtmMdat, 0)
-    bits = [block[walk.offsets[("properties", i, "phase")]:][:4] for i in range(tree.nProperties)]
+    bits = [block[walk.spans[("properties", i, "phase")][0]:][:4] for i in range(tree.nProperties)]
     phases = format_f32(np.frombuffer(b"".join(bits), np.float32))
     props = [{"phase": phase, "name": p.Name, "value": p.Value}
              for phase, p in zip(phases, tree.Properties)]
@@ -284,7 +284,7 @@ def _mdat_from_text(mdat: dict[str, Any]) -> tuple[tuple[Property, ...], bytes]:
     walk = Walk(bytes(block))
     walk.read(grammar.RtmMdat, 0)
     for i, bits in enumerate(phases.view(np.uint32)):
-        at = walk.offsets[("properties", i, "phase")]
+        at = walk.spans[("properties", i, "phase")][0]
         block[at:at + 4] = struct.pack("<I", bits)
     return properties, bytes(block)
 

@@ -27,7 +27,8 @@ if TYPE_CHECKING:
 
 class Finding(NamedTuple):
     """A deviation at ``parts``; ``offset`` only where ``parts`` cannot locate it
-    (a decode fault knows its own offset)."""
+    (a decode fault knows its own offset). Where the field's bytes are is the
+    checker's to work out (:meth:`Decoded.span_of`)."""
 
     parts: tuple[PathPart, ...]
     message: str

@@ -87,8 +87,7 @@ def bmtr_trailing_bytes(ctx: Context, params: Mapping[str, Any]) -> Iterator[Fin
     src = _source(ctx)
     if src is not None and src.data.trailing:
         yield Finding(("frames", len(src.data.frame_spans)),
-                      f"{src.data.trailing} bytes after the last frame; expected the end of the file",
-                      src.data.end)
+                      f"{src.data.trailing} bytes after the last frame; expected the end of the file")
 
 
 @rule("RTM607")
