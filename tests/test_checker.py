@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import io
 import json
+import pickle
 from pathlib import Path
 
 import numpy as np
@@ -210,3 +211,21 @@ def test_junk_after_the_nul_is_padding_not_another_name():
     padding = [d for d in diags if d.code == "RTM206"]
     assert "'Pelvis' in 2 of its 4 name fields" in padding[0].message
     assert "'Spine' in 1 of its 4 name fields" in padding[1].message
+
+
+def test_severity_is_its_text_and_keeps_its_order():
+    [d] = check(build_example({"times": [0, 0.5, 0.4, 1]}), select="RTM101")
+    assert d.severity == "error" and "error" == d.severity and d.severity != "warning"
+    assert {"error": 1}[d.severity] == 1 and {d.severity: 1}["error"] == 1  # hashed as its text
+    assert hash(Severity.WARNING) == hash("warning")
+    assert Severity.ERROR > Severity.WARNING > Severity.INFO
+    assert sorted(Severity) == [Severity.INFO, Severity.WARNING, Severity.ERROR]
+    assert d.severity >= "warning" and "info" < d.severity  # by rank, not alphabetically
+    assert f"{d.severity}" == str(d.severity) == "error"
+    assert json.loads(json.dumps({"s": d.severity})) == {"s": "error"}
+    assert pickle.loads(pickle.dumps(d.severity)) is Severity.ERROR
+    assert Severity.parse("Warning") is Severity.WARNING
+    with pytest.raises(TypeError):
+        Severity.ERROR > "fatal"
+    with pytest.raises(TypeError):
+        Severity.ERROR > 1

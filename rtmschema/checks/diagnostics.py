@@ -9,23 +9,46 @@ from typing import Any
 from ..errors import PathPart
 
 
-class Severity(enum.IntEnum):
-    """How bad a finding is; compares as ``ERROR > WARNING > INFO``."""
+class Severity(enum.StrEnum):
+    """How bad a finding is: equal to its text (``d.severity == "error"``, and
+    hashed as it), ordered ``ERROR > WARNING > INFO``."""
 
-    INFO = 0
-    WARNING = 1
-    ERROR = 2
-
-    def __str__(self) -> str:
-        return self.name.lower()
+    INFO = "info"
+    WARNING = "warning"
+    ERROR = "error"
 
     @classmethod
     def parse(cls, text: str) -> Severity:
-        """``"warning"`` -> ``Severity.WARNING`` (the schema's and the JSON's spelling)."""
+        """``"warning"`` -> ``Severity.WARNING`` (the schema's and the JSON's spelling, in any case)."""
         try:
-            return cls[text.upper()]
-        except KeyError:
+            return cls(text.lower())
+        except ValueError:
             raise ValueError(f"unknown severity {text!r}; expected info, warning or error") from None
+
+    def _rank(self, other: object) -> tuple[int, int]:
+        # By rank, not as text; a severity's own text ("warning") orders as it does.
+        if not isinstance(other, str) or other not in _RANK:
+            raise TypeError(f"cannot order a Severity and {other!r}")
+        return _RANK[self], _RANK[other]
+
+    def __lt__(self, other: object) -> bool:
+        mine, theirs = self._rank(other)
+        return mine < theirs
+
+    def __le__(self, other: object) -> bool:
+        mine, theirs = self._rank(other)
+        return mine <= theirs
+
+    def __gt__(self, other: object) -> bool:
+        mine, theirs = self._rank(other)
+        return mine > theirs
+
+    def __ge__(self, other: object) -> bool:
+        mine, theirs = self._rank(other)
+        return mine >= theirs
+
+
+_RANK: dict[str, int] = {str(s): i for i, s in enumerate(Severity)}
 
 
 @dataclass(frozen=True)
