@@ -32,7 +32,7 @@ _EXPORTS = {
     "Skeleton": "skeleton",
     "SkeletonError": "skeleton",
     "ConfigError": "config.modelcfg",
-    "TextError": "text.schema",
+    "TextError": "text.reader",
     "from_text": "text.form",
     "to_text": "text.form",
     "generate": "fuzz.generator",
@@ -50,7 +50,7 @@ if TYPE_CHECKING:
     from .config.modelcfg import ConfigError
     from .skeleton import Skeleton, SkeletonError
     from .text.form import from_text, to_text
-    from .text.schema import TextError
+    from .text.reader import TextError
 
 
 def __getattr__(name: str) -> Any:

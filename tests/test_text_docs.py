@@ -4,13 +4,15 @@ from pathlib import Path
 
 import yaml
 
-from rtmschema import from_text, textdocs, textschema
+from rtmschema import from_text
+from rtmschema.text import docs as textdocs
+from rtmschema.text import reader as textreader
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 def test_packaged_schema_is_schemas_text_yaml() -> None:
-    assert textschema.SCHEMA.read_bytes() == (ROOT / "schemas" / "text.yaml").read_bytes()
+    assert textreader.SCHEMA.read_bytes() == (ROOT / "schemas" / "text.yaml").read_bytes()
 
 
 def test_docs_list_every_key_of_the_schema() -> None:
@@ -18,7 +20,7 @@ def test_docs_list_every_key_of_the_schema() -> None:
     for key in ("rtm_text", "mdat.reserved", "mdat.properties[].phase", "frames[].raw_names",
                 "frames[].transforms"):
         assert f"| `{key}` |" in md
-    for name in textschema.schema()["$defs"]:
+    for name in textreader.schema()["$defs"]:
         assert f"### {name.replace('_', '-')}" in md
 
 

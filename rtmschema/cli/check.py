@@ -15,8 +15,8 @@ from pathlib import Path
 from ..checks.checker import Checker
 from ..checks.diagnostics import Severity
 from ..fileio import atomic_write
-from ..checks.report import FileResult, text, to_json
-from ..checks.sarif import to_sarif
+from ..checks.report import FileResult
+from ..checks.report import json as json_report, sarif as sarif_report, text as text_report
 
 #: Show a progress bar (on a terminal) from this many files on.
 MANY = 20
@@ -122,9 +122,9 @@ def run(args: argparse.Namespace) -> int:
         if r.error is not None:
             print(f"rtmschema: error: {r.path}: {r.error}", file=sys.stderr)
     if args.format == "text":
-        report = text(results, show_info=args.show_info)
+        report = text_report.render(results, show_info=args.show_info)
     else:
-        report = {"json": to_json, "sarif": to_sarif}[args.format](results)
+        report = {"json": json_report, "sarif": sarif_report}[args.format].render(results)
     if args.output:
         atomic_write(args.output, report.encode("utf-8"))
     else:

@@ -355,5 +355,6 @@ DAMAGES: dict[str, Callable[[np.random.Generator, bytes, Decoded], Damage | None
 }
 
 
-def damage(kind: str, rng: np.random.Generator, data: bytes) -> Damage | None:
+def apply(kind: str, rng: np.random.Generator, data: bytes) -> Damage | None:
+    """The damage ``kind`` done to the clean file ``data``; None when it does not apply."""
     return DAMAGES[kind](rng, data, decode(data))

@@ -130,7 +130,8 @@ DAMAGES: dict[str, Callable[[np.random.Generator, bytes, BmtrData], Damage | Non
 }
 
 
-def damage(kind: str, rng: np.random.Generator, data: bytes) -> Damage | None:
+def apply(kind: str, rng: np.random.Generator, data: bytes) -> Damage | None:
+    """The damage ``kind`` done to the clean file ``data``; None when it does not apply."""
     bmtr, error = read_bmtr(data)
     assert error is None, error  # damage is done to clean files
     return DAMAGES[kind](rng, data, bmtr)

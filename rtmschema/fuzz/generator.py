@@ -61,9 +61,8 @@ from pathlib import Path
 
 import numpy as np
 
-from . import damage_bmtr as bmtr_damage, draw_bmtr as bmtr_draw, variants_bmtr as bmtr_variants, draw
+from . import damage, damage_bmtr as bmtr_damage, draw_bmtr as bmtr_draw, variants_bmtr as bmtr_variants, draw
 from ..codec import dumps
-from .damage import DAMAGES, damage
 from .manifest import Entry, Expect, Manifest
 from ..schema import Rule, rule_specs
 from .variants import rule_file
@@ -83,7 +82,7 @@ def is_bmtr(rule: Rule) -> bool:
 
 def damage_names() -> list[str]:
     """The plain damages, then the BMTR ones, taking turns in this order."""
-    return list(DAMAGES) + list(bmtr_damage.DAMAGES)
+    return list(damage.DAMAGES) + list(bmtr_damage.DAMAGES)
 
 
 def _entry(i: int, seed: int) -> tuple[bytes, Entry]:
@@ -109,11 +108,11 @@ def _entry(i: int, seed: int) -> tuple[bytes, Entry]:
     name = names[turn % len(names)]
     while True:  # a damage that does not apply to the drawn file: draw another file
         if name in bmtr_damage.DAMAGES:
-            made = bmtr_damage.damage(name, rng, bmtr_draw.draft(rng, budget=1024).build())
+            made = bmtr_damage.apply(name, rng, bmtr_draw.draft(rng, budget=1024).build())
         else:
             base = dumps(draw.animation(rng, budget=1024,
                                         with_properties=True if name == "lie-nProperties" else None))
-            made = damage(name, rng, base)
+            made = damage.apply(name, rng, base)
         if made is not None:
             data, expect, description = made
             return data, Entry(f"{i:04d}-damage-{name}.rtm", kind, expect, description)

@@ -14,7 +14,7 @@ from ..codec import loads
 from ..schema.markdown import table
 from ..grammar import RtmFile
 from .form import to_text
-from .schema import Reader, schema
+from .reader import Reader, schema
 
 
 def example() -> Animation:

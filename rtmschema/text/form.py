@@ -26,7 +26,7 @@ from ..animation import ENCODING, Animation, Preserved, Property
 from ..codec import decode, dumps, padded_names
 from ..errors import PathPart, render_path
 from .floats import NUMBER, format_f32, parse_f32
-from .schema import Reader, TextError, compose, schema
+from .reader import Reader, TextError, compose, schema
 from ..walk import Walk
 
 __all__ = ["TextError", "decode_text", "from_text", "to_text"]

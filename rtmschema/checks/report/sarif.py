@@ -12,10 +12,10 @@ from pathlib import Path
 from typing import Any
 from urllib.parse import quote
 
-from .. import __version__
-from .diagnostics import Severity
-from .report import FileResult
-from ..schema import rule_specs
+from ... import __version__
+from ..diagnostics import Severity
+from . import FileResult
+from ...schema import rule_specs
 
 SCHEMA_URI = "https://json.schemastore.org/sarif-2.1.0.json"
 _LEVELS = {Severity.ERROR: "error", Severity.WARNING: "warning", Severity.INFO: "note"}
@@ -49,7 +49,7 @@ def _rule_metadata() -> list[dict[str, Any]]:
     return out
 
 
-def to_sarif(results: Sequence[FileResult]) -> str:
+def render(results: Sequence[FileResult]) -> str:
     """The SARIF 2.1.0 log of ``results`` as JSON text."""
     rules = _rule_metadata()
     index = {rule["id"]: i for i, rule in enumerate(rules)}

@@ -1,0 +1,23 @@
+"""The JSON report: ``{"files": [{"path", "diagnostics": [...]}], "summary": {...}}``."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from typing import Any
+
+from . import FileResult, summary
+
+
+def render(results: Sequence[FileResult]) -> str:
+    """The report of ``results``: every file is listed, a clean one with an
+    empty list, an unreadable one with ``"error"``; a diagnostic is its
+    :meth:`~rtmschema.Diagnostic.to_dict`."""
+    files: list[dict[str, Any]] = []
+    for r in results:
+        entry: dict[str, Any] = {"path": r.path,
+                                 "diagnostics": [d.to_dict() for d in r.diagnostics]}
+        if r.error is not None:
+            entry["error"] = r.error
+        files.append(entry)
+    return json.dumps({"files": files, "summary": summary(results)}, indent=2) + "\n"
