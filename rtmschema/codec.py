@@ -15,7 +15,6 @@ from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 import numpy as np
-from numpy.lib.recfunctions import structured_to_unstructured
 
 from . import grammar, layout
 from .animation import ENCODING, Animation, Preserved, Property
@@ -42,9 +41,15 @@ def _name(raw: np.ndarray) -> str:
     return raw.tobytes().split(b"\0", 1)[0].decode(ENCODING)
 
 
+def _floats(triplets: np.ndarray) -> np.ndarray:
+    """(..., 3) float32 view of structured ``XYZTriplet``s: a view of their bytes
+    (numpy's ``structured_to_unstructured`` does the same at ten times the cost)."""
+    return triplets.view(triplets.dtype[0]).reshape(*triplets.shape, len(triplets.dtype.names))
+
+
 def _matrices(components: np.ndarray) -> np.ndarray:
     """The (F, B, 4, 3) float32 view of the matrices inside structured components."""
-    return structured_to_unstructured(components["Transform"]["Triplet"])
+    return _floats(components["Transform"]["Triplet"])
 
 
 def _records(matrices: np.ndarray) -> np.ndarray:
@@ -161,7 +166,7 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None) 
     times = np.ascontiguousarray(frames["FrameTime"])
     transforms = np.empty((have_frames, have_bones, 4, 3), np.float32)
     _records(transforms)[...] = _records(_matrices(components))
-    displacement = structured_to_unstructured(header["Vertex"][None])[0].copy()
+    displacement = _floats(header["Vertex"][None])[0].copy()
     _readonly(times, transforms, displacement)
     animation = Animation(
         bones=tuple(_name(row) for row in names),
@@ -235,7 +240,7 @@ def _encode_plain(anim: Animation, out: np.ndarray) -> None:
     header = out[:names_at].view(layout.HEADER)
     header["Signature"] = np.frombuffer(grammar.SIGNATURE, np.uint8)
     header["nFrames"], header["nBones"] = n_frames, n_bones
-    structured_to_unstructured(header["Vertex"])[...] = anim.displacement
+    _floats(header["Vertex"])[...] = anim.displacement
 
     frames = out[frames_at:].view(frame)
     kept = _kept(anim, frame)

@@ -25,6 +25,9 @@ from typing import Any
 
 import yaml
 
+#: PyYAML's C parser when it has one (ten times faster: the schema is read at every start).
+Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
 SEVERITIES = ("error", "warning", "info")
 FLOAT_CLASSES = ("zero", "-0.0", "subnormal", "huge", "nan", "inf", "-inf")
 CHARSETS = ("ascii-name",)
@@ -433,7 +436,7 @@ def _rule(value: Any, where: str) -> Rule:
 def _file(text: str, first: bool) -> tuple[Layout, list[tuple[str, Rule]]]:
     """A file's layout and its rules, each with its key path (prefixed by the
     file's ``meta.id`` but in the first file)."""
-    top = _mapping(yaml.safe_load(text), "schema", _ROOT_KEYS, ("meta", "doc", "seq", "types", "rules"))
+    top = _mapping(yaml.load(text, Loader=Loader), "schema", _ROOT_KEYS, ("meta", "doc", "seq", "types", "rules"))
     lay = _layout(top)
     prefix = "" if first else f"{lay.meta['id']}."
     wheres = [f"{prefix}rules[{i}]" for i in range(len(top["rules"]))]

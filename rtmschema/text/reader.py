@@ -19,11 +19,11 @@ from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 
 from . import floats as floattext
 from ..errors import PathPart, RtmError, render_path
+from ..schema import Loader
 
 #: The schema file, installed with the package as ``rtmschema.schemas``.
 SCHEMA = files("rtmschema.schemas").joinpath("text.yaml")
 
-Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 _STR = "tag:yaml.org,2002:str"
 _INT = "tag:yaml.org,2002:int"

@@ -132,11 +132,11 @@ def component_name_case(ctx: Context, params: Mapping[str, Any]) -> Iterator[Fin
 def bone_duplicate(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
     header = ctx.header_names
     lengths = _lengths(header)
-    folded = _fold(_key(header, lengths))
-    _, first, group = np.unique(folded, axis=0, return_index=True, return_inverse=True)
-    first_of = first[group.reshape(-1)]
-    for b in np.nonzero((first_of != np.arange(len(header))) & (lengths > 0))[0]:
-        a = first_of[b]
+    first: dict[bytes, int] = {}  # (np.unique(axis=0) costs a quarter of a small file's check)
+    for b, key in enumerate(_fold(_key(header, lengths)).tolist()):
+        a = first.setdefault(bytes(key), b)
+        if a == b or not lengths[b]:
+            continue
         yield Finding(_bone(b), f"{_text(header[b])} equals bones[{a}] {_text(header[a])} "
                                 f"ignoring case; expected unique names (the game ignores case)")
 
