@@ -156,13 +156,24 @@ def data_path(dtype: np.dtype, rel: int, prefix: Sequence[PathPart] = ()) -> lis
 
 def field_span(dtype: np.dtype, parts: Sequence[PathPart]) -> tuple[int, int]:
     """Inverse of :func:`data_path`: the byte offset and size of a data path in ``dtype``."""
-    offset, i = 0, 0
+    indexes = [p for p in parts if isinstance(p, int)]
+    start, strides, size = _span_template(dtype, tuple(None if isinstance(p, int) else p
+                                                       for p in parts))
+    return start + sum(i * stride for i, stride in zip(indexes, strides)), size
+
+
+@lru_cache(maxsize=256)
+def _span_template(dtype: np.dtype, parts: tuple[PathPart | None, ...]) -> tuple[int, tuple[int, ...], int]:
+    """For a data path with its indexes left out (None): the offset with every
+    index 0, the stride of each index, the size. (Findings come by the
+    thousand, on few paths.)"""
+    offset, strides, i = 0, [], 0
     while i < len(parts):
         part = parts[i]
-        if isinstance(part, int):
-            base = dtype.subdtype[0]
-            offset += part * base.itemsize
-            dtype, i = base, i + 1
+        if part is None:
+            dtype = dtype.subdtype[0]
+            strides.append(dtype.itemsize)
+            i += 1
             continue
         for name in dtype.names or ():
             segs = PATH_NAMES.get(name, (name,))
@@ -173,7 +184,7 @@ def field_span(dtype: np.dtype, parts: Sequence[PathPart]) -> tuple[int, int]:
                 break
         else:
             raise KeyError(f"no field {part!r} in {dtype}")
-    return offset, dtype.itemsize
+    return offset, tuple(strides), dtype.itemsize
 
 
 def field_offset(dtype: np.dtype, parts: Sequence[PathPart]) -> int:

@@ -14,6 +14,10 @@ from __future__ import annotations
 
 import argparse
 import io
+import os
+import subprocess
+import sys
+import tempfile
 import time
 import tracemalloc
 from collections.abc import Callable
@@ -120,6 +124,43 @@ def bench_bmtr(quick: bool) -> None:
     print(f"  BMTR load vs armaio:    {t_peer / t_load:.0f}x faster (target 20x): {verdict}")
 
 
+def bench_folder(quick: bool) -> None:
+    """``rtmschema check -j 2`` of a game's worth of files, 60 copies of the corpus
+    (symbolic links in a temporary folder), against a plain Python loop reading
+    the same files: target within 8x. The command runs as a user runs it, a new
+    process with its byte-code compiled (into a temporary cache)."""
+    corpus = sorted(CORPUS.glob("*.rtm"))
+    if not corpus:
+        return
+    copies = 10 if quick else 60
+    budget = 1.0 if quick else 10.0
+    with tempfile.TemporaryDirectory() as tmp, tempfile.TemporaryDirectory() as cache:
+        for i in range(copies):
+            folder = Path(tmp, f"copy{i:02d}")
+            folder.mkdir()
+            for path in corpus:
+                (folder / path.name).symlink_to(path)
+        paths = sorted(Path(tmp).rglob("*.rtm"))
+        size = sum(p.stat().st_size for p in paths)
+        print(f"\n{len(paths)} files, {copies} copies of the corpus: {size / 1e6:.0f} MB")
+        env = {**os.environ, "PYTHONPATH": str(Path(rtmschema.__file__).resolve().parents[1]),
+               "PYTHONPYCACHEPREFIX": cache}
+        env.pop("PYTHONDONTWRITEBYTECODE", None)
+        command = [sys.executable, "-m", "rtmschema", "check", "-j", "2", tmp]
+
+        def check() -> None:
+            done = subprocess.run(command, env=env, stdout=subprocess.DEVNULL, check=False)
+            assert done.returncode in (0, 1), done
+
+        check()  # compiles the byte-code; the files are then in the page cache too
+        t_read = best(lambda: [p.read_bytes() for p in paths], budget / 4)
+        t_check = best(check, budget, most=5)
+    row("plain Python loop reading them", t_read, size)
+    row("rtmschema check -j 2", t_check, size, t_read)
+    verdict = "ok" if t_check / t_read <= 8 else "TOO SLOW"
+    print(f"  check vs reading:       {t_check / t_read:.1f}x the time (target within 8x): {verdict}")
+
+
 def peak_memory(fn: Callable[[], object]) -> int:
     tracemalloc.start()
     try:
@@ -180,6 +221,7 @@ def main() -> None:
     bench_file("generated 65 bones x 2000 frames", generated(), args.quick)
     bench_bmtr(args.quick)
     bench_check(args.quick)
+    bench_folder(args.quick)
 
 
 if __name__ == "__main__":

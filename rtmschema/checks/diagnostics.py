@@ -25,30 +25,28 @@ class Severity(enum.StrEnum):
         except ValueError:
             raise ValueError(f"unknown severity {text!r}; expected info, warning or error") from None
 
-    def _rank(self, other: object) -> tuple[int, int]:
-        # By rank, not as text; a severity's own text ("warning") orders as it does.
-        if not isinstance(other, str) or other not in _RANK:
-            raise TypeError(f"cannot order a Severity and {other!r}")
-        return _RANK[self], _RANK[other]
-
+    # By rank, not as text; a severity's own text ("warning") orders as it does.
     def __lt__(self, other: object) -> bool:
-        mine, theirs = self._rank(other)
-        return mine < theirs
+        return _RANK[self] < _rank(other)
 
     def __le__(self, other: object) -> bool:
-        mine, theirs = self._rank(other)
-        return mine <= theirs
+        return _RANK[self] <= _rank(other)
 
     def __gt__(self, other: object) -> bool:
-        mine, theirs = self._rank(other)
-        return mine > theirs
+        return _RANK[self] > _rank(other)
 
     def __ge__(self, other: object) -> bool:
-        mine, theirs = self._rank(other)
-        return mine >= theirs
+        return _RANK[self] >= _rank(other)
 
 
 _RANK: dict[str, int] = {str(s): i for i, s in enumerate(Severity)}
+
+
+def _rank(other: object) -> int:
+    try:
+        return _RANK[other]  # type: ignore[index]
+    except (KeyError, TypeError):  # not a severity (TypeError: unhashable)
+        raise TypeError(f"cannot order a Severity and {other!r}") from None
 
 
 @dataclass(frozen=True)

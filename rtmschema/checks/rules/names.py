@@ -161,11 +161,13 @@ def bone_name_padding(ctx: Context, params: Mapping[str, Any]) -> Iterator[Findi
     names = _names(ctx)
     in_header = (np.where(_COLUMNS > names.lengths[:, None], header, 0) != 0).any(-1)
     in_frames = names.padded.sum(0)
+    first_frame = names.padded.argmax(0).tolist() if len(names.padded) else []  # no frames: unused
+    counts = (in_frames + in_header).tolist()
     fields = len(names.padded) + 1
-    for b in np.nonzero(in_header | (in_frames > 0))[0]:
-        at = _bone(b) if in_header[b] else _component(names.padded[:, b].argmax(), b)
-        count = in_frames[b] + in_header[b]
-        yield Finding(at, f"non-zero bytes after the NUL of {_text(names.keys[b])} in {count} "
+    # Most real files pad every name with junk: one finding a bone, made cheaply.
+    for b in np.nonzero(in_header | (in_frames > 0))[0].tolist():
+        at = _bone(b) if in_header[b] else _component(first_frame[b], b)
+        yield Finding(at, f"non-zero bytes after the NUL of {_text(names.keys[b])} in {counts[b]} "
                           f"of its {fields} name fields; expected zero padding")
 
 
