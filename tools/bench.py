@@ -6,8 +6,11 @@ For each file: ``loads`` and ``dumps`` against armaio 0.1.0 (``RtmFile.read`` /
 ``.write``; skipped with a note when it is not installed), against construct's
 own parse of our grammar, and against a plain ``bytearray`` copy of the same
 bytes (the limit); ``load`` of the largest corpus BMTR file against armaio's
-``read_rtm_file`` with the same skeleton (target 20x). Times are the best of several runs; the machine is shared
-and noisy, so compare the ratios, which come from the same run.
+``read_rtm_file`` with the same skeleton (target 20x); ``check`` of a 10 MB
+file against armaio's read (target 60x); ``rtmschema check -j 2`` of 60 copies
+of the corpus against a plain loop reading them (target within 8x). Times are
+the best of several runs; the machine is shared and noisy, so compare the
+ratios, which come from the same run.
 """
 
 from __future__ import annotations
@@ -15,6 +18,7 @@ from __future__ import annotations
 import argparse
 import io
 import os
+import resource
 import subprocess
 import sys
 import tempfile
@@ -84,7 +88,7 @@ def posed(n_frames: int = 2000, n_bones: int = 65) -> bytes:
 
 
 def bench_check(quick: bool) -> None:
-    """rtmschema.check on a 10 MB file: at most 1/30 of armaio's time to read it."""
+    """rtmschema.check on a 10 MB file: target 60x faster than armaio reads it."""
     data = posed()
     budget = 0.5 if quick else 3.0
     print(f"\ncheck, posed 65 bones x 2000 frames: {len(data) / 1e6:.2f} MB")
@@ -97,8 +101,8 @@ def bench_check(quick: bool) -> None:
         return
     t_read = best(lambda: ArmaioRtm.read(io.BytesIO(data)), budget, most=1 if quick else 5)
     row("armaio RtmFile.read", t_read, len(data), t_check)
-    verdict = "ok" if t_read / t_check >= 30 else "TOO SLOW"
-    print(f"  check vs armaio read:   {t_read / t_check:.0f}x faster (limit 30x): {verdict}")
+    verdict = "ok" if t_read / t_check >= 60 else "TOO SLOW"
+    print(f"  check vs armaio read:   {t_read / t_check:.0f}x faster (target 60x): {verdict}")
 
 
 def bench_bmtr(quick: bool) -> None:
@@ -148,17 +152,30 @@ def bench_folder(quick: bool) -> None:
         env.pop("PYTHONDONTWRITEBYTECODE", None)
         command = [sys.executable, "-m", "rtmschema", "check", "-j", "2", tmp]
 
+        cpu = {"check": [], "read": []}  # CPU seconds: what a loaded machine does not blur
+
         def check() -> None:
+            before = resource.getrusage(resource.RUSAGE_CHILDREN)
             done = subprocess.run(command, env=env, stdout=subprocess.DEVNULL, check=False)
+            after = resource.getrusage(resource.RUSAGE_CHILDREN)
             assert done.returncode in (0, 1), done
+            cpu["check"].append(after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime)
+
+        def read() -> None:
+            start = time.process_time()
+            for p in paths:
+                p.read_bytes()
+            cpu["read"].append(time.process_time() - start)
 
         check()  # compiles the byte-code; the files are then in the page cache too
-        t_read = best(lambda: [p.read_bytes() for p in paths], budget / 4)
+        t_read = best(read, budget / 4)
         t_check = best(check, budget, most=5)
     row("plain Python loop reading them", t_read, size)
     row("rtmschema check -j 2", t_check, size, t_read)
     verdict = "ok" if t_check / t_read <= 8 else "TOO SLOW"
     print(f"  check vs reading:       {t_check / t_read:.1f}x the time (target within 8x): {verdict}")
+    print(f"  CPU time, check/read:   {min(cpu['check'][1:]) / min(cpu['read']):.1f}x "
+          f"(both workers' and the parent's; on two idle cores the time is about half that)")
 
 
 def peak_memory(fn: Callable[[], object]) -> int:
