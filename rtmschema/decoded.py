@@ -22,13 +22,15 @@ class Decoded:
 
     ``animation`` holds every complete frame before a fault (its
     ``preserved`` holds the raw name fields); ``error`` is the fault (None for
-    a good file). For a BMTR file ``bmtr`` holds the file as stored (and
-    data paths are its own: ``times``, ``frames[f].components[b].quaternion``).
+    a good file). :meth:`span_of` locates any data path: from the layout's
+    dtypes, and for ``RTM_MDAT`` the walker's ``mdat_spans``. For a BMTR file
+    ``bmtr`` holds the file as stored (and data paths are its own: ``times``,
+    ``frames[f].components[b].quaternion``).
     """
 
     animation: Animation
     error: DecodeError | None
-    size: int = 0  # of the file, in bytes
+    size: int  # of the file, in bytes: no span runs past it
     plain_offset: int = 0  # where RTM_0101 starts (after any MDAT block)
     mdat_spans: dict[tuple[PathPart, ...], tuple[int, int]] = field(default_factory=dict)
     bmtr: BmtrSource | None = None

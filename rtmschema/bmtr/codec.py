@@ -115,9 +115,13 @@ def _array_length(span: ArraySpan | None, within: tuple[PathPart, ...], item: in
         return 1
     if within[0] == "data" or span.compressed:
         return span.stored_size
-    if within[1:2] in (("quaternion",), ("translation",)):
-        return TRANSFORM_DTYPE.fields[str(within[1]).capitalize()][0].itemsize
+    if len(within) > 1 and within[1] in _TRANSFORM_FIELDS:
+        return TRANSFORM_DTYPE.fields[_TRANSFORM_FIELDS[within[1]]][0].itemsize
     return item
+
+
+#: Data-path names of a transform record's fields -> their grammar names.
+_TRANSFORM_FIELDS = {"quaternion": "Quaternion", "translation": "Translation"}
 
 
 def _fit(text: str, size: int, parts: tuple[PathPart, ...], bmtr: BmtrData, what: str) -> tuple[str, DecodeError | None]:
