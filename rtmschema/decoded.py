@@ -61,10 +61,11 @@ class Decoded:
     def _plain_span(self, parts: tuple[PathPart, ...]) -> tuple[int, int]:
         if parts in self.mdat_spans:
             return self.mdat_spans[parts]
-        if parts[:1] == ("bones",):
+        head = parts[0] if parts else None
+        if head == "bones":
             base = self.plain_offset + layout.HEADER.itemsize
             offset, length = layout.field_span(layout.names_dtype(self.animation.n_bones), parts[1:])
-        elif parts[:1] == ("frames",):
+        elif head == "frames":
             frame = layout.frame_dtype(self.animation.n_bones)
             base = self.plain_offset + layout.HEADER.itemsize + NAME * self.animation.n_bones
             f = int(parts[1])

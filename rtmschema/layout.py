@@ -156,10 +156,18 @@ def data_path(dtype: np.dtype, rel: int, prefix: Sequence[PathPart] = ()) -> lis
 
 def field_span(dtype: np.dtype, parts: Sequence[PathPart]) -> tuple[int, int]:
     """Inverse of :func:`data_path`: the byte offset and size of a data path in ``dtype``."""
-    indexes = [p for p in parts if isinstance(p, int)]
-    start, strides, size = _span_template(dtype, tuple(None if isinstance(p, int) else p
-                                                       for p in parts))
-    return start + sum(i * stride for i, stride in zip(indexes, strides)), size
+    shape: list[PathPart | None] = []
+    indexes: list[int] = []
+    for part in parts:
+        if isinstance(part, int):
+            indexes.append(part)
+            shape.append(None)
+        else:
+            shape.append(part)
+    start, strides, size = _span_template(dtype, tuple(shape))
+    for index, stride in zip(indexes, strides):
+        start += index * stride
+    return start, size
 
 
 @lru_cache(maxsize=256)

@@ -9,6 +9,7 @@ find.
 from __future__ import annotations
 
 from collections.abc import Iterable
+from operator import attrgetter
 from typing import TYPE_CHECKING
 
 from . import rules as _rules
@@ -22,6 +23,7 @@ if TYPE_CHECKING:
     from ..skeleton import Skeleton
 
 Codes = str | Iterable[str] | None
+_BY_PLACE = attrgetter("offset", "code")
 
 
 def _prefixes(codes: Codes, known: Iterable[str], what: str) -> list[str]:
@@ -78,12 +80,14 @@ class Checker:
         decoded = decode(data, self.skeleton)  # a BMTR file is converted through it
         ctx = _rules.Context(decoded, data, self.skeleton)
         found = []
+        span_of, add = decoded.span_of, found.append  # a file may have thousands of findings
         for code, implementation, slug, severity, params in self._rules:
             for finding in implementation(ctx, params):
-                offset, length = decoded.span_of(finding.parts, finding.offset)
-                found.append(Diagnostic(code, slug, severity, finding.message,
-                                        render_path(finding.parts), offset, finding.parts, length))
-        found.sort(key=lambda d: (d.offset, d.code))
+                parts = finding.parts
+                offset, length = span_of(parts, finding.offset)
+                add(Diagnostic(code, slug, severity, finding.message, render_path(parts), offset,
+                               parts, length))
+        found.sort(key=_BY_PLACE)
         return found
 
 
