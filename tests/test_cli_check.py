@@ -209,3 +209,10 @@ def test_progress_bar_only_on_a_terminal_with_many_files(tree, capsys, monkeypat
     terminal.text = ""
     assert main(["check", "clean.rtm"]) == 0  # one file: no bar
     assert terminal.text == ""
+
+
+def test_workers_take_files_in_chunks_that_still_balance():
+    from rtmschema.cli.check import chunk_size
+    assert chunk_size(1800, 2) == 32              # few round trips on a game's worth of files
+    assert chunk_size(100, 2) == 12               # at least four chunks a worker
+    assert chunk_size(6, 3) == 1

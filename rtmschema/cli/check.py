@@ -79,6 +79,13 @@ def check_file(checker: Checker, path: str) -> FileResult:
         return FileResult(path, [], exc.strerror or str(exc))
 
 
+def chunk_size(n_files: int, jobs: int) -> int:
+    """Files a worker takes at a time: few round trips (each costs the parent more than
+    a small file's check), yet at least four chunks a worker, so that a slow file
+    does not leave the others idle."""
+    return max(1, min(32, n_files // (4 * jobs)))
+
+
 def _progress(results: Iterator[FileResult], total: int) -> Iterator[FileResult]:
     """Pass results through, drawing a bar on stderr."""
     width = 30
@@ -108,7 +115,8 @@ def run(args: argparse.Namespace) -> int:
     one = partial(check_file, checker)
     if args.jobs > 1 and len(files) > 1:
         pool = ProcessPoolExecutor(max_workers=min(args.jobs, len(files)))
-        results_iter: Iterator[FileResult] = pool.map(one, files, chunksize=4)
+        results_iter: Iterator[FileResult] = pool.map(one, files,
+                                                      chunksize=chunk_size(len(files), args.jobs))
     else:
         pool, results_iter = None, map(one, files)
     try:
