@@ -19,7 +19,7 @@ except _metadata.PackageNotFoundError:  # run from a source tree that was never 
 _EXPORTS = {
     "Animation": "animation",
     "Property": "animation",
-    "check": "checks.checker",
+    "check": "checks.addon",
     "Diagnostic": "checks.diagnostics",
     "Severity": "checks.diagnostics",
     "decode": "codec",
@@ -42,7 +42,7 @@ __all__ = sorted(_EXPORTS)
 
 if TYPE_CHECKING:
     from .animation import Animation, Property
-    from .checks.checker import check
+    from .checks.addon import check
     from .codec import decode, dump, dumps, load, loads
     from .checks.diagnostics import Diagnostic, Severity
     from .errors import DecodeError, RtmError

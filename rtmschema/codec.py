@@ -28,10 +28,11 @@ from .errors import (
 )
 from .decoded import Decoded
 from .fileio import Source, Target, read_source, write_target
+from .limits import Limits
 from .walk import Walk
 
 if TYPE_CHECKING:
-    from .bmtr.codec import BmtrSource, SkeletonSpec
+    from .bmtr.codec import SkeletonSpec
 
 NAME = grammar.NAME_SIZE
 SIGNATURES = (grammar.SIGNATURE, grammar.MDAT_SIGNATURE)
@@ -92,22 +93,32 @@ def _empty() -> Animation:
     return Animation((), np.zeros(0, np.float32), np.zeros((0, 0, 4, 3), np.float32))
 
 
+def _spans(walk: Walk) -> dict[tuple[PathPart, ...], tuple[int, int]]:
+    """Offset and length of every field the walker reached (of one the data ends in: the part that is there)."""
+    return {parts: walk.span_of(parts) for parts in walk.offsets}
+
+
 def _is_bmtr(data: bytes) -> bool:
     return data[:len(grammar.BMTR_SIGNATURE)] == grammar.BMTR_SIGNATURE
 
 
-def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None) -> Decoded:
+def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, *,
+           limits: Limits | None = None) -> Decoded:
     """Decode as much as the bytes allow; never raises on bad data.
 
     ``skeleton`` (a :class:`~rtmschema.Skeleton`, a builtin name or a
     ``model.cfg[:Class]`` spec; default ``OFP2_ManSkeleton``) converts BMTR
-    files to absolute matrices; plain files do not need it.
+    files to absolute matrices; plain files do not need it. ``limits``
+    (default :data:`rtmschema.limits.DEFAULT`) bounds the memory a BMTR file's
+    declared counts may take: beyond it ``error`` is a
+    :class:`~rtmschema.errors.LimitError` (a plain file takes a fixed multiple
+    of its size, see the README).
     """
     data = bytes(data)
     if _is_bmtr(data):
         from .bmtr import codec as bmtr_codec
 
-        return bmtr_codec.decode(data, skeleton)
+        return bmtr_codec.decode(data, skeleton, limits=limits)
     walk = Walk(data)
     properties: tuple[Property, ...] = ()
     mdat: bytes | None = None
@@ -116,15 +127,15 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None) 
         try:
             tree, start = walk.read(grammar.RtmMdat, 0)
         except DecodeError as exc:
-            return Decoded(_empty(), exc, len(data), 0, walk.spans)
+            return Decoded(_empty(), exc, len(data), 0, _spans(walk))
         properties = tuple(Property(p.Phase, p.Name, p.Value) for p in tree.Properties)
         mdat = data[:start]
     if data[start:start + 8] != grammar.SIGNATURE:
-        return Decoded(_empty(), _signature_error(data, start), len(data), start, walk.spans)
+        return Decoded(_empty(), _signature_error(data, start), len(data), start, _spans(walk))
     head_end = start + layout.HEADER.itemsize
     if len(data) < head_end:
         err = _truncated(data, layout.HEADER, start, [], "the header is 28 bytes")
-        return Decoded(_empty(), err, len(data), start, walk.spans)
+        return Decoded(_empty(), err, len(data), start, _spans(walk))
 
     header = np.frombuffer(data, layout.HEADER, count=1, offset=start)[0]
     n_frames, n_bones = int(header["nFrames"]), int(header["nBones"])
@@ -176,26 +187,27 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None) 
         properties=properties,
         preserved=Preserved(names, frames, mdat, properties),
     )
-    return Decoded(animation, error, len(data), start, walk.spans)
+    return Decoded(animation, error, len(data), start, _spans(walk))
 
 
-def loads(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None) -> Animation:
-    """Decode a whole RTM file, plain or BMTR (``skeleton`` as for :func:`decode`);
-    raises :class:`~rtmschema.DecodeError` on any fault."""
+def loads(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, *,
+          limits: Limits | None = None) -> Animation:
+    """Decode a whole RTM file, plain or BMTR (``skeleton`` and ``limits`` as
+    for :func:`decode`); raises :class:`~rtmschema.DecodeError` on any fault."""
     data = bytes(data)
     if _is_bmtr(data):
         from .bmtr import codec as bmtr_codec
 
-        return bmtr_codec.loads(data, skeleton)
+        return bmtr_codec.loads(data, skeleton, limits=limits)
     decoded = decode(data)
     if decoded.error is not None:
         raise decoded.error
     return decoded.animation
 
 
-def load(source: Source, skeleton: SkeletonSpec = None) -> Animation:
+def load(source: Source, skeleton: SkeletonSpec = None, *, limits: Limits | None = None) -> Animation:
     """:func:`loads` of a path or a binary file object."""
-    return loads(read_source(source), skeleton)
+    return loads(read_source(source), skeleton, limits=limits)
 
 
 def _kept(anim: Animation, frame: np.dtype) -> Preserved | None:

@@ -6,8 +6,6 @@ from __future__ import annotations
 import ast
 from pathlib import Path
 
-import pytest
-
 PACKAGE = Path(__file__).resolve().parents[1] / "rtmschema"
 
 
@@ -90,8 +88,6 @@ def test_the_graph_sees_every_kind_of_import():
     assert "rtmschema.errors" in graph["rtmschema.decoded"]           # from .errors import ...
 
 
-@pytest.mark.xfail(strict=True, reason="decoded <-> bmtr.codec (TYPE_CHECKING): the BMTR half "
-                   "of issue 10 removes it; drop this mark when it lands")
 def test_no_import_cycles():
     assert _cycles(_graph()) == []
 

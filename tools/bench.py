@@ -5,12 +5,13 @@
 For each file: ``loads`` and ``dumps`` against armaio 0.1.0 (``RtmFile.read`` /
 ``.write``; skipped with a note when it is not installed), against construct's
 own parse of our grammar, and against a plain ``bytearray`` copy of the same
-bytes (the limit); ``load`` of the largest corpus BMTR file against armaio's
-``read_rtm_file`` with the same skeleton (target 20x); ``check`` of a 10 MB
-file against armaio's read (target 60x); ``rtmschema check -j 2`` of 60 copies
-of the corpus against a plain loop reading them (target within 8x). Times are
-the best of several runs; the machine is shared and noisy, so compare the
-ratios, which come from the same run.
+bytes (the limit); ``loads`` of the largest corpus BMTR file against armaio's
+``read_rtm_file`` with the same skeleton (target 60x); ``check`` of a 10 MB file
+against armaio's read (target 60x); ``rtmschema check -j 2`` of 60 copies of the
+corpus against a plain loop reading them (target within 8x); ``rtmschema check`` of the real
+addons in ../shared/addons as a fresh process (limit 2 s wall, startup included). Times are
+the best of several runs; the machine is shared
+and noisy, so compare the ratios, which come from the same run.
 """
 
 from __future__ import annotations
@@ -105,27 +106,58 @@ def bench_check(quick: bool) -> None:
     print(f"  check vs armaio read:   {t_read / t_check:.0f}x faster (target 60x): {verdict}")
 
 
+def bench_addons(quick: bool) -> None:
+    """``rtmschema check ../shared/addons/`` (configs and 60 animations), as a user runs it:
+    a fresh process, startup included; limit 2 s wall."""
+    addons = ROOT.parent / "shared" / "addons"
+    if not addons.is_dir():
+        print("\ncheck addons: ../shared/addons is not there; skipped")
+        return
+    command = [sys.executable, "-m", "rtmschema", "check", str(addons)]
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    size = sum(p.stat().st_size for p in addons.rglob("*") if p.is_file())
+    print(f"\ncheck addons, {addons.name}/: {size / 1e6:.2f} MB in "
+          f"{sum(1 for p in addons.rglob('*.rtm'))} animations and their configs")
+    t_cli = best(lambda: subprocess.run(command, env=env, capture_output=True), 2.0 if quick else 10.0,
+                 most=3 if quick else 10)
+    row("rtmschema check FOLDER (process)", t_cli, size)
+    t_copy = best(lambda: [p.read_bytes() for p in addons.rglob("*") if p.is_file()], 0.5)
+    row("read every file (the limit)", t_copy, size)
+    verdict = "ok" if t_cli < 2.0 else "TOO SLOW"
+    print(f"  check vs reading:        {t_cli / t_copy:.0f}x the time")
+    print(f"  wall, startup included:  {t_cli:.2f} s (limit 2 s): {verdict}")
+
+
+#: BMTR ``loads`` against armaio's ``read_rtm_file``: at least this many times faster.
+BMTR_TARGET = 60
+
+
 def bench_bmtr(quick: bool) -> None:
-    """rtmschema.load of the largest corpus BMTR file (decode, LZO1X, conversion
-    through OFP2_ManSkeleton) against armaio's read_rtm_file: target 20x."""
+    """rtmschema.loads of the largest corpus BMTR file (decode, LZO1X, conversion
+    through OFP2_ManSkeleton) against armaio's read_rtm_file: target 60x."""
     binarised = [p for p in CORPUS.glob("*.rtm") if p.read_bytes()[:4] == b"BMTR"]
     if not binarised:
         return
     path = max(binarised, key=lambda p: p.stat().st_size)
+    data = path.read_bytes()
     budget = 0.5 if quick else 2.0
-    anim = rtmschema.load(path)
-    print(f"\nlargest BMTR corpus file {path.name}: {path.stat().st_size / 1e6:.2f} MB, "
+    anim = rtmschema.loads(data)
+    print(f"\nlargest BMTR corpus file {path.name}: {len(data) / 1e6:.2f} MB, "
           f"v{anim.version}, {anim.n_frames} frames x {anim.n_bones} bones")
+    t_loads = best(lambda: rtmschema.loads(data), budget)
     t_load = best(lambda: rtmschema.load(path), budget)
-    row("rtmschema.load", t_load, path.stat().st_size)
+    t_check = best(lambda: rtmschema.check(data), budget)
+    row("rtmschema.loads", t_loads, len(data))
+    row("rtmschema.load (from the path)", t_load, len(data))
+    row("rtmschema.check", t_check, len(data))
     if armaio_rtm is None:
         print("  armaio not installed (pip install armaio==0.1.0): peer skipped")
         return
     skeleton = armaio_rtm.OFP2_MANSKELETON_LOWERCASE
     t_peer = best(lambda: armaio_rtm.read_rtm_file(str(path), skeleton), budget, most=1 if quick else 5)
-    row("armaio read_rtm_file", t_peer, path.stat().st_size, t_load)
-    verdict = "ok" if t_peer / t_load >= 20 else "TOO SLOW"
-    print(f"  BMTR load vs armaio:    {t_peer / t_load:.0f}x faster (target 20x): {verdict}")
+    row("armaio read_rtm_file", t_peer, len(data), t_loads)
+    verdict = "ok" if t_peer / t_loads >= BMTR_TARGET else "TOO SLOW"
+    print(f"  BMTR loads vs armaio:   {t_peer / t_loads:.0f}x faster (target {BMTR_TARGET}x): {verdict}")
 
 
 def bench_folder(quick: bool) -> None:
@@ -239,6 +271,7 @@ def main() -> None:
     bench_bmtr(args.quick)
     bench_check(args.quick)
     bench_folder(args.quick)
+    bench_addons(args.quick)
 
 
 if __name__ == "__main__":

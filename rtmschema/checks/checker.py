@@ -1,4 +1,5 @@
-"""``rtmschema.check``: every deviation of one file, as diagnostics.
+"""The :class:`Checker`: every deviation of one file, as diagnostics
+(:func:`rtmschema.check`, in :mod:`.addon`, also takes folders).
 
 The bytes are decoded as far as they go (:func:`rtmschema.codec.decode`), then
 every selected rule runs on what could be read. A rule's slug, severity and
@@ -65,8 +66,9 @@ class Checker:
             from ..skeleton import Skeleton
             skeleton = Skeleton.resolve(skeleton)
         self.skeleton = skeleton
-        self.codes = select_codes(select, ignore)
         metadata = rule_specs()
+        # The rules on one file; those on a tree (configs, scope "addon") run in checks.addon.
+        self.codes = [c for c in select_codes(select, ignore) if metadata[c].scope != "addon"]
         # What each selected rule needs, worked out once rather than for every file.
         self._rules = [
             (code, _rules.IMPLEMENTATIONS[code], metadata[code].slug,
@@ -86,15 +88,6 @@ class Checker:
                 parts = finding.parts
                 offset, length = span_of(parts, finding.offset)
                 add(Diagnostic(code, slug, severity, finding.message, render_path(parts), offset,
-                               parts, length))
+                               parts, length=length))
         found.sort(key=_BY_PLACE)
         return found
-
-
-def check(source: Source, *, skeleton: Skeleton | str | None = None, select: Codes = None,
-          ignore: Codes = None) -> list[Diagnostic]:
-    """Every finding on ``source`` (a path, a binary file object or bytes),
-    sorted by offset; ``[]`` for a clean file. Bad bytes never raise: a fault
-    is reported as RTM001..RTM003 and what was read before it is checked too.
-    Skeleton rules (RTM4xx) run only with a ``skeleton``."""
-    return Checker(skeleton=skeleton, select=select, ignore=ignore)(source)

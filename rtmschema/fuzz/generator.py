@@ -64,7 +64,7 @@ import numpy as np
 from . import damage, damage_bmtr as bmtr_damage, draw_bmtr as bmtr_draw, variants_bmtr as bmtr_variants, draw
 from ..codec import dumps
 from .manifest import Entry, Expect, Manifest
-from ..schema import Rule, rule_specs
+from ..schema import Rule, file_rule_specs
 from .variants import rule_file
 
 #: The kinds in turn: two rule and two damage files for every valid one.
@@ -99,7 +99,7 @@ def _entry(i: int, seed: int) -> tuple[bytes, Entry]:
         data = dumps(draw.animation(rng, budget=16384 if turn % 10 == 9 else 4096))
         return data, Entry(f"{i:04d}-valid.rtm", kind, Expect(), "drawn from the value domains")
     if kind == "rule":
-        every = list(rule_specs().values())
+        every = list(file_rule_specs().values())  # a rule on configs needs no bytes
         rule = every[turn % len(every)]
         made = (bmtr_variants.rule_file if is_bmtr(rule) else rule_file)(rule, rng)
         return made.data, Entry(f"{i:04d}-rule-{rule.code}.rtm", kind, made.expect,

@@ -15,6 +15,7 @@ reports for the data paths.
 from __future__ import annotations
 
 from collections.abc import Mapping
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -129,7 +130,7 @@ def _name_fields(spec: Mapping[str, Any], data: bytearray) -> None:
 
 def _damage(raw: Mapping[str, Any], data: bytearray) -> None:
     """The ``raw`` byte changes, in place."""
-    unknown = sorted(set(raw) - {"signature", "overwrite", "truncate", "append_hex"})
+    unknown = sorted(set(raw) - {"signature", "overwrite", "truncate", "append_hex", "append_zeros"})
     if unknown:
         raise SchemaError(f"raw: unknown key {unknown[0]!r}")
     if "signature" in raw:
@@ -145,6 +146,8 @@ def _damage(raw: Mapping[str, Any], data: bytearray) -> None:
         del data[raw["truncate"]:]
     if "append_hex" in raw:
         data += bytes.fromhex(raw["append_hex"])
+    if "append_zeros" in raw:
+        data += bytes(int(raw["append_zeros"]))
 
 
 def build_example(example: Example | Mapping[str, Any]) -> bytes:
@@ -160,3 +163,19 @@ def build_example(example: Example | Mapping[str, Any]) -> bytes:
         _name_fields(spec, data)
     _damage(spec.get("raw", {}), data)
     return bytes(data)
+
+
+def write_tree(tree: Mapping[str, Any], folder: Path) -> None:
+    """Write an addon rule's example ``tree`` (schemas/addon.yaml) into ``folder``: a
+    string is a text file, ``{rtm: EXAMPLE}`` an animation, ``{hex: "..."}`` raw bytes."""
+    for name, content in tree.items():
+        path = folder / name
+        path.parent.mkdir(parents=True, exist_ok=True)
+        if isinstance(content, str):
+            path.write_text(content, encoding="utf-8", newline="\n")
+        elif isinstance(content, Mapping) and set(content) == {"rtm"}:
+            path.write_bytes(build_example(content["rtm"] or {}))
+        elif isinstance(content, Mapping) and set(content) == {"hex"}:
+            path.write_bytes(bytes.fromhex(content["hex"]))
+        else:
+            raise SchemaError(f"tree.{name}: expected text, {{rtm: ...}} or {{hex: ...}}")

@@ -1,7 +1,8 @@
 """Findings as a SARIF 2.1.0 log, for GitHub code scanning and other viewers.
 
-Rule metadata comes from the schema. A finding's region is its field's bytes
-(the diagnostic's ``offset`` and ``length``); its data path is the logical location.
+Rule metadata comes from the schema. An animation finding's region is its field's
+bytes (the diagnostic's ``offset`` and ``length``), a config finding's its line and
+column (``startLine``/``startColumn``); the data or class path is the logical location.
 """
 
 from __future__ import annotations
@@ -62,7 +63,11 @@ def render(results: Sequence[FileResult]) -> str:
                           "locations": [{"physicalLocation": {
                               "artifactLocation": {**_location(uri, base), "index": i}}}]})
         for d in r.diagnostics:
-            region = {"byteOffset": d.offset, "byteLength": d.length}
+            region: dict[str, int] = {}
+            if d.line is not None:  # a config's finding: a text region
+                region = {"startLine": d.line, "startColumn": d.column or 1}
+            elif d.offset is not None:
+                region = {"byteOffset": d.offset, "byteLength": d.length or 0}
             found.append({
                 "ruleId": d.code,
                 "ruleIndex": index[d.code],
@@ -71,7 +76,7 @@ def render(results: Sequence[FileResult]) -> str:
                 "locations": [{
                     "physicalLocation": {
                         "artifactLocation": {**_location(uri, base), "index": i},
-                        "region": region,
+                        **({"region": region} if region else {}),
                     },
                     "logicalLocations": [{"fullyQualifiedName": d.path}],
                 }],
