@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import struct
 from dataclasses import dataclass, field
-from typing import NamedTuple
+from typing import Any, NamedTuple, Protocol
 
 import numpy as np
 
@@ -109,6 +109,17 @@ def _check_property(i: int, prop: object) -> Property:
     return prop
 
 
+class BmtrKept(Protocol):
+    """What a decoded binarised file keeps to be written again byte for byte: a
+    ``rtmschema.bmtr.codec.BmtrSource``, typed here by what the writer reads so
+    that the model imports nothing of the BMTR package."""
+
+    data: Any  # the file as stored (rtmschema.bmtr.reader.BmtrData)
+    skeleton: Any  # the Skeleton its matrices were converted through
+    transforms: np.ndarray | None
+    properties: tuple[Property, ...]
+
+
 @dataclass(frozen=True, eq=False)
 class Animation:
     """An RTM animation: ``F`` frames of ``B`` bones.
@@ -118,6 +129,8 @@ class Animation:
     the spec's ``Vertex``. ``format`` is ``"RTM_0101"`` for plain files and
     ``"BMTR"`` for binarised ones (``version`` then holds the BMTR version).
     Arrays are not copied: treat them as read-only (the decoded ones are).
+    ``preserved`` (plain) and ``bmtr`` (binarised) keep what a decoded file
+    held beyond the arrays, so that it dumps back byte for byte.
     """
 
     bones: tuple[str, ...]
@@ -130,6 +143,7 @@ class Animation:
     format: str = "RTM_0101"
     version: int | None = None
     preserved: Preserved | None = field(default=None, repr=False)
+    bmtr: BmtrKept | None = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
         bones = tuple(self.bones)
