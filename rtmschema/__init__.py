@@ -19,7 +19,7 @@ except _metadata.PackageNotFoundError:  # run from a source tree that was never 
 _EXPORTS = {
     "Animation": "animation",
     "Property": "animation",
-    "check": "checks.checker",
+    "check": "checks.addon",
     "Diagnostic": "checks.diagnostics",
     "Severity": "checks.diagnostics",
     "decode": "codec",
@@ -32,7 +32,7 @@ _EXPORTS = {
     "Skeleton": "skeleton",
     "SkeletonError": "skeleton",
     "ConfigError": "config.modelcfg",
-    "TextError": "text.schema",
+    "TextError": "text.reader",
     "from_text": "text.form",
     "to_text": "text.form",
     "generate": "fuzz.generator",
@@ -42,7 +42,7 @@ __all__ = sorted(_EXPORTS)
 
 if TYPE_CHECKING:
     from .animation import Animation, Property
-    from .checks.checker import check
+    from .checks.addon import check
     from .codec import decode, dump, dumps, load, loads
     from .checks.diagnostics import Diagnostic, Severity
     from .errors import DecodeError, RtmError
@@ -50,7 +50,7 @@ if TYPE_CHECKING:
     from .config.modelcfg import ConfigError
     from .skeleton import Skeleton, SkeletonError
     from .text.form import from_text, to_text
-    from .text.schema import TextError
+    from .text.reader import TextError
 
 
 def __getattr__(name: str) -> Any:

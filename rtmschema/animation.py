@@ -8,14 +8,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from itertools import repeat
 from operator import itemgetter
-from typing import TYPE_CHECKING, NamedTuple
+from typing import Any, NamedTuple, Protocol
 
 import numpy as np
 
 from .grammar import NAME_SIZE
-
-if TYPE_CHECKING:
-    from .bmtr.codec import BmtrSource
 
 ENCODING = "latin-1"  # every byte maps to one character and back
 
@@ -151,6 +148,17 @@ def _check_property(i: int, prop: object) -> Property:
     return prop
 
 
+class BmtrKept(Protocol):
+    """What a decoded binarised file keeps to be written again byte for byte: a
+    ``rtmschema.bmtr.codec.BmtrSource``, typed here by what the writer reads so
+    that the model imports nothing of the BMTR package."""
+
+    data: Any  # the file as stored (rtmschema.bmtr.reader.BmtrData)
+    skeleton: Any  # the Skeleton its matrices were converted through
+    transforms: np.ndarray | None
+    properties: tuple[Property, ...]
+
+
 @dataclass(frozen=True, eq=False)
 class Animation:
     """An RTM animation: ``F`` frames of ``B`` bones.
@@ -174,7 +182,7 @@ class Animation:
     format: str = "RTM_0101"
     version: int | None = None
     preserved: Preserved | None = field(default=None, repr=False)
-    bmtr: BmtrSource | None = field(default=None, repr=False)
+    bmtr: BmtrKept | None = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
         bones = tuple(self.bones)

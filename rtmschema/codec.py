@@ -16,7 +16,6 @@ from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 import numpy as np
-from numpy.lib.recfunctions import structured_to_unstructured
 
 from . import grammar, layout
 from .animation import ENCODING, Animation, Preserved, Property
@@ -45,9 +44,15 @@ def _name(raw: np.ndarray) -> str:
     return raw.tobytes().split(b"\0", 1)[0].decode(ENCODING)
 
 
+def _floats(triplets: np.ndarray) -> np.ndarray:
+    """(..., 3) float32 view of structured ``XYZTriplet``s: a view of their bytes
+    (numpy's ``structured_to_unstructured`` does the same at ten times the cost)."""
+    return triplets.view(triplets.dtype[0]).reshape(*triplets.shape, len(triplets.dtype.names))
+
+
 def _matrices(components: np.ndarray) -> np.ndarray:
     """The (F, B, 4, 3) float32 view of the matrices inside structured components."""
-    return structured_to_unstructured(components["Transform"]["Triplet"])
+    return _floats(components["Transform"]["Triplet"])
 
 
 def _records(matrices: np.ndarray) -> np.ndarray:
@@ -90,6 +95,11 @@ def _empty() -> Animation:
     return Animation((), np.zeros(0, np.float32), np.zeros((0, 0, 4, 3), np.float32))
 
 
+def _spans(walk: Walk) -> dict[tuple[PathPart, ...], tuple[int, int]]:
+    """Offset and length of every field the walker reached (of one the data ends in: the part that is there)."""
+    return {parts: walk.span_of(parts) for parts in walk.offsets}
+
+
 def _is_bmtr(data: bytes) -> bool:
     return data[:len(grammar.BMTR_SIGNATURE)] == grammar.BMTR_SIGNATURE
 
@@ -119,16 +129,16 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, 
         try:
             tree, start = walk.read(grammar.RtmMdat, 0)
         except DecodeError as exc:
-            return Decoded(_empty(), exc, 0, walk.offsets, size=len(data))
+            return Decoded(_empty(), exc, len(data), 0, _spans(walk))
         cols = tree.Properties.columns
         properties = make_properties(cols["Phase"], cols["Name"], cols["Value"])
         mdat = data[:start]
     if data[start:start + 8] != grammar.SIGNATURE:
-        return Decoded(_empty(), _signature_error(data, start), start, walk.offsets, size=len(data))
+        return Decoded(_empty(), _signature_error(data, start), len(data), start, _spans(walk))
     head_end = start + layout.HEADER.itemsize
     if len(data) < head_end:
         err = _truncated(data, layout.HEADER, start, [], "the header is 28 bytes")
-        return Decoded(_empty(), err, start, walk.offsets, size=len(data))
+        return Decoded(_empty(), err, len(data), start, _spans(walk))
 
     header = np.frombuffer(data, layout.HEADER, count=1, offset=start)[0]
     n_frames, n_bones = int(header["nFrames"]), int(header["nBones"])
@@ -170,7 +180,7 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, 
     times = np.ascontiguousarray(frames["FrameTime"])
     transforms = np.empty((have_frames, have_bones, 4, 3), np.float32)
     _records(transforms)[...] = _records(_matrices(components))
-    displacement = structured_to_unstructured(header["Vertex"][None])[0].copy()
+    displacement = _floats(header["Vertex"][None])[0].copy()
     _readonly(times, transforms, displacement)
     animation = Animation(
         bones=tuple(_name(row) for row in names),
@@ -180,7 +190,7 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, 
         properties=properties,
         preserved=Preserved(names, frames, mdat, properties),
     )
-    return Decoded(animation, error, start, walk.offsets, size=len(data))
+    return Decoded(animation, error, len(data), start, _spans(walk))
 
 
 def loads(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, *,
@@ -245,7 +255,7 @@ def _encode_plain(anim: Animation, out: np.ndarray) -> None:
     header = out[:names_at].view(layout.HEADER)
     header["Signature"] = np.frombuffer(grammar.SIGNATURE, np.uint8)
     header["nFrames"], header["nBones"] = n_frames, n_bones
-    structured_to_unstructured(header["Vertex"])[...] = anim.displacement
+    _floats(header["Vertex"])[...] = anim.displacement
 
     frames = out[frames_at:].view(frame)
     kept = _kept(anim, frame)

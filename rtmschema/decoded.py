@@ -28,39 +28,69 @@ class Decoded:
 
     ``animation`` holds every complete frame before a fault (its
     ``preserved`` holds the raw name fields); ``error`` is the fault (None for
-    a good file). For a BMTR file ``bmtr`` holds the file as stored (and
-    data paths are its own: ``times``, ``frames[f].components[b].quaternion``).
+    a good file). :meth:`span_of` locates any data path: from the layout's
+    dtypes, and for ``RTM_MDAT`` the walker's ``mdat_spans``. For a BMTR file
+    ``bmtr`` holds the file as stored (and data paths are its own: ``times``,
+    ``frames[f].components[b].quaternion``).
     """
 
     animation: Animation
     error: DecodeError | None
+    size: int  # of the file, in bytes: no span runs past it, no plain field starts there
     plain_offset: int = 0  # where RTM_0101 starts (after any MDAT block)
-    mdat_offsets: dict[tuple[PathPart, ...], int] = field(default_factory=dict)
+    mdat_spans: dict[tuple[PathPart, ...], tuple[int, int]] = field(default_factory=dict)
     bmtr: Source | None = None
-    size: int | None = None  # bytes of the plain file decoded (paths past them are refused)
+
+    def span_of(self, parts: Sequence[PathPart], at: int | None = None) -> tuple[int, int]:
+        """Byte offset and length of a data path such as ``("frames", 3, "time")``.
+
+        The length is what the file holds of the field: it never runs past the
+        end (0 for a field that starts there). ``at``, for a fault that knows
+        its own offset, is a place in the field: the span is then the rest of
+        the field from there (nothing when the data ends there). A
+        :class:`KeyError` for a path that names no field (no such name, an index
+        past the bones, a negative frame).
+        """
+        if at is not None and at >= self.size:
+            return at, 0
+        if self.bmtr is not None:
+            offset, length = self.bmtr.span_of(parts)
+        else:
+            offset, length = self._plain_span(tuple(parts))
+        end = min(offset + length, self.size)
+        if at is None:
+            return offset, max(0, end - offset)
+        return at, max(0, end - at) if offset <= at else 0
 
     def offset_of(self, parts: Sequence[PathPart]) -> int:
-        """Byte offset of a data path such as ``("frames", 3, "time")``; a
-        :class:`KeyError` for a path that is not in the bytes (no such field, an
-        index past the bones, or a field that would start past the data's end);
-        a frame cut short by the end of the data is still there."""
+        """Byte offset of a data path (:meth:`span_of`'s first half); for a plain
+        file also a :class:`KeyError` for a field that would start at or past the
+        data's end (a frame cut short by the end is still there)."""
         if self.bmtr is not None:
             return self.bmtr.offset_of(parts)
-        at = self._plain_offset(tuple(parts))
-        if self.size is not None and at >= self.size:
+        at = self._plain_span(tuple(parts))[0]
+        if at >= self.size:
             raise KeyError(f"{parts!r} would start at offset {at}, past the {self.size} bytes of the data")
         return at
 
-    def _plain_offset(self, parts: tuple[PathPart, ...]) -> int:
-        if parts in self.mdat_offsets:
-            return self.mdat_offsets[parts]
-        if parts[:1] == ("bones",):
+    def _plain_span(self, parts: tuple[PathPart, ...]) -> tuple[int, int]:
+        if parts in self.mdat_spans:
+            return self.mdat_spans[parts]
+        head = parts[0] if parts else None
+        if head == "bones":
             base = self.plain_offset + layout.HEADER.itemsize
-            return base + layout.field_offset(layout.names_dtype(self.animation.n_bones), parts[1:])
-        if parts[:1] == ("frames",):
+            offset, length = layout.field_span(layout.names_dtype(self.animation.n_bones), parts[1:])
+        elif head == "frames":
             if len(parts) < 2 or int(parts[1]) < 0:
                 raise KeyError(f"no frame at {parts!r}")
             frame = layout.frame_dtype(self.animation.n_bones)
             base = self.plain_offset + layout.HEADER.itemsize + NAME * self.animation.n_bones
-            return base + frame.itemsize * int(parts[1]) + layout.field_offset(frame, parts[2:])
-        return self.plain_offset + layout.field_offset(layout.HEADER, parts)
+            f = int(parts[1])
+            offset, length = layout.field_span(frame, parts[2:])
+            offset += frame.itemsize * f
+            if len(parts) == 2 and f >= self.animation.n_frames:
+                length = self.size  # past the whole frames: what the file holds from there on
+        else:
+            base = self.plain_offset
+            offset, length = layout.field_span(layout.HEADER, parts)
+        return base + offset, length

@@ -183,17 +183,42 @@ def data_path(dtype: np.dtype, rel: int, prefix: Sequence[PathPart] = ()) -> lis
             raise ValueError(f"offset {rel} is outside {dtype}")
 
 
-def field_offset(dtype: np.dtype, parts: Sequence[PathPart]) -> int:
-    """Inverse of :func:`data_path`: the byte offset of a data path in ``dtype``."""
-    offset, i = 0, 0
+def field_span(dtype: np.dtype, parts: Sequence[PathPart]) -> tuple[int, int]:
+    """Inverse of :func:`data_path`: the byte offset and size of a data path in
+    ``dtype``; a :class:`KeyError` for a name it does not have or an index
+    outside its array."""
+    shape: list[PathPart | None] = []
+    indexes: list[int] = []
+    for part in parts:
+        if isinstance(part, int):
+            indexes.append(part)
+            shape.append(None)
+        else:
+            shape.append(part)
+    start, arrays, size = _span_template(dtype, tuple(shape))
+    for index, (stride, count) in zip(indexes, arrays):
+        if not 0 <= index < count:
+            raise KeyError(f"index {index} is outside an array of {count}")
+        start += index * stride
+    return start, size
+
+
+@lru_cache(maxsize=256)
+def _span_template(dtype: np.dtype, parts: tuple[PathPart | None, ...]
+                   ) -> tuple[int, tuple[tuple[int, int], ...], int]:
+    """For a data path with its indexes left out (None): the offset with every
+    index 0, the stride and length of each indexed array, the size. (Findings
+    come by the thousand, on few paths.)"""
+    offset, arrays, i = 0, [], 0
     while i < len(parts):
         part = parts[i]
-        if isinstance(part, int):
-            if dtype.subdtype is None or not 0 <= part < dtype.shape[0]:
-                raise KeyError(f"index {part} is outside {dtype}")
-            base = dtype.subdtype[0]
-            offset += part * base.itemsize
-            dtype, i = base, i + 1
+        if part is None:
+            if dtype.subdtype is None:
+                raise KeyError(f"{dtype} is not an array")
+            count = dtype.shape[0]
+            dtype = dtype.subdtype[0]
+            arrays.append((dtype.itemsize, count))
+            i += 1
             continue
         for name in dtype.names or ():
             segs = PATH_NAMES.get(name, (name,))
@@ -204,4 +229,9 @@ def field_offset(dtype: np.dtype, parts: Sequence[PathPart]) -> int:
                 break
         else:
             raise KeyError(f"no field {part!r} in {dtype}")
-    return offset
+    return offset, tuple(arrays), dtype.itemsize
+
+
+def field_offset(dtype: np.dtype, parts: Sequence[PathPart]) -> int:
+    """The byte offset of a data path in ``dtype``."""
+    return field_span(dtype, parts)[0]

@@ -87,7 +87,7 @@ def test_json_carries_every_file_and_finding(files, capsys):
     doc = json.loads(out)
     assert code == 2
     finding = {"rule": "time-order", "severity": "error", "code": "RTM101", "path": "frames[2].time",
-               "offset": 0x264, "message": "0.4 is lower than the previous time 0.5"}
+               "offset": 0x264, "length": 4, "message": "0.4 is lower than the previous time 0.5"}
     by_path = {f["path"]: f for f in doc["files"]}
     assert list(by_path) == ["a.rtm", "b c.rtm", "sub/d.rtm", "lost/gone.rtm", files[4]]
     assert by_path["a.rtm"] == {"path": "a.rtm", "diagnostics": []}
@@ -134,12 +134,13 @@ def test_severity_and_diagnostic_values():
     with pytest.raises(ValueError, match="unknown severity 'fatal'"):
         Severity.parse("fatal")
     assert Severity.ERROR > Severity.WARNING > Severity.INFO and str(Severity.WARNING) == "warning"
-    d = Diagnostic("RTM101", "time-order", Severity.ERROR, "m", "frames[1].time", 0x20, ("frames", 1, "time"))
+    d = Diagnostic("RTM101", "time-order", Severity.ERROR, "m", "frames[1].time", 0x20, ("frames", 1, "time"),
+                   length=4)
     assert {d, d} == {d}  # frozen: hashable, and no field can change under a report
     with pytest.raises(AttributeError):
         d.offset = 0  # type: ignore[misc]
     assert d.to_dict() == {"code": "RTM101", "rule": "time-order", "severity": "error", "message": "m",
-                           "path": "frames[1].time", "offset": 0x20}
+                           "path": "frames[1].time", "offset": 0x20, "length": 4}
 
 
 def test_json_layout_and_summary_order(files, capsys):
@@ -152,15 +153,16 @@ def test_json_layout_and_summary_order(files, capsys):
 def test_text_report_shows_info_unless_told_not_to():
     from rtmschema import Diagnostic, Severity
     from rtmschema.checks import report
+    from rtmschema.checks.report import text
 
     note = Diagnostic("RTM105", "time-bounds", Severity.INFO, "m", "frames[0].time", 4)
     results = [report.FileResult("x.rtm", [note])]
-    assert report.text(results).splitlines() == ["x.rtm:0x4: RTM105 info frames[0].time: m",
+    assert text.render(results).splitlines() == ["x.rtm:0x4: RTM105 info frames[0].time: m",
                                                  "1 file checked, 0 clean: 0 errors, 0 warnings, 1 info"]
     with pytest.raises(TypeError):
-        report.text(results, False)  # show_info is keyword-only
+        text.render(results, False)  # show_info is keyword-only
     # a file counts as not clean only for what the report shows (issue 14)
-    assert report.text(results, show_info=False).splitlines() == [
+    assert text.render(results, show_info=False).splitlines() == [
         "1 file checked, 1 clean: 0 errors, 0 warnings, 1 info (not shown: --show-info)"]
 
 
@@ -169,11 +171,11 @@ def test_sarif_text_regions_of_config_findings():
     the region starts at column 1."""
     from rtmschema import Diagnostic, Severity
     from rtmschema.checks import report
-    from rtmschema.checks.sarif import to_sarif
+    from rtmschema.checks.report import sarif
 
     def finding(column):
         return Diagnostic("RTM701", "x", Severity.ERROR, "m", "CfgMoves.a", None, (), line=3, column=column)
 
-    (run,) = json.loads(to_sarif([report.FileResult("config.cpp", [finding(5), finding(None)])]))["runs"]
+    (run,) = json.loads(sarif.render([report.FileResult("config.cpp", [finding(5), finding(None)])]))["runs"]
     assert [r["locations"][0]["physicalLocation"]["region"] for r in run["results"]] == [
         {"startLine": 3, "startColumn": 5}, {"startLine": 3, "startColumn": 1}]

@@ -8,7 +8,9 @@ own parse of our grammar, and against a plain ``bytearray`` copy of the same
 bytes (the limit); ``loads`` of the largest corpus BMTR file against armaio's
 ``read_rtm_file`` with the same skeleton (target 60x); binarising the posed 10 MB
 animation (``dumps(anim, format="BMTR")``, v5) against armaio's plain ``RtmFile.write``
-of it, the nearest operation a peer has (target 3x); ``rtmschema check`` of the real
+of it, the nearest operation a peer has (target 3x); ``check`` of a 10 MB file
+against armaio's read (target 60x); ``rtmschema check -j 2`` of 60 copies of the
+corpus against a plain loop reading them (target within 8x); ``rtmschema check`` of the real
 addons in ../shared/addons as a fresh process (limit 2 s wall, startup included). Times are
 the best of several runs; the machine is shared
 and noisy, so compare the ratios, which come from the same run.
@@ -19,8 +21,10 @@ from __future__ import annotations
 import argparse
 import io
 import os
+import resource
 import subprocess
 import sys
+import tempfile
 import time
 import tracemalloc
 from collections.abc import Callable
@@ -87,7 +91,7 @@ def posed(n_frames: int = 2000, n_bones: int = 65) -> bytes:
 
 
 def bench_check(quick: bool) -> None:
-    """rtmschema.check on a 10 MB file: at most 1/30 of armaio's time to read it."""
+    """rtmschema.check on a 10 MB file: target 60x faster than armaio reads it."""
     data = posed()
     budget = 0.5 if quick else 3.0
     print(f"\ncheck, posed 65 bones x 2000 frames: {len(data) / 1e6:.2f} MB")
@@ -100,8 +104,8 @@ def bench_check(quick: bool) -> None:
         return
     t_read = best(lambda: ArmaioRtm.read(io.BytesIO(data)), budget, most=1 if quick else 5)
     row("armaio RtmFile.read", t_read, len(data), t_check)
-    verdict = "ok" if t_read / t_check >= 30 else "TOO SLOW"
-    print(f"  check vs armaio read:   {t_read / t_check:.0f}x faster (limit 30x): {verdict}")
+    verdict = "ok" if t_read / t_check >= 60 else "TOO SLOW"
+    print(f"  check vs armaio read:   {t_read / t_check:.0f}x faster (target 60x): {verdict}")
 
 
 def bench_addons(quick: bool) -> None:
@@ -156,6 +160,56 @@ def bench_bmtr(quick: bool) -> None:
     row("armaio read_rtm_file", t_peer, len(data), t_loads)
     verdict = "ok" if t_peer / t_loads >= BMTR_TARGET else "TOO SLOW"
     print(f"  BMTR loads vs armaio:   {t_peer / t_loads:.0f}x faster (target {BMTR_TARGET}x): {verdict}")
+
+
+def bench_folder(quick: bool) -> None:
+    """``rtmschema check -j 2`` of a game's worth of files, 60 copies of the corpus
+    (symbolic links in a temporary folder), against a plain Python loop reading
+    the same files: target within 8x. The command runs as a user runs it, a new
+    process with its byte-code compiled (into a temporary cache)."""
+    corpus = sorted(CORPUS.glob("*.rtm"))
+    if not corpus:
+        return
+    copies = 10 if quick else 60
+    budget = 1.0 if quick else 10.0
+    with tempfile.TemporaryDirectory() as tmp, tempfile.TemporaryDirectory() as cache:
+        for i in range(copies):
+            folder = Path(tmp, f"copy{i:02d}")
+            folder.mkdir()
+            for path in corpus:
+                (folder / path.name).symlink_to(path)
+        paths = sorted(Path(tmp).rglob("*.rtm"))
+        size = sum(p.stat().st_size for p in paths)
+        print(f"\n{len(paths)} files, {copies} copies of the corpus: {size / 1e6:.0f} MB")
+        env = {**os.environ, "PYTHONPATH": str(Path(rtmschema.__file__).resolve().parents[1]),
+               "PYTHONPYCACHEPREFIX": cache}
+        env.pop("PYTHONDONTWRITEBYTECODE", None)
+        command = [sys.executable, "-m", "rtmschema", "check", "-j", "2", tmp]
+
+        cpu = {"check": [], "read": []}  # CPU seconds: what a loaded machine does not blur
+
+        def check() -> None:
+            before = resource.getrusage(resource.RUSAGE_CHILDREN)
+            done = subprocess.run(command, env=env, stdout=subprocess.DEVNULL, check=False)
+            after = resource.getrusage(resource.RUSAGE_CHILDREN)
+            assert done.returncode in (0, 1), done
+            cpu["check"].append(after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime)
+
+        def read() -> None:
+            start = time.process_time()
+            for p in paths:
+                p.read_bytes()
+            cpu["read"].append(time.process_time() - start)
+
+        check()  # compiles the byte-code; the files are then in the page cache too
+        t_read = best(read, budget / 4)
+        t_check = best(check, budget, most=5)
+    row("plain Python loop reading them", t_read, size)
+    row("rtmschema check -j 2", t_check, size, t_read)
+    verdict = "ok" if t_check / t_read <= 8 else "TOO SLOW"
+    print(f"  check vs reading:       {t_check / t_read:.1f}x the time (target within 8x): {verdict}")
+    print(f"  CPU time, check/read:   {min(cpu['check'][1:]) / min(cpu['read']):.1f}x "
+          f"(both workers' and the parent's; on two idle cores the time is about half that)")
 
 
 def bench_binarise(quick: bool) -> None:
@@ -241,6 +295,7 @@ def main() -> None:
     bench_bmtr(args.quick)
     bench_binarise(args.quick)
     bench_check(args.quick)
+    bench_folder(args.quick)
     bench_addons(args.quick)
 
 

@@ -73,8 +73,11 @@ MODULES: dict[str, tuple[str, tuple[str, ...]]] = {
     "rtmschema/checks/rules/times.py": ("rules", _RULES),
     "rtmschema/checks/rules/transforms.py": ("rules", _RULES),
     "rtmschema/checks/diagnostics.py": ("outputs (text, JSON, SARIF)", _OUTPUTS),
-    "rtmschema/checks/report.py": ("outputs (text, JSON, SARIF)", _OUTPUTS),
-    "rtmschema/checks/sarif.py": ("outputs (text, JSON, SARIF)", _OUTPUTS),
+    "rtmschema/checks/report/__init__.py": ("outputs (text, JSON, SARIF)", _OUTPUTS),
+    "rtmschema/checks/report/text.py": ("outputs (text, JSON, SARIF)", _OUTPUTS),
+    "rtmschema/checks/report/json.py": ("outputs (text, JSON, SARIF)", _OUTPUTS),
+    "rtmschema/checks/report/sarif.py": ("outputs (text, JSON, SARIF)", _OUTPUTS),
+    "rtmschema/checks/report/statistics.py": ("outputs (text, JSON, SARIF)", _OUTPUTS),
     "rtmschema/fileio.py": ("file writer", ("test_write_failures.py", "test_fileio.py")),
 }
 

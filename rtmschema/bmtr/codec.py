@@ -143,7 +143,7 @@ def decode(data: bytes, skeleton: SkeletonSpec = None, *, limits: Limits | None 
         version=bmtr.version or None,
         bmtr=source,
     )
-    return Decoded(animation, error, bmtr=source)
+    return Decoded(animation, error, len(data), bmtr=source)
 
 
 def strict_error(decoded: Decoded) -> DecodeError | None:

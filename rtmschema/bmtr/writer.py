@@ -229,7 +229,7 @@ def _refuse_non_rotations(anim: Animation, mask: np.ndarray) -> None:
     from ..decoded import Decoded
     from ..schema import rule_specs
 
-    ctx = rules.Context(Decoded(anim, None), b"")
+    ctx = rules.Context(Decoded(anim, None, 0), b"")
     specs = rule_specs()
     first: list[tuple[int, int, str, str]] = []  # per rule, its first finding under the mask
     for code in ("RTM301", "RTM302", "RTM303", "RTM304"):

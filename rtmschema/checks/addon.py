@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from ..codec import decode
+from ..fileio import Source
 from ..config.model import Addons
 from ..schema import rule_specs
 from ..skeleton import Skeleton
@@ -39,6 +40,13 @@ ALONE_CODES = ("RTM703", "RTM704", "RTM705", "RTM706", "RTM708", "RTM710", "RTM7
 Plan = list[tuple["Skeleton | None", str]]
 #: Results passed through as they come, e.g. to draw a progress bar: (results, how many).
 Progress = Callable[[Iterator[FileResult], int], Iterator[FileResult]]
+
+
+def chunk_size(n_files: int, jobs: int) -> int:
+    """Files a worker takes at a time: few round trips (each costs the parent more than
+    a small file's check), yet at least four chunks a worker, so that a slow file
+    does not leave the others idle."""
+    return max(1, min(32, n_files // (4 * jobs)))
 
 
 @lru_cache(maxsize=64)
@@ -101,8 +109,9 @@ def _addon_diagnostics(addons: Addons, codes: Iterable[str]) -> list[Diagnostic]
         for f in _rules.IMPLEMENTATIONS[code](ctx, params):  # type: ignore[arg-type]
             loc = f.loc
             out.append(Diagnostic(code, spec.slug, Severity.parse(spec.severity), f.message,
-                                  f.path, None, (), loc.line if loc else None,
-                                  loc.column if loc else None, loc.file if loc else f.file))
+                                  f.path, None, line=loc.line if loc else None,
+                                  column=loc.column if loc else None,
+                                  file=loc.file if loc else f.file))
     return out
 
 
@@ -135,8 +144,9 @@ def iter_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | s
         else None
     try:
         codes = [file_codes] * len(files)
-        done: Iterator[FileResult] = (pool.map(check_animation, files, plans, codes, chunksize=4)
-                                      if pool is not None else map(check_animation, files, plans, codes))
+        done: Iterator[FileResult] = (
+            pool.map(check_animation, files, plans, codes, chunksize=chunk_size(len(files), jobs))
+            if pool is not None else map(check_animation, files, plans, codes))
         for r in done if progress is None else progress(done, len(files)):
             extra = by_file.pop(r.path, [])
             yield r._replace(diagnostics=r.diagnostics + extra) if extra else r
@@ -183,3 +193,19 @@ def diagnostics(results: Iterable[FileResult]) -> Iterator[Diagnostic]:
     for r in results:
         for d in r.diagnostics:
             yield d if d.file else replace(d, file=r.path)
+
+
+def check(source: Source, *, skeleton: Skeleton | str | None = None, select: Codes = None,
+          ignore: Codes = None) -> list[Diagnostic]:
+    """Every finding on ``source`` (a path, a binary file object or bytes),
+    sorted by offset; ``[]`` for a clean file. Bad bytes never raise: a fault
+    is reported as RTM001..RTM003 and what was read before it is checked too.
+    Skeleton rules (RTM4xx) run only with a ``skeleton``.
+
+    A folder is checked as ``rtmschema check FOLDER`` does: its animations, and the
+    configs of the addons in it (RTM7xx; each animation against the skeletons the
+    configs choose, unless ``skeleton`` is given). Every finding then has its ``file``."""
+    if isinstance(source, (str, os.PathLike)) and os.path.isdir(source):
+        return list(diagnostics(check_tree([source], skeleton=skeleton, select=select,
+                                           ignore=ignore)))
+    return Checker(skeleton=skeleton, select=select, ignore=ignore)(source)

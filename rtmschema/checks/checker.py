@@ -1,4 +1,5 @@
-"""``rtmschema.check``: every deviation of one file, as diagnostics.
+"""The :class:`Checker`: every deviation of one file, as diagnostics
+(:func:`rtmschema.check`, in :mod:`.addon`, also takes folders).
 
 The bytes are decoded as far as they go (:func:`rtmschema.codec.decode`), then
 every selected rule runs on what could be read. A rule's slug, severity and
@@ -8,8 +9,8 @@ find.
 
 from __future__ import annotations
 
-import os
 from collections.abc import Iterable
+from operator import attrgetter
 from typing import TYPE_CHECKING, NamedTuple
 
 from . import rules as _rules
@@ -24,6 +25,7 @@ if TYPE_CHECKING:
     from ..skeleton import Skeleton
 
 Codes = str | Iterable[str] | None
+_BY_PLACE = attrgetter("offset", "code")
 
 
 class Selection(NamedTuple):
@@ -104,30 +106,12 @@ class Checker:
         decoded = decode(data, self.skeleton)  # a BMTR file is converted through it
         ctx = _rules.Context(decoded, data, self.skeleton)
         found = []
+        span_of, add = decoded.span_of, found.append  # a file may have thousands of findings
         for code, implementation, slug, severity, params in self._rules:
             for finding in implementation(ctx, params):
-                offset = finding.offset
-                if offset is None:
-                    offset = decoded.offset_of(finding.parts)
-                found.append(Diagnostic(code, slug, severity, finding.message,
-                                        render_path(finding.parts), offset, finding.parts))
-        found.sort(key=lambda d: (d.offset, d.code))
+                parts = finding.parts
+                offset, length = span_of(parts, finding.offset)
+                add(Diagnostic(code, slug, severity, finding.message, render_path(parts), offset,
+                               parts, length=length))
+        found.sort(key=_BY_PLACE)
         return found
-
-
-def check(source: Source, *, skeleton: Skeleton | str | None = None, select: Codes = None,
-          ignore: Codes = None) -> list[Diagnostic]:
-    """Every finding on ``source`` (a path, a binary file object or bytes),
-    sorted by offset; ``[]`` for a clean file. Bad bytes never raise: a fault
-    is reported as RTM001..RTM003 and what was read before it is checked too.
-    Skeleton rules (RTM4xx) run only with a ``skeleton``.
-
-    A folder is checked as ``rtmschema check FOLDER`` does: its animations, and the
-    configs of the addons in it (RTM7xx; each animation against the skeletons the
-    configs choose, unless ``skeleton`` is given). Every finding then has its ``file``."""
-    if isinstance(source, (str, os.PathLike)) and os.path.isdir(source):
-        from .addon import check_tree, diagnostics
-
-        return list(diagnostics(check_tree([source], skeleton=skeleton, select=select,
-                                           ignore=ignore)))
-    return Checker(skeleton=skeleton, select=select, ignore=ignore)(source)

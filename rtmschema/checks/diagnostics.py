@@ -9,23 +9,44 @@ from typing import Any
 from ..errors import PathPart
 
 
-class Severity(enum.IntEnum):
-    """How bad a finding is; compares as ``ERROR > WARNING > INFO``."""
+class Severity(enum.StrEnum):
+    """How bad a finding is: equal to its text (``d.severity == "error"``, and
+    hashed as it), ordered ``ERROR > WARNING > INFO``."""
 
-    INFO = 0
-    WARNING = 1
-    ERROR = 2
-
-    def __str__(self) -> str:
-        return self.name.lower()
+    INFO = "info"
+    WARNING = "warning"
+    ERROR = "error"
 
     @classmethod
     def parse(cls, text: str) -> Severity:
-        """``"warning"`` -> ``Severity.WARNING`` (the schema's and the JSON's spelling)."""
+        """``"warning"`` -> ``Severity.WARNING`` (the schema's and the JSON's spelling, in any case)."""
         try:
-            return cls[text.upper()]
-        except KeyError:
+            return cls(text.lower())
+        except ValueError:
             raise ValueError(f"unknown severity {text!r}; expected info, warning or error") from None
+
+    # By rank, not as text; a severity's own text ("warning") orders as it does.
+    def __lt__(self, other: object) -> bool:
+        return _RANK[self] < _rank(other)
+
+    def __le__(self, other: object) -> bool:
+        return _RANK[self] <= _rank(other)
+
+    def __gt__(self, other: object) -> bool:
+        return _RANK[self] > _rank(other)
+
+    def __ge__(self, other: object) -> bool:
+        return _RANK[self] >= _rank(other)
+
+
+_RANK: dict[str, int] = {str(s): i for i, s in enumerate(Severity)}
+
+
+def _rank(other: object) -> int:
+    try:
+        return _RANK[other]  # type: ignore[index]
+    except (KeyError, TypeError):  # not a severity (TypeError: unhashable)
+        raise TypeError(f"cannot order a Severity and {other!r}") from None
 
 
 @dataclass(frozen=True)
@@ -34,12 +55,14 @@ class Diagnostic:
 
     An animation's finding: ``path`` is the data path rendered
     (``frames[3].time``), ``parts`` the same as a tuple (``("frames", 3, "time")``),
-    ``offset`` the byte offset in the file of the field at ``path``.
+    ``offset`` and ``length`` the bytes in the file of the field at ``path``: never
+    past the end of the file (a truncated field's are the part that is there;
+    length 0 at the end).
 
     A config's finding (RTM7xx): ``path`` is the class path of the value
     (``CfgMovesDogs.States.Walk.file``), ``line`` and ``column`` (from 1) where the
-    config file writes it, ``offset`` None. ``file`` is the file a finding is in,
-    when it comes from checking a folder.
+    config file writes it, ``offset`` and ``length`` None. ``file`` is the file a
+    finding is in, when it comes from checking a folder.
     """
 
     code: str
@@ -49,6 +72,7 @@ class Diagnostic:
     path: str
     offset: int | None
     parts: tuple[PathPart, ...] = ()
+    length: int | None = None
     line: int | None = None
     column: int | None = None
     file: str | None = None
@@ -62,8 +86,8 @@ class Diagnostic:
         return "" if self.offset is None else f"0x{self.offset:X}"
 
     def to_dict(self) -> dict[str, Any]:
-        """The JSON form: code, rule, severity, message, path, then offset (an
-        animation's finding) or line and column (a config's)."""
+        """The JSON form: code, rule, severity, message, path, then offset and
+        length (an animation's finding) or line and column (a config's)."""
         out: dict[str, Any] = {
             "code": self.code,
             "rule": self.rule,
@@ -72,7 +96,7 @@ class Diagnostic:
             "path": self.path,
         }
         if self.offset is not None:
-            out["offset"] = self.offset
+            out["offset"], out["length"] = self.offset, self.length
         if self.line is not None:
             out["line"], out["column"] = self.line, self.column
         return out

@@ -19,9 +19,10 @@ from ..checks.addon import iter_tree
 from ..checks.checker import Checker
 from ..checks.diagnostics import Diagnostic, Severity
 from ..checks.present import explain
-from ..checks.report import (FileResult, grouped_lines, statistics, statistics_text, summary_line,
-                             text_lines, to_json)
-from ..checks.sarif import to_sarif
+from ..checks.report import FileResult
+from ..checks.report import json as json_report, sarif as sarif_report
+from ..checks.report.statistics import statistics, statistics_text
+from ..checks.report.text import grouped_lines, summary_line, text_lines
 from ..errors import RtmError
 from ..fileio import atomic_write
 from ..schema.settings import SettingsError, settings_schema
@@ -270,6 +271,6 @@ def _report(args: argparse.Namespace, settings: Settings, out: _Out,
         if not quiet:
             out.write(summary_line(results, show_info) + "\n")
     else:
-        out.write({"json": to_json, "sarif": to_sarif}[fmt](results))
+        out.write({"json": json_report, "sarif": sarif_report}[fmt].render(results))
     out.close()
     return _exit_code(results, settings["strict"], args.exit_zero)

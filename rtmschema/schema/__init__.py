@@ -26,6 +26,9 @@ from typing import Any
 
 import yaml
 
+#: PyYAML's C parser when it has one (ten times faster: the schema is read at every start).
+Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
 SEVERITIES = ("error", "warning", "info")
 FLOAT_CLASSES = ("zero", "-0.0", "subnormal", "huge", "nan", "inf", "-inf")
 CHARSETS = ("ascii-name",)
@@ -47,10 +50,6 @@ _INSTANCE_KEYS = {"pos", "size", "type", "encoding", "doc", "doc-ref"}
 _DOMAIN_KEYS = {"range", "length", "charset", "floats", "doc"}
 _RULE_KEYS = {"code", "slug", "severity", "summary", "path", "doc", "parameters", "examples",
               "explains"}  # fmt: skip
-
-
-#: libyaml's safe loader where PyYAML has it: reading the schemas is then ~10x faster.
-_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
 class SchemaError(ValueError):
@@ -459,7 +458,7 @@ def _rule(value: Any, where: str, scope: str) -> Rule:
 def _file(text: str, first: bool) -> tuple[Layout | None, list[tuple[str, Rule]]]:
     """A file's layout (None for a rules-only file) and its rules, each with its key
     path (prefixed by the file's ``meta.id`` but in the first file)."""
-    top = _mapping(yaml.load(text, Loader=_LOADER), "schema", _ROOT_KEYS, ("meta", "doc", "rules"))
+    top = _mapping(yaml.load(text, Loader=Loader), "schema", _ROOT_KEYS, ("meta", "doc", "rules"))
     meta = _mapping(top["meta"], "meta", _META_KEYS, ("id", "title"))
     lay = None
     if first or "seq" in top:

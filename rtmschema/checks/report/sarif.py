@@ -1,8 +1,8 @@
 """Findings as a SARIF 2.1.0 log, for GitHub code scanning and other viewers.
 
 Rule metadata comes from the schema. An animation finding's region is its field's
-bytes (``byteOffset``/``byteLength``), a config finding's its line and column
-(``startLine``/``startColumn``); the data or class path is the logical location.
+bytes (the diagnostic's ``offset`` and ``length``), a config finding's its line and
+column (``startLine``/``startColumn``); the data or class path is the logical location.
 """
 
 from __future__ import annotations
@@ -10,57 +10,18 @@ from __future__ import annotations
 import json
 import os
 from collections.abc import Sequence
-from functools import cache
 from pathlib import Path
 from typing import Any
 from urllib.parse import quote
 
-from construct import Array, Const, Construct, Select, SizeofError, Struct
-
-from .. import __version__, grammar
-from .diagnostics import Severity
-from ..errors import PathPart
-from ..layout import PATH_NAMES, unwrap
-from .report import FileResult
-from ..schema import rule_specs
+from ... import __version__
+from ..diagnostics import Severity
+from . import FileResult
+from ...schema import rule_specs
 
 SCHEMA_URI = "https://json.schemastore.org/sarif-2.1.0.json"
 _LEVELS = {Severity.ERROR: "error", Severity.WARNING: "warning", Severity.INFO: "note"}
 _ROOT = "SRCROOT"
-
-_Key = tuple[PathPart | None, ...]
-
-
-@cache
-def _sizes() -> dict[_Key, int]:
-    """Size in bytes of every fixed-size field of the grammar, by data path
-    with the indexes left out (None)."""
-    sizes: dict[_Key, int] = {}
-
-    def visit(con: Construct, key: _Key) -> None:
-        con = unwrap(con)
-        try:
-            sizes[key] = con.sizeof()
-        except SizeofError:
-            pass  # sized by a count, or variable (strings)
-        if isinstance(con, Struct):
-            for sc in con.subcons:
-                if sc.name:
-                    visit(sc, key + PATH_NAMES.get(sc.name, (sc.name,)))
-        elif isinstance(con, Array):
-            visit(con.subcon, key + (None,))
-        elif isinstance(con, Select):  # Optional(block)
-            visit(con.subcons[0], key)
-        elif isinstance(con, Const):
-            visit(con.subcon, key)
-
-    visit(grammar.RtmFile, ())
-    return sizes
-
-
-def byte_length(parts: Sequence[PathPart]) -> int | None:
-    """Size of the field at a data path, if the grammar fixes it."""
-    return _sizes().get(tuple(None if isinstance(p, int) else p for p in parts))
 
 
 def _uri(path: str) -> tuple[str, str | None]:
@@ -91,7 +52,7 @@ def _rule_metadata() -> list[dict[str, Any]]:
     return out
 
 
-def to_sarif(results: Sequence[FileResult]) -> str:
+def render(results: Sequence[FileResult]) -> str:
     """The SARIF 2.1.0 log of ``results`` as JSON text."""
     rules = _rule_metadata()
     index = {rule["id"]: i for i, rule in enumerate(rules)}
@@ -108,10 +69,7 @@ def to_sarif(results: Sequence[FileResult]) -> str:
             if d.line is not None:  # a config's finding: a text region
                 region = {"startLine": d.line, "startColumn": d.column or 1}
             elif d.offset is not None:
-                region = {"byteOffset": d.offset}
-                size = byte_length(d.parts)
-                if size is not None:
-                    region["byteLength"] = size
+                region = {"byteOffset": d.offset, "byteLength": d.length or 0}
             found.append({
                 "ruleId": d.code,
                 "ruleIndex": index[d.code],

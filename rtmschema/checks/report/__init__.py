@@ -1,0 +1,40 @@
+"""The results of checking many files, which every report format reads: one
+module a format, each with ``render(results) -> str`` (:mod:`.text`, :mod:`.json`,
+:mod:`.sarif`); :mod:`.text` also makes the text forms a file at a time, and
+:mod:`.statistics` counts findings by rule (``--statistics``)."""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Sequence
+from typing import NamedTuple
+
+from ..diagnostics import Diagnostic, Severity
+
+
+class FileResult(NamedTuple):
+    """One checked file: its findings, or why it could not be read. ``explained``
+    counts the findings a fault among ``diagnostics`` explains (left out of them)."""
+
+    path: str
+    diagnostics: list[Diagnostic]
+    error: str | None = None
+    explained: int = 0
+
+
+def listed(result: FileResult, show_info: bool = True) -> list[Diagnostic]:
+    """The findings a report lists: without ``show_info``, none of info severity."""
+    return [d for d in result.diagnostics if show_info or d.severity > Severity.INFO]
+
+
+def summary(results: Sequence[FileResult], show_info: bool = True) -> dict[str, int]:
+    """Files checked, clean (nothing listed) and unreadable, findings by severity, and
+    findings explained by a fault (counted, not listed)."""
+    counts = Counter(str(d.severity) for r in results for d in r.diagnostics)
+    return {
+        "files": len(results),
+        "clean": sum(1 for r in results if r.error is None and not listed(r, show_info)),
+        "unreadable": sum(1 for r in results if r.error is not None),
+        **{str(s): counts[str(s)] for s in sorted(Severity, reverse=True)},
+        "explained": sum(r.explained for r in results),
+    }

@@ -1,0 +1,78 @@
+"""The text reports: a line a finding, ``path:0x1A4: RTM101 error frames[3].time: message``
+(:func:`text_lines`), or ruff's ``grouped`` form (:func:`grouped_lines`), made a file at a
+time so that ``check`` can print each file's findings as soon as it is done, and a
+summary line to end with (:func:`summary_line`); :func:`render` is the whole report."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from ..diagnostics import Severity
+from ..present import Group, explains, group
+from . import FileResult, listed, summary
+
+
+def _plural(n: int, word: str) -> str:
+    return f"{n} {word}" if n == 1 or word == "info" else f"{n} {word}s"
+
+
+def _message(result: FileResult, g: Group, first_fault: bool) -> str:
+    if first_fault and result.explained:
+        return (f"{g.message} [{_plural(result.explained, 'finding')} it explains not listed: "
+                f"--show-explained]")
+    return g.message
+
+
+def _groups(result: FileResult, show_info: bool) -> list[tuple[Group, str]]:
+    """The file's listed findings grouped, each with its message to print."""
+    out, noted = [], False
+    for g in group(listed(result, show_info)):
+        fault = not noted and bool(explains(g.first.code))
+        noted = noted or fault
+        out.append((g, _message(result, g, fault)))
+    return out
+
+
+def text_lines(result: FileResult, show_info: bool = True) -> list[str]:
+    """``path:0x1A4: RTM101 error frames[3].time: message`` (a config's finding:
+    ``config.cpp:123:17: RTM701 error Cfg.States.Walk.file: message``), a line a finding
+    (one for a rule's findings at one place in many frames: ``frames[3..27]``)."""
+    lines = [f"{result.path}: cannot be read: {result.error}"] if result.error is not None else []
+    lines += [f"{result.path}:{g.first.where + ':' if g.first.where else ''} {g.first.code} "
+              f"{g.first.severity} {g.path}: {message}" for g, message in _groups(result, show_info)]
+    return lines
+
+
+def grouped_lines(result: FileResult, show_info: bool = True) -> list[str]:
+    """As ruff's ``grouped``: the file's name, its findings indented under it, a blank
+    line; nothing for a file with nothing listed."""
+    groups = _groups(result, show_info)
+    if result.error is None and not groups:
+        return []
+    width = max((len(g.first.where) for g, _ in groups), default=0)
+    lines = [f"{result.path}:"]
+    if result.error is not None:
+        lines.append(f"  cannot be read: {result.error}")
+    lines += [f"  {g.first.where:<{width}} {g.first.code} {g.first.severity} {g.path}: "
+              f"{message}" for g, message in groups]
+    return lines + [""]
+
+
+def summary_line(results: Sequence[FileResult], show_info: bool = True) -> str:
+    """``3 files checked, 1 clean: 1 error, 1 warning, 0 info``, and what was not listed."""
+    s = summary(results, show_info)
+    found = ", ".join(_plural(s[str(sev)], str(sev)) for sev in sorted(Severity, reverse=True))
+    if s["info"] and not show_info:
+        found += " (not shown: --show-info)"
+    tail = f"; {_plural(s['unreadable'], 'file')} unreadable" if s["unreadable"] else ""
+    if s["explained"]:
+        tail += f"; {_plural(s['explained'], 'finding')} explained by a fault, not listed"
+    return f"{_plural(s['files'], 'file')} checked, {s['clean']} clean: {found}{tail}"
+
+
+def render(results: Sequence[FileResult], *, show_info: bool = True) -> str:
+    """The whole text report: every file's :func:`text_lines`, then the summary line.
+    Without ``show_info`` info findings are only counted: most real files carry junk
+    after the NUL of every name (RTM206), and a line for each would bury the warnings."""
+    lines = [line for r in results for line in text_lines(r, show_info)]
+    return "\n".join([*lines, summary_line(results, show_info)]) + "\n"
