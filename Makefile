@@ -5,7 +5,7 @@ STAMP  := $(VENV)/.installed
 # The Kaitai Struct compiler (npm) that the Kaitai export tests run.
 KSC    := tools/kaitai/node_modules/.installed
 
-.PHONY: demo test examples bench fuzz clean
+.PHONY: demo test examples pictures bench fuzz clean
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || python3 -m venv $(VENV)
@@ -27,6 +27,11 @@ test: $(STAMP) $(KSC)
 # Regenerate the committed example files with the project's own writer.
 examples: $(STAMP)
 	$(PY) tools/make_examples.py examples
+
+# The README's pictures, drawn from the bundled examples by rtmschema itself.
+pictures: $(STAMP)
+	$(VENV)/bin/rtmschema preview examples/walk.rtm -o docs/img/walk-pose.png --frame 0 5
+	$(VENV)/bin/rtmschema plot examples/broken.rtm -o docs/img/broken-curves.png --bones LeftArm RightArm LeftFoot
 
 bench: $(STAMP)
 	$(PY) tools/bench.py

@@ -36,6 +36,8 @@ _EXPORTS = {
     "from_text": "text.form",
     "to_text": "text.form",
     "generate": "fuzz.generator",
+    "pose_figure": "view.draw",
+    "curves_figure": "view.draw",
 }
 
 __all__ = sorted(_EXPORTS)
@@ -51,6 +53,7 @@ if TYPE_CHECKING:
     from .skeleton import Skeleton, SkeletonError
     from .text.form import from_text, to_text
     from .text.schema import TextError
+    from .view.draw import curves_figure, pose_figure
 
 
 def __getattr__(name: str) -> Any:

@@ -25,9 +25,9 @@ def run(*args: str) -> str:
 
 def test_runs_on_the_example_file() -> None:
     out = run()
-    assert "grammar: 21 frames x 7 bones; a frame record is 564 bytes" in out
-    assert "grammar: built 12142 bytes (same size: True)" in out
-    assert "numpy: Pelvis       origin travels  0.0500" in out
+    assert "grammar: 21 frames x 18 bones; a frame record is 1444 bytes" in out
+    assert "grammar: built 30974 bytes (same size: True)" in out
+    assert "numpy: Pelvis       origin travels  0.9500" in out
     assert "builds back byte for byte" in out
     assert out.rstrip().endswith("crashed on none; 0 disagreements with rtmschema")
 

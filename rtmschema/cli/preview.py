@@ -1,0 +1,64 @@
+"""``rtmschema preview FILE -o OUT.png|.gif|.webp``: the pose as a stick figure, or the
+whole animation as an animated picture."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from ..codec import load
+from ..fileio import atomic_write
+
+PICTURE_SUFFIXES = (".png", ".gif", ".webp")
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "preview", help="draw the pose as a stick figure (PNG) or the whole animation (GIF, WebP)",
+        description="Draw FILE's pose as a stick figure, front (x, y) and side (z, y) views: each "
+        "bone at its matrix's translation row, a line to its parent in the skeleton (bones the "
+        "skeleton lacks as points). OUT.png shows the frames of --frame; OUT.gif or OUT.webp the "
+        "whole animation, each frame for its share of --duration by the frame times. Needs the "
+        "plot extra: pip install 'rtmschema[plot]'.")
+    p.add_argument("input", metavar="FILE")
+    p.add_argument("-o", "--output", metavar="OUT", required=True,
+                   help="the picture: .png (the frames of --frame), .gif or .webp (every frame)")
+    p.add_argument("--frame", type=int, nargs="+", default=[0], metavar="N",
+                   help="frames to draw in a PNG, one row each; negative ones count from the end "
+                        "(-1 the last); default 0")
+    p.add_argument("--skeleton", metavar="NAME|model.cfg[:Class]", default="OFP2_ManSkeleton",
+                   help="the bone hierarchy for the lines, and for decoding binarised files "
+                        "(default OFP2_ManSkeleton)")
+    p.add_argument("--duration", type=float, default=1.0, metavar="SECONDS",
+                   help="how long one pass of the animation takes in a GIF or WebP (the file's "
+                        "times say only how it is divided; the game takes it from the config's "
+                        "speed); default 1")
+    p.add_argument("--max-frames", type=int, default=100, metavar="N",
+                   help="at most this many pictures in a GIF or WebP, sampled evenly; default 100")
+    p.set_defaults(func=run, parser=p)
+
+
+def run(args: argparse.Namespace) -> int:
+    suffix = Path(args.output).suffix.lower()
+    if suffix not in PICTURE_SUFFIXES:
+        args.parser.error(f"-o {args.output}: the picture must end in {', '.join(PICTURE_SUFFIXES)}")
+    if args.max_frames < 1:
+        args.parser.error(f"--max-frames must be at least 1, not {args.max_frames}")
+    if suffix != ".png" and args.frame != [0]:
+        args.parser.error("--frame picks the frames of a PNG; a GIF or WebP shows every frame")
+    from ..view import draw  # matplotlib: only for this command
+
+    anim = load(args.input, args.skeleton)
+    title = Path(args.input).name
+    try:
+        if suffix == ".png":
+            data = draw.png(draw.pose_figure(anim, args.frame, args.skeleton, title=title))
+        else:
+            data = draw.preview(anim, suffix, args.skeleton, duration=args.duration,
+                                max_frames=args.max_frames)
+    except ValueError as exc:  # a frame out of range, a file with no frames
+        print(f"rtmschema: error: {args.input}: {exc}", file=sys.stderr)
+        return 2
+    atomic_write(args.output, data)
+    return 0
