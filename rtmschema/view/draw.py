@@ -144,9 +144,10 @@ def curves_figure(anim: Animation, bones: Sequence[str] | None = None, *, title:
             ax.grid(True, linewidth=0.3)
             ax.tick_params(labelsize=7)
             _mark(ax, anim, times, bad)
-    axes[0][0].set_title("translation", fontsize=9, pad=26)
-    axes[0][1].set_title("rotation from the rest pose", fontsize=9, pad=26)
-    axes[0][0].legend(fontsize=7, loc="upper right", ncol=3)
+    # titles above the marks' names
+    axes[0][0].set_title("translation", fontsize=9, pad=44)
+    axes[0][1].set_title("rotation from the rest pose", fontsize=9, pad=44)
+    fig.legend(*axes[0][0].get_legend_handles_labels(), fontsize=7, loc="upper left", ncol=3)
     _label_marks(axes[0], anim, times, bad)
     for ax in axes[-1]:
         ax.set_xlabel("frame time")
