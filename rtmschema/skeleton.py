@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import os
 import re
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from functools import cache
 from pathlib import Path
 
@@ -103,6 +103,13 @@ class Skeleton:
             return self._index[name.lower()]
         except KeyError:
             raise KeyError(f"no bone {name!r} in skeleton {self.name!r}") from None
+
+    def indices(self, names: Sequence[str]) -> npt.NDArray[np.intp]:
+        """Each name's position (ignoring case), -1 where the skeleton lacks it;
+        in bulk, for files of many names."""
+        # each distinct name looked up once: files of many names repeat them
+        table = {name: self._index.get(name.lower(), -1) for name in set(names)}
+        return np.fromiter(map(table.__getitem__, names), np.intp, len(names))
 
     def canonical(self, name: str) -> str | None:
         """The skeleton's spelling of ``name`` (matched ignoring case), or None."""

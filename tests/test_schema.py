@@ -35,6 +35,7 @@ RTM501 property-phase warning | RTM502 property-name-empty warning
 RTM601 bmtr-bone-counts warning | RTM602 bmtr-frame-bones error | RTM603 bmtr-time-count error
 RTM604 bmtr-quaternion-length warning | RTM605 bmtr-unknown-bone warning
 RTM606 bmtr-trailing-bytes error | RTM607 bmtr-undecodable error
+RTM608 bmtr-memory-limit error
 RTM701 animation-missing error | RTM702 animation-path-case warning | RTM703 skeleton-unknown error
 RTM704 skeleton-bones-odd warning | RTM705 skeleton-cycle error
 RTM706 skeleton-parent-missing warning | RTM707 animation-unused info
@@ -50,7 +51,7 @@ def test_the_rules_are_the_issues_table() -> None:
 
 def test_codes_slugs_and_severities_are_valid_and_unique() -> None:
     all_rules = list(rule_specs().values())
-    assert len({r.code for r in all_rules}) == len({r.slug for r in all_rules}) == 46
+    assert len({r.code for r in all_rules}) == len({r.slug for r in all_rules}) == 47
     for r in all_rules:
         assert re.fullmatch(r"RTM\d{3}", r.code)
         assert re.fullmatch(r"[a-z]+(-[a-z]+)*", r.slug)
