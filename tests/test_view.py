@@ -16,6 +16,7 @@ from PIL import Image
 import rtmschema
 from rtmschema import Animation, Property, Skeleton
 from rtmschema.view import draw
+from rtmschema.view.skeleton import choose_skeleton
 from rtmschema.view.geometry import (
     bounds,
     moving_bones,
@@ -29,6 +30,8 @@ from conftest import CORPUS, needs_corpus
 
 ROOT = Path(__file__).resolve().parents[1]
 ENV = {**os.environ, "PYTHONPATH": str(ROOT)}
+ADDONS = ROOT.parent / "shared" / "addons"
+needs_addons = pytest.mark.skipif(not ADDONS.is_dir(), reason=f"no addons at {ADDONS}")
 WHITE = (255, 255, 255)
 
 
@@ -80,6 +83,11 @@ def ink(colour: tuple[int, int, int]) -> bool:
     return 765 - sum(colour) > 150
 
 
+def cli_title(path: Path) -> str:
+    """The title the CLI gives a picture of ``path``: its name and the skeleton's choice."""
+    return f"{path.name}\n{choose_skeleton(path, None)[1]}"
+
+
 def decode_png(data: bytes) -> np.ndarray:
     return np.asarray(Image.open(io.BytesIO(data)).convert("RGB"))
 
@@ -96,7 +104,7 @@ def test_known_pose_draws_each_bone_where_it_must_be(tmp_path: Path) -> None:
     rtmschema.dump(anim, source)
     cli("preview", str(source), "-o", str(tmp_path / "pose.png"))
     image = decode_png((tmp_path / "pose.png").read_bytes())
-    fig = draw.pose_figure(anim, [0], title="pose.rtm")  # the same figure the CLI drew
+    fig = draw.pose_figure(anim, [0], title=cli_title(source))  # the same figure the CLI drew
     assert image.shape[:2] == (fig.canvas.get_width_height()[1], fig.canvas.get_width_height()[0])
     left, centre = rgb(draw.SIDE_COLOURS[-1]), rgb(draw.SIDE_COLOURS[0])
     front, side = 0, 1
@@ -191,7 +199,7 @@ def test_plot_marks_bad_frame_times_and_step_sounds(tmp_path: Path) -> None:
     assert draw.bad_time_frames(anim) == {6: "RTM101", 10: "RTM102"}
     cli("plot", str(broken), "-o", str(tmp_path / "p.png"), "--bones", "leftarm")
     image = decode_png((tmp_path / "p.png").read_bytes())
-    fig = draw.curves_figure(anim, ["leftarm"], title="broken.rtm")
+    fig = draw.curves_figure(anim, ["leftarm"], title=cli_title(broken))
     fig.canvas.draw()
     ax = fig.axes[0]
     (y_top, y_bottom) = ax.get_ylim()[1], ax.get_ylim()[0]
@@ -253,9 +261,35 @@ def test_real_man_animations_draw_a_figure(tmp_path: Path, name: str) -> None:
     cli("preview", str(CORPUS / name), "-o", str(tmp_path / "p.png"), "--frame", "0", "-1")
     image = decode_png((tmp_path / "p.png").read_bytes())
     assert lines_drawn(image) > 3000
-    fig = draw.pose_figure(anim, [0, -1], title=name)
-    for axes, frame in ((0, 0), (1, 0), (2, -1), (3, -1)):  # front, side; first and last frame
-        h = (0, 2)[axes % 2]
-        at = anim.transforms[frame, :, 3]
-        hits = [ink(pixel(image, fig, axes, float(p[h]), float(p[1]))) for p in at]
-        assert sum(hits) == len(hits)  # every bone drawn where its matrix puts it
+    fig = draw.pose_figure(anim, [0, -1], title=cli_title(CORPUS / name))
+    every_bone_drawn(image, fig, anim, [0, -1])  # each where its matrix puts it
+
+def every_bone_drawn(image: np.ndarray, fig: Figure, anim: Animation, frames: list[int]) -> None:
+    for row, frame in enumerate(frames):
+        for view, h in enumerate((0, 2)):
+            at = anim.transforms[frame, :, 3]
+            hits = [ink(pixel(image, fig, 2 * row + view, float(p[h]), float(p[1]))) for p in at]
+            assert sum(hits) == len(hits), (frame, view)
+
+
+@needs_addons
+def test_a_dog_is_drawn_with_the_skeleton_its_config_chooses(tmp_path: Path) -> None:
+    dog = ADDONS / "MFR_Dogs" / "anims" / "IdleJump.rtm"
+    done = cli("preview", str(dog), "-o", str(tmp_path / "dog.png"), "--frame", "0", "-1")
+    assert done.stderr == ""
+    skeleton, why = choose_skeleton(dog, None)
+    assert skeleton.name == "MFR_Dogs_Skeleton"
+    assert why.startswith("skeleton 'MFR_Dogs_Skeleton' chosen by CfgMovesDogs.skeletonName at ")
+    anim = rtmschema.load(dog)
+    links = parent_links(anim.bones, skeleton)
+    assert (links >= 0).sum() >= 40  # the dog's own hierarchy, not the man's
+    assert (parent_links(anim.bones, Skeleton.builtin("OFP2_ManSkeleton")) >= 0).sum() == 0
+    image = decode_png((tmp_path / "dog.png").read_bytes())
+    fig = draw.pose_figure(anim, [0, -1], skeleton, title=cli_title(dog))
+    every_bone_drawn(image, fig, anim, [0, -1])
+    assert lines_drawn(image) > 2000
+    # named by hand, the model.cfg gives the same picture
+    cli("preview", str(dog), "-o", str(tmp_path / "named.png"), "--frame", "0", "-1",
+        "--skeleton", f"{ADDONS / 'MFR_Dogs' / 'model.cfg'}:MFR_Dogs_Skeleton")
+    named = decode_png((tmp_path / "named.png").read_bytes())
+    assert np.array_equal(named[60:], image[60:])  # below the titles, which say who chose

@@ -8,6 +8,7 @@ from pathlib import Path
 
 from ..codec import load
 from ..fileio import atomic_write
+from ..view.skeleton import choose_skeleton
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -23,7 +24,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--bones", nargs="+", metavar="BONE",
                    help="bones to plot, by name (letter case ignored, as the game does)")
     p.add_argument("--skeleton", metavar="NAME|model.cfg[:Class]",
-                   help="the skeleton for decoding binarised files (default OFP2_ManSkeleton)")
+                   help="the skeleton for decoding binarised files (default: the one the configs "
+                        "of the addon FILE is in choose for it, else OFP2_ManSkeleton)")
     p.set_defaults(func=run, parser=p)
 
 
@@ -32,9 +34,10 @@ def run(args: argparse.Namespace) -> int:
         args.parser.error(f"-o {args.output}: the plot is a PNG; name it *.png")
     from ..view import draw  # matplotlib: only for this command
 
-    anim = load(args.input, args.skeleton)
+    skeleton, why = choose_skeleton(args.input, args.skeleton)
+    anim = load(args.input, skeleton)
     try:
-        fig = draw.curves_figure(anim, args.bones, title=Path(args.input).name)
+        fig = draw.curves_figure(anim, args.bones, title=f"{Path(args.input).name}\n{why}")
     except ValueError as exc:  # a bone the file lacks, nothing to plot
         print(f"rtmschema: error: {args.input}: {exc}", file=sys.stderr)
         return 2

@@ -9,6 +9,7 @@ from pathlib import Path
 
 from ..codec import load
 from ..fileio import atomic_write
+from ..view.skeleton import choose_skeleton
 
 PICTURE_SUFFIXES = (".png", ".gif", ".webp")
 
@@ -27,9 +28,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--frame", type=int, nargs="+", default=[0], metavar="N",
                    help="frames to draw in a PNG, one row each; negative ones count from the end "
                         "(-1 the last); default 0")
-    p.add_argument("--skeleton", metavar="NAME|model.cfg[:Class]", default="OFP2_ManSkeleton",
+    p.add_argument("--skeleton", metavar="NAME|model.cfg[:Class]",
                    help="the bone hierarchy for the lines, and for decoding binarised files "
-                        "(default OFP2_ManSkeleton)")
+                        "(default: the one the configs of the addon FILE is in choose for it, "
+                        "else OFP2_ManSkeleton)")
     p.add_argument("--duration", type=float, default=1.0, metavar="SECONDS",
                    help="how long one pass of the animation takes in a GIF or WebP (the file's "
                         "times say only how it is divided; the game takes it from the config's "
@@ -49,13 +51,14 @@ def run(args: argparse.Namespace) -> int:
         args.parser.error("--frame picks the frames of a PNG; a GIF or WebP shows every frame")
     from ..view import draw  # matplotlib: only for this command
 
-    anim = load(args.input, args.skeleton)
-    title = Path(args.input).name
+    skeleton, why = choose_skeleton(args.input, args.skeleton)
+    anim = load(args.input, skeleton)
+    title = f"{Path(args.input).name}\n{why}"
     try:
         if suffix == ".png":
-            data = draw.png(draw.pose_figure(anim, args.frame, args.skeleton, title=title))
+            data = draw.png(draw.pose_figure(anim, args.frame, skeleton, title=title))
         else:
-            data = draw.preview(anim, suffix, args.skeleton, duration=args.duration,
+            data = draw.preview(anim, suffix, skeleton, duration=args.duration,
                                 max_frames=args.max_frames)
     except ValueError as exc:  # a frame out of range, a file with no frames
         print(f"rtmschema: error: {args.input}: {exc}", file=sys.stderr)

@@ -37,9 +37,9 @@ except ImportError as exc:  # the `plot` extra is not installed
 
 from ..animation import Animation
 from ..skeleton import Skeleton
+from .skeleton import DEFAULT_SKELETON
 
 SkeletonSpec = Skeleton | str | None
-DEFAULT_SKELETON = "OFP2_ManSkeleton"
 #: Line colours by side: left, centre, right (the game's bone names say which).
 SIDE_COLOURS = {-1: "#1f77b4", 0: "#333333", 1: "#d62728"}
 BAD_FRAME_COLOUR = "#d62728"
@@ -69,7 +69,7 @@ def pose_figure(anim: Animation, frames: Sequence[int] = (0,), skeleton: Skeleto
     points, links = positions(anim), parent_links(anim.bones, _skeleton(skeleton))
     fig = _figure(9, 4.4 * len(picked) + 0.4, dpi)
     if title:
-        fig.suptitle(title)
+        fig.suptitle(title, fontsize=10)
     for row, frame in zip(fig.subplots(len(picked), len(VIEWS), squeeze=False), picked):
         _draw_frame(row, anim, points, links, frame)
     fig.tight_layout()
@@ -132,7 +132,7 @@ def curves_figure(anim: Animation, bones: Sequence[str] | None = None, *, title:
     bad = bad_time_frames(anim)
     fig = _figure(10, 1.9 * len(picked) + 1.2, dpi)
     if title:
-        fig.suptitle(title)
+        fig.suptitle(title, fontsize=10)
     axes = fig.subplots(len(picked), 2, squeeze=False, sharex=True)
     for (move, turn), b in zip(axes, picked):
         for axis in range(3):
