@@ -9,6 +9,7 @@ the CLI saves it.
 from __future__ import annotations
 
 import io
+import textwrap
 from collections.abc import Sequence
 
 import numpy as np
@@ -67,7 +68,9 @@ def pose_figure(anim: Animation, frames: Sequence[int] = (0,), skeleton: Skeleto
     Every view keeps the limits of the whole animation, so frames compare."""
     picked = pick_frames(anim.n_frames, list(frames))
     points, links = positions(anim), parent_links(anim.bones, _skeleton(skeleton))
-    fig = _figure(9, 4.4 * len(picked) + 0.4, dpi)
+    title = _wrapped(title) if title else ""
+    # equal-aspect views cannot shrink to make room: the figure grows by the title's lines
+    fig = _figure(9, 4.4 * len(picked) + 0.4 + 0.2 * title.count("\n"), dpi)
     if title:
         fig.suptitle(title, fontsize=10)
     for row, frame in zip(fig.subplots(len(picked), len(VIEWS), squeeze=False), picked):
@@ -104,6 +107,11 @@ def _draw_pose(ax, points: np.ndarray, links: np.ndarray, bones: tuple[str, ...]
                edgecolors="none")
 
 
+def _wrapped(title: str) -> str:
+    """Long title lines (a config path) wrapped before layout, which leaves room for them."""
+    return "\n".join(textwrap.fill(line, 100) for line in title.splitlines())
+
+
 def _num(value: float) -> str:
     return f"{float(value):.6g}"
 
@@ -132,7 +140,7 @@ def curves_figure(anim: Animation, bones: Sequence[str] | None = None, *, title:
     bad = bad_time_frames(anim)
     fig = _figure(10, 1.9 * len(picked) + 1.2, dpi)
     if title:
-        fig.suptitle(title, fontsize=10)
+        fig.suptitle(_wrapped(title), fontsize=10)
     axes = fig.subplots(len(picked), 2, squeeze=False, sharex=True)
     for (move, turn), b in zip(axes, picked):
         for axis in range(3):
