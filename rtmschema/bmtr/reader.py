@@ -431,6 +431,16 @@ def _rotation_weights() -> tuple[np.ndarray, np.ndarray]:
 _ROTATION_WEIGHTS, _ROTATION_ONES = _rotation_weights()
 
 
+def quaternion_rotations(quaternions: np.ndarray) -> np.ndarray:
+    """The plain-format 3x3 rotations (signs flipped) of (..., 4) x y z w
+    quaternions, as the conversion builds them: not normalised (the writer,
+    rtmschema.bmtr.writer, inverts this)."""
+    q = np.asarray(quaternions, np.float32)
+    products = (q[..., :, None] * q[..., None, :]).reshape(*q.shape[:-1], 16)
+    rotation = np.einsum("ij,...j->...i", _ROTATION_WEIGHTS, products) + _ROTATION_ONES[:, 0]
+    return rotation.reshape(*q.shape[:-1], 3, 3)
+
+
 def animation_parents(
     bone_to_skeleton: Sequence[int] | np.ndarray, parent_indices: Sequence[int] | np.ndarray
 ) -> np.ndarray:
