@@ -49,10 +49,6 @@
   mutant: 'for i in np.nonzero(same_folded == by_case)[ -1]:'
   reason: NONZERO.
 - module: rtmschema/checks/rules/names.py
-  line: 'for b in np.nonzero((first_of != np.arange(len(header))) & (lengths > 0))[0]:'
-  mutant: 'for b in np.nonzero((first_of != np.arange(len(header))) & (lengths > 0))[ -1]:'
-  reason: NONZERO.
-- module: rtmschema/checks/rules/names.py
   line: 'for b in np.nonzero(ctx.header_names[:, 0] == 0)[0]:'
   mutant: 'for b in np.nonzero(ctx.header_names[:, 0] == 0)[ -1]:'
   reason: NONZERO.
@@ -61,8 +57,8 @@
   mutant: 'for b in np.nonzero(_lengths(ctx.header_names) == NAME_SIZE)[ -1]:'
   reason: NONZERO.
 - module: rtmschema/checks/rules/names.py
-  line: 'for b in np.nonzero(in_header | (in_frames > 0))[0]:'
-  mutant: 'for b in np.nonzero(in_header | (in_frames > 0))[ -1]:'
+  line: 'for b in np.nonzero(in_header | (in_frames > 0))[0].tolist():'
+  mutant: 'for b in np.nonzero(in_header | (in_frames > 0))[ -1].tolist():'
   reason: NONZERO.
 - module: rtmschema/checks/rules/names.py
   line: 'for b in np.nonzero(bad.any(-1))[0]:'
@@ -76,10 +72,6 @@
   line: return repr(key.tobytes().split(b"\0", 1)[0].decode(ENCODING))
   mutant: return repr(key.tobytes().split(b"\0", 2)[0].decode(ENCODING))
   reason: The first part of a split is the same for any split count from 1.
-- module: rtmschema/checks/rules/names.py
-  line: first_of = first[group.reshape(-1)]
-  mutant: first_of = first[group.reshape(- 2)]
-  reason: numpy (2.x) takes any negative size as the unknown dimension, as it does -1.
 - module: rtmschema/checks/rules/names.py
   line: '@dataclass(frozen=True)'
   mutant: '@dataclass(frozen=False)'
@@ -124,14 +116,6 @@
   line: 'for i in np.nonzero(~np.isfinite(t))[0]:'
   mutant: 'for i in np.nonzero(~np.isfinite(t))[ -1]:'
   reason: NONZERO.
-- module: rtmschema/checks/diagnostics.py
-  line: INFO = 0
-  mutant: INFO = -1
-  reason: Only the order of the severities is used (comparisons, sorting); no value is stored or read as a number.
-- module: rtmschema/checks/diagnostics.py
-  line: ERROR = 2
-  mutant: ERROR = 3
-  reason: Only the order of the severities is used (comparisons, sorting); no value is stored or read as a number.
 - module: rtmschema/fileio.py
   line: umask = os.umask(0)
   mutant: umask = os.umask( 1)
@@ -140,10 +124,6 @@
   line: umask = os.umask(0)
   mutant: umask = os.umask( -1)
   reason: os.umask returns the previous mask, which is what is kept, and the next line restores it; nothing is created in between.
-- module: rtmschema/checks/sarif.py
-  line: '@cache'
-  mutant: ''
-  reason: 'A cache of what the grammar fixes: without it the same sizes are worked out again on every call.'
 - module: rtmschema/checks/rules/transforms.py
   line: ratio = abs(dot) / norm if 0 < norm < math.inf else 0.0
   mutant: ratio = abs(dot) / norm if 0 < norm <= math.inf else 0.0
