@@ -31,7 +31,7 @@ from .errors import (
 from .decoded import Decoded
 from .fileio import Source, Target, read_source, write_target
 from .limits import Limits
-from .walk import Walk
+from .walk import Spans, Walk
 
 if TYPE_CHECKING:
     from .bmtr.codec import SkeletonSpec
@@ -95,11 +95,6 @@ def _empty() -> Animation:
     return Animation((), np.zeros(0, np.float32), np.zeros((0, 0, 4, 3), np.float32))
 
 
-def _spans(walk: Walk) -> dict[tuple[PathPart, ...], tuple[int, int]]:
-    """Offset and length of every field the walker reached (of one the data ends in: the part that is there)."""
-    return {parts: walk.span_of(parts) for parts in walk.offsets}
-
-
 def _is_bmtr(data: bytes) -> bool:
     return data[:len(grammar.BMTR_SIGNATURE)] == grammar.BMTR_SIGNATURE
 
@@ -129,16 +124,16 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, 
         try:
             tree, start = walk.read(grammar.RtmMdat, 0)
         except DecodeError as exc:
-            return Decoded(_empty(), exc, len(data), 0, _spans(walk))
+            return Decoded(_empty(), exc, len(data), 0, Spans(walk))
         cols = tree.Properties.columns
         properties = make_properties(cols["Phase"], cols["Name"], cols["Value"])
         mdat = data[:start]
     if data[start:start + 8] != grammar.SIGNATURE:
-        return Decoded(_empty(), _signature_error(data, start), len(data), start, _spans(walk))
+        return Decoded(_empty(), _signature_error(data, start), len(data), start, Spans(walk))
     head_end = start + layout.HEADER.itemsize
     if len(data) < head_end:
         err = _truncated(data, layout.HEADER, start, [], "the header is 28 bytes")
-        return Decoded(_empty(), err, len(data), start, _spans(walk))
+        return Decoded(_empty(), err, len(data), start, Spans(walk))
 
     header = np.frombuffer(data, layout.HEADER, count=1, offset=start)[0]
     n_frames, n_bones = int(header["nFrames"]), int(header["nBones"])
@@ -190,7 +185,7 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, 
         properties=properties,
         preserved=Preserved(names, frames, mdat, properties),
     )
-    return Decoded(animation, error, len(data), start, _spans(walk))
+    return Decoded(animation, error, len(data), start, Spans(walk))
 
 
 def loads(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, *,

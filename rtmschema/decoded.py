@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Protocol
 
@@ -38,7 +38,8 @@ class Decoded:
     error: DecodeError | None
     size: int  # of the file, in bytes: no span runs past it, no plain field starts there
     plain_offset: int = 0  # where RTM_0101 starts (after any MDAT block)
-    mdat_spans: dict[tuple[PathPart, ...], tuple[int, int]] = field(default_factory=dict)
+    # offset and length of each RTM_MDAT field by data path (a walk.Spans, looked up lazily)
+    mdat_spans: Mapping[tuple[PathPart, ...], tuple[int, int]] = field(default_factory=dict)
     bmtr: Source | None = None
 
     def span_of(self, parts: Sequence[PathPart], at: int | None = None) -> tuple[int, int]:

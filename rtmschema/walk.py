@@ -283,6 +283,29 @@ class Places(dict):
         return super().items()
 
 
+class Spans(Mapping):
+    """:meth:`Walk.span_of` of every field the walk reached, by data path, worked
+    out when looked up: an eager dict would take an entry for each field of
+    bulk-read :class:`Records` (three a property, of up to millions)."""
+
+    def __init__(self, walk: Walk) -> None:
+        self.walk = walk
+
+    def __getitem__(self, parts: Parts) -> tuple[int, int]:
+        if parts not in self.walk.offsets:
+            raise KeyError(parts)
+        return self.walk.span_of(parts)
+
+    def __contains__(self, parts: object) -> bool:
+        return parts in self.walk.offsets
+
+    def __iter__(self) -> Iterator[Parts]:
+        return iter(self.walk.offsets)
+
+    def __len__(self) -> int:
+        return len(self.walk.offsets)
+
+
 class Walk:
     """One pass over ``data``.
 
