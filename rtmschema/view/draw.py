@@ -119,10 +119,10 @@ def _num(value: float) -> str:
 def bad_time_frames(anim: Animation) -> dict[int, str]:
     """Frames whose times break RTM101 (out of order) or RTM102 (repeated), as the
     rules themselves report them: frame -> code."""
-    from ..checks.checker import check
+    from ..checks.checker import Checker
     from ..codec import dumps
 
-    found = check(dumps(anim), select=["RTM101", "RTM102"])
+    found = Checker(select=["RTM101", "RTM102"])(dumps(anim))
     return {int(d.parts[1]): d.code for d in found if d.parts[:1] == ("frames",)}
 
 
