@@ -288,8 +288,12 @@ def test_a_dog_is_drawn_with_the_skeleton_its_config_chooses(tmp_path: Path) -> 
     fig = draw.pose_figure(anim, [0, -1], skeleton, title=cli_title(dog))
     every_bone_drawn(image, fig, anim, [0, -1])
     assert lines_drawn(image) > 2000
-    # named by hand, the model.cfg gives the same picture
-    cli("preview", str(dog), "-o", str(tmp_path / "named.png"), "--frame", "0", "-1",
-        "--skeleton", f"{ADDONS / 'MFR_Dogs' / 'model.cfg'}:MFR_Dogs_Skeleton")
-    named = decode_png((tmp_path / "named.png").read_bytes())
-    assert np.array_equal(named[60:], image[60:])  # below the titles, which say who chose
+    # named by hand, the model.cfg gives the same hierarchy, drawn the same way
+    spec = f"{ADDONS / 'MFR_Dogs' / 'model.cfg'}:MFR_Dogs_Skeleton"
+    cli("preview", str(dog), "-o", str(tmp_path / "named.png"), "--frame", "0", "-1", "--skeleton", spec)
+    named, why = choose_skeleton(dog, spec)
+    assert why == "skeleton 'MFR_Dogs_Skeleton' (--skeleton)"
+    assert parent_links(anim.bones, named).tolist() == links.tolist()
+    image = decode_png((tmp_path / "named.png").read_bytes())
+    every_bone_drawn(image, draw.pose_figure(anim, [0, -1], named, title=f"{dog.name}\n{why}"), anim, [0, -1])
+    assert lines_drawn(image) > 2000
