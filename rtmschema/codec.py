@@ -29,6 +29,7 @@ from .errors import (
 )
 from .decoded import Decoded
 from .fileio import Source, Target, read_source, write_target
+from .limits import DEFAULT as DEFAULT_LIMITS, Limits
 from .walk import Walk
 
 if TYPE_CHECKING:
@@ -91,12 +92,16 @@ def _is_bmtr(data: bytes) -> bool:
     return data[:len(grammar.BMTR_SIGNATURE)] == grammar.BMTR_SIGNATURE
 
 
-def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None) -> Decoded:
+def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, *,
+           limits: Limits | None = None) -> Decoded:
     """Decode as much as the bytes allow; never raises on bad data.
 
     ``skeleton`` (a :class:`~rtmschema.Skeleton`, a builtin name or a
     ``model.cfg[:Class]`` spec; default ``OFP2_ManSkeleton``) converts BMTR
-    files to absolute matrices; plain files do not need it.
+    files to absolute matrices; plain files do not need it. ``limits`` bound
+    what decoding may allocate (:class:`~rtmschema.limits.Limits`; a plain
+    file never takes more than a few times its size, checked before anything
+    is allocated).
     """
     data = bytes(data)
     if _is_bmtr(data):
@@ -174,23 +179,27 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None) 
     return Decoded(animation, error, start, walk.offsets)
 
 
-def loads(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None) -> Animation:
-    """Decode a whole RTM file, plain or BMTR (``skeleton`` as for :func:`decode`);
-    raises :class:`~rtmschema.DecodeError` on any fault."""
+def loads(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, *,
+          limits: Limits | None = None) -> Animation:
+    """Decode a whole RTM file, plain or BMTR (``skeleton`` and ``limits`` as for
+    :func:`decode`); raises :class:`~rtmschema.DecodeError` on any fault."""
     data = bytes(data)
     if _is_bmtr(data):
         from .bmtr import codec as bmtr_codec
 
         return bmtr_codec.loads(data, skeleton)
-    decoded = decode(data)
+    decoded = decode(data, limits=limits)
     if decoded.error is not None:
         raise decoded.error
     return decoded.animation
 
 
-def load(source: Source, skeleton: SkeletonSpec = None) -> Animation:
-    """:func:`loads` of a path or a binary file object."""
-    return loads(read_source(source), skeleton)
+def load(source: Source, skeleton: SkeletonSpec = None, *, limits: Limits | None = None) -> Animation:
+    """:func:`loads` of a path or a binary file object; one larger than
+    ``limits.file_bytes`` raises :class:`~rtmschema.fileio.FileTooLargeError`
+    before it is read."""
+    limits = limits or DEFAULT_LIMITS
+    return loads(read_source(source, limits.file_bytes), skeleton, limits=limits)
 
 
 def _kept(anim: Animation, frame: np.dtype) -> Preserved | None:

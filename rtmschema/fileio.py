@@ -1,26 +1,95 @@
-"""Reading sources and writing files atomically."""
+"""Reading sources within a size limit, and writing files without losing what they held."""
 
 from __future__ import annotations
 
+import errno
 import os
+import stat
 import tempfile
 from typing import BinaryIO
+
+from .errors import RtmError
 
 Source = str | os.PathLike[str] | BinaryIO | bytes | bytearray | memoryview
 Target = str | os.PathLike[str] | BinaryIO
 
+#: Streams (pipes, devices) are read in pieces of this size, so that a limit is
+#: reached without first allocating it.
+CHUNK = 1024**2
 
-def read_source(source: Source) -> bytes:
-    """The bytes of a path, a binary file object, or a bytes-like object."""
+
+class FileTooLargeError(RtmError):
+    """A file or stream larger than the limit it is read with."""
+
+    def __init__(self, message: str, *, size: int | None, limit: int) -> None:
+        self.size = size  # None: a stream, of which only more than ``limit`` was seen
+        self.limit = limit
+        super().__init__(message)
+
+
+def format_size(n: int) -> str:
+    """``2147483648`` -> ``2 GiB``; sizes that are no whole unit keep their bytes."""
+    for unit, scale in (("GiB", 1024**3), ("MiB", 1024**2), ("KiB", 1024)):
+        if n >= scale and n % scale == 0:
+            return f"{n // scale} {unit}"
+    return f"{n} bytes"
+
+
+def _too_large(size: int | None, limit: int) -> FileTooLargeError:
+    have = "more than that" if size is None else f"{size} bytes"
+    return FileTooLargeError(f"larger than the limit of {format_size(limit)} "
+                             f"({limit} bytes): {have}", size=size, limit=limit)
+
+
+def read_limited(f: BinaryIO, limit: int | None) -> bytes:
+    """All of ``f``, refusing more than ``limit`` bytes before holding them."""
+    if limit is None:
+        data = f.read()
+    else:
+        try:
+            info = os.fstat(f.fileno())
+        except (AttributeError, OSError, ValueError):  # io.BytesIO and the like
+            info = None
+        if info is not None and stat.S_ISREG(info.st_mode) and info.st_size > limit:
+            raise _too_large(info.st_size, limit)
+        pieces, have = [], 0
+        while have <= limit:
+            piece = f.read(min(CHUNK, limit + 1 - have))
+            if not piece:
+                break
+            pieces.append(piece)
+            have += len(piece)
+        if have > limit:
+            raise _too_large(None if info is None or not stat.S_ISREG(info.st_mode)
+                             else have, limit)
+        data = b"".join(pieces)
+    if not isinstance(data, (bytes, bytearray)):
+        raise TypeError(f"{f!r} is not opened in binary mode")
+    return bytes(data)
+
+
+def read_source(source: Source, limit: int | None = None) -> bytes:
+    """The bytes of a path, a binary file object, or a bytes-like object; a file
+    or stream of more than ``limit`` bytes raises :class:`FileTooLargeError`."""
     if isinstance(source, (bytes, bytearray, memoryview)):
         return bytes(source)
     if isinstance(source, (str, os.PathLike)):
         with open(source, "rb") as f:
-            return f.read()
-    data = source.read()
-    if not isinstance(data, (bytes, bytearray)):
-        raise TypeError(f"{source!r} is not opened in binary mode")
-    return bytes(data)
+            return read_limited(f, limit)
+    return read_limited(source, limit)
+
+
+def _current_umask() -> int:
+    umask = os.umask(0)
+    os.umask(umask)
+    return umask
+
+
+def _naming(exc: BaseException, path: str) -> BaseException:
+    """The same OS error, naming the user's ``path`` (not a temporary file's)."""
+    if isinstance(exc, OSError) and exc.errno is not None:
+        return OSError(exc.errno, exc.strerror, path)
+    return exc
 
 
 def atomic_write(path: str | os.PathLike[str], data: bytes) -> None:
@@ -29,17 +98,18 @@ def atomic_write(path: str | os.PathLike[str], data: bytes) -> None:
     The bytes go to a temporary file in the same folder (same file system, so
     ``os.replace`` is atomic), which is flushed to disk before it replaces the
     target; on any failure the temporary file is removed and the target is as
-    it was.
+    it was. Errors name ``path``, never the temporary file.
     """
     path = os.fspath(path)
     folder = os.path.dirname(os.path.abspath(path))
     try:
         mode = os.stat(path).st_mode & 0o7777
     except FileNotFoundError:
-        umask = os.umask(0)
-        os.umask(umask)
-        mode = 0o666 & ~umask
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{os.path.basename(path)}.", suffix=".tmp")
+        mode = 0o666 & ~_current_umask()
+    try:
+        fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{os.path.basename(path)}.", suffix=".tmp")
+    except OSError as exc:
+        raise _naming(exc, path) from None
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(data)
@@ -47,17 +117,69 @@ def atomic_write(path: str | os.PathLike[str], data: bytes) -> None:
             os.fsync(f.fileno())
         os.chmod(tmp, mode)
         os.replace(tmp, path)
-    except BaseException:
+    except BaseException as exc:
         try:
             os.unlink(tmp)
         except FileNotFoundError:
             pass
-        raise
+        raise _naming(exc, path) from None
+
+
+def _write_in_place(path: str, data: bytes) -> None:
+    """Overwrite a file with several hard links, which keeps every link: room for
+    the bytes is reserved first, so a full disk fails before anything changes."""
+    fd = os.open(path, os.O_WRONLY)
+    try:
+        if data:
+            try:
+                os.posix_fallocate(fd, 0, len(data))
+            except OSError as exc:
+                if exc.errno not in (errno.EOPNOTSUPP, errno.EINVAL, errno.ENOSYS):
+                    raise
+        view = memoryview(data)
+        while view:
+            view = view[os.write(fd, view):]
+        os.ftruncate(fd, len(data))
+        os.fsync(fd)
+    except OSError as exc:
+        raise _naming(exc, path) from None
+    finally:
+        os.close(fd)
+
+
+def write_file(path: str | os.PathLike[str], data: bytes) -> None:
+    """Write ``data`` to the file at ``path`` and lose nothing else:
+
+    - a regular file (or a new one) is written atomically (:func:`atomic_write`);
+    - a symlink is followed: its target is written, the link stays a link;
+    - a regular file with several hard links is overwritten in place, so that
+      every link still names it (not atomic: an interrupted write leaves it half
+      written; the room is reserved first, so a full disk changes nothing);
+    - anything else (a device such as ``/dev/null``, a FIFO, a terminal) is
+      opened and written to, never replaced.
+    """
+    path = os.fspath(path)
+    try:
+        info = os.stat(path)
+    except FileNotFoundError:
+        info = None
+    if info is not None and stat.S_ISDIR(info.st_mode):
+        raise IsADirectoryError(errno.EISDIR, os.strerror(errno.EISDIR), path)
+    if info is not None and not stat.S_ISREG(info.st_mode):
+        with open(path, "wb") as f:
+            f.write(data)
+    elif info is not None and info.st_nlink > 1:
+        _write_in_place(path, data)
+    else:
+        try:
+            atomic_write(os.path.realpath(path), data)
+        except OSError as exc:
+            raise _naming(exc, path) from None
 
 
 def write_target(target: Target, data: bytes) -> None:
-    """Write to a path atomically, or to an open binary file object."""
+    """Write to a path (:func:`write_file`) or to an open binary file object."""
     if isinstance(target, (str, os.PathLike)):
-        atomic_write(target, data)
+        write_file(target, data)
     else:
         target.write(data)

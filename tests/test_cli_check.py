@@ -150,8 +150,6 @@ def test_skeleton_option(tree, capsys):
 
 
 @pytest.mark.parametrize("argv, needle", [
-    (["missing.rtm"], "missing.rtm"),
-    (["nothing*.rtm"], "nothing*.rtm"),
     (["--select", "RTM9", "clean.rtm"], "RTM9"),
     (["--skeleton", "NoSuchSkeleton", "clean.rtm"], "NoSuchSkeleton"),
     (["-j", "0", "clean.rtm"], "-j"),

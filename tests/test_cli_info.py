@@ -36,7 +36,7 @@ def test_info_bad_file_is_one_line_exit_2(tmp_path):
     lines = run.stderr.strip().splitlines()
     assert len(lines) == 2 and "Traceback" not in run.stderr
     assert "frames[0].components[0].name at offset 100 (0x64)" in lines[0]
-    assert "No such file" in lines[1]
+    assert lines[1].endswith("none.rtm: no such file or folder")
 
 
 def test_broken_pipe_is_quiet(tmp_path):

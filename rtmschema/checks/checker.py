@@ -16,6 +16,7 @@ from ..codec import decode
 from .diagnostics import Diagnostic, Severity
 from ..errors import render_path
 from ..fileio import Source, read_source
+from ..limits import DEFAULT as DEFAULT_LIMITS, Limits
 from ..schema import rule_specs
 
 if TYPE_CHECKING:
@@ -55,14 +56,17 @@ def select_codes(select: Codes = None, ignore: Codes = None) -> list[str]:
 class Checker:
     """Checks files with one choice of rules and skeleton (picklable, for worker
     processes). ``skeleton`` is a :class:`~rtmschema.Skeleton` or a spec
-    :meth:`Skeleton.resolve` understands (a builtin name, ``model.cfg[:Class]``)."""
+    :meth:`Skeleton.resolve` understands (a builtin name, ``model.cfg[:Class]``).
+    ``limits`` bound what one file may make it read and allocate
+    (:class:`~rtmschema.limits.Limits`; default :data:`rtmschema.limits.DEFAULT`)."""
 
     def __init__(self, *, skeleton: Skeleton | str | None = None, select: Codes = None,
-                 ignore: Codes = None) -> None:
+                 ignore: Codes = None, limits: Limits | None = None) -> None:
         if skeleton is not None:
             from ..skeleton import Skeleton
             skeleton = Skeleton.resolve(skeleton)
         self.skeleton = skeleton
+        self.limits = limits or DEFAULT_LIMITS
         self.codes = select_codes(select, ignore)
         metadata = rule_specs()
         # What each selected rule needs, worked out once rather than for every file.
@@ -74,8 +78,9 @@ class Checker:
         ]
 
     def __call__(self, source: Source) -> list[Diagnostic]:
-        data = read_source(source)
-        decoded = decode(data, self.skeleton)  # a BMTR file is converted through it
+        data = read_source(source, self.limits.file_bytes)
+        # a BMTR file is converted through the skeleton
+        decoded = decode(data, self.skeleton, limits=self.limits)
         ctx = _rules.Context(decoded, data, self.skeleton)
         found = []
         for code, implementation, slug, severity, params in self._rules:
@@ -90,9 +95,11 @@ class Checker:
 
 
 def check(source: Source, *, skeleton: Skeleton | str | None = None, select: Codes = None,
-          ignore: Codes = None) -> list[Diagnostic]:
+          ignore: Codes = None, limits: Limits | None = None) -> list[Diagnostic]:
     """Every finding on ``source`` (a path, a binary file object or bytes),
     sorted by offset; ``[]`` for a clean file. Bad bytes never raise: a fault
     is reported as RTM001..RTM003 and what was read before it is checked too.
-    Skeleton rules (RTM4xx) run only with a ``skeleton``."""
-    return Checker(skeleton=skeleton, select=select, ignore=ignore)(source)
+    Skeleton rules (RTM4xx) run only with a ``skeleton``. A file larger than
+    ``limits.file_bytes`` raises :class:`~rtmschema.fileio.FileTooLargeError`
+    before it is read."""
+    return Checker(skeleton=skeleton, select=select, ignore=ignore, limits=limits)(source)

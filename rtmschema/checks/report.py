@@ -10,6 +10,7 @@ from collections import Counter
 from collections.abc import Sequence
 from typing import Any, NamedTuple
 
+from ..display import shown
 from .diagnostics import Diagnostic, Severity
 
 
@@ -40,12 +41,13 @@ def text(results: Sequence[FileResult], *, show_info: bool = True) -> str:
     """``path:0x1A4: RTM101 error frames[3].time: message``, a line a finding,
     then a summary line. Without ``show_info`` info findings are only counted:
     most real files carry junk after the NUL of every name (RTM206), and a
-    line for each would bury the warnings."""
+    line for each would bury the warnings. File names are :func:`shown` escaped."""
     lines = []
     for r in results:
+        path = shown(r.path)
         if r.error is not None:
-            lines.append(f"{r.path}: cannot be read: {r.error}")
-        lines.extend(f"{r.path}:0x{d.offset:X}: {d.code} {d.severity} {d.path}: {d.message}"
+            lines.append(f"{path}: cannot be read: {r.error}")
+        lines.extend(f"{path}:0x{d.offset:X}: {d.code} {d.severity} {d.path}: {d.message}"
                      for d in r.diagnostics if show_info or d.severity > Severity.INFO)
     s = summary(results)
     found = ", ".join(_plural(s[str(sev)], str(sev)) for sev in sorted(Severity, reverse=True))
@@ -67,4 +69,5 @@ def to_json(results: Sequence[FileResult]) -> str:
         if r.error is not None:
             entry["error"] = r.error
         files.append(entry)
-    return json.dumps({"files": files, "summary": summary(results)}, indent=2) + "\n"
+    return json.dumps({"files": files, "summary": summary(results)}, indent=2,
+                      allow_nan=False) + "\n"

@@ -128,4 +128,4 @@ def to_sarif(results: Sequence[FileResult]) -> str:
         "results": found,
     }
     log = {"$schema": SCHEMA_URI, "version": "2.1.0", "runs": [run]}
-    return json.dumps(log, indent=2) + "\n"
+    return json.dumps(log, indent=2, allow_nan=False) + "\n"

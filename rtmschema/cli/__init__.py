@@ -14,6 +14,7 @@ import sys
 from collections.abc import Sequence
 
 from ..errors import RtmError
+from .errors import UsageError, describe, error
 
 #: Sub-command modules, in the order ``--help`` lists them.
 COMMANDS = ("check", "info", "convert", "dump", "build", "docs", "ksy", "fuzz")
@@ -31,18 +32,19 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = build_parser()
-    args = parser.parse_args(argv)
     try:
+        # Building the parser imports every command (numpy, yaml): a Ctrl-C then is
+        # an interrupt like any other.
+        args = build_parser().parse_args(argv)
         return args.func(args)
     except BrokenPipeError:
         # The reader went away (`| head`): stop quietly, as Unix tools do, and
         # keep Python from complaining again when it flushes stdout at exit.
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 141
-    except (RtmError, OSError) as exc:
+    except (UsageError, RtmError, OSError, MemoryError) as exc:
         # Bad input or an unreadable/unwritable path: one line, never a traceback.
-        print(f"rtmschema: error: {exc}", file=sys.stderr)
+        error(describe(exc))
         return 2
     except KeyboardInterrupt:
         return 130

@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
-from ..codec import dump
-from ..fileio import read_source
+from ..codec import dumps
 from ..text.form import FORMATS, decode_text, from_text
 from .dump import EXTENSIONS
+from .inputs import Input, read_input
+from .limits import add_limit_arguments, limits_from
+from .outputs import refuse_input, write_output
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -20,15 +21,18 @@ def register(sub: argparse._SubParsersAction) -> None:
         "describes; a fault is reported with its line and key, and nothing is written.",
     )
     p.add_argument("text", metavar="TEXT", help="the text form, YAML or JSON ('-' for stdin)")
-    p.add_argument("-o", "--output", metavar="FILE.rtm", required=True, help="file to write")
+    p.add_argument("-o", "--output", metavar="FILE.rtm", required=True,
+                   help="file to write ('-': stdout); never TEXT itself")
     p.add_argument("--format", choices=FORMATS,
                    help="insist on this format (default: from the extension of TEXT; "
                    "YAML reads JSON too)")
+    add_limit_arguments(p, memory=False)
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    source = sys.stdin.buffer if args.text == "-" else args.text
+    refuse_input(args.output, [args.text])
+    data = read_input(Input(args.text, named=True), limits_from(args).file_bytes)
     fmt = args.format or EXTENSIONS.get(Path(args.text).suffix.lower())
-    dump(from_text(decode_text(read_source(source)), fmt), args.output)
+    write_output(args.output, dumps(from_text(decode_text(data), fmt)))
     return 0

@@ -3,23 +3,27 @@
 from __future__ import annotations
 
 import argparse
-import errno
-import glob
-import os
 import sys
-from collections.abc import Iterable, Iterator
-from concurrent.futures import ProcessPoolExecutor
+from collections.abc import Iterator
 from functools import partial
-from pathlib import Path
 
 from ..checks.checker import Checker
 from ..checks.diagnostics import Severity
-from ..fileio import atomic_write
 from ..checks.report import FileResult, text, to_json
 from ..checks.sarif import to_sarif
+from ..display import shown
+from ..errors import RtmError
+from .arguments import whole_number
+from .errors import error, note, reason
+from .inputs import Input, expand, read_input
+from .limits import add_limit_arguments, limits_from
+from .outputs import refuse_input, write_output
+from .pool import mapped
 
 #: Show a progress bar (on a terminal) from this many files on.
 MANY = 20
+#: The most worker processes ``-j`` may ask for.
+MAX_JOBS = 256
 _FORMATS = ("text", "json", "sarif")
 
 
@@ -28,10 +32,11 @@ def register(sub: argparse._SubParsersAction) -> None:
         "check", help="report every deviation from the format and the rules",
         description="Check RTM files: every finding with its code, severity, data path, byte "
                     "offset and what was expected. Exit 0: no error (with --strict: no "
-                    "warning either); 1: findings at that level; 2: usage error or a path "
-                    "that cannot be read.")
+                    "warning either); 1: findings at that level; 2: usage error, a path "
+                    "that cannot be read, or no file checked at all.")
     p.add_argument("paths", nargs="+", metavar="PATH",
-                   help="files, folders (searched recursively for *.rtm) or glob patterns")
+                   help="files, folders (searched recursively for regular *.rtm files; "
+                        "symlinked folders are followed once) or glob patterns")
     p.add_argument("--format", choices=_FORMATS, default="text", help="report format (text)")
     p.add_argument("--skeleton", metavar="NAME|model.cfg[:Class]",
                    help="check the bones against a skeleton (rules RTM4xx)")
@@ -42,41 +47,21 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--show-info", action="store_true",
                    help="list info findings in the text report too (they are always counted, "
                         "and always in json and sarif)")
-    p.add_argument("-j", "--jobs", type=int, default=1, metavar="N",
-                   help="worker processes (default 1)")
-    p.add_argument("-o", "--output", metavar="FILE", help="write the report here, not to stdout")
+    p.add_argument("-j", "--jobs", type=whole_number(1, MAX_JOBS), default=1, metavar="N",
+                   help=f"worker processes, 1..{MAX_JOBS} (default 1)")
+    p.add_argument("-o", "--output", metavar="FILE",
+                   help="write the report here ('-': stdout, the default); never one of the inputs")
+    add_limit_arguments(p)
     p.set_defaults(func=run, parser=p)
 
 
-def _is_rtm(path: Path) -> bool:
-    # not is_file(): a dangling link is listed, then reported as unreadable
-    return path.suffix.lower() == ".rtm" and not path.is_dir()
-
-
-def expand(paths: Iterable[str]) -> list[str]:
-    """Files named, found in folders (recursively, ``*.rtm`` in any case) or
-    matched by globs, in order, each once. A path that names nothing raises
-    FileNotFoundError."""
-    found: dict[str, None] = {}
-    for arg in paths:
-        if os.path.isdir(arg):
-            hits = sorted(str(p) for p in Path(arg).rglob("*") if _is_rtm(p))
-        elif os.path.exists(arg):
-            hits = [arg]
-        else:
-            hits = sorted(glob.glob(arg, recursive=True)) if glob.has_magic(arg) else []
-            hits = [h for h in hits if os.path.isfile(h)]
-            if not hits:
-                raise FileNotFoundError(errno.ENOENT, "no such file, folder or match", arg)
-        found.update(dict.fromkeys(hits))
-    return list(found)
-
-
-def check_file(checker: Checker, path: str) -> FileResult:
+def check_file(checker: Checker, item: Input) -> FileResult:
+    if item.error is not None:
+        return FileResult(item.path, [], item.error)
     try:
-        return FileResult(path, checker(path))
-    except OSError as exc:
-        return FileResult(path, [], exc.strerror or str(exc))
+        return FileResult(item.path, checker(read_input(item, checker.limits.file_bytes)))
+    except (OSError, RtmError, MemoryError) as exc:
+        return FileResult(item.path, [], reason(exc))
 
 
 def _progress(results: Iterator[FileResult], total: int) -> Iterator[FileResult]:
@@ -98,35 +83,28 @@ def _exit_code(results: list[FileResult], strict: bool) -> int:
 
 
 def run(args: argparse.Namespace) -> int:
-    if args.jobs < 1:
-        args.parser.error("-j must be at least 1")
     try:
-        checker = Checker(skeleton=args.skeleton, select=args.select, ignore=args.ignore)
+        checker = Checker(skeleton=args.skeleton, select=args.select, ignore=args.ignore,
+                          limits=limits_from(args))
     except ValueError as exc:
         args.parser.error(str(exc))
-    files = expand(args.paths)
-    one = partial(check_file, checker)
-    if args.jobs > 1 and len(files) > 1:
-        pool = ProcessPoolExecutor(max_workers=min(args.jobs, len(files)))
-        results_iter: Iterator[FileResult] = pool.map(one, files, chunksize=4)
-    else:
-        pool, results_iter = None, map(one, files)
-    try:
+    files, notes = expand(args.paths)
+    for message in notes:
+        note(message)
+    if not files:
+        error(f"no file checked: no *.rtm file in {', '.join(map(shown, args.paths))}")
+        return 2
+    refuse_input(args.output, (f.path for f in files))
+    with mapped(partial(check_file, checker), files, args.jobs) as results_iter:
         if sys.stderr.isatty() and len(files) >= MANY:
             results_iter = _progress(results_iter, len(files))
         results = list(results_iter)
-    finally:
-        if pool is not None:
-            pool.shutdown(cancel_futures=True)
     for r in results:
         if r.error is not None:
-            print(f"rtmschema: error: {r.path}: {r.error}", file=sys.stderr)
+            error(f"{shown(r.path)}: {r.error}")
     if args.format == "text":
         report = text(results, show_info=args.show_info)
     else:
         report = {"json": to_json, "sarif": to_sarif}[args.format](results)
-    if args.output:
-        atomic_write(args.output, report.encode("utf-8"))
-    else:
-        sys.stdout.write(report)
+    write_output(args.output, report)
     return _exit_code(results, args.strict)

@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import argparse
 
-from ..codec import dump, load
+from ..codec import dumps, loads
+from .inputs import Input, read_input
+from .limits import add_limit_arguments, limits_from
+from .outputs import refuse_input, write_output
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -17,15 +20,20 @@ def register(sub: argparse._SubParsersAction) -> None:
         "hierarchy that turns them into the plain format's absolute matrices.",
     )
     p.add_argument("input", metavar="IN")
-    p.add_argument("-o", "--output", metavar="OUT", required=True)
+    p.add_argument("-o", "--output", metavar="OUT", required=True,
+                   help="the plain RTM file to write ('-': stdout); never IN itself")
     p.add_argument(
         "--skeleton",
         metavar="NAME|model.cfg[:Class]",
         help="the skeleton for binarised files: a builtin name or a model.cfg (default OFP2_ManSkeleton)",
     )
+    add_limit_arguments(p)
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    dump(load(args.input, args.skeleton), args.output)
+    refuse_input(args.output, [args.input])
+    limits = limits_from(args)
+    data = read_input(Input(args.input, named=True), limits.file_bytes)
+    write_output(args.output, dumps(loads(data, args.skeleton, limits=limits)))
     return 0

@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
-from ..codec import load
-from ..fileio import atomic_write
+from ..codec import loads
 from ..text.form import FORMATS, to_text
+from .inputs import Input, read_input
+from .limits import add_limit_arguments, limits_from
+from .outputs import STDOUT, refuse_input, write_output
 
 #: Output extension -> text format, when --format is not given.
 EXTENSIONS = {".yaml": "yaml", ".yml": "yaml", ".json": "json"}
@@ -23,19 +24,20 @@ def register(sub: argparse._SubParsersAction) -> None:
         "matrix values per bone. `rtmschema build` turns it back into the same bytes.",
     )
     p.add_argument("file", metavar="FILE")
-    p.add_argument("-o", "--output", metavar="OUT", help="file to write (default: stdout)")
+    p.add_argument("-o", "--output", metavar="OUT",
+                   help="file to write ('-' or none: stdout); never FILE itself")
     p.add_argument("--format", choices=FORMATS,
                    help="text format (default: from the extension of OUT, else yaml)")
+    add_limit_arguments(p)
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
+    refuse_input(args.output, [args.file])
     fmt = args.format
-    if fmt is None and args.output is not None:
+    if fmt is None and args.output not in (None, STDOUT):
         fmt = EXTENSIONS.get(Path(args.output).suffix.lower())
-    text = to_text(load(args.file), fmt or "yaml")
-    if args.output is None:
-        sys.stdout.write(text)
-    else:
-        atomic_write(args.output, text.encode("utf-8"))
+    limits = limits_from(args)
+    anim = loads(read_input(Input(args.file, named=True), limits.file_bytes), limits=limits)
+    write_output(args.output, to_text(anim, fmt or "yaml"))
     return 0

@@ -5,22 +5,22 @@ from __future__ import annotations
 import argparse
 
 from ..fuzz.generator import DEFAULT_COUNT, generate
+from .arguments import whole_number
 
-
-def _count(text: str) -> int:
-    value = int(text)
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"{value} is below 0")
-    return value
+#: The most files one run writes.
+MAX_COUNT = 1_000_000
+#: Seeds are what numpy's SeedSequence takes: whole numbers from 0.
+MAX_SEED = 2**64 - 1
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("fuzz", help="write valid, rule-breaking and damaged files with a "
                                     "manifest of what a checker must report")
     p.add_argument("-o", "--output", required=True, metavar="DIR", help="folder to write (created)")
-    p.add_argument("--count", type=_count, default=DEFAULT_COUNT, metavar="N",
-                   help=f"files to write ({DEFAULT_COUNT})")
-    p.add_argument("--seed", type=int, default=0, metavar="S", help="the same seed, the same files (0)")
+    p.add_argument("--count", type=whole_number(0, MAX_COUNT), default=DEFAULT_COUNT, metavar="N",
+                   help=f"files to write, 0..{MAX_COUNT} ({DEFAULT_COUNT})")
+    p.add_argument("--seed", type=whole_number(0, MAX_SEED), default=0, metavar="S",
+                   help="the same seed, the same files: 0..2^64-1 (0)")
     p.set_defaults(func=run)
 
 

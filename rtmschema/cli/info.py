@@ -1,68 +1,110 @@
-"""``rtmschema info FILE...``: what each file holds."""
+"""``rtmschema info PATH...``: what each file holds."""
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from typing import Any
 
+import numpy as np
+
 from ..animation import Animation
-from ..codec import load
+from ..codec import loads
+from ..display import shown
 from ..errors import RtmError
+from .errors import error, note, reason
+from .inputs import expand, read_input
+from .limits import add_limit_arguments, limits_from
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("info", help="print the format, frames, bones, times and properties of files")
-    p.add_argument("files", nargs="+", metavar="FILE")
+    p = sub.add_parser(
+        "info", help="print the format, frames, bones, times and properties of files",
+        description="Print what each file holds. The time range is that of the finite "
+                    "times; how many are not finite (NaN, infinite) is said beside it. In "
+                    "--json a number that is not finite is the string \"nan\", \"inf\" or "
+                    "\"-inf\", since JSON has no such numbers.")
+    p.add_argument("files", nargs="+", metavar="PATH",
+                   help="files, folders (searched for *.rtm as by `check`) or glob patterns")
     p.add_argument("--json", action="store_true", help="one JSON document for all files")
+    add_limit_arguments(p)
     p.set_defaults(func=run)
 
 
+def json_number(value: float) -> float | str:
+    """A float as JSON can hold it: itself, or ``"nan"``, ``"inf"``, ``"-inf"``."""
+    if math.isfinite(value):
+        return value
+    return "nan" if math.isnan(value) else "inf" if value > 0 else "-inf"
+
+
 def summary(anim: Animation) -> dict[str, Any]:
-    """The facts ``info`` prints, as plain JSON-ready values."""
+    """The facts ``info`` prints, as plain JSON-ready values (non-finite numbers
+    as :func:`json_number` strings)."""
     times = anim.times
+    finite = times[np.isfinite(times)]
     return {
         "format": anim.format if anim.version is None else f"{anim.format} v{anim.version}",
         "frames": anim.n_frames,
         "bones": anim.n_bones,
-        "time_range": [float(times.min()), float(times.max())] if len(times) else None,
-        "properties": [list(p) for p in anim.properties],
-        "displacement": [float(v) for v in anim.displacement],
+        "time_range": [float(finite.min()), float(finite.max())] if len(finite) else None,
+        "times_not_finite": int(len(times) - len(finite)),
+        "properties": [[json_number(p.phase), p.name, p.value] for p in anim.properties],
+        "displacement": [json_number(float(v)) for v in anim.displacement],
         "bone_names": list(anim.bones),
     }
 
 
+def _g(value: float | str) -> str:
+    return value if isinstance(value, str) else f"{value:g}"
+
+
 def _text(path: str, facts: dict[str, Any]) -> str:
-    tr = facts["time_range"]
+    tr, odd = facts["time_range"], facts["times_not_finite"]
+    times = "-" if tr is None else f"{tr[0]:g} .. {tr[1]:g}"
+    if odd:
+        times += f" ({odd} of {facts['frames']} not finite)"
     lines = [
-        f"{path}:",
+        f"{shown(path)}:",
         f"  format        {facts['format']}",
         f"  frames        {facts['frames']}",
         f"  bones         {facts['bones']}",
-        f"  time range    {'-' if tr is None else f'{tr[0]:g} .. {tr[1]:g}'}",
-        f"  displacement  ({', '.join(f'{v:g}' for v in facts['displacement'])})",
+        f"  time range    {times}",
+        f"  displacement  ({', '.join(map(_g, facts['displacement']))})",
         f"  properties    {len(facts['properties'])}",
     ]
-    lines += [f"    {phase:g}  {name!r} = {value!r}" for phase, name, value in facts["properties"]]
+    lines += [f"    {_g(phase)}  {name!r} = {value!r}" for phase, name, value in facts["properties"]]
     return "\n".join(lines)
 
 
 def run(args: argparse.Namespace) -> int:
+    limits = limits_from(args)
+    items, notes = expand(args.files)
+    for message in notes:
+        note(message)
     status, docs = 0, []
-    for path in args.files:
-        try:
-            facts = summary(load(path))
-        except (RtmError, OSError) as exc:
+    for item in items:
+        why = item.error
+        if why is None:
+            try:
+                facts = summary(loads(read_input(item, limits.file_bytes), limits=limits))
+            except (RtmError, OSError, MemoryError) as exc:
+                why = reason(exc)
+        if why is not None:
             # One line per unreadable file, then go on with the others.
-            print(f"{path}: error: {exc}", file=sys.stderr)
-            docs.append({"path": path, "error": str(exc)})
+            error(f"{shown(item.path)}: {why}")
+            docs.append({"path": item.path, "error": why})
             status = 2
             continue
-        docs.append({"path": path, **facts})
+        docs.append({"path": item.path, **facts})
         if not args.json:
-            print(_text(path, facts))
+            print(_text(item.path, facts))
+    if not items:
+        error(f"no file read: no *.rtm file in {', '.join(map(shown, args.files))}")
+        status = 2
     if args.json:
-        json.dump({"files": docs}, sys.stdout, indent=2)
+        json.dump({"files": docs}, sys.stdout, indent=2, allow_nan=False)
         print()
     return status

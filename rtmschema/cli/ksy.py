@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import argparse
-import sys
 
-from ..schema.ksy import dump_ksy, ksy_text
+from ..schema.ksy import ksy_text
+from .outputs import write_output
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -15,13 +15,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         description="Write the Kaitai Struct spec of the plain RTM format (with the optional "
         "RTM_MDAT block), generated from rtmschema.grammar.",
     )
-    parser.add_argument("-o", "--output", metavar="OUT.ksy", help="file to write (default: stdout)")
+    parser.add_argument("-o", "--output", metavar="OUT.ksy",
+                        help="file to write ('-' or none: stdout)")
     parser.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    if args.output is None:
-        sys.stdout.write(ksy_text())
-    else:
-        dump_ksy(args.output)
+    write_output(args.output, ksy_text())
     return 0

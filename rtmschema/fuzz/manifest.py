@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from ..fileio import atomic_write
+from ..fileio import write_file
 from ..schema import Expected, rule_specs
 
 FORMAT = "rtmschema-fuzz-manifest"
@@ -103,7 +103,7 @@ class Manifest:
 
     def write(self, folder: str | os.PathLike[str]) -> Path:
         path = Path(folder) / "manifest.json"
-        atomic_write(path, (json.dumps(self.to_json(), indent=1) + "\n").encode())
+        write_file(path, (json.dumps(self.to_json(), indent=1, allow_nan=False) + "\n").encode())
         return path
 
     @classmethod

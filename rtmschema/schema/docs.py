@@ -15,6 +15,7 @@ from typing import Any
 
 import yaml
 
+from ..fileio import write_file
 from .markdown import table
 from . import Domain, Field, Layout, Rule, Schema, Size, Type, load
 
@@ -209,13 +210,15 @@ def generate(schema: Schema | None = None) -> dict[str, str]:
     return {name: render(schema) for name, render in DOCS.items()}
 
 
-def write_docs(outdir: str | os.PathLike[str]) -> list[Path]:
-    """Write the docs into ``outdir`` (created if missing); returns the paths written."""
+def write_docs(outdir: str | os.PathLike[str], only: str | None = None) -> list[Path]:
+    """Write the docs (or just the one named ``only``) into ``outdir`` (created if
+    missing), each atomically; returns the paths written."""
     out = Path(outdir)
     out.mkdir(parents=True, exist_ok=True)
     written = []
     for name, text in generate().items():
-        path = out / name
-        path.write_text(text, encoding="utf-8", newline="\n")
-        written.append(path)
+        if only is None or name == only:
+            path = out / name
+            write_file(path, text.encode("utf-8"))
+            written.append(path)
     return written

@@ -41,6 +41,7 @@ from construct import (
 )
 
 from .. import grammar
+from ..fileio import write_file
 
 KSY_ID = "rtm"
 
@@ -259,6 +260,5 @@ def ksy_text(notes: Notes | None = None) -> str:
 
 
 def dump_ksy(path: str | os.PathLike[str], notes: Notes | None = None) -> None:
-    """Write the spec to ``path`` (``schemas/rtm.ksy`` in the repository)."""
-    with open(path, "w", encoding="utf-8", newline="\n") as f:
-        f.write(ksy_text(notes))
+    """Write the spec to ``path`` (``schemas/rtm.ksy`` in the repository), atomically."""
+    write_file(path, ksy_text(notes).encode("utf-8"))

@@ -1,0 +1,37 @@
+"""How the command line reports what went wrong: one line on stderr, never a traceback."""
+
+from __future__ import annotations
+
+import sys
+
+from ..display import shown
+
+
+class UsageError(Exception):
+    """A command line that cannot be carried out as given (exit 2, nothing written)."""
+
+
+def describe(exc: BaseException) -> str:
+    """One line for an error: an OS error as ``path: reason`` with the user's path."""
+    if isinstance(exc, OSError) and exc.strerror:
+        return f"{shown(str(exc.filename))}: {exc.strerror}" if exc.filename else exc.strerror
+    if isinstance(exc, MemoryError):
+        return "out of memory"
+    return shown(str(exc))
+
+
+def reason(exc: BaseException) -> str:
+    """Why, for a line that names the file already: an OS error without its path."""
+    if isinstance(exc, OSError) and exc.strerror:
+        return exc.strerror
+    return describe(exc)
+
+
+def error(message: str) -> None:
+    """``rtmschema: error: message`` on stderr."""
+    print(f"rtmschema: error: {message}", file=sys.stderr)
+
+
+def note(message: str) -> None:
+    """``rtmschema: note: message`` on stderr: worth knowing, not a failure."""
+    print(f"rtmschema: note: {message}", file=sys.stderr)

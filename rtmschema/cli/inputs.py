@@ -1,0 +1,141 @@
+"""What a command reads: paths, folders and globs expanded to files, and each
+file read within a size limit.
+
+Only regular files are read as animations from folders and globs (a FIFO
+would block the run, a device never end); one found there is reported and
+skipped. A path named on the command line is read whatever it is (``/dev/stdin``,
+a pipe), within the size limit. Symlinked folders are followed once: a folder
+reached again (a loop, or two links to it) is noted and not searched again.
+Folders are walked with an explicit stack, never by recursion.
+"""
+
+from __future__ import annotations
+
+import errno
+import glob
+import os
+import stat
+import sys
+from collections.abc import Iterable
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..display import shown
+from ..fileio import read_limited
+
+#: The extension searched for in folders (in any case).
+SUFFIX = ".rtm"
+#: A named input ``-``: standard input.
+STDIN = "-"
+
+_KINDS = ((stat.S_ISFIFO, "a FIFO"), (stat.S_ISCHR, "a character device"),
+          (stat.S_ISBLK, "a block device"), (stat.S_ISSOCK, "a socket"))
+
+
+@dataclass(frozen=True)
+class Input:
+    """One file to read. ``named``: given on the command line itself (not found in
+    a folder or by a glob); ``error``: why it cannot be read, found before reading."""
+
+    path: str
+    named: bool
+    error: str | None = None
+
+
+def _kind(mode: int) -> str:
+    return next((what for test, what in _KINDS if test(mode)), "not a regular file")
+
+
+def _found(path: str) -> Input:
+    """A file found in a folder or by a glob: regular, or reported and skipped."""
+    try:
+        mode = os.stat(path).st_mode
+    except OSError:
+        return Input(path, False)  # a dangling link: reading it says why
+    if stat.S_ISREG(mode):
+        return Input(path, False)
+    return Input(path, False, f"{_kind(mode)}, not a regular file: skipped")
+
+
+def _search(root: str, notes: list[str]) -> list[Input]:
+    """Every ``*.rtm`` under ``root``, sorted; symlinked folders followed once."""
+    top = os.stat(root)
+    searched = {(top.st_dev, top.st_ino): root}
+    stack, hits = [Path(root)], []
+    while stack:
+        folder = stack.pop()
+        try:
+            entries = sorted(os.scandir(folder), key=lambda e: e.name)
+        except OSError as exc:
+            hits.append(Input(str(folder), False, f"cannot list the folder: {exc.strerror}"))
+            continue
+        for entry in entries:
+            path = folder / entry.name
+            if entry.is_dir():  # follows symlinks
+                try:
+                    info = entry.stat()
+                except OSError:
+                    continue
+                key = (info.st_dev, info.st_ino)
+                if key in searched:
+                    first = searched[key]
+                    how = "a symlink loop" if Path(first) in path.parents else "reached again"
+                    notes.append(f"{shown(str(path))}: {how}: the folder {shown(first)} is "
+                                 "searched once; not followed")
+                    continue
+                searched[key] = str(path)
+                stack.append(path)
+            elif entry.name.lower().endswith(SUFFIX):
+                hits.append(_found(str(path)))
+    hits.sort(key=lambda i: i.path)
+    return hits
+
+
+def expand(paths: Iterable[str]) -> tuple[list[Input], list[str]]:
+    """The files to read for ``paths`` (files, folders searched for ``*.rtm``,
+    globs), in order, each once; and notes on what was not followed. A path
+    that names nothing, or cannot be looked at, is an :class:`Input` with an
+    error: every other path is still expanded."""
+    found: dict[str, Input] = {}
+    notes: list[str] = []
+    for arg in paths:
+        try:
+            mode = os.stat(arg).st_mode
+        except OSError as exc:
+            if exc.errno == errno.ENOENT and glob.has_magic(arg):
+                hits = [_found(h) for h in sorted(glob.glob(arg, recursive=True))
+                        if not os.path.isdir(h)]
+                if hits:
+                    found.update((i.path, i) for i in hits if i.path not in found)
+                    continue
+                why = "no such file, folder or match"
+            elif exc.errno == errno.ENOENT:
+                why = ("a symlink to nothing" if os.path.islink(arg)
+                       else "no such file or folder")
+            elif exc.errno == errno.ELOOP:
+                why = "a symlink loop (too many levels of symbolic links)"
+            else:
+                why = exc.strerror or str(exc)
+            found.setdefault(arg, Input(arg, True, why))
+            continue
+        hits = _search(arg, notes) if stat.S_ISDIR(mode) else [Input(arg, True)]
+        found.update((i.path, i) for i in hits if i.path not in found)
+    return list(found.values()), notes
+
+
+def read_input(item: Input, limit: int) -> bytes:
+    """The bytes of ``item``, at most ``limit`` of them
+    (:class:`~rtmschema.fileio.FileTooLargeError` beyond). A file found in a
+    folder is opened without waiting (a FIFO swapped in since it was listed
+    never blocks) and read only if it is a regular file. ``-`` is stdin."""
+    if item.path == STDIN and item.named:
+        return read_limited(sys.stdin.buffer, limit)
+    flags = os.O_RDONLY | getattr(os, "O_BINARY", 0)
+    if not item.named:
+        flags |= os.O_NONBLOCK
+    fd = os.open(item.path, flags)
+    with os.fdopen(fd, "rb") as f:
+        mode = os.fstat(fd).st_mode
+        if not item.named and not stat.S_ISREG(mode):
+            raise OSError(errno.EINVAL, f"{_kind(mode)}, not a regular file: skipped", item.path)
+        return read_limited(f, limit)
