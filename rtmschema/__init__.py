@@ -7,13 +7,7 @@ RtmFile`` pulls in construct and nothing else (no numpy, no yaml).
 from __future__ import annotations
 
 import importlib
-from importlib import metadata as _metadata
 from typing import TYPE_CHECKING, Any
-
-try:
-    __version__ = _metadata.version("rtmschema")
-except _metadata.PackageNotFoundError:  # run from a source tree that was never installed
-    __version__ = "0+unknown"
 
 # public name -> the module that defines it
 _EXPORTS = {
@@ -53,7 +47,21 @@ if TYPE_CHECKING:
     from .text.schema import TextError
 
 
+def _version() -> str:
+    # Looked up on first use: importlib.metadata takes longer to import than the
+    # command line's own start, and `python -m rtmschema` imports this module first.
+    from importlib import metadata
+
+    try:
+        return metadata.version("rtmschema")
+    except metadata.PackageNotFoundError:  # run from a source tree that was never installed
+        return "0+unknown"
+
+
 def __getattr__(name: str) -> Any:
+    if name == "__version__":
+        globals()[name] = _version()
+        return globals()[name]
     if name not in _EXPORTS:
         raise AttributeError(f"module 'rtmschema' has no attribute {name!r}")
     value = getattr(importlib.import_module(f".{_EXPORTS[name]}", __name__), name)

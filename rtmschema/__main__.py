@@ -1,8 +1,9 @@
+import signal
 import sys
 
-try:
-    from .cli import main
-except KeyboardInterrupt:  # Ctrl-C while the command line is still being imported
-    sys.exit(130)
+# Ctrl-C is held back while the command line is imported; main() lets it through.
+signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+
+from .cli import main  # noqa: E402
 
 sys.exit(main())

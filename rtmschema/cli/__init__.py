@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import os
+import signal
 import sys
 from collections.abc import Sequence
 
@@ -32,10 +33,16 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    # Building the parser imports every command. A Ctrl-C inside a C extension's
+    # import (numpy's) comes out as an ImportError, so it is held back until the
+    # imports are done (a few hundred ms at most) and then raised here.
+    signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
     try:
-        # Building the parser imports every command (numpy, yaml): a Ctrl-C then is
-        # an interrupt like any other.
-        args = build_parser().parse_args(argv)
+        try:
+            parser = build_parser()
+        finally:
+            signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+        args = parser.parse_args(argv)
         return args.func(args)
     except BrokenPipeError:
         # The reader went away (`| head`): stop quietly, as Unix tools do, and
