@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from rtmschema import floattext
+from rtmschema.text import floats as floattext
 from rtmschema.text.floats import format_f32, misread, parse_f32
 
 

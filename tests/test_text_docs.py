@@ -4,7 +4,8 @@ from pathlib import Path
 
 import yaml
 
-from rtmschema import from_text, textdocs, textschema
+from rtmschema import from_text
+from rtmschema.text import docs as textdocs, schema as textschema
 
 ROOT = Path(__file__).resolve().parents[1]
 

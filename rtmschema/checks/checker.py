@@ -53,6 +53,18 @@ def select_codes(select: Codes = None, ignore: Codes = None) -> list[str]:
     return [code for code in known if best(code, chosen) > best(code, dropped)]
 
 
+def _refuse_skeleton_only(select: Codes) -> None:
+    """A ``select`` entry whose every rule needs a skeleton would check nothing
+    without one: refuse it rather than report every file clean."""
+    specs = rule_specs()
+    for prefix in _prefixes(select, sorted(specs), "select"):
+        chosen = [spec for code, spec in specs.items() if code.startswith(prefix)]
+        if all(spec.needs_skeleton for spec in chosen):
+            raise ValueError(f"select: {prefix} checks bones against a skeleton "
+                             f"({', '.join(s.code for s in chosen)}): give one with skeleton "
+                             "(--skeleton NAME|model.cfg[:Class])")
+
+
 class Checker:
     """Checks files with one choice of rules and skeleton (picklable, for worker
     processes). ``skeleton`` is a :class:`~rtmschema.Skeleton` or a spec
@@ -68,6 +80,8 @@ class Checker:
         self.skeleton = skeleton
         self.limits = limits or DEFAULT_LIMITS
         self.codes = select_codes(select, ignore)
+        if skeleton is None:
+            _refuse_skeleton_only(select)
         metadata = rule_specs()
         # What each selected rule needs, worked out once rather than for every file.
         self._rules = [

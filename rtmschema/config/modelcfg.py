@@ -57,27 +57,43 @@ class ConfigClass:
     defined: bool = True  # False for a class only forward-declared with ``class A;``
     members: dict[str, Property | ConfigClass] = field(default_factory=dict)  # by lower name
 
+    def _lineage(self, name: str) -> Iterator[Property | ConfigClass]:
+        """The members called ``name`` up the base classes, nearest first, up to the
+        first that is not a ``+=``; a loop, not recursion: chains can be long."""
+        key = name.lower()
+        cls: ConfigClass | None = self
+        while cls is not None:
+            member = cls.members.get(key)
+            if member is not None:
+                yield member
+                if not (isinstance(member, Property) and member.append):
+                    return
+            cls = cls.base
+
     def get(self, name: str, default: Value | None = None) -> Value | None:
         """The value of a property, looked up through the base classes; ``+=`` resolved."""
-        member = self.members.get(name.lower())
-        if isinstance(member, Property):
+        found = list(self._lineage(name))
+        if not found or not isinstance(found[0], Property):
+            return default
+        value: list[Value] = []
+        for member in reversed(found):
+            if not isinstance(member, Property):
+                continue
             if not member.append:
-                return member.value
-            inherited = self.base.get(name) if self.base is not None else None
-            assert isinstance(member.value, list)
-            return (inherited if isinstance(inherited, list) else []) + member.value
-        if member is None and self.base is not None:
-            return self.base.get(name, default)
-        return default
+                if not isinstance(member.value, list):
+                    if member is found[0]:
+                        return member.value
+                    continue  # a scalar below a `+=` adds nothing
+                value = list(member.value)
+            else:
+                assert isinstance(member.value, list)
+                value = value + member.value
+        return value
 
     def find_class(self, name: str) -> ConfigClass | None:
         """A nested class by name, looked up through the base classes."""
-        member = self.members.get(name.lower())
-        if isinstance(member, ConfigClass):
-            return member
-        if member is None and self.base is not None:
-            return self.base.find_class(name)
-        return None
+        member = next(self._lineage(name), None)
+        return member if isinstance(member, ConfigClass) else None
 
     def classes(self) -> Iterator[ConfigClass]:
         """The classes declared directly in this one, in file order."""
@@ -89,6 +105,9 @@ _INT = re.compile(r"[+-]?(?:0[xX][0-9a-fA-F]+|[0-9]+)")
 _FLOAT = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
 _BARE_END = re.compile(r'[;,{}="\n]|//|/\*')
 _DIRECTIVE = re.compile(r"#\s*\w*")
+#: How deep classes and arrays may nest (real model.cfg files nest a few levels); the
+#: parser recurses per level, so a deeper file is refused at the line it goes deeper.
+MAX_DEPTH = 64
 
 
 class _Parser:
@@ -98,6 +117,7 @@ class _Parser:
         self.text = text
         self.path = path
         self.pos = 0
+        self.depth = 0  # classes and arrays open around pos
         self.line_starts = [0] + [m.end() for m in re.finditer("\n", text)]
 
     def where(self, pos: int) -> tuple[int, int]:
@@ -168,12 +188,19 @@ class _Parser:
                 return root
             self.statement(root)
 
+    def deeper(self, what: str, pos: int) -> None:
+        self.depth += 1
+        if self.depth > MAX_DEPTH:
+            raise self.error(f"{what} nested more than {MAX_DEPTH} levels deep", pos)
+
     def body(self, cls: ConfigClass) -> None:
+        self.deeper(f"class {cls.name!r}", self.pos)
         while not self.peek("}"):
             if self.pos >= len(self.text):
                 raise self.error(f"class {cls.name!r} (line {cls.line}) is not closed with '}}'")
             self.statement(cls)
         self.pos += 1
+        self.depth -= 1
         self.expect(";", f"after '}}' closing class {cls.name!r}")
 
     def statement(self, cls: ConfigClass) -> None:
@@ -260,6 +287,7 @@ class _Parser:
     def array(self) -> list[Value]:
         """The elements after an opening '{', up to and including the closing '}'."""
         start = self.pos - 1
+        self.deeper("array", start)
         items: list[Value] = []
         while not self.peek("}"):
             if self.pos >= len(self.text):
@@ -271,9 +299,11 @@ class _Parser:
                 items.append(self.scalar())
             if not self.peek(","):
                 self.expect("}", "or ',' in the array")
+                self.depth -= 1
                 return items
             self.pos += 1  # a trailing comma before '}' is tolerated
         self.pos += 1
+        self.depth -= 1
         return items
 
     def scalar(self) -> str | int | float:
@@ -350,7 +380,8 @@ def skeleton_bones(
     def fail(reason: str, cls: ConfigClass) -> ConfigError:
         return ConfigError(reason, path=path, line=cls.line, column=cls.column)
 
-    def bones(cls: ConfigClass, chain: tuple[str, ...]) -> list[tuple[str, str]]:
+    def own(cls: ConfigClass) -> tuple[str, list[tuple[str, str]]]:
+        """``skeletonInherit`` and the ``skeletonBones`` pairs of one class."""
         inherit = cls.get("skeletonInherit", "")
         own = cls.get("skeletonBones", [])
         if not isinstance(inherit, str):
@@ -361,16 +392,7 @@ def skeleton_bones(
         if len(names) % 2:
             raise fail(f"skeletonBones of {cls.name!r} has an odd number of names "
                        f"({len(names)}); it lists bone, parent pairs", cls)
-        pairs = list(zip(names[0::2], names[1::2]))
-        if not inherit:
-            return pairs
-        if inherit.lower() in chain:
-            raise fail(f"skeletonInherit loops: {' -> '.join(chain + (inherit.lower(),))}", cls)
-        base = skeletons.find_class(inherit)
-        if base is None or not base.defined:
-            raise fail(f"skeletonInherit {inherit!r} of {cls.name!r} names no class "
-                       "defined in CfgSkeletons", cls)
-        return bones(base, chain + (inherit.lower(),)) + pairs
+        return inherit, list(zip(names[0::2], names[1::2]))
 
     cls = skeletons.find_class(name)
     if cls is None or not cls.defined:
@@ -379,4 +401,22 @@ def skeleton_bones(
             f"{', '.join(skeleton_names(root, path)) or 'none'}",
             path=path,
         )
-    return cls.name, bones(cls, (cls.name.lower(),))
+    # Up the skeletonInherit chain with a loop (chains can be long), then the
+    # bases' bones first.
+    chain, seen, layers = [cls.name.lower()], {cls.name.lower()}, []
+    at = cls
+    while True:
+        inherit, pairs = own(at)
+        layers.append(pairs)
+        if not inherit:
+            break
+        if inherit.lower() in seen:
+            raise fail(f"skeletonInherit loops: {' -> '.join(chain + [inherit.lower()])}", at)
+        base = skeletons.find_class(inherit)
+        if base is None or not base.defined:
+            raise fail(f"skeletonInherit {inherit!r} of {at.name!r} names no class "
+                       "defined in CfgSkeletons", at)
+        chain.append(inherit.lower())
+        seen.add(inherit.lower())
+        at = base
+    return cls.name, [pair for pairs in reversed(layers) for pair in pairs]

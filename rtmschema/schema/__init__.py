@@ -238,6 +238,12 @@ class Rule:
     parameters: Mapping[str, Parameter]
     examples: Mapping[str, Example]  # "pass" and "fail"
 
+    @property
+    def needs_skeleton(self) -> bool:
+        """Whether the rule finds anything only against a skeleton: its fail
+        example is one only with the skeleton the checker is given."""
+        return self.examples["fail"].skeleton is not None
+
     def matches(self, data_path: str) -> bool:
         """Whether a data path (``frames[3].time``) fits this rule's ``path`` pattern."""
         return _path_pattern(self.path).fullmatch(data_path) is not None

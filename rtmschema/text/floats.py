@@ -39,12 +39,27 @@ def is_token(text: str) -> bool:
     return _TOKEN_RE.fullmatch(text) is not None
 
 
+class OutOfRange(ValueError):
+    """A finite decimal beyond float32's range: it would read as an infinity."""
+
+    def __init__(self, index: int, token: str) -> None:
+        self.index, self.token = index, token
+        super().__init__(f"{token} is outside the float32 range (finite values are at most "
+                         f"{np.finfo(np.float32).max:.8g} in magnitude; write .inf for an infinity)")
+
+
 def _read_decimals(tokens: list[str]) -> np.ndarray:
-    """Decimal tokens -> float32 through float64 (correctly rounded), in one C pass."""
+    """Decimal tokens -> float32 through float64 (correctly rounded), in one C pass;
+    :class:`OutOfRange` for the first that no finite float32 holds."""
     values = np.fromstring(" ".join(tokens), dtype=np.float64, sep=" ")
     if len(values) != len(tokens):
         raise ValueError("not all tokens are decimals")  # callers match TOKEN first
-    return values.astype(np.float32)
+    with np.errstate(over="ignore"):
+        out = values.astype(np.float32)
+    over = np.flatnonzero(np.isinf(out) & np.isfinite(values))
+    if len(over):
+        raise OutOfRange(int(over[0]), tokens[over[0]])
+    return out
 
 
 def misread(values: np.ndarray, tokens: list[str]) -> np.ndarray:
@@ -80,7 +95,8 @@ def format_f32(values: np.ndarray) -> list[str]:
 
 
 def parse_f32(tokens: list[str]) -> np.ndarray:
-    """Tokens (each matching :data:`TOKEN`) -> float32 array, bit for bit."""
+    """Tokens (each matching :data:`TOKEN`) -> float32 array, bit for bit; a finite
+    decimal too large for float32 raises :class:`OutOfRange` with its index."""
     special = [i for i, t in enumerate(tokens) if "n" in t or "N" in t]  # inf, nan
     if not special:
         return _read_decimals(tokens)

@@ -15,6 +15,7 @@ import json
 import re
 import struct
 from dataclasses import replace
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -25,8 +26,8 @@ from .. import grammar
 from ..animation import ENCODING, Animation, Preserved, Property
 from ..codec import decode, dumps, padded_names
 from ..errors import PathPart, render_path
-from .floats import NUMBER, format_f32, parse_f32
-from .schema import Reader, TextError, compose, schema
+from .floats import NUMBER, OutOfRange, format_f32, parse_f32
+from .schema import Reader, TextError, compose, schema, too_deep
 from ..walk import Walk
 
 __all__ = ["TextError", "decode_text", "from_text", "to_text"]
@@ -208,14 +209,20 @@ def decode_text(data: bytes) -> str:
 class _Build:
     """A read document and the lines of its keys, for the rules across keys."""
 
-    def __init__(self, doc: dict[str, Any], lines: dict[tuple[PathPart, ...], int]) -> None:
-        self.doc, self.lines = doc, lines
+    def __init__(self, doc: dict[str, Any], reader: Reader) -> None:
+        self.doc, self.reader = doc, reader
 
     def fail(self, parts: tuple[PathPart, ...], message: str) -> TextError:
-        at = parts
-        while at not in self.lines:
-            at = at[:-1]
-        return TextError(message, line=self.lines[at], key=render_path(parts))
+        return TextError(message, line=self.reader.line_of(parts), key=render_path(parts))
+
+    def floats(self, tokens: list[str], where: Callable[[int], tuple[tuple[PathPart, ...], str]]) -> np.ndarray:
+        """:func:`parse_f32`, with a value beyond float32 refused at its line and key;
+        ``where(i)`` is the key of token ``i`` and a prefix for the message."""
+        try:
+            return parse_f32(tokens)
+        except OutOfRange as exc:
+            parts, prefix = where(exc.index)
+            raise self.fail(parts, prefix + str(exc)) from None
 
     def check(self) -> None:
         doc = self.doc
@@ -248,11 +255,17 @@ class _Build:
         bones, frames = tuple(doc["bones"]), doc["frames"]
         n_frames, n_bones = len(frames), len(bones)
         rows = " ".join(row for frame in frames for row in frame["transforms"])
+
+        def in_row(i: int) -> tuple[tuple[PathPart, ...], str]:
+            f, at = divmod(i, n_bones * ROW)
+            return ("frames", f, "transforms", at // ROW), f"value {at % ROW + 1}: "
+
         fresh = Animation(
             bones=bones,
-            times=parse_f32([frame["time"] for frame in frames]),
-            transforms=parse_f32(rows.split()).reshape(n_frames, n_bones, 4, 3),
-            displacement=parse_f32(doc["displacement"].split()),
+            times=self.floats([frame["time"] for frame in frames], lambda f: (("frames", f, "time"), "")),
+            transforms=self.floats(rows.split(), in_row).reshape(n_frames, n_bones, 4, 3),
+            displacement=self.floats(doc["displacement"].split(),
+                                     lambda i: (("displacement",), f"value {i + 1}: ")),
             format=doc["format"],
             version=doc.get("version"),
         )
@@ -266,15 +279,20 @@ class _Build:
         properties: tuple[Property, ...] = ()
         block = None
         if "mdat" in doc:
-            properties, block = _mdat_from_text(doc["mdat"])
+            properties, block = self.mdat(doc["mdat"])
         return replace(fresh, properties=properties,
                        preserved=Preserved(names, frame_records, block, properties))
 
 
-def _mdat_from_text(mdat: dict[str, Any]) -> tuple[tuple[Property, ...], bytes]:
-    """The properties and the block's exact bytes (phases bit for bit, NaN payloads too)."""
+    def mdat(self, mdat: dict[str, Any]) -> tuple[tuple[Property, ...], bytes]:
+        """The properties and the block's exact bytes (phases bit for bit, NaN payloads too)."""
+        return _mdat_block(mdat, self.floats([p["phase"] for p in mdat["properties"]],
+                                             lambda i: (("mdat", "properties", i, "phase"), "")))
+
+
+def _mdat_block(mdat: dict[str, Any], phases: np.ndarray) -> tuple[tuple[Property, ...], bytes]:
+    """The properties of an ``mdat`` text with their parsed ``phases``, and the block's bytes."""
     items = mdat["properties"]
-    phases = parse_f32([p["phase"] for p in items])
     properties = tuple(Property(float(phase), p["name"], p["value"]) for phase, p in zip(phases, items))
     block = bytearray(grammar.RtmMdat.build(dict(
         Reserved=mdat["reserved"],
@@ -300,8 +318,10 @@ def from_text(text: str, fmt: str | None = None) -> Animation:
             json.loads(text)
         except json.JSONDecodeError as exc:
             raise TextError(f"not JSON: {exc.msg} (column {exc.colno})", line=exc.lineno, key=None) from None
+        except RecursionError:
+            raise too_deep(text) from None
     reader = Reader()
     doc = reader.read(compose(text), schema())
-    build = _Build(doc, reader.lines)
+    build = _Build(doc, reader)
     build.check()
     return build.animation()

@@ -15,6 +15,7 @@ from importlib.resources import files
 from typing import Any
 
 import yaml
+from yaml.events import CollectionEndEvent, CollectionStartEvent
 from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 
 from . import floats as floattext
@@ -26,6 +27,8 @@ SCHEMA = files("rtmschema.schemas").joinpath("text.yaml")
 Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 _STR = "tag:yaml.org,2002:str"
+#: The deepest nesting a text may have; the text form itself nests 5 levels.
+MAX_DEPTH = 32
 _INT = "tag:yaml.org,2002:int"
 _PLAIN = "!rtmschema-plain"  # an unquoted scalar, its type not yet resolved
 
@@ -69,16 +72,41 @@ def schema() -> dict[str, Any]:
     return yaml.load(SCHEMA.read_text(encoding="utf-8"), Loader=Loader)
 
 
+def _not_yaml(exc: yaml.YAMLError) -> TextError:
+    if isinstance(exc, yaml.MarkedYAMLError):
+        mark = exc.problem_mark or exc.context_mark
+        problem = " ".join(str(p) for p in (exc.context, exc.problem) if p)
+        return TextError(f"not YAML: {problem}", line=mark.line + 1 if mark else 1, key=None)
+    return TextError(f"not YAML: {exc}", line=1, key=None)
+
+
+def too_deep(text: str) -> TextError:
+    """The fault of a text nested deeper than a recursive reader goes (Python's
+    JSON reader, PyYAML's composer without libyaml): found by reading the event
+    stream, which takes no recursion, at the line where it passes :data:`MAX_DEPTH`."""
+    depth = 0
+    try:
+        for event in yaml.parse(text, Loader=Loader):
+            if isinstance(event, CollectionStartEvent):
+                depth += 1
+                if depth > MAX_DEPTH:
+                    return TextError(f"nested more than {MAX_DEPTH} levels deep (the text "
+                                     "form nests 5)", line=event.start_mark.line + 1, key=None)
+            elif isinstance(event, CollectionEndEvent):
+                depth -= 1
+    except yaml.YAMLError as exc:
+        return _not_yaml(exc)
+    return TextError(f"nested too deeply to read (more than {MAX_DEPTH} levels)", line=1, key=None)
+
+
 def compose(text: str) -> Node:
     """The YAML (or JSON) node tree of ``text``."""
     try:
         node = yaml.compose(text, Loader=_Composer)
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        problem = " ".join(str(p) for p in (exc.context, exc.problem) if p)
-        raise TextError(f"not YAML: {problem}", line=mark.line + 1 if mark else 1, key=None) from None
     except yaml.YAMLError as exc:
-        raise TextError(f"not YAML: {exc}", line=1, key=None) from None
+        raise _not_yaml(exc) from None
+    except RecursionError:
+        raise too_deep(text) from None
     if node is None:
         raise TextError("the text holds no document", line=1, key="")
     return node
@@ -101,6 +129,16 @@ class Reader:
     def __init__(self, root: dict[str, Any] | None = None) -> None:
         self.root = schema() if root is None else root
         self.lines: dict[tuple[PathPart, ...], int] = {}
+        # The nodes of each list of rows, for the line of one row should it fail later.
+        self.rows: dict[tuple[PathPart, ...], list[Node]] = {}
+
+    def line_of(self, parts: tuple[PathPart, ...]) -> int:
+        """The line of the value at ``parts``, or of the nearest one holding it."""
+        if parts[:-1] in self.rows and isinstance(parts[-1], int):
+            return _line(self.rows[parts[:-1]][parts[-1]])
+        while parts not in self.lines:
+            parts = parts[:-1]
+        return self.lines[parts]
 
     def fail(self, node: Node, parts: tuple[PathPart, ...], message: str) -> TextError:
         return TextError(message, line=_line(node), key=render_path(parts))
@@ -166,6 +204,7 @@ class Reader:
             for i, row in enumerate(node.value):
                 if not (isinstance(row, ScalarNode) and pattern.fullmatch(row.value)):
                     self.read(row, items, parts + (i,))  # raises the precise fault
+            self.rows[parts] = node.value
             return [row.value for row in node.value]
         return [self.read(item, items, parts + (i,)) for i, item in enumerate(node.value)]
 
