@@ -1,9 +1,8 @@
-import signal
-import sys
+import os
 
-# Ctrl-C is held back while the command line is imported; main() lets it through.
-signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+try:
+    from .cli import entry
+except KeyboardInterrupt:  # Ctrl-C before the command line handles it
+    os._exit(130)
 
-from .cli import main  # noqa: E402
-
-sys.exit(main())
+entry()

@@ -10,13 +10,16 @@ from __future__ import annotations
 import argparse
 import importlib
 import os
-import signal
 import sys
 from collections.abc import Sequence
+from typing import NoReturn
 
 from ..errors import RtmError
 from .errors import UsageError, describe, error
+from .interrupts import handled
 
+#: The exit code of a run stopped by Ctrl-C.
+INTERRUPTED = 130
 #: Sub-command modules, in the order ``--help`` lists them.
 COMMANDS = ("check", "info", "convert", "dump", "build", "docs", "ksy", "fuzz")
 
@@ -33,29 +36,49 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    # Building the parser imports every command. A Ctrl-C inside a C extension's
-    # import (numpy's) comes out as an ImportError, so it is held back until the
-    # imports are done (a few hundred ms at most) and then raised here.
-    signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
-    try:
+    with handled() as interrupts:
         try:
-            parser = build_parser()
-        finally:
-            signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
-        args = parser.parse_args(argv)
-        return args.func(args)
-    except BrokenPipeError:
-        # The reader went away (`| head`): stop quietly, as Unix tools do, and
-        # keep Python from complaining again when it flushes stdout at exit.
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-        return 141
-    except (UsageError, RtmError, OSError, MemoryError) as exc:
-        # Bad input or an unreadable/unwritable path: one line, never a traceback.
-        error(describe(exc))
-        return 2
-    except KeyboardInterrupt:
-        return 130
+            # Building the parser imports every command (numpy, yaml).
+            args = build_parser().parse_args(argv)
+            code = args.func(args)
+            interrupts.check()
+            return code
+        except KeyboardInterrupt:
+            return INTERRUPTED
+        except Exception as exc:
+            if interrupts.seen:  # the Ctrl-C, turned into another error on the way
+                return INTERRUPTED
+            if isinstance(exc, BrokenPipeError):
+                # The reader went away (`| head`): stop quietly, as Unix tools do, and
+                # keep Python from complaining again when it flushes stdout at exit.
+                os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+                return 141
+            if isinstance(exc, (UsageError, RtmError, OSError, MemoryError)):
+                # Bad input or an unreadable/unwritable path: one line, never a traceback.
+                error(describe(exc))
+                return 2
+            raise
+
+
+def entry() -> NoReturn:
+    """The program (``rtmschema``, ``python -m rtmschema``): :func:`main`, then exit.
+
+    After a Ctrl-C, the interpreter may still kill itself with SIGINT on the way
+    out (it does when the interrupt landed inside C code that runs Python source,
+    such as an extension's import, even though the exception was handled), so
+    the exit code would depend on where the interrupt fell: the run ends with
+    ``os._exit(130)`` once the output is flushed, every worker having been waited for.
+    """
+    code = main()
+    if code == INTERRUPTED:
+        for stream in (sys.stdout, sys.stderr):
+            try:
+                stream.flush()
+            except (OSError, ValueError):
+                pass
+        os._exit(INTERRUPTED)
+    sys.exit(code)
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    entry()

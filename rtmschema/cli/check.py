@@ -15,6 +15,7 @@ from ..display import shown
 from ..errors import RtmError
 from .arguments import whole_number
 from .errors import error, note, reason
+from .interrupts import INTERRUPTS
 from .inputs import Input, expand, read_input
 from .limits import add_limit_arguments, limits_from
 from .outputs import refuse_input, write_output
@@ -56,6 +57,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def check_file(checker: Checker, item: Input) -> FileResult:
+    INTERRUPTS.check()
     if item.error is not None:
         return FileResult(item.path, [], item.error)
     try:

@@ -15,6 +15,7 @@ from ..codec import loads
 from ..display import shown
 from ..errors import RtmError
 from .errors import error, note, reason
+from .interrupts import INTERRUPTS
 from .inputs import expand, read_input
 from .limits import add_limit_arguments, limits_from
 
@@ -86,6 +87,7 @@ def run(args: argparse.Namespace) -> int:
         note(message)
     status, docs = 0, []
     for item in items:
+        INTERRUPTS.check()
         why = item.error
         if why is None:
             try:
