@@ -14,9 +14,10 @@ from __future__ import annotations
 import errno
 import glob
 import os
+import re
 import stat
 import sys
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -57,8 +58,9 @@ def _found(path: str) -> Input:
     return Input(path, False, f"{_kind(mode)}, not a regular file: skipped")
 
 
-def _search(root: str, notes: list[str]) -> list[Input]:
-    """Every ``*.rtm`` under ``root``, sorted; symlinked folders followed once."""
+def _search(root: str, notes: list[str], wanted: Callable[[Path], bool]) -> list[Input]:
+    """Every file under ``root`` that is ``wanted``, sorted; symlinked folders
+    followed once."""
     top = os.stat(root)
     searched = {(top.st_dev, top.st_ino): root}
     stack, hits = [Path(root)], []
@@ -85,10 +87,59 @@ def _search(root: str, notes: list[str]) -> list[Input]:
                     continue
                 searched[key] = str(path)
                 stack.append(path)
-            elif entry.name.lower().endswith(SUFFIX):
+            elif wanted(path):
                 hits.append(_found(str(path)))
     hits.sort(key=lambda i: i.path)
     return hits
+
+
+def _is_rtm(path: Path) -> bool:
+    return path.name.lower().endswith(SUFFIX)
+
+
+def _component(part: str) -> str:
+    """One path component of a glob as a regex; like :mod:`glob`, a wildcard does not
+    match a leading dot unless the pattern starts with one."""
+    out = "" if part.startswith(".") else r"(?!\.)"
+    i = 0
+    while i < len(part):
+        ch = part[i]
+        end = part.find("]", i + 2) if ch == "[" else -1
+        if ch == "*":
+            out += "[^/]*"
+        elif ch == "?":
+            out += "[^/]"
+        elif end > 0:
+            inside = part[i + 1:end]
+            inside = inside.replace("\\", "\\\\").replace("[", "\\[")
+            out += "[" + ("^" + inside[1:] if inside.startswith("!") else inside) + "]"
+            i = end
+        else:
+            out += re.escape(ch)
+        i += 1
+    return out
+
+
+def _glob(pattern: str, notes: list[str]) -> list[Input]:
+    """The files a glob matches. One with ``**`` is matched while walking its
+    fixed leading folder as a folder is searched (glob itself would follow a
+    symlink loop down to the system's limit, once per loop and level)."""
+    parts = Path(pattern).parts
+    if "**" not in parts:
+        return [_found(h) for h in sorted(glob.glob(pattern)) if not os.path.isdir(h)]
+    fixed = next(i for i, part in enumerate(parts) if glob.has_magic(part))
+    root = str(Path(*parts[:fixed])) if fixed else "."
+    regex = ""
+    for i, part in enumerate(parts[fixed:], fixed):
+        last = i == len(parts) - 1
+        if part == "**":
+            regex += r"(?:(?!\.)[^/]*/)*" + (r"(?!\.)[^/]+" if last else "")
+        else:
+            regex += _component(part) + ("" if last else "/")
+    match = re.compile(regex, re.DOTALL).fullmatch
+    if not os.path.isdir(root):
+        return []
+    return _search(root, notes, lambda path: match(path.relative_to(root).as_posix()) is not None)
 
 
 def expand(paths: Iterable[str]) -> tuple[list[Input], list[str]]:
@@ -103,8 +154,7 @@ def expand(paths: Iterable[str]) -> tuple[list[Input], list[str]]:
             mode = os.stat(arg).st_mode
         except OSError as exc:
             if exc.errno == errno.ENOENT and glob.has_magic(arg):
-                hits = [_found(h) for h in sorted(glob.glob(arg, recursive=True))
-                        if not os.path.isdir(h)]
+                hits = _glob(arg, notes)
                 if hits:
                     found.update((i.path, i) for i in hits if i.path not in found)
                     continue
@@ -118,7 +168,7 @@ def expand(paths: Iterable[str]) -> tuple[list[Input], list[str]]:
                 why = exc.strerror or str(exc)
             found.setdefault(arg, Input(arg, True, why))
             continue
-        hits = _search(arg, notes) if stat.S_ISDIR(mode) else [Input(arg, True)]
+        hits = _search(arg, notes, _is_rtm) if stat.S_ISDIR(mode) else [Input(arg, True)]
         found.update((i.path, i) for i in hits if i.path not in found)
     return list(found.values()), notes
 
