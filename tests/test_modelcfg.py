@@ -241,3 +241,52 @@ def test_unknown_skeleton_lists_the_defined_ones() -> None:
 def test_no_cfg_skeletons() -> None:
     with pytest.raises(ConfigError, match="no class CfgSkeletons"):
         skeleton_names(parse("class CfgModels {};"))
+
+
+# --- hostile files: deep nesting and long chains never recurse (issue 9) ---------------
+
+def test_nesting_deeper_than_the_limit_is_refused_at_its_line() -> None:
+    from rtmschema.config.modelcfg import MAX_DEPTH
+
+    n = MAX_DEPTH + 1
+    text = "".join(f"class C{i} {{\n" for i in range(n)) + "};\n" * n
+    with pytest.raises(ConfigError) as info:
+        parse(text, "deep.cfg")
+    assert (info.value.line, info.value.column) == (n, 12)
+    assert info.value.reason == f"class 'C{MAX_DEPTH}' nested more than {MAX_DEPTH} levels deep"
+    ok = "".join(f"class C{i} {{\n" for i in range(MAX_DEPTH)) + "};\n" * MAX_DEPTH
+    assert parse(ok).find_class("C0") is not None
+    with pytest.raises(ConfigError, match="array nested more than"):
+        parse("x[] = " + "{" * n + "}" * n + ";")
+    assert parse("x[] = " + "{" * (MAX_DEPTH - 1) + "}" * (MAX_DEPTH - 1) + ";").get("x") is not None
+
+
+def test_a_long_class_chain_inherits_and_appends_without_recursion() -> None:
+    n = 5000
+    text = 'class S0 { a = 1; list[] = {"s0"}; class Inner {}; };\n' + "".join(
+        f'class S{i}: S{i - 1} {{ list[] += {{"s{i}"}}; }};\n' if i % 1000 == 0
+        else f"class S{i}: S{i - 1} {{}};\n" for i in range(1, n))
+    last = parse(text).find_class(f"S{n - 1}")
+    assert last.get("a") == 1 and last.get("missing", "d") == "d"
+    assert last.get("list") == ["s0", "s1000", "s2000", "s3000", "s4000"]
+    assert last.find_class("inner") is not None
+
+
+def test_a_long_skeleton_inherit_chain_without_recursion() -> None:
+    n = 3000
+    text = 'class CfgSkeletons { class S0 { skeletonBones[] = {"Pelvis", ""}; };\n' + "".join(
+        f'class S{i} {{ skeletonInherit = "S{i - 1}"; skeletonBones[] = {{"B{i}", "Pelvis"}}; }};\n'
+        for i in range(1, n)) + "};\n"
+    name, bones = skeleton_bones(parse(text), f"S{n - 1}")
+    assert name == f"S{n - 1}" and len(bones) == n
+    assert bones[:2] == [("Pelvis", ""), ("B1", "Pelvis")] and bones[-1] == (f"B{n - 1}", "Pelvis")
+
+
+def test_a_model_cfg_beyond_the_size_limit_is_refused_unread(tmp_path: Path) -> None:
+    from rtmschema.config.modelcfg import MAX_BYTES
+
+    path = tmp_path / "huge.cfg"
+    with open(path, "wb") as f:
+        f.truncate(MAX_BYTES + 1)  # sparse: nothing on disk
+    with pytest.raises(ConfigError, match="larger than the limit of 64 MiB"):
+        load(path)

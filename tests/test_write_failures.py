@@ -138,3 +138,37 @@ def test_cli_failed_write_keeps_the_old_file(sources, tmp_path, monkeypatch, cap
         assert "No space left on device" in capsys.readouterr().err
         assert target.read_bytes() == OLD
         assert sorted(p.name for p in tmp_path.iterdir()) == ["in.rtm", "in.yaml", "out.rtm"]
+
+
+def test_a_hard_linked_file_on_a_full_disk_is_left_as_it_was(target, monkeypatch):
+    twin = target.with_name("twin.rtm")
+    os.link(target, twin)
+
+    def full(fd, offset, length):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(fileio.os, "posix_fallocate", full)
+    with pytest.raises(OSError, match="No space left") as info:
+        rtmschema.dump(make_animation(20, 10), twin)
+    assert info.value.filename == str(twin)
+    assert target.read_bytes() == OLD and os.stat(target).st_nlink == 2
+    monkeypatch.undo()
+    rtmschema.dump(make_animation(2, 2), twin)  # written in place: both links see it
+    assert rtmschema.load(target) == make_animation(2, 2) and os.stat(twin).st_nlink == 2
+
+
+def test_reads_are_bounded(tmp_path):
+    from rtmschema.fileio import FileTooLargeError, read_source
+    from rtmschema.limits import Limits
+
+    path = tmp_path / "a.rtm"
+    path.write_bytes(b"x" * 100)
+    assert read_source(path, 100) == b"x" * 100
+    with pytest.raises(FileTooLargeError) as info:
+        read_source(path, 99)
+    assert (info.value.size, info.value.limit) == (100, 99)
+    with pytest.raises(FileTooLargeError) as info:
+        read_source(io.BytesIO(b"x" * 100), 50)  # a stream: only more than the limit is seen
+    assert info.value.size is None
+    with pytest.raises(FileTooLargeError):
+        rtmschema.check(path, limits=Limits(file_bytes=10))

@@ -16,10 +16,10 @@ import re
 from bisect import bisect_right
 from collections.abc import Iterator
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import NamedTuple, TypeAlias
 
 from ..errors import RtmError
+from ..fileio import FileTooLargeError, read_source
 
 Value: TypeAlias = "str | int | float | list[Value]"
 
@@ -343,8 +343,16 @@ def parse(text: str, path: str = "<string>") -> ConfigClass:
     return _Parser(text, path).parse_file()
 
 
+#: The largest model.cfg read (real ones take a few hundred kB); a larger file is
+#: refused before it is read.
+MAX_BYTES = 64 * 1024**2
+
+
 def load(path: str | os.PathLike[str]) -> ConfigClass:
-    data = Path(path).read_bytes()
+    try:
+        data = read_source(path, MAX_BYTES)
+    except FileTooLargeError as exc:
+        raise ConfigError(str(exc), path=os.fspath(path)) from None
     try:
         text = data.decode("utf-8-sig")
     except UnicodeDecodeError:  # older files are in a Windows code page; names are ASCII
