@@ -199,7 +199,7 @@ def test_cli_writes_the_folder_and_manifest(tmp_path, capsys):
 def test_cli_refuses_a_negative_count(tmp_path, capsys):
     with pytest.raises(SystemExit) as caught:
         main(["fuzz", "-o", str(tmp_path), "--count", "-1"])
-    assert caught.value.code == 2 and "below 0" in capsys.readouterr().err
+    assert caught.value.code == 2 and "-1 is outside 0..1000000" in capsys.readouterr().err
 
 
 def test_generate_is_exported():

@@ -117,6 +117,10 @@ def test_a_character_device_output_stays_a_device(files):
         os.mknod(node, stat.S_IFCHR | 0o666, os.makedev(1, 3))
     except (PermissionError, AttributeError):
         pytest.skip("creating a device node needs root")
+    try:
+        open(node, "wb").close()
+    except PermissionError:
+        pytest.skip("device nodes do not open here (a nodev mount)")
     for argv in (["convert", "a.rtm", "-o", str(node)], ["check", "a.rtm", "-o", str(node)],
                  ["dump", "a.rtm", "-o", str(node)]):
         assert cli(*argv, cwd=files).returncode == 0, argv
@@ -206,6 +210,19 @@ def _in_our_code(pid: int) -> bool:
         return True
 
 
+def _group(pgid: int) -> list[int]:
+    """The processes of a process group, from /proc."""
+    members = []
+    for stat_file in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat_file.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[2]) == pgid:
+            members.append(int(stat_file.parent.name))
+    return members
+
+
 @pytest.mark.skipif(not Path("/proc/self/maps").exists(), reason="needs /proc")
 def test_ctrl_c_ends_the_run_within_a_second_with_exit_130(tmp_path):
     folder = tmp_path / "many"
@@ -239,8 +256,7 @@ def test_ctrl_c_ends_the_run_within_a_second_with_exit_130(tmp_path):
         assert proc.returncode == 130, (jobs, stderr.decode())
         assert b"Traceback" not in stderr and stderr == b"", stderr.decode()
         assert took < 1.0, f"-j {jobs}: {took:.2f} s"
-        left = subprocess.run(["pgrep", "-g", str(proc.pid)], capture_output=True, text=True)
-        assert left.stdout == "", f"-j {jobs}: workers left: {left.stdout}"
+        assert _group(proc.pid) == [], f"-j {jobs}: workers left"
         interrupted += 1
         if interrupted == 6:
             break

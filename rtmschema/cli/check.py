@@ -67,14 +67,16 @@ def check_file(checker: Checker, item: Input) -> FileResult:
 
 
 def _progress(results: Iterator[FileResult], total: int) -> Iterator[FileResult]:
-    """Pass results through, drawing a bar on stderr."""
+    """Pass results through, drawing a bar on stderr (cleared at the end, and on Ctrl-C)."""
     width = 30
-    for done, result in enumerate(results, 1):
-        filled = width * done // total
-        sys.stderr.write(f"\rchecking [{'#' * filled}{'.' * (width - filled)}] {done}/{total}")
-        sys.stderr.flush()
-        yield result
-    sys.stderr.write("\r\033[K")
+    try:
+        for done, result in enumerate(results, 1):
+            filled = width * done // total
+            sys.stderr.write(f"\rchecking [{'#' * filled}{'.' * (width - filled)}] {done}/{total}")
+            sys.stderr.flush()
+            yield result
+    finally:
+        sys.stderr.write("\r\033[K")
 
 
 def _exit_code(results: list[FileResult], strict: bool) -> int:

@@ -44,7 +44,7 @@ class Input:
 
 
 def _kind(mode: int) -> str:
-    return next((what for test, what in _KINDS if test(mode)), "not a regular file")
+    return next((what for test, what in _KINDS if test(mode)), "a special file")
 
 
 def _found(path: str) -> Input:
