@@ -210,3 +210,14 @@ def test_junk_after_the_nul_is_padding_not_another_name():
     padding = [d for d in diags if d.code == "RTM206"]
     assert "'Pelvis' in 2 of its 4 name fields" in padding[0].message
     assert "'Spine' in 1 of its 4 name fields" in padding[1].message
+
+
+def test_selecting_only_skeleton_rules_without_a_skeleton_is_refused():
+    data = rtmschema.dumps(make_animation(3, 2))
+    for select in ("RTM401", "RTM4", ["RTM1", "RTM40"]):
+        with pytest.raises(ValueError, match="checks bones against a skeleton"):
+            check(data, select=select)
+    assert check(data, select="RTM") == check(data)  # RTM4 among others: the others run
+    assert [d.code for d in check(data, select="RTM401", skeleton="OFP2_ManSkeleton")] == [
+        "RTM401", "RTM401"]  # Bone0, Bone1 are not the builtin skeleton's
+    assert RULES["RTM401"].needs_skeleton and not RULES["RTM101"].needs_skeleton

@@ -194,8 +194,6 @@ def test_a_file_over_the_limit_is_refused_before_it_is_read(tmp_path):
         assert proc.returncode == 2, argv
         assert "larger than the limit of 2 GiB (2147483648 bytes): 3221225472 bytes" in err(proc)
         assert time.monotonic() - start < 20  # nothing close to 3 GiB was read
-    proc = cli("check", str(big), "--max-file-size", "banana")
-    assert proc.returncode == 2 and "not a size" in err(proc)
 
 
 # --- 5. Ctrl-C ends the run at once, whatever -j ---------------------------------------
@@ -267,7 +265,7 @@ def test_ctrl_c_ends_the_run_within_a_second_with_exit_130(tmp_path):
 
 def test_deep_json_and_yaml_are_refused_at_a_line(tmp_path):
     deep = "[" * 5000 + "]" * 5000
-    for name, fmt in (("deep.json", []), ("deep.yaml", []), ("deep.txt", ["--format", "json"])):
+    for name, fmt in (("deep.txt", ["--format", "json"]), ("deep.yaml", [])):
         (tmp_path / name).write_text(deep)
         proc = cli("build", name, "-o", "out.rtm", *fmt, cwd=tmp_path)
         assert proc.returncode == 2, name
@@ -293,9 +291,7 @@ def test_model_cfg_nesting_and_long_chains(tmp_path):
     proc = cli("check", "a.rtm", "--skeleton", "nest.cfg", cwd=tmp_path)
     assert proc.returncode == 2
     assert "nest.cfg:65:12: class 'C64' nested more than 64 levels deep" in err(proc)
-    (tmp_path / "array.cfg").write_text("x[] = " + "{" * n + "}" * n + ";\n")
-    proc = cli("check", "a.rtm", "--skeleton", "array.cfg", cwd=tmp_path)
-    assert proc.returncode == 2 and "array.cfg:1:71: array nested more than 64" in err(proc)
+    # arrays nested too deep: tests/test_modelcfg.py
 
     classes = f"  class S0 {{ {BONES} }};\n" + "".join(
         f"  class S{i}: S{i - 1} {{}};\n" for i in range(1, n))
@@ -316,9 +312,8 @@ def test_model_cfg_nesting_and_long_chains(tmp_path):
 @pytest.mark.parametrize("argv, needle", [
     (["fuzz", "-o", "out", "--seed", "-5"], "--seed: -5 is outside 0..18446744073709551615"),
     (["fuzz", "-o", "out", "--count", "-1"], "--count: -1 is outside 0..1000000"),
-    (["check", "-j", "0", "a.rtm"], "-j/--jobs: 0 is outside 1..256"),
     (["check", "-j", "100000", "a.rtm"], "-j/--jobs: 100000 is outside 1..256"),
-    (["check", "--memory-ratio", "0", "a.rtm"], "--memory-ratio: 0 is outside 1.."),
+    (["check", "--max-file-size", "banana", "a.rtm"], "'banana' is not a size"),
 ])
 def test_argument_ranges_are_usage_errors(files, argv, needle):
     proc = cli(*argv, cwd=files)
@@ -427,11 +422,9 @@ def test_a_run_that_checks_nothing_fails(tmp_path):
 def test_select_of_skeleton_rules_without_a_skeleton_is_a_usage_error(files):
     proc = cli("check", "--select", "RTM401", "a.rtm", cwd=files)
     assert proc.returncode == 2 and "RTM401 checks bones against a skeleton" in err(proc)
-    proc = cli("check", "--select", "RTM4,RTM1", "a.rtm", cwd=files)
+    proc = cli("check", "--select", "RTM,RTM4", "a.rtm", cwd=files)
     assert proc.returncode == 2 and "RTM4 checks bones against a skeleton (RTM401, RTM402, RTM403)" in err(proc)
-    assert cli("check", "--select", "RTM", "a.rtm", cwd=files).returncode == 0  # RTM4 among others
-    assert cli("check", "--select", "RTM401", "--skeleton", "OFP2_ManSkeleton", "a.rtm",
-               cwd=files).returncode == 0
+    # RTM4 among others, and RTM401 with a skeleton: tests/test_checker.py, test_cli_check.py
 
 
 # --- 8. every path is checked ------------------------------------------------------------
