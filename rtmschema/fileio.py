@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import errno
 import os
+import re
 import stat
 import tempfile
 from typing import BinaryIO
@@ -136,15 +137,37 @@ def _write_in_place(path: str, data: bytes) -> None:
             except OSError as exc:
                 if exc.errno not in (errno.EOPNOTSUPP, errno.EINVAL, errno.ENOSYS):
                     raise
-        view = memoryview(data)
-        while view:
-            view = view[os.write(fd, view):]
+        _write_fd(fd, data, path)
         os.ftruncate(fd, len(data))
         os.fsync(fd)
     except OSError as exc:
         raise _naming(exc, path) from None
     finally:
         os.close(fd)
+
+
+#: Paths that name an open descriptor of this process. Reopened, they would start a
+#: new file position (and truncate): `{ echo head; rtmschema ... -o /dev/stdout; } >> log`
+#: would lose the head. They are written through the descriptor, like a stream.
+_DESCRIPTOR = re.compile(r"/dev/(?:std(?P<std>out|err)|fd/(?P<fd>[0-9]+))|/proc/self/fd/(?P<self>[0-9]+)")
+
+
+def _descriptor(path: str) -> int | None:
+    match = _DESCRIPTOR.fullmatch(path)
+    if match is None:
+        return None
+    if match["std"]:
+        return 1 if match["std"] == "out" else 2
+    return int(match["fd"] or match["self"])
+
+
+def _write_fd(fd: int, data: bytes, path: str) -> None:
+    view = memoryview(data)
+    try:
+        while view:
+            view = view[os.write(fd, view):]
+    except OSError as exc:
+        raise _naming(exc, path) from None
 
 
 def write_file(path: str | os.PathLike[str], data: bytes) -> None:
@@ -156,9 +179,15 @@ def write_file(path: str | os.PathLike[str], data: bytes) -> None:
       every link still names it (not atomic: an interrupted write leaves it half
       written; the room is reserved first, so a full disk changes nothing);
     - anything else (a device such as ``/dev/null``, a FIFO, a terminal) is
-      opened and written to, never replaced.
+      opened and written to, never replaced;
+    - ``/dev/stdout``, ``/dev/stderr``, ``/dev/fd/N`` are written through the
+      open descriptor, at its position, whatever file it is.
     """
     path = os.fspath(path)
+    fd = _descriptor(path)
+    if fd is not None:
+        _write_fd(fd, data, path)
+        return
     try:
         info = os.stat(path)
     except FileNotFoundError:

@@ -110,6 +110,13 @@ def test_fifo_and_stdout_outputs_are_written_to_not_replaced(files):
     assert proc.returncode == 0 and proc.stdout.decode().startswith("1 file checked")
     assert sorted(_tree(files)) == ["a.rtm", "a.yaml"]
 
+    log = files.parent / f"{files.name}.log"  # `{ echo head; check -o /dev/stdout; } >> log`
+    log.write_bytes(b"head\n")
+    with open(log, "ab") as out:
+        subprocess.run([sys.executable, "-m", "rtmschema", "check", "a.rtm", "-o", "/dev/stdout"],
+                       cwd=files, stdout=out, env=ENV, check=True)
+    assert log.read_bytes() == b"head\n1 file checked, 1 clean: 0 errors, 0 warnings, 0 info\n"
+
 
 def test_a_character_device_output_stays_a_device(files):
     node = files / "null"

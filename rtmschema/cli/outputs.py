@@ -45,8 +45,8 @@ def refuse_input(output: str | None, inputs: Iterable[str]) -> None:
 def write_output(output: str | None, data: bytes | str) -> None:
     """Write to ``output``, or to stdout when it is None or ``-``; text as UTF-8."""
     raw = data.encode("utf-8") if isinstance(data, str) else data
+    sys.stdout.flush()  # what was printed comes first, also before -o /dev/stdout
     if output is None or output == STDOUT:
-        sys.stdout.flush()
         sys.stdout.buffer.write(raw)
         sys.stdout.buffer.flush()
     else:
