@@ -31,9 +31,9 @@ BROKEN = build_example({"times": [0, 0.5, 0.4, 1]})  # RTM101
 
 
 def cli(*argv: str, cwd: Path | None = None, stdin: bytes | None = None,
-        timeout: float = 60) -> subprocess.CompletedProcess[bytes]:
+        timeout: float = 60, **env: str) -> subprocess.CompletedProcess[bytes]:
     proc = subprocess.run([sys.executable, "-m", "rtmschema", *argv], cwd=cwd, input=stdin,
-                          capture_output=True, env=ENV, timeout=timeout)
+                          capture_output=True, env={**ENV, **env}, timeout=timeout)
     assert b"Traceback" not in proc.stderr, proc.stderr.decode()
     return proc
 
@@ -377,8 +377,10 @@ def test_file_names_cannot_forge_lines_or_drive_the_terminal(tmp_path):
     (tmp_path / os.fsdecode(b"bad\xff.rtm")).write_bytes(CLEAN)  # not UTF-8
     proc = cli("check", ".", cwd=tmp_path)
     assert proc.returncode == 0 and b"bad\\udcff.rtm" not in proc.stdout  # clean: not listed
-    proc = cli("info", ".", cwd=tmp_path)
+    (tmp_path / "caf\u00e9.rtm").write_bytes(CLEAN)
+    proc = cli("info", ".", cwd=tmp_path, PYTHONIOENCODING="ascii")  # a terminal without é
     assert proc.returncode == 0 and proc.stdout.startswith(b"bad\\udcff.rtm:\n")
+    assert b"\ncaf\\xe9.rtm:\n" in proc.stdout
 
 
 def test_symlinked_folders_are_followed_once_and_loops_reported(tmp_path):

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import io
 import os
 import sys
 from collections.abc import Sequence
@@ -69,6 +70,10 @@ def entry() -> NoReturn:
     the exit code would depend on where the interrupt fell: the run ends with
     ``os._exit(130)`` once the output is flushed, every worker having been waited for.
     """
+    for stream in (sys.stdout, sys.stderr):
+        # A terminal that cannot show a character gets its escape, not a traceback.
+        if isinstance(stream, io.TextIOWrapper):
+            stream.reconfigure(errors="backslashreplace")
     code = main()
     if code == INTERRUPTED:
         for stream in (sys.stdout, sys.stderr):
