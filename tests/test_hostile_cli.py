@@ -232,7 +232,7 @@ def _group(pgid: int) -> list[int]:
 def test_ctrl_c_ends_the_run_within_a_second_with_exit_130(tmp_path):
     folder = tmp_path / "many"
     folder.mkdir()
-    for i in range(1000):
+    for i in range(2000):  # about a second to check, on a fast machine
         (folder / f"a{i:04d}.rtm").write_bytes(CLEAN)
     rng = random.Random(9)
     interrupted = 0
@@ -243,7 +243,7 @@ def test_ctrl_c_ends_the_run_within_a_second_with_exit_130(tmp_path):
                                 start_new_session=True)
         while proc.poll() is None and not _in_our_code(proc.pid):
             time.sleep(0.001)
-        time.sleep(rng.uniform(0, 0.8))
+        time.sleep(rng.uniform(0, 0.5))  # while importing, starting workers, checking
         if proc.poll() is not None:  # done before the signal: try again
             proc.communicate()
             continue
