@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 from collections.abc import Iterator
 from functools import partial
@@ -66,6 +67,12 @@ def check_file(checker: Checker, item: Input) -> FileResult:
         return FileResult(item.path, [], reason(exc))
 
 
+def _lost(item: Input, exitcode: int) -> FileResult:
+    """The result of a file whose worker process died checking it."""
+    how = f"killed by {signal.Signals(-exitcode).name}" if exitcode < 0 else f"exit {exitcode}"
+    return FileResult(item.path, [], f"the worker process checking it died ({how})")
+
+
 def _progress(results: Iterator[FileResult], total: int) -> Iterator[FileResult]:
     """Pass results through, drawing a bar on stderr (cleared at the end, and on Ctrl-C)."""
     width = 30
@@ -99,7 +106,7 @@ def run(args: argparse.Namespace) -> int:
         error(f"no file checked: no *.rtm file in {', '.join(map(shown, args.paths))}")
         return 2
     refuse_input(args.output, (f.path for f in files))
-    with mapped(partial(check_file, checker), files, args.jobs) as results_iter:
+    with mapped(partial(check_file, checker), files, args.jobs, _lost) as results_iter:
         if sys.stderr.isatty() and len(files) >= MANY:
             results_iter = _progress(results_iter, len(files))
         results = list(results_iter)

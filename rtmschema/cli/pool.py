@@ -1,10 +1,15 @@
-"""Work spread over worker processes that Ctrl-C stops at once.
+"""Work spread over worker processes: Ctrl-C stops them at once, and a worker
+that dies (killed for memory, crashed) costs its one item, never a hang.
 
 SIGINT goes to the whole process group: workers that saw it would die in the
-middle of the pool's bookkeeping, and the parent would wait for them forever.
-So workers ignore it (they are born with it blocked, so no signal can slip in
-before they ignore it), and the parent, on KeyboardInterrupt, ignores any
-further Ctrl-C, terminates the workers and waits for them before it exits.
+middle of the work, and a pool would wait for them forever. So workers ignore it
+(they are born with it blocked, so no signal can slip in before they ignore it),
+and the parent, on KeyboardInterrupt, ignores any further Ctrl-C, terminates the
+workers and waits for them before it goes on.
+
+Each worker has a pipe of its own and one item at a time: when a worker dies,
+the end of its pipe says so, its item gets ``lost(item, exitcode)`` as its
+result, and a new worker takes its place.
 """
 
 from __future__ import annotations
@@ -13,40 +18,121 @@ import multiprocessing
 import signal
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
-from typing import TypeVar
+from multiprocessing.connection import Connection, wait
+from multiprocessing.process import BaseProcess
+from typing import Generic, TypeVar
 
 T = TypeVar("T")
 R = TypeVar("R")
 
 
-def _worker_start() -> None:
+def _serve(func: Callable[[T], R], conn: Connection) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+    while (task := conn.recv()) is not None:
+        index, item = task
+        try:
+            conn.send((index, True, func(item)))
+        except Exception as exc:  # a bug: raised again in the parent, as map() would
+            try:
+                conn.send((index, False, exc))
+            except Exception:  # an exception that cannot be pickled
+                conn.send((index, False, RuntimeError(f"in a worker process: {exc!r}")))
+
+
+class _Pool(Generic[T, R]):
+    def __init__(self, func: Callable[[T], R], lost: Callable[[T, int], R], jobs: int) -> None:
+        self.func, self.lost, self.jobs = func, lost, jobs
+        self.context = multiprocessing.get_context()
+        self.workers: dict[Connection, BaseProcess] = {}
+
+    def start(self) -> Connection:
+        mine, theirs = self.context.Pipe()
+        process = self.context.Process(target=_serve, args=(self.func, theirs), daemon=True)
+        process.start()
+        theirs.close()  # the worker holds the only other end: its death ends the pipe
+        self.workers[mine] = process
+        return mine
+
+    def results(self, items: Sequence[T]) -> Iterator[R]:
+        idle = list(self.workers)
+        busy: dict[Connection, int] = {}
+        done: dict[int, R] = {}
+        handed = yielded = 0
+        while yielded < len(items):
+            while yielded in done:
+                yield done.pop(yielded)
+                yielded += 1
+            while idle and handed < len(items):
+                conn = idle.pop()
+                try:
+                    conn.send((handed, items[handed]))
+                except OSError:  # it died while idle
+                    self.retire(conn)
+                    idle.append(self.start())
+                    continue
+                busy[conn] = handed
+                handed += 1
+            for conn in wait(list(busy)):
+                assert isinstance(conn, Connection)
+                index = busy.pop(conn)
+                try:
+                    _, ok, value = conn.recv()
+                except (EOFError, OSError):  # the worker died with the item
+                    done[index] = self.lost(items[index], self.retire(conn))
+                    idle.append(self.start())
+                    continue
+                if not ok:
+                    raise value
+                done[index] = value
+                idle.append(conn)
+
+    def retire(self, conn: Connection) -> int:
+        """Forget a dead worker; its exit code (-N: killed by signal N)."""
+        process = self.workers.pop(conn)
+        process.join()
+        conn.close()
+        return process.exitcode or 0
+
+    def stop(self) -> None:
+        for conn in self.workers:
+            try:
+                conn.send(None)
+            except OSError:
+                pass
+        for process in self.workers.values():
+            process.join()
+
+    def kill(self) -> None:
+        for process in self.workers.values():
+            process.terminate()
+        for process in self.workers.values():
+            process.join()
 
 
 @contextmanager
 def mapped(func: Callable[[T], R], items: Sequence[T], jobs: int,
-           chunksize: int = 4) -> Iterator[Iterator[R]]:
+           lost: Callable[[T, int], R]) -> Iterator[Iterator[R]]:
     """``map(func, items)`` in order, over ``jobs`` processes when there is more than
-    one job and one item; leaving the block stops every worker, whatever happened."""
+    one job and one item; an item whose worker died gets ``lost(item, exitcode)``.
+    Leaving the block stops every worker, whatever happened."""
     if jobs <= 1 or len(items) <= 1:
         yield map(func, items)
         return
+    pool = _Pool(func, lost, min(jobs, len(items)))
     mask = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
-    try:
-        pool = multiprocessing.Pool(min(jobs, len(items)), initializer=_worker_start)
-    except BaseException:
-        signal.pthread_sigmask(signal.SIG_SETMASK, mask)
-        raise
     handler = signal.getsignal(signal.SIGINT)
     try:
-        signal.pthread_sigmask(signal.SIG_SETMASK, mask)  # a Ctrl-C held back arrives here
-        yield pool.imap(func, items, chunksize)
-        pool.close()
+        try:
+            for _ in range(pool.jobs):
+                pool.start()
+        finally:
+            signal.pthread_sigmask(signal.SIG_SETMASK, mask)  # a Ctrl-C held back arrives here
+        yield pool.results(items)
+        pool.stop()
     except BaseException:
         signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C must not cut the clean-up
-        pool.terminate()
+        pool.kill()
         raise
     finally:
-        pool.join()
         signal.signal(signal.SIGINT, handler)
