@@ -33,7 +33,7 @@ from .limits import DEFAULT as DEFAULT_LIMITS, Limits
 from .walk import Walk
 
 if TYPE_CHECKING:
-    from .bmtr.codec import BmtrSource, SkeletonSpec
+    from .bmtr.codec import SkeletonSpec
 
 NAME = grammar.NAME_SIZE
 SIGNATURES = (grammar.SIGNATURE, grammar.MDAT_SIGNATURE)
@@ -98,16 +98,17 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, 
 
     ``skeleton`` (a :class:`~rtmschema.Skeleton`, a builtin name or a
     ``model.cfg[:Class]`` spec; default ``OFP2_ManSkeleton``) converts BMTR
-    files to absolute matrices; plain files do not need it. ``limits`` bound
-    what decoding may allocate (:class:`~rtmschema.limits.Limits`; a plain
-    file never takes more than a few times its size, checked before anything
-    is allocated).
+    files to absolute matrices; plain files do not need it. ``limits``
+    (default :data:`rtmschema.limits.DEFAULT`) bounds the memory a BMTR file's
+    declared counts may take: beyond it ``error`` is a
+    :class:`~rtmschema.errors.LimitError` (a plain file takes a fixed multiple
+    of its size, see the README).
     """
     data = bytes(data)
     if _is_bmtr(data):
         from .bmtr import codec as bmtr_codec
 
-        return bmtr_codec.decode(data, skeleton)
+        return bmtr_codec.decode(data, skeleton, limits=limits)
     walk = Walk(data)
     properties: tuple[Property, ...] = ()
     mdat: bytes | None = None
@@ -181,14 +182,14 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, 
 
 def loads(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, *,
           limits: Limits | None = None) -> Animation:
-    """Decode a whole RTM file, plain or BMTR (``skeleton`` and ``limits`` as for
-    :func:`decode`); raises :class:`~rtmschema.DecodeError` on any fault."""
+    """Decode a whole RTM file, plain or BMTR (``skeleton`` and ``limits`` as
+    for :func:`decode`); raises :class:`~rtmschema.DecodeError` on any fault."""
     data = bytes(data)
     if _is_bmtr(data):
         from .bmtr import codec as bmtr_codec
 
-        return bmtr_codec.loads(data, skeleton)
-    decoded = decode(data, limits=limits)
+        return bmtr_codec.loads(data, skeleton, limits=limits)
+    decoded = decode(data)
     if decoded.error is not None:
         raise decoded.error
     return decoded.animation

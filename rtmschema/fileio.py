@@ -69,6 +69,34 @@ def read_limited(f: BinaryIO, limit: int | None) -> bytes:
     return bytes(data)
 
 
+_KINDS = ((stat.S_ISFIFO, "a FIFO"), (stat.S_ISCHR, "a character device"),
+          (stat.S_ISBLK, "a block device"), (stat.S_ISSOCK, "a socket"),
+          (stat.S_ISDIR, "a folder"))
+
+
+def kind(mode: int) -> str:
+    """What a file that is not a regular one is (``a FIFO``), from its ``st_mode``."""
+    return next((what for test, what in _KINDS if test(mode)), "a special file")
+
+
+def open_regular(path: str | os.PathLike[str]) -> BinaryIO:
+    """``path`` opened for reading if it is a regular file (after symlinks), without
+    waiting: a FIFO swapped in since the path was listed never blocks. Anything else
+    raises OSError (EINVAL, "a FIFO, not a regular file: skipped")."""
+    fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_BINARY", 0))
+    mode = os.fstat(fd).st_mode
+    if not stat.S_ISREG(mode):
+        os.close(fd)
+        raise OSError(errno.EINVAL, f"{kind(mode)}, not a regular file: skipped", os.fspath(path))
+    return os.fdopen(fd, "rb")  # O_NONBLOCK means nothing to a regular file
+
+
+def read_regular(path: str | os.PathLike[str], limit: int | None) -> bytes:
+    """The bytes of a regular file (:func:`open_regular`), at most ``limit``."""
+    with open_regular(path) as f:
+        return read_limited(f, limit)
+
+
 def read_source(source: Source, limit: int | None = None) -> bytes:
     """The bytes of a path, a binary file object, or a bytes-like object; a file
     or stream of more than ``limit`` bytes raises :class:`FileTooLargeError`."""
@@ -78,6 +106,15 @@ def read_source(source: Source, limit: int | None = None) -> bytes:
         with open(source, "rb") as f:
             return read_limited(f, limit)
     return read_limited(source, limit)
+
+
+def reason(exc: BaseException) -> str:
+    """Why a file could not be read, for a line that names the file already."""
+    if isinstance(exc, OSError) and exc.strerror:
+        return exc.strerror
+    if isinstance(exc, MemoryError):
+        return "out of memory"
+    return str(exc)
 
 
 def _current_umask() -> int:

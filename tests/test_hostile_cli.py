@@ -406,7 +406,7 @@ def test_symlinked_folders_are_followed_once_and_loops_reported(tmp_path):
 
 def test_recursive_globs_match_as_glob_does(tmp_path, monkeypatch):
     import glob
-    from rtmschema.cli.inputs import expand
+    from rtmschema.checks.files import expand
 
     for name in ("x.rtm", "a/y.rtm", "a/.hid/z.rtm", "a/b/c/w.rtm", "a/b/.v.rtm", "a/b/q[1].rtm"):
         (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)

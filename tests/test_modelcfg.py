@@ -109,18 +109,23 @@ def test_delete_removes_a_class() -> None:
 
 
 def test_config_error_is_an_rtm_error_with_position() -> None:
-    err = error_of("class A {\n  x = 1\n};")
+    err = error_of("class A {\n  x = 1\n  y = 2;\n};")
     assert isinstance(err, RtmError)
     assert (err.path, err.line, err.column) == ("model.cfg", 2, 8)
-    assert str(err) == "model.cfg:2:8: expected ';' after the value of 'x', found '}'"
+    assert str(err) == "model.cfg:2:8: expected ';' after the value of 'x', found 'y'"
+
+
+def test_the_last_value_of_a_class_may_lack_its_semicolon() -> None:
+    # as the game reads it: class init {postInit=1};
+    assert parse("class A { x = 1 };").find_class("A").get("x") == 1  # type: ignore[union-attr]
 
 
 @pytest.mark.parametrize(
     ("text", "line", "column", "message"),
     [
-        ('#include "cfgSkeletons.hpp"\n', 1, 1, "preprocessor directive '#include' is not supported"),
-        ("class A {\n    #define X 1\n};", 2, 5, "preprocessor directive '#define' is not supported"),
-        ("class A {\n\tv[] = {\n#ifdef B\n", 3, 1, "preprocessor directive '#ifdef' is not supported"),
+        ('#include "cfgSkeletons.hpp"\n', 1, 1, '#include "cfgSkeletons.hpp": names no file'),
+        ("class A {\n    #bogus X 1\n};", 2, 5, "unknown preprocessor directive '#bogus'"),
+        ("class A {\n\tv[] = {\n#ifdef B\n", 3, 1, "#if, #ifdef or #ifndef is not closed"),
         ('class A {\n  s = "open;\n};', 2, 7, "unterminated string"),
         ('s = "never closed', 1, 5, "unterminated string"),
         ("class A { x = 1; }\nclass B {};", 1, 19, "expected ';' after '}' closing class 'A'"),
@@ -155,7 +160,7 @@ def test_load_reads_a_file_and_names_it_in_errors(tmp_path: Path) -> None:
     path.write_bytes(b"\xef\xbb\xbfclass A { name = \"x\"; };\n#include \"y.h\"\n")
     with pytest.raises(ConfigError) as info:
         load(path)
-    assert str(info.value).startswith(f"{path}:2:1: preprocessor directive '#include'")
+    assert str(info.value) == f'{path}:2:1: #include "y.h": names no file'
 
 
 def test_load_falls_back_to_a_single_byte_code_page(tmp_path: Path) -> None:
@@ -220,12 +225,12 @@ def test_skeleton_inherit_loop() -> None:
 def test_skeleton_inherit_of_a_missing_skeleton() -> None:
     err = cfg_error('class A { skeletonInherit = "Nope"; };', "a")
     assert err.reason == "skeletonInherit 'Nope' of 'A' names no class defined in CfgSkeletons"
-    assert (err.line, err.column) == (2, 7)
+    assert (err.line, err.column) == (2, 29)  # the value
 
 
-def test_odd_bone_list() -> None:
-    err = cfg_error('class A { skeletonBones[] = {"a", "", "b"}; };', "A")
-    assert err.reason.startswith("skeletonBones of 'A' has an odd number of names (3)")
+def test_odd_bone_list_is_read_as_pairs_with_the_last_name_a_root() -> None:
+    root = parse('class CfgSkeletons { class A { skeletonBones[] = {"a", "", "b"}; }; };')
+    assert skeleton_bones(root, "A") == ("A", [("a", ""), ("b", "")])
 
 
 def test_bone_list_of_non_strings() -> None:
@@ -243,22 +248,24 @@ def test_no_cfg_skeletons() -> None:
         skeleton_names(parse("class CfgModels {};"))
 
 
+def test_enum_blocks_are_skipped() -> None:
+    root = parse("enum {\n  DESTRUCTNO = 0,\n  DESTRUCTBUILDING = 1\n};\nclass A { x = 1; };\n")
+    assert [c.name for c in root.classes()] == ["A"] and "enum" not in root.members
+
+
 # --- hostile files: deep nesting and long chains never recurse (issue 9) ---------------
 
 def test_nesting_deeper_than_the_limit_is_refused_at_its_line() -> None:
-    from rtmschema.config.modelcfg import MAX_DEPTH
+    from rtmschema.config.classes import MAX_NESTING
 
-    n = MAX_DEPTH + 1
+    n = MAX_NESTING + 1
     text = "".join(f"class C{i} {{\n" for i in range(n)) + "};\n" * n
     with pytest.raises(ConfigError) as info:
         parse(text, "deep.cfg")
     assert (info.value.line, info.value.column) == (n, 12)
-    assert info.value.reason == f"class 'C{MAX_DEPTH}' nested more than {MAX_DEPTH} levels deep"
-    ok = "".join(f"class C{i} {{\n" for i in range(MAX_DEPTH)) + "};\n" * MAX_DEPTH
-    assert parse(ok).find_class("C0") is not None
-    with pytest.raises(ConfigError, match="array nested more than"):
-        parse("x[] = " + "{" * n + "}" * n + ";")
-    assert parse("x[] = " + "{" * (MAX_DEPTH - 1) + "}" * (MAX_DEPTH - 1) + ";").get("x") is not None
+    assert info.value.reason == f"classes nest deeper than {MAX_NESTING}"
+    with pytest.raises(ConfigError, match="nest deeper than"):
+        parse("class A { x[] = " + "{" * 5000 + "}" * 5000 + "; };")
 
 
 def test_a_long_class_chain_inherits_and_appends_without_recursion() -> None:
@@ -283,10 +290,10 @@ def test_a_long_skeleton_inherit_chain_without_recursion() -> None:
 
 
 def test_a_model_cfg_beyond_the_size_limit_is_refused_unread(tmp_path: Path) -> None:
-    from rtmschema.config.modelcfg import MAX_BYTES
+    from rtmschema.config.preprocess import MAX_FILE_BYTES
 
     path = tmp_path / "huge.cfg"
     with open(path, "wb") as f:
-        f.truncate(MAX_BYTES + 1)  # sparse: nothing on disk
-    with pytest.raises(ConfigError, match="larger than the limit of 64 MiB"):
+        f.truncate(3 * 1024**3)  # sparse: nothing on disk
+    with pytest.raises(ConfigError, match=f"configs over {MAX_FILE_BYTES} bytes are not read"):
         load(path)

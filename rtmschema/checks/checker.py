@@ -8,6 +8,7 @@ find.
 
 from __future__ import annotations
 
+import os
 from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
@@ -53,16 +54,18 @@ def select_codes(select: Codes = None, ignore: Codes = None) -> list[str]:
     return [code for code in known if best(code, chosen) > best(code, dropped)]
 
 
-def _refuse_skeleton_only(select: Codes) -> None:
-    """A ``select`` entry whose every rule needs a skeleton would check nothing
-    without one: refuse it rather than report every file clean."""
+def skeleton_only(select: Codes) -> list[str]:
+    """Why each ``select`` entry whose every rule needs a skeleton (RTM4xx) would
+    check nothing without one: a file is then reported clean of rules never run."""
     specs = rule_specs()
+    found = []
     for prefix in _prefixes(select, sorted(specs), "select"):
         chosen = [spec for code, spec in specs.items() if code.startswith(prefix)]
         if all(spec.needs_skeleton for spec in chosen):
-            raise ValueError(f"select: {prefix} checks bones against a skeleton "
-                             f"({', '.join(s.code for s in chosen)}): give one with skeleton "
-                             "(--skeleton NAME|model.cfg[:Class])")
+            found.append(f"select: {prefix} checks bones against a skeleton "
+                         f"({', '.join(s.code for s in chosen)}): give one "
+                         "(skeleton=, --skeleton NAME|model.cfg[:Class])")
+    return found
 
 
 class Checker:
@@ -79,10 +82,9 @@ class Checker:
             skeleton = Skeleton.resolve(skeleton)
         self.skeleton = skeleton
         self.limits = limits or DEFAULT_LIMITS
-        self.codes = select_codes(select, ignore)
-        if skeleton is None:
-            _refuse_skeleton_only(select)
         metadata = rule_specs()
+        # The rules on one file; those on a tree (configs, scope "addon") run in checks.addon.
+        self.codes = [c for c in select_codes(select, ignore) if metadata[c].scope != "addon"]
         # What each selected rule needs, worked out once rather than for every file.
         self._rules = [
             (code, _rules.IMPLEMENTATIONS[code], metadata[code].slug,
@@ -113,7 +115,19 @@ def check(source: Source, *, skeleton: Skeleton | str | None = None, select: Cod
     """Every finding on ``source`` (a path, a binary file object or bytes),
     sorted by offset; ``[]`` for a clean file. Bad bytes never raise: a fault
     is reported as RTM001..RTM003 and what was read before it is checked too.
-    Skeleton rules (RTM4xx) run only with a ``skeleton``. A file larger than
+    Skeleton rules (RTM4xx) run only with a ``skeleton``: selecting only them
+    without one, on a file, is a ValueError. A file larger than
     ``limits.file_bytes`` raises :class:`~rtmschema.fileio.FileTooLargeError`
-    before it is read."""
+    before it is read.
+
+    A folder is checked as ``rtmschema check FOLDER`` does: its animations, and the
+    configs of the addons in it (RTM7xx; each animation against the skeletons the
+    configs choose, unless ``skeleton`` is given). Every finding then has its ``file``."""
+    if isinstance(source, (str, os.PathLike)) and os.path.isdir(source):
+        from .addon import check_tree, diagnostics
+
+        return list(diagnostics(check_tree([source], skeleton=skeleton, select=select,
+                                           ignore=ignore, limits=limits)))
+    if skeleton is None and skeleton_only(select):
+        raise ValueError(skeleton_only(select)[0])
     return Checker(skeleton=skeleton, select=select, ignore=ignore, limits=limits)(source)

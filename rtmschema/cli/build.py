@@ -8,7 +8,7 @@ from pathlib import Path
 from ..codec import dumps
 from ..text.form import FORMATS, decode_text, from_text
 from .dump import EXTENSIONS
-from .inputs import Input, read_input
+from ..checks.files import Input, read_input
 from .limits import add_limit_arguments, limits_from
 from .outputs import refuse_input, write_output
 

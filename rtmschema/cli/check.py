@@ -1,26 +1,24 @@
-"""``rtmschema check PATH...``: every deviation of RTM files from the format and the rules."""
+"""``rtmschema check PATH...``: every deviation of RTM files from the format and the rules,
+and of the addons' configs in folders (:mod:`rtmschema.checks.addon`)."""
 
 from __future__ import annotations
 
 import argparse
-import signal
+import os
 import sys
 from collections.abc import Iterator
-from functools import partial
 
-from ..checks.checker import Checker
+from ..checks.addon import check_tree
+from ..checks.checker import select_codes, skeleton_only
 from ..checks.diagnostics import Severity
 from ..checks.report import FileResult, text, to_json
 from ..checks.sarif import to_sarif
 from ..display import shown
-from ..errors import RtmError
 from .arguments import whole_number
-from .errors import error, note, reason
+from .errors import error, note
 from .interrupts import INTERRUPTS
-from .inputs import Input, expand, read_input
 from .limits import add_limit_arguments, limits_from
 from .outputs import refuse_input, write_output
-from .pool import mapped
 
 #: Show a progress bar (on a terminal) from this many files on.
 MANY = 20
@@ -33,15 +31,23 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "check", help="report every deviation from the format and the rules",
         description="Check RTM files: every finding with its code, severity, data path, byte "
-                    "offset and what was expected. Exit 0: no error (with --strict: no "
-                    "warning either); 1: findings at that level; 2: usage error, a path "
-                    "that cannot be read, or no file checked at all.")
+                    "offset and what was expected. In folders, the configs of every addon "
+                    "(config.cpp with its includes, model.cfg) are checked with the "
+                    "animations: rules RTM7xx at file:line:column, and each animation "
+                    "against the skeleton of every class that plays it. Exit 0: no error "
+                    "(with --strict: no warning either); 1: findings at that level; 2: usage "
+                    "error, a path that cannot be read, or no file checked at all.")
     p.add_argument("paths", nargs="+", metavar="PATH",
-                   help="files, folders (searched recursively for regular *.rtm files; "
-                        "symlinked folders are followed once) or glob patterns")
+                   help="files, folders (searched recursively for regular *.rtm files, "
+                        "symlinked folders followed once; with the configs of the addons in "
+                        "them) or glob patterns")
+    p.add_argument("--no-config", action="store_true",
+                   help="check the animations of folders alone, without their configs "
+                        "(config.cpp, model.cfg: rules RTM7xx, and the skeletons they choose)")
     p.add_argument("--format", choices=_FORMATS, default="text", help="report format (text)")
     p.add_argument("--skeleton", metavar="NAME|model.cfg[:Class]",
-                   help="check the bones against a skeleton (rules RTM4xx)")
+                   help="check the bones of every animation against this skeleton (rules "
+                        "RTM4xx), whatever the configs choose")
     p.add_argument("--select", metavar="CODES",
                    help="comma-separated codes or prefixes to check (RTM1 = RTM1xx); default all")
     p.add_argument("--ignore", metavar="CODES", help="comma-separated codes or prefixes to skip")
@@ -57,33 +63,24 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run, parser=p)
 
 
-def check_file(checker: Checker, item: Input) -> FileResult:
-    INTERRUPTS.check()
-    if item.error is not None:
-        return FileResult(item.path, [], item.error)
-    try:
-        return FileResult(item.path, checker(read_input(item, checker.limits.file_bytes)))
-    except (OSError, RtmError, MemoryError) as exc:
-        return FileResult(item.path, [], reason(exc))
-
-
-def _lost(item: Input, exitcode: int) -> FileResult:
-    """The result of a file whose worker process died checking it."""
-    how = f"killed by {signal.Signals(-exitcode).name}" if exitcode < 0 else f"exit {exitcode}"
-    return FileResult(item.path, [], f"the worker process checking it died ({how})")
-
-
-def _progress(results: Iterator[FileResult], total: int) -> Iterator[FileResult]:
-    """Pass results through, drawing a bar on stderr (cleared at the end, and on Ctrl-C)."""
+def _watched(results: Iterator[FileResult], total: int) -> Iterator[FileResult]:
+    """Pass results through: a Ctrl-C that got lost on the way stops the run at the
+    next file; on a terminal, from MANY files on, a bar is drawn on stderr (and
+    cleared at the end, and on Ctrl-C)."""
+    bar = sys.stderr.isatty() and total >= MANY
     width = 30
     try:
         for done, result in enumerate(results, 1):
-            filled = width * done // total
-            sys.stderr.write(f"\rchecking [{'#' * filled}{'.' * (width - filled)}] {done}/{total}")
-            sys.stderr.flush()
+            INTERRUPTS.check()
+            if bar:
+                filled = width * done // total
+                sys.stderr.write(f"\rchecking [{'#' * filled}{'.' * (width - filled)}] "
+                                 f"{done}/{total}")
+                sys.stderr.flush()
             yield result
     finally:
-        sys.stderr.write("\r\033[K")
+        if bar:
+            sys.stderr.write("\r\033[K")
 
 
 def _exit_code(results: list[FileResult], strict: bool) -> int:
@@ -95,21 +92,20 @@ def _exit_code(results: list[FileResult], strict: bool) -> int:
 
 def run(args: argparse.Namespace) -> int:
     try:
-        checker = Checker(skeleton=args.skeleton, select=args.select, ignore=args.ignore,
-                          limits=limits_from(args))
+        select_codes(args.select, args.ignore)
+        # Without a skeleton the RTM4xx rules run only against those configs choose.
+        if args.skeleton is None and (args.no_config or not any(map(os.path.isdir, args.paths))):
+            for why in skeleton_only(args.select):
+                args.parser.error(why)
     except ValueError as exc:
         args.parser.error(str(exc))
-    files, notes = expand(args.paths)
-    for message in notes:
-        note(message)
-    if not files:
+    results = check_tree(args.paths, skeleton=args.skeleton, select=args.select,
+                         ignore=args.ignore, configs=not args.no_config, jobs=args.jobs,
+                         progress=_watched, limits=limits_from(args), note=note)
+    if not results:
         error(f"no file checked: no *.rtm file in {', '.join(map(shown, args.paths))}")
         return 2
-    refuse_input(args.output, (f.path for f in files))
-    with mapped(partial(check_file, checker), files, args.jobs, _lost) as results_iter:
-        if sys.stderr.isatty() and len(files) >= MANY:
-            results_iter = _progress(results_iter, len(files))
-        results = list(results_iter)
+    refuse_input(args.output, (r.path for r in results))
     for r in results:
         if r.error is not None:
             error(f"{shown(r.path)}: {r.error}")

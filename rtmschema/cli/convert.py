@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 from ..codec import dumps, loads
-from .inputs import Input, read_input
+from ..checks.files import Input, read_input
 from .limits import add_limit_arguments, limits_from
 from .outputs import refuse_input, write_output
 

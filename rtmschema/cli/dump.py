@@ -7,7 +7,7 @@ from pathlib import Path
 
 from ..codec import loads
 from ..text.form import FORMATS, to_text
-from .inputs import Input, read_input
+from ..checks.files import Input, read_input
 from .limits import add_limit_arguments, limits_from
 from .outputs import STDOUT, refuse_input, write_output
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import sys
 
 from ..display import shown
+from ..fileio import reason
 
 
 class UsageError(Exception):
@@ -13,18 +14,9 @@ class UsageError(Exception):
 
 def describe(exc: BaseException) -> str:
     """One line for an error: an OS error as ``path: reason`` with the user's path."""
-    if isinstance(exc, OSError) and exc.strerror:
-        return f"{shown(str(exc.filename))}: {exc.strerror}" if exc.filename else exc.strerror
-    if isinstance(exc, MemoryError):
-        return "out of memory"
-    return shown(str(exc))
-
-
-def reason(exc: BaseException) -> str:
-    """Why, for a line that names the file already: an OS error without its path."""
-    if isinstance(exc, OSError) and exc.strerror:
-        return exc.strerror
-    return describe(exc)
+    if isinstance(exc, OSError) and exc.strerror and exc.filename:
+        return f"{shown(str(exc.filename))}: {exc.strerror}"
+    return shown(reason(exc))
 
 
 def error(message: str) -> None:

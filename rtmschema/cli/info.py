@@ -14,9 +14,10 @@ from ..animation import Animation
 from ..codec import loads
 from ..display import shown
 from ..errors import RtmError
-from .errors import error, note, reason
+from ..fileio import reason
+from .errors import error, note
 from .interrupts import INTERRUPTS
-from .inputs import expand, read_input
+from ..checks.files import expand, read_input
 from .limits import add_limit_arguments, limits_from
 
 

@@ -1,4 +1,4 @@
-"""What a command reads: paths, folders and globs expanded to files, and each
+"""Which files a check reads: paths, folders and globs expanded to files, and each
 file read within a size limit.
 
 Only regular files are read as animations from folders and globs (a FIFO
@@ -22,16 +22,12 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..display import shown
-from ..fileio import read_limited
+from ..fileio import kind, read_limited, read_regular
 
 #: The extension searched for in folders (in any case).
 SUFFIX = ".rtm"
 #: A named input ``-``: standard input.
 STDIN = "-"
-
-_KINDS = ((stat.S_ISFIFO, "a FIFO"), (stat.S_ISCHR, "a character device"),
-          (stat.S_ISBLK, "a block device"), (stat.S_ISSOCK, "a socket"))
-
 
 @dataclass(frozen=True)
 class Input:
@@ -43,10 +39,6 @@ class Input:
     error: str | None = None
 
 
-def _kind(mode: int) -> str:
-    return next((what for test, what in _KINDS if test(mode)), "a special file")
-
-
 def _found(path: str) -> Input:
     """A file found in a folder or by a glob: regular, or reported and skipped."""
     try:
@@ -55,7 +47,7 @@ def _found(path: str) -> Input:
         return Input(path, False)  # a dangling link: reading it says why
     if stat.S_ISREG(mode):
         return Input(path, False)
-    return Input(path, False, f"{_kind(mode)}, not a regular file: skipped")
+    return Input(path, False, f"{kind(mode)}, not a regular file: skipped")
 
 
 def _search(root: str, notes: list[str], wanted: Callable[[Path], bool]) -> list[Input]:
@@ -93,7 +85,7 @@ def _search(root: str, notes: list[str], wanted: Callable[[Path], bool]) -> list
     return hits
 
 
-def _is_rtm(path: Path) -> bool:
+def is_rtm(path: Path) -> bool:
     return path.name.lower().endswith(SUFFIX)
 
 
@@ -168,7 +160,7 @@ def expand(paths: Iterable[str]) -> tuple[list[Input], list[str]]:
                 why = exc.strerror or str(exc)
             found.setdefault(arg, Input(arg, True, why))
             continue
-        hits = _search(arg, notes, _is_rtm) if stat.S_ISDIR(mode) else [Input(arg, True)]
+        hits = _search(arg, notes, is_rtm) if stat.S_ISDIR(mode) else [Input(arg, True)]
         found.update((i.path, i) for i in hits if i.path not in found)
     return list(found.values()), notes
 
@@ -180,12 +172,7 @@ def read_input(item: Input, limit: int) -> bytes:
     never blocks) and read only if it is a regular file. ``-`` is stdin."""
     if item.path == STDIN and item.named:
         return read_limited(sys.stdin.buffer, limit)
-    flags = os.O_RDONLY | getattr(os, "O_BINARY", 0)
     if not item.named:
-        flags |= os.O_NONBLOCK
-    fd = os.open(item.path, flags)
-    with os.fdopen(fd, "rb") as f:
-        mode = os.fstat(fd).st_mode
-        if not item.named and not stat.S_ISREG(mode):
-            raise OSError(errno.EINVAL, f"{_kind(mode)}, not a regular file: skipped", item.path)
+        return read_regular(item.path, limit)
+    with open(item.path, "rb") as f:
         return read_limited(f, limit)

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import multiprocessing
 import signal
+import threading
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from multiprocessing.connection import Connection, wait
@@ -26,10 +27,20 @@ T = TypeVar("T")
 R = TypeVar("R")
 
 
-def _serve(func: Callable[[T], R], conn: Connection) -> None:
+def _next(conn: Connection) -> object:
+    """The next task, or None to stop: also when the parent is gone."""
+    try:
+        return conn.recv()
+    except EOFError:
+        return None
+
+
+def _serve(func: Callable[[T], R], conn: Connection, parents: list[Connection]) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
-    while (task := conn.recv()) is not None:
+    for end in parents:  # the parent's ends, inherited: the parent's death must end our pipe
+        end.close()
+    while (task := _next(conn)) is not None:
         index, item = task
         try:
             conn.send((index, True, func(item)))
@@ -48,7 +59,8 @@ class _Pool(Generic[T, R]):
 
     def start(self) -> Connection:
         mine, theirs = self.context.Pipe()
-        process = self.context.Process(target=_serve, args=(self.func, theirs), daemon=True)
+        parents = [*self.workers, mine]
+        process = self.context.Process(target=_serve, args=(self.func, theirs, parents), daemon=True)
         process.start()
         theirs.close()  # the worker holds the only other end: its death ends the pipe
         self.workers[mine] = process
@@ -59,10 +71,12 @@ class _Pool(Generic[T, R]):
         busy: dict[Connection, int] = {}
         done: dict[int, R] = {}
         handed = yielded = 0
-        while yielded < len(items):
+        while True:
             while yielded in done:
                 yield done.pop(yielded)
                 yielded += 1
+            if yielded == len(items):
+                return
             while idle and handed < len(items):
                 conn = idle.pop()
                 try:
@@ -120,8 +134,9 @@ def mapped(func: Callable[[T], R], items: Sequence[T], jobs: int,
         yield map(func, items)
         return
     pool = _Pool(func, lost, min(jobs, len(items)))
+    main = threading.current_thread() is threading.main_thread()  # signals are the main thread's
     mask = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
-    handler = signal.getsignal(signal.SIGINT)
+    handler = signal.getsignal(signal.SIGINT) if main else None
     try:
         try:
             for _ in range(pool.jobs):
@@ -131,8 +146,10 @@ def mapped(func: Callable[[T], R], items: Sequence[T], jobs: int,
         yield pool.results(items)
         pool.stop()
     except BaseException:
-        signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C must not cut the clean-up
+        if main:
+            signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C must not cut the clean-up
         pool.kill()
         raise
     finally:
-        signal.signal(signal.SIGINT, handler)
+        if main:
+            signal.signal(signal.SIGINT, handler)

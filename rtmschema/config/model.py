@@ -1,0 +1,331 @@
+"""What an addon's configs say about its animations, read once for all the checks.
+
+:meth:`Addons.read` finds the addon roots under some folders, reads every
+``config.cpp`` (with its includes) into the game's one class tree and every
+``model.cfg``'s ``CfgSkeletons``, then works out:
+
+- the references: the ``file`` of every state of every ``CfgMoves*`` and
+  ``CfgGestures*`` class (inherited; ``.rtm`` added when missing), and the
+  skeleton/file pairs of ``handAnim[]`` in ``CfgWeapons``, each resolved to a file;
+- for each, the skeleton chosen (:class:`Choice`): the ``skeletonName`` of its moves or
+  gestures class (inherited), or for the game's own classes the data file
+  ``rtmschema/data/game_skeletons.yaml``; ``handAnim[]`` names its own;
+- the skeletons: ``CfgSkeletons`` classes of the model.cfg files (``skeletonInherit``
+  followed), then the built-ins;
+- every problem met on the way (:class:`Issue`, with its rule code and place).
+
+:meth:`Addons.skeletons_of` answers, for one animation, which skeletons the
+configs choose for it (what a preview needs).
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from functools import cache
+from pathlib import Path
+from typing import NamedTuple
+
+import yaml
+
+from ..skeleton import Skeleton, SkeletonError
+from .addon import Resolved, Tree, folders_around
+from .classes import ConfigClass, Property, parse_mapped
+from .modelcfg import skeleton_pairs_located
+from .preprocess import Loc, Preprocessor
+
+GAME_SKELETONS = Path(__file__).resolve().parents[1] / "data" / "game_skeletons.yaml"
+
+
+class Issue(NamedTuple):
+    """A problem of the configs: its rule, where, the class path and what."""
+
+    code: str
+    loc: Loc
+    path: str
+    message: str
+
+
+@dataclass(frozen=True)
+class Choice:
+    """A skeleton a config chooses: its name as written, what chose it and where."""
+
+    name: str
+    chooser: str  # "CfgMovesDogs.skeletonName", or "the game's CfgMovesMaleSdr"
+    loc: Loc
+
+    def __str__(self) -> str:
+        return f"skeleton {self.name!r} chosen by {self.chooser} at {self.loc}"
+
+
+@dataclass(frozen=True)
+class Reference:
+    """A config value naming an animation."""
+
+    path: str  # the value's class path: CfgMovesDogs.States.StandIdle.file
+    user: str  # the class that plays it: CfgMovesDogs.States.StandIdle
+    written: str  # as the config writes it
+    loc: Loc
+    choice: Choice | None
+    looped: Loc | None  # where ``looped`` is set true, for a looped state
+    resolved: Resolved
+
+
+@dataclass
+class SkeletonDef:
+    """A ``CfgSkeletons`` class, built once: the skeleton (None when unusable)."""
+
+    name: str
+    skeleton: Skeleton | None
+    loc: Loc
+
+
+@cache
+def game_skeletons() -> dict[str, tuple[str, str, Loc]]:
+    """The data file: lower class name -> (class, skeleton, where the file says so)."""
+    text = GAME_SKELETONS.read_text(encoding="utf-8")
+    node = yaml.compose(text)
+    shown = os.path.relpath(GAME_SKELETONS) if GAME_SKELETONS.is_relative_to(Path.cwd()) \
+        else str(GAME_SKELETONS)
+    out = {}
+    for key, value in node.value if node is not None else ():
+        out[key.value.lower()] = (key.value, value.value,
+                                  Loc(shown, key.start_mark.line + 1, key.start_mark.column + 1))
+    return out
+
+
+def _unexpanded(value: str) -> bool:
+    """``QUOTE(PATHTOF(anims\\x.rtm))`` left as a bare word: a macro the configs read do
+    not define."""
+    return bool(re.match(r"[A-Za-z_]\w*\(", value)) and value.rstrip().endswith(")")
+
+
+def _truthy(value: object) -> bool:
+    if isinstance(value, (int, float)):
+        return value != 0
+    return isinstance(value, str) and value.strip().lower() in ("1", "true")
+
+
+@dataclass
+class Addons:
+    """The configs of the addon roots under some folders, read together."""
+
+    tree: Tree
+    root: ConfigClass = field(default_factory=lambda: ConfigClass("", Loc("", 1, 1)))
+    issues: list[Issue] = field(default_factory=list)
+    files_read: list[Path] = field(default_factory=list)
+    references: list[Reference] = field(default_factory=list)
+    skeleton_defs: dict[str, SkeletonDef] = field(default_factory=dict)  # by lower name
+    _uses: dict[Path, list[Reference]] = field(default_factory=dict, repr=False)
+
+    @classmethod
+    def read(cls, folders: Iterable[str | os.PathLike[str]]) -> Addons:
+        self = cls(Tree.find(folders))
+        units = [(root, config) for root in self.tree.roots for config in root.configs()]
+        for unit, (_, config) in enumerate(units):
+            self._preprocess(config, self.root, unit)
+        patches = self.root.members.get("cfgpatches")
+        if isinstance(patches, ConfigClass):
+            for addon in patches.classes():
+                if addon.defined and addon.unit < len(units):
+                    self.tree.add_alias(addon.name, units[addon.unit][0])
+        for binarised in self.tree.binarised_configs():
+            self.issues.append(Issue("RTM712", Loc(str(binarised), 1, 1), self.game_path(binarised),
+                                     "a rapified (binarised) config; not checked: check the "
+                                     "config.cpp it was made from"))
+        for model_cfg in self.tree.model_cfgs():
+            self._read_model_cfg(model_cfg)
+        self._find_references()
+        return self
+
+    @classmethod
+    def read_alone(cls, path: str | os.PathLike[str]) -> Addons:
+        """One config file named alone (a config.cpp, an .hpp, a model.cfg): its own
+        problems only, its includes found in the addons around it."""
+        path = Path(path)
+        self = cls(Tree.around(path))
+        if path.name.lower() == "model.cfg":
+            self._read_model_cfg(path)
+        else:
+            self._preprocess(path, self.root, 0)
+        return self
+
+    def _preprocess(self, path: Path, into: ConfigClass, unit: int) -> None:
+        pre = Preprocessor(self.tree.resolve_include)
+        mapped = pre.run(path)
+        self.files_read.extend(p for p in pre.files if p not in self.files_read)
+        self.issues.extend(Issue(p.code, p.loc, p.path or self.game_path(path), p.message)
+                           for p in pre.problems)
+        if pre.aborted:
+            return
+        _, errors = parse_mapped(mapped, into, unit, str(path))
+        # macros from an include that was not read (e.g. CBA's) leave their uses unexpanded
+        hint = ("; an #include outside the checked tree was not read, so its macros are "
+                "undefined" if any(p.code == "RTM708" for p in pre.problems) else "")
+        self.issues.extend(Issue("RTM710", e.loc, e.class_path or self.game_path(path),
+                                 e.reason + hint) for e in errors)
+
+    def _read_model_cfg(self, path: Path) -> None:
+        root = ConfigClass("", Loc(str(path), 1, 1))
+        self._preprocess(path, root, 0)
+        skeletons = root.find_class("CfgSkeletons")
+        if skeletons is None:
+            return
+        for cls in skeletons.classes():
+            if cls.defined and cls.name.lower() not in self.skeleton_defs:
+                self.skeleton_defs[cls.name.lower()] = SkeletonDef(cls.name, None, cls.loc)
+        for cls in skeletons.classes():
+            key = cls.name.lower()
+            if cls.defined and self.skeleton_defs[key].loc == cls.loc:
+                self.skeleton_defs[key] = self._build(skeletons, cls)
+
+    def _build(self, skeletons: ConfigClass, cls: ConfigClass) -> SkeletonDef:
+        path = f"CfgSkeletons.{cls.name}"
+
+        def outside(name: str) -> list[tuple[str, str]] | None:
+            if name.lower() in self.skeleton_defs:
+                found = self.skeleton_defs[name.lower()].skeleton
+                return [] if found is None else list(zip(found.bones, (p or "" for p in found.parents)))
+            try:
+                builtin = Skeleton.builtin(name)
+            except SkeletonError:
+                return None
+            return list(zip(builtin.bones, (p or "" for p in builtin.parents)))
+
+        triples, problems = skeleton_pairs_located(skeletons, cls, outside)
+        self.issues.extend(Issue(p.code, p.loc, path, p.message) for p in problems)
+        if any(p.code == "RTM705" for p in problems):
+            return SkeletonDef(cls.name, None, cls.loc)
+        return SkeletonDef(cls.name, self._tree_of(cls.name, triples, path), cls.loc)
+
+    def _tree_of(self, name: str, triples: list[tuple[str, str, Loc]], path: str) -> Skeleton:
+        """The skeleton as the game reads it (:meth:`Skeleton.repaired`), its problems
+        located at the bones' places."""
+        skeleton, problems = Skeleton.repaired(name, ((b, p) for b, p, _ in triples))
+        self.issues.extend(Issue(code, triples[i][2], path, message) for code, i, message in problems)
+        return skeleton
+
+    # --- references -----------------------------------------------------------------
+
+    def _choice(self, top: ConfigClass) -> Choice | None:
+        """The skeleton of a moves or gestures class: its skeletonName (inherited), or
+        the game's for the game's classes."""
+        game = game_skeletons()
+        for cls in top.ancestors():
+            own = cls.members.get("skeletonname")
+            if isinstance(own, Property) and isinstance(own.value, str):
+                return Choice(own.value, f"{cls.path}.skeletonName", own.value_loc)
+            if cls.name.lower() in game:
+                spelled, skeleton, loc = game[cls.name.lower()]
+                return Choice(skeleton, f"the game's {spelled}", loc)
+        return None
+
+    def _find_references(self) -> None:
+        for top in self.root.classes():
+            low = top.name.lower()
+            if top.defined and (low.startswith("cfgmoves") or low.startswith("cfggestures")):
+                states = top.members.get("states")
+                if isinstance(states, ConfigClass) and states.defined:
+                    choice = self._choice(top)
+                    for state in states.classes():
+                        if state.defined:
+                            self._state(state, choice)
+            elif top.defined and low == "cfgweapons":
+                for weapon in top.classes():
+                    self._hand_anims(weapon)
+
+    def _state(self, state: ConfigClass, choice: Choice | None) -> None:
+        prop = state.lookup("file")
+        if prop is None or not isinstance(prop.value, str) or not prop.value.strip():
+            return
+        written = prop.value
+        if _unexpanded(written):
+            self.issues.append(Issue("RTM708", prop.value_loc, f"{state.path}.file",
+                                     f"{written} is a macro use that was not expanded (its "
+                                     "#define is outside the checked tree); not checked"))
+            return
+        target = written if written.lower().endswith(".rtm") else written + ".rtm"
+        looped = None
+        looped_prop = state.lookup("looped")
+        if looped_prop is not None and _truthy(looped_prop.value):
+            looped = looped_prop.value_loc
+        self.references.append(Reference(f"{state.path}.file", state.path, written,
+                                         prop.value_loc, choice, looped,
+                                         self.tree.resolve(target)))
+
+    def _hand_anims(self, weapon: ConfigClass) -> None:
+        prop = weapon.members.get("handanim")
+        if not isinstance(prop, Property) or not isinstance(prop.value, list):
+            return
+        values = prop.value
+        for i in range(0, len(values) - 1, 2):
+            skeleton, written = values[i], values[i + 1]
+            if not isinstance(skeleton, str) or not isinstance(written, str) or not written:
+                continue
+            target = written if written.lower().endswith(".rtm") else written + ".rtm"
+            choice = Choice(skeleton, f"{weapon.path}.handAnim[{i}]", prop.item_loc(i))
+            self.references.append(Reference(f"{weapon.path}.handAnim[{i + 1}]", weapon.path,
+                                             written, prop.item_loc(i + 1), choice, None,
+                                             self.tree.resolve(target)))
+
+    # --- answers --------------------------------------------------------------------
+
+    def game_path(self, path: Path) -> str:
+        """A file's game path (``prefix\\rel\\file``), or its name outside every root."""
+        root = self.tree.root_of(path)
+        if root is None:
+            return path.name
+        rel = path.relative_to(root.folder).as_posix().replace("/", "\\")
+        return f"{root.prefix.strip(chr(92))}\\{rel}"
+
+    def skeleton(self, name: str) -> Skeleton | None:
+        """A skeleton by name: a model.cfg's under the tree, else a built-in; None if neither
+        (or it is unusable)."""
+        found = self.skeleton_defs.get(name.lower())
+        if found is not None:
+            return found.skeleton
+        try:
+            return Skeleton.builtin(name)
+        except SkeletonError:
+            return None
+
+    def knows_skeleton(self, name: str) -> bool:
+        return name.lower() in self.skeleton_defs or name.lower() in (
+            n.lower() for n in Skeleton.builtin_names())
+
+    def uses_of(self, rtm: str | os.PathLike[str]) -> list[Reference]:
+        """The references that resolve to this animation file."""
+        return self._by_file().get(Path(rtm).resolve(), [])
+
+    def _by_file(self) -> dict[Path, list[Reference]]:
+        if not self._uses:
+            for r in self.references:
+                if r.resolved.path is not None:
+                    self._uses.setdefault(r.resolved.path.resolve(), []).append(r)
+        return self._uses
+
+    def skeletons_of(self, rtm: str | os.PathLike[str]) -> list[tuple[Choice, Skeleton | None]]:
+        """Each distinct skeleton the configs choose for this animation, with the first
+        choice of it (None for a skeleton no model.cfg nor built-in defines)."""
+        out: dict[str, tuple[Choice, Skeleton | None]] = {}
+        for ref in self.uses_of(rtm):
+            if ref.choice is not None and ref.choice.name.lower() not in out:
+                out[ref.choice.name.lower()] = (ref.choice, self.skeleton(ref.choice.name))
+        return list(out.values())
+
+    def unused(self) -> list[Path]:
+        """The .rtm files under the roots that no reference names."""
+        used = self._by_file()
+        return [p for p in self.tree.rtm_files() if p.resolve() not in used]
+
+
+def skeletons_for(rtm: str | os.PathLike[str], folders: Iterable[str | os.PathLike[str]] | None = None
+                  ) -> list[tuple[Choice, Skeleton | None]]:
+    """The skeletons the configs choose for one animation (e.g. to preview it), each with
+    the choice (class, file and line) that made it: :meth:`Addons.skeletons_of` over
+    ``folders``, by default the addon the file is in (its topmost folder with a config.cpp)
+    and those beside it, whose macros and skeletons it may use."""
+    path = Path(rtm).resolve()
+    return Addons.read(folders_around(path) if folders is None else folders).skeletons_of(path)
