@@ -297,7 +297,7 @@ def test_model_cfg_nesting_and_long_chains(tmp_path):
     (tmp_path / "nest.cfg").write_text("".join(f"class C{i} {{\n" for i in range(n)) + "};\n" * n)
     proc = cli("check", "a.rtm", "--skeleton", "nest.cfg", cwd=tmp_path)
     assert proc.returncode == 2
-    assert "nest.cfg:65:12: class 'C64' nested more than 64 levels deep" in err(proc)
+    assert "nest.cfg:129:12: classes nest deeper than 128" in err(proc)
     # arrays nested too deep: tests/test_modelcfg.py
 
     classes = f"  class S0 {{ {BONES} }};\n" + "".join(

@@ -22,7 +22,7 @@ from .interrupts import handled
 #: The exit code of a run stopped by Ctrl-C.
 INTERRUPTED = 130
 #: Sub-command modules, in the order ``--help`` lists them.
-COMMANDS = ("check", "info", "convert", "dump", "build", "docs", "ksy", "fuzz")
+COMMANDS = ("check", "info", "convert", "binarize", "dump", "build", "docs", "ksy", "fuzz")
 
 
 def build_parser() -> argparse.ArgumentParser:

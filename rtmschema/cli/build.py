@@ -18,7 +18,8 @@ def register(sub: argparse._SubParsersAction) -> None:
         "build",
         help="turn a text form (from `rtmschema dump`) back into an RTM file",
         description="Check a text form against schemas/text.yaml and write the RTM file it "
-        "describes; a fault is reported with its line and key, and nothing is written.",
+        "describes, in its `format` (a binarised file's text builds a BMTR file of its version); "
+        "a fault is reported with its line and key, and nothing is written.",
     )
     p.add_argument("text", metavar="TEXT", help="the text form, YAML or JSON ('-' for stdin)")
     p.add_argument("-o", "--output", metavar="FILE.rtm", required=True,
@@ -27,6 +28,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="insist on this format (default: from the extension of TEXT; "
                    "YAML reads JSON too)")
     add_limit_arguments(p, memory=False)
+    p.add_argument("--skeleton", metavar="NAME|model.cfg[:Class]",
+                   help="for a text of `format: BMTR`, which is written binarised again: the bone "
+                   "hierarchy (default OFP2_ManSkeleton, as `rtmschema dump` read it)")
     p.set_defaults(func=run)
 
 
@@ -34,5 +38,7 @@ def run(args: argparse.Namespace) -> int:
     refuse_input(args.output, [args.text])
     data = read_input(Input(args.text, named=True), limits_from(args).file_bytes)
     fmt = args.format or EXTENSIONS.get(Path(args.text).suffix.lower())
-    write_output(args.output, dumps(from_text(decode_text(data), fmt)))
+    anim = from_text(decode_text(data), fmt)
+    # A text of a binarised file builds a binarised file: the format is the text's.
+    write_output(args.output, dumps(anim, anim.format, anim.version, args.skeleton))
     return 0

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import argparse
 
-from ..codec import dumps, loads
 from ..checks.files import Input, read_input
+from ..codec import FORMATS, dumps, loads
+from ..grammar import BMTR_VERSIONS
 from .limits import add_limit_arguments, limits_from
 from .outputs import refuse_input, write_output
 
@@ -27,13 +28,20 @@ def register(sub: argparse._SubParsersAction) -> None:
         metavar="NAME|model.cfg[:Class]",
         help="the skeleton for binarised files: a builtin name or a model.cfg (default OFP2_ManSkeleton)",
     )
+    p.add_argument("--format", choices=FORMATS, default=FORMATS[0],
+                   help="the format to write (default the plain RTM_0101; BMTR as `rtmschema binarize`)")
+    p.add_argument("--version", type=int, choices=BMTR_VERSIONS,
+                   help="with --format BMTR: its version (default IN's own when it is BMTR, else 5)")
     add_limit_arguments(p)
-    p.set_defaults(func=run)
+    p.set_defaults(func=run, parser=p)
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.version is not None and args.format != "BMTR":
+        args.parser.error("--version is for --format BMTR")
     refuse_input(args.output, [args.input])
     limits = limits_from(args)
-    data = read_input(Input(args.input, named=True), limits.file_bytes)
-    write_output(args.output, dumps(loads(data, args.skeleton, limits=limits)))
+    anim = loads(read_input(Input(args.input, named=True), limits.file_bytes), args.skeleton,
+                 limits=limits)
+    write_output(args.output, dumps(anim, args.format, args.version, args.skeleton))
     return 0

@@ -29,6 +29,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--format", choices=FORMATS,
                    help="text format (default: from the extension of OUT, else yaml)")
     add_limit_arguments(p)
+    p.add_argument("--skeleton", metavar="NAME|model.cfg[:Class]",
+                   help="for a binarised FILE: the hierarchy its poses are converted through "
+                   "(default OFP2_ManSkeleton); give `build` the same")
     p.set_defaults(func=run)
 
 
@@ -38,6 +41,7 @@ def run(args: argparse.Namespace) -> int:
     if fmt is None and args.output not in (None, STDOUT):
         fmt = EXTENSIONS.get(Path(args.output).suffix.lower())
     limits = limits_from(args)
-    anim = loads(read_input(Input(args.file, named=True), limits.file_bytes), limits=limits)
+    anim = loads(read_input(Input(args.file, named=True), limits.file_bytes), args.skeleton,
+                 limits=limits)
     write_output(args.output, to_text(anim, fmt or "yaml"))
     return 0
