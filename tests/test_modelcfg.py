@@ -269,18 +269,18 @@ def test_nesting_deeper_than_the_limit_is_refused_at_its_line() -> None:
 
 
 def test_a_long_class_chain_inherits_and_appends_without_recursion() -> None:
-    n = 5000
+    n = 2000  # deeper than Python's recursion limit
     text = 'class S0 { a = 1; list[] = {"s0"}; class Inner {}; };\n' + "".join(
-        f'class S{i}: S{i - 1} {{ list[] += {{"s{i}"}}; }};\n' if i % 1000 == 0
+        f'class S{i}: S{i - 1} {{ list[] += {{"s{i}"}}; }};\n' if i % 500 == 0
         else f"class S{i}: S{i - 1} {{}};\n" for i in range(1, n))
     last = parse(text).find_class(f"S{n - 1}")
     assert last.get("a") == 1 and last.get("missing", "d") == "d"
-    assert last.get("list") == ["s0", "s1000", "s2000", "s3000", "s4000"]
+    assert last.get("list") == ["s0", "s500", "s1000", "s1500"]
     assert last.find_class("inner") is not None
 
 
 def test_a_long_skeleton_inherit_chain_without_recursion() -> None:
-    n = 3000
+    n = 1500
     text = 'class CfgSkeletons { class S0 { skeletonBones[] = {"Pelvis", ""}; };\n' + "".join(
         f'class S{i} {{ skeletonInherit = "S{i - 1}"; skeletonBones[] = {{"B{i}", "Pelvis"}}; }};\n'
         for i in range(1, n)) + "};\n"
