@@ -417,7 +417,7 @@ def test_cli_binarize_refuses_and_keeps_the_old_output(tmp_path):
     assert run.returncode == 0 and out.read_bytes()[:8] == b"BMTR\4\0\0\0"
     before = src.read_bytes()
     run = _cli("binarize", src, "-o", src)
-    assert run.returncode == 2 and "is the input; refusing" in run.stderr and src.read_bytes() == before
+    assert run.returncode == 2 and "is an input; refusing" in run.stderr and src.read_bytes() == before
 
 
 @needs_bmtr

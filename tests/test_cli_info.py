@@ -37,7 +37,7 @@ def test_info_bad_file_is_one_line_exit_2(tmp_path):
     assert len(lines) == 2 and "Traceback" not in run.stderr
     assert lines[0].startswith(f"rtmschema: error: {path}: frames[0].components[0].name at "
                                "offset 100 (0x64)")
-    assert lines[1] == f"rtmschema: error: {tmp_path / 'none.rtm'}: no such file, folder or match"
+    assert lines[1] == f"rtmschema: error: {tmp_path / 'none.rtm'}: no such file or folder"
 
 
 def test_broken_pipe_is_quiet(tmp_path):

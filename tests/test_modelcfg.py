@@ -251,3 +251,49 @@ def test_no_cfg_skeletons() -> None:
 def test_enum_blocks_are_skipped() -> None:
     root = parse("enum {\n  DESTRUCTNO = 0,\n  DESTRUCTBUILDING = 1\n};\nclass A { x = 1; };\n")
     assert [c.name for c in root.classes()] == ["A"] and "enum" not in root.members
+
+
+# --- hostile files: deep nesting and long chains never recurse (issue 9) ---------------
+
+def test_nesting_deeper_than_the_limit_is_refused_at_its_line() -> None:
+    from rtmschema.config.classes import MAX_NESTING
+
+    n = MAX_NESTING + 1
+    text = "".join(f"class C{i} {{\n" for i in range(n)) + "};\n" * n
+    with pytest.raises(ConfigError) as info:
+        parse(text, "deep.cfg")
+    assert (info.value.line, info.value.column) == (n, 12)
+    assert info.value.reason == f"classes nest deeper than {MAX_NESTING}"
+    with pytest.raises(ConfigError, match="nest deeper than"):
+        parse("class A { x[] = " + "{" * 5000 + "}" * 5000 + "; };")
+
+
+def test_a_long_class_chain_inherits_and_appends_without_recursion() -> None:
+    n = 2000  # deeper than Python's recursion limit
+    text = 'class S0 { a = 1; list[] = {"s0"}; class Inner {}; };\n' + "".join(
+        f'class S{i}: S{i - 1} {{ list[] += {{"s{i}"}}; }};\n' if i % 500 == 0
+        else f"class S{i}: S{i - 1} {{}};\n" for i in range(1, n))
+    last = parse(text).find_class(f"S{n - 1}")
+    assert last.get("a") == 1 and last.get("missing", "d") == "d"
+    assert last.get("list") == ["s0", "s500", "s1000", "s1500"]
+    assert last.find_class("inner") is not None
+
+
+def test_a_long_skeleton_inherit_chain_without_recursion() -> None:
+    n = 1500
+    text = 'class CfgSkeletons { class S0 { skeletonBones[] = {"Pelvis", ""}; };\n' + "".join(
+        f'class S{i} {{ skeletonInherit = "S{i - 1}"; skeletonBones[] = {{"B{i}", "Pelvis"}}; }};\n'
+        for i in range(1, n)) + "};\n"
+    name, bones = skeleton_bones(parse(text), f"S{n - 1}")
+    assert name == f"S{n - 1}" and len(bones) == n
+    assert bones[:2] == [("Pelvis", ""), ("B1", "Pelvis")] and bones[-1] == (f"B{n - 1}", "Pelvis")
+
+
+def test_a_model_cfg_beyond_the_size_limit_is_refused_unread(tmp_path: Path) -> None:
+    from rtmschema.config.preprocess import MAX_FILE_BYTES
+
+    path = tmp_path / "huge.cfg"
+    with open(path, "wb") as f:
+        f.truncate(3 * 1024**3)  # sparse: nothing on disk
+    with pytest.raises(ConfigError, match=f"configs over {MAX_FILE_BYTES} bytes are not read"):
+        load(path)

@@ -11,23 +11,27 @@ class and the place that chose the skeleton. ``skeleton`` overrides that choice.
 from __future__ import annotations
 
 import os
+import signal
 from collections.abc import Callable, Iterable, Iterator
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
-from functools import lru_cache
+from functools import lru_cache, partial
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 from ..codec import decode
 from ..config.model import Addons
+from ..errors import RtmError
+from ..fileio import read_regular, reason
+from ..limits import DEFAULT as DEFAULT_LIMITS, Limits
 from ..schema import rule_specs
 from ..skeleton import Skeleton
 from . import rules as _rules
 from .checker import Checker, Codes, select_codes
 from .diagnostics import Diagnostic, Severity
-from .files import expand
+from .files import Input, expand, read_input
 from .report import FileResult
 from .rules.addon import AddonContext
+from .workers import mapped
 
 #: A file named alone with one of these suffixes is a config (config.cpp, an include,
 #: model.cfg, description.ext), checked alone with the rules that need no references.
@@ -42,26 +46,44 @@ Progress = Callable[[Iterator[FileResult], int], Iterator[FileResult]]
 
 
 @lru_cache(maxsize=64)
-def _checker(skeleton: Skeleton | None, codes: tuple[str, ...]) -> Checker:
-    return Checker(skeleton=skeleton, select=list(codes))
+def _checker(skeleton: Skeleton | None, codes: tuple[str, ...], limits: Limits) -> Checker:
+    return Checker(skeleton=skeleton, select=list(codes), limits=limits)
 
 
-def check_animation(path: str, plan: Plan, codes: tuple[str, ...]) -> FileResult:
-    """One animation checked as ``plan`` says (a module function: it runs in workers)."""
+class Job(NamedTuple):
+    """One animation to check, and the plan to check it with."""
+
+    item: Input
+    plan: Plan
+
+
+def check_animation(job: Job, codes: tuple[str, ...], limits: Limits) -> FileResult:
+    """One animation checked as its plan says, read once (a module function: it runs
+    in workers)."""
+    item, plan = job
+    if item.error is not None:
+        return FileResult(item.path, [], item.error)
     found: list[Diagnostic] = []
     try:
+        data = read_input(item, limits.file_bytes)
         for i, (skeleton, note) in enumerate(plan):
             chosen = codes if i == 0 else tuple(c for c in codes if c.startswith("RTM4"))
             if not chosen:
                 continue
-            for d in _checker(skeleton, chosen)(path):
+            for d in _checker(skeleton, chosen, limits)(data):
                 if note and d.code.startswith("RTM4"):
                     d = replace(d, message=f"{d.message} ({note})")
                 found.append(d)
-    except OSError as exc:
-        return FileResult(path, found, exc.strerror or str(exc))
+    except (OSError, RtmError, MemoryError) as exc:
+        return FileResult(item.path, found, reason(exc))
     found.sort(key=lambda d: (d.offset or 0, d.code))
-    return FileResult(path, found)
+    return FileResult(item.path, found)
+
+
+def _lost(job: Job, exitcode: int) -> FileResult:
+    """The result of an animation whose worker process died checking it."""
+    how = f"killed by {signal.Signals(-exitcode).name}" if exitcode < 0 else f"exit {exitcode}"
+    return FileResult(job.item.path, [], f"the worker process checking it died ({how})")
 
 
 def _plans(files: list[str], addons: Addons | None, override: Skeleton | None) -> list[Plan]:
@@ -81,14 +103,15 @@ def _plans(files: list[str], addons: Addons | None, override: Skeleton | None) -
     return plans
 
 
-def _addon_diagnostics(addons: Addons, codes: Iterable[str]) -> list[Diagnostic]:
+def _addon_diagnostics(addons: Addons, codes: Iterable[str], limits: Limits) -> list[Diagnostic]:
     specs = rule_specs()
     cache: dict[Path, Any] = {}
 
     def animation(path: Path) -> Any:
         if path not in cache:
             try:
-                cache[path] = decode(path.read_bytes(), None).animation
+                cache[path] = decode(read_regular(path, limits.file_bytes), None,
+                                     limits=limits).animation
             except (OSError, ValueError):
                 cache[path] = None
         return cache[path]
@@ -109,11 +132,15 @@ def _addon_diagnostics(addons: Addons, codes: Iterable[str]) -> list[Diagnostic]
 def iter_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | str | None = None,
               select: Codes = None, ignore: Codes = None, configs: bool = True, jobs: int = 1,
               excluded: Callable[[str], bool] | None = None, force_exclude: bool = False,
-              progress: Progress | None = None) -> Iterator[FileResult]:
+              progress: Progress | None = None, limits: Limits | None = None,
+              note: Callable[[str], None] | None = None) -> Iterator[FileResult]:
     """:func:`check_tree`'s results one at a time, each animation's as soon as it is
-    checked (with the config findings on it), then the config files'. ``excluded``
-    paths are left out as :func:`~rtmschema.checks.files.expand` says; ``progress``
-    is handed the animations' results and their number."""
+    checked (with the config findings on it; in the order named, whatever order the
+    ``jobs`` worker processes finish in), then the config files'. ``excluded`` paths
+    are left out as :func:`~rtmschema.checks.files.expand` says; ``progress`` is
+    handed the animations' results and their number; ``note`` hears what was not
+    followed (a symlink loop). Closing the generator early stops the workers."""
+    limits = limits or DEFAULT_LIMITS
     paths = [os.fspath(p) for p in paths]
     override = Skeleton.resolve(skeleton) if skeleton is not None else None
     chosen = select_codes(select, ignore)
@@ -122,44 +149,47 @@ def iter_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | s
     addon_codes = [c for c in chosen if specs[c].scope == "addon"]
     named_configs = [p for p in paths if os.path.isfile(p)
                      and Path(p).suffix.lower() in CONFIG_SUFFIXES] if configs else []
-    files = [f for f in expand(paths, excluded or (lambda path: False), force_exclude)
-             if f not in named_configs]
+    found, notes = expand(paths, excluded or (lambda path: False), force_exclude)
+    for message in notes:
+        if note is not None:
+            note(message)
+    files = [f for f in found if f.path not in named_configs]
     folders = [p for p in paths if os.path.isdir(p)]
     addons = Addons.read(folders) if configs and folders else None
-    plans = _plans(files, addons, override)
+    jobs_list = [Job(f, plan) for f, plan in zip(files, _plans([f.path for f in files], addons,
+                                                             override))]
     # The config findings first, so that each animation's come out with it.
     by_file: dict[str, list[Diagnostic]] = {}
-    for d in _addon_diagnostics(addons, addon_codes) if addons is not None else ():
+    for d in _addon_diagnostics(addons, addon_codes, limits) if addons is not None else ():
         by_file.setdefault(d.file or "", []).append(d)
-    pool = ProcessPoolExecutor(max_workers=min(jobs, len(files))) if jobs > 1 and len(files) > 1 \
-        else None
-    try:
-        codes = [file_codes] * len(files)
-        done: Iterator[FileResult] = (pool.map(check_animation, files, plans, codes, chunksize=4)
-                                      if pool is not None else map(check_animation, files, plans, codes))
+    one = partial(check_animation, codes=file_codes, limits=limits)
+    with mapped(one, jobs_list, jobs, _lost) as done:
         for r in done if progress is None else progress(done, len(files)):
             extra = by_file.pop(r.path, [])
             yield r._replace(diagnostics=r.diagnostics + extra) if extra else r
-    finally:
-        if pool is not None:
-            pool.shutdown(cancel_futures=True)
     for config in named_configs:  # checked alone: its own problems, no references
         alone = Addons.read_alone(config)
         yield from _configs(alone, _addon_diagnostics(alone, [c for c in addon_codes
-                                                              if c in ALONE_CODES]))
+                                                              if c in ALONE_CODES], limits))
     if addons is not None:
         yield from _configs(addons, [d for ds in by_file.values() for d in ds])
 
 
 def check_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | str | None = None,
                select: Codes = None, ignore: Codes = None, configs: bool = True,
-               jobs: int = 1) -> list[FileResult]:
+               jobs: int = 1, progress: Progress | None = None, limits: Limits | None = None,
+               note: Callable[[str], None] | None = None) -> list[FileResult]:
     """Every finding on the files and folders named: one :class:`FileResult` per
     animation and per config file read, animations in the order named, configs
-    after them. Raises FileNotFoundError for a path that names nothing, ValueError
-    for unknown codes, SkeletonError for a ``skeleton`` that cannot be found."""
+    after them; a path that names nothing, or a FIFO or device found in a folder
+    (:func:`~rtmschema.checks.files.expand`), is a result with its ``error`` and
+    every other path is still checked. ``note`` hears what was not followed (a
+    symlink loop). ``jobs`` worker processes (:mod:`rtmschema.checks.workers`).
+    Raises ValueError for unknown codes, SkeletonError for a ``skeleton`` that
+    cannot be found."""
     return list(iter_tree(paths, skeleton=skeleton, select=select, ignore=ignore,
-                          configs=configs, jobs=jobs))
+                          configs=configs, jobs=jobs, progress=progress, limits=limits,
+                          note=note))
 
 
 def _configs(addons: Addons, found: list[Diagnostic]) -> Iterator[FileResult]:

@@ -1,0 +1,155 @@
+"""Work spread over worker processes: Ctrl-C stops them at once, and a worker
+that dies (killed for memory, crashed) costs its one item, never a hang.
+
+SIGINT goes to the whole process group: workers that saw it would die in the
+middle of the work, and a pool would wait for them forever. So workers ignore it
+(they are born with it blocked, so no signal can slip in before they ignore it),
+and the parent, on KeyboardInterrupt, ignores any further Ctrl-C, terminates the
+workers and waits for them before it goes on.
+
+Each worker has a pipe of its own and one item at a time: when a worker dies,
+the end of its pipe says so, its item gets ``lost(item, exitcode)`` as its
+result, and a new worker takes its place.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import signal
+import threading
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
+from multiprocessing.connection import Connection, wait
+from multiprocessing.process import BaseProcess
+from typing import Generic, TypeVar
+
+T = TypeVar("T")
+R = TypeVar("R")
+
+
+def _next(conn: Connection) -> object:
+    """The next task, or None to stop: also when the parent is gone."""
+    try:
+        return conn.recv()
+    except EOFError:
+        return None
+
+
+def _serve(func: Callable[[T], R], conn: Connection, parents: list[Connection]) -> None:
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+    for end in parents:  # the parent's ends, inherited: the parent's death must end our pipe
+        end.close()
+    while (task := _next(conn)) is not None:
+        index, item = task
+        try:
+            conn.send((index, True, func(item)))
+        except Exception as exc:  # a bug: raised again in the parent, as map() would
+            try:
+                conn.send((index, False, exc))
+            except Exception:  # an exception that cannot be pickled
+                conn.send((index, False, RuntimeError(f"in a worker process: {exc!r}")))
+
+
+class _Pool(Generic[T, R]):
+    def __init__(self, func: Callable[[T], R], lost: Callable[[T, int], R], jobs: int) -> None:
+        self.func, self.lost, self.jobs = func, lost, jobs
+        self.context = multiprocessing.get_context()
+        self.workers: dict[Connection, BaseProcess] = {}
+
+    def start(self) -> Connection:
+        mine, theirs = self.context.Pipe()
+        parents = [*self.workers, mine]
+        process = self.context.Process(target=_serve, args=(self.func, theirs, parents), daemon=True)
+        process.start()
+        theirs.close()  # the worker holds the only other end: its death ends the pipe
+        self.workers[mine] = process
+        return mine
+
+    def results(self, items: Sequence[T]) -> Iterator[R]:
+        idle = list(self.workers)
+        busy: dict[Connection, int] = {}
+        done: dict[int, R] = {}
+        handed = yielded = 0
+        while True:
+            while yielded in done:
+                yield done.pop(yielded)
+                yielded += 1
+            if yielded == len(items):
+                return
+            while idle and handed < len(items):
+                conn = idle.pop()
+                try:
+                    conn.send((handed, items[handed]))
+                except OSError:  # it died while idle
+                    self.retire(conn)
+                    idle.append(self.start())
+                    continue
+                busy[conn] = handed
+                handed += 1
+            for conn in wait(list(busy)):
+                assert isinstance(conn, Connection)
+                index = busy.pop(conn)
+                try:
+                    _, ok, value = conn.recv()
+                except (EOFError, OSError):  # the worker died with the item
+                    done[index] = self.lost(items[index], self.retire(conn))
+                    idle.append(self.start())
+                    continue
+                if not ok:
+                    raise value
+                done[index] = value
+                idle.append(conn)
+
+    def retire(self, conn: Connection) -> int:
+        """Forget a dead worker; its exit code (-N: killed by signal N)."""
+        process = self.workers.pop(conn)
+        process.join()
+        conn.close()
+        return process.exitcode or 0
+
+    def stop(self) -> None:
+        for conn in self.workers:
+            try:
+                conn.send(None)
+            except OSError:
+                pass
+        for process in self.workers.values():
+            process.join()
+
+    def kill(self) -> None:
+        for process in self.workers.values():
+            process.terminate()
+        for process in self.workers.values():
+            process.join()
+
+
+@contextmanager
+def mapped(func: Callable[[T], R], items: Sequence[T], jobs: int,
+           lost: Callable[[T, int], R]) -> Iterator[Iterator[R]]:
+    """``map(func, items)`` in order, over ``jobs`` processes when there is more than
+    one job and one item; an item whose worker died gets ``lost(item, exitcode)``.
+    Leaving the block stops every worker, whatever happened."""
+    if jobs <= 1 or len(items) <= 1:
+        yield map(func, items)
+        return
+    pool = _Pool(func, lost, min(jobs, len(items)))
+    main = threading.current_thread() is threading.main_thread()  # signals are the main thread's
+    mask = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    handler = signal.getsignal(signal.SIGINT) if main else None
+    try:
+        try:
+            for _ in range(pool.jobs):
+                pool.start()
+        finally:
+            signal.pthread_sigmask(signal.SIG_SETMASK, mask)  # a Ctrl-C held back arrives here
+        yield pool.results(items)
+        pool.stop()
+    except BaseException:
+        if main:
+            signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C must not cut the clean-up
+        pool.kill()
+        raise
+    finally:
+        if main:
+            signal.signal(signal.SIGINT, handler)
