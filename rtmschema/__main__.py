@@ -1,5 +1,8 @@
-import sys
+import os
 
-from .cli import main
+try:
+    from .cli import entry
+except KeyboardInterrupt:  # Ctrl-C before the command line handles it
+    os._exit(130)
 
-sys.exit(main())
+entry()

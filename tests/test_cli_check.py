@@ -153,8 +153,6 @@ def test_skeleton_option(tree, capsys):
 
 
 @pytest.mark.parametrize("argv, needle", [
-    (["missing.rtm"], "missing.rtm"),
-    (["nothing*.rtm"], "nothing*.rtm"),
     (["--select", "RTM9", "clean.rtm"], "RTM9"),
     (["--skeleton", "NoSuchSkeleton", "clean.rtm"], "NoSuchSkeleton"),
     (["-j", "-1", "clean.rtm"], "-j"),

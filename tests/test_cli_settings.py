@@ -320,8 +320,8 @@ def test_the_text_report_streams_as_files_finish(proj, monkeypatch):
     events = []
     real = tree.check_animation
 
-    def recorded(*args):
-        result = real(*args)
+    def recorded(*args, **kwargs):
+        result = real(*args, **kwargs)
         events.append(("checked", result.path))
         return result
 

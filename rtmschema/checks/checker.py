@@ -17,6 +17,7 @@ from ..codec import decode
 from .diagnostics import Diagnostic, Severity
 from ..errors import render_path
 from ..fileio import Source, read_source
+from ..limits import DEFAULT as DEFAULT_LIMITS, Limits
 from ..schema import rule_specs
 from ..schema.settings import selector_codes
 
@@ -76,18 +77,36 @@ def select_codes(select: Codes = None, ignore: Codes = None) -> list[str]:
     return resolve_codes([Selection(select, None, ignore)])
 
 
+def skeleton_only(select: Codes) -> list[str]:
+    """Why each ``select`` entry whose every rule needs a skeleton (RTM4xx) would
+    check nothing without one: a file is then reported clean of rules never run."""
+    specs = rule_specs()
+    entries = [c.strip() for c in (select.split(",") if isinstance(select, str) else select or ())
+               if c.strip()]
+    found = []
+    for entry, (_, codes) in zip(entries, _selectors(entries, "select")):
+        chosen = [specs[code] for code in sorted(codes)]
+        if all(spec.needs_skeleton for spec in chosen):
+            found.append(f"select: {entry} checks bones against a skeleton "
+                         f"({', '.join(s.code for s in chosen)}): give one "
+                         "(skeleton=, --skeleton NAME|model.cfg[:Class])")
+    return found
+
+
 class Checker:
     """Checks files with one choice of rules and skeleton (picklable, for worker
     processes). ``skeleton`` is a :class:`~rtmschema.Skeleton` or a spec
     :meth:`Skeleton.resolve` understands (a builtin name, ``model.cfg[:Class]``).
-    """
+    ``limits`` bound what one file may make it read and allocate
+    (:class:`~rtmschema.limits.Limits`; default :data:`rtmschema.limits.DEFAULT`)."""
 
     def __init__(self, *, skeleton: Skeleton | str | None = None, select: Codes = None,
-                 ignore: Codes = None) -> None:
+                 ignore: Codes = None, limits: Limits | None = None) -> None:
         if skeleton is not None:
             from ..skeleton import Skeleton
             skeleton = Skeleton.resolve(skeleton)
         self.skeleton = skeleton
+        self.limits = limits or DEFAULT_LIMITS
         metadata = rule_specs()
         # The rules on one file; those on a tree (configs, scope "addon") run in checks.addon.
         self.codes = [c for c in select_codes(select, ignore) if metadata[c].scope != "addon"]
@@ -100,8 +119,9 @@ class Checker:
         ]
 
     def __call__(self, source: Source) -> list[Diagnostic]:
-        data = read_source(source)
-        decoded = decode(data, self.skeleton)  # a BMTR file is converted through it
+        data = read_source(source, self.limits.file_bytes)
+        # a BMTR file is converted through the skeleton
+        decoded = decode(data, self.skeleton, limits=self.limits)
         ctx = _rules.Context(decoded, data, self.skeleton)
         found = []
         for code, implementation, slug, severity, params in self._rules:
@@ -116,11 +136,14 @@ class Checker:
 
 
 def check(source: Source, *, skeleton: Skeleton | str | None = None, select: Codes = None,
-          ignore: Codes = None) -> list[Diagnostic]:
+          ignore: Codes = None, limits: Limits | None = None) -> list[Diagnostic]:
     """Every finding on ``source`` (a path, a binary file object or bytes),
     sorted by offset; ``[]`` for a clean file. Bad bytes never raise: a fault
     is reported as RTM001..RTM003 and what was read before it is checked too.
-    Skeleton rules (RTM4xx) run only with a ``skeleton``.
+    Skeleton rules (RTM4xx) run only with a ``skeleton``: selecting only them
+    without one, on a file, is a ValueError. A file larger than
+    ``limits.file_bytes`` raises :class:`~rtmschema.fileio.FileTooLargeError`
+    before it is read.
 
     A folder is checked as ``rtmschema check FOLDER`` does: its animations, and the
     configs of the addons in it (RTM7xx; each animation against the skeletons the
@@ -129,5 +152,7 @@ def check(source: Source, *, skeleton: Skeleton | str | None = None, select: Cod
         from .addon import check_tree, diagnostics
 
         return list(diagnostics(check_tree([source], skeleton=skeleton, select=select,
-                                           ignore=ignore)))
-    return Checker(skeleton=skeleton, select=select, ignore=ignore)(source)
+                                           ignore=ignore, limits=limits)))
+    if skeleton is None and skeleton_only(select):
+        raise ValueError(skeleton_only(select)[0])
+    return Checker(skeleton=skeleton, select=select, ignore=ignore, limits=limits)(source)

@@ -1,51 +1,200 @@
-"""Which files a check covers: paths, folders and globs expanded."""
+"""Which files a check reads: paths, folders and globs expanded to files, and each
+file read within a size limit.
+
+Only regular files are read as animations from folders and globs (a FIFO
+would block the run, a device never end); one found there is reported and
+skipped. A path named on the command line is read whatever it is (``/dev/stdin``,
+a pipe), within the size limit. Symlinked folders are followed once: a folder
+reached again (a loop, or two links to it) is noted and not searched again.
+Folders are walked with an explicit stack, never by recursion. Excluded paths
+(``check``'s ``exclude`` settings) are left out of folders and globs, and out of
+the paths named only with ``force_exclude``.
+"""
 
 from __future__ import annotations
 
 import errno
 import glob
 import os
+import re
+import stat
+import sys
 from collections.abc import Callable, Iterable
+from dataclasses import dataclass
 from pathlib import Path
 
+from ..display import shown
+from ..fileio import kind, read_limited, read_regular
 
-def is_rtm(path: Path) -> bool:
-    # not is_file(): a dangling link is listed, then reported as unreadable
-    return path.suffix.lower() == ".rtm" and not path.is_dir()
+#: The extension searched for in folders (in any case).
+SUFFIX = ".rtm"
+#: A named input ``-``: standard input.
+STDIN = "-"
+
+
+@dataclass(frozen=True)
+class Input:
+    """One file to read. ``named``: given on the command line itself (not found in
+    a folder or by a glob); ``error``: why it cannot be read, found before reading."""
+
+    path: str
+    named: bool
+    error: str | None = None
+
+
+def _found(path: str) -> Input:
+    """A file found in a folder or by a glob: regular, or reported and skipped."""
+    try:
+        mode = os.stat(path).st_mode
+    except OSError:
+        return Input(path, False)  # a dangling link: reading it says why
+    if stat.S_ISREG(mode):
+        return Input(path, False)
+    return Input(path, False, f"{kind(mode)}, not a regular file: skipped")
+
+
+Excluded = Callable[[str], bool]
 
 
 def _never(path: str) -> bool:
     return False
 
 
-def _walk(folder: str, excluded: Callable[[str], bool]) -> list[str]:
-    """The ``*.rtm`` files (any case) under ``folder``, not entering excluded folders."""
-    found = []
-    for root, dirs, names in os.walk(folder):
-        dirs[:] = [d for d in dirs if not excluded(os.path.join(root, d))]
-        found += [p for p in (str(Path(root, n)) for n in names)
-                  if is_rtm(Path(p)) and not excluded(p)]
-    return sorted(found)
+def _search(root: str, notes: list[str], wanted: Callable[[Path], bool],
+            excluded: Excluded = _never) -> list[Input]:
+    """Every file under ``root`` that is ``wanted`` and not ``excluded``, sorted;
+    symlinked folders followed once, excluded folders not entered."""
+    top = os.stat(root)
+    searched = {(top.st_dev, top.st_ino): root}
+    stack, hits = [Path(root)], []
+    while stack:
+        folder = stack.pop()
+        try:
+            entries = sorted(os.scandir(folder), key=lambda e: e.name)
+        except OSError as exc:
+            hits.append(Input(str(folder), False, f"cannot list the folder: {exc.strerror}"))
+            continue
+        for entry in entries:
+            path = folder / entry.name
+            if excluded(str(path)):
+                continue
+            if entry.is_dir():  # follows symlinks
+                try:
+                    info = entry.stat()
+                except OSError:
+                    continue
+                key = (info.st_dev, info.st_ino)
+                if key in searched:
+                    first = searched[key]
+                    how = "a symlink loop" if Path(first) in path.parents else "reached again"
+                    notes.append(f"{shown(str(path))}: {how}: the folder {shown(first)} is "
+                                 "searched once; not followed")
+                    continue
+                searched[key] = str(path)
+                stack.append(path)
+            elif wanted(path):
+                hits.append(_found(str(path)))
+    hits.sort(key=lambda i: i.path)
+    return hits
 
 
-def expand(paths: Iterable[str], excluded: Callable[[str], bool] = _never,
-           force_exclude: bool = False) -> list[str]:
-    """Files named, found in folders (recursively, ``*.rtm`` in any case) or
-    matched by globs (a folder matched is searched), in order, each once.
-    ``excluded`` paths are left out of folders and globs, and out of the paths
-    named only with ``force_exclude``. A path that names nothing raises
-    FileNotFoundError."""
-    found: dict[str, None] = {}
-    for arg in paths:
-        if os.path.isdir(arg):
-            hits = [] if force_exclude and excluded(arg) else _walk(arg, excluded)
-        elif os.path.lexists(arg):
-            hits = [] if force_exclude and excluded(arg) else [arg]
+def is_rtm(path: Path) -> bool:
+    return path.name.lower().endswith(SUFFIX)
+
+
+def _component(part: str) -> str:
+    """One path component of a glob as a regex; like :mod:`glob`, a wildcard does not
+    match a leading dot unless the pattern starts with one."""
+    out = "" if part.startswith(".") else r"(?!\.)"
+    i = 0
+    while i < len(part):
+        ch = part[i]
+        end = part.find("]", i + 2) if ch == "[" else -1
+        if ch == "*":
+            out += "[^/]*"
+        elif ch == "?":
+            out += "[^/]"
+        elif end > 0:
+            inside = part[i + 1:end]
+            inside = inside.replace("\\", "\\\\").replace("[", "\\[")
+            out += "[" + ("^" + inside[1:] if inside.startswith("!") else inside) + "]"
+            i = end
         else:
-            matched = sorted(glob.glob(arg, recursive=True)) if glob.has_magic(arg) else []
-            if not matched:
-                raise FileNotFoundError(errno.ENOENT, "no such file, folder or match", arg)
-            hits = [h for m in matched if not excluded(m)
-                    for h in (_walk(m, excluded) if os.path.isdir(m) else [m])]
-        found.update(dict.fromkeys(hits))
-    return list(found)
+            out += re.escape(ch)
+        i += 1
+    return out
+
+
+def _glob(pattern: str, notes: list[str], excluded: Excluded) -> list[Input]:
+    """The files a glob matches (a folder it matches is searched). One with ``**``
+    is matched while walking its fixed leading folder as a folder is searched (glob
+    itself would follow a symlink loop down to the system's limit, once per loop
+    and level)."""
+    parts = Path(pattern).parts
+    if "**" not in parts:
+        return [i for h in sorted(glob.glob(pattern)) if not excluded(h)
+                for i in (_search(h, notes, is_rtm, excluded) if os.path.isdir(h)
+                          else [_found(h)])]
+    fixed = next(i for i, part in enumerate(parts) if glob.has_magic(part))
+    root = str(Path(*parts[:fixed])) if fixed else "."
+    regex = ""
+    for i, part in enumerate(parts[fixed:], fixed):
+        last = i == len(parts) - 1
+        if part == "**":
+            regex += r"(?:(?!\.)[^/]*/)*" + (r"(?!\.)[^/]+" if last else "")
+        else:
+            regex += _component(part) + ("" if last else "/")
+    match = re.compile(regex, re.DOTALL).fullmatch
+    if not os.path.isdir(root):
+        return []
+    return _search(root, notes, lambda path: match(path.relative_to(root).as_posix()) is not None,
+                   excluded)
+
+
+def expand(paths: Iterable[str], excluded: Excluded = _never, force_exclude: bool = False
+           ) -> tuple[list[Input], list[str]]:
+    """The files to read for ``paths`` (files, folders searched for ``*.rtm``,
+    globs), in order, each once; and notes on what was not followed. ``excluded``
+    paths are left out of folders and globs, and out of the paths named only with
+    ``force_exclude``. A path that names nothing, or cannot be looked at, is an
+    :class:`Input` with an error: every other path is still expanded."""
+    found: dict[str, Input] = {}
+    notes: list[str] = []
+    for arg in paths:
+        if force_exclude and excluded(arg):
+            continue
+        try:
+            mode = os.stat(arg).st_mode
+        except OSError as exc:
+            if exc.errno == errno.ENOENT and glob.has_magic(arg):
+                hits = _glob(arg, notes, excluded)
+                if hits:
+                    found.update((i.path, i) for i in hits if i.path not in found)
+                    continue
+                why = "no such file, folder or match"
+            elif exc.errno == errno.ENOENT:
+                why = ("a symlink to nothing" if os.path.islink(arg)
+                       else "no such file or folder")
+            elif exc.errno == errno.ELOOP:
+                why = "a symlink loop (too many levels of symbolic links)"
+            else:
+                why = exc.strerror or str(exc)
+            found.setdefault(arg, Input(arg, True, why))
+            continue
+        hits = (_search(arg, notes, is_rtm, excluded) if stat.S_ISDIR(mode)
+                else [Input(arg, True)])
+        found.update((i.path, i) for i in hits if i.path not in found)
+    return list(found.values()), notes
+
+
+def read_input(item: Input, limit: int) -> bytes:
+    """The bytes of ``item``, at most ``limit`` of them
+    (:class:`~rtmschema.fileio.FileTooLargeError` beyond). A file found in a
+    folder is opened without waiting (a FIFO swapped in since it was listed
+    never blocks) and read only if it is a regular file. ``-`` is stdin."""
+    if item.path == STDIN and item.named:
+        return read_limited(sys.stdin.buffer, limit)
+    if not item.named:
+        return read_regular(item.path, limit)
+    with open(item.path, "rb") as f:
+        return read_limited(f, limit)

@@ -12,6 +12,7 @@ from collections import Counter
 from collections.abc import Sequence
 from typing import Any, NamedTuple
 
+from ..display import shown
 from ..schema import rule_specs
 from .diagnostics import Diagnostic, Severity
 from .present import Group, explains, group
@@ -69,9 +70,11 @@ def _groups(result: FileResult, show_info: bool) -> list[tuple[Group, str]]:
 def text_lines(result: FileResult, show_info: bool = True) -> list[str]:
     """``path:0x1A4: RTM101 error frames[3].time: message`` (a config's finding:
     ``config.cpp:123:17: RTM701 error Cfg.States.Walk.file: message``), a line a finding
-    (one for a rule's findings at one place in many frames: ``frames[3..27]``)."""
-    lines = [f"{result.path}: cannot be read: {result.error}"] if result.error is not None else []
-    lines += [f"{result.path}:{g.first.where + ':' if g.first.where else ''} {g.first.code} "
+    (one for a rule's findings at one place in many frames: ``frames[3..27]``). File
+    names are :func:`shown` escaped."""
+    path = shown(result.path)
+    lines = [f"{path}: cannot be read: {result.error}"] if result.error is not None else []
+    lines += [f"{path}:{g.first.where + ':' if g.first.where else ''} {g.first.code} "
               f"{g.first.severity} {g.path}: {message}" for g, message in _groups(result, show_info)]
     return lines
 
@@ -83,7 +86,7 @@ def grouped_lines(result: FileResult, show_info: bool = True) -> list[str]:
     if result.error is None and not groups:
         return []
     width = max((len(g.first.where) for g, _ in groups), default=0)
-    lines = [f"{result.path}:"]
+    lines = [f"{shown(result.path)}:"]
     if result.error is not None:
         lines.append(f"  cannot be read: {result.error}")
     lines += [f"  {g.first.where:<{width}} {g.first.code} {g.first.severity} {g.path}: "
@@ -142,4 +145,5 @@ def to_json(results: Sequence[FileResult]) -> str:
         if r.explained:
             entry["explained"] = r.explained
         files.append(entry)
-    return json.dumps({"files": files, "summary": summary(results)}, indent=2) + "\n"
+    return json.dumps({"files": files, "summary": summary(results)}, indent=2,
+                      allow_nan=False) + "\n"

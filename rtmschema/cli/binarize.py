@@ -4,14 +4,14 @@ any readable animation as a binarised (BMTR) file, as the game's Binarize writes
 from __future__ import annotations
 
 import argparse
-import os
 
 import numpy as np
 
-from ..codec import dumps, load
-from ..errors import RtmError
-from ..fileio import write_target
+from ..checks.files import Input, read_input
+from ..codec import dumps, loads
 from ..grammar import BMTR_VERSIONS
+from .limits import add_limit_arguments, limits_from
+from .outputs import refuse_input, write_output
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -25,7 +25,8 @@ def register(sub: argparse._SubParsersAction) -> None:
         "half-float range. A BMTR file read and written at its own version gives back its bytes.",
     )
     p.add_argument("input", metavar="IN")
-    p.add_argument("-o", "--output", metavar="OUT", required=True)
+    p.add_argument("-o", "--output", metavar="OUT", required=True,
+                   help="the BMTR file to write ('-': stdout); never IN itself")
     p.add_argument("--version", type=int, choices=BMTR_VERSIONS,
                    help="BMTR version (default: IN's own when it is BMTR, else 5)")
     p.add_argument(
@@ -39,15 +40,17 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="print the file sizes and, per bone, the largest rotation (degrees) and "
                    "translation (metres) error that quantisation made, and the skew and scale "
                    "(degrees) dropped from matrices that are not quite rotations")
+    add_limit_arguments(p)
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    if os.path.exists(args.output) and os.path.samefile(args.input, args.output):
-        raise RtmError(f"the output {args.output} is the input; refusing to overwrite it: write somewhere else")
-    anim = load(args.input, args.skeleton)
+    refuse_input(args.output, [args.input])
+    limits = limits_from(args)
+    anim = loads(read_input(Input(args.input, named=True), limits.file_bytes), args.skeleton,
+                 limits=limits)
     data = dumps(anim, "BMTR", args.version, args.skeleton, orthonormalize=args.orthonormalize)
-    write_target(args.output, data)
+    write_output(args.output, data)
     if args.report:
         print(report(anim, data, args))
     return 0

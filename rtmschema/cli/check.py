@@ -13,25 +13,33 @@ import os
 import sys
 from collections.abc import Iterator
 from dataclasses import replace
+from contextlib import closing
 from typing import Any
 
 from ..checks.addon import iter_tree
-from ..checks.checker import Checker
+from ..checks.checker import Checker, skeleton_only
 from ..checks.diagnostics import Diagnostic, Severity
 from ..checks.present import explain
 from ..checks.report import (FileResult, grouped_lines, statistics, statistics_text, summary_line,
                              text_lines, to_json)
 from ..checks.sarif import to_sarif
+from ..display import shown
 from ..errors import RtmError
-from ..fileio import atomic_write
+from ..fileio import reason
 from ..schema.settings import SettingsError, settings_schema
-from . import reason
+from .arguments import whole_number
+from .errors import error, note
+from .interrupts import INTERRUPTS
+from .limits import add_limit_arguments, limits_from
+from .outputs import STDOUT, refuse_input, write_output
 from .settings import Settings, resolve, show
 
 #: Show a progress bar (on a terminal) from this many files on.
 MANY = 20
 #: The path that means standard input, as in ruff.
 STDIN = "-"
+#: The most worker processes ``-j`` may ask for.
+MAX_JOBS = 256
 #: The formats printed a file at a time, as files finish.
 STREAMED = {"text": text_lines, "grouped": grouped_lines}
 
@@ -49,13 +57,13 @@ def register(sub: argparse._SubParsersAction) -> None:
                     "animations: rules RTM7xx at file:line:column, and each animation "
                     "against the skeleton of every class that plays it. Exit 0: no error "
                     "(with --strict: no warning either); 1: findings at that level; 2: usage "
-                    "error or a path that cannot be read. Settings also come from "
-                    "[tool.rtmschema] in the nearest pyproject.toml or an rtmschema.toml "
-                    "(docs/settings.md).")
+                    "error, a path that cannot be read, or no file checked at all. Settings "
+                    "also come from [tool.rtmschema] in the nearest pyproject.toml or an "
+                    "rtmschema.toml (docs/settings.md).")
     p.add_argument("paths", nargs="*", metavar="PATH", default=["."],
-                   help="files, folders (searched recursively for *.rtm; with the configs of "
-                        "the addons in them), glob patterns, or - for standard input "
-                        "(default: .)")
+                   help="files, folders (searched recursively for regular *.rtm files, "
+                        "symlinked folders followed once; with the configs of the addons in "
+                        "them), glob patterns, or - for standard input (default: .)")
     p.add_argument("--no-config", action="store_true",
                    help="check the animations of folders alone, without their configs "
                         "(config.cpp, model.cfg: rules RTM7xx, and the skeletons they choose)")
@@ -88,10 +96,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--stdin-filename", metavar="PATH",
                    help="the name to report standard input (-) under; also what "
                         "per-file-ignores and the configuration search see")
-    p.add_argument("-j", "--jobs", type=int, default=1, metavar="N",
-                   help="worker processes (default 1; 0: one per core; never more than "
-                        "files or cores)")
-    p.add_argument("-o", "--output", metavar="FILE", help="write the report here, not to stdout")
+    p.add_argument("-j", "--jobs", type=whole_number(0, MAX_JOBS), default=1, metavar="N",
+                   help=f"worker processes, 0..{MAX_JOBS} (default 1; 0: one per core; never "
+                        "more than files or cores)")
+    p.add_argument("-o", "--output", metavar="FILE",
+                   help="write the report here ('-': stdout, the default); never one of the inputs")
     p.add_argument("--config", metavar="FILE",
                    help="read this configuration file (pyproject.toml or rtmschema.toml) "
                         "rather than looking for one")
@@ -99,6 +108,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="read no settings file (pyproject.toml, rtmschema.toml), as ruff's")
     p.add_argument("--show-settings", action="store_true",
                    help="print the settings in force, each with where it came from, and exit")
+    add_limit_arguments(p)
     p.set_defaults(func=run, parser=p)
 
 
@@ -119,11 +129,11 @@ def _finish(settings: Settings, explained: bool, r: FileResult) -> FileResult:
     return r._replace(diagnostics=kept, explained=n)
 
 
-def _stdin(checker: Checker, name: str) -> FileResult:
+def _stdin(checker: Checker, name: str) -> Iterator[FileResult]:
     try:
-        return FileResult(name, checker(sys.stdin.buffer))
-    except OSError as exc:
-        return FileResult(name, [], reason(exc))
+        yield FileResult(name, checker(sys.stdin.buffer))
+    except (OSError, RtmError, MemoryError) as exc:
+        yield FileResult(name, [], reason(exc))
 
 
 def cores() -> int:
@@ -176,7 +186,7 @@ class _Out:
 
     def close(self) -> None:
         if self.output is not None:
-            atomic_write(self.output, "".join(self.parts).encode("utf-8"))
+            write_output(self.output, "".join(self.parts))
 
 
 def _exit_code(results: list[FileResult], strict: bool, exit_zero: bool) -> int:
@@ -201,14 +211,7 @@ def _flag_values(args: argparse.Namespace) -> dict[str, Any]:
             "format": args.format, "strict": args.strict, "show-info": args.show_info}
 
 
-def _error(message: str) -> int:
-    print(f"rtmschema: error: {message}", file=sys.stderr)
-    return 2
-
-
 def run(args: argparse.Namespace) -> int:
-    if args.jobs < 0:
-        args.parser.error(f"argument -j/--jobs: {args.jobs} is below 0 (0 means one per core)")
     stdin = STDIN in args.paths
     if stdin and len(args.paths) > 1:
         args.parser.error("- (standard input) cannot be checked together with other paths")
@@ -219,48 +222,76 @@ def run(args: argparse.Namespace) -> int:
         settings = resolve(_flag_values(args), where, config=args.config,
                            no_config=args.isolated)
     except SettingsError as exc:
-        return _error(str(exc))
+        error(str(exc))
+        return 2
     if args.show_settings:
         sys.stdout.write(show(settings))
         return 0
-    fmt = settings["format"]
-    out = _Out(args.output, False, 0)
-    quiet = args.quiet or (args.silent and args.output is None)
+    flags = _flag_values(args)
+    # Without a skeleton the RTM4xx rules run only against those configs choose.
+    if settings["skeleton"] is None and (args.no_config or not any(map(os.path.isdir, args.paths))):
+        try:
+            for why in skeleton_only(flags["select"]):
+                args.parser.error(why)
+        except ValueError as exc:
+            args.parser.error(str(exc))
+    output = None if args.output == STDOUT else args.output
+    refuse_input(output, (p for p in args.paths if p != STDIN))
+    out = _Out(output, False, 0)
+    quiet = args.quiet or (args.silent and output is None)
 
     def progress(results: Iterator[FileResult], total: int) -> Iterator[FileResult]:
         out.total, out.bar = total, sys.stderr.isatty() and total >= MANY and not quiet
         return results
 
+    limits = limits_from(args)
+    left_out: list[str] = []  # what the exclusions took: checking nothing is then no error
+
+    def excluded(path: str) -> bool:
+        if settings.excluded(path):
+            left_out.append(path)
+            return True
+        return False
+
     if stdin:
-        checker = Checker(skeleton=settings["skeleton"], select=settings.codes)
-        results: Iterator[FileResult] = iter([_stdin(checker, args.stdin_filename or STDIN)])
+        checker = Checker(skeleton=settings["skeleton"], select=settings.codes, limits=limits)
+        results = _stdin(checker, args.stdin_filename or STDIN)
     else:
-        # a generator: a path that names nothing or a bad skeleton raises at the first result
+        # a generator: a bad skeleton raises at the first result
         results = iter_tree(args.paths, skeleton=settings["skeleton"], select=settings.codes,
                             configs=not args.no_config, jobs=workers(args.jobs, sys.maxsize),
-                            excluded=settings.excluded, force_exclude=args.force_exclude,
-                            progress=progress)
-    return _report(args, settings, out, (_finish(settings, args.show_explained, r)
-                                         for r in results))
+                            excluded=excluded, force_exclude=args.force_exclude,
+                            progress=progress, limits=limits, note=note)
+    with closing(results):  # however the run ends, the workers are stopped then
+        return _report(args, settings, out, (_finish(settings, args.show_explained, r)
+                                             for r in results), left_out)
 
 
 def _report(args: argparse.Namespace, settings: Settings, out: _Out,
-            results_iter: Iterator[FileResult]) -> int:
+            results_iter: Iterator[FileResult], left_out: list[str]) -> int:
+    """Print the results as they come, then the report's end; the exit code. No
+    file checked is an error (exit 2) unless the exclusions left files out
+    (``left_out``, filled while the results come)."""
     fmt, show_info = settings["format"], settings["show-info"]
-    silent = args.silent and args.output is None  # a report asked for is still written
+    silent = args.silent and out.output is None  # a report asked for is still written
     quiet = args.quiet or silent
     streamed = STREAMED.get(fmt) if not (args.statistics or silent) else None
     results = []
     for r in results_iter:
+        INTERRUPTS.check()  # a Ctrl-C that got lost on the way stops the run here
         results.append(r)
         if r.error is not None:
             out.clear()
-            print(f"rtmschema: error: {r.path}: {r.error}", file=sys.stderr)
+            error(f"{shown(r.path)}: {r.error}")
         if streamed is not None:
             out.write("".join(f"{line}\n" for line in streamed(r, show_info)))
         out.step()
     out.clear()
     out.bar = False  # the report's end is printed without it
+    if not results and not left_out:
+        error(f"no file checked: no *.rtm file in {', '.join(map(shown, args.paths))}")
+        return 2
+    refuse_input(out.output, (r.path for r in results))  # a file found in a folder, too
     if silent:
         pass
     elif args.statistics:

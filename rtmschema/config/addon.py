@@ -18,6 +18,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import NamedTuple
 
+from ..fileio import open_regular
+
 PREFIX_FILES = ("$pboprefix$", "$pboprefix$.txt")
 
 
@@ -47,7 +49,8 @@ class Root:
 def read_prefix(path: Path) -> str:
     """The prefix a ``$PBOPREFIX$`` file gives: its first line, or a ``prefix=`` line."""
     try:
-        text = path.read_bytes()[:4096].decode("utf-8-sig", "replace")
+        with open_regular(path) as f:  # a FIFO is not waited for
+            text = f.read(4096).decode("utf-8-sig", "replace")
     except OSError:
         return ""
     lines = [line.strip() for line in text.splitlines() if line.strip()]

@@ -22,6 +22,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import NamedTuple
 
+from ..fileio import FileTooLargeError, read_regular
+
 #: A config larger than this is not read (the largest real ones are a few MB).
 MAX_FILE_BYTES = 32 * 1024**2
 #: The preprocessed text of one config, includes and macros expanded, at most.
@@ -190,12 +192,10 @@ def read_config(path: Path, shown: str) -> str | Problem:
     """A config file's text, or why it is not one (too large, binary, unreadable)."""
     where = Loc(shown, 1, 1)
     try:
-        size = path.stat().st_size
-        if size > MAX_FILE_BYTES:
-            return Problem("RTM710", where, f"{size} bytes; configs over {MAX_FILE_BYTES} bytes "
-                                            "are not read")
-        with open(path, "rb") as f:
-            data = f.read(MAX_FILE_BYTES + 1)
+        data = read_regular(path, MAX_FILE_BYTES)  # a FIFO or device is not waited for
+    except FileTooLargeError as exc:
+        return Problem("RTM710", where, f"{exc.size} bytes; configs over {MAX_FILE_BYTES} bytes "
+                                        "are not read")
     except OSError as exc:
         return Problem("RTM710", where, f"cannot be read: {exc.strerror or exc}")
     if data.startswith(b"\0raP"):
