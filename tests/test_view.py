@@ -297,3 +297,17 @@ def test_a_dog_is_drawn_with_the_skeleton_its_config_chooses(tmp_path: Path) -> 
     image = decode_png((tmp_path / "named.png").read_bytes())
     every_bone_drawn(image, draw.pose_figure(anim, [0, -1], named, title=f"{dog.name}\n{why}"), anim, [0, -1])
     assert lines_drawn(image) > 2000
+
+
+def test_a_picture_never_replaces_its_input_and_a_fifo_is_written_to(tmp_path: Path) -> None:
+    odd = tmp_path / "walk.png"  # an animation that happens to be named like a picture
+    odd.write_bytes((ROOT / "examples" / "walk.rtm").read_bytes())
+    for command in ("preview", "plot"):
+        done = cli(command, str(odd), "-o", str(odd), code=2)
+        assert "is an input" in done.stderr and done.stderr.count("\n") == 1
+        assert odd.read_bytes() == (ROOT / "examples" / "walk.rtm").read_bytes()
+    fifo = tmp_path / "out.png"
+    os.mkfifo(fifo)
+    reader = subprocess.Popen(["cat", str(fifo)], stdout=subprocess.PIPE)
+    cli("plot", str(ROOT / "examples" / "walk.rtm"), "-o", str(fifo))
+    assert reader.communicate(timeout=60)[0][:8] == b"\x89PNG\r\n\x1a\n" and fifo.is_fifo()

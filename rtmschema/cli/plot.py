@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
-from ..codec import load
-from ..fileio import atomic_write
+from ..checks.files import Input, read_input
+from ..codec import loads
 from ..view.skeleton import choose_skeleton
+from .errors import error
+from .limits import add_limit_arguments, limits_from
+from .outputs import refuse_input, write_output
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -26,20 +28,23 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--skeleton", metavar="NAME|model.cfg[:Class]",
                    help="the skeleton for decoding binarised files (default: the one the configs "
                         "of the addon FILE is in choose for it, else OFP2_ManSkeleton)")
+    add_limit_arguments(p)
     p.set_defaults(func=run, parser=p)
 
 
 def run(args: argparse.Namespace) -> int:
     if Path(args.output).suffix.lower() != ".png":
         args.parser.error(f"-o {args.output}: the plot is a PNG; name it *.png")
+    refuse_input(args.output, [args.input])
     from ..view import draw  # matplotlib: only for this command
 
     skeleton, why = choose_skeleton(args.input, args.skeleton)
-    anim = load(args.input, skeleton)
+    limits = limits_from(args)
+    anim = loads(read_input(Input(args.input, named=True), limits.file_bytes), skeleton, limits=limits)
     try:
         fig = draw.curves_figure(anim, args.bones, title=f"{Path(args.input).name}\n{why}")
     except ValueError as exc:  # a bone the file lacks, nothing to plot
-        print(f"rtmschema: error: {args.input}: {exc}", file=sys.stderr)
+        error(f"{args.input}: {exc}")
         return 2
-    atomic_write(args.output, draw.png(fig))
+    write_output(args.output, draw.png(fig))
     return 0

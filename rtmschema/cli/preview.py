@@ -4,12 +4,14 @@ whole animation as an animated picture."""
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
-from ..codec import load
-from ..fileio import atomic_write
+from ..checks.files import Input, read_input
+from ..codec import loads
 from ..view.skeleton import choose_skeleton
+from .errors import error
+from .limits import add_limit_arguments, limits_from
+from .outputs import refuse_input, write_output
 
 PICTURE_SUFFIXES = (".png", ".gif", ".webp")
 
@@ -38,6 +40,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "speed); default 1")
     p.add_argument("--max-frames", type=int, default=100, metavar="N",
                    help="at most this many pictures in a GIF or WebP, sampled evenly; default 100")
+    add_limit_arguments(p)
     p.set_defaults(func=run, parser=p)
 
 
@@ -49,10 +52,12 @@ def run(args: argparse.Namespace) -> int:
         args.parser.error(f"--max-frames must be at least 1, not {args.max_frames}")
     if suffix != ".png" and args.frame != [0]:
         args.parser.error("--frame picks the frames of a PNG; a GIF or WebP shows every frame")
+    refuse_input(args.output, [args.input])
     from ..view import draw  # matplotlib: only for this command
 
     skeleton, why = choose_skeleton(args.input, args.skeleton)
-    anim = load(args.input, skeleton)
+    limits = limits_from(args)
+    anim = loads(read_input(Input(args.input, named=True), limits.file_bytes), skeleton, limits=limits)
     title = f"{Path(args.input).name}\n{why}"
     try:
         if suffix == ".png":
@@ -61,7 +66,7 @@ def run(args: argparse.Namespace) -> int:
             data = draw.preview(anim, suffix, skeleton, duration=args.duration,
                                 max_frames=args.max_frames)
     except ValueError as exc:  # a frame out of range, a file with no frames
-        print(f"rtmschema: error: {args.input}: {exc}", file=sys.stderr)
+        error(f"{args.input}: {exc}")
         return 2
-    atomic_write(args.output, data)
+    write_output(args.output, data)
     return 0
