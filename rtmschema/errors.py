@@ -7,11 +7,14 @@ from collections.abc import Sequence
 PathPart = str | int
 
 
-def render_path(parts: Sequence[PathPart]) -> str:
-    """``("frames", 3, "components", 7, "name")`` -> ``frames[3].components[7].name``."""
+def render_path(parts: Sequence[PathPart | None]) -> str:
+    """``("frames", 3, "components", 7, "name")`` -> ``frames[3].components[7].name``;
+    None stands for any index (``frames[*].time``)."""
     out = ""
     for part in parts:
-        if isinstance(part, int):
+        if part is None:
+            out += "[*]"
+        elif isinstance(part, int):
             out += f"[{part}]"
         else:
             out += f".{part}" if out else part

@@ -31,7 +31,13 @@
 #    `slug`, default `severity` (error | warning | info), one-line `summary`, `doc` (what, why
 #    it matters in the game and tools, how to fix), `path` (the data path pattern findings
 #    carry; `[*]` is any index, `|` separates alternatives, `*` alone is any path),
-#    `parameters` (name: {default, doc}) and `examples: {pass, fail}`.
+#    `parameters` (name: {default, doc}) and `examples: {pass, fail}`. A rule that
+#    `rtmschema check --fix` can mend also has `fix` (`safe`: what the game plays stays the
+#    same; `unsafe`: it may change, so the fix runs only with `--unsafe-fixes`), `fix-doc`
+#    (what the fix does, and why it is that safe) and `fixed` (what the fix alone makes of
+#    the fail example, in the example language below; a test holds the fix to it).
+#    tests/test_fixes.py fails unless the rules with `fix` are exactly those with a fix in
+#    rtmschema/checks/fixes/.
 #
 # The example language. An example is a mapping of overrides on a default clean animation:
 # bones [Pelvis, Spine, Spine1], 3 frames at times 0, 0.5, 1, identity transforms, zero
@@ -391,12 +397,19 @@ rules:
       of order or makes the pose jump. Reported at each frame whose time is lower than the
       previous frame's (non-finite times are RTM104's and are not compared). Usually frames
       re-ordered or merged by hand: sort the frames, or re-export.
+    fix: unsafe
+    fix-doc: >-
+      Sorts the frames by time, stable (frames of equal time keep their order), each
+      frame moving whole: its time, its matrices and its raw name fields. Frames with a
+      non-finite time (RTM104's) keep their places. Unsafe: it changes the order the frames
+      play in, and the order may be right and a time wrong.
     examples:
       pass:
         times: [0, 0.25, 0.5, 1]
       fail:
         times: [0, 0.5, 0.4, 1]
         expect: {path: "frames[2].time"}
+    fixed: {times: [0, 0.4, 0.5, 1]}
   - code: RTM102
     slug: time-duplicate
     severity: warning
@@ -407,12 +420,17 @@ rules:
       dead weight, and if their poses differ the animation snaps. No real file seen has
       duplicates (a static pose is two frames at 0 and 1). Reported at the second of the
       pair. Delete one of the frames, or spread the times.
+    fix: unsafe
+    fix-doc: >-
+      Removes the reported frame (the second of each pair of equal times), whole.
+      Unsafe: when the two poses differ, the one the game showed may be the one removed.
     examples:
       pass:
         times: [0, 0.5, 1]
       fail:
         times: [0, 0.5, 0.5, 1]
         expect: {path: "frames[2].time"}
+    fixed: {}
   - code: RTM103
     slug: time-range
     severity: warning
@@ -423,6 +441,12 @@ rules:
       comes from the game's config. A time outside is either a raw frame number or seconds
       (one real file has 0.5..13.5) or a broken export; the engine clamps or skips such
       frames, so part of the animation never plays. Rescale the times into [0, 1].
+    fix: unsafe
+    fix-doc: >-
+      Rescales the finite times linearly so that the lowest becomes 0 and the highest 1
+      (the same fix as RTM105's); not when all finite times are equal. Unsafe: it changes when
+      every frame plays, and whether the times were frames, seconds or a broken export is a
+      guess.
     examples:
       pass:
         times: [0, 0.5, 1]
@@ -431,6 +455,7 @@ rules:
         expect:
           path: "frames[2].time"
           also: [{code: RTM105, path: "frames[2].time"}]
+    fixed: {times: [0, 0.33333334, 1]}
   - code: RTM104
     slug: time-nonfinite
     severity: error
@@ -459,12 +484,18 @@ rules:
       poses, which can show as a small hitch when it loops. Reported at the first frame,
       the last, or both; not on a file without frames or a truncated one. Informational:
       change only if the animation visibly hitches.
+    fix: unsafe
+    fix-doc: >-
+      Rescales the finite times linearly so that the lowest becomes 0 and the highest 1
+      (the same fix as RTM103's); not when all finite times are equal (a single frame).
+      Unsafe: the game plays the file as it is, and the fix changes when every frame plays.
     examples:
       pass:
         times: [0, 0.5, 1]
       fail:
         times: [0.25, 0.5, 1]
         expect: {path: "frames[0].time"}
+    fixed: {times: [0, 0.33333334, 1]}
   # --- 2xx: bones and names ---------------------------------------------------------------
   - code: RTM201
     slug: component-name
@@ -477,11 +508,18 @@ rules:
       to other bones than the header says: a sign of frames spliced from another animation
       or a broken writer. No real file shows it. Names that differ only in letter case are
       RTM202's, not this rule's. Re-export, or rewrite the frames with the header's names.
+    fix: unsafe
+    fix-doc: >-
+      Writes the header's name into the reported frames' name fields: the name and its NUL,
+      zeros up to the end of the old name; the padding after it stays. Unsafe: the game
+      reads the header's names, so it plays the same, but the frame's own name may be the
+      true one (frames spliced from another animation), and the fix erases that sign.
     examples:
       pass: {}
       fail:
         frame_names: [{frame: 1, bone: 2, name: Spine2}]
         expect: {path: "frames[1].components[2].name"}
+    fixed: {}
   - code: RTM202
     slug: component-name-case
     severity: warning
@@ -491,11 +529,17 @@ rules:
       As RTM201, but the names are equal ignoring case. The game ignores case, so it plays
       correctly; tools that compare names exactly (some editors and converters) treat the
       bone as missing. Rewrite the frame's name with the header's spelling.
+    fix: safe
+    fix-doc: >-
+      Writes the header's spelling into the reported frames' name fields (the same bytes
+      ignoring case, so the padding stays where it is). Safe: the game ignores case and reads
+      the header's names anyway.
     examples:
       pass: {}
       fail:
         frame_names: [{frame: 1, bone: 1, name: spine}]
         expect: {path: "frames[1].components[1].name"}
+    fixed: {}
   - code: RTM203
     slug: bone-duplicate
     severity: error
@@ -553,11 +597,16 @@ rules:
       finding per bone, at its first field with junk (the header first, then the frames),
       counting the bone's fields that have it. To clear it, load and write the animation
       with a writer that pads with zeros.
+    fix: safe
+    fix-doc: >-
+      Zeros the bytes after the NUL in every name field of the reported bones (the header's
+      and each frame's); the names stay. Safe: readers ignore the padding.
     examples:
       pass: {}
       fail:
         name_bytes: [{frame: header, bone: 0, hex: 50656c7669730074745061636b}]
         expect: {path: "bones[0]"}
+    fixed: {}
   - code: RTM207
     slug: bone-name-charset
     severity: warning
@@ -643,6 +692,13 @@ rules:
       the mesh visibly shears, a sign of a broken matrix (interpolated element-wise, or
       rows and columns mixed up). Axes of zero length are RTM303's and are not compared.
       Re-orthonormalise the matrix (e.g. by a polar decomposition) or re-export.
+    fix: unsafe
+    fix-doc: >-
+      Replaces the rotation part of each reported matrix by the nearest rotation (the
+      orthogonal factor of its polar decomposition, by SVD) with each axis scaled back to its
+      old length, so a scale (RTM303's) stays; the translation stays. Not for a mirror
+      (RTM304's) or a degenerate matrix. Unsafe: the bone's pose changes; the shear may have
+      been the only sign of a matrix broken in another way.
     examples:
       pass:
         transforms:
@@ -651,6 +707,7 @@ rules:
         transforms:
           - {frame: 1, bone: 2, matrix: [[1, 0, 0], [0.2, 0.9797959, 0], [0, 0, 1], [0, 0, 0]]}
         expect: {path: "frames[1].components[2].transform"}
+    fixed: {transforms: [{frame: 1, bone: 2, matrix: [[0.99493617, -0.10050897, 0], [0.10050897, 0.9949361, 0], [0, 0, 1], [0, 0, 0]]}]}
   - code: RTM303
     slug: transform-scale
     severity: info
@@ -672,6 +729,13 @@ rules:
       animation scales, which is easy to miss and grows or shrinks the mesh around them.
       A length far from 1 or 0 shows a broken matrix. If the scale is not meant, remove it
       from the rig before exporting.
+    fix: unsafe
+    fix-doc: >-
+      Divides each axis of the reported matrices by its length, so the rotation part has unit
+      axes (for axes at right angles, this is the nearest rotation); the angles between the
+      axes (RTM302's) and the translation stay. Not for an axis of length 0 or a non-finite
+      one. Unsafe: real files scale bones on purpose (arm-roll bones, a finger), and the
+      fix removes that scale from the mesh.
     examples:
       pass:
         transforms:
@@ -680,6 +744,7 @@ rules:
         transforms:
           - {frame: 1, bone: 2, matrix: [[1.1475, 0, 0], [0, 1.1475, 0], [0, 0, 1.1475], [0, 0, 0]]}
         expect: {path: "frames[1].components[2].transform"}
+    fixed: {}
   - code: RTM304
     slug: transform-mirror
     severity: warning
@@ -741,12 +806,18 @@ rules:
     doc: >-
       The game ignores case, so the bone plays; tools that compare names exactly (some
       editors, converters, scripts) treat it as unknown. Use the skeleton's spelling.
+    fix: safe
+    fix-doc: >-
+      Renames the bone to the skeleton's spelling: the header's name and every frame's name
+      field that spells it ignoring case (a frame naming another bone, RTM201's, stays); the
+      padding stays. Safe: the game matches bone names ignoring case.
     examples:
       pass:
         skeleton: [[Pelvis, ""], [Spine, Pelvis], [Spine1, Spine]]
       fail:
         skeleton: [[pelvis, ""], [Spine, pelvis], [Spine1, Spine]]
         expect: {path: "bones[0]"}
+    fixed: {bones: [pelvis, Spine, Spine1]}
   - code: RTM403
     slug: skeleton-missing-bone
     severity: info
@@ -774,12 +845,18 @@ rules:
       A property (e.g. a `StepSound` event) is tied to a point of the animation, a fraction
       from 0 to 1 like the frame times. A phase outside, NaN or infinite is never reached, so
       the event (the foot-step sound) never fires. Put the phase inside [0, 1].
+    fix: unsafe
+    fix-doc: >-
+      Clamps the reported phases into [0, 1] (an infinity to its end); a NaN phase stays,
+      as there is no nearest phase. Unsafe: an event that never fired now fires, at the start
+      or the end, and the author may have meant another point (1.25 for 0.25).
     examples:
       pass:
         properties: [[0.5, StepSound, ""]]
       fail:
         properties: [[1.5, StepSound, ""]]
         expect: {path: "properties[0].phase"}
+    fixed: {properties: [[1, StepSound, ""]]}
   - code: RTM502
     slug: property-name-empty
     severity: warning

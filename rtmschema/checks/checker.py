@@ -69,7 +69,8 @@ class Checker:
         self._rules = [
             (code, _rules.IMPLEMENTATIONS[code], metadata[code].slug,
              Severity.parse(metadata[code].severity),
-             {name: p.default for name, p in metadata[code].parameters.items()})
+             {name: p.default for name, p in metadata[code].parameters.items()},
+             metadata[code].fix and metadata[code].fix.safety)
             for code in self.codes
         ]
 
@@ -78,13 +79,14 @@ class Checker:
         decoded = decode(data, self.skeleton)  # a BMTR file is converted through it
         ctx = _rules.Context(decoded, data, self.skeleton)
         found = []
-        for code, implementation, slug, severity, params in self._rules:
+        for code, implementation, slug, severity, params, fix in self._rules:
             for finding in implementation(ctx, params):
                 offset = finding.offset
                 if offset is None:
                     offset = decoded.offset_of(finding.parts)
                 found.append(Diagnostic(code, slug, severity, finding.message,
-                                        render_path(finding.parts), offset, finding.parts))
+                                        render_path(finding.parts), offset, finding.parts,
+                                        fix=fix))
         found.sort(key=lambda d: (d.offset, d.code))
         return found
 

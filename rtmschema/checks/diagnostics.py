@@ -34,7 +34,8 @@ class Diagnostic:
 
     ``path`` is the data path rendered (``frames[3].time``), ``parts`` the same
     as a tuple (``("frames", 3, "time")``), ``offset`` the byte offset in the
-    file of the field at ``path``.
+    file of the field at ``path``. ``fix`` is how safe the rule's fix is
+    (``"safe"``, ``"unsafe"``; None: the rule has none), as the schema says.
     """
 
     code: str
@@ -44,9 +45,14 @@ class Diagnostic:
     path: str
     offset: int
     parts: tuple[PathPart, ...] = ()
+    fix: str | None = None
+
+    def fixable(self, unsafe_fixes: bool = False) -> bool:
+        """Whether ``--fix`` mends this finding (an unsafe fix only with ``unsafe_fixes``)."""
+        return self.fix == "safe" or (unsafe_fixes and self.fix == "unsafe")
 
     def to_dict(self) -> dict[str, Any]:
-        """The JSON form: code, rule, severity, message, path, offset."""
+        """The JSON form: code, rule, severity, message, path, offset, fix."""
         return {
             "code": self.code,
             "rule": self.rule,
@@ -54,4 +60,5 @@ class Diagnostic:
             "message": self.message,
             "path": self.path,
             "offset": self.offset,
+            "fix": self.fix,
         }

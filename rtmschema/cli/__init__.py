@@ -16,7 +16,7 @@ from collections.abc import Sequence
 from ..errors import RtmError
 
 #: Sub-command modules, in the order ``--help`` lists them.
-COMMANDS = ("check", "info", "convert", "dump", "build", "docs", "ksy", "fuzz")
+COMMANDS = ("check", "diff", "info", "convert", "dump", "build", "docs", "ksy", "fuzz")
 
 
 def build_parser() -> argparse.ArgumentParser:

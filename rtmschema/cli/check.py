@@ -17,6 +17,7 @@ from ..checks.diagnostics import Severity
 from ..fileio import atomic_write
 from ..checks.report import FileResult, text, to_json
 from ..checks.sarif import to_sarif
+from . import check_fix
 
 #: Show a progress bar (on a terminal) from this many files on.
 MANY = 20
@@ -45,6 +46,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("-j", "--jobs", type=int, default=1, metavar="N",
                    help="worker processes (default 1)")
     p.add_argument("-o", "--output", metavar="FILE", help="write the report here, not to stdout")
+    check_fix.add_arguments(p)
     p.set_defaults(func=run, parser=p)
 
 
@@ -105,7 +107,7 @@ def run(args: argparse.Namespace) -> int:
     except ValueError as exc:
         args.parser.error(str(exc))
     files = expand(args.paths)
-    one = partial(check_file, checker)
+    one = check_fix.job(args, checker) or partial(check_file, checker)
     if args.jobs > 1 and len(files) > 1:
         pool = ProcessPoolExecutor(max_workers=min(args.jobs, len(files)))
         results_iter: Iterator[FileResult] = pool.map(one, files, chunksize=4)
@@ -121,8 +123,10 @@ def run(args: argparse.Namespace) -> int:
     for r in results:
         if r.error is not None:
             print(f"rtmschema: error: {r.path}: {r.error}", file=sys.stderr)
+    if args.diff:
+        return max(check_fix.print_diff(results), _exit_code(results, args.strict) // 2 * 2)
     if args.format == "text":
-        report = text(results, show_info=args.show_info)
+        report = text(results, show_info=args.show_info, unsafe_fixes=args.unsafe_fixes)
     else:
         report = {"json": to_json, "sarif": to_sarif}[args.format](results)
     if args.output:

@@ -26,6 +26,9 @@ from typing import Any
 import yaml
 
 SEVERITIES = ("error", "warning", "info")
+#: How far a rule's fix may be trusted, as ruff has it: a safe fix keeps what the game
+#: plays; an unsafe one may change it, and runs only when asked (``--unsafe-fixes``).
+FIX_SAFETIES = ("safe", "unsafe")
 FLOAT_CLASSES = ("zero", "-0.0", "subnormal", "huge", "nan", "inf", "-inf")
 CHARSETS = ("ascii-name",)
 EXAMPLE_KEYS = ("bones", "times", "transforms", "displacement", "properties", "frame_names",
@@ -43,7 +46,8 @@ _FIELD_KEYS = {"id", "-grammar", "type", "size", "contents", "encoding", "repeat
                "if", "valid", "doc", "doc-ref", "-rules", "-domain", "-size"}  # fmt: skip
 _INSTANCE_KEYS = {"pos", "size", "type", "encoding", "doc", "doc-ref"}
 _DOMAIN_KEYS = {"range", "length", "charset", "floats", "doc"}
-_RULE_KEYS = {"code", "slug", "severity", "summary", "path", "doc", "parameters", "examples"}
+_RULE_KEYS = {"code", "slug", "severity", "summary", "path", "doc", "parameters", "examples",
+              "fix", "fix-doc", "fixed"}  # fmt: skip
 
 
 class SchemaError(ValueError):
@@ -228,6 +232,16 @@ class Example:
 
 
 @dataclass(frozen=True)
+class Fix:
+    """What a rule's fix does (``fix``, ``fix-doc``), and what it makes of the
+    rule's fail example (``fixed``: an example in the same language)."""
+
+    safety: str  # one of FIX_SAFETIES
+    doc: str
+    fixed: Example
+
+
+@dataclass(frozen=True)
 class Rule:
     code: str
     slug: str
@@ -237,6 +251,7 @@ class Rule:
     path: str
     parameters: Mapping[str, Parameter]
     examples: Mapping[str, Example]  # "pass" and "fail"
+    fix: Fix | None = None
 
     def matches(self, data_path: str) -> bool:
         """Whether a data path (``frames[3].time``) fits this rule's ``path`` pattern."""
@@ -417,12 +432,23 @@ def _rule(value: Any, where: str) -> Rule:
         p = _mapping(p, f"{where}.parameters.{name}", {"default", "doc"}, ("default", "doc"))
         params[name] = Parameter(name, p["default"], _text(p["doc"], f"{where}.parameters.{name}.doc"))
     examples = _mapping(r["examples"], f"{where}.examples", {"pass", "fail"}, ("pass", "fail"))
+    fix_keys = [k for k in ("fix", "fix-doc", "fixed") if k in r]
+    if fix_keys and len(fix_keys) < 3:
+        missing = next(k for k in ("fix", "fix-doc", "fixed") if k not in r)
+        raise SchemaError(f"{where}: {fix_keys[0]!r} needs {missing!r} too")
+    fix = None
+    if fix_keys:
+        if r["fix"] not in FIX_SAFETIES:
+            raise SchemaError(f"{where}.fix: {r['fix']!r} is not one of {', '.join(FIX_SAFETIES)}")
+        fix = Fix(r["fix"], _text(r["fix-doc"], f"{where}.fix-doc"),
+                  _example(r["fixed"], f"{where}.fixed", "pass"))
     rule = Rule(
         code=code, slug=slug, severity=severity, summary=summary,
         doc=_text(r["doc"], f"{where}.doc"), path=_text(r["path"], f"{where}.path"),
         parameters=MappingProxyType(params),
         examples=MappingProxyType(
             {k: _example(v, f"{where}.examples.{k}", k) for k, v in examples.items()}),
+        fix=fix,
     )  # fmt: skip
     expected = rule.examples["fail"].spec["expect"]["path"]
     if not rule.matches(expected):

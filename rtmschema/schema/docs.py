@@ -156,8 +156,13 @@ def _rule_section(rule: Rule) -> list[str]:
         lines += ["Parameters:", ""]
         lines += table(["name", "default", "doc"],
                         [[f"`{p.name}`", p.default, p.doc] for p in rule.parameters.values()])
+    if rule.fix is not None:
+        lines += [f"Fix ({rule.fix.safety}{'' if rule.fix.safety == 'safe' else ', with --unsafe-fixes'}): "
+                  f"{rule.fix.doc}", ""]
     lines += _example("Passes (no finding)", rule.examples["pass"].spec)
     lines += _example("Fails", rule.examples["fail"].spec)
+    if rule.fix is not None:
+        lines += _example("Fixed (what the fix makes of the fail example)", rule.fix.fixed.spec)
     return lines
 
 
@@ -176,9 +181,15 @@ def rules_md(schema: Schema) -> str:
         "`rtmschema.schema.examples.build_example` writes an example's bytes. A fail example's "
         "`expect` gives the path reported (and `also` any other finding the same bytes give).",
         "",
+        "`rtmschema check --fix` applies the fixes marked `safe` (they keep what the game plays; "
+        "the text report marks their findings `[*]`); `--unsafe-fixes` adds those marked "
+        "`unsafe` (they may change what it plays). `--diff` shows what would change without "
+        "writing. Each fix changes only what its finding is about.",
+        "",
     ]  # fmt: skip
-    lines += table(["code", "slug", "severity", "summary"], [
-        [f"[{r.code}](#{rule_anchor(r)})", r.slug, r.severity, r.summary] for r in rules
+    lines += table(["code", "slug", "severity", "fix", "summary"], [
+        [f"[{r.code}](#{rule_anchor(r)})", r.slug, r.severity, r.fix.safety if r.fix else "",
+         r.summary] for r in rules
     ])  # fmt: skip
     for rule in rules:
         lines += _rule_section(rule)

@@ -1,0 +1,48 @@
+"""Fixes against a skeleton (RTM402)."""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
+
+from ...animation import Animation
+from ..rules.names import fold_case, name_keys, name_lengths
+from .base import Parts, fix, index, with_names, writable_names
+from .names import key_of, write_names
+
+if TYPE_CHECKING:
+    from ...skeleton import Skeleton
+
+
+@fix("RTM402")
+def skeleton_spelling(anim: Animation, paths: Sequence[Parts], skeleton: Skeleton | None) -> Animation:
+    """The reported bones renamed to the skeleton's spelling, in the header and
+    in every frame field that spells the header's name ignoring case."""
+    if skeleton is None:
+        return anim
+    bones = list(anim.bones)
+    renamed = {}
+    for b in index(paths, 1).tolist():
+        canonical = skeleton.canonical(bones[b])
+        if canonical is not None:
+            renamed[b] = canonical
+            bones[b] = canonical
+    fields = writable_names(anim)
+    if fields is None:  # no raw fields (BMTR): the names are all there is
+        return dataclasses.replace(anim, bones=tuple(bones))
+    names, frames = fields
+    frame_names = frames["Components"]["BoneName"]
+    for b, canonical in renamed.items():
+        key = key_of(canonical)
+        header = name_keys(names[b:b + 1], name_lengths(names[b:b + 1]))[0]
+        column = frame_names[:, b]
+        same = (fold_case(name_keys(column, name_lengths(column))) == fold_case(header)).all(-1)
+        mended = column[same]
+        write_names(mended, key[None].repeat(len(mended), 0))
+        column[same] = mended
+        frame_names[:, b] = column
+        row = names[b:b + 1]
+        write_names(row, key[None])
+        names[b] = row[0]
+    return with_names(anim, tuple(bones), names, frames)

@@ -1,0 +1,51 @@
+"""``rtmschema diff A B [--tolerance T] [--format text|json]``: what differs between two animations."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+
+from ..codec import load
+from ..diff import diff
+
+_FORMATS = ("text", "json")
+
+
+def _tolerance(text: str) -> float:
+    value = float(text)
+    if not (math.isfinite(value) and value >= 0):
+        raise argparse.ArgumentTypeError(f"{text!r} is not a finite number of at least 0")
+    return value
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "diff", help="say what differs between two animations, by data path",
+        description="Compare two RTM files as animations, in any formats (a BMTR file against "
+                    "its plain conversion): header counts, displacement, properties, bone "
+                    "names, frame times and matrices, and the raw name fields of plain files. "
+                    "Exit 0: the same (floats within --tolerance); 1: they differ; 2: a file "
+                    "cannot be read.")
+    p.add_argument("a", metavar="A")
+    p.add_argument("b", metavar="B")
+    p.add_argument("--tolerance", type=_tolerance, default=0.0, metavar="T",
+                   help="largest difference of two floats that counts as the same (default 0; "
+                        "about 3e-5 covers BMTR's quaternion quantisation)")
+    p.add_argument("--format", choices=_FORMATS, default="text", help="output format (text)")
+    p.add_argument("--skeleton", metavar="NAME|model.cfg[:Class]",
+                   help="the skeleton that converts binarised files (default OFP2_ManSkeleton)")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    a, b = load(args.a, args.skeleton), load(args.b, args.skeleton)
+    changes = diff(a, b, tolerance=args.tolerance)
+    if args.format == "json":
+        sys.stdout.write(json.dumps({"a": args.a, "b": args.b, "tolerance": args.tolerance,
+                                     "same": not changes,
+                                     "changes": [c.to_dict() for c in changes]}, indent=2) + "\n")
+    else:
+        sys.stdout.write("".join(f"{c}\n" for c in changes))
+    return 1 if changes else 0

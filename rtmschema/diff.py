@@ -1,0 +1,250 @@
+"""What differs between two animations, by data path: ``rtmschema diff`` and
+``check --diff``.
+
+Two files are compared as animations, whatever their formats (a BMTR file
+against its plain conversion): header counts and displacement, properties,
+bone names, frame times and matrices, and, where both files are plain, the raw
+name fields of every frame (names and the padding after their NUL). Floats
+are the same within ``tolerance`` (NaN equals NaN); names and texts exactly.
+
+Frames pair by index when both files have as many; else by time, as ``diff``
+pairs lines; bones by index when the counts agree, else by name (ignoring
+case). What only one file holds is reported at its index in that file
+(``frames[2]: only in A (time 0.5)``). A change repeated over many
+frames is one line, its largest instance named::
+
+    frames[3].time: 0.25 -> 0.26
+    frames[*].components[7].transform: largest change 0.12 at frames[40], in 37 of 41 frames
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Callable, Sequence
+from typing import Any, NamedTuple
+
+import numpy as np
+
+from .animation import ENCODING, Animation
+from .checks.rules.base import fmt
+from .checks.rules.names import COLUMNS, name_lengths
+from .errors import PathPart, render_path
+
+#: A change in more frames than this is summarised in one line.
+LISTED = 5
+
+Parts = tuple[PathPart | None, ...]  # None: any index
+
+
+class Change(NamedTuple):
+    """One difference: at ``parts``, ``a`` became ``b`` (as text), or ``detail`` says how."""
+
+    parts: Parts
+    a: str | None = None
+    b: str | None = None
+    detail: str | None = None
+
+    @property
+    def path(self) -> str:
+        return render_path(self.parts)
+
+    def __str__(self) -> str:
+        how = f"{self.a} -> {self.b}" if self.detail is None else self.detail
+        return f"{self.path}: {how}"
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"path": self.path, "parts": list(self.parts), "a": self.a, "b": self.b,
+                "detail": self.detail}
+
+
+def _close(a: np.ndarray, b: np.ndarray, tolerance: float) -> np.ndarray:
+    with np.errstate(invalid="ignore", over="ignore"):
+        return (a == b) | (np.abs(a - b) <= tolerance) | (np.isnan(a) & np.isnan(b))
+
+
+def _delta(a: np.ndarray, b: np.ndarray, close: np.ndarray) -> np.ndarray:
+    """|a - b| where not close (inf where that is undefined), 0 where close."""
+    with np.errstate(invalid="ignore", over="ignore"):
+        d = np.abs(a.astype(np.float64) - b.astype(np.float64))
+    return np.where(close, 0.0, np.nan_to_num(d, nan=np.inf))
+
+
+def _vector(v: np.ndarray) -> str:
+    return "(" + ", ".join(fmt(x) for x in v) + ")"
+
+
+def _pairs(a: Sequence[Any], b: Sequence[Any], coarse: tuple[Sequence[Any], Sequence[Any]] | None = None
+           ) -> tuple[list[tuple[int, int]], list[int], list[int]]:
+    """Index pairs, and what only ``a`` / only ``b`` holds: by index when the
+    lengths agree, else aligned as ``diff`` aligns lines, on the keys ``a`` and
+    ``b`` and then, where those differ, on the ``coarse`` keys (frames: their
+    whole content, then their time). Blocks that differ but are as long on
+    both sides pair by index."""
+    if len(a) == len(b):
+        return list(zip(range(len(a)), range(len(b)))), [], []
+    pairs, only_a, only_b = [], [], []
+    for op, i1, i2, j1, j2 in difflib.SequenceMatcher(None, a, b, autojunk=False).get_opcodes():
+        if op == "equal" or (op == "replace" and i2 - i1 == j2 - j1):
+            pairs += zip(range(i1, i2), range(j1, j2))
+        elif coarse is not None:
+            inner = _pairs(coarse[0][i1:i2], coarse[1][j1:j2])
+            pairs += [(i1 + i, j1 + j) for i, j in inner[0]]
+            only_a += [i1 + i for i in inner[1]]
+            only_b += [j1 + j for j in inner[2]]
+        else:
+            only_a += range(i1, i2)
+            only_b += range(j1, j2)
+    return sorted(pairs), only_a, only_b
+
+
+def _bone_pairs(a: Animation, b: Animation) -> tuple[list[tuple[int, int]], list[Change]]:
+    changes = []
+    if a.n_bones == b.n_bones:
+        pairs = list(zip(range(a.n_bones), range(b.n_bones)))
+    else:
+        changes.append(Change(("header", "nBones"), str(a.n_bones), str(b.n_bones)))
+        by_name = {name.lower(): j for j, name in enumerate(b.bones)}
+        pairs = [(i, by_name[n.lower()]) for i, n in enumerate(a.bones) if n.lower() in by_name]
+        paired_a, paired_b = {i for i, _ in pairs}, {j for _, j in pairs}
+        changes += [Change(("bones", i), detail=f"only in A: {a.bones[i]!r}")
+                    for i in range(a.n_bones) if i not in paired_a]
+        changes += [Change(("bones", j), detail=f"only in B: {b.bones[j]!r}")
+                    for j in range(b.n_bones) if j not in paired_b]
+    changes += [Change(("bones", i), repr(a.bones[i]), repr(b.bones[j]))
+                for i, j in pairs if a.bones[i] != b.bones[j]]
+    return pairs, changes
+
+
+def _properties(a: Animation, b: Animation, tolerance: float) -> list[Change]:
+    pa, pb = a.properties, b.properties
+    key = [(fmt(p.phase), p.name, p.value) for p in pa], [(fmt(p.phase), p.name, p.value) for p in pb]
+    pairs, only_a, only_b = _pairs(*key)
+    changes = [Change(("properties", i), detail=f"only in A: {pa[i].name!r} at {fmt(pa[i].phase)}")
+               for i in only_a]
+    changes += [Change(("properties", j), detail=f"only in B: {pb[j].name!r} at {fmt(pb[j].phase)}")
+                for j in only_b]
+    for i, j in pairs:
+        if not _close(np.float32(pa[i].phase), np.float32(pb[j].phase), tolerance):
+            changes.append(Change(("properties", i, "phase"), fmt(pa[i].phase), fmt(pb[j].phase)))
+        for field in ("name", "value"):
+            if getattr(pa[i], field) != getattr(pb[j], field):
+                changes.append(Change(("properties", i, field), repr(getattr(pa[i], field)),
+                                      repr(getattr(pb[j], field))))
+    return changes
+
+
+def _reordered(a: Animation, b: Animation, bones: list[tuple[int, int]]) -> list[int] | None:
+    """B's frames as indexes of A's, when B holds A's frames (exactly) in another order."""
+    if a.n_frames != b.n_frames or a.bones != b.bones or np.array_equal(a.times, b.times):
+        return None
+    keys: dict[bytes, list[int]] = {}
+    for i in range(a.n_frames):
+        keys.setdefault(a.times[i].tobytes() + a.transforms[i].tobytes(), []).append(i)
+    order = []
+    for j in range(b.n_frames):
+        found = keys.get(b.times[j].tobytes() + b.transforms[j].tobytes())
+        if not found:
+            return None
+        order.append(found.pop(0))
+    return order
+
+
+def _summary(parts: Parts, delta: np.ndarray, frames_a: np.ndarray,
+             one: Callable[[int], Change]) -> list[Change]:
+    """``one(k)`` for each paired frame ``k`` that differs, or one line for all
+    beyond LISTED. ``delta`` (n,) is each pair's largest change, 0 where the same."""
+    hit = np.nonzero(delta > 0)[0]
+    if len(hit) <= LISTED:
+        return [one(int(k)) for k in hit]
+    k = int(np.argmax(delta))
+    largest = fmt(delta[k]) if np.isfinite(delta[k]) else "to or from a non-finite value"
+    return [Change(("frames", None, *parts),
+                   detail=f"largest change {largest} at frames[{int(frames_a[k])}], "
+                          f"in {len(hit)} of {len(delta)} frames")]
+
+
+def _matrix_change(parts: Parts, ma: np.ndarray, mb: np.ndarray) -> Change:
+    """A (4, 3) matrix change, told by its largest value."""
+    with np.errstate(invalid="ignore", over="ignore"):
+        d = np.nan_to_num(np.abs(ma.astype(np.float64) - mb), nan=np.inf)
+    r, c = np.unravel_index(np.argmax(d), d.shape)
+    largest = fmt(d[r, c]) if np.isfinite(d[r, c]) else "non-finite"
+    return Change(parts, detail=f"largest change {largest} at M{r + 1}{c + 1} "
+                                f"({fmt(ma[r, c])} -> {fmt(mb[r, c])})")
+
+
+def _name(field: np.ndarray) -> str:
+    return repr(field.tobytes().split(b"\0", 1)[0].decode(ENCODING))
+
+
+def _padding(fields: np.ndarray) -> np.ndarray:
+    """(..., 32) name fields with their names zeroed: what follows each NUL."""
+    return np.where(COLUMNS > name_lengths(fields)[..., None], fields, 0)
+
+
+def _name_fields(a: Animation, b: Animation, frames: tuple[np.ndarray, np.ndarray],
+                 bones: list[tuple[int, int]]) -> list[Change]:
+    """The raw name fields, where both files have them (plain files)."""
+    ka, kb = a.preserved, b.preserved
+    if ka is None or kb is None or not bones:
+        return []
+    fa, fb = frames
+    ba, bb = (np.array(x, np.intp) for x in zip(*bones))
+    changes = []
+    for i, j in bones:
+        pa, pb = _padding(ka.names[i]), _padding(kb.names[j])
+        if not np.array_equal(pa, pb):
+            changes.append(Change(("bones", i), detail=f"padding after the NUL: "
+                                  f"{np.count_nonzero(pa)} non-zero bytes -> {np.count_nonzero(pb)}"))
+    na, nb = ka.frame_names[fa][:, ba], kb.frame_names[fb][:, bb]   # (n, k, 32)
+    la, lb = name_lengths(na), name_lengths(nb)
+    names_differ = (la != lb) | ((na != nb) & (COLUMNS <= la[..., None])).any(-1)
+    pad_differ = (_padding(na) != _padding(nb)).any(-1) & ~names_differ
+    for c, (i, _) in enumerate(bones):
+        parts = ("components", i, "name")
+        changes += _summary(parts, names_differ[:, c].astype(float), fa, lambda k, c=c, p=parts:
+                            Change(("frames", int(fa[k]), *p), _name(na[k, c]), _name(nb[k, c])))
+        if pad_differ[:, c].any():
+            count = int(pad_differ[:, c].sum())
+            where = f"frames[{int(fa[pad_differ[:, c].argmax()])}]"
+            changes.append(Change(("frames", None, *parts), detail=f"padding after the NUL "
+                                  f"differs in {count} of {len(fa)} frames (first at {where})"))
+    return changes
+
+
+def diff(a: Animation, b: Animation, *, tolerance: float = 0.0) -> list[Change]:
+    """Every difference between ``a`` and ``b``, by data path; ``[]`` when they
+    are the same within ``tolerance`` (not counting their formats)."""
+    changes = []
+    bones, bone_changes = _bone_pairs(a, b)
+    if not _close(a.displacement, b.displacement, tolerance).all():
+        changes.append(Change(("displacement",), _vector(a.displacement), _vector(b.displacement)))
+    changes += _properties(a, b, tolerance)
+    changes += bone_changes
+    if a.n_frames != b.n_frames:
+        changes.append(Change(("header", "nFrames"), str(a.n_frames), str(b.n_frames)))
+    order = _reordered(a, b, bones)
+    if order is not None:
+        return changes + [Change(("frames",), detail="the same frames in another order: "
+                                 f"A's frames {', '.join(map(str, order))}")]
+    times = [t.tobytes() for t in a.times], [t.tobytes() for t in b.times]
+    whole = times
+    if a.n_bones == b.n_bones:
+        whole = ([t + m.tobytes() for t, m in zip(times[0], a.transforms)],
+                 [t + m.tobytes() for t, m in zip(times[1], b.transforms)])
+    pairs, only_a, only_b = _pairs(*whole, coarse=times)
+    changes += [Change(("frames", i), detail=f"only in A (time {fmt(a.times[i])})") for i in only_a]
+    changes += [Change(("frames", j), detail=f"only in B (time {fmt(b.times[j])})") for j in only_b]
+    if not pairs:
+        return changes
+    fa, fb = (np.array(x, np.intp) for x in zip(*pairs))
+    ta, tb = a.times[fa], b.times[fb]
+    changes += _summary(("time",), _delta(ta, tb, _close(ta, tb, tolerance)), fa, lambda k:
+                        Change(("frames", int(fa[k]), "time"), fmt(ta[k]), fmt(tb[k])))
+    for i, j in bones:
+        ma, mb = a.transforms[fa, i], b.transforms[fb, j]          # (n, 4, 3)
+        delta = _delta(ma, mb, _close(ma, mb, tolerance)).max((-1, -2))
+        parts = ("components", i, "transform")
+        changes += _summary(parts, delta, fa, lambda k, ma=ma, mb=mb, p=parts:
+                            _matrix_change(("frames", int(fa[k]), *p), ma[k], mb[k]))
+    return changes + _name_fields(a, b, (fa, fb), bones)
