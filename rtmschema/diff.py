@@ -117,8 +117,8 @@ def _bone_pairs(a: Animation, b: Animation) -> tuple[list[tuple[int, int]], list
 
 def _properties(a: Animation, b: Animation, tolerance: float) -> list[Change]:
     pa, pb = a.properties, b.properties
-    key = [(fmt(p.phase), p.name, p.value) for p in pa], [(fmt(p.phase), p.name, p.value) for p in pb]
-    pairs, only_a, only_b = _pairs(*key)
+    whole = [(fmt(p.phase), p.name, p.value) for p in pa], [(fmt(p.phase), p.name, p.value) for p in pb]
+    pairs, only_a, only_b = _pairs(*whole, coarse=([k[:2] for k in whole[0]], [k[:2] for k in whole[1]]))
     changes = [Change(("properties", i), detail=f"only in A: {pa[i].name!r} at {fmt(pa[i].phase)}")
                for i in only_a]
     changes += [Change(("properties", j), detail=f"only in B: {pb[j].name!r} at {fmt(pb[j].phase)}")

@@ -16,14 +16,17 @@ from .diagnostics import Diagnostic, Severity
 class FileResult(NamedTuple):
     """One checked file: its findings, or why it could not be read. With
     ``--fix``: ``diagnostics`` are what is left, ``fixed`` how many findings
-    the fixes removed, ``note`` why fixable ones were left (the file could
-    not be written, or read whole), ``changes`` what fixing changed."""
+    the fixes removed, ``note`` why fixable ones were left (the file cannot
+    be read whole), ``unwritable`` why the fixed file could not be written
+    (it is then as it was, and ``diagnostics`` are its findings), ``changes``
+    what fixing changed."""
 
     path: str
     diagnostics: list[Diagnostic]
     error: str | None = None
     fixed: int = 0
     note: str | None = None
+    unwritable: str | None = None
     changes: tuple[Any, ...] = ()  # rtmschema.diff.Change
 
 
@@ -71,6 +74,8 @@ def text(results: Sequence[FileResult], *, show_info: bool = True,
             lines.append(f"{r.path}: cannot be read: {r.error}")
         if r.note is not None:
             lines.append(f"{r.path}: not fixed: {r.note}")
+        if r.unwritable is not None:
+            lines.append(f"{r.path}: cannot be written, left as it was: {r.unwritable}")
         lines.extend(f"{r.path}:0x{d.offset:X}: {d.code}{' [*]' * d.fixable(unsafe_fixes)} "
                      f"{d.severity} {d.path}: {d.message}"
                      for d in r.diagnostics if show_info or d.severity > Severity.INFO)
@@ -97,9 +102,10 @@ def to_json(results: Sequence[FileResult]) -> str:
                                  "diagnostics": [d.to_dict() for d in r.diagnostics]}
         if r.error is not None:
             entry["error"] = r.error
-        if r.fixed or r.note is not None:
+        if r.fixed or r.note is not None or r.unwritable is not None:
             entry["fixed"] = r.fixed
-        if r.note is not None:
-            entry["not_fixed"] = r.note
+        for key, why in (("not_fixed", r.note), ("unwritable", r.unwritable)):
+            if why is not None:
+                entry[key] = why
         files.append(entry)
     return json.dumps({"files": files, "summary": summary(results)}, indent=2) + "\n"

@@ -124,13 +124,15 @@ def run(args: argparse.Namespace) -> int:
         if r.error is not None:
             print(f"rtmschema: error: {r.path}: {r.error}", file=sys.stderr)
     if args.diff:
-        return max(check_fix.print_diff(results), _exit_code(results, args.strict) // 2 * 2)
-    if args.format == "text":
-        report = text(results, show_info=args.show_info, unsafe_fixes=args.unsafe_fixes)
+        report, code = check_fix.diff_report(results, args.format)
     else:
-        report = {"json": to_json, "sarif": to_sarif}[args.format](results)
+        if args.format == "text":
+            report = text(results, show_info=args.show_info, unsafe_fixes=args.unsafe_fixes)
+        else:
+            report = {"json": to_json, "sarif": to_sarif}[args.format](results)
+        code = check_fix.exit_code(results, _exit_code(results, args.strict))
     if args.output:
         atomic_write(args.output, report.encode("utf-8"))
     else:
         sys.stdout.write(report)
-    return _exit_code(results, args.strict)
+    return code

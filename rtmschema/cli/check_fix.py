@@ -9,7 +9,7 @@ change (:mod:`rtmschema.diff`) and exits 1 when anything would.
 from __future__ import annotations
 
 import argparse
-import sys
+import json
 from collections.abc import Callable, Sequence
 from functools import partial
 
@@ -48,8 +48,7 @@ def fix_file(checker: Checker, unsafe: bool, write: bool, path: str) -> FileResu
         try:
             atomic_write(path, result.data)
         except OSError as exc:
-            return FileResult(path, result.found,
-                              note=f"cannot be written ({exc.strerror or exc}); left as it was")
+            return FileResult(path, result.found, unwritable=exc.strerror or str(exc))
     return FileResult(path, result.remaining, fixed=fixed, changes=changes)
 
 
@@ -57,19 +56,36 @@ def job(args: argparse.Namespace, checker: Checker) -> Callable[[str], FileResul
     """The per-file work of ``--fix`` / ``--diff``; None for a plain check."""
     if not (args.fix or args.diff):
         return None
+    if args.diff and args.format == "sarif":
+        args.parser.error("--diff reports as text or json, not sarif")
     return partial(fix_file, checker, args.unsafe_fixes, not args.diff)
 
 
-def print_diff(results: Sequence[FileResult]) -> int:
-    """``--diff``'s output: per file what would change; 1 when something would."""
-    out = []
-    for r in results:
-        if r.changes:
-            out.append(f"{r.path}: would fix {r.fixed} finding{'s' * (r.fixed != 1)}")
-            out += [f"  {change}" for change in r.changes]
+def diff_report(results: Sequence[FileResult], fmt: str = "text") -> tuple[str, int]:
+    """``--diff``'s report (text, or json with ``fmt="json"``): per file what
+    fixing would change; and the exit code: 2 when a file could not be read,
+    else 1 when something would change."""
     would = [r for r in results if r.changes]
+    code = 2 if any(r.error is not None for r in results) else int(bool(would))
     total = sum(r.fixed for r in would)
-    out.append(f"would fix {total} finding{'s' * (total != 1)} in {len(would)} "
-               f"file{'s' * (len(would) != 1)}" if would else "nothing to fix")
-    sys.stdout.write("\n".join(out) + "\n")
-    return 1 if would else 0
+    if fmt == "json":
+        doc = {"files": [{"path": r.path, "fixed": r.fixed,
+                          "changes": [c.to_dict() for c in r.changes]} for r in would],
+               "summary": {"files": len(would), "fixed": total}}
+        return json.dumps(doc, indent=2) + "\n", code
+    out = []
+    for r in would:
+        out.append(f"{r.path}: would fix {_count(r.fixed)}")
+        out += [f"  {change}" for change in r.changes]
+    out.append(f"would fix {_count(total)} in {len(would)} file{'s' * (len(would) != 1)}"
+               if would else "nothing to fix")
+    return "\n".join(out) + "\n", code
+
+
+def exit_code(results: Sequence[FileResult], code: int) -> int:
+    """The check's exit ``code``, or 2 when a fixed file could not be written."""
+    return 2 if any(r.unwritable is not None for r in results) else code
+
+
+def _count(n: int) -> str:
+    return f"{n} finding{'s' * (n != 1)}"

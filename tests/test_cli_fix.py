@@ -1,0 +1,155 @@
+"""``rtmschema check --fix / --unsafe-fixes / --diff`` through a real process, and
+``git diff`` of RTM files through ``rtmschema dump`` in a real git repository."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import rtmschema
+from rtmschema.checks.checker import Checker
+from rtmschema.checks.fixing import fix_bytes
+from rtmschema.cli import check_fix, main
+from rtmschema.schema.examples import build_example
+
+ROOT = Path(__file__).resolve().parent.parent
+BROKEN = (ROOT / "examples" / "broken.rtm").read_bytes()
+WALK = (ROOT / "examples" / "walk.rtm").read_bytes()
+
+
+def cli(*argv: str, cwd: Path) -> subprocess.CompletedProcess:
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    return subprocess.run([sys.executable, "-m", "rtmschema", *argv], capture_output=True,
+                          text=True, env=env, cwd=cwd, timeout=120)
+
+
+@pytest.fixture
+def files(tmp_path: Path) -> Path:
+    (tmp_path / "broken.rtm").write_bytes(BROKEN)
+    (tmp_path / "walk.rtm").write_bytes(WALK)
+    return tmp_path
+
+
+def test_fix_applies_the_safe_fixes_and_reports_what_is_left(files):
+    done = cli("check", "--fix", ".", cwd=files)
+    assert done.returncode == 1, done.stderr       # errors remain (RTM101, RTM301)
+    fixed = (files / "broken.rtm").read_bytes()
+    assert fixed == fix_bytes(BROKEN, Checker()).data != BROKEN
+    assert (files / "walk.rtm").read_bytes() == WALK       # nothing to fix: not rewritten
+    assert sorted(p.name for p in files.iterdir()) == ["broken.rtm", "walk.rtm"]  # no temporary file
+    lines = done.stdout.splitlines()
+    assert not any("RTM202" in line for line in lines)
+    assert "fixed 1 finding in 1 file" in lines
+    assert "4 fixable with --fix --unsafe-fixes" in lines
+    assert lines[-1] == "2 files checked, 1 clean: 2 errors, 4 warnings, 0 info"
+    assert not any("[*]" in line for line in lines[:-3])   # what is left needs --unsafe-fixes
+
+
+def test_unsafe_fixes_leave_what_needs_a_person(files):
+    done = cli("check", "--fix", "--unsafe-fixes", "broken.rtm", cwd=files)
+    assert done.returncode == 1
+    left = {d.code for d in rtmschema.check(files / "broken.rtm")}
+    assert left == {"RTM301", "RTM304"}
+    assert "fixed 5 findings in 1 file" in done.stdout.splitlines()
+    assert rtmschema.load(files / "broken.rtm").format == "RTM_0101"
+    assert (files / "broken.rtm").read_bytes().startswith(b"RTM_MDAT")   # its block kept
+
+
+def test_the_text_report_marks_fixable_findings(files):
+    done = cli("check", "broken.rtm", cwd=files)
+    marked = [line.split()[1:3] for line in done.stdout.splitlines()
+              if "[*]" in line and line.startswith("broken.rtm:")]
+    assert marked == [["RTM202", "[*]"]]
+    assert "[*] 1 fixable with --fix (4 more with --unsafe-fixes)" in done.stdout
+    done = cli("check", "--unsafe-fixes", "broken.rtm", cwd=files)
+    assert sorted(line.split()[1] for line in done.stdout.splitlines()
+                  if "[*]" in line and line.startswith("broken.rtm:")) == [
+        "RTM101", "RTM102", "RTM202", "RTM302", "RTM501"]
+    assert (files / "broken.rtm").read_bytes() == BROKEN
+
+
+def test_json_findings_carry_their_fix(files):
+    doc = json.loads(cli("check", "--format", "json", "broken.rtm", cwd=files).stdout)
+    fixes = {d["code"]: d["fix"] for d in doc["files"][0]["diagnostics"]}
+    assert fixes == {"RTM501": "unsafe", "RTM202": "safe", "RTM101": "unsafe", "RTM302": "unsafe",
+                     "RTM304": None, "RTM102": "unsafe", "RTM301": None}
+    doc = json.loads(cli("check", "--fix", "--format", "json", ".", cwd=files).stdout)
+    assert [f.get("fixed") for f in doc["files"]] == [1, None]
+    assert doc["summary"]["fixed"] == 1
+
+
+def test_diff_writes_nothing_and_says_what_would_change(files):
+    done = cli("check", "--diff", "--unsafe-fixes", ".", cwd=files)
+    assert done.returncode == 1
+    assert (files / "broken.rtm").read_bytes() == BROKEN
+    out = done.stdout.splitlines()
+    assert out[0] == "broken.rtm: would fix 5 findings"
+    assert "  properties[1].phase: 1.25 -> 1" in out
+    assert "  frames[3].components[2].name: 'spine1' -> 'Spine1'" in out
+    assert "  header.nFrames: 21 -> 20" in out
+    assert any(line.startswith("  frames[7].components[3].transform: largest change") for line in out)
+    assert out[-1] == "would fix 5 findings in 1 file"
+    clean = cli("check", "--diff", "walk.rtm", cwd=files)
+    assert (clean.returncode, clean.stdout) == (0, "nothing to fix\n")
+    doc = json.loads(cli("check", "--diff", "--format", "json", ".", cwd=files).stdout)
+    assert doc["summary"] == {"files": 1, "fixed": 1}
+    assert doc["files"][0]["changes"][0]["path"] == "frames[3].components[2].name"
+    assert cli("check", "--diff", "--format", "sarif", ".", cwd=files).returncode == 2
+
+
+def test_a_file_that_cannot_be_written_is_reported_and_left(files, monkeypatch, capsys):
+    def refuse(path, data):
+        raise PermissionError(13, "Permission denied", str(path))
+
+    monkeypatch.setattr(check_fix, "atomic_write", refuse)
+    monkeypatch.chdir(files)
+    code = main(["check", "--fix", "broken.rtm"])
+    out = capsys.readouterr().out.splitlines()
+    assert code == 2
+    assert (files / "broken.rtm").read_bytes() == BROKEN
+    assert out[0] == "broken.rtm: cannot be written, left as it was: Permission denied"
+    assert any(" RTM202 [*] warning " in line for line in out)     # its findings, as they are
+    assert "fixed" not in " ".join(out[-3:])
+
+
+def test_a_file_that_cannot_be_read_whole_is_left(files):
+    (files / "cut.rtm").write_bytes(build_example({"times": [0, 0.5, 0.5, 1], "raw": {"truncate": 900}}))
+    done = cli("check", "--fix", "--unsafe-fixes", "cut.rtm", cwd=files)
+    assert done.returncode == 1
+    assert done.stdout.splitlines()[0].startswith("cut.rtm: not fixed: the file cannot be read whole")
+
+
+@pytest.mark.skipif(shutil.which("git") is None, reason="git is not installed")
+def test_git_diff_shows_rtm_changes_as_text(files):
+    """The README's two lines: a .gitattributes entry and the textconv driver."""
+    repo = files / "repo"
+    repo.mkdir()
+    env = {**os.environ, "GIT_CONFIG_GLOBAL": os.devnull, "GIT_CONFIG_NOSYSTEM": "1",
+           "PYTHONPATH": str(ROOT)}
+
+    def git(*argv: str) -> str:
+        return subprocess.run(["git", *argv], cwd=repo, env=env, check=True, capture_output=True,
+                              text=True, timeout=60).stdout
+
+    git("init", "-q")
+    git("config", "user.name", "test")
+    git("config", "user.email", "test@example.invalid")
+    (repo / ".gitattributes").write_text("*.rtm diff=rtm\n")
+    # the README's command, with this interpreter and tree (`rtmschema dump` once installed)
+    git("config", "diff.rtm.textconv", f"{sys.executable} -m rtmschema dump")
+    (repo / "walk.rtm").write_bytes(BROKEN)
+    git("add", ".")
+    git("commit", "-qm", "an animation")
+    assert cli("check", "--fix", "walk.rtm", cwd=repo).returncode == 1
+    out = git("diff")
+    assert "Binary files" not in out
+    changed = [line for line in out.splitlines() if line[:1] in "+-" and line[:3] not in ("+++", "---")]
+    # frames[3]'s own spelling of Spine1 ("spine1", in hex) is gone: the RTM202 fix
+    assert changed == ["-  raw_names:", '-    2: "7370696e6531"']
+    assert " - time: 0.15" in out
