@@ -182,6 +182,31 @@ def _padding(fields: np.ndarray) -> np.ndarray:
     return np.where(COLUMNS > name_lengths(fields)[..., None], fields, 0)
 
 
+def _header_padding(header: list[Change], n_bones: int) -> list[Change]:
+    """The header fields whose padding differs, as one line beyond LISTED."""
+    if len(header) <= LISTED:
+        return header
+    return [Change(("bones", None), detail=f"padding after the NUL differs in {len(header)} of "
+                                           f"{n_bones} header fields (first at {header[0].path})")]
+
+
+def _frame_padding(differ: np.ndarray, frames_a: np.ndarray,
+                   bones: list[tuple[int, int]]) -> list[Change]:
+    """The frame fields whose padding differs (``differ``: (n, k) by paired
+    frame and bone): a line a bone, or one for all beyond LISTED bones."""
+    columns = np.nonzero(differ.any(0))[0]
+    if len(columns) > LISTED:
+        f, c = (int(x[0]) for x in np.nonzero(differ))
+        return [Change(("frames", None, "components", None, "name"),
+                       detail=f"padding after the NUL differs in {int(differ.sum())} of "
+                              f"{differ.size} fields, of {len(columns)} bones (first at "
+                              f"frames[{int(frames_a[f])}].components[{bones[c][0]}])")]
+    return [Change(("frames", None, "components", bones[c][0], "name"),
+                   detail=f"padding after the NUL differs in {int(differ[:, c].sum())} of "
+                          f"{len(differ)} frames (first at frames[{int(frames_a[differ[:, c].argmax()])}])")
+            for c in columns]
+
+
 def _name_fields(a: Animation, b: Animation, frames: tuple[np.ndarray, np.ndarray],
                  bones: list[tuple[int, int]]) -> list[Change]:
     """The raw name fields, where both files have them (plain files)."""
@@ -190,26 +215,21 @@ def _name_fields(a: Animation, b: Animation, frames: tuple[np.ndarray, np.ndarra
         return []
     fa, fb = frames
     ba, bb = (np.array(x, np.intp) for x in zip(*bones))
-    changes = []
-    for i, j in bones:
-        pa, pb = _padding(ka.names[i]), _padding(kb.names[j])
-        if not np.array_equal(pa, pb):
-            changes.append(Change(("bones", i), detail=f"padding after the NUL: "
-                                  f"{np.count_nonzero(pa)} non-zero bytes -> {np.count_nonzero(pb)}"))
+    header = [Change(("bones", i), detail=f"padding after the NUL: {np.count_nonzero(pa)} "
+                                          f"non-zero bytes -> {np.count_nonzero(pb)}")
+              for i, j in bones
+              for pa, pb in [(_padding(ka.names[i]), _padding(kb.names[j]))]
+              if not np.array_equal(pa, pb)]
     na, nb = ka.frame_names[fa][:, ba], kb.frame_names[fb][:, bb]   # (n, k, 32)
     la, lb = name_lengths(na), name_lengths(nb)
     names_differ = (la != lb) | ((na != nb) & (COLUMNS <= la[..., None])).any(-1)
-    pad_differ = (_padding(na) != _padding(nb)).any(-1) & ~names_differ
+    changes = _header_padding(header, len(bones))
     for c, (i, _) in enumerate(bones):
         parts = ("components", i, "name")
         changes += _summary(parts, names_differ[:, c].astype(float), fa, lambda k, c=c, p=parts:
                             Change(("frames", int(fa[k]), *p), _name(na[k, c]), _name(nb[k, c])))
-        if pad_differ[:, c].any():
-            count = int(pad_differ[:, c].sum())
-            where = f"frames[{int(fa[pad_differ[:, c].argmax()])}]"
-            changes.append(Change(("frames", None, *parts), detail=f"padding after the NUL "
-                                  f"differs in {count} of {len(fa)} frames (first at {where})"))
-    return changes
+    pad_differ = (_padding(na) != _padding(nb)).any(-1) & ~names_differ
+    return changes + _frame_padding(pad_differ, fa, bones)
 
 
 def diff(a: Animation, b: Animation, *, tolerance: float = 0.0) -> list[Change]:

@@ -29,6 +29,14 @@ def cli(*argv: str, cwd: Path) -> subprocess.CompletedProcess:
                           text=True, env=env, cwd=cwd, timeout=120)
 
 
+def run(*argv: str, cwd: Path, capsys, monkeypatch) -> subprocess.CompletedProcess:
+    """The CLI in this process (quicker), in the same form as :func:`cli`'s."""
+    monkeypatch.chdir(cwd)
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return subprocess.CompletedProcess(argv, code, out, err)
+
+
 @pytest.fixture
 def files(tmp_path: Path) -> Path:
     (tmp_path / "broken.rtm").write_bytes(BROKEN)
@@ -61,30 +69,33 @@ def test_unsafe_fixes_leave_what_needs_a_person(files):
     assert (files / "broken.rtm").read_bytes().startswith(b"RTM_MDAT")   # its block kept
 
 
-def test_the_text_report_marks_fixable_findings(files):
-    done = cli("check", "broken.rtm", cwd=files)
+def test_the_text_report_marks_fixable_findings(files, capsys, monkeypatch):
+    done = run("check", "broken.rtm", cwd=files, capsys=capsys, monkeypatch=monkeypatch)
     marked = [line.split()[1:3] for line in done.stdout.splitlines()
               if "[*]" in line and line.startswith("broken.rtm:")]
     assert marked == [["RTM202", "[*]"]]
     assert "[*] 1 fixable with --fix (4 more with --unsafe-fixes)" in done.stdout
-    done = cli("check", "--unsafe-fixes", "broken.rtm", cwd=files)
+    done = run("check", "--unsafe-fixes", "broken.rtm", cwd=files, capsys=capsys,
+               monkeypatch=monkeypatch)
     assert sorted(line.split()[1] for line in done.stdout.splitlines()
                   if "[*]" in line and line.startswith("broken.rtm:")) == [
         "RTM101", "RTM102", "RTM202", "RTM302", "RTM501"]
     assert (files / "broken.rtm").read_bytes() == BROKEN
 
 
-def test_json_findings_carry_their_fix(files):
-    doc = json.loads(cli("check", "--format", "json", "broken.rtm", cwd=files).stdout)
+def test_json_findings_carry_their_fix(files, capsys, monkeypatch):
+    doc = json.loads(run("check", "--format", "json", "broken.rtm", cwd=files, capsys=capsys,
+                         monkeypatch=monkeypatch).stdout)
     fixes = {d["code"]: d["fix"] for d in doc["files"][0]["diagnostics"]}
     assert fixes == {"RTM501": "unsafe", "RTM202": "safe", "RTM101": "unsafe", "RTM302": "unsafe",
                      "RTM304": None, "RTM102": "unsafe", "RTM301": None}
-    doc = json.loads(cli("check", "--fix", "--format", "json", ".", cwd=files).stdout)
+    doc = json.loads(run("check", "--fix", "--format", "json", ".", cwd=files, capsys=capsys,
+                         monkeypatch=monkeypatch).stdout)
     assert [f.get("fixed") for f in doc["files"]] == [1, None]
     assert doc["summary"]["fixed"] == 1
 
 
-def test_diff_writes_nothing_and_says_what_would_change(files):
+def test_diff_writes_nothing_and_says_what_would_change(files, capsys, monkeypatch):
     done = cli("check", "--diff", "--unsafe-fixes", ".", cwd=files)
     assert done.returncode == 1
     assert (files / "broken.rtm").read_bytes() == BROKEN
@@ -95,12 +106,15 @@ def test_diff_writes_nothing_and_says_what_would_change(files):
     assert "  header.nFrames: 21 -> 20" in out
     assert any(line.startswith("  frames[7].components[3].transform: largest change") for line in out)
     assert out[-1] == "would fix 5 findings in 1 file"
-    clean = cli("check", "--diff", "walk.rtm", cwd=files)
+    clean = run("check", "--diff", "walk.rtm", cwd=files, capsys=capsys, monkeypatch=monkeypatch)
     assert (clean.returncode, clean.stdout) == (0, "nothing to fix\n")
-    doc = json.loads(cli("check", "--diff", "--format", "json", ".", cwd=files).stdout)
+    doc = json.loads(run("check", "--diff", "--format", "json", ".", cwd=files, capsys=capsys,
+                         monkeypatch=monkeypatch).stdout)
     assert doc["summary"] == {"files": 1, "fixed": 1}
     assert doc["files"][0]["changes"][0]["path"] == "frames[3].components[2].name"
-    assert cli("check", "--diff", "--format", "sarif", ".", cwd=files).returncode == 2
+    with pytest.raises(SystemExit) as usage:
+        main(["check", "--diff", "--format", "sarif", "."])
+    assert usage.value.code == 2
 
 
 def test_a_file_that_cannot_be_written_is_reported_and_left(files, monkeypatch, capsys):
@@ -118,9 +132,12 @@ def test_a_file_that_cannot_be_written_is_reported_and_left(files, monkeypatch, 
     assert "fixed" not in " ".join(out[-3:])
 
 
-def test_a_file_that_cannot_be_read_whole_is_left(files):
-    (files / "cut.rtm").write_bytes(build_example({"times": [0, 0.5, 0.5, 1], "raw": {"truncate": 900}}))
-    done = cli("check", "--fix", "--unsafe-fixes", "cut.rtm", cwd=files)
+def test_a_file_that_cannot_be_read_whole_is_left(files, capsys, monkeypatch):
+    cut = build_example({"times": [0, 0.5, 0.5, 1], "raw": {"truncate": 900}})
+    (files / "cut.rtm").write_bytes(cut)
+    done = run("check", "--fix", "--unsafe-fixes", "cut.rtm", cwd=files, capsys=capsys,
+               monkeypatch=monkeypatch)
+    assert (files / "cut.rtm").read_bytes() == cut
     assert done.returncode == 1
     assert done.stdout.splitlines()[0].startswith("cut.rtm: not fixed: the file cannot be read whole")
 

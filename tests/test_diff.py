@@ -17,6 +17,7 @@ import pytest
 import rtmschema
 from rtmschema.bmtr.writer import build_bmtr, rest_pose
 from rtmschema.checks.rules.base import fmt
+from rtmschema.cli import main
 from rtmschema.diff import LISTED, Change, diff
 
 from conftest import BMTR, make_animation
@@ -28,6 +29,13 @@ def cli(*argv: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     return subprocess.run([sys.executable, "-m", "rtmschema", *argv], capture_output=True,
                           text=True, env=env, cwd=cwd, timeout=60)
+
+
+def run(*argv: str, capsys) -> subprocess.CompletedProcess:
+    """The CLI in this process (quicker), in the same form as :func:`cli`'s."""
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return subprocess.CompletedProcess(argv, code, out, err)
 
 
 def lines(a, b, **kw) -> list[str]:
@@ -140,7 +148,7 @@ def _bmtr(tmp_path: Path) -> tuple[Path, bytes]:
     return path, data
 
 
-def test_a_bmtr_file_and_its_plain_conversion_are_the_same(tmp_path):
+def test_a_bmtr_file_and_its_plain_conversion_are_the_same(tmp_path, capsys):
     path, _ = _bmtr(tmp_path)
     plain = tmp_path / "plain.rtm"
     assert cli("convert", str(path), "-o", str(plain)).returncode == 0
@@ -152,10 +160,10 @@ def test_a_bmtr_file_and_its_plain_conversion_are_the_same(tmp_path):
     m = anim.transforms.copy()
     m[2, 1, 3, 1] += np.float32(0.01)
     rtmschema.dump(dataclasses.replace(anim, transforms=m, preserved=None), plain)
-    done = cli("diff", str(path), str(plain))
+    done = run("diff", str(path), str(plain), capsys=capsys)
     assert done.returncode == 1
     assert done.stdout.startswith("frames[2].components[1].transform: largest change 0.01")
-    assert cli("diff", str(path), str(plain), "--tolerance", "0.011").returncode == 0
+    assert run("diff", str(path), str(plain), "--tolerance", "0.011", capsys=capsys).returncode == 0
 
 
 @pytest.mark.skipif(not BMTR, reason="no BMTR corpus files in ../shared/corpus")
@@ -166,7 +174,7 @@ def test_real_bmtr_files_against_their_conversions(tmp_path):
         assert diff(rtmschema.load(source), rtmschema.load(plain)) == [], source.name
 
 
-def test_cli_exit_codes_and_json(tmp_path):
+def test_cli_exit_codes_and_json(tmp_path, capsys):
     a, b = tmp_path / "a.rtm", tmp_path / "b.rtm"
     anim = make_animation(4, 2)
     rtmschema.dump(anim, a)
@@ -176,17 +184,19 @@ def test_cli_exit_codes_and_json(tmp_path):
     assert cli("diff", str(a), str(a)).returncode == 0
     done = cli("diff", str(a), str(b))
     assert (done.returncode, done.stdout) == (1, f"frames[2].time: {fmt(anim.times[2])} -> 0.7\n")
-    done = cli("diff", str(a), str(b), "--format", "json")
+    done = run("diff", str(a), str(b), "--format", "json", capsys=capsys)
     doc = json.loads(done.stdout)
     assert done.returncode == 1 and doc["same"] is False and doc["tolerance"] == 0
     assert doc["changes"] == [{"path": "frames[2].time", "parts": ["frames", 2, "time"],
                                "a": fmt(anim.times[2]), "b": "0.7", "detail": None}]
-    missing = cli("diff", str(a), str(tmp_path / "nope.rtm"))
+    missing = run("diff", str(a), str(tmp_path / "nope.rtm"), capsys=capsys)
     assert missing.returncode == 2 and "nope.rtm" in missing.stderr and "Traceback" not in missing.stderr
     (tmp_path / "junk.rtm").write_bytes(b"not an animation")
-    bad = cli("diff", str(a), str(tmp_path / "junk.rtm"))
+    bad = run("diff", str(a), str(tmp_path / "junk.rtm"), capsys=capsys)
     assert bad.returncode == 2 and "Signature" in bad.stderr
-    assert cli("diff", str(a), str(b), "--tolerance", "-1").returncode == 2
+    with pytest.raises(SystemExit) as usage:
+        main(["diff", str(a), str(b), "--tolerance", "-1"])
+    assert usage.value.code == 2
 
 
 def test_change_forms():

@@ -138,6 +138,10 @@ def _broken(old: str, new: str) -> str:
     ("inside: [zero, \"-0.0\"], outside: [nan, inf, -inf]}", "inside: [tiny]}",
      "root.seq[2].-domain.floats.inside: 'tiny' is not one of"),
     ("    type: rtm_frame\n", "    type: rtm_frames\n", "rtm.frames: unknown type 'rtm_frames'"),
+    ("    fix: unsafe\n", "    fix: maybe\n", "rules[3].fix: 'maybe' is not one of safe, unsafe"),
+    ("    fixed: {times: [0, 0.4, 0.5, 1]}\n", "", "rules[3]: 'fix' needs 'fixed' too"),
+    ("    fixed: {times: [0, 0.4, 0.5, 1]}", "    fixed: {times: [0, 0.4, 0.5, 1], colour: red}",
+     "rules[3].fixed: unknown key 'colour'"),
 ])  # fmt: skip
 def test_a_broken_schema_names_the_key(old: str, new: str, message: str) -> None:
     with pytest.raises(SchemaError) as info:

@@ -70,10 +70,12 @@ def diff_report(results: Sequence[FileResult], fmt: str = "text") -> tuple[str, 
     total = sum(r.fixed for r in would)
     if fmt == "json":
         doc = {"files": [{"path": r.path, "fixed": r.fixed,
-                          "changes": [c.to_dict() for c in r.changes]} for r in would],
+                          "changes": [c.to_dict() for c in r.changes]} for r in would]
+                         + [{"path": r.path, "fixed": 0, "not_fixed": r.note, "changes": []}
+                            for r in results if r.note is not None],
                "summary": {"files": len(would), "fixed": total}}
         return json.dumps(doc, indent=2) + "\n", code
-    out = []
+    out = [f"{r.path}: not fixed: {r.note}" for r in results if r.note is not None]
     for r in would:
         out.append(f"{r.path}: would fix {_count(r.fixed)}")
         out += [f"  {change}" for change in r.changes]

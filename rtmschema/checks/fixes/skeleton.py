@@ -38,11 +38,8 @@ def skeleton_spelling(anim: Animation, paths: Sequence[Parts], skeleton: Skeleto
         header = name_keys(names[b:b + 1], name_lengths(names[b:b + 1]))[0]
         column = frame_names[:, b]
         same = (fold_case(name_keys(column, name_lengths(column))) == fold_case(header)).all(-1)
-        mended = column[same]
+        mended = column[same]  # a copy: written back below (column is a view)
         write_names(mended, key[None].repeat(len(mended), 0))
         column[same] = mended
-        frame_names[:, b] = column
-        row = names[b:b + 1]
-        write_names(row, key[None])
-        names[b] = row[0]
+        write_names(names[b:b + 1], key[None])  # a view: in place
     return with_names(anim, tuple(bones), names, frames)
