@@ -132,6 +132,20 @@ def test_a_file_that_cannot_be_written_is_reported_and_left(files, monkeypatch, 
     assert "fixed" not in " ".join(out[-3:])
 
 
+def test_read_only_files_are_left_and_links_stay_links(files, capsys, monkeypatch):
+    os.chmod(files / "broken.rtm", 0o444)
+    done = run("check", "--fix", "broken.rtm", cwd=files, capsys=capsys, monkeypatch=monkeypatch)
+    assert done.returncode == 2
+    assert done.stdout.splitlines()[0] == ("broken.rtm: cannot be written, left as it was: "
+                                           "the file is read-only")
+    assert (files / "broken.rtm").read_bytes() == BROKEN
+    os.chmod(files / "broken.rtm", 0o644)
+    (files / "link.rtm").symlink_to("broken.rtm")
+    done = run("check", "--fix", "link.rtm", cwd=files, capsys=capsys, monkeypatch=monkeypatch)
+    assert done.returncode == 1 and (files / "link.rtm").is_symlink()
+    assert (files / "broken.rtm").read_bytes() == fix_bytes(BROKEN, Checker()).data
+
+
 def test_a_file_that_cannot_be_read_whole_is_left(files, capsys, monkeypatch):
     cut = build_example({"times": [0, 0.5, 0.5, 1], "raw": {"truncate": 900}})
     (files / "cut.rtm").write_bytes(cut)

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
+import stat
 from collections.abc import Callable, Sequence
 from functools import partial
 
@@ -45,11 +47,27 @@ def fix_file(checker: Checker, unsafe: bool, write: bool, path: str) -> FileResu
     changes = tuple(diff(result.before, result.after))
     fixed = sum(result.fixed.values())
     if write:
-        try:
-            atomic_write(path, result.data)
-        except OSError as exc:
-            return FileResult(path, result.found, unwritable=exc.strerror or str(exc))
+        why = _unwritable(path)
+        if why is None:
+            try:
+                atomic_write(os.path.realpath(path), result.data)  # a symlink stays a link
+            except OSError as exc:
+                why = exc.strerror or str(exc)
+        if why is not None:
+            return FileResult(path, result.found, unwritable=why)
     return FileResult(path, result.remaining, fixed=fixed, changes=changes)
+
+
+def _unwritable(path: str) -> str | None:
+    """Why ``path`` is not to be written back, if it is not: only a regular file
+    its owner may write is replaced (root may write anything, but a read-only
+    mode says the user wants it kept)."""
+    info = os.stat(path)
+    if not stat.S_ISREG(info.st_mode):
+        return "not a regular file"
+    if not (info.st_mode & 0o222 and os.access(path, os.W_OK)):
+        return "the file is read-only"
+    return None
 
 
 def job(args: argparse.Namespace, checker: Checker) -> Callable[[str], FileResult] | None:
