@@ -313,3 +313,20 @@ def test_a_file_that_cannot_be_read_whole_is_not_fixed():
     assert result.data == data and not result.fixed
     assert "cannot be read whole" in result.reason
     assert "RTM101" in {d.code for d in result.remaining}
+
+
+def test_fixing_the_fuzz_files_never_raises_and_reports_what_is_left(tmp_path):
+    """Every kind of file the fuzzer writes (valid, breaking one rule, damaged)."""
+    rtmschema.generate(tmp_path, count=40, seed=13)
+    checker = Checker()
+    fixed = 0
+    for path in sorted(tmp_path.glob("*.rtm")):
+        data = path.read_bytes()
+        result = fix_bytes(data, checker, unsafe=True)
+        assert checker(result.data) == result.remaining, path.name
+        if result.changed:
+            fixed += 1
+            assert rtmschema.loads(result.data).format == rtmschema.loads(data).format
+            assert result.data[:8] == data[:8]                 # RTM_MDAT stays RTM_MDAT
+            assert not {d.code for d in result.remaining} & set(result.fixed) - {"RTM105", "RTM501"}
+    assert fixed >= 5
