@@ -11,8 +11,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from ...animation import ENCODING, Animation
-from ...grammar import NAME_SIZE
+from ...animation import Animation
 from ..rules.names import COLUMNS, name_keys, name_lengths
 from .base import Parts, fix, index, with_names, writable_names
 
@@ -26,40 +25,25 @@ def write_names(fields: np.ndarray, keys: np.ndarray) -> None:
     fields[region] = keys[region]
 
 
-def key_of(name: str) -> np.ndarray:
-    """A name as a (32,) field, zero-padded."""
-    raw = np.zeros(NAME_SIZE, np.uint8)
-    data = name.encode(ENCODING)
-    raw[:len(data)] = np.frombuffer(data, np.uint8)
-    return raw
-
-
-def _header_keys(names: np.ndarray) -> np.ndarray:
+def names_only(names: np.ndarray) -> np.ndarray:
+    """(..., 32) name fields -> their names alone, zero from each NUL on."""
     return name_keys(names, name_lengths(names))
 
 
-def _frame_names(anim: Animation, paths: Sequence[Parts]) -> Animation:
-    """The reported frame fields spelled as the header spells their bone."""
+@fix("RTM201", "RTM202")
+def header_name(anim: Animation, paths: Sequence[Parts], skeleton: object) -> Animation:
+    """The reported frame fields spelled as the header spells their bone
+    (another name, RTM201; the same in other letter case, RTM202)."""
     fields = writable_names(anim)
     if fields is None:
         return anim
     names, frames = fields
     f, b = index(paths, 1), index(paths, 3)
     frame_names = frames["Components"]["BoneName"]
-    mended = frame_names[f, b]
-    write_names(mended, _header_keys(names)[b])
+    mended = frame_names[f, b]  # a copy (fancy index), written back
+    write_names(mended, names_only(names)[b])
     frame_names[f, b] = mended
     return with_names(anim, anim.bones, names, frames)
-
-
-@fix("RTM201")
-def header_name(anim: Animation, paths: Sequence[Parts], skeleton: object) -> Animation:
-    return _frame_names(anim, paths)
-
-
-@fix("RTM202")
-def header_spelling(anim: Animation, paths: Sequence[Parts], skeleton: object) -> Animation:
-    return _frame_names(anim, paths)
 
 
 @fix("RTM206")

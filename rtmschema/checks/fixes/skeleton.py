@@ -7,9 +7,10 @@ from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 from ...animation import Animation
-from ..rules.names import fold_case, name_keys, name_lengths
+from ...codec import padded_names
+from ..rules.names import fold_case
 from .base import Parts, fix, index, with_names, writable_names
-from .names import key_of, write_names
+from .names import names_only, write_names
 
 if TYPE_CHECKING:
     from ...skeleton import Skeleton
@@ -34,10 +35,10 @@ def skeleton_spelling(anim: Animation, paths: Sequence[Parts], skeleton: Skeleto
     names, frames = fields
     frame_names = frames["Components"]["BoneName"]
     for b, canonical in renamed.items():
-        key = key_of(canonical)
-        header = name_keys(names[b:b + 1], name_lengths(names[b:b + 1]))[0]
+        key = padded_names((canonical,))[0]
+        header = names_only(names[b:b + 1])[0]
         column = frame_names[:, b]
-        same = (fold_case(name_keys(column, name_lengths(column))) == fold_case(header)).all(-1)
+        same = (fold_case(names_only(column)) == fold_case(header)).all(-1)
         mended = column[same]  # a copy: written back below (column is a view)
         write_names(mended, key[None].repeat(len(mended), 0))
         column[same] = mended
