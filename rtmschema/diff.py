@@ -133,16 +133,26 @@ def _properties(a: Animation, b: Animation, tolerance: float) -> list[Change]:
     return changes
 
 
-def _reordered(a: Animation, b: Animation, bones: list[tuple[int, int]]) -> list[int] | None:
-    """B's frames as indexes of A's, when B holds A's frames (exactly) in another order."""
+def _frame_keys(anim: Animation, raw: bool) -> list[bytes]:
+    """Each frame's content, exactly: its time and matrices, or (``raw``) its record's bytes."""
+    kept = anim.preserved
+    if raw and kept is not None:
+        return [frame.tobytes() for frame in kept.frames]
+    return [t.tobytes() + m.tobytes() for t, m in zip(anim.times, anim.transforms)]
+
+
+def _reordered(a: Animation, b: Animation) -> list[int] | None:
+    """B's frames as indexes of A's, when B holds A's frames (exactly, name
+    fields too when both are plain) in another order."""
     if a.n_frames != b.n_frames or a.bones != b.bones or np.array_equal(a.times, b.times):
         return None
+    raw = a.preserved is not None and b.preserved is not None
     keys: dict[bytes, list[int]] = {}
-    for i in range(a.n_frames):
-        keys.setdefault(a.times[i].tobytes() + a.transforms[i].tobytes(), []).append(i)
+    for i, key in enumerate(_frame_keys(a, raw)):
+        keys.setdefault(key, []).append(i)
     order = []
-    for j in range(b.n_frames):
-        found = keys.get(b.times[j].tobytes() + b.transforms[j].tobytes())
+    for key in _frame_keys(b, raw):
+        found = keys.get(key)
         if not found:
             return None
         order.append(found.pop(0))
@@ -243,15 +253,12 @@ def diff(a: Animation, b: Animation, *, tolerance: float = 0.0) -> list[Change]:
     changes += bone_changes
     if a.n_frames != b.n_frames:
         changes.append(Change(("header", "nFrames"), str(a.n_frames), str(b.n_frames)))
-    order = _reordered(a, b, bones)
+    order = _reordered(a, b)
     if order is not None:
         return changes + [Change(("frames",), detail="the same frames in another order: "
                                  f"A's frames {', '.join(map(str, order))}")]
     times = [t.tobytes() for t in a.times], [t.tobytes() for t in b.times]
-    whole = times
-    if a.n_bones == b.n_bones:
-        whole = ([t + m.tobytes() for t, m in zip(times[0], a.transforms)],
-                 [t + m.tobytes() for t, m in zip(times[1], b.transforms)])
+    whole = (_frame_keys(a, False), _frame_keys(b, False)) if a.n_bones == b.n_bones else times
     pairs, only_a, only_b = _pairs(*whole, coarse=times)
     changes += [Change(("frames", i), detail=f"only in A (time {fmt(a.times[i])})") for i in only_a]
     changes += [Change(("frames", j), detail=f"only in B (time {fmt(b.times[j])})") for j in only_b]
