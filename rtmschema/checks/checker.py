@@ -8,6 +8,7 @@ find.
 
 from __future__ import annotations
 
+import os
 from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
@@ -63,8 +64,9 @@ class Checker:
             from ..skeleton import Skeleton
             skeleton = Skeleton.resolve(skeleton)
         self.skeleton = skeleton
-        self.codes = select_codes(select, ignore)
         metadata = rule_specs()
+        # The rules on one file; those on a tree (configs, scope "addon") run in checks.addon.
+        self.codes = [c for c in select_codes(select, ignore) if metadata[c].scope != "addon"]
         # What each selected rule needs, worked out once rather than for every file.
         self._rules = [
             (code, _rules.IMPLEMENTATIONS[code], metadata[code].slug,
@@ -96,5 +98,14 @@ def check(source: Source, *, skeleton: Skeleton | str | None = None, select: Cod
     """Every finding on ``source`` (a path, a binary file object or bytes),
     sorted by offset; ``[]`` for a clean file. Bad bytes never raise: a fault
     is reported as RTM001..RTM003 and what was read before it is checked too.
-    Skeleton rules (RTM4xx) run only with a ``skeleton``."""
+    Skeleton rules (RTM4xx) run only with a ``skeleton``.
+
+    A folder is checked as ``rtmschema check FOLDER`` does: its animations, and the
+    configs of the addons in it (RTM7xx; each animation against the skeletons the
+    configs choose, unless ``skeleton`` is given). Every finding then has its ``file``."""
+    if isinstance(source, (str, os.PathLike)) and os.path.isdir(source):
+        from .addon import check_tree, diagnostics
+
+        return list(diagnostics(check_tree([source], skeleton=skeleton, select=select,
+                                           ignore=ignore)))
     return Checker(skeleton=skeleton, select=select, ignore=ignore)(source)

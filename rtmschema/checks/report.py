@@ -62,9 +62,10 @@ def _fix_hint(results: Sequence[FileResult], unsafe_fixes: bool) -> list[str]:
 
 def text(results: Sequence[FileResult], *, show_info: bool = True,
          unsafe_fixes: bool = False) -> str:
-    """``path:0x1A4: RTM101 error frames[3].time: message``, a line a finding
-    (``RTM202 [*] warning`` when ``--fix`` would mend it), then how many were
-    fixed or are fixable, then a summary line.
+    """``path:0x1A4: RTM101 error frames[3].time: message`` (a config's finding:
+    ``config.cpp:123:17: RTM701 error Cfg.States.Walk.file: message``), a line a
+    finding (``RTM202 [*] warning`` when ``--fix`` would mend it), then how many
+    were fixed or are fixable, then a summary line.
     Without ``show_info`` info findings are only counted: most real files
     carry junk after the NUL of every name (RTM206), and a line for each would
     bury the warnings."""
@@ -76,8 +77,8 @@ def text(results: Sequence[FileResult], *, show_info: bool = True,
             lines.append(f"{r.path}: not fixed: {r.note}")
         if r.unwritable is not None:
             lines.append(f"{r.path}: cannot be written, left as it was: {r.unwritable}")
-        lines.extend(f"{r.path}:0x{d.offset:X}: {d.code}{' [*]' * d.fixable(unsafe_fixes)} "
-                     f"{d.severity} {d.path}: {d.message}"
+        lines.extend(f"{r.path}:{d.where + ':' if d.where else ''} {d.code}"
+                     f"{' [*]' * d.fixable(unsafe_fixes)} {d.severity} {d.path}: {d.message}"
                      for d in r.diagnostics if show_info or d.severity > Severity.INFO)
     s = summary(results)
     found = ", ".join(_plural(s[str(sev)], str(sev)) for sev in sorted(Severity, reverse=True))

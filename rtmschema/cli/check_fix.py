@@ -12,10 +12,10 @@ import argparse
 import json
 import os
 import stat
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from functools import partial
 
-from ..checks.checker import Checker
+from ..checks.addon import PerFile, Plan, check_animation, checker_for
 from ..checks.fixing import fix_bytes
 from ..checks.report import FileResult
 from ..diff import diff
@@ -34,28 +34,32 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                         "bones, names, values); exit 1 when something would change")
 
 
-def fix_file(checker: Checker, unsafe: bool, write: bool, path: str) -> FileResult:
-    """Fix one file (written back when ``write``); its result holds what is left."""
+def fix_animation(unsafe: bool, write: bool, path: str, plan: Plan,
+                  codes: tuple[str, ...]) -> FileResult:
+    """Fix one animation with the rules ``codes`` and its plan's first skeleton
+    (written back when ``write``); its result holds what is left, as
+    :func:`check_animation` finds it (the other skeletons' RTM4xx too)."""
     try:
         data = read_source(path)
     except OSError as exc:
         return FileResult(path, [], exc.strerror or str(exc))
-    result = fix_bytes(data, checker, unsafe=unsafe)
+    result = fix_bytes(data, checker_for(plan[0][0], codes), unsafe=unsafe)
     if not result.changed:
-        return FileResult(path, result.remaining, note=result.reason)
+        return check_animation(path, plan, codes)._replace(note=result.reason)
     assert result.before is not None and result.after is not None
     changes = tuple(diff(result.before, result.after))
     fixed = sum(result.fixed.values())
-    if write:
-        why = _unwritable(path)
-        if why is None:
-            try:
-                atomic_write(os.path.realpath(path), result.data)  # a symlink stays a link
-            except OSError as exc:
-                why = exc.strerror or str(exc)
-        if why is not None:
-            return FileResult(path, result.found, unwritable=why)
-    return FileResult(path, result.remaining, fixed=fixed, changes=changes)
+    if not write:
+        return FileResult(path, result.remaining, fixed=fixed, changes=changes)
+    why = _unwritable(path)
+    if why is None:
+        try:
+            atomic_write(os.path.realpath(path), result.data)  # a symlink stays a link
+        except OSError as exc:
+            why = exc.strerror or str(exc)
+    if why is not None:  # the file is as it was, and so are its findings
+        return check_animation(path, plan, codes)._replace(unwritable=why)
+    return check_animation(path, plan, codes)._replace(fixed=fixed, changes=changes)
 
 
 def _unwritable(path: str) -> str | None:
@@ -70,13 +74,14 @@ def _unwritable(path: str) -> str | None:
     return None
 
 
-def job(args: argparse.Namespace, checker: Checker) -> Callable[[str], FileResult] | None:
-    """The per-file work of ``--fix`` / ``--diff``; None for a plain check."""
+def job(args: argparse.Namespace) -> PerFile | None:
+    """The per-animation work of ``--fix`` / ``--diff`` for :func:`check_tree`;
+    None for a plain check."""
     if not (args.fix or args.diff):
         return None
     if args.diff and args.format == "sarif":
         args.parser.error("--diff reports as text or json, not sarif")
-    return partial(fix_file, checker, args.unsafe_fixes, not args.diff)
+    return partial(fix_animation, args.unsafe_fixes, not args.diff)
 
 
 def diff_report(results: Sequence[FileResult], fmt: str = "text") -> tuple[str, int]:
