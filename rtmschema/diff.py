@@ -160,17 +160,22 @@ def _reordered(a: Animation, b: Animation) -> list[int] | None:
 
 
 def _summary(parts: Parts, delta: np.ndarray, frames_a: np.ndarray,
-             one: Callable[[int], Change]) -> list[Change]:
+             one: Callable[[int], Change], many: Callable[[int], str] | None = None) -> list[Change]:
     """``one(k)`` for each paired frame ``k`` that differs, or one line for all
-    beyond LISTED. ``delta`` (n,) is each pair's largest change, 0 where the same."""
+    beyond LISTED, which ``many(k)`` starts (default: the largest change) for
+    the ``k`` of the largest. ``delta`` (n,) is each pair's largest change, 0
+    where the same."""
     hit = np.nonzero(delta > 0)[0]
     if len(hit) <= LISTED:
         return [one(int(k)) for k in hit]
     k = int(np.argmax(delta))
-    largest = fmt(delta[k]) if np.isfinite(delta[k]) else "to or from a non-finite value"
-    return [Change(("frames", None, *parts),
-                   detail=f"largest change {largest} at frames[{int(frames_a[k])}], "
-                          f"in {len(hit)} of {len(delta)} frames")]
+    if many is None:
+        largest = fmt(delta[k]) if np.isfinite(delta[k]) else "to or from a non-finite value"
+        what = f"largest change {largest}"
+    else:
+        what = many(k)
+    return [Change(("frames", None, *parts), detail=f"{what} at frames[{int(frames_a[k])}], "
+                                                    f"in {len(hit)} of {len(delta)} frames")]
 
 
 def _matrix_change(parts: Parts, ma: np.ndarray, mb: np.ndarray) -> Change:
@@ -237,7 +242,8 @@ def _name_fields(a: Animation, b: Animation, frames: tuple[np.ndarray, np.ndarra
     for c, (i, _) in enumerate(bones):
         parts = ("components", i, "name")
         changes += _summary(parts, names_differ[:, c].astype(float), fa, lambda k, c=c, p=parts:
-                            Change(("frames", int(fa[k]), *p), _name(na[k, c]), _name(nb[k, c])))
+                            Change(("frames", int(fa[k]), *p), _name(na[k, c]), _name(nb[k, c])),
+                            lambda k, c=c: f"{_name(na[k, c])} -> {_name(nb[k, c])}")
     pad_differ = (_padding(na) != _padding(nb)).any(-1) & ~names_differ
     return changes + _frame_padding(pad_differ, fa, bones)
 

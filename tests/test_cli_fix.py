@@ -10,6 +10,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import rtmschema
@@ -184,3 +185,25 @@ def test_git_diff_shows_rtm_changes_as_text(files):
     # frames[3]'s own spelling of Spine1 ("spine1", in hex) is gone: the RTM202 fix
     assert changed == ["-  raw_names:", '-    2: "7370696e6531"']
     assert " - time: 0.15" in out
+
+
+ADDONS = ROOT.parent / "shared" / "addons"
+
+
+@pytest.mark.skipif(not (ADDONS / "MFR_Dogs").is_dir(), reason=f"no addons at {ADDONS}")
+def test_fix_in_an_addon_uses_the_skeleton_its_config_chooses(tmp_path, capsys, monkeypatch):
+    addon = tmp_path / "MFR_Dogs"
+    shutil.copytree(ADDONS / "MFR_Dogs", addon)
+    for path in addon.rglob("*"):
+        path.chmod(0o755 if path.is_dir() else 0o644)
+    rtm = addon / "anims" / "man_carry.rtm"   # a CfgGesturesMale state: OFP2_ManSkeleton
+    before = rtmschema.load(rtm)
+    done = run("check", "--fix", "--select", "RTM402", ".", cwd=tmp_path, capsys=capsys,
+               monkeypatch=monkeypatch)
+    assert done.returncode == 0, done.stdout
+    assert " RTM402 " not in done.stdout and "fixed" in done.stdout
+    after = rtmschema.load(rtm)
+    renamed = [(a, b) for a, b in zip(before.bones, after.bones) if a != b]
+    assert ("Neck", "neck") in renamed                       # the skeleton's spelling
+    assert all(a.lower() == b.lower() for a, b in renamed)
+    assert np.array_equal(after.transforms, before.transforms)
