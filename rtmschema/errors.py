@@ -63,6 +63,19 @@ class CorruptError(DecodeError):
     an unknown version or flag."""
 
 
+class EncodeError(RtmError):
+    """An animation that cannot be written in the format asked for (a matrix that
+    is no rotation, a value out of the format's range). ``parts`` is the data path
+    of the value (``frames[3].components[7].transform``), ``path`` the same
+    rendered; the message names it."""
+
+    def __init__(self, message: str, *, parts: Sequence[PathPart]) -> None:
+        self.parts = tuple(parts)
+        self.path = render_path(self.parts)
+        self.reason = message
+        super().__init__(f"{self.path}: {message}")
+
+
 class LimitError(DecodeError):
     """A file whose declared counts would take more memory than the limit
     (:class:`rtmschema.limits.Limits`) allows; nothing of that size was allocated."""

@@ -810,7 +810,9 @@ rules:
     fix-doc: >-
       Renames the bone to the skeleton's spelling: the header's name and every frame's name
       field that spells it ignoring case (a frame naming another bone, RTM201's, stays); the
-      padding stays. Safe: the game matches bone names ignoring case.
+      padding stays. Safe: the game matches bone names ignoring case. A BMTR file spells
+      every name in lower case (as the game's binariser writes them), so there the fix
+      changes nothing.
     examples:
       pass:
         skeleton: [[Pelvis, ""], [Spine, Pelvis], [Spine1, Spine]]

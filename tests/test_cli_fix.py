@@ -207,3 +207,15 @@ def test_fix_in_an_addon_uses_the_skeleton_its_config_chooses(tmp_path, capsys, 
     assert ("Neck", "neck") in renamed                       # the skeleton's spelling
     assert all(a.lower() == b.lower() for a, b in renamed)
     assert np.array_equal(after.transforms, before.transforms)
+
+
+def test_a_bmtr_file_is_fixed_as_bmtr(files, capsys, monkeypatch):
+    from test_fixes_bmtr import _bmtr
+
+    (files / "bin.rtm").write_bytes(_bmtr(4, [0.25, 0.5, 1]))
+    done = run("check", "--fix", "--unsafe-fixes", "bin.rtm", cwd=files, capsys=capsys,
+               monkeypatch=monkeypatch)
+    assert done.returncode == 0 and "fixed 1 finding in 1 file" in done.stdout
+    anim = rtmschema.load(files / "bin.rtm")
+    assert (anim.format, anim.version) == ("BMTR", 4)
+    assert anim.times.tolist() == [0, np.float32(1 / 3), 1]

@@ -11,13 +11,17 @@ from __future__ import annotations
 
 from collections import Counter
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 from ..animation import Animation
 from ..codec import decode, dumps
-from ..errors import RtmError
+from ..errors import EncodeError, RtmError
 from .checker import Checker
 from .diagnostics import Diagnostic
 from .fixes import FIXES
+
+if TYPE_CHECKING:
+    from ..skeleton import Skeleton
 
 #: More rounds than this and a fix is undoing another's work: stop.
 MAX_ROUNDS = 4 * len(FIXES)
@@ -28,11 +32,13 @@ class NotFixable(RtmError):
     whole, or not written back in its format)."""
 
 
-def encode_like(anim: Animation, skeleton: object = None) -> bytes:
-    """``anim`` in the format it was read from."""
-    if anim.format == "BMTR":
-        raise NotFixable("fixing a BMTR file needs a BMTR writer, which rtmschema does not have yet")
-    return dumps(anim)
+def encode_like(anim: Animation, skeleton: Skeleton | None = None) -> bytes:
+    """``anim`` in the format (and BMTR version) it was read from; a BMTR file
+    through the skeleton it was converted with."""
+    try:
+        return dumps(anim, anim.format, anim.version, skeleton)
+    except EncodeError as exc:  # a matrix BMTR cannot hold (no rotation)
+        raise NotFixable(f"the fixed animation cannot be written as {anim.format}: {exc}") from None
 
 
 @dataclass(frozen=True)
