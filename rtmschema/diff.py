@@ -3,7 +3,8 @@
 
 Two files are compared as animations, whatever their formats (a BMTR file
 against its plain conversion): header counts and displacement, properties,
-bone names, frame times and matrices, and, where both files are plain, the raw
+bone names (ignoring case between BMTR, which writes every name in lower
+case, and another format), frame times and matrices, and, where both files are plain, the raw
 name fields of every frame (names and the padding after their NUL). Floats
 are the same within ``tolerance`` (NaN equals NaN); names and texts exactly.
 
@@ -110,8 +111,11 @@ def _bone_pairs(a: Animation, b: Animation) -> tuple[list[tuple[int, int]], list
                     for i in range(a.n_bones) if i not in paired_a]
         changes += [Change(("bones", j), detail=f"only in B: {b.bones[j]!r}")
                     for j in range(b.n_bones) if j not in paired_b]
+    # BMTR spells every name in lower case: against another format, case is no difference
+    fold = a.format != b.format and "BMTR" in (a.format, b.format)
     changes += [Change(("bones", i), repr(a.bones[i]), repr(b.bones[j]))
-                for i, j in pairs if a.bones[i] != b.bones[j]]
+                for i, j in pairs if a.bones[i] != b.bones[j]
+                and not (fold and a.bones[i].lower() == b.bones[j].lower())]
     return pairs, changes
 
 

@@ -3,7 +3,7 @@
 
 from __future__ import annotations
 
-import dataclasses
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -89,3 +89,12 @@ def test_plain_against_its_bmtr_form_within_the_quantisation():
     bmtr = rtmschema.loads(rtmschema.dumps(anim, "BMTR", 5))
     assert diff(anim, bmtr) != []                          # quantised: not bit for bit
     assert diff(anim, bmtr, tolerance=1e-3) == []          # within BMTR's precision
+
+
+def test_the_walk_example_against_its_bmtr_form():
+    """Rotations quantised to 1/32767 per quaternion component, names in lower case."""
+    plain = rtmschema.load(Path(__file__).parent.parent / "examples" / "walk.rtm")
+    bmtr = rtmschema.loads(rtmschema.dumps(plain, "BMTR", 5))
+    assert bmtr.bones == tuple(b.lower() for b in plain.bones)
+    assert {c.parts[-1] for c in diff(plain, bmtr)} == {"transform"}
+    assert diff(plain, bmtr, tolerance=1e-4) == []

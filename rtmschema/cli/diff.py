@@ -32,7 +32,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("b", metavar="B")
     p.add_argument("--tolerance", type=_tolerance, default=0.0, metavar="T",
                    help="largest difference of two floats that counts as the same (default 0; "
-                        "about 3e-5 covers BMTR's quaternion quantisation)")
+                        "1e-4 covers what BMTR's quantised quaternions change in a matrix)")
     p.add_argument("--format", choices=_FORMATS, default="text", help="output format (text)")
     p.add_argument("--skeleton", metavar="NAME|model.cfg[:Class]",
                    help="the skeleton that converts binarised files (default OFP2_ManSkeleton)")
