@@ -16,6 +16,7 @@ from collections.abc import Sequence
 from functools import partial
 
 from ..checks.addon import PerFile, Plan, check_animation, checker_for
+from ..checks.diagnostics import Diagnostic
 from ..checks.fixing import fix_bytes
 from ..checks.report import FileResult
 from ..diff import diff
@@ -34,6 +35,14 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                         "bones, names, values); exit 1 when something would change")
 
 
+def _report(path: str, plan: Plan, codes: tuple[str, ...], found: list[Diagnostic]) -> FileResult:
+    """The findings ``found`` by the plan's first checker, or with several
+    skeletons (or one a config chose) what :func:`check_animation` finds."""
+    if len(plan) == 1 and not plan[0][1]:
+        return FileResult(path, found)
+    return check_animation(path, plan, codes)
+
+
 def fix_animation(unsafe: bool, write: bool, path: str, plan: Plan,
                   codes: tuple[str, ...]) -> FileResult:
     """Fix one animation with the rules ``codes`` and its plan's first skeleton
@@ -45,7 +54,7 @@ def fix_animation(unsafe: bool, write: bool, path: str, plan: Plan,
         return FileResult(path, [], exc.strerror or str(exc))
     result = fix_bytes(data, checker_for(plan[0][0], codes), unsafe=unsafe)
     if not result.changed:
-        return check_animation(path, plan, codes)._replace(note=result.reason)
+        return _report(path, plan, codes, result.found)._replace(note=result.reason)
     assert result.before is not None and result.after is not None
     changes = tuple(diff(result.before, result.after))
     fixed = sum(result.fixed.values())
@@ -58,15 +67,18 @@ def fix_animation(unsafe: bool, write: bool, path: str, plan: Plan,
         except OSError as exc:
             why = exc.strerror or str(exc)
     if why is not None:  # the file is as it was, and so are its findings
-        return check_animation(path, plan, codes)._replace(unwritable=why)
-    return check_animation(path, plan, codes)._replace(fixed=fixed, changes=changes)
+        return _report(path, plan, codes, result.found)._replace(unwritable=why)
+    return _report(path, plan, codes, result.remaining)._replace(fixed=fixed, changes=changes)
 
 
 def _unwritable(path: str) -> str | None:
     """Why ``path`` is not to be written back, if it is not: only a regular file
     its owner may write is replaced (root may write anything, but a read-only
     mode says the user wants it kept)."""
-    info = os.stat(path)
+    try:
+        info = os.stat(path)
+    except OSError as exc:
+        return exc.strerror or str(exc)
     if not stat.S_ISREG(info.st_mode):
         return "not a regular file"
     if not (info.st_mode & 0o222 and os.access(path, os.W_OK)):
