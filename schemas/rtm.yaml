@@ -31,7 +31,9 @@
 #    `slug`, default `severity` (error | warning | info), one-line `summary`, `doc` (what, why
 #    it matters in the game and tools, how to fix), `path` (the data path pattern findings
 #    carry; `[*]` is any index, `|` separates alternatives, `*` alone is any path),
-#    `parameters` (name: {default, doc}) and `examples: {pass, fail}`. A rule that
+#    `parameters` (name: {default, doc}), `examples: {pass, fail}` and `explains` (code
+#    prefixes of the rules whose findings in the same file a finding of this one explains: a
+#    report lists it and counts those without listing them). A rule that
 #    `rtmschema check --fix` can mend also has `fix` (`safe`: what the game plays stays the
 #    same; `unsafe`: it may change, so the fix runs only with `--unsafe-fixes`), `fix-doc`
 #    (what the fix does, and why it is that safe) and `fixed` (what the fix alone makes of
@@ -363,7 +365,11 @@ rules:
       misreads such a file. Usually an interrupted copy or download, or a writer that crashed:
       take the file again from its source. The frames before the fault are still checked;
       RTM105 and RTM208 are not reported on a truncated file (its end is missing, not
-      mistimed).
+      mistimed). A count the data does not bear out also misplaces what is read by it: a
+      lying nBones reads frame data as hundreds of empty bone names. So a report lists this
+      finding and counts, but does not list, the file's name, time, matrix and skeleton
+      findings (`rtmschema check --show-explained` lists them).
+    explains: [RTM1, RTM2, RTM3, RTM4]
     examples:
       pass: {}
       fail:

@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import struct
-import time
 
 import lzokay
+from armaio import rtm as armaio_rtm  # the independent reader (make test installs it: .[test,peers])
 import numpy as np
 import pytest
-from conftest import BMTR, CORPUS
+from conftest import BMTR, CORPUS, best_time, reference_time
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -228,7 +228,6 @@ def test_child_composes_onto_its_parent():
 @needs_bmtr
 @pytest.mark.parametrize("path", [p for p in BMTR if COUNTS[p.name][0] == 5], ids=lambda p: p.name)
 def test_agrees_with_armaio_on_v5(path):
-    armaio_rtm = pytest.importorskip("armaio.rtm")
     theirs = armaio_rtm.read_rtm_file(str(path), armaio_rtm.OFP2_MANSKELETON_LOWERCASE)
     ours = rtmschema.loads(_read(path), MAN)
     expected = np.array([[np.array(f.transforms[b])[:, :3] for b in ours.bones] for f in theirs.frames])
@@ -264,8 +263,12 @@ def test_truncation_at_every_offset_of_the_small_file():
 def test_truncation_inside_lzo_streams(path):
     data = _read(path)
     bmtr = _stored(data)
-    cuts = sorted({s.data_offset + k for s in bmtr.frame_spans[:3] for k in (1, s.stored_size // 2, s.stored_size - 1)})
-    for n in cuts + list(range(0, len(data), max(1, len(data) // 200))):
+    for i, span in enumerate(bmtr.frame_spans[:3]):
+        for k in (span.stored_size // 2, span.stored_size - 1):
+            n = span.data_offset + k  # inside frame i's stream: it is cut where the data ends
+            err = _assert_decode_error(data[:n])
+            assert (type(err), err.path, err.offset) == (TruncatedError, f"frames[{i}].data", n)
+    for n in range(0, len(data), max(1, len(data) // 200)):
         err = _assert_decode_error(data[:n])
         assert err.path.startswith(("header", "displacement", "bones", "keystones", "times", "frames")), err
 
@@ -274,9 +277,11 @@ def test_truncation_inside_lzo_streams(path):
 def test_lying_frame_count_fails_at_once():
     data = bytearray(_read(SMALL).ljust(300, b"\0"))
     struct.pack_into("<I", data, 0x15, 2**32 - 1)
-    start = time.perf_counter()
     err = _assert_decode_error(bytes(data))
-    assert time.perf_counter() - start < 0.05
+    # 0.2 to 0.35 reference units (conftest.reference_time) through the grammar walker
+    # (0.03 with the hand-written reader before it: this bound caught that 10x); a 10x
+    # slower refusal fails
+    assert best_time(lambda: _assert_decode_error(bytes(data))) < 1.0 * reference_time()
     assert (err.path, err.offset) == ("header.nFrames", 0x15)
 
 

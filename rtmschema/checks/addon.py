@@ -109,15 +109,17 @@ def _addon_diagnostics(addons: Addons, codes: Iterable[str]) -> list[Diagnostic]
     return out
 
 
-def check_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | str | None = None,
-               select: Codes = None, ignore: Codes = None, configs: bool = True,
-               jobs: int = 1, progress: Progress | None = None,
-               per_file: PerFile | None = None) -> list[FileResult]:
-    """Every finding on the files and folders named: one :class:`FileResult` per
-    animation and per config file read, animations in the order named, configs
-    after them. ``per_file`` does the work on each animation (default
-    :func:`check_animation`; it runs in the workers, so it must pickle). Raises FileNotFoundError for a path that names nothing, ValueError
-    for unknown codes, SkeletonError for a ``skeleton`` that cannot be found."""
+def iter_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | str | None = None,
+              select: Codes = None, ignore: Codes = None, configs: bool = True, jobs: int = 1,
+              excluded: Callable[[str], bool] | None = None, force_exclude: bool = False,
+              progress: Progress | None = None, per_file: PerFile | None = None
+              ) -> Iterator[FileResult]:
+    """:func:`check_tree`'s results one at a time, each animation's as soon as it is
+    checked (with the config findings on it), then the config files'. ``excluded``
+    paths are left out as :func:`~rtmschema.checks.files.expand` says; ``progress``
+    is handed the animations' results and their number. ``per_file`` does the work
+    on each animation (default :func:`check_animation`; it runs in the workers, so
+    it must pickle)."""
     paths = [os.fspath(p) for p in paths]
     override = Skeleton.resolve(skeleton) if skeleton is not None else None
     chosen = select_codes(select, ignore)
@@ -126,10 +128,15 @@ def check_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | 
     addon_codes = [c for c in chosen if specs[c].scope == "addon"]
     named_configs = [p for p in paths if os.path.isfile(p)
                      and Path(p).suffix.lower() in CONFIG_SUFFIXES] if configs else []
-    files = [f for f in expand(paths) if f not in named_configs]
+    files = [f for f in expand(paths, excluded or (lambda path: False), force_exclude)
+             if f not in named_configs]
     folders = [p for p in paths if os.path.isdir(p)]
     addons = Addons.read(folders) if configs and folders else None
     plans = _plans(files, addons, override)
+    # The config findings first, so that each animation's come out with it.
+    by_file: dict[str, list[Diagnostic]] = {}
+    for d in _addon_diagnostics(addons, addon_codes) if addons is not None else ():
+        by_file.setdefault(d.file or "", []).append(d)
     pool = ProcessPoolExecutor(max_workers=min(jobs, len(files))) if jobs > 1 and len(files) > 1 \
         else None
     try:
@@ -137,35 +144,41 @@ def check_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | 
         one = per_file or check_animation
         done: Iterator[FileResult] = (pool.map(one, files, plans, codes, chunksize=4)
                                       if pool is not None else map(one, files, plans, codes))
-        results = list(progress(done, len(files)) if progress is not None else done)
+        for r in done if progress is None else progress(done, len(files)):
+            extra = by_file.pop(r.path, [])
+            yield r._replace(diagnostics=r.diagnostics + extra) if extra else r
     finally:
         if pool is not None:
             pool.shutdown(cancel_futures=True)
     for config in named_configs:  # checked alone: its own problems, no references
         alone = Addons.read_alone(config)
-        results += _merge([], alone, _addon_diagnostics(alone, [c for c in addon_codes
-                                                                if c in ALONE_CODES]))
-    if addons is None:
-        return results
-    return _merge(results, addons, _addon_diagnostics(addons, addon_codes))
+        yield from _configs(alone, _addon_diagnostics(alone, [c for c in addon_codes
+                                                              if c in ALONE_CODES]))
+    if addons is not None:
+        yield from _configs(addons, [d for ds in by_file.values() for d in ds])
 
 
-def _merge(results: list[FileResult], addons: Addons, found: list[Diagnostic]
-           ) -> list[FileResult]:
-    """The config findings put with their files (the animations' own, or a result for
-    each config file read)."""
+def check_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | str | None = None,
+               select: Codes = None, ignore: Codes = None, configs: bool = True,
+               jobs: int = 1) -> list[FileResult]:
+    """Every finding on the files and folders named: one :class:`FileResult` per
+    animation and per config file read, animations in the order named, configs
+    after them. Raises FileNotFoundError for a path that names nothing, ValueError
+    for unknown codes, SkeletonError for a ``skeleton`` that cannot be found."""
+    return list(iter_tree(paths, skeleton=skeleton, select=select, ignore=ignore,
+                          configs=configs, jobs=jobs))
+
+
+def _configs(addons: Addons, found: list[Diagnostic]) -> Iterator[FileResult]:
+    """A result for each config file read, with its findings (and one for each other
+    file a finding names: a config.bin, an unreadable include)."""
     by_file: dict[str, list[Diagnostic]] = {}
     for d in found:
         by_file.setdefault(d.file or "", []).append(d)
-    out = []
-    for r in results:
-        extra = by_file.pop(r.path, [])
-        out.append(r._replace(diagnostics=r.diagnostics + extra) if extra else r)
     for path in addons.files_read:
-        out.append(FileResult(str(path), _sorted(by_file.pop(str(path), []))))
-    for path, diagnostics in by_file.items():  # e.g. a config.bin, an unreadable include
-        out.append(FileResult(path, _sorted(diagnostics)))
-    return out
+        yield FileResult(str(path), _sorted(by_file.pop(str(path), [])))
+    for path, diagnostics in by_file.items():
+        yield FileResult(path, _sorted(diagnostics))
 
 
 def _sorted(found: list[Diagnostic]) -> list[Diagnostic]:

@@ -13,10 +13,12 @@ import os
 import sys
 from collections.abc import Sequence
 
+from .. import __version__
 from ..errors import RtmError
 
 #: Sub-command modules, in the order ``--help`` lists them.
-COMMANDS = ("check", "diff", "info", "convert", "binarize", "dump", "build", "docs", "ksy", "fuzz")
+COMMANDS = ("check", "rule", "diff", "info", "convert", "binarize", "dump", "build", "docs", "ksy",
+            "fuzz")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -24,10 +26,25 @@ def build_parser() -> argparse.ArgumentParser:
         prog="rtmschema",
         description="Read, check and convert RTM animation files (Operation Flashpoint, Arma).",
     )
+    parser.add_argument("--version", action="version", version=f"rtmschema {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name in COMMANDS:
         importlib.import_module(f"{__name__}.{name}").register(sub)
     return parser
+
+
+def reason(exc: BaseException) -> str:
+    """What went wrong with an input, without Python's ``[Errno N]``."""
+    if isinstance(exc, OSError) and exc.strerror:
+        return exc.strerror
+    return str(exc)
+
+
+def error_text(exc: BaseException) -> str:
+    """``PATH: No such file or directory`` for a system error on a path, else the message."""
+    if isinstance(exc, OSError) and exc.filename is not None:
+        return f"{exc.filename}: {reason(exc)}"
+    return reason(exc)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -42,7 +59,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 141
     except (RtmError, OSError) as exc:
         # Bad input or an unreadable/unwritable path: one line, never a traceback.
-        print(f"rtmschema: error: {exc}", file=sys.stderr)
+        print(f"rtmschema: error: {error_text(exc)}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         return 130

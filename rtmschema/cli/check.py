@@ -1,23 +1,43 @@
 """``rtmschema check PATH...``: every deviation of RTM files from the format and the rules,
-and of the addons' configs in folders (:mod:`rtmschema.checks.addon`)."""
+and of the addons' configs in folders (:mod:`rtmschema.checks.addon`).
+
+Flags and settings are ruff's where ruff has one (names and meaning); every setting can
+also come from a configuration file (:mod:`rtmschema.cli.settings`).
+"""
 
 from __future__ import annotations
 
 import argparse
+import json
+import os
 import sys
 from collections.abc import Iterator
+from dataclasses import replace
+from typing import Any
 
-from ..checks.addon import check_tree
-from ..checks.checker import select_codes
-from ..checks.diagnostics import Severity
-from ..fileio import atomic_write
-from ..checks.report import FileResult, text, to_json
+from ..checks.addon import iter_tree
+from ..checks.checker import Checker
+from ..checks.diagnostics import Diagnostic, Severity
+from ..checks.present import explain
+from ..checks.report import (FileResult, fix_lines, grouped_lines, statistics, statistics_text,
+                             summary_line, text_lines, to_json)
 from ..checks.sarif import to_sarif
-from . import check_fix
+from ..errors import RtmError
+from ..fileio import atomic_write
+from ..schema.settings import SettingsError, settings_schema
+from . import check_fix, reason
+from .settings import Settings, resolve, show
 
 #: Show a progress bar (on a terminal) from this many files on.
 MANY = 20
-_FORMATS = ("text", "json", "sarif")
+#: The path that means standard input, as in ruff.
+STDIN = "-"
+#: The formats printed a file at a time, as files finish.
+STREAMED = {"text": text_lines, "grouped": grouped_lines}
+
+
+def _help(key: str) -> str:
+    return settings_schema()[key].summary
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -29,76 +49,234 @@ def register(sub: argparse._SubParsersAction) -> None:
                     "animations: rules RTM7xx at file:line:column, and each animation "
                     "against the skeleton of every class that plays it. Exit 0: no error "
                     "(with --strict: no warning either); 1: findings at that level; 2: usage "
-                    "error or a path that cannot be read.")
-    p.add_argument("paths", nargs="+", metavar="PATH",
+                    "error or a path that cannot be read. Settings also come from "
+                    "[tool.rtmschema] in the nearest pyproject.toml or an rtmschema.toml "
+                    "(docs/settings.md).")
+    p.add_argument("paths", nargs="*", metavar="PATH", default=["."],
                    help="files, folders (searched recursively for *.rtm; with the configs of "
-                        "the addons in them) or glob patterns")
+                        "the addons in them), glob patterns, or - for standard input "
+                        "(default: .)")
     p.add_argument("--no-config", action="store_true",
                    help="check the animations of folders alone, without their configs "
                         "(config.cpp, model.cfg: rules RTM7xx, and the skeletons they choose)")
-    p.add_argument("--format", choices=_FORMATS, default="text", help="report format (text)")
+    codes = "comma-separated rule codes, prefixes (RTM1 = RTM1xx), slugs or ALL; repeatable"
+    for key in ("select", "extend-select", "ignore"):
+        p.add_argument(f"--{key}", action="append", metavar="RULES",
+                       help=f"{_help(key)} ({codes})")
+    for key in ("exclude", "extend-exclude"):
+        p.add_argument(f"--{key}", action="append", metavar="GLOBS",
+                       help=f"{_help(key)} (comma-separated; repeatable)")
+    p.add_argument("--force-exclude", action="store_true",
+                   help="apply the exclusions to files named on the command line too")
     p.add_argument("--skeleton", metavar="NAME|model.cfg[:Class]",
-                   help="check the bones of every animation against this skeleton (rules "
-                        "RTM4xx), whatever the configs choose")
-    p.add_argument("--select", metavar="CODES",
-                   help="comma-separated codes or prefixes to check (RTM1 = RTM1xx); default all")
-    p.add_argument("--ignore", metavar="CODES", help="comma-separated codes or prefixes to skip")
-    p.add_argument("--strict", action="store_true", help="warnings fail too (exit 1)")
-    p.add_argument("--show-info", action="store_true",
-                   help="list info findings in the text report too (they are always counted, "
-                        "and always in json and sarif)")
+                   help=f"{_help('skeleton')} Overrides what the addons' configs choose.")
+    p.add_argument("--format", choices=settings_schema()["format"].choices,
+                   help=f"{_help('format')} (default: text)")
+    p.add_argument("--strict", action=argparse.BooleanOptionalAction, help=_help("strict"))
+    p.add_argument("--show-info", action=argparse.BooleanOptionalAction, help=_help("show-info"))
+    p.add_argument("--show-explained", action="store_true",
+                   help="list the findings a fault explains too (a truncated file's names and "
+                        "matrices read by a lying count)")
+    p.add_argument("--statistics", action="store_true",
+                   help="print how many findings each rule gave, not the findings")
+    p.add_argument("--exit-zero", action="store_true",
+                   help="exit 0 even when there are findings (2 still for unreadable input)")
+    p.add_argument("-q", "--quiet", action="store_true",
+                   help="print the findings and nothing else (no summary, no progress)")
+    p.add_argument("-s", "--silent", action="store_true",
+                   help="print nothing but errors; the exit code says what was found")
+    p.add_argument("--stdin-filename", metavar="PATH",
+                   help="the name to report standard input (-) under; also what "
+                        "per-file-ignores and the configuration search see")
     p.add_argument("-j", "--jobs", type=int, default=1, metavar="N",
-                   help="worker processes (default 1)")
+                   help="worker processes (default 1; 0: one per core; never more than "
+                        "files or cores)")
     p.add_argument("-o", "--output", metavar="FILE", help="write the report here, not to stdout")
+    p.add_argument("--config", metavar="FILE",
+                   help="read this configuration file (pyproject.toml or rtmschema.toml) "
+                        "rather than looking for one")
+    p.add_argument("--isolated", action="store_true",
+                   help="read no settings file (pyproject.toml, rtmschema.toml), as ruff's")
+    p.add_argument("--show-settings", action="store_true",
+                   help="print the settings in force, each with where it came from, and exit")
     check_fix.add_arguments(p)
     p.set_defaults(func=run, parser=p)
 
 
-def _progress(results: Iterator[FileResult], total: int) -> Iterator[FileResult]:
-    """Pass results through, drawing a bar on stderr (from MANY files on)."""
-    if total < MANY:
-        yield from results
-        return
-    width = 30
-    for done, result in enumerate(results, 1):
-        filled = width * done // total
-        sys.stderr.write(f"\rchecking [{'#' * filled}{'.' * (width - filled)}] {done}/{total}")
-        sys.stderr.flush()
-        yield result
-    sys.stderr.write("\r\033[K")
+def _finish(settings: Settings, explained: bool, r: FileResult) -> FileResult:
+    """A result as the report shows it: per-file ignores and severities of the settings
+    applied, and (unless ``explained``) what a fault explains counted, not listed."""
+    overrides = settings["severity"]
+    found: list[Diagnostic] = []
+    for d in r.diagnostics:
+        if d.code in settings.ignored_codes(d.file or r.path):
+            continue
+        if d.code in overrides:
+            d = replace(d, severity=Severity.parse(overrides[d.code]))
+        found.append(d)
+    if explained:
+        return r._replace(diagnostics=found)
+    kept, n = explain(found)
+    return r._replace(diagnostics=kept, explained=n)
 
 
-def _exit_code(results: list[FileResult], strict: bool) -> int:
+def _stdin(checker: Checker, name: str) -> FileResult:
+    try:
+        return FileResult(name, checker(sys.stdin.buffer))
+    except OSError as exc:
+        return FileResult(name, [], reason(exc))
+
+
+def cores() -> int:
+    """The cores this process may run on."""
+    if hasattr(os, "sched_getaffinity"):
+        return len(os.sched_getaffinity(0))
+    return os.cpu_count() or 1  # pragma: no cover (macOS, Windows)
+
+
+def workers(jobs: int, n_files: int) -> int:
+    """Worker processes for ``-j jobs``: 0 is one a core; never more than files or cores."""
+    return max(1, min(jobs or cores(), cores(), n_files))
+
+
+class _Out:
+    """Where the report goes: stdout as it comes (clearing the progress bar first), or,
+    with ``-o``, gathered and written atomically at the end."""
+
+    def __init__(self, output: str | None, bar: bool, total: int) -> None:
+        self.output, self.bar, self.total, self.done = output, bar, total, 0
+        self.parts: list[str] = []
+
+    def write(self, text: str) -> None:
+        if not text:
+            return
+        if self.output is not None:
+            self.parts.append(text)
+            return
+        self.clear()
+        sys.stdout.write(text)
+        sys.stdout.flush()
+        self.draw()
+
+    def step(self) -> None:
+        self.done += 1
+        self.draw()
+
+    def clear(self) -> None:
+        if self.bar:
+            sys.stderr.write("\r\033[K")
+            sys.stderr.flush()
+
+    def draw(self) -> None:
+        if self.bar and self.done <= self.total:
+            width = 30
+            filled = width * self.done // self.total
+            sys.stderr.write(f"\rchecking [{'#' * filled}{'.' * (width - filled)}] "
+                             f"{self.done}/{self.total}")
+            sys.stderr.flush()
+
+    def close(self) -> None:
+        if self.output is not None:
+            atomic_write(self.output, "".join(self.parts).encode("utf-8"))
+
+
+def _exit_code(results: list[FileResult], strict: bool, exit_zero: bool) -> int:
     if any(r.error is not None for r in results):
         return 2
+    if exit_zero:
+        return 0
     fails = Severity.WARNING if strict else Severity.ERROR
     return int(any(d.severity >= fails for r in results for d in r.diagnostics))
 
 
+def _flag_values(args: argparse.Namespace) -> dict[str, Any]:
+    """The command line's value for each setting, None where not given."""
+    def split(values: list[str] | None) -> list[str] | None:
+        if values is None:
+            return None
+        return [v.strip() for value in values for v in value.split(",") if v.strip()]
+
+    return {"select": split(args.select), "extend-select": split(args.extend_select),
+            "ignore": split(args.ignore), "exclude": split(args.exclude),
+            "extend-exclude": split(args.extend_exclude), "skeleton": args.skeleton,
+            "format": args.format, "strict": args.strict, "show-info": args.show_info}
+
+
+def _error(message: str) -> int:
+    print(f"rtmschema: error: {message}", file=sys.stderr)
+    return 2
+
+
 def run(args: argparse.Namespace) -> int:
-    if args.jobs < 1:
-        args.parser.error("-j must be at least 1")
+    if args.jobs < 0:
+        args.parser.error(f"argument -j/--jobs: {args.jobs} is below 0 (0 means one per core)")
+    stdin = STDIN in args.paths
+    if stdin and len(args.paths) > 1:
+        args.parser.error("- (standard input) cannot be checked together with other paths")
+    if args.stdin_filename is not None and not stdin:
+        args.parser.error("--stdin-filename names standard input: give - as the path")
+    where = [args.stdin_filename or "."] if stdin else args.paths
     try:
-        select_codes(args.select, args.ignore)
-    except ValueError as exc:
-        args.parser.error(str(exc))
-    progress = _progress if sys.stderr.isatty() else None
-    results = check_tree(args.paths, skeleton=args.skeleton, select=args.select,
-                         ignore=args.ignore, configs=not args.no_config, jobs=args.jobs,
-                         progress=progress, per_file=check_fix.job(args))
-    for r in results:
+        settings = resolve(_flag_values(args), where, config=args.config,
+                           no_config=args.isolated)
+    except SettingsError as exc:
+        return _error(str(exc))
+    if args.show_settings:
+        sys.stdout.write(show(settings))
+        return 0
+    fmt = settings["format"]
+    out = _Out(args.output, False, 0)
+    quiet = args.quiet or (args.silent and args.output is None)
+
+    def progress(results: Iterator[FileResult], total: int) -> Iterator[FileResult]:
+        out.total, out.bar = total, sys.stderr.isatty() and total >= MANY and not quiet
+        return results
+
+    if stdin:
+        checker = Checker(skeleton=settings["skeleton"], select=settings.codes)
+        results: Iterator[FileResult] = iter([_stdin(checker, args.stdin_filename or STDIN)])
+    else:
+        # a generator: a path that names nothing or a bad skeleton raises at the first result
+        results = iter_tree(args.paths, skeleton=settings["skeleton"], select=settings.codes,
+                            configs=not args.no_config, jobs=workers(args.jobs, sys.maxsize),
+                            excluded=settings.excluded, force_exclude=args.force_exclude,
+                            progress=progress, per_file=check_fix.job(args, fmt))
+    return _report(args, settings, out, (_finish(settings, args.show_explained, r)
+                                         for r in results))
+
+
+def _report(args: argparse.Namespace, settings: Settings, out: _Out,
+            results_iter: Iterator[FileResult]) -> int:
+    fmt, show_info = settings["format"], settings["show-info"]
+    silent = args.silent and args.output is None  # a report asked for is still written
+    quiet = args.quiet or silent
+    streamed = STREAMED.get(fmt) if not (args.statistics or silent or args.diff) else None
+    results = []
+    for r in results_iter:
+        results.append(r)
         if r.error is not None:
+            out.clear()
             print(f"rtmschema: error: {r.path}: {r.error}", file=sys.stderr)
+        if streamed is not None:
+            out.write("".join(f"{line}\n" for line in streamed(r, show_info, args.unsafe_fixes)))
+        out.step()
+    out.clear()
+    out.bar = False  # the report's end is printed without it
     if args.diff:
-        report, code = check_fix.diff_report(results, args.format)
+        report, code = check_fix.diff_report(results, fmt)
+        out.write(report)
+        out.close()
+        return code
+    if silent:
+        pass
+    elif args.statistics:
+        rows = statistics(results, show_info or fmt not in STREAMED)
+        out.write(json.dumps(rows, indent=2) + "\n" if fmt == "json" else statistics_text(rows))
+    elif streamed is not None:
+        if not quiet:
+            out.write("".join(f"{line}\n" for line in fix_lines(results, args.unsafe_fixes)))
+            out.write(summary_line(results, show_info) + "\n")
     else:
-        if args.format == "text":
-            report = text(results, show_info=args.show_info, unsafe_fixes=args.unsafe_fixes)
-        else:
-            report = {"json": to_json, "sarif": to_sarif}[args.format](results)
-        code = check_fix.exit_code(results, _exit_code(results, args.strict))
-    if args.output:
-        atomic_write(args.output, report.encode("utf-8"))
-    else:
-        sys.stdout.write(report)
-    return code
+        out.write({"json": to_json, "sarif": to_sarif}[fmt](results))
+    out.close()
+    return check_fix.exit_code(results, _exit_code(results, settings["strict"], args.exit_zero))

@@ -86,12 +86,12 @@ def _unwritable(path: str) -> str | None:
     return None
 
 
-def job(args: argparse.Namespace) -> PerFile | None:
-    """The per-animation work of ``--fix`` / ``--diff`` for :func:`check_tree`;
-    None for a plain check."""
+def job(args: argparse.Namespace, fmt: str) -> PerFile | None:
+    """The per-animation work of ``--fix`` / ``--diff`` for :func:`iter_tree`
+    (``fmt``: the report format); None for a plain check."""
     if not (args.fix or args.diff):
         return None
-    if args.diff and args.format == "sarif":
+    if args.diff and fmt not in ("text", "json"):
         args.parser.error("--diff reports as text or json, not sarif")
     return partial(fix_animation, args.unsafe_fixes, not args.diff)
 

@@ -1,4 +1,4 @@
-"""``rtmschema dump FILE [-o OUT.yaml|OUT.json] [--format yaml|json]``: the text form."""
+"""``rtmschema dump FILE [-o OUT.yaml|OUT.json] [--format yaml|json] [--skeleton ...]``: the text form."""
 
 from __future__ import annotations
 

@@ -49,7 +49,7 @@ _FIELD_KEYS = {"id", "-grammar", "type", "size", "contents", "encoding", "repeat
 _INSTANCE_KEYS = {"pos", "size", "type", "encoding", "doc", "doc-ref"}
 _DOMAIN_KEYS = {"range", "length", "charset", "floats", "doc"}
 _RULE_KEYS = {"code", "slug", "severity", "summary", "path", "doc", "parameters", "examples",
-              "fix", "fix-doc", "fixed"}  # fmt: skip
+              "fix", "fix-doc", "fixed", "explains"}  # fmt: skip
 
 
 #: libyaml's safe loader where PyYAML has it: reading the schemas is then ~10x faster.
@@ -260,6 +260,9 @@ class Rule:
     examples: Mapping[str, Example]  # "pass" and "fail"
     fix: Fix | None = None
     scope: str = "rtm"  # the ``meta.id`` of its file: "addon" rules read configs, not one file
+    #: Code prefixes of the rules whose findings in the same file a finding of this rule
+    #: explains (a report lists this one and counts those).
+    explains: tuple[str, ...] = ()
 
     def matches(self, data_path: str) -> bool:
         """Whether a data path (``frames[3].time``) fits this rule's ``path`` pattern."""
@@ -469,6 +472,8 @@ def _rule(value: Any, where: str, scope: str) -> Rule:
         examples=MappingProxyType(
             {k: _example(v, f"{where}.examples.{k}", k) for k, v in examples.items()}),
         fix=fix,
+        explains=tuple(_text(c, f"{where}.explains[{i}]")
+                       for i, c in enumerate(r.get("explains") or ())),
     )  # fmt: skip
     expected = rule.examples["fail"].spec["expect"]["path"]
     if not rule.matches(expected):
@@ -517,6 +522,10 @@ def parse(*texts: str) -> Schema:
                     if code not in by_code:
                         raise SchemaError(f"{t.name}.{f.id}.-rules: no rule {code}")
     for rule in by_code.values():
+        for i, prefix in enumerate(rule.explains):
+            if not any(code.startswith(prefix) and code != rule.code for code in by_code):
+                raise SchemaError(f"{rule.code}.explains[{i}]: {prefix!r} is no other rule's code "
+                                  f"or prefix")
         for finding in rule.examples["fail"].findings(rule.code):
             if finding.code not in by_code:
                 raise SchemaError(f"{rule.code}.examples.fail.expect.also: no rule {finding.code}")
