@@ -213,6 +213,8 @@ def run(args: argparse.Namespace) -> int:
     stdin = STDIN in args.paths
     if stdin and len(args.paths) > 1:
         args.parser.error("- (standard input) cannot be checked together with other paths")
+    if stdin and (args.fix or args.diff):
+        args.parser.error("--fix and --diff mend files: not standard input (-)")
     if args.stdin_filename is not None and not stdin:
         args.parser.error("--stdin-filename names standard input: give - as the path")
     where = [args.stdin_filename or "."] if stdin else args.paths
