@@ -28,7 +28,7 @@ import numpy as np
 
 from .animation import ENCODING, Animation
 from .checks.rules.base import fmt
-from .checks.rules.names import COLUMNS, name_lengths
+from .checks.rules.names import _COLUMNS as COLUMNS, _lengths as name_lengths
 from .errors import PathPart, render_path
 
 #: A change in more frames than this is summarised in one line.

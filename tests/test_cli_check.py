@@ -49,9 +49,8 @@ def test_text_lines_and_summary(tree, capsys):
     assert lines[0] == ("sub/broken.RTM:0x264: RTM101 error frames[2].time: "
                         "0.4 is lower than the previous time 0.5")
     assert lines[1].startswith("sub/deeper/warns.rtm:0x264: RTM102 warning frames[2].time: ")
-    assert lines[2] == "2 fixable with --fix --unsafe-fixes"   # both rules' fixes are unsafe
-    assert lines[3] == "3 files checked, 1 clean: 1 error, 1 warning, 0 info"
-    assert len(lines) == 4
+    assert lines[2] == "3 files checked, 1 clean: 1 error, 1 warning, 0 info"
+    assert len(lines) == 3   # no [*] hint: both rules' fixes are unsafe
 
 
 def test_info_is_counted_and_listed_only_on_request(tree, capsys):
@@ -59,12 +58,11 @@ def test_info_is_counted_and_listed_only_on_request(tree, capsys):
     code, out, _ = run(["info.rtm"], capsys)
     assert code == 0
     # a file whose only findings are not listed counts as clean
-    assert out.splitlines() == ["1 fixable with --fix --unsafe-fixes",
-                                "1 file checked, 1 clean: 0 errors, 0 warnings, 1 info "
+    assert out.splitlines() == ["1 file checked, 1 clean: 0 errors, 0 warnings, 1 info "
                                 "(not shown: --show-info)"]
     code, out, _ = run(["--show-info", "info.rtm"], capsys)
     lines = out.splitlines()
-    assert len(lines) == 3 and lines[0].startswith("info.rtm:0x")
+    assert len(lines) == 2 and lines[0].startswith("info.rtm:0x")
     assert " RTM105 info " in lines[0]
     _, out, _ = run(["--format", "json", "info.rtm"], capsys)
     assert [d["code"] for d in json.loads(out)["files"][0]["diagnostics"]] == ["RTM105"]
@@ -96,8 +94,8 @@ def test_json_lists_every_file(tree, capsys):
         "code": "RTM101", "rule": "time-order", "severity": "error",
         "message": "0.4 is lower than the previous time 0.5", "path": "frames[2].time",
         "offset": 0x264, "fix": "unsafe"}]
-    assert doc["summary"] == {"files": 3, "clean": 1, "unreadable": 0, "fixed": 0,
-                              "error": 1, "warning": 1, "info": 0, "explained": 0}
+    assert doc["summary"] == {"files": 3, "clean": 1, "unreadable": 0,
+                              "error": 1, "warning": 1, "info": 0, "explained": 0, "fixed": 0}
 
 
 def _sarif_schema() -> dict:

@@ -55,7 +55,7 @@ def test_fix_applies_the_safe_fixes_and_reports_what_is_left(files):
     lines = done.stdout.splitlines()
     assert not any("RTM202" in line for line in lines)
     assert "fixed 1 finding in 1 file" in lines
-    assert "4 fixable with --fix --unsafe-fixes" in lines
+    assert not any("fixable" in line for line in lines)   # what is left needs --unsafe-fixes
     assert lines[-1] == "2 files checked, 1 clean: 2 errors, 4 warnings, 0 info"
     assert not any("[*]" in line for line in lines[:-3])   # what is left needs --unsafe-fixes
 

@@ -87,7 +87,7 @@ def test_json_carries_every_file_and_finding(files, capsys):
     doc = json.loads(out)
     assert code == 2
     finding = {"rule": "time-order", "severity": "error", "code": "RTM101", "path": "frames[2].time",
-               "offset": 0x264, "message": "0.4 is lower than the previous time 0.5"}
+               "offset": 0x264, "message": "0.4 is lower than the previous time 0.5", "fix": "unsafe"}
     by_path = {f["path"]: f for f in doc["files"]}
     assert list(by_path) == ["a.rtm", "b c.rtm", "sub/d.rtm", "lost/gone.rtm", files[4]]
     assert by_path["a.rtm"] == {"path": "a.rtm", "diagnostics": []}
@@ -96,7 +96,7 @@ def test_json_carries_every_file_and_finding(files, capsys):
     assert [d["code"] for d in by_path["sub/d.rtm"]["diagnostics"]] == ["RTM102"]
     assert set(by_path["lost/gone.rtm"]) == {"path", "diagnostics", "error"} and by_path["lost/gone.rtm"]["error"]
     assert doc["summary"] == {"files": 5, "clean": 1, "unreadable": 1, "error": 2, "warning": 1, "info": 0,
-                              "explained": 0}
+                              "explained": 0, "fixed": 0}
 
 
 def test_text_lines_and_summary(files, capsys):
@@ -139,14 +139,14 @@ def test_severity_and_diagnostic_values():
     with pytest.raises(AttributeError):
         d.offset = 0  # type: ignore[misc]
     assert d.to_dict() == {"code": "RTM101", "rule": "time-order", "severity": "error", "message": "m",
-                           "path": "frames[1].time", "offset": 0x20}
+                           "path": "frames[1].time", "offset": 0x20, "fix": None}
 
 
 def test_json_layout_and_summary_order(files, capsys):
     _, out = _check(["--format", "json", "a.rtm"], capsys)
     assert out.startswith('{\n  "files": [\n    {\n      "path": "a.rtm",') and out.endswith("}\n")
     assert list(json.loads(out)["summary"]) == ["files", "clean", "unreadable", "error", "warning", "info",
-                                                "explained"]
+                                                "explained", "fixed"]
 
 
 def test_text_report_shows_info_unless_told_not_to():

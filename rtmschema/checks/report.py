@@ -49,9 +49,9 @@ def summary(results: Sequence[FileResult], show_info: bool = True) -> dict[str, 
         "files": len(results),
         "clean": sum(1 for r in results if r.error is None and not listed(r, show_info)),
         "unreadable": sum(1 for r in results if r.error is not None),
-        "fixed": sum(r.fixed for r in results),
         **{str(s): counts[str(s)] for s in sorted(Severity, reverse=True)},
         "explained": sum(r.explained for r in results),
+        "fixed": sum(r.fixed for r in results),
     }
 
 
@@ -141,11 +141,9 @@ def fix_lines(results: Sequence[FileResult], unsafe_fixes: bool = False) -> list
     found = [d for r in results for d in r.diagnostics]
     now = sum(1 for d in found if d.fixable(unsafe_fixes))
     more = sum(1 for d in found if d.fixable(True)) - now
-    if now:
+    if now:  # as ruff, a hint only where --fix would do something
         lines.append(f"[*] {now} fixable with --fix" + (f" ({more} more with --unsafe-fixes)"
                                                         if more else ""))
-    elif more:
-        lines.append(f"{more} fixable with --fix --unsafe-fixes")
     return lines
 
 

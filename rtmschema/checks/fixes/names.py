@@ -12,7 +12,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from ...animation import Animation
-from ..rules.names import COLUMNS, name_keys, name_lengths
+from ..rules.names import _COLUMNS as COLUMNS, _key as name_keys, _lengths as name_lengths
 from .base import Parts, fix, index, with_names, writable_names
 
 

@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING
 
 from ...animation import Animation
 from ...codec import padded_names
-from ..rules.names import fold_case
+from ..rules.names import _fold as fold_case
 from .base import Parts, fix, index, with_names, writable_names
 from .names import names_only, write_names
 

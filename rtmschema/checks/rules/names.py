@@ -19,24 +19,24 @@ from ...animation import ENCODING
 from ...grammar import NAME_SIZE
 from .base import Context, Finding, frame_chunks, rule
 
-COLUMNS = np.arange(NAME_SIZE)
+_COLUMNS = np.arange(NAME_SIZE)
 
 
-def name_lengths(fields: np.ndarray) -> np.ndarray:
+def _lengths(fields: np.ndarray) -> np.ndarray:
     """Index of each field's first NUL (along the last axis); NAME_SIZE if none."""
     zero = fields == 0
     return np.where(zero.any(-1), zero.argmax(-1), NAME_SIZE)
 
 
-def fold_case(fields: np.ndarray) -> np.ndarray:
+def _fold(fields: np.ndarray) -> np.ndarray:
     """ASCII letters in lower case, as the game compares names."""
     upper = (fields >= ord("A")) & (fields <= ord("Z"))
     return np.where(upper, fields + 32, fields).astype(np.uint8)
 
 
-def name_keys(fields: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+def _key(fields: np.ndarray, lengths: np.ndarray) -> np.ndarray:
     """The name bytes, zeroed from the NUL on."""
-    return np.where(COLUMNS < lengths[..., None], fields, 0).astype(np.uint8)
+    return np.where(_COLUMNS < lengths[..., None], fields, 0).astype(np.uint8)
 
 
 def _any_word(words: np.ndarray) -> np.ndarray:
@@ -72,10 +72,10 @@ class _Names:
 
 def _analyse(ctx: Context) -> _Names:
     header, frames = ctx.header_names, ctx.frame_names
-    lengths = name_lengths(header)
-    keys = name_keys(header, lengths)
+    lengths = _lengths(header)
+    keys = _key(header, lengths)
     # bytes that must equal the header's: the name and its NUL (if it has one)
-    expect = np.where(COLUMNS <= lengths[:, None], 0xFF, 0).astype(np.uint8)
+    expect = np.where(_COLUMNS <= lengths[:, None], 0xFF, 0).astype(np.uint8)
     key_words = keys.view("<u8").T[:, None, :]
     expect_words = expect.view("<u8").T[:, None, :]
     # words past every name's NUL cannot differ from the header
@@ -94,9 +94,9 @@ def _analyse(ctx: Context) -> _Names:
     padded &= ~differs
     # fields whose name differs: measure from their own NUL
     odd = frames[differs]
-    odd_lengths = name_lengths(odd)
-    padded[differs] = (np.where(COLUMNS > odd_lengths[:, None], odd, 0) != 0).any(-1)
-    return _Names(lengths, keys, differs, name_keys(odd, odd_lengths), padded)
+    odd_lengths = _lengths(odd)
+    padded[differs] = (np.where(_COLUMNS > odd_lengths[:, None], odd, 0) != 0).any(-1)
+    return _Names(lengths, keys, differs, _key(odd, odd_lengths), padded)
 
 
 def _names(ctx: Context) -> _Names:
@@ -109,7 +109,7 @@ def _renamed(ctx: Context, by_case: bool) -> Iterator[Finding]:
     if not names.differs.any():
         return
     f, b = np.nonzero(names.differs)
-    same_folded = (fold_case(names.frame_keys) == fold_case(names.keys[b])).all(-1)
+    same_folded = (_fold(names.frame_keys) == _fold(names.keys[b])).all(-1)
     for i in np.nonzero(same_folded == by_case)[0]:
         found, expected = _text(names.frame_keys[i]), _text(names.keys[b[i]])
         how = "only in letter case" if by_case else "at this index"
@@ -131,8 +131,8 @@ def component_name_case(ctx: Context, params: Mapping[str, Any]) -> Iterator[Fin
 @rule("RTM203")
 def bone_duplicate(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
     header = ctx.header_names
-    lengths = name_lengths(header)
-    folded = fold_case(name_keys(header, lengths))
+    lengths = _lengths(header)
+    folded = _fold(_key(header, lengths))
     _, first, group = np.unique(folded, axis=0, return_index=True, return_inverse=True)
     first_of = first[group.reshape(-1)]
     for b in np.nonzero((first_of != np.arange(len(header))) & (lengths > 0))[0]:
@@ -149,7 +149,7 @@ def bone_name_empty(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding
 
 @rule("RTM205")
 def bone_name_unterminated(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
-    for b in np.nonzero(name_lengths(ctx.header_names) == NAME_SIZE)[0]:
+    for b in np.nonzero(_lengths(ctx.header_names) == NAME_SIZE)[0]:
         yield Finding(_bone(b), f"the {NAME_SIZE}-byte field holds no NUL; expected a name of "
                                 f"at most {NAME_SIZE - 1} bytes and its terminator")
 
@@ -159,7 +159,7 @@ def bone_name_padding(ctx: Context, params: Mapping[str, Any]) -> Iterator[Findi
     """One finding per bone, at its first field with junk (header, then frames)."""
     header = ctx.header_names
     names = _names(ctx)
-    in_header = (np.where(COLUMNS > names.lengths[:, None], header, 0) != 0).any(-1)
+    in_header = (np.where(_COLUMNS > names.lengths[:, None], header, 0) != 0).any(-1)
     in_frames = names.padded.sum(0)
     fields = len(names.padded) + 1
     for b in np.nonzero(in_header | (in_frames > 0))[0]:
@@ -173,7 +173,7 @@ def bone_name_padding(ctx: Context, params: Mapping[str, Any]) -> Iterator[Findi
 def bone_name_charset(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
     names = _names(ctx)
     keys = names.keys
-    bad = ((keys < 0x20) | (keys >= 0x7F)) & (COLUMNS < names.lengths[:, None])
+    bad = ((keys < 0x20) | (keys >= 0x7F)) & (_COLUMNS < names.lengths[:, None])
     for b in np.nonzero(bad.any(-1))[0]:
         found = ", ".join(f"0x{keys[b, i]:02X} at {i}" for i in np.nonzero(bad[b])[0])
         yield Finding(_bone(b), f"{_text(keys[b])} holds non-ASCII or control bytes "
