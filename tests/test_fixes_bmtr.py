@@ -92,9 +92,10 @@ def test_plain_against_its_bmtr_form_within_the_quantisation():
 
 
 def test_the_walk_example_against_its_bmtr_form():
-    """Rotations quantised to 1/32767 per quaternion component, names in lower case."""
+    """Rotations quantised to 1/32767 per quaternion component, translations to half
+    floats (about 5e-4 of their size), names in lower case."""
     plain = rtmschema.load(Path(__file__).parent.parent / "examples" / "walk.rtm")
     bmtr = rtmschema.loads(rtmschema.dumps(plain, "BMTR", 5))
     assert bmtr.bones == tuple(b.lower() for b in plain.bones)
     assert {c.parts[-1] for c in diff(plain, bmtr)} == {"transform"}
-    assert diff(plain, bmtr, tolerance=1e-4) == []
+    assert diff(plain, bmtr, tolerance=1e-3) == []
