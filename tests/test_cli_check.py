@@ -50,7 +50,7 @@ def test_text_lines_and_summary(tree, capsys):
                         "0.4 is lower than the previous time 0.5")
     assert lines[1].startswith("sub/deeper/warns.rtm:0x264: RTM102 warning frames[2].time: ")
     assert lines[2] == "3 files checked, 1 clean: 1 error, 1 warning, 0 info"
-    assert len(lines) == 3
+    assert len(lines) == 3   # no [*] hint: both rules' fixes are unsafe
 
 
 def test_info_is_counted_and_listed_only_on_request(tree, capsys):
@@ -93,9 +93,9 @@ def test_json_lists_every_file(tree, capsys):
     assert doc["files"][1]["diagnostics"] == [{
         "code": "RTM101", "rule": "time-order", "severity": "error",
         "message": "0.4 is lower than the previous time 0.5", "path": "frames[2].time",
-        "offset": 0x264}]
+        "offset": 0x264, "fix": "unsafe"}]
     assert doc["summary"] == {"files": 3, "clean": 1, "unreadable": 0,
-                              "error": 1, "warning": 1, "info": 0, "explained": 0}
+                              "error": 1, "warning": 1, "info": 0, "explained": 0, "fixed": 0}
 
 
 def _sarif_schema() -> dict:

@@ -46,7 +46,7 @@ Progress = Callable[[Iterator[FileResult], int], Iterator[FileResult]]
 
 
 @lru_cache(maxsize=64)
-def _checker(skeleton: Skeleton | None, codes: tuple[str, ...], limits: Limits) -> Checker:
+def checker_for(skeleton: Skeleton | None, codes: tuple[str, ...], limits: Limits = DEFAULT_LIMITS) -> Checker:
     return Checker(skeleton=skeleton, select=list(codes), limits=limits)
 
 
@@ -55,6 +55,11 @@ class Job(NamedTuple):
 
     item: Input
     plan: Plan
+
+
+#: The work on one animation: (job, rule codes, limits) -> its result; check_animation,
+#: or ``check --fix``'s (rtmschema.cli.check_fix), which mends it first.
+PerFile = Callable[[Job, tuple[str, ...], Limits], FileResult]
 
 
 def check_animation(job: Job, codes: tuple[str, ...], limits: Limits) -> FileResult:
@@ -70,7 +75,7 @@ def check_animation(job: Job, codes: tuple[str, ...], limits: Limits) -> FileRes
             chosen = codes if i == 0 else tuple(c for c in codes if c.startswith("RTM4"))
             if not chosen:
                 continue
-            for d in _checker(skeleton, chosen, limits)(data):
+            for d in checker_for(skeleton, chosen, limits)(data):
                 if note and d.code.startswith("RTM4"):
                     d = replace(d, message=f"{d.message} ({note})")
                 found.append(d)
@@ -133,13 +138,16 @@ def iter_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | s
               select: Codes = None, ignore: Codes = None, configs: bool = True, jobs: int = 1,
               excluded: Callable[[str], bool] | None = None, force_exclude: bool = False,
               progress: Progress | None = None, limits: Limits | None = None,
-              note: Callable[[str], None] | None = None) -> Iterator[FileResult]:
+              note: Callable[[str], None] | None = None, per_file: PerFile | None = None
+              ) -> Iterator[FileResult]:
     """:func:`check_tree`'s results one at a time, each animation's as soon as it is
     checked (with the config findings on it; in the order named, whatever order the
     ``jobs`` worker processes finish in), then the config files'. ``excluded`` paths
     are left out as :func:`~rtmschema.checks.files.expand` says; ``progress`` is
     handed the animations' results and their number; ``note`` hears what was not
-    followed (a symlink loop). Closing the generator early stops the workers."""
+    followed (a symlink loop); ``per_file`` does the work on each animation (default
+    :func:`check_animation`; it runs in the workers). Closing the generator early
+    stops the workers."""
     limits = limits or DEFAULT_LIMITS
     paths = [os.fspath(p) for p in paths]
     override = Skeleton.resolve(skeleton) if skeleton is not None else None
@@ -162,7 +170,7 @@ def iter_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | s
     by_file: dict[str, list[Diagnostic]] = {}
     for d in _addon_diagnostics(addons, addon_codes, limits) if addons is not None else ():
         by_file.setdefault(d.file or "", []).append(d)
-    one = partial(check_animation, codes=file_codes, limits=limits)
+    one = partial(per_file or check_animation, codes=file_codes, limits=limits)
     with mapped(one, jobs_list, jobs, _lost) as done:
         for r in done if progress is None else progress(done, len(files)):
             extra = by_file.pop(r.path, [])

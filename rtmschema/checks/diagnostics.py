@@ -40,6 +40,8 @@ class Diagnostic:
     (``CfgMovesDogs.States.Walk.file``), ``line`` and ``column`` (from 1) where the
     config file writes it, ``offset`` None. ``file`` is the file a finding is in,
     when it comes from checking a folder.
+    ``fix`` is how safe the rule's fix is (``"safe"``, ``"unsafe"``; None:
+    the rule has none), as the schema says.
     """
 
     code: str
@@ -52,6 +54,7 @@ class Diagnostic:
     line: int | None = None
     column: int | None = None
     file: str | None = None
+    fix: str | None = None
 
     @property
     def where(self) -> str:
@@ -61,8 +64,12 @@ class Diagnostic:
             return f"{self.line}:{self.column}"
         return "" if self.offset is None else f"0x{self.offset:X}"
 
+    def fixable(self, unsafe_fixes: bool = False) -> bool:
+        """Whether ``--fix`` mends this finding (an unsafe fix only with ``unsafe_fixes``)."""
+        return self.fix == "safe" or (unsafe_fixes and self.fix == "unsafe")
+
     def to_dict(self) -> dict[str, Any]:
-        """The JSON form: code, rule, severity, message, path, then offset (an
+        """The JSON form: code, rule, severity, message, path, fix, then offset (an
         animation's finding) or line and column (a config's)."""
         out: dict[str, Any] = {
             "code": self.code,
@@ -70,6 +77,7 @@ class Diagnostic:
             "severity": str(self.severity),
             "message": self.message,
             "path": self.path,
+            "fix": self.fix,
         }
         if self.offset is not None:
             out["offset"] = self.offset

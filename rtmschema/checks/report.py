@@ -20,12 +20,21 @@ from .present import Group, explains, group
 
 class FileResult(NamedTuple):
     """One checked file: its findings, or why it could not be read. ``explained``
-    counts the findings a fault among ``diagnostics`` explains (left out of them)."""
+    counts the findings a fault among ``diagnostics`` explains (left out of them).
+    With ``--fix``: ``diagnostics`` are what is left, ``fixed`` how many findings
+    the fixes removed, ``note`` why fixable ones were left (the file cannot be
+    read whole), ``unwritable`` why the fixed file could not be written (it is
+    then as it was, and ``diagnostics`` are its findings), ``changes`` what
+    fixing changed."""
 
     path: str
     diagnostics: list[Diagnostic]
     error: str | None = None
     explained: int = 0
+    fixed: int = 0
+    note: str | None = None
+    unwritable: str | None = None
+    changes: tuple[Any, ...] = ()  # rtmschema.diff.Change
 
 
 def listed(result: FileResult, show_info: bool = True) -> list[Diagnostic]:
@@ -43,6 +52,7 @@ def summary(results: Sequence[FileResult], show_info: bool = True) -> dict[str, 
         "unreadable": sum(1 for r in results if r.error is not None),
         **{str(s): counts[str(s)] for s in sorted(Severity, reverse=True)},
         "explained": sum(r.explained for r in results),
+        "fixed": sum(r.fixed for r in results),
     }
 
 
@@ -67,30 +77,46 @@ def _groups(result: FileResult, show_info: bool) -> list[tuple[Group, str]]:
     return out
 
 
-def text_lines(result: FileResult, show_info: bool = True) -> list[str]:
-    """``path:0x1A4: RTM101 error frames[3].time: message`` (a config's finding:
-    ``config.cpp:123:17: RTM701 error Cfg.States.Walk.file: message``), a line a finding
-    (one for a rule's findings at one place in many frames: ``frames[3..27]``). File
-    names are :func:`shown` escaped."""
-    path = shown(result.path)
-    lines = [f"{path}: cannot be read: {result.error}"] if result.error is not None else []
-    lines += [f"{path}:{g.first.where + ':' if g.first.where else ''} {g.first.code} "
-              f"{g.first.severity} {g.path}: {message}" for g, message in _groups(result, show_info)]
+def _fix_notes(result: FileResult) -> list[str]:
+    """Why ``--fix`` left a file as it was."""
+    lines = [f"not fixed: {result.note}"] if result.note is not None else []
+    if result.unwritable is not None:
+        lines.append(f"cannot be written, left as it was: {result.unwritable}")
     return lines
 
 
-def grouped_lines(result: FileResult, show_info: bool = True) -> list[str]:
+def _marked(d: Diagnostic, unsafe_fixes: bool) -> str:
+    """``RTM202 [*]`` for a finding ``--fix`` mends (ruff's mark), else the code."""
+    return f"{d.code} [*]" if d.fixable(unsafe_fixes) else d.code
+
+
+def text_lines(result: FileResult, show_info: bool = True, unsafe_fixes: bool = False) -> list[str]:
+    """``path:0x1A4: RTM101 error frames[3].time: message`` (a config's finding:
+    ``config.cpp:123:17: RTM701 error Cfg.States.Walk.file: message``), a line a finding
+    (one for a rule's findings at one place in many frames: ``frames[3..27]``);
+    ``RTM202 [*]`` marks one ``--fix`` mends."""
+    path = shown(result.path)
+    lines = [f"{path}: cannot be read: {result.error}"] if result.error is not None else []
+    lines += [f"{path}: {note}" for note in _fix_notes(result)]
+    lines += [f"{path}:{g.first.where + ':' if g.first.where else ''} "
+              f"{_marked(g.first, unsafe_fixes)} {g.first.severity} {g.path}: {message}"
+              for g, message in _groups(result, show_info)]
+    return lines
+
+
+def grouped_lines(result: FileResult, show_info: bool = True, unsafe_fixes: bool = False) -> list[str]:
     """As ruff's ``grouped``: the file's name, its findings indented under it, a blank
     line; nothing for a file with nothing listed."""
     groups = _groups(result, show_info)
-    if result.error is None and not groups:
+    if result.error is None and not groups and not _fix_notes(result):
         return []
     width = max((len(g.first.where) for g, _ in groups), default=0)
     lines = [f"{shown(result.path)}:"]
     if result.error is not None:
         lines.append(f"  cannot be read: {result.error}")
-    lines += [f"  {g.first.where:<{width}} {g.first.code} {g.first.severity} {g.path}: "
-              f"{message}" for g, message in groups]
+    lines += [f"  {note}" for note in _fix_notes(result)]
+    lines += [f"  {g.first.where:<{width}} {_marked(g.first, unsafe_fixes)} {g.first.severity} "
+              f"{g.path}: {message}" for g, message in groups]
     return lines + [""]
 
 
@@ -106,11 +132,31 @@ def summary_line(results: Sequence[FileResult], show_info: bool = True) -> str:
     return f"{_plural(s['files'], 'file')} checked, {s['clean']} clean: {found}{tail}"
 
 
-def text(results: Sequence[FileResult], *, show_info: bool = True) -> str:
-    """The whole text report: every file's :func:`text_lines`, then the summary line.
-    Without ``show_info`` info findings are only counted: most real files carry junk
-    after the NUL of every name (RTM206), and a line for each would bury the warnings."""
-    lines = [line for r in results for line in text_lines(r, show_info)]
+def fix_lines(results: Sequence[FileResult], unsafe_fixes: bool = False) -> list[str]:
+    """How many findings ``--fix`` mended, and ruff's hint: how many it would
+    mend, and how many more ``--unsafe-fixes`` would."""
+    lines = []
+    fixed = sum(r.fixed for r in results)
+    if fixed:
+        files = sum(1 for r in results if r.fixed)
+        lines.append(f"fixed {_plural(fixed, 'finding')} in {_plural(files, 'file')}")
+    found = [d for r in results for d in r.diagnostics]
+    now = sum(1 for d in found if d.fixable(unsafe_fixes))
+    more = sum(1 for d in found if d.fixable(True)) - now
+    if now:  # as ruff, a hint only where --fix would do something
+        lines.append(f"[*] {now} fixable with --fix" + (f" ({more} more with --unsafe-fixes)"
+                                                        if more else ""))
+    return lines
+
+
+def text(results: Sequence[FileResult], *, show_info: bool = True,
+         unsafe_fixes: bool = False) -> str:
+    """The whole text report: every file's :func:`text_lines`, then what was fixed
+    or is fixable (:func:`fix_lines`), then the summary line. Without ``show_info``
+    info findings are only counted: most real files carry junk after the NUL of
+    every name (RTM206), and a line for each would bury the warnings."""
+    lines = [line for r in results for line in text_lines(r, show_info, unsafe_fixes)]
+    lines += fix_lines(results, unsafe_fixes)
     return "\n".join([*lines, summary_line(results, show_info)]) + "\n"
 
 
@@ -144,6 +190,11 @@ def to_json(results: Sequence[FileResult]) -> str:
             entry["error"] = r.error
         if r.explained:
             entry["explained"] = r.explained
+        if r.fixed or r.note is not None or r.unwritable is not None:
+            entry["fixed"] = r.fixed
+        for key, why in (("not_fixed", r.note), ("unwritable", r.unwritable)):
+            if why is not None:
+                entry[key] = why
         files.append(entry)
     return json.dumps({"files": files, "summary": summary(results)}, indent=2,
                       allow_nan=False) + "\n"

@@ -23,8 +23,8 @@ from .interrupts import handled
 #: The exit code of a run stopped by Ctrl-C.
 INTERRUPTED = 130
 #: Sub-command modules, in the order ``--help`` lists them.
-COMMANDS = ("check", "rule", "info", "convert", "binarize", "dump", "build", "preview", "plot", "docs",
-            "ksy", "fuzz")
+COMMANDS = ("check", "rule", "diff", "info", "convert", "binarize", "dump", "build", "preview", "plot",
+            "docs", "ksy", "fuzz")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -20,8 +20,8 @@ from ..checks.addon import iter_tree
 from ..checks.checker import Checker, skeleton_only
 from ..checks.diagnostics import Diagnostic, Severity
 from ..checks.present import explain
-from ..checks.report import (FileResult, grouped_lines, statistics, statistics_text, summary_line,
-                             text_lines, to_json)
+from ..checks.report import (FileResult, fix_lines, grouped_lines, statistics, statistics_text,
+                             summary_line, text_lines, to_json)
 from ..checks.sarif import to_sarif
 from ..display import shown
 from ..errors import RtmError
@@ -32,6 +32,7 @@ from .errors import error, note
 from .interrupts import INTERRUPTS
 from .limits import add_limit_arguments, limits_from
 from .outputs import STDOUT, refuse_input, write_output
+from . import check_fix
 from .settings import Settings, resolve, show
 
 #: Show a progress bar (on a terminal) from this many files on.
@@ -109,6 +110,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--show-settings", action="store_true",
                    help="print the settings in force, each with where it came from, and exit")
     add_limit_arguments(p)
+    check_fix.add_arguments(p)
     p.set_defaults(func=run, parser=p)
 
 
@@ -215,6 +217,8 @@ def run(args: argparse.Namespace) -> int:
     stdin = STDIN in args.paths
     if stdin and len(args.paths) > 1:
         args.parser.error("- (standard input) cannot be checked together with other paths")
+    if stdin and (args.fix or args.diff):
+        args.parser.error("--fix and --diff mend files: not standard input (-)")
     if args.stdin_filename is not None and not stdin:
         args.parser.error("--stdin-filename names standard input: give - as the path")
     where = [args.stdin_filename or "."] if stdin else args.paths
@@ -261,7 +265,8 @@ def run(args: argparse.Namespace) -> int:
         results = iter_tree(args.paths, skeleton=settings["skeleton"], select=settings.codes,
                             configs=not args.no_config, jobs=workers(args.jobs, sys.maxsize),
                             excluded=excluded, force_exclude=args.force_exclude,
-                            progress=progress, limits=limits, note=note)
+                            progress=progress, limits=limits, note=note,
+                            per_file=check_fix.job(args, settings["format"]))
     with closing(results):  # however the run ends, the workers are stopped then
         return _report(args, settings, out, (_finish(settings, args.show_explained, r)
                                              for r in results), left_out)
@@ -275,7 +280,7 @@ def _report(args: argparse.Namespace, settings: Settings, out: _Out,
     fmt, show_info = settings["format"], settings["show-info"]
     silent = args.silent and out.output is None  # a report asked for is still written
     quiet = args.quiet or silent
-    streamed = STREAMED.get(fmt) if not (args.statistics or silent) else None
+    streamed = STREAMED.get(fmt) if not (args.statistics or silent or args.diff) else None
     results = []
     for r in results_iter:
         INTERRUPTS.check()  # a Ctrl-C that got lost on the way stops the run here
@@ -284,7 +289,7 @@ def _report(args: argparse.Namespace, settings: Settings, out: _Out,
             out.clear()
             error(f"{shown(r.path)}: {r.error}")
         if streamed is not None:
-            out.write("".join(f"{line}\n" for line in streamed(r, show_info)))
+            out.write("".join(f"{line}\n" for line in streamed(r, show_info, args.unsafe_fixes)))
         out.step()
     out.clear()
     out.bar = False  # the report's end is printed without it
@@ -292,6 +297,11 @@ def _report(args: argparse.Namespace, settings: Settings, out: _Out,
         error(f"no file checked: no *.rtm file in {', '.join(map(shown, args.paths))}")
         return 2
     refuse_input(out.output, (r.path for r in results))  # a file found in a folder, too
+    if args.diff:
+        report, code = check_fix.diff_report(results, fmt)
+        out.write(report)
+        out.close()
+        return code
     if silent:
         pass
     elif args.statistics:
@@ -299,8 +309,9 @@ def _report(args: argparse.Namespace, settings: Settings, out: _Out,
         out.write(json.dumps(rows, indent=2) + "\n" if fmt == "json" else statistics_text(rows))
     elif streamed is not None:
         if not quiet:
+            out.write("".join(f"{line}\n" for line in fix_lines(results, args.unsafe_fixes)))
             out.write(summary_line(results, show_info) + "\n")
     else:
         out.write({"json": to_json, "sarif": to_sarif}[fmt](results))
     out.close()
-    return _exit_code(results, settings["strict"], args.exit_zero)
+    return check_fix.exit_code(results, _exit_code(results, settings["strict"], args.exit_zero))

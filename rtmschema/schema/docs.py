@@ -195,12 +195,17 @@ def rule_section(rule: Rule) -> list[str]:
         lines += ["Parameters:", ""]
         lines += table(["name", "default", "doc"],
                         [[f"`{p.name}`", p.default, p.doc] for p in rule.parameters.values()])
+    if rule.fix is not None:
+        lines += [f"Fix ({rule.fix.safety}{'' if rule.fix.safety == 'safe' else ', with --unsafe-fixes'}): "
+                  f"{rule.fix.doc}", ""]
     if rule.explains:
         lines += [f"Explains: a report lists this finding and only counts the findings of "
                   f"{', '.join(c.ljust(6, 'x') for c in rule.explains)} in the same file, which "
                   f"it explains.", ""]
     lines += _example("Passes (no finding)", rule.examples["pass"].spec)
     lines += _example("Fails", rule.examples["fail"].spec)
+    if rule.fix is not None:
+        lines += _example("Fixed (what the fix makes of the fail example)", rule.fix.fixed.spec)
     return lines
 
 
@@ -224,9 +229,15 @@ def rules_md(schema: Schema) -> str:
         "animations in the language above, `{hex: ...}` bytes), described at the top of "
         "`schemas/addon.yaml`; their `expect` gives the path and `at`, the file:line:column.",
         "",
+        "`rtmschema check --fix` applies the fixes marked `safe` (they keep what the game plays; "
+        "the text report marks their findings `[*]`); `--unsafe-fixes` adds those marked "
+        "`unsafe` (they may change what it plays). `--diff` shows what would change without "
+        "writing. Each fix changes only what its finding is about.",
+        "",
     ]  # fmt: skip
-    lines += table(["code", "slug", "severity", "summary"], [
-        [f"[{r.code}](#{rule_anchor(r)})", r.slug, r.severity, r.summary] for r in rules
+    lines += table(["code", "slug", "severity", "fix", "summary"], [
+        [f"[{r.code}](#{rule_anchor(r)})", r.slug, r.severity, r.fix.safety if r.fix else "",
+         r.summary] for r in rules
     ])  # fmt: skip
     for rule in rules:
         lines += rule_section(rule)
