@@ -30,7 +30,7 @@ from .errors import (
 )
 from .decoded import Decoded
 from .fileio import Source, Target, read_source, write_target
-from .limits import Limits
+from .limits import DEFAULT as DEFAULT_LIMITS, Limits
 from .walk import Spans, Walk
 
 if TYPE_CHECKING:
@@ -204,8 +204,11 @@ def loads(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, *
 
 
 def load(source: Source, skeleton: SkeletonSpec = None, *, limits: Limits | None = None) -> Animation:
-    """:func:`loads` of a path or a binary file object."""
-    return loads(read_source(source), skeleton, limits=limits)
+    """:func:`loads` of a path or a binary file object; one larger than
+    ``limits.file_bytes`` raises :class:`~rtmschema.fileio.FileTooLargeError`
+    before it is read."""
+    limits = limits or DEFAULT_LIMITS
+    return loads(read_source(source, limits.file_bytes), skeleton, limits=limits)
 
 
 def _kept(anim: Animation, frame: np.dtype) -> Preserved | None:

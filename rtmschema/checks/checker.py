@@ -18,6 +18,7 @@ from ..codec import decode
 from .diagnostics import Diagnostic, Severity
 from ..errors import render_path
 from ..fileio import Source, read_source
+from ..limits import DEFAULT as DEFAULT_LIMITS, Limits
 from ..schema import rule_specs
 from ..schema.settings import selector_codes
 
@@ -78,18 +79,36 @@ def select_codes(select: Codes = None, ignore: Codes = None) -> list[str]:
     return resolve_codes([Selection(select, None, ignore)])
 
 
+def skeleton_only(select: Codes) -> list[str]:
+    """Why each ``select`` entry whose every rule needs a skeleton (RTM4xx) would
+    check nothing without one: a file is then reported clean of rules never run."""
+    specs = rule_specs()
+    entries = [c.strip() for c in (select.split(",") if isinstance(select, str) else select or ())
+               if c.strip()]
+    found = []
+    for entry, (_, codes) in zip(entries, _selectors(entries, "select")):
+        chosen = [specs[code] for code in sorted(codes)]
+        if all(spec.needs_skeleton for spec in chosen):
+            found.append(f"select: {entry} checks bones against a skeleton "
+                         f"({', '.join(s.code for s in chosen)}): give one "
+                         "(skeleton=, --skeleton NAME|model.cfg[:Class])")
+    return found
+
+
 class Checker:
     """Checks files with one choice of rules and skeleton (picklable, for worker
     processes). ``skeleton`` is a :class:`~rtmschema.Skeleton` or a spec
     :meth:`Skeleton.resolve` understands (a builtin name, ``model.cfg[:Class]``).
-    """
+    ``limits`` bound what one file may make it read and allocate
+    (:class:`~rtmschema.limits.Limits`; default :data:`rtmschema.limits.DEFAULT`)."""
 
     def __init__(self, *, skeleton: Skeleton | str | None = None, select: Codes = None,
-                 ignore: Codes = None) -> None:
+                 ignore: Codes = None, limits: Limits | None = None) -> None:
         if skeleton is not None:
             from ..skeleton import Skeleton
             skeleton = Skeleton.resolve(skeleton)
         self.skeleton = skeleton
+        self.limits = limits or DEFAULT_LIMITS
         metadata = rule_specs()
         # The rules on one file; those on a tree (configs, scope "addon") run in checks.addon.
         self.codes = [c for c in select_codes(select, ignore) if metadata[c].scope != "addon"]
@@ -97,21 +116,23 @@ class Checker:
         self._rules = [
             (code, _rules.IMPLEMENTATIONS[code], metadata[code].slug,
              Severity.parse(metadata[code].severity),
-             {name: p.default for name, p in metadata[code].parameters.items()})
+             {name: p.default for name, p in metadata[code].parameters.items()},
+             metadata[code].fix and metadata[code].fix.safety)
             for code in self.codes
         ]
 
     def __call__(self, source: Source) -> list[Diagnostic]:
-        data = read_source(source)
-        decoded = decode(data, self.skeleton)  # a BMTR file is converted through it
+        data = read_source(source, self.limits.file_bytes)
+        # a BMTR file is converted through the skeleton
+        decoded = decode(data, self.skeleton, limits=self.limits)
         ctx = _rules.Context(decoded, data, self.skeleton)
         found = []
         span_of, add = decoded.span_of, found.append  # a file may have thousands of findings
-        for code, implementation, slug, severity, params in self._rules:
+        for code, implementation, slug, severity, params, fix in self._rules:
             for finding in implementation(ctx, params):
                 parts = finding.parts
                 offset, length = span_of(parts, finding.offset)
                 add(Diagnostic(code, slug, severity, finding.message, render_path(parts), offset,
-                               parts, length=length))
+                               parts, length=length, fix=fix))
         found.sort(key=_BY_PLACE)
         return found

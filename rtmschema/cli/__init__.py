@@ -9,16 +9,22 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import io
 import os
 import sys
 from collections.abc import Sequence
+from typing import NoReturn
 
 from .. import __version__
 from ..errors import RtmError
+from .errors import UsageError, describe, error
+from .interrupts import handled
 
+#: The exit code of a run stopped by Ctrl-C.
+INTERRUPTED = 130
 #: Sub-command modules, in the order ``--help`` lists them.
-COMMANDS = ("check", "rule", "info", "convert", "binarize", "dump", "build", "preview", "plot", "docs",
-            "ksy", "fuzz")
+COMMANDS = ("check", "rule", "diff", "info", "convert", "binarize", "dump", "build", "preview", "plot",
+            "docs", "ksy", "fuzz")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -33,37 +39,54 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def reason(exc: BaseException) -> str:
-    """What went wrong with an input, without Python's ``[Errno N]``."""
-    if isinstance(exc, OSError) and exc.strerror:
-        return exc.strerror
-    return str(exc)
-
-
-def error_text(exc: BaseException) -> str:
-    """``PATH: No such file or directory`` for a system error on a path, else the message."""
-    if isinstance(exc, OSError) and exc.filename is not None:
-        return f"{exc.filename}: {reason(exc)}"
-    return reason(exc)
-
-
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = build_parser()
-    args = parser.parse_args(argv)
-    try:
-        return args.func(args)
-    except BrokenPipeError:
-        # The reader went away (`| head`): stop quietly, as Unix tools do, and
-        # keep Python from complaining again when it flushes stdout at exit.
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-        return 141
-    except (RtmError, OSError) as exc:
-        # Bad input or an unreadable/unwritable path: one line, never a traceback.
-        print(f"rtmschema: error: {error_text(exc)}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        return 130
+    with handled() as interrupts:
+        try:
+            # Building the parser imports every command (numpy, yaml).
+            args = build_parser().parse_args(argv)
+            code = args.func(args)
+            interrupts.check()
+            return code
+        except KeyboardInterrupt:
+            return INTERRUPTED
+        except Exception as exc:
+            if interrupts.seen:  # the Ctrl-C, turned into another error on the way
+                return INTERRUPTED
+            if isinstance(exc, BrokenPipeError):
+                # The reader went away (`| head`): stop quietly, as Unix tools do, and
+                # keep Python from complaining again when it flushes stdout at exit.
+                os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+                return 141
+            if isinstance(exc, (UsageError, RtmError, OSError, MemoryError)):
+                # Bad input or an unreadable/unwritable path: one line, never a traceback.
+                error(describe(exc))
+                return 2
+            raise
+
+
+def entry() -> NoReturn:
+    """The program (``rtmschema``, ``python -m rtmschema``): :func:`main`, then exit.
+
+    After a Ctrl-C, the interpreter may still kill itself with SIGINT on the way
+    out (it does when the interrupt landed inside C code that runs Python source,
+    such as an extension's import, even though the exception was handled), so
+    the exit code would depend on where the interrupt fell: the run ends with
+    ``os._exit(130)`` once the output is flushed, every worker having been waited for.
+    """
+    for stream in (sys.stdout, sys.stderr):
+        # A terminal that cannot show a character gets its escape, not a traceback.
+        if isinstance(stream, io.TextIOWrapper):
+            stream.reconfigure(errors="backslashreplace")
+    code = main()
+    if code == INTERRUPTED:
+        for stream in (sys.stdout, sys.stderr):
+            try:
+                stream.flush()
+            except (OSError, ValueError):
+                pass
+        os._exit(INTERRUPTED)
+    sys.exit(code)
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    entry()

@@ -4,8 +4,11 @@ from __future__ import annotations
 
 import argparse
 
-from ..codec import FORMATS, dump, load
+from ..checks.files import Input, read_input
+from ..codec import FORMATS, dumps, loads
 from ..grammar import BMTR_VERSIONS
+from .limits import add_limit_arguments, limits_from
+from .outputs import refuse_input, write_output
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -18,7 +21,8 @@ def register(sub: argparse._SubParsersAction) -> None:
         "hierarchy that turns them into the plain format's absolute matrices.",
     )
     p.add_argument("input", metavar="IN")
-    p.add_argument("-o", "--output", metavar="OUT", required=True)
+    p.add_argument("-o", "--output", metavar="OUT", required=True,
+                   help="the plain RTM file to write ('-': stdout); never IN itself")
     p.add_argument(
         "--skeleton",
         metavar="NAME|model.cfg[:Class]",
@@ -28,11 +32,16 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="the format to write (default the plain RTM_0101; BMTR as `rtmschema binarize`)")
     p.add_argument("--version", type=int, choices=BMTR_VERSIONS,
                    help="with --format BMTR: its version (default IN's own when it is BMTR, else 5)")
+    add_limit_arguments(p)
     p.set_defaults(func=run, parser=p)
 
 
 def run(args: argparse.Namespace) -> int:
     if args.version is not None and args.format != "BMTR":
         args.parser.error("--version is for --format BMTR")
-    dump(load(args.input, args.skeleton), args.output, args.format, args.version, args.skeleton)
+    refuse_input(args.output, [args.input])
+    limits = limits_from(args)
+    anim = loads(read_input(Input(args.input, named=True), limits.file_bytes), args.skeleton,
+                 limits=limits)
+    write_output(args.output, dumps(anim, args.format, args.version, args.skeleton))
     return 0

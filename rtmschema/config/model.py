@@ -87,8 +87,8 @@ def game_skeletons() -> dict[str, tuple[str, str, Loc]]:
     """The data file: lower class name -> (class, skeleton, where the file says so)."""
     text = GAME_SKELETONS.read_text(encoding="utf-8")
     node = yaml.compose(text)
-    shown = os.path.relpath(GAME_SKELETONS) if GAME_SKELETONS.is_relative_to(Path.cwd()) \
-        else str(GAME_SKELETONS)
+    # named by its place in the package (rtmschema/data/...): the same wherever it is installed
+    shown = GAME_SKELETONS.relative_to(GAME_SKELETONS.parents[2]).as_posix()
     out = {}
     for key, value in node.value if node is not None else ():
         out[key.value.lower()] = (key.value, value.value,

@@ -17,6 +17,7 @@ from typing import Any
 import yaml
 
 from .. import grammar
+from ..fileio import write_file
 from .markdown import table
 from . import Domain, Field, Layout, Rule, Schema, Size, Type, load
 
@@ -194,12 +195,17 @@ def rule_section(rule: Rule) -> list[str]:
         lines += ["Parameters:", ""]
         lines += table(["name", "default", "doc"],
                         [[f"`{p.name}`", p.default, p.doc] for p in rule.parameters.values()])
+    if rule.fix is not None:
+        lines += [f"Fix ({rule.fix.safety}{'' if rule.fix.safety == 'safe' else ', with --unsafe-fixes'}): "
+                  f"{rule.fix.doc}", ""]
     if rule.explains:
         lines += [f"Explains: a report lists this finding and only counts the findings of "
                   f"{', '.join(c.ljust(6, 'x') for c in rule.explains)} in the same file, which "
                   f"it explains.", ""]
     lines += _example("Passes (no finding)", rule.examples["pass"].spec)
     lines += _example("Fails", rule.examples["fail"].spec)
+    if rule.fix is not None:
+        lines += _example("Fixed (what the fix makes of the fail example)", rule.fix.fixed.spec)
     return lines
 
 
@@ -223,9 +229,15 @@ def rules_md(schema: Schema) -> str:
         "animations in the language above, `{hex: ...}` bytes), described at the top of "
         "`schemas/addon.yaml`; their `expect` gives the path and `at`, the file:line:column.",
         "",
+        "`rtmschema check --fix` applies the fixes marked `safe` (they keep what the game plays; "
+        "the text report marks their findings `[*]`); `--unsafe-fixes` adds those marked "
+        "`unsafe` (they may change what it plays). `--diff` shows what would change without "
+        "writing. Each fix changes only what its finding is about.",
+        "",
     ]  # fmt: skip
-    lines += table(["code", "slug", "severity", "summary"], [
-        [f"[{r.code}](#{rule_anchor(r)})", r.slug, r.severity, r.summary] for r in rules
+    lines += table(["code", "slug", "severity", "fix", "summary"], [
+        [f"[{r.code}](#{rule_anchor(r)})", r.slug, r.severity, r.fix.safety if r.fix else "",
+         r.summary] for r in rules
     ])  # fmt: skip
     for rule in rules:
         lines += rule_section(rule)
@@ -288,13 +300,15 @@ def generate(schema: Schema | None = None) -> dict[str, str]:
     return {name: render(schema) for name, render in DOCS.items()}
 
 
-def write_docs(outdir: str | os.PathLike[str]) -> list[Path]:
-    """Write the docs into ``outdir`` (created if missing); returns the paths written."""
+def write_docs(outdir: str | os.PathLike[str], only: str | None = None) -> list[Path]:
+    """Write the docs (or just the one named ``only``) into ``outdir`` (created if
+    missing), each atomically; returns the paths written."""
     out = Path(outdir)
     out.mkdir(parents=True, exist_ok=True)
     written = []
     for name, text in generate().items():
-        path = out / name
-        path.write_text(text, encoding="utf-8", newline="\n")
-        written.append(path)
+        if only is None or name == only:
+            path = out / name
+            write_file(path, text.encode("utf-8"))
+            written.append(path)
     return written

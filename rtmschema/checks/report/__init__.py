@@ -7,19 +7,28 @@ from __future__ import annotations
 
 from collections import Counter
 from collections.abc import Sequence
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 from ..diagnostics import Diagnostic, Severity
 
 
 class FileResult(NamedTuple):
     """One checked file: its findings, or why it could not be read. ``explained``
-    counts the findings a fault among ``diagnostics`` explains (left out of them)."""
+    counts the findings a fault among ``diagnostics`` explains (left out of them).
+    With ``--fix``: ``diagnostics`` are what is left, ``fixed`` how many findings
+    the fixes removed, ``note`` why fixable ones were left (the file cannot be
+    read whole), ``unwritable`` why the fixed file could not be written (it is
+    then as it was, and ``diagnostics`` are its findings), ``changes`` what
+    fixing changed."""
 
     path: str
     diagnostics: list[Diagnostic]
     error: str | None = None
     explained: int = 0
+    fixed: int = 0
+    note: str | None = None
+    unwritable: str | None = None
+    changes: tuple[Any, ...] = ()  # rtmschema.diff.Change
 
 
 def listed(result: FileResult, show_info: bool = True) -> list[Diagnostic]:
@@ -37,4 +46,5 @@ def summary(results: Sequence[FileResult], show_info: bool = True) -> dict[str, 
         "unreadable": sum(1 for r in results if r.error is not None),
         **{str(s): counts[str(s)] for s in sorted(Severity, reverse=True)},
         "explained": sum(r.explained for r in results),
+        "fixed": sum(r.fixed for r in results),
     }

@@ -22,5 +22,11 @@ def render(results: Sequence[FileResult]) -> str:
             entry["error"] = r.error
         if r.explained:
             entry["explained"] = r.explained
+        if r.fixed or r.note is not None or r.unwritable is not None:
+            entry["fixed"] = r.fixed
+        for key, why in (("not_fixed", r.note), ("unwritable", r.unwritable)):
+            if why is not None:
+                entry[key] = why
         files.append(entry)
-    return json.dumps({"files": files, "summary": summary(results)}, indent=2) + "\n"
+    return json.dumps({"files": files, "summary": summary(results)}, indent=2,
+                      allow_nan=False) + "\n"

@@ -7,7 +7,8 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from ..diagnostics import Severity
+from ...display import shown
+from ..diagnostics import Diagnostic, Severity
 from ..present import Group, explains, group
 from . import FileResult, listed, summary
 
@@ -33,28 +34,46 @@ def _groups(result: FileResult, show_info: bool) -> list[tuple[Group, str]]:
     return out
 
 
-def text_lines(result: FileResult, show_info: bool = True) -> list[str]:
-    """``path:0x1A4: RTM101 error frames[3].time: message`` (a config's finding:
-    ``config.cpp:123:17: RTM701 error Cfg.States.Walk.file: message``), a line a finding
-    (one for a rule's findings at one place in many frames: ``frames[3..27]``)."""
-    lines = [f"{result.path}: cannot be read: {result.error}"] if result.error is not None else []
-    lines += [f"{result.path}:{g.first.where + ':' if g.first.where else ''} {g.first.code} "
-              f"{g.first.severity} {g.path}: {message}" for g, message in _groups(result, show_info)]
+def _fix_notes(result: FileResult) -> list[str]:
+    """Why ``--fix`` left a file as it was."""
+    lines = [f"not fixed: {result.note}"] if result.note is not None else []
+    if result.unwritable is not None:
+        lines.append(f"cannot be written, left as it was: {result.unwritable}")
     return lines
 
 
-def grouped_lines(result: FileResult, show_info: bool = True) -> list[str]:
+def _marked(d: Diagnostic, unsafe_fixes: bool) -> str:
+    """``RTM202 [*]`` for a finding ``--fix`` mends (ruff's mark), else the code."""
+    return f"{d.code} [*]" if d.fixable(unsafe_fixes) else d.code
+
+
+def text_lines(result: FileResult, show_info: bool = True, unsafe_fixes: bool = False) -> list[str]:
+    """``path:0x1A4: RTM101 error frames[3].time: message`` (a config's finding:
+    ``config.cpp:123:17: RTM701 error Cfg.States.Walk.file: message``), a line a finding
+    (one for a rule's findings at one place in many frames: ``frames[3..27]``);
+    ``RTM202 [*]`` marks one ``--fix`` mends."""
+    path = shown(result.path)
+    lines = [f"{path}: cannot be read: {result.error}"] if result.error is not None else []
+    lines += [f"{path}: {note}" for note in _fix_notes(result)]
+    lines += [f"{path}:{g.first.where + ':' if g.first.where else ''} "
+              f"{_marked(g.first, unsafe_fixes)} {g.first.severity} {g.path}: {message}"
+              for g, message in _groups(result, show_info)]
+    return lines
+
+
+def grouped_lines(result: FileResult, show_info: bool = True, unsafe_fixes: bool = False) -> list[str]:
     """As ruff's ``grouped``: the file's name, its findings indented under it, a blank
     line; nothing for a file with nothing listed."""
     groups = _groups(result, show_info)
-    if result.error is None and not groups:
+    if result.error is None and not groups and not _fix_notes(result):
         return []
     width = max((len(g.first.where) for g, _ in groups), default=0)
-    lines = [f"{result.path}:"]
+    lines = [f"{shown(result.path)}:"]
     if result.error is not None:
         lines.append(f"  cannot be read: {result.error}")
-    lines += [f"  {g.first.where:<{width}} {g.first.code} {g.first.severity} {g.path}: "
-              f"{message}" for g, message in groups]
+    lines += [f"  {note}" for note in _fix_notes(result)]
+    lines += [f"  {g.first.where:<{width}} {_marked(g.first, unsafe_fixes)} {g.first.severity} "
+              f"{g.path}: {message}" for g, message in groups]
     return lines + [""]
 
 
@@ -70,9 +89,29 @@ def summary_line(results: Sequence[FileResult], show_info: bool = True) -> str:
     return f"{_plural(s['files'], 'file')} checked, {s['clean']} clean: {found}{tail}"
 
 
-def render(results: Sequence[FileResult], *, show_info: bool = True) -> str:
-    """The whole text report: every file's :func:`text_lines`, then the summary line.
-    Without ``show_info`` info findings are only counted: most real files carry junk
-    after the NUL of every name (RTM206), and a line for each would bury the warnings."""
-    lines = [line for r in results for line in text_lines(r, show_info)]
+def fix_lines(results: Sequence[FileResult], unsafe_fixes: bool = False) -> list[str]:
+    """How many findings ``--fix`` mended, and ruff's hint: how many it would
+    mend, and how many more ``--unsafe-fixes`` would."""
+    lines = []
+    fixed = sum(r.fixed for r in results)
+    if fixed:
+        files = sum(1 for r in results if r.fixed)
+        lines.append(f"fixed {_plural(fixed, 'finding')} in {_plural(files, 'file')}")
+    found = [d for r in results for d in r.diagnostics]
+    now = sum(1 for d in found if d.fixable(unsafe_fixes))
+    more = sum(1 for d in found if d.fixable(True)) - now
+    if now:  # as ruff, a hint only where --fix would do something
+        lines.append(f"[*] {now} fixable with --fix" + (f" ({more} more with --unsafe-fixes)"
+                                                        if more else ""))
+    return lines
+
+
+def render(results: Sequence[FileResult], *, show_info: bool = True,
+           unsafe_fixes: bool = False) -> str:
+    """The whole text report: every file's :func:`text_lines`, then what was fixed
+    or is fixable (:func:`fix_lines`), then the summary line. Without ``show_info``
+    info findings are only counted: most real files carry junk after the NUL of
+    every name (RTM206), and a line for each would bury the warnings."""
+    lines = [line for r in results for line in text_lines(r, show_info, unsafe_fixes)]
+    lines += fix_lines(results, unsafe_fixes)
     return "\n".join([*lines, summary_line(results, show_info)]) + "\n"
