@@ -72,10 +72,16 @@ POSE = [(0.0, 1.0, 0.0), (0.0, 1.5, 0.0), (0.4, 1.4, 0.2), (-0.3, 0.6, 0.0)]
 
 
 def pixel(image: np.ndarray, fig: Figure, axes: int, x: float, y: float) -> tuple[int, int, int]:
-    """The colour where data point (x, y) of ``fig.axes[axes]`` lands in ``image``."""
-    fig.canvas.draw()
+    """The colour where data point (x, y) of ``fig.axes[axes]`` lands in ``image``
+    (the figure laid out as it was saved: drawn once, by :func:`drawn`)."""
     px, py = fig.axes[axes].transData.transform((x, y))
     return tuple(int(c) for c in image[round(image.shape[0] - py), round(px), :3])
+
+
+def drawn(fig: Figure) -> Figure:
+    """The figure drawn once, so that its transforms are those of the saved picture."""
+    fig.canvas.draw()
+    return fig
 
 
 def ink(colour: tuple[int, int, int]) -> bool:
@@ -104,7 +110,7 @@ def test_known_pose_draws_each_bone_where_it_must_be(tmp_path: Path) -> None:
     rtmschema.dump(anim, source)
     cli("preview", str(source), "-o", str(tmp_path / "pose.png"))
     image = decode_png((tmp_path / "pose.png").read_bytes())
-    fig = draw.pose_figure(anim, [0], title=cli_title(source))  # the same figure the CLI drew
+    fig = drawn(draw.pose_figure(anim, [0], title=cli_title(source)))  # the figure the CLI drew
     assert image.shape[:2] == (fig.canvas.get_width_height()[1], fig.canvas.get_width_height()[0])
     left, centre = rgb(draw.SIDE_COLOURS[-1]), rgb(draw.SIDE_COLOURS[0])
     front, side = 0, 1
@@ -261,7 +267,7 @@ def test_real_man_animations_draw_a_figure(tmp_path: Path, name: str) -> None:
     cli("preview", str(CORPUS / name), "-o", str(tmp_path / "p.png"), "--frame", "0", "-1")
     image = decode_png((tmp_path / "p.png").read_bytes())
     assert lines_drawn(image) > 3000
-    fig = draw.pose_figure(anim, [0, -1], title=cli_title(CORPUS / name))
+    fig = drawn(draw.pose_figure(anim, [0, -1], title=cli_title(CORPUS / name)))
     every_bone_drawn(image, fig, anim, [0, -1])  # each where its matrix puts it
 
 def every_bone_drawn(image: np.ndarray, fig: Figure, anim: Animation, frames: list[int]) -> None:
@@ -285,7 +291,7 @@ def test_a_dog_is_drawn_with_the_skeleton_its_config_chooses(tmp_path: Path) -> 
     assert (links >= 0).sum() >= 40  # the dog's own hierarchy, not the man's
     assert (parent_links(anim.bones, Skeleton.builtin("OFP2_ManSkeleton")) >= 0).sum() == 0
     image = decode_png((tmp_path / "dog.png").read_bytes())
-    fig = draw.pose_figure(anim, [0, -1], skeleton, title=cli_title(dog))
+    fig = drawn(draw.pose_figure(anim, [0, -1], skeleton, title=cli_title(dog)))
     every_bone_drawn(image, fig, anim, [0, -1])
     assert lines_drawn(image) > 2000
     # named by hand, the model.cfg gives the same hierarchy, drawn the same way
@@ -295,7 +301,8 @@ def test_a_dog_is_drawn_with_the_skeleton_its_config_chooses(tmp_path: Path) -> 
     assert why == "skeleton 'MFR_Dogs_Skeleton' (--skeleton)"
     assert parent_links(anim.bones, named).tolist() == links.tolist()
     image = decode_png((tmp_path / "named.png").read_bytes())
-    every_bone_drawn(image, draw.pose_figure(anim, [0, -1], named, title=f"{dog.name}\n{why}"), anim, [0, -1])
+    every_bone_drawn(image, drawn(draw.pose_figure(anim, [0, -1], named, title=f"{dog.name}\n{why}")),
+                     anim, [0, -1])
     assert lines_drawn(image) > 2000
 
 
