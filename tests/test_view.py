@@ -140,6 +140,10 @@ def test_frames_out_of_range_and_pictures_of_unknown_kind_are_refused(tmp_path: 
                            "has 21 frames (0..20, or -21..-1 from the end)\n")
     done = cli("preview", walk, "-o", str(tmp_path / "x.jpg"), code=2)
     assert "must end in .png, .gif, .webp" in done.stderr
+    done = cli("preview", walk, "-o", str(tmp_path / "x.gif"), "--duration", "0", code=2)
+    assert "argument --duration: 0 is not a finite number above 0" in done.stderr
+    done = cli("preview", walk, "-o", str(tmp_path / "x.gif"), "--max-frames", "0", code=2)
+    assert "argument --max-frames: 0 is outside 1.." in done.stderr
     done = cli("plot", walk, "-o", str(tmp_path / "x.png"), "--bones", "Nope", code=2)
     assert done.stderr.startswith(f"rtmschema: error: {walk}: no bone 'Nope' in the animation; it has Pelvis,")
     assert not list(tmp_path.iterdir())

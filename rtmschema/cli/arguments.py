@@ -4,6 +4,7 @@ range, never a traceback deep inside the library."""
 from __future__ import annotations
 
 import argparse
+import math
 from collections.abc import Callable
 
 
@@ -19,3 +20,14 @@ def whole_number(lo: int, hi: int | None = None) -> Callable[[str], int]:
                 f"{value} is outside {lo}..{'' if hi is None else hi}")
         return value
     return parse
+
+
+def positive_number(text: str) -> float:
+    """An ``argparse`` type: a finite number above 0 (a duration in seconds)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not (value > 0 and math.isfinite(value)):
+        raise argparse.ArgumentTypeError(f"{text} is not a finite number above 0")
+    return value

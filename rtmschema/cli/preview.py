@@ -9,6 +9,7 @@ from pathlib import Path
 from ..checks.files import Input, read_input
 from ..codec import loads
 from ..view.skeleton import choose_skeleton
+from .arguments import positive_number, whole_number
 from .errors import error
 from .limits import add_limit_arguments, limits_from
 from .outputs import refuse_input, write_output
@@ -34,11 +35,11 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="the bone hierarchy for the lines, and for decoding binarised files "
                         "(default: the one the configs of the addon FILE is in choose for it, "
                         "else OFP2_ManSkeleton)")
-    p.add_argument("--duration", type=float, default=1.0, metavar="SECONDS",
+    p.add_argument("--duration", type=positive_number, default=1.0, metavar="SECONDS",
                    help="how long one pass of the animation takes in a GIF or WebP (the file's "
                         "times say only how it is divided; the game takes it from the config's "
                         "speed); default 1")
-    p.add_argument("--max-frames", type=int, default=100, metavar="N",
+    p.add_argument("--max-frames", type=whole_number(1), default=100, metavar="N",
                    help="at most this many pictures in a GIF or WebP, sampled evenly; default 100")
     add_limit_arguments(p)
     p.set_defaults(func=run, parser=p)
@@ -48,8 +49,6 @@ def run(args: argparse.Namespace) -> int:
     suffix = Path(args.output).suffix.lower()
     if suffix not in PICTURE_SUFFIXES:
         args.parser.error(f"-o {args.output}: the picture must end in {', '.join(PICTURE_SUFFIXES)}")
-    if args.max_frames < 1:
-        args.parser.error(f"--max-frames must be at least 1, not {args.max_frames}")
     if suffix != ".png" and args.frame != [0]:
         args.parser.error("--frame picks the frames of a PNG; a GIF or WebP shows every frame")
     refuse_input(args.output, [args.input])
