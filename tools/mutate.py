@@ -44,14 +44,17 @@ COPY = WORK / f"repo-{os.getpid()}"
 EQUIVALENT = ROOT / "tools" / "mutation_equivalent.yaml"
 REPORT = ROOT / "docs" / "mutation.md"
 
-# Test files run in this order with -x, so put the quick ones that kill most first.
-_GRAMMAR = ("test_codec.py", "test_offsets.py", "test_grammar.py", "test_schema_drift.py", "test_schema.py",
-            "test_roundtrip_props.py", "test_engines.py")
+# Test files run in this order with -x (pytest collects them all first, then stops at the
+# first failure), so the quick ones that kill most come first and the slow ones last: in
+# the runs so far the first one or two files of each area (about a second each) killed
+# most of its mutants; test_grammar.py (4 s) killed 2 of grammar.py's 125, so it goes last.
+_GRAMMAR = ("test_codec.py", "test_offsets.py", "test_walk.py", "test_schema.py", "test_schema_drift.py",
+            "test_engines.py", "test_roundtrip_props.py", "test_grammar.py")
 _BMTR = ("test_bmtr_bytes.py", "test_bmtr.py", "test_bmtr_load.py", "test_bmtr_check.py",
-         "test_schema_drift_bmtr.py")
-_RULES = ("test_rule_boundaries.py", "test_bmtr_bytes.py", "test_checker.py", "test_bmtr_check.py",
-          "test_corpus_hand_checked.py")
-_OUTPUTS = ("test_outputs.py", "test_cli_check.py", "test_checker.py")
+         "test_schema_drift_bmtr.py", "test_bmtr_limits.py")
+_RULES = ("test_rule_boundaries.py", "test_bmtr_bytes.py", "test_checker.py", "test_corpus_hand_checked.py",
+          "test_bmtr_check.py")
+_OUTPUTS = ("test_outputs.py", "test_cli_check.py", "test_cli_settings.py", "test_cli_fix.py", "test_checker.py")
 
 #: module -> (area, the test files it needs). The five areas issue 16 names.
 MODULES: dict[str, tuple[str, tuple[str, ...]]] = {
