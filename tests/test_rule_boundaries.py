@@ -312,3 +312,29 @@ def test_scale_exactly_at_the_tolerance_is_within(x, y):
     axis = np.float32(x) * np.float32(x) + np.float32(y) * np.float32(y)
     assert axis == np.float32((1 + (0.02 if x > 1 else -0.02)) ** 2)
     assert _matrices((1, 2, [[x, y, 0], [0, 1, 0], [0, 0, 1], [0, 0, 0]])) == []
+
+
+def test_numbers_in_messages_turn_scientific_at_their_bounds():
+    """Shortest text in positional form for 1e-4 <= |x| < 1e6 (float32 against
+    float32: 1e-4 itself is positional), scientific outside."""
+    assert _times(0.0, 1e6, 1.0) == [("RTM103", "frames[1].time", "1e+6 is outside [0, 1]"),
+                                      ("RTM101", "frames[2].time", "1 is lower than the previous time 1e+6")]
+    assert _times(0.0, 999999.94, 1.0)[0] == ("RTM103", "frames[1].time", "999999.94 is outside [0, 1]")
+    assert _times(0.0, 0.5, 1e-4, 1e-5, 1.0) == [
+        ("RTM101", "frames[2].time", "0.0001 is lower than the previous time 0.5"),
+        ("RTM101", "frames[3].time", "1e-5 is lower than the previous time 0.0001")]
+
+
+def test_more_bones_than_one_chunk_of_components():
+    """16,385 bones: more than the CHUNK (16,384) components the per-frame
+    analyses take at a time, so a chunk is one frame; a finding on the last bone."""
+    import rtmschema
+    from rtmschema import Animation
+
+    n = 16385
+    transforms = np.tile(np.eye(4, 3, dtype=np.float32), (2, n, 1, 1))
+    transforms[1, n - 1, :3] *= 1.1
+    data = rtmschema.dumps(Animation([f"b{i}" for i in range(n)], np.array([0, 1], np.float32), transforms,
+                                     np.zeros(3, np.float32), ()))
+    assert findings(data) == [("RTM303", f"frames[1].components[{n - 1}].transform",
+                               "axis lengths X 1.1000, Y 1.1000, Z 1.1000; expected 1 within 0.02")]
