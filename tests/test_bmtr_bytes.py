@@ -460,3 +460,88 @@ def test_a_raw_frame_of_another_bone_count_that_the_bytes_cannot_hold():
         rtmschema.loads(data)
     assert (info.value.path, info.value.offset, info.value.reason) == (
         "frames[1].nElements", 93, "holds 3 bones, the header declares 2; 30 bytes left cannot hold them")
+
+
+# --- spans and the memory budget on the hand-laid V5 file ---------------------------
+
+
+def test_spans_of_the_hand_laid_arrays():
+    """Whole arrays (count, flag and data), their fields and elements, at the
+    offsets of the V5 layout above."""
+    src = rtmschema.decode(V5).bmtr
+    times = [("times",), ("times", "nElements"), ("times", "compressed"), ("times", "data"), ("times", 1)]
+    assert [src.span_of(p) for p in times] == [(70, 13), (70, 4), (74, 1), (75, 8), (79, 4)]
+    frame = [("frames", 1), ("frames", 1, "nElements"), ("frames", 1, "compressed"), ("frames", 1, "data"),
+             ("frames", 1, "time"), ("frames", 1, "components", 1),
+             ("frames", 1, "components", 1, "quaternion"), ("frames", 1, "components", 1, "translation")]
+    assert [src.span_of(p) for p in frame] == [(116, 33), (116, 4), (120, 1), (121, 28), (79, 4), (135, 14),
+                                               (135, 8), (143, 6)]
+    # past the last frame: where the file ends, nothing
+    assert src.span_of(("frames", 2)) == (149, 0)
+    assert src.span_of(("frames", 2, "components", 0)) == (149, 0)
+    assert src.span_of(("properties", 0, "value")) == src.span_of(("keystones", 0, "value")) == (68, 2)
+
+
+def test_spans_of_arrays_a_cut_file_never_reached():
+    """Cut in keystone 0 (58..69): the last whole field ends at 58, so what was not
+    reached lies there, empty; a frame there is what is left of the file."""
+    src = rtmschema.decode(V5[:60]).bmtr
+    assert src.data.end == 58
+    assert [src.span_of(p) for p in [("times",), ("times", "data"), ("frames", 0, "time"),
+                                     ("frames", 1, "components", 0)]] == [(58, 0)] * 4
+    assert src.span_of(("frames", 0)) == (58, 2)
+
+
+def _budget(n: int):
+    from rtmschema.limits import Limits
+
+    return Limits(memory_bytes=n, memory_floor=n, memory_ratio=1)
+
+
+@pytest.mark.parametrize(("budget", "fault"), [
+    (1920, None),
+    (1919, ("header.nFrames", 21, "2 frames of 2 bones would take about 1920 bytes")),
+    (767, ("header.nKeystones", 54, "1 keystones would take about 768 bytes")),
+    (255, ("header.NoOfBones", 33, "2 bone names would take about 256 bytes")),
+], ids=["exact", "frames", "keystones", "names"])
+def test_the_memory_budget_of_each_count_at_its_boundary(budget, fault):
+    """V5 is charged 128 bytes a bone name, 512 a keystone and 288 a pose: 256,
+    then 768, then 1,920 bytes in all; a budget of exactly that is enough."""
+    from rtmschema.errors import LimitError
+
+    if fault is None:
+        assert rtmschema.loads(V5, limits=_budget(budget)).n_frames == 2
+        return
+    with pytest.raises(LimitError) as info:
+        rtmschema.loads(V5, limits=_budget(budget))
+    path, offset, need = fault
+    assert (info.value.path, info.value.offset) == (path, offset)
+    assert info.value.reason == (
+        f"{need} to decode; the limit for a file of 149 bytes is {budget} bytes (Limits: memory_ratio 1 x its "
+        f"size, at least memory_floor {budget} bytes, at most memory_bytes {budget} bytes)")
+
+
+def test_the_budget_in_mebibytes():
+    """From 2**20 bytes on, sizes are told in MiB (to a tenth), below in bytes: a
+    16 KiB file's budget is 64 x 16 KiB, exactly 1 MiB."""
+    from rtmschema.errors import LimitError
+    from rtmschema.limits import Limits
+
+    data = header(5, 2000, ["a", "b"])  # 2000 frames of 2 bones: 1,152,000 bytes
+    data += bytes(16384 - len(data))
+    with pytest.raises(LimitError) as info:
+        rtmschema.loads(data, limits=Limits(memory_bytes=3 * 2**19, memory_floor=2**20 - 1))
+    assert info.value.reason == (
+        "2000 frames of 2 bones would take about 1.1 MiB to decode; the limit for a file of 16384 bytes is "
+        "1.0 MiB (Limits: memory_ratio 64 x its size, at least memory_floor 1048575 bytes, at most "
+        "memory_bytes 1.5 MiB)")
+
+
+def test_decoded_bmtr_data_cannot_change_under_the_checker():
+    from dataclasses import FrozenInstanceError
+
+    src = rtmschema.decode(V5).bmtr
+    with pytest.raises(FrozenInstanceError):
+        src.data.version = 3  # type: ignore[misc]
+    with pytest.raises(FrozenInstanceError):
+        src.unknown_bones = ()  # type: ignore[misc]
