@@ -51,7 +51,7 @@ REPORT = ROOT / "docs" / "mutation.md"
 _GRAMMAR = ("test_codec.py", "test_offsets.py", "test_walk.py", "test_schema.py", "test_schema_drift.py",
             "test_engines.py", "test_roundtrip_props.py", "test_grammar.py")
 _BMTR = ("test_bmtr_bytes.py", "test_bmtr.py", "test_bmtr_load.py", "test_bmtr_check.py",
-         "test_schema_drift_bmtr.py", "test_bmtr_limits.py")
+         "test_schema_drift_bmtr.py", "test_bmtr_limits.py", "test_bmtr_write.py")
 _RULES = ("test_rule_boundaries.py", "test_bmtr_bytes.py", "test_checker.py", "test_corpus_hand_checked.py",
           "test_bmtr_check.py")
 _OUTPUTS = ("test_outputs.py", "test_cli_check.py", "test_cli_settings.py", "test_cli_fix.py", "test_checker.py")
