@@ -54,7 +54,8 @@ _BMTR = ("test_bmtr_bytes.py", "test_bmtr.py", "test_bmtr_load.py", "test_bmtr_c
          "test_schema_drift_bmtr.py", "test_bmtr_limits.py", "test_bmtr_write.py")
 _RULES = ("test_rule_boundaries.py", "test_bmtr_bytes.py", "test_checker.py", "test_corpus_hand_checked.py",
           "test_bmtr_check.py")
-_OUTPUTS = ("test_outputs.py", "test_cli_check.py", "test_cli_settings.py", "test_cli_fix.py", "test_checker.py")
+_OUTPUTS = ("test_outputs.py", "test_cli_report.py", "test_cli_check.py", "test_cli_settings.py", "test_cli_fix.py",
+            "test_checker.py")
 
 #: module -> (area, the test files it needs). The five areas issue 16 names.
 MODULES: dict[str, tuple[str, tuple[str, ...]]] = {
