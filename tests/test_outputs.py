@@ -180,3 +180,49 @@ def test_sarif_text_regions_of_config_findings():
     (run,) = json.loads(sarif.render([report.FileResult("config.cpp", [finding(5), finding(None)])]))["runs"]
     assert [r["locations"][0]["physicalLocation"]["region"] for r in run["results"]] == [
         {"startLine": 3, "startColumn": 5}, {"startLine": 3, "startColumn": 1}]
+
+
+
+def test_what_fix_did_in_each_format(tmp_path, monkeypatch, capsys):
+    """--fix --unsafe-fixes on four files: clean (nothing said), cut (not fixed:
+    cannot be read whole), fixable (fixed), read-only (cannot be written)."""
+    case = build_example({"bones": ["Zone", "Spine"], "frame_names": [{"frame": 1, "bone": 0, "name": "zone"}]})
+    (tmp_path / "clean.rtm").write_bytes(CLEAN)
+    (tmp_path / "cut.rtm").write_bytes(build_example({"times": [0, 0.5, 0.4, 1], "raw": {"append_hex": "00"}}))
+    (tmp_path / "ro.rtm").write_bytes(case)
+    (tmp_path / "ro.rtm").chmod(0o444)
+    monkeypatch.chdir(tmp_path)
+
+    def fix(fmt: str) -> str:
+        (tmp_path / "fix.rtm").write_bytes(case)
+        code, out = _check(["--fix", "--unsafe-fixes", "--format", fmt, "clean.rtm", "cut.rtm", "fix.rtm",
+                            "ro.rtm"], capsys)
+        assert code == 2  # ro.rtm could not be written
+        return out
+
+    not_fixed = ("the file cannot be read whole (1 bytes after the last declared frame (not a whole frame)), "
+                 "so it is not fixed")
+    doc = json.loads(fix("json"))
+    assert [{k: v for k, v in f.items() if k != "diagnostics"} for f in doc["files"]] == [
+        {"path": "clean.rtm"},
+        {"path": "cut.rtm", "fixed": 0, "not_fixed": not_fixed},
+        {"path": "fix.rtm", "fixed": 1},
+        {"path": "ro.rtm", "fixed": 0, "unwritable": "the file is read-only"}]
+    assert [[d["code"] for d in f["diagnostics"]] for f in doc["files"]] == [[], ["RTM101", "RTM003"], [],
+                                                                             ["RTM202"]]
+    assert doc["summary"]["fixed"] == 1 and doc["summary"]["clean"] == 2
+    case_line = ("RTM202 [*] warning frames[1].components[0].name: 'zone' differs from the header's name "
+                 "'Zone' only in letter case (bones[0])")
+    tail = ["fixed 1 finding in 1 file", "[*] 2 fixable with --fix",
+            "4 files checked, 2 clean: 2 errors, 1 warning, 0 info"]
+    assert fix("text").splitlines() == [
+        f"cut.rtm: not fixed: {not_fixed}",
+        "cut.rtm:0x264: RTM101 [*] error frames[2].time: 0.4 is lower than the previous time 0.5",
+        "cut.rtm:0x44C: RTM003 error frames[4]: 1 bytes after the last declared frame (not a whole frame)",
+        "ro.rtm: cannot be written, left as it was: the file is read-only",
+        f"ro.rtm:0x104: {case_line}", *tail]
+    assert fix("grouped").splitlines() == [
+        "cut.rtm:", f"  not fixed: {not_fixed}",
+        "  0x264 RTM101 [*] error frames[2].time: 0.4 is lower than the previous time 0.5",
+        "  0x44C RTM003 error frames[4]: 1 bytes after the last declared frame (not a whole frame)", "",
+        "ro.rtm:", "  cannot be written, left as it was: the file is read-only", f"  0x104 {case_line}", "", *tail]
