@@ -492,6 +492,18 @@ def test_spans_of_arrays_a_cut_file_never_reached():
     assert src.span_of(("frames", 0)) == (58, 2)
 
 
+def test_spans_of_the_array_a_file_is_cut_in():
+    """Cut in frames[1]'s data (121..148) and in the times' data (75..82): the
+    array's fields are where they would be, its data what is there."""
+    src = rtmschema.decode(V5[:130]).bmtr
+    assert [src.span_of(p) for p in [("frames", 1), ("frames", 1, "nElements"), ("frames", 1, "compressed"),
+                                     ("frames", 1, "data"), ("frames", 1, "components", 0)]] == [
+        (116, 14), (116, 4), (120, 1), (121, 9), (121, 9)]
+    src = rtmschema.decode(V5[:78]).bmtr
+    assert [src.span_of(p) for p in [("times",), ("times", "data"), ("frames", 0, "time")]] == [
+        (70, 8), (75, 3), (75, 3)]
+
+
 def _budget(n: int):
     from rtmschema.limits import Limits
 
