@@ -476,9 +476,13 @@ def test_spans_of_the_hand_laid_arrays():
              ("frames", 1, "components", 1, "quaternion"), ("frames", 1, "components", 1, "translation")]
     assert [src.span_of(p) for p in frame] == [(116, 33), (116, 4), (120, 1), (121, 28), (79, 4), (135, 14),
                                                (135, 8), (143, 6)]
-    # past the last frame: where the file ends, nothing
+    assert src.span_of(("frames",)) == (83, 66)
+    # past the last frame: where the file ends, nothing; with bytes after it, those
     assert src.span_of(("frames", 2)) == (149, 0)
     assert src.span_of(("frames", 2, "components", 0)) == (149, 0)
+    after = rtmschema.decode(V5 + b"ab").bmtr
+    assert [after.span_of(p) for p in [("frames", 2), ("frames", 2, "data"), ("frames", 2, "components", 0)]] == [
+        (149, 2), (149, 0), (149, 0)]
     assert src.span_of(("properties", 0, "value")) == src.span_of(("keystones", 0, "value")) == (68, 2)
 
 
@@ -493,12 +497,19 @@ def test_spans_of_arrays_a_cut_file_never_reached():
 
 
 def test_spans_of_the_array_a_file_is_cut_in():
-    """Cut in frames[1]'s data (121..148) and in the times' data (75..82): the
-    array's fields are where they would be, its data what is there."""
+    """Cut in frames[1]'s data (121..148), in its count (116..119) and in the
+    times' data (75..82): the array's fields are where they would be, cut to
+    what is there."""
     src = rtmschema.decode(V5[:130]).bmtr
     assert [src.span_of(p) for p in [("frames", 1), ("frames", 1, "nElements"), ("frames", 1, "compressed"),
-                                     ("frames", 1, "data"), ("frames", 1, "components", 0)]] == [
-        (116, 14), (116, 4), (120, 1), (121, 9), (121, 9)]
+                                     ("frames", 1, "data"), ("frames", 1, "components", 0),
+                                     ("frames", 1, "components", 0, "quaternion"),
+                                     ("frames", 1, "components", 0, "translation"),
+                                     ("frames", 1, "components", 1)]] == [
+        (116, 14), (116, 4), (120, 1), (121, 9), (121, 9), (121, 8), (129, 1), (130, 0)]
+    src = rtmschema.decode(V5[:118]).bmtr
+    assert [src.span_of(p) for p in [("frames", 1), ("frames", 1, "nElements"), ("frames", 1, "compressed"),
+                                     ("frames", 1, "data")]] == [(116, 2), (116, 2), (118, 0), (118, 0)]
     src = rtmschema.decode(V5[:78]).bmtr
     assert [src.span_of(p) for p in [("times",), ("times", "data"), ("frames", 0, "time")]] == [
         (70, 8), (75, 3), (75, 3)]
@@ -531,6 +542,19 @@ def test_the_memory_budget_of_each_count_at_its_boundary(budget, fault):
     assert info.value.reason == (
         f"{need} to decode; the limit for a file of 149 bytes is {budget} bytes (Limits: memory_ratio 1 x its "
         f"size, at least memory_floor {budget} bytes, at most memory_bytes {budget} bytes)")
+
+
+@pytest.mark.parametrize(("budget", "path", "offset"), [(420, "header.nFrames", 21), (419, "times.nElements", 47)])
+def test_the_budget_of_an_lzo_array_at_its_boundary(budget, path, offset):
+    """105 frame times (420 bytes) stored LZO1X: a budget of exactly 420 lets them
+    be decompressed (the 105 frames are refused after them), one byte less not."""
+    times = np.linspace(0, 1, 105, dtype="<f4").tobytes()
+    data = (header(5, 105, ["a"]) + struct.pack("<IB", 105, 2) + lzokay.compress(times)
+            + b"".join(struct.pack("<IB", 1, 0) + record() for _ in range(105)))
+    assert rtmschema.loads(data).times.tobytes() == times
+    with pytest.raises(DecodeError) as info:
+        rtmschema.loads(data, limits=_budget(budget))
+    assert (info.value.path, info.value.offset) == (path, offset)
 
 
 def test_the_budget_in_mebibytes():

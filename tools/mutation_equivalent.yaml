@@ -8,6 +8,14 @@
 # - NONZERO: np.nonzero of a 1-D array returns a 1-tuple, so [-1] is [0].
 # - NUL: the byte at a name's length is its NUL (0); including it in a "bytes after
 #   the name" mask or a name key changes nothing (and a 32-byte name has no column 32).
+# - DEFAULTS: BmtrData's only maker, reader._data, passes every field, so its
+#   dataclass defaults are never used.
+# - SPANPATHS: BmtrData.span_of is asked the paths its docstring names: after an
+#   array (times, frames[f]) comes at most one segment (a field or an index), and
+#   under frames[f].components a bone index first.
+# - TAKE: walk.take raises only for a field the data cuts; when the bytes are all
+#   there (to exactly the end of the data) the extra call returns and changes nothing.
+# - RESHAPE: numpy takes any negative size in reshape as the one unknown one, so -2 is -1.
 - module: rtmschema/checks/rules/names.py
   line: return np.where(zero.any(-1), zero.argmax(-1), NAME_SIZE)
   mutant: return np.where(zero.any(+1), zero.argmax(-1), NAME_SIZE)
