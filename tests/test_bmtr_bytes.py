@@ -301,8 +301,11 @@ def test_lzo_streams_whose_data_looks_like_their_end(look_alikes):
     assert np.array_equal(anim.transforms[1, :, 3], [[-b, 1.0, -2.0] for b in range(n_bones)])
 
 
-@pytest.mark.parametrize(("n", "path", "offset"), [(256, "frames[0].data", 75), (257, "frames[0].nElements", 56)])
-def test_lzo_declared_size_against_the_bytes_left(n, path, offset):
+@pytest.mark.parametrize(("n", "path", "offset", "reason"), [
+    (256, "frames[0].data", 75, "data ends inside the LZO1X stream"),
+    (257, "frames[0].nElements", 56, "declares 3598 bytes of LZO1X data, more than the 14 bytes left can hold"),
+])
+def test_lzo_declared_size_against_the_bytes_left(n, path, offset, reason):
     """14 bytes of stream left: 256 bones (3,584 bytes) are at most what they can
     give (256 bytes out per byte in), so the stream is read (and found cut);
     257 (3,598 bytes) are more, refused at the count before anything is read."""
@@ -310,7 +313,7 @@ def test_lzo_declared_size_against_the_bytes_left(n, path, offset):
             + struct.pack("<IB", n, 2) + b"\x20" * 14)
     with pytest.raises(TruncatedError) as info:
         rtmschema.loads(data)
-    assert (info.value.path, info.value.offset) == (path, offset)
+    assert (info.value.path, info.value.offset, info.value.reason) == (path, offset, reason)
 
 
 # --- the BMTR rules on files laid out here ------------------------------------------
