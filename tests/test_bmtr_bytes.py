@@ -584,3 +584,12 @@ def test_decoded_bmtr_data_cannot_change_under_the_checker():
         src.data.version = 3  # type: ignore[misc]
     with pytest.raises(FrozenInstanceError):
         src.unknown_bones = ()  # type: ignore[misc]
+
+
+def test_a_bmtr_animation_is_read_only_as_a_plain_one_is():
+    anim = rtmschema.loads(V5)
+    for name in ("times", "transforms", "displacement"):
+        with pytest.raises(ValueError, match="read-only"):
+            getattr(anim, name)[0] = 0
+    assert anim.version == 5
+    assert rtmschema.decode(V5[:6]).animation.version is None  # cut in the version
