@@ -261,3 +261,31 @@
   line: 'trailing: int = 0  # bytes after the last frame'
   mutant: 'trailing: int = -1  # bytes after the last frame'
   reason: read_bmtr, the only maker of BmtrData, always passes trailing.
+- module: rtmschema/checks/rules/base.py
+  line: step = max(1, CHUNK // max(n_bones, 1))
+  mutant: step = max(1, CHUNK * max(n_bones, 1))
+  reason: CHUNK only sizes the pieces the per-frame analyses (names, transforms) work through; every result is per frame, so one piece of all frames gives the same as many.
+- module: rtmschema/checks/rules/base.py
+  line: '@dataclass(frozen=True)'
+  mutant: '@dataclass(frozen=False)'
+  reason: 'Nothing assigns to a Context or hashes one (rules only read it; its memo is a dict filled in place): frozen only guards against a rule that would.'
+- module: rtmschema/checks/rules/base.py
+  line: return np.frombuffer(self.data, layout.HEADER, count=1, offset=at)[0]
+  mutant: return np.frombuffer(self.data, layout.HEADER, count=1, offset=at)[ -1]
+  reason: 'frombuffer with count=1 gives one record: [-1] is [0].'
+- module: rtmschema/checks/rules/base.py
+  line: CHUNK = 16384
+  mutant: CHUNK = 16385
+  reason: CHUNK only sizes the pieces the per-frame analyses (names, transforms) work through; every result is per frame, so any piece size gives the same.
+- module: rtmschema/checks/rules/base.py
+  line: CHUNK = 16384
+  mutant: CHUNK = 16383
+  reason: CHUNK only sizes the pieces the per-frame analyses (names, transforms) work through; every result is per frame, so any piece size gives the same.
+- module: rtmschema/checks/rules/base.py
+  line: step = max(1, CHUNK // max(n_bones, 1))
+  mutant: step = max(1, CHUNK // max(n_bones, 2))
+  reason: Only files of no or one bone differ (pieces of CHUNK // 2 frames instead of CHUNK), and the per-frame analyses give the same for any piece size.
+- module: rtmschema/checks/rules/base.py
+  line: return np.format_float_scientific(x, trim="-", exp_digits=1)
+  mutant: return np.format_float_scientific(x, trim="-", exp_digits= 0)
+  reason: exp_digits pads the exponent to at least that many digits; every exponent has at least one, so 0 and 1 give the same text.
