@@ -289,3 +289,7 @@
   line: return np.format_float_scientific(x, trim="-", exp_digits=1)
   mutant: return np.format_float_scientific(x, trim="-", exp_digits= 0)
   reason: exp_digits pads the exponent to at least that many digits; every exponent has at least one, so 0 and 1 give the same text.
+- module: rtmschema/checks/rules/transforms.py
+  line: np.empty((3, n_frames, n_bones), np.float32),
+  mutant: np.empty(( 4, n_frames, n_bones), np.float32),
+  reason: 'The dot products are written for the three pairs (zip with _PAIRS) and read by pair index: a fourth row is never touched.'
