@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import gc
 import struct
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from itertools import repeat
 from operator import itemgetter
@@ -91,15 +92,33 @@ def _names_fit(names: tuple[object, ...]) -> bool:
     return not (lengths > NAME_SIZE).any()
 
 
+class _Fitting(tuple):
+    """Properties that :func:`properties` made from columns its caller checked:
+    an :class:`Animation` takes them without checking each again. What tuple
+    operations make of them (a slice, a sum) is a plain tuple, checked."""
+
+    __slots__ = ()
+
+
 def properties(phases: np.ndarray, names: Sequence[str], values: Sequence[str]) -> tuple[Property, ...]:
-    """Properties from their columns (``phases`` float32), made in bulk: one
-    C-level pass, the cyclic garbage collector paused meanwhile (tuples of
-    floats and strings hold no cycles, and its passes over a growing heap
-    would cost twice the making)."""
+    """Properties from columns that fit the plain format (``phases`` float32,
+    the texts latin-1 of at most 255 characters: the decoders check them in
+    bulk), made in bulk: one C-level pass (the decoders run with the garbage
+    collector paused, see :func:`paused_gc`)."""
+    return _Fitting(map(tuple.__new__, repeat(Property), zip(np.asarray(phases, np.float32).tolist(), names, values)))
+
+
+@contextmanager
+def paused_gc() -> Iterator[None]:
+    """The cyclic garbage collector paused, if it runs, while decoding or checking
+    a file. What a decoder makes (tuples of numbers and strings, one a property)
+    holds no cycles; the collector's passes over a hundred thousand of them
+    would cost as much as the making, and those a call makes and drops again
+    (a check's) are then never passed over at all."""
     paused = gc.isenabled()
     gc.disable()
     try:
-        return tuple(map(tuple.__new__, repeat(Property), zip(np.asarray(phases, np.float32).tolist(), names, values)))
+        yield
     finally:
         if paused:
             gc.enable()
@@ -194,7 +213,8 @@ class Animation:
         disp = np.zeros(3, np.float32) if self.displacement is None else self.displacement
         disp = _float32("displacement", disp, (3,))
         props = self.properties
-        if not (type(props) is tuple and _properties_fit(props)):  # then find the first that does not
+        if type(props) is not _Fitting and not (type(props) is tuple and _properties_fit(props)):
+            # then find the first that does not fit
             checked = tuple(_check_property(i, p) for i, p in enumerate(props))
             if not (isinstance(props, tuple) and all(a is b for a, b in zip(checked, props))):
                 props = checked  # else keep the tuple itself: Preserved.mdat is tied to it

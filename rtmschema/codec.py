@@ -19,7 +19,7 @@ import numpy as np
 
 from . import grammar, layout
 from .animation import ENCODING, Animation, Preserved, Property
-from .animation import properties as make_properties
+from .animation import paused_gc, properties as make_properties
 from .errors import (
     DecodeError,
     PathPart,
@@ -99,6 +99,7 @@ def _is_bmtr(data: bytes) -> bool:
     return data[:len(grammar.BMTR_SIGNATURE)] == grammar.BMTR_SIGNATURE
 
 
+@paused_gc()
 def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, *,
            limits: Limits | None = None) -> Decoded:
     """Decode as much as the bytes allow; never raises on bad data.

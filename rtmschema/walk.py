@@ -16,9 +16,10 @@ own field, before anything of its size is read. An array of
 NUL-terminated strings is read in bulk (one search, one decode), so that a
 file of many short names costs no Python work per name; so is an array of
 flat records (numbers and latin-1 strings, e.g. properties and keystones):
-one tight pass finds where each record starts, numpy reads every field of
-all of them (:class:`Records`), and the places of their fields are worked
-out only when asked for (:class:`Places`).
+numpy works out where a record at each offset would end and follows them
+(:meth:`Walk._chain`), reads every field of all of them (:class:`Records`),
+and the places of their fields are worked out only when asked for
+(:class:`Places`).
 """
 
 from __future__ import annotations
@@ -593,44 +594,28 @@ class Walk:
         """``count`` flat records from ``offset``, in bulk; the first that the data
         cannot hold is then read field by field, for its fault."""
         starts, end = self._chain(fields, count, offset)
-        data, n = self.data, len(starts)
-        view = np.frombuffer(data, np.uint8)
-        at = np.array(starts, np.int64)
+        view, n = np.frombuffer(self.data, np.uint8), len(starts)
+        at = starts
         places = np.empty((n, len(fields)), np.int64)
-        numbers: dict[str, np.ndarray] = {}
-        texts: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+        columns: dict[str, Any] = {}
         terms: dict[int, np.ndarray] = {}  # every byte value that ends a string, found in one search
         for j, f in enumerate(fields):
             places[:, j] = at
             if f.number is not None:
-                numbers[f.name] = _gather(view, at, f.number)
+                columns[f.name] = _gather(view, at, f.number)
                 at = at + f.number.itemsize
-            elif f.term is not None:
+                continue
+            if f.term is not None:
                 if f.term not in terms:
                     terms[f.term] = offset + np.flatnonzero(view[offset:end] == f.term)
+                text = at
                 stop = terms[f.term][np.searchsorted(terms[f.term], at)] if n else at
-                texts[f.name] = at, stop
                 at = stop + 1
             else:
                 text = at + f.prefix.size
                 stop = text + _gather(view, at, f.prefix_dtype).astype(np.int64)
-                texts[f.name] = text, stop
                 at = stop
-        columns: dict[str, Any] = dict(numbers)
-        region = None
-        for f in fields:
-            if f.number is not None:
-                continue
-            text, stop = texts[f.name]
-            if f.term is not None:  # each with its terminator: gathered, decoded and split in one go
-                size = stop + 1 - text
-                each = np.arange(int(size.sum())) + np.repeat(text - (np.cumsum(size) - size), size)
-                columns[f.name] = view[each].tobytes().decode("latin-1").split(chr(f.term))[:-1]
-                continue
-            if region is None:  # every string, decoded in one go, and sliced
-                region = bytes(data[offset:end]).decode("latin-1")
-            columns[f.name] = list(map(region.__getitem__, map(slice, (text - offset).tolist(),
-                                                              (stop - offset).tolist())))
+            columns[f.name] = _texts(view, text, stop)
         records = Records(fields, places, at, columns)
         self.offsets.records[parts] = records
         self.ends.records[parts] = records
@@ -644,43 +629,161 @@ class Walk:
             raise AssertionError(f"{render_path(parts + (n,))} was found incomplete, yet reads")
         return records, end
 
-    def _chain(self, fields: tuple[_Flat, ...], count: int, offset: int) -> tuple[list[int], int]:
+    def _chain(self, fields: tuple[_Flat, ...], count: int, offset: int) -> tuple[np.ndarray, int]:
         """Where each of the first ``count`` records from ``offset`` starts, as long
-        as the data holds them whole, and where the last of those ends: one tight
-        Python pass, a step per string (a terminator found by ``bytes.find``, a
-        length read by indexing)."""
-        data, size = self.data, len(self.data)
-        steps, skip = [], 0  # (fixed bytes before a string, its terminator or -1 for a u8 length)
-        for f in fields:
-            if f.number is not None:
-                skip += f.number.itemsize
+        as the data holds them whole, and where the last of those ends. Many
+        records are followed in bulk a window at a time (:func:`_chain_bulk`),
+        the last few, or one longer than a window, a step per string."""
+        steps, skip = _steps(fields)
+        view = np.frombuffer(self.data, np.uint8)
+        found: list[np.ndarray] = []
+        left, p = count, offset
+        while left > _BULK:
+            width = min(len(view) - p, _WINDOW)
+            starts, end = _chain_bulk(view[p:p + width], steps, skip, left)
+            if not len(starts):  # none whole in the window: one longer than it, or none at all
+                if p + width == len(view):
+                    return _joined(found), p
+                starts, end = _chain_loop(self.data, steps, skip, 1, p)
+                if not len(starts):
+                    return _joined(found), p
             else:
-                steps.append((skip, -1 if f.term is None else f.term))
-                skip = 0
-        out: list[int] = []
-        append, find = out.append, data.find
-        p = offset
-        for _ in range(count):
-            q = p
-            for fixed, term in steps:
-                if term >= 0:
-                    q = find(term, q + fixed) + 1
-                    if not q:
-                        return out, p
-                else:
-                    q += fixed
-                    if q >= size:
-                        return out, p
-                    q += 1 + data[q]
-            q += skip
-            if q > size:
-                return out, p
-            append(p)
-            p = q
-        return out, p
+                starts, end = starts + p, end + p
+            found.append(starts)
+            left -= len(starts)
+            p = end
+        starts, end = _chain_loop(self.data, steps, skip, left, p)
+        found.append(starts)
+        return _joined(found), end
+
+
+#: Fewer records than this are followed a step per string: the bulk pass costs
+#: some tens of numpy calls, whatever the count.
+_BULK = 64
+#: The bulk pass looks at this many bytes at a time (its arrays take about 40 times
+#: as much memory), and follows the records ``2**_JUMP`` at a time.
+_WINDOW = 1 << 16
+_JUMP = 3
+
+
+def _steps(fields: tuple[_Flat, ...]) -> tuple[list[tuple[int, int]], int]:
+    """A flat record as the steps that find its end: (the fixed bytes before a
+    string, its terminator or -1 for a u8 length) per string, and the fixed
+    bytes after the last."""
+    steps, skip = [], 0
+    for f in fields:
+        if f.number is not None:
+            skip += f.number.itemsize
+        else:
+            steps.append((skip, -1 if f.term is None else f.term))
+            skip = 0
+    return steps, skip
+
+
+def _joined(found: list[np.ndarray]) -> np.ndarray:
+    return np.concatenate(found) if found else np.zeros(0, np.int64)
+
+
+def _chain_loop(data: bytes | memoryview, steps: list[tuple[int, int]], skip: int, count: int,
+                offset: int) -> tuple[np.ndarray, int]:
+    """:meth:`Walk._chain` one Python step per string (a terminator found by
+    ``bytes.find``, a length read by indexing), from ``offset``."""
+    size = len(data)
+    out: list[int] = []
+    append, find = out.append, data.find
+    p = offset
+    for _ in range(count):
+        q = p
+        for fixed, term in steps:
+            if term >= 0:
+                q = find(term, q + fixed) + 1
+                if not q:
+                    return np.array(out, np.int64), p
+            else:
+                q += fixed
+                if q >= size:
+                    return np.array(out, np.int64), p
+                q += 1 + data[q]
+        q += skip
+        if q > size:
+            return np.array(out, np.int64), p
+        append(p)
+        p = q
+    return np.array(out, np.int64), p
+
+
+def _record_ends(window: np.ndarray, steps: list[tuple[int, int]], skip: int) -> np.ndarray:
+    """For each offset ``r`` of ``window`` (uint8), where a record starting there
+    ends, or ``len(window) + 1`` when the window does not hold it whole; the
+    two entries after the window's are that value too (the end of the window,
+    and no record: neither starts a record). The window is padded (with NULs,
+    zero lengths) as far as a record can reach, so that no step needs a bound;
+    every offset moves forward only, so one that passes the window's end never
+    comes back: no record there, whatever the padding held."""
+    size = len(window)
+    none = size + 1
+    last = size + sum(fixed + 256 for fixed, _ in steps) + skip  # as far as a record can reach
+    padded = np.zeros(last + 1, np.uint8)
+    padded[:size] = window
+    q = np.arange(size + 2, dtype=np.int64)
+    nexts: dict[int, np.ndarray] = {}  # per terminator: where the first at or after each offset is
+    for fixed, term in steps:
+        q += fixed
+        np.minimum(q, last, out=q)
+        if term >= 0:
+            after = nexts.get(term)
+            if after is None:
+                at = np.where(padded == term, np.arange(last + 1), last)
+                after = nexts[term] = np.minimum.accumulate(at[::-1])[::-1]
+            q = after[q]
+        else:
+            q += padded[q]
+        q += 1
+    q += skip
+    q[q > size] = none
+    return q
+
+
+def _chain_bulk(window: np.ndarray, steps: list[tuple[int, int]], skip: int,
+                count: int) -> tuple[np.ndarray, int]:
+    """:meth:`Walk._chain` within ``window``, from its start, in bulk: each
+    offset's next record worked out at once (:func:`_record_ends`), then
+    followed ``2**_JUMP`` records at a time in Python and filled in between by
+    numpy; the starts and end are relative to the window."""
+    ends = _record_ends(window, steps, skip)
+    none = len(window) + 1
+    jump = ends
+    for _ in range(_JUMP):
+        jump = jump[jump]
+    ahead = memoryview(jump)
+    coarse, c = [0], 0
+    for _ in range(count >> _JUMP):  # every 2**_JUMP-th start, until one is none
+        c = ahead[c]
+        coarse.append(c)
+        if c == none:
+            break
+    rows = [np.array(coarse, np.int64)]
+    for _ in range((1 << _JUMP) - 1):
+        rows.append(ends[rows[-1]])
+    chain = np.stack(rows, axis=1).ravel()[:count + 1]  # where record i starts, i = 0 .. count
+    whole = chain[1:] != none
+    n = len(whole) if whole.all() else int(whole.argmin())
+    return chain[:n], int(chain[n]) if n < len(chain) else 0
 
 
 def _gather(view: np.ndarray, at: np.ndarray, dtype: np.dtype) -> np.ndarray:
     """The ``dtype`` values at byte offsets ``at`` of ``view`` (uint8)."""
     raw = view[at[:, None] + np.arange(dtype.itemsize)] if len(at) else np.zeros((0, dtype.itemsize), np.uint8)
     return raw.view(dtype).reshape(len(at))
+
+
+def _texts(view: np.ndarray, text: np.ndarray, stop: np.ndarray) -> list[str]:
+    """The latin-1 strings at ``[text, stop)`` of ``view``, decoded at once: their
+    bytes laid out as UTF-16 with U+0100 (which no latin-1 byte decodes to) after
+    each, decoded, and split there."""
+    sizes = stop - text
+    total, n = int(sizes.sum()), len(sizes)
+    within = np.arange(total)
+    out = np.full(total + n, 0x100, "<u2")
+    out[within + np.repeat(np.arange(n), sizes)] = view[within + np.repeat(text - (np.cumsum(sizes) - sizes), sizes)]
+    return out.tobytes().decode("utf-16-le").split("\u0100")[:-1]

@@ -79,13 +79,6 @@ def _many_properties(kind: str, n: int) -> bytes:
                       version=int(kind[-1]))
 
 
-#: Slower than the bound, as measured (CPU time, best of 7, 2 loaded cores): loads
-#: plus check decode twice, and each decode still takes a Python step per string to
-#: find where each record starts (``Walk._chain``) and makes a Property per entry.
-#: Within this many times the bound (room for a loaded machine) the test is an expected
-#: failure; beyond, a failure.
-SLACK = 4
-
 WORST = [("plain", 20_000), ("plain", 100_000), ("bmtr4", 20_000), ("bmtr4", 100_000),
          ("bmtr5", 20_000), ("bmtr5", 100_000)]
 
@@ -96,8 +89,5 @@ def test_many_properties_within_their_time(kind, n):
     anim = rtmschema.loads(data)
     assert len(anim.properties) == n and anim.properties[-1] == (0.5, "a", "b")
     bound = _bound(data)
-    best = _best_cpu(data, 7, bound)
-    said = f"{best * 1e3:.1f} ms on {len(data)} bytes (bound {bound * 1e3:.1f} ms)"
-    assert best < SLACK * bound, said
-    if best >= bound:
-        pytest.xfail(f"within {SLACK} times the bound, not within it: {said}")
+    best = _best_cpu(data, 15, bound)
+    assert best < bound, f"{best * 1e3:.1f} ms on {len(data)} bytes (bound {bound * 1e3:.1f} ms)"

@@ -14,6 +14,7 @@ from operator import attrgetter
 from typing import TYPE_CHECKING, NamedTuple
 
 from . import rules as _rules
+from ..animation import paused_gc
 from ..codec import decode
 from .diagnostics import Diagnostic, Severity
 from ..errors import render_path
@@ -121,6 +122,7 @@ class Checker:
             for code in self.codes
         ]
 
+    @paused_gc()
     def __call__(self, source: Source) -> list[Diagnostic]:
         data = read_source(source, self.limits.file_bytes)
         # a BMTR file is converted through the skeleton
