@@ -94,3 +94,34 @@ def test_no_import_cycles():
 
 def test_cycles_are_found():
     assert _cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]
+
+
+def test_a_sub_command_imports_only_its_own_module(tmp_path):
+    """``rtmschema check`` (a pre-commit hook runs it on every commit) builds only its
+    own parser: the other sub-commands' modules, and what they import, stay unloaded;
+    ``--help`` still lists every command."""
+    import subprocess
+    import sys
+
+    import numpy as np
+
+    import rtmschema
+
+    path = tmp_path / "a.rtm"
+    rtmschema.dump(rtmschema.Animation(("pelvis",), np.array([0, 1], np.float32),
+                                       np.tile(np.eye(4, 3, dtype=np.float32), (2, 1, 1, 1))), path)
+    probe = ("import sys; from rtmschema.cli import main; code = main(['check', sys.argv[1]]); "
+             "print(code, sorted(m for m in sys.modules if m.startswith('rtmschema.cli.') "
+             "or m in ('rtmschema.fuzz', 'rtmschema.schema.docs', 'rtmschema.view')))")
+    env = {"PYTHONPATH": str(PACKAGE.parent)}
+    done = subprocess.run([sys.executable, "-c", probe, str(path)], capture_output=True, text=True,
+                          env=env, check=True)
+    code, loaded = done.stdout.strip().splitlines()[-1].split(" ", 1)
+    assert code == "0"
+    assert not {"rtmschema.fuzz", "rtmschema.schema.docs", "rtmschema.view",
+                "rtmschema.cli.fuzz", "rtmschema.cli.docs", "rtmschema.cli.preview"} & set(ast.literal_eval(loaded))
+    assert "'rtmschema.cli.check'" in loaded
+    listed = subprocess.run([sys.executable, "-m", "rtmschema", "--help"], capture_output=True,
+                            text=True, env=env, check=True).stdout
+    from rtmschema.cli import COMMANDS
+    assert all(f"    {name}" in listed for name in COMMANDS)

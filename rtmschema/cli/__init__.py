@@ -27,23 +27,33 @@ COMMANDS = ("check", "rule", "diff", "info", "convert", "binarize", "dump", "bui
             "docs", "ksy", "fuzz")
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(only: str | None = None) -> argparse.ArgumentParser:
+    """The whole command line, or with ``only`` the one sub-command (whose module
+    alone is then imported: a start of ``rtmschema check`` in a pre-commit hook
+    does not pay for the fuzzer's or the docs' imports)."""
     parser = argparse.ArgumentParser(
         prog="rtmschema",
         description="Read, check and convert RTM animation files (Operation Flashpoint, Arma).",
     )
     parser.add_argument("--version", action="version", version=f"rtmschema {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for name in COMMANDS:
+    for name in COMMANDS if only is None else (only,):
         importlib.import_module(f"{__name__}.{name}").register(sub)
     return parser
+
+
+def _command(argv: Sequence[str]) -> str | None:
+    """The sub-command ``argv`` names, if its first word is one (options such as
+    ``--version`` and ``--help`` come before any, and need the whole parser)."""
+    first = argv[0] if argv else None
+    return first if first in COMMANDS else None
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     with handled() as interrupts:
         try:
-            # Building the parser imports every command (numpy, yaml).
-            args = build_parser().parse_args(argv)
+            argv = sys.argv[1:] if argv is None else list(argv)
+            args = build_parser(_command(argv)).parse_args(argv)
             code = args.func(args)
             interrupts.check()
             return code

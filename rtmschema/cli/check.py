@@ -120,8 +120,12 @@ def _finish(settings: Settings, explained: bool, r: FileResult) -> FileResult:
     applied, and (unless ``explained``) what a fault explains counted, not listed."""
     overrides = settings["severity"]
     found: list[Diagnostic] = []
+    ignored: dict[str, frozenset[str]] = {}  # by file: a file may have thousands of findings
     for d in r.diagnostics:
-        if d.code in settings.ignored_codes(d.file or r.path):
+        where = d.file or r.path
+        if where not in ignored:
+            ignored[where] = settings.ignored_codes(where)
+        if d.code in ignored[where]:
             continue
         if d.code in overrides:
             d = replace(d, severity=Severity.parse(overrides[d.code]))

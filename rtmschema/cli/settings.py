@@ -68,6 +68,8 @@ class Settings:
 
     def ignored_codes(self, path: str) -> frozenset[str]:
         """The codes ``per-file-ignores`` turns off for ``path``."""
+        if not self["per-file-ignores"]:
+            return frozenset()
         rel = self.relative(path)
         return frozenset(code for pattern, selectors in self["per-file-ignores"].items()
                          if matches(pattern, rel)

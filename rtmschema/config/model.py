@@ -297,7 +297,8 @@ class Addons:
 
     def uses_of(self, rtm: str | os.PathLike[str]) -> list[Reference]:
         """The references that resolve to this animation file."""
-        return self._by_file().get(Path(rtm).resolve(), [])
+        by_file = self._by_file()
+        return by_file.get(Path(rtm).resolve(), []) if by_file else []  # no path to resolve for none
 
     def _by_file(self) -> dict[Path, list[Reference]]:
         if not self._uses:

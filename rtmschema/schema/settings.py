@@ -22,7 +22,7 @@ from typing import Any
 
 import yaml
 
-from . import SEVERITIES, SchemaError, _mapping, _text, rule_specs
+from . import SEVERITIES, Loader, SchemaError, _mapping, _text, rule_specs
 
 TYPES = ("selectors", "globs", "selectors-by-glob", "severity-by-rule", "skeleton", "choice",
          "bool")  # fmt: skip
@@ -65,7 +65,7 @@ def _entry(value: Any, where: str) -> Setting:
 def settings_schema() -> Mapping[str, Setting]:
     """Every setting by key, in file order."""
     text = files("rtmschema.schemas").joinpath("settings.yaml").read_text(encoding="utf-8")
-    top = _mapping(yaml.safe_load(text), "settings.yaml", {"settings"}, ("settings",))
+    top = _mapping(yaml.load(text, Loader=Loader), "settings.yaml", {"settings"}, ("settings",))
     entries = [_entry(v, f"settings[{i}]") for i, v in enumerate(top["settings"])]
     return MappingProxyType({s.key: s for s in entries})
 
