@@ -169,6 +169,54 @@ def _flat(con: Construct, walk: Walk) -> tuple[_Flat, ...] | None:
     return tuple(fields)
 
 
+def least(con: Construct, ctx: Any = None) -> int:
+    """The fewest bytes ``con`` can take (in ``ctx``, for its conditions); worked
+    out once for a construct whose size no condition decides."""
+    con = unwrap(con)
+    return _least(con, ctx) if _conditional(con) else _least_always(con)
+
+
+@cache
+def _least_always(con: Construct) -> int:
+    return _least(con, None)
+
+
+@cache
+def _conditional(con: Construct) -> bool:
+    """Whether an ``IfThenElse`` (``If``) inside ``con`` decides its size."""
+    con = unwrap(con)
+    if isinstance(con, IfThenElse):
+        return True
+    inner = list(getattr(con, "subcons", ()))
+    inner += [getattr(con, name) for name in ("subcon", "lengthfield") if hasattr(con, name)]
+    return any(_conditional(sc) for sc in inner)
+
+
+def _least(con: Construct, ctx: Any) -> int:
+    if isinstance(con, Struct):
+        child = Container(_=ctx)
+        return sum(least(sc, child) for sc in con.subcons)
+    if isinstance(con, Array):
+        return con.count * least(con.subcon, ctx) if isinstance(con.count, int) else 0
+    if isinstance(con, FormatField):
+        return con.length
+    if isinstance(con, Bytes):
+        return con.length if isinstance(con.length, int) else 0
+    if isinstance(con, NullTerminated):
+        return len(con.term)
+    if isinstance(con, Prefixed):
+        return least(con.lengthfield, ctx)
+    if isinstance(con, IfThenElse):
+        try:
+            branch = con.thensubcon if evaluate(con.condfunc, ctx) else con.elsesubcon
+        except (KeyError, AttributeError):  # its condition reads what is not known yet
+            return min(least(con.thensubcon, ctx), least(con.elsesubcon, ctx))
+        return least(branch, ctx)
+    if isinstance(con, Const | StringEncoded | Validator):
+        return least(con.subcon, ctx)
+    return 0  # Pass, Optional blocks, hooked payloads: possibly nothing
+
+
 class Records(Sequence):
     """An array of flat records read in bulk: a column per field (numbers as
     numpy arrays, strings as lists) and where each field of each record starts.
@@ -307,6 +355,27 @@ class Spans(Mapping):
         return len(self.walk.offsets)
 
 
+class _Known(NamedTuple):
+    """What walks of one configuration (names, hooked constructs, ``counts``) work
+    out about the grammar, kept for the next walk: a check walks a file in well
+    under a millisecond, as long as this is not worked out again each time."""
+
+    names: Mapping[Any, tuple[str, ...]]
+    plans: dict[Construct, list[tuple[Any, ...]]]
+    flats: dict[Construct, tuple[_Flat, ...] | None]
+
+
+_KNOWN: dict[tuple[int, frozenset[Construct], bool], _Known] = {}
+
+
+def _known(names: Mapping[Any, tuple[str, ...]], hooks: Mapping[Construct, Hook], counts: bool) -> _Known:
+    key = (id(names), frozenset(hooks), counts)
+    known = _KNOWN.get(key)
+    if known is None or known.names is not names:  # the same id, another (later) mapping
+        known = _KNOWN[key] = _Known(names, {}, {})
+    return known
+
+
 class Walk:
     """One pass over ``data``.
 
@@ -334,8 +403,7 @@ class Walk:
         self.ends = Places(end=True)
         self.elements: dict[Parts, tuple[np.ndarray, np.ndarray]] = {}
         self.trailing = 0  # bytes after a Terminated
-        self._plans: dict[int, list[tuple[Any, ...]]] = {}
-        self._flats: dict[Construct, tuple[_Flat, ...] | None] = {}
+        self._known = _known(self.names, self.hooks, counts)
 
     def take(self, size: int, offset: int, parts: Parts) -> bytes:
         end = offset + size
@@ -372,29 +440,7 @@ class Walk:
 
     def least(self, con: Construct, ctx: Any = None) -> int:
         """The fewest bytes ``con`` can take (in ``ctx``, for its conditions)."""
-        con = unwrap(con)
-        if isinstance(con, Struct):
-            child = Container(_=ctx)
-            return sum(self.least(sc, child) for sc in con.subcons)
-        if isinstance(con, Array):
-            return con.count * self.least(con.subcon, ctx) if isinstance(con.count, int) else 0
-        if isinstance(con, FormatField):
-            return con.length
-        if isinstance(con, Bytes):
-            return con.length if isinstance(con.length, int) else 0
-        if isinstance(con, NullTerminated):
-            return len(con.term)
-        if isinstance(con, Prefixed):
-            return self.least(con.lengthfield, ctx)
-        if isinstance(con, IfThenElse):
-            try:
-                branch = con.thensubcon if evaluate(con.condfunc, ctx) else con.elsesubcon
-            except (KeyError, AttributeError):  # its condition reads what is not known yet
-                return min(self.least(con.thensubcon, ctx), self.least(con.elsesubcon, ctx))
-            return self.least(branch, ctx)
-        if isinstance(con, Const | StringEncoded | Validator):
-            return self.least(con.subcon, ctx)
-        return 0  # Pass, Optional blocks, hooked payloads: possibly nothing
+        return least(con, ctx)
 
     def read(self, con: Construct, offset: int, parts: Parts = (), ctx: Any = None,
              scope: Parts = ()) -> tuple[Any, int]:
@@ -466,7 +512,7 @@ class Walk:
         """What reading each field of ``con`` needs, worked out once per walk:
         (field, name, segments, is optional, arrays it counts, its struct format if a
         number, its terminator and encoding if a NUL-terminated string)."""
-        plan = self._plans.get(id(con))
+        plan = self._known.plans.get(con)
         if plan is None:
             plan = []
             for sc in con.subcons:
@@ -478,7 +524,7 @@ class Walk:
                              tuple(_counted(con).get(sc.name, ())) if self.counts else (),
                              struct.Struct(inner.fmtstr) if number else None,
                              None if text is None else (unwrap(text.subcon).term, text.encoding)))
-            self._plans[id(con)] = plan
+            self._known.plans[con] = plan
         return plan
 
     def _struct(self, con: Struct, obj: Container, offset: int, parts: Parts) -> int:
@@ -535,9 +581,9 @@ class Walk:
         if strings is not None:
             return self._strings(strings, count, offset, parts)
         sub = unwrap(con.subcon)
-        flat = self._flats.get(sub, False)
+        flat = self._known.flats.get(sub, False)
         if flat is False:
-            flat = self._flats[sub] = _flat(sub, self)
+            flat = self._known.flats[sub] = _flat(sub, self)
         if flat is not None:
             return self._records(flat, sub, count, offset, parts, ctx)
         items: list[Any] = []
