@@ -5,7 +5,7 @@ from __future__ import annotations
 import os
 import re
 from collections.abc import Iterable, Sequence
-from functools import cache
+from functools import cache, lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -107,9 +107,7 @@ class Skeleton:
     def indices(self, names: Sequence[str]) -> npt.NDArray[np.intp]:
         """Each name's position (ignoring case), -1 where the skeleton lacks it;
         in bulk, for files of many names."""
-        # each distinct name looked up once: files of many names repeat them
-        table = {name: self._index.get(name.lower(), -1) for name in set(names)}
-        return np.fromiter(map(table.__getitem__, names), np.intp, len(names))
+        return _indices(self, tuple(names)).copy()
 
     def canonical(self, name: str) -> str | None:
         """The skeleton's spelling of ``name`` (matched ignoring case), or None."""
@@ -250,3 +248,11 @@ def _load_builtin(key: str) -> Skeleton:
     text = (Path(__file__).parent / "data" / filename).read_text(encoding="utf-8")
     rows = [line.split("\t") for line in text.splitlines()[1:] if line]  # after the header
     return Skeleton(spelled, ((row[0], row[1] if len(row) > 1 else None) for row in rows))
+
+
+@lru_cache(maxsize=256)
+def _indices(skeleton: Skeleton, names: tuple[str, ...]) -> npt.NDArray[np.intp]:
+    """:meth:`Skeleton.indices`, kept: the files of a game share a few bone lists.
+    Each distinct name is looked up once: files of many names repeat them."""
+    table = {name: skeleton._index.get(name.lower(), -1) for name in set(names)}
+    return np.fromiter(map(table.__getitem__, names), np.intp, len(names))
