@@ -40,8 +40,13 @@ NAME = grammar.NAME_SIZE
 SIGNATURES = (grammar.SIGNATURE, grammar.MDAT_SIGNATURE)
 
 
-def _name(raw: np.ndarray) -> str:
-    return raw.tobytes().split(b"\0", 1)[0].decode(ENCODING)
+def _names(fields: np.ndarray) -> tuple[str, ...]:
+    """(B, 32) uint8 name fields -> each name, up to its first NUL: one decode,
+    and a slice a name (a file may hold thousands)."""
+    zero = fields == 0
+    lengths = np.where(zero.any(-1), zero.argmax(-1), fields.shape[-1]).tolist()
+    text = fields.tobytes().decode(ENCODING)
+    return tuple(text[i:i + n] for i, n in zip(range(0, len(text), NAME), lengths))
 
 
 def _floats(triplets: np.ndarray) -> np.ndarray:
@@ -179,7 +184,7 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, 
     displacement = _floats(header["Vertex"][None])[0].copy()
     _readonly(times, transforms, displacement)
     animation = Animation(
-        bones=tuple(_name(row) for row in names),
+        bones=_names(names),
         times=times,
         transforms=transforms,
         displacement=displacement,
@@ -217,7 +222,7 @@ def _kept(anim: Animation, frame: np.dtype) -> Preserved | None:
     and the shapes fit; their name fields are then written again."""
     kept = anim.preserved
     if (kept is not None and kept.frames.dtype == frame and len(kept.frames) == anim.n_frames
-            and tuple(_name(row) for row in kept.names) == anim.bones):
+            and _names(kept.names) == anim.bones):
         return kept
     return None
 

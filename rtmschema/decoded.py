@@ -75,7 +75,7 @@ class Decoded:
         return at
 
     def _plain_span(self, parts: tuple[PathPart, ...]) -> tuple[int, int]:
-        if parts in self.mdat_spans:
+        if self.mdat_spans and parts in self.mdat_spans:  # a file without MDAT has none to look up
             return self.mdat_spans[parts]
         head = parts[0] if parts else None
         if head == "bones":

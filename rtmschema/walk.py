@@ -300,6 +300,9 @@ class Places(dict):
     def __contains__(self, parts: object) -> bool:
         return self.get(parts) is not None
 
+    def __bool__(self) -> bool:  # without making an entry for every record, as len() would
+        return bool(self.records) or dict.__len__(self) > 0
+
     def get(self, parts: Any, default: Any = None) -> Any:
         try:
             return self[parts]
@@ -347,6 +350,9 @@ class Spans(Mapping):
 
     def __contains__(self, parts: object) -> bool:
         return parts in self.walk.offsets
+
+    def __bool__(self) -> bool:
+        return bool(self.walk.offsets)
 
     def __iter__(self) -> Iterator[Parts]:
         return iter(self.walk.offsets)

@@ -132,10 +132,11 @@ def component_name_case(ctx: Context, params: Mapping[str, Any]) -> Iterator[Fin
 def bone_duplicate(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
     header = ctx.header_names
     lengths = _lengths(header)
+    keys = _fold(_key(header, lengths)).tobytes()
     first: dict[bytes, int] = {}  # (np.unique(axis=0) costs a quarter of a small file's check)
-    for b, key in enumerate(_fold(_key(header, lengths)).tolist()):
-        a = first.setdefault(bytes(key), b)
-        if a == b or not lengths[b]:
+    for b, empty in enumerate((lengths == 0).tolist()):
+        a = first.setdefault(keys[b * NAME_SIZE:(b + 1) * NAME_SIZE], b)
+        if a == b or empty:
             continue
         yield Finding(_bone(b), f"{_text(header[b])} equals bones[{a}] {_text(header[a])} "
                                 f"ignoring case; expected unique names (the game ignores case)")
