@@ -15,7 +15,7 @@ import sys
 from collections.abc import Sequence
 from typing import NoReturn
 
-from .. import __version__
+import rtmschema
 from ..errors import RtmError
 from .errors import UsageError, describe, error
 from .interrupts import handled
@@ -35,7 +35,8 @@ def build_parser(only: str | None = None) -> argparse.ArgumentParser:
         prog="rtmschema",
         description="Read, check and convert RTM animation files (Operation Flashpoint, Arma).",
     )
-    parser.add_argument("--version", action="version", version=f"rtmschema {__version__}")
+    if only is None:  # (the version is looked up in the package metadata, which takes a while)
+        parser.add_argument("--version", action="version", version=f"rtmschema {rtmschema.__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name in COMMANDS if only is None else (only,):
         importlib.import_module(f"{__name__}.{name}").register(sub)
