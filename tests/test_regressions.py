@@ -71,23 +71,28 @@ def _many_properties(kind: str, n: int) -> bytes:
     from rtmschema.bmtr.reader import Keystone
     from rtmschema.bmtr.writer import build_bmtr, rest_pose
 
-    if kind == "plain":
-        props = (Property(0.5, "a", "b"),) * n
+    if kind.startswith("plain"):
+        # 1-byte texts are shared objects; distinct 2-byte ones cost a string each
+        letters = [chr(c) for c in range(ord("a"), ord("z") + 1)]
+        props = (Property(0.5, "a", "b"),) * n if kind == "plain" else tuple(
+            Property(0.5, letters[i % 26] + letters[i // 26 % 26], letters[i // 676 % 26] + "x")
+            for i in range(n))
         return rtmschema.dumps(Animation((), np.zeros(1, np.float32), np.zeros((1, 0, 4, 3), np.float32),
                                          properties=props))
     return build_bmtr([], [0.0], *rest_pose(1, 0), keystones=[Keystone(0, "a", 0.5, "b")] * n,
                       version=int(kind[-1]))
 
 
-WORST = [("plain", 20_000), ("plain", 100_000), ("bmtr4", 20_000), ("bmtr4", 100_000),
-         ("bmtr5", 20_000), ("bmtr5", 100_000)]
+WORST = [("plain", 20_000), ("plain", 100_000), ("plain-distinct", 100_000), ("bmtr4", 20_000),
+         ("bmtr4", 100_000), ("bmtr5", 20_000), ("bmtr5", 100_000)]
 
 
 @pytest.mark.parametrize("kind,n", WORST, ids=[f"{k}-{n}" for k, n in WORST])
 def test_many_properties_within_their_time(kind, n):
     data = _many_properties(kind, n)
     anim = rtmschema.loads(data)
-    assert len(anim.properties) == n and anim.properties[-1] == (0.5, "a", "b")
+    assert len(anim.properties) == n
+    assert anim.properties[-1] == ((0.5, "a", "b") if kind != "plain-distinct" else (0.5, "dy", "rx"))
     bound = _bound(data)
     best = _best_cpu(data, 15, bound)
     assert best < bound, f"{best * 1e3:.1f} ms on {len(data)} bytes (bound {bound * 1e3:.1f} ms)"
