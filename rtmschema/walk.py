@@ -375,9 +375,10 @@ _KNOWN: dict[tuple[int, frozenset[Construct], bool], _Known] = {}
 
 
 def _known(names: Mapping[Any, tuple[str, ...]], hooks: Mapping[Construct, Hook], counts: bool) -> _Known:
+    # keyed by the names' id: the entry holds them, so no other mapping can take the id
     key = (id(names), frozenset(hooks), counts)
     known = _KNOWN.get(key)
-    if known is None or known.names is not names:  # the same id, another (later) mapping
+    if known is None:
         known = _KNOWN[key] = _Known(names, {}, {})
     return known
 
@@ -443,10 +444,6 @@ class Walk:
         if end is None and parts[:-1] in self.elements and isinstance(parts[-1], int):
             end = start + int(self.elements[parts[:-1]][1][parts[-1]])
         return start, min(len(self.data) if end is None else end, len(self.data)) - start
-
-    def least(self, con: Construct, ctx: Any = None) -> int:
-        """The fewest bytes ``con`` can take (in ``ctx``, for its conditions)."""
-        return least(con, ctx)
 
     def read(self, con: Construct, offset: int, parts: Parts = (), ctx: Any = None,
              scope: Parts = ()) -> tuple[Any, int]:
@@ -562,7 +559,7 @@ class Walk:
                 self.ends[sub] = end
             for array in counted:
                 # a count the bytes left cannot hold fails at once, at the count
-                need, left = value * self.least(unwrap(array).subcon, obj), len(data) - end
+                need, left = value * least(unwrap(array).subcon, obj), len(data) - end
                 if need > left:
                     raise TruncatedError(
                         f"declares {value} elements of {render_path(parts + self.segments(array))},"
@@ -574,12 +571,12 @@ class Walk:
         count = con.count(ctx) if callable(con.count) else con.count
         name = count_field(con.count)
         at = scope + self.names.get(name, (name,)) if name else parts  # where the count is
-        least = self.least(con.subcon, ctx)
+        each = least(con.subcon, ctx)
         left = len(self.data) - offset
-        if self.counts and name is None and count * least > left:  # a count field: where it is read
+        if self.counts and name is None and count * each > left:  # a count field: where it is read
             raise TruncatedError(
                 f"declares {count} elements of {render_path(parts)}, needing at least "
-                f"{count * least} bytes; {left} left",
+                f"{count * each} bytes; {left} left",
                 offset=self.offsets.get(at, offset), parts=at)
         if self.check_count is not None:
             self.check_count(self, parts, count, at, ctx)

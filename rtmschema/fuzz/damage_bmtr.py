@@ -5,7 +5,7 @@ and the arrays' spans); what a cut or a count means comes from the reader's
 documented limits: every count is checked against the bytes left as soon as
 it is read (``nFrames`` frames of at least an array prefix each,
 ``NoOfBones`` names of at least a byte, ``nKeystones`` keystones of at least
-their fixed fields and two NULs: ``Walk.least`` of the grammar), an LZO1X
+their fixed fields and two NULs: ``walk.least`` of the grammar), an LZO1X
 array against what the bytes left can decompress to (``lzo.MAX_RATIO``). A cut the reader meets first as
 such a count is reported at the count; any other at the end of the data, in
 the field it falls in. Made here:
@@ -36,6 +36,7 @@ from ..layout import BMTR_PATH_NAMES
 from .damage import TRUNCATED_CODE
 from .manifest import Expect, Fault
 from ..schema import Expected
+from ..walk import least
 
 #: The code the bone counts' disagreement is reported under (NoOfBones' ``-rules``).
 BONE_COUNTS_CODE = "RTM601"
@@ -69,11 +70,11 @@ def leaves(bmtr: BmtrData) -> list[Leaf]:
 def _counts(bmtr: BmtrData) -> list[tuple[str, int, int, int]]:
     """The counts the reader checks against the bytes left, in file order:
     (path, offset, count, least bytes an item takes)."""
-    walk, ctx = bmtr.walk, Container(Version=bmtr.version)
-    out = [("nFrames", bmtr.header_frames, walk.least(grammar.BmtrFrame, ctx)),
-           ("NoOfBones", bmtr.n_names, walk.least(grammar.Asciiz))]
+    ctx = Container(Version=bmtr.version)
+    out = [("nFrames", bmtr.header_frames, least(grammar.BmtrFrame, ctx)),
+           ("NoOfBones", bmtr.n_names, least(grammar.Asciiz))]
     if bmtr.version >= 4:
-        out.append(("nFrameProperties", len(bmtr.keystones), walk.least(grammar.BmtrKeystone)))
+        out.append(("nFrameProperties", len(bmtr.keystones), least(grammar.BmtrKeystone)))
     return [(render_path(BMTR_PATH_NAMES[name]), bmtr.offset_of(BMTR_PATH_NAMES[name]), n, each)
             for name, n, each in out]
 
@@ -121,9 +122,9 @@ def count_lie(rng: np.random.Generator, data: bytes, bmtr: BmtrData, count: str)
         return None  # no keystone count before v4
     [(at, truth, each)] = found
     left = len(data) - at - 4
-    least = left // each + 1  # the smallest count the bytes left cannot hold
-    value = int(rng.choice([v for v in (2**31 - 1, 2**32 - 1, int(rng.integers(least, 2**32)))
-                            if v >= least]))
+    fewest = left // each + 1  # the smallest count the bytes left cannot hold
+    value = int(rng.choice([v for v in (2**31 - 1, 2**32 - 1, int(rng.integers(fewest, 2**32)))
+                            if v >= fewest]))
     out = bytearray(data)
     struct.pack_into("<I", out, at, value)
     also = (Expected(BONE_COUNTS_CODE, "header.nBones"),) if count == "NoOfBones" else ()
