@@ -350,17 +350,33 @@ def test_non_finite_numbers_in_info(tmp_path):
     assert "  displacement  (nan, 0, -inf)\n" in text
 
 
-def test_a_finite_text_value_beyond_float32_is_refused_at_its_line_and_key(files):
+@pytest.mark.parametrize("value,said", [("1e39", "1e39 is outside the float32 range"),
+                                        ("-1e-50", "-1e-50 is below the float32 range")])
+def test_a_finite_text_value_beyond_float32_is_refused_at_its_line_and_key(files, value, said):
+    """Too large reads as an infinity, too small (not zero) as zero: both refused."""
     text = (files / "a.yaml").read_text()
     lines = text.splitlines()
     at = next(i for i, line in enumerate(lines) if line.startswith("- time: 0.5"))  # frames[1]
-    lines[at] = "- time: 1e39"
+    lines[at] = f"- time: {value}"
     (files / "big.yaml").write_text("\n".join(lines) + "\n")
     proc = cli("build", "big.yaml", "-o", "out.rtm", cwd=files)
     assert proc.returncode == 2
-    assert err(proc).startswith(f"rtmschema: error: line {at + 1}, frames[1].time: 1e39 is "
-                                "outside the float32 range")
+    assert err(proc).startswith(f"rtmschema: error: line {at + 1}, frames[1].time: {said}")
     assert "RuntimeWarning" not in err(proc) and not (files / "out.rtm").exists()
+
+
+def test_the_smallest_float32_values_read_back(files):
+    """The boundary of the refusal: the smallest subnormal and what rounds to it are kept."""
+    text = (files / "a.yaml").read_text()
+    lines = text.splitlines()
+    at = next(i for i, line in enumerate(lines) if line.startswith("- time: 0.5"))
+    for value, bits in (("1.4e-45", 1), ("-1e-45", 0x8000_0001), ("8e-46", 1)):
+        lines[at] = f"- time: {value}"
+        (files / "small.yaml").write_text("\n".join(lines) + "\n")
+        proc = cli("build", "small.yaml", "-o", "small.rtm", cwd=files)
+        assert proc.returncode == 0, err(proc)
+        times = rtmschema.load(files / "small.rtm").times
+        assert int(times[1:2].view("<u4")[0]) == bits, value
 
 
 def test_file_names_cannot_forge_lines_or_drive_the_terminal(tmp_path):

@@ -40,25 +40,32 @@ def is_token(text: str) -> bool:
 
 
 class OutOfRange(ValueError):
-    """A finite decimal beyond float32's range: it would read as an infinity."""
+    """A finite decimal that no float32 holds: beyond its range (it would read as
+    an infinity) or, not zero, below its smallest value (it would read as zero)."""
 
-    def __init__(self, index: int, token: str) -> None:
+    def __init__(self, index: int, token: str, large: bool = True) -> None:
         self.index, self.token = index, token
-        super().__init__(f"{token} is outside the float32 range (finite values are at most "
-                         f"{np.finfo(np.float32).max:.8g} in magnitude; write .inf for an infinity)")
+        if large:
+            super().__init__(f"{token} is outside the float32 range (finite values are at most "
+                             f"{np.finfo(np.float32).max:.8g} in magnitude; write .inf for an infinity)")
+        else:
+            super().__init__(f"{token} is below the float32 range (the smallest value not zero is "
+                             f"{np.finfo(np.float32).smallest_subnormal:.2g} in magnitude; write 0 for zero)")
 
 
 def _read_decimals(tokens: list[str]) -> np.ndarray:
     """Decimal tokens -> float32 through float64 (correctly rounded), in one C pass;
-    :class:`OutOfRange` for the first that no finite float32 holds."""
+    :class:`OutOfRange` for the first that no finite float32 holds, or that is not
+    zero and would read as zero."""
     values = np.fromstring(" ".join(tokens), dtype=np.float64, sep=" ")
     if len(values) != len(tokens):
         raise ValueError("not all tokens are decimals")  # callers match TOKEN first
     with np.errstate(over="ignore"):
         out = values.astype(np.float32)
-    over = np.flatnonzero(np.isinf(out) & np.isfinite(values))
-    if len(over):
-        raise OutOfRange(int(over[0]), tokens[over[0]])
+    lost = (np.isinf(out) & np.isfinite(values)) | ((out == 0) & (values != 0))
+    if lost.any():
+        i = int(np.argmax(lost))
+        raise OutOfRange(i, tokens[i], large=bool(np.isinf(out[i])))
     return out
 
 
@@ -96,7 +103,8 @@ def format_f32(values: np.ndarray) -> list[str]:
 
 def parse_f32(tokens: list[str]) -> np.ndarray:
     """Tokens (each matching :data:`TOKEN`) -> float32 array, bit for bit; a finite
-    decimal too large for float32 raises :class:`OutOfRange` with its index."""
+    decimal too large for float32, or too small for any but zero, raises
+    :class:`OutOfRange` with its index."""
     special = [i for i, t in enumerate(tokens) if "n" in t or "N" in t]  # inf, nan
     if not special:
         return _read_decimals(tokens)

@@ -216,7 +216,7 @@ class _Build:
         return TextError(message, line=self.reader.line_of(parts), key=render_path(parts))
 
     def floats(self, tokens: list[str], where: Callable[[int], tuple[tuple[PathPart, ...], str]]) -> np.ndarray:
-        """:func:`parse_f32`, with a value beyond float32 refused at its line and key;
+        """:func:`parse_f32`, with a value no float32 holds refused at its line and key;
         ``where(i)`` is the key of token ``i`` and a prefix for the message."""
         try:
             return parse_f32(tokens)
