@@ -765,24 +765,21 @@ def _record_ends(window: np.ndarray, steps: list[tuple[int, int]], skip: int) ->
     """For each offset ``r`` of ``window`` (uint8), where a record starting there
     ends, or ``len(window) + 1`` when the window does not hold it whole; the
     two entries after the window's are that value too (the end of the window,
-    and no record: neither starts a record). The window is padded (with NULs,
-    zero lengths) as far as a record can reach, so that no step needs a bound;
-    every offset moves forward only, so one that passes the window's end never
-    comes back: no record there, whatever the padding held."""
+    and no record: neither starts a record). Each step moves an offset forward
+    by at least a byte; one that reaches the window's end is held there (where
+    one zero byte is read), so it ends past the end: no record."""
     size = len(window)
     none = size + 1
-    last = size + sum(fixed + 256 for fixed, _ in steps) + skip  # as far as a record can reach
-    padded = np.zeros(last + 1, np.uint8)
-    padded[:size] = window
+    padded = np.append(window, np.uint8(0))
     q = np.arange(size + 2, dtype=np.int64)
     nexts: dict[int, np.ndarray] = {}  # per terminator: where the first at or after each offset is
     for fixed, term in steps:
         q += fixed
-        np.minimum(q, last, out=q)
+        np.minimum(q, size, out=q)
         if term >= 0:
             after = nexts.get(term)
-            if after is None:
-                at = np.where(padded == term, np.arange(last + 1), last)
+            if after is None:  # (the zero byte at the end, a NUL, changes nothing: it is past it)
+                at = np.where(padded == term, np.arange(size + 1), size)
                 after = nexts[term] = np.minimum.accumulate(at[::-1])[::-1]
             q = after[q]
         else:

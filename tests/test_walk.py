@@ -159,3 +159,77 @@ def test_keystones_in_bulk_and_the_one_the_data_ends_in():
     with pytest.raises(TruncatedError) as info:
         Walk(data[:-1], BMTR_PATH_NAMES).read(grammar.BmtrKeystones, 0)
     assert info.value.parts == ("keystones", 1, "value") and len(info.value.partial.FrameProperties) == 1
+
+
+# --- the places of the first string, nested strings, hooked arrays, counts of unknown-size items ---
+
+from construct import Bytes  # noqa: E402
+
+
+def test_the_first_string_starts_at_the_array():
+    data = _data([b"ab", b"c"])
+    walk = Walk(data, PATHS, counts=True)
+    walk.read(Names, 0)
+    assert walk.span_of(("names", 0)) == (8, 3) and walk.span_of(("names", 1)) == (11, 2)
+
+
+def test_strings_nested_a_level_down_have_their_places():
+    Outer = Struct("inner" / Struct("n" / Int8ul, "names" / Array(this.n, Asciiz)))
+    data = b"\3" + b"ab\0" + b"\0" + b"xyz\0"
+    walk = Walk(data)
+    tree, end = walk.read(Outer, 0)
+    assert tree.inner.names == ["ab", "", "xyz"] and end == len(data)
+    assert [walk.span_of(("inner", "names", i)) for i in range(3)] == [(1, 3), (4, 1), (5, 4)]
+
+
+def test_a_hooked_array_that_faults_keeps_the_last_good_items_end():
+    Item = Struct("v" / Int8ul)
+    Outer = Struct("n" / Int32ul, "Items" / Array(this.n, Item))
+
+    def hook(walk, offset, parts, ctx):
+        if walk.data[offset] == 0xFF:
+            raise DecodeError("bad item", offset=offset, parts=parts)
+        return walk.data[offset], offset + 1 + walk.data[offset]  # an item takes 1 + its value bytes
+
+    walk = Walk(b"\3\0\0\0\1\0\2\0\0\xff", hooks={Item: hook})
+    with pytest.raises(DecodeError):
+        walk.read(Outer, 0)
+    assert walk.offsets[("Items", 2)] == 9  # where the item the fault is in starts
+    assert walk.ends[("Items", 1)] == 9 and ("Items", 2) not in walk.ends
+
+
+def test_a_count_of_items_whose_size_a_field_decides_asks_one_byte_each():
+    """An item of a u8 and that many bytes takes at least its u8: a count is held
+    against that, not more (the item's Bytes count for nothing)."""
+    Item = Struct("n" / Int8ul, "raw" / Bytes(this.n))
+    Outer = Struct("count" / Int8ul, "Items" / Array(this.count, Item))
+    data = b"\5" + b"\0" * 5  # five items of no bytes: the five bytes left hold them
+    tree, end = Walk(data, counts=True).read(Outer, 0)
+    assert [i.raw for i in tree.Items] == [b""] * 5 and end == 6
+    with pytest.raises(TruncatedError) as info:
+        Walk(b"\6" + b"\0" * 5, counts=True).read(Outer, 0)
+    assert info.value.parts == ("count",) and "at least 6 bytes; 5 left" in info.value.reason
+
+
+def test_a_count_of_items_with_a_condition_on_their_own_fields():
+    """An item whose optional field depends on the item's own flag: before it is
+    read, the condition cannot be known, so the item takes at least its flag."""
+    Item = Struct("flag" / Int8ul, "x" / If(this.flag == 1, Int32ul))
+    Outer = Struct("count" / Int8ul, "Items" / Array(this.count, Item))
+    data = b"\3" + b"\0" + b"\1\7\0\0\0" + b"\0"
+    tree, end = Walk(data, counts=True).read(Outer, 0)
+    assert [(i.flag, i.x) for i in tree.Items] == [(0, None), (1, 7), (0, None)] and end == len(data)
+    with pytest.raises(TruncatedError) as info:
+        Walk(b"\4\0\0\0", counts=True).read(Outer, 0)
+    assert info.value.parts == ("count",)
+
+
+def test_records_of_zero_bytes_are_not_taken_one_byte_late():
+    """Records whose every byte is 0 (phase 0.0, empty texts): a walk that started one
+    byte late would never meet the right one again; each must start where it does."""
+    n = 1000
+    data = _mdat([(0.0, "", "")] * n)
+    walk = Walk(data)
+    tree, end = walk.read(grammar.RtmMdat, 0)
+    assert end == len(data)
+    assert tree.Properties.starts[:, 0].tolist() == list(range(16, 16 + 6 * n, 6))
