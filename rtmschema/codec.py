@@ -194,6 +194,7 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, 
     return Decoded(animation, error, len(data), start, Spans(walk))
 
 
+@paused_gc()
 def loads(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, *,
           limits: Limits | None = None) -> Animation:
     """Decode a whole RTM file, plain or BMTR (``skeleton`` and ``limits`` as

@@ -34,7 +34,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..animation import Animation, Property, paused_gc, properties
+from ..animation import Animation, Property, properties
 from .reader import BmtrData, convert, first_fault, read_bmtr
 from ..decoded import Decoded
 from ..errors import CorruptError, DecodeError, PathPart
@@ -118,7 +118,6 @@ def _plain_fields(bmtr: BmtrData) -> tuple[tuple[str, ...], tuple[Property, ...]
     return tuple(bones), props, min(found, key=lambda c: c.offset, default=None)
 
 
-@paused_gc()
 def decode(data: bytes, skeleton: SkeletonSpec = None, *, limits: Limits | None = None) -> Decoded:
     """Decode a BMTR file as far as it goes; raises only for a bad ``skeleton``.
     ``limits`` bounds the memory its declared counts may take."""

@@ -15,7 +15,7 @@ from __future__ import annotations
 import struct
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from functools import cache, cached_property, lru_cache
+from functools import cache, cached_property
 from itertools import repeat
 from typing import Any, NamedTuple
 
@@ -501,22 +501,6 @@ def _depth_levels(parents: np.ndarray) -> list[np.ndarray]:
     return [order[lo:hi] for lo, hi in zip(bounds[:-1], bounds[1:])]
 
 
-@lru_cache(maxsize=256)
-def _hierarchy(bone_to_skeleton: tuple[int, ...], parent_indices: tuple[int, ...]
-               ) -> tuple[np.ndarray, list[np.ndarray], np.ndarray, np.ndarray]:
-    """The animation bones' parents (:func:`animation_parents`), their depth
-    levels, the bones in level order and each one's place in it: the files of
-    a game share a few bone lists, so these are worked out once per list."""
-    parents = animation_parents(bone_to_skeleton, parent_indices)
-    levels = _depth_levels(parents)
-    order = np.concatenate([np.flatnonzero(parents < 0), *levels]).astype(np.intp)
-    position = np.empty(len(parents), np.intp)
-    position[order] = np.arange(len(parents))
-    for arr in (parents, order, position, *levels):
-        arr.flags.writeable = False
-    return parents, levels, order, position
-
-
 def to_matrices(
     bmtr: BmtrData,
     parent_indices: Sequence[int] | np.ndarray,
@@ -542,8 +526,11 @@ def _to_matrices(
     # plane, so the products below run over whole planes, not 3x3 blocks; and
     # bones sorted by depth, so that each level is a slice.
     n_frames, n_bones = bmtr.quaternions.shape[:2]
-    parents, levels, order, position = _hierarchy(tuple(np.asarray(bone_to_skeleton).tolist()),
-                                                  tuple(np.asarray(parent_indices).tolist()))
+    parents = animation_parents(bone_to_skeleton, parent_indices)
+    levels = _depth_levels(parents)
+    order = np.concatenate([np.flatnonzero(parents < 0), *levels]).astype(np.intp)
+    position = np.empty(n_bones, np.intp)
+    position[order] = np.arange(n_bones)
     # (Few, large temporaries, written in place: each fresh one costs page faults.)
     q = np.ascontiguousarray(bmtr.quaternions.transpose(2, 1, 0)).take(order, axis=1).reshape(4, -1)
     products = (q[:, None] * q[None]).reshape(16, -1)  # every q[a] * q[b]

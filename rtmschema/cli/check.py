@@ -8,6 +8,7 @@ also come from a configuration file (:mod:`rtmschema.cli.settings`).
 from __future__ import annotations
 
 import argparse
+import importlib
 import json
 import os
 import sys
@@ -21,7 +22,6 @@ from ..checks.checker import Checker, skeleton_only
 from ..checks.diagnostics import Diagnostic, Severity
 from ..checks.present import explain
 from ..checks.report import FileResult
-from ..checks.report import json as json_report, sarif as sarif_report
 from ..checks.report.statistics import statistics, statistics_text
 from ..checks.report.text import fix_lines, grouped_lines, summary_line, text_lines
 from ..display import shown
@@ -317,6 +317,8 @@ def _report(args: argparse.Namespace, settings: Settings, out: _Out,
             out.write("".join(f"{line}\n" for line in fix_lines(results, args.unsafe_fixes)))
             out.write(summary_line(results, show_info) + "\n")
     else:
-        out.write({"json": json_report, "sarif": sarif_report}[fmt].render(results))
+        # imported when asked for: SARIF's names the package version, from its metadata,
+        # whose import takes longer than the start of a check
+        out.write(importlib.import_module(f"rtmschema.checks.report.{fmt}").render(results))
     out.close()
     return check_fix.exit_code(results, _exit_code(results, settings["strict"], args.exit_zero))

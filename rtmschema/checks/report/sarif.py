@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Any
 from urllib.parse import quote
 
-import rtmschema
+from ... import __version__
 from ..diagnostics import Severity
 from . import FileResult
 from ...schema import rule_specs
@@ -84,8 +84,8 @@ def render(results: Sequence[FileResult]) -> str:
                 }],
             })
     run = {
-        "tool": {"driver": {"name": "rtmschema", "version": rtmschema.__version__,
-                            "semanticVersion": rtmschema.__version__, "rules": rules}},
+        "tool": {"driver": {"name": "rtmschema", "version": __version__,
+                            "semanticVersion": __version__, "rules": rules}},
         "originalUriBaseIds": {_ROOT: {"uri": Path.cwd().resolve().as_uri() + "/"}},
         "artifacts": artifacts,
         "invocations": [{"executionSuccessful": not notes,
