@@ -233,3 +233,36 @@ def test_records_of_zero_bytes_are_not_taken_one_byte_late():
     tree, end = walk.read(grammar.RtmMdat, 0)
     assert end == len(data)
     assert tree.Properties.starts[:, 0].tolist() == list(range(16, 16 + 6 * n, 6))
+
+
+def test_records_of_texts_with_a_wider_length_are_read_field_by_field():
+    """Only a u8 length makes a flat record; texts after a u16 length are read one by one."""
+    from construct import PascalString, Int16ul
+
+    Item = Struct("n" / Int8ul, "text" / PascalString(Int16ul, "latin-1"))
+    Outer = Struct("count" / Int8ul, "Items" / Array(this.count, Item))
+    items = [dict(n=i, text="x" * (i * 7 % 300)) for i in range(80)]  # above the bulk threshold
+    data = Outer.build(dict(count=len(items), Items=items))
+    tree, end = Walk(data).read(Outer, 0)
+    assert end == len(data)
+    assert [(i.n, i.text) for i in tree.Items] == [(i["n"], i["text"]) for i in items]
+
+
+def test_bytes_left_after_a_terminated_struct_are_counted():
+    from construct import Terminated
+
+    Whole = Struct("v" / Int8ul, Terminated)
+    walk = Walk(b"\1\2\3\4")
+    walk.read(Whole, 0)
+    assert walk.trailing == 3
+    walk = Walk(b"\1\2\3\4")
+    walk.read(Struct("v" / Int8ul), 0)  # no Terminated: nothing is counted
+    assert walk.trailing == 0
+
+
+def test_a_field_the_data_ends_in_is_not_in_the_partial_struct():
+    """A number cut short has no partial value: its struct's partial holds the fields
+    before it and no entry for it (not a None)."""
+    with pytest.raises(TruncatedError) as info:
+        Walk(b"\2\0\0\0\1", PATHS).read(Names, 0)  # "n" is cut after one byte
+    assert dict(info.value.partial) == {"Version": 2}
