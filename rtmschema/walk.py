@@ -16,9 +16,10 @@ own field, before anything of its size is read. An array of
 NUL-terminated strings is read in bulk (one search, one decode), so that a
 file of many short names costs no Python work per name; so is an array of
 flat records (numbers and latin-1 strings, e.g. properties and keystones):
-one tight pass finds where each record starts, numpy reads every field of
-all of them (:class:`Records`), and the places of their fields are worked
-out only when asked for (:class:`Places`).
+numpy works out where a record at each offset would end and follows them
+(:meth:`Walk._chain`), reads every field of all of them (:class:`Records`),
+and the places of their fields are worked out only when asked for
+(:class:`Places`).
 """
 
 from __future__ import annotations
@@ -168,6 +169,54 @@ def _flat(con: Construct, walk: Walk) -> tuple[_Flat, ...] | None:
     return tuple(fields)
 
 
+def least(con: Construct, ctx: Any = None) -> int:
+    """The fewest bytes ``con`` can take (in ``ctx``, for its conditions); worked
+    out once for a construct whose size no condition decides."""
+    con = unwrap(con)
+    return _least(con, ctx) if _conditional(con) else _least_always(con)
+
+
+@cache
+def _least_always(con: Construct) -> int:
+    return _least(con, None)
+
+
+@cache
+def _conditional(con: Construct) -> bool:
+    """Whether an ``IfThenElse`` (``If``) inside ``con`` decides its size."""
+    con = unwrap(con)
+    if isinstance(con, IfThenElse):
+        return True
+    inner = list(getattr(con, "subcons", ()))
+    inner += [getattr(con, name) for name in ("subcon", "lengthfield") if hasattr(con, name)]
+    return any(_conditional(sc) for sc in inner)
+
+
+def _least(con: Construct, ctx: Any) -> int:
+    if isinstance(con, Struct):
+        child = Container(_=ctx)
+        return sum(least(sc, child) for sc in con.subcons)
+    if isinstance(con, Array):
+        return con.count * least(con.subcon, ctx) if isinstance(con.count, int) else 0
+    if isinstance(con, FormatField):
+        return con.length
+    if isinstance(con, Bytes):
+        return con.length if isinstance(con.length, int) else 0
+    if isinstance(con, NullTerminated):
+        return len(con.term)
+    if isinstance(con, Prefixed):
+        return least(con.lengthfield, ctx)
+    if isinstance(con, IfThenElse):
+        try:
+            branch = con.thensubcon if evaluate(con.condfunc, ctx) else con.elsesubcon
+        except (KeyError, AttributeError):  # its condition reads what is not known yet
+            return min(least(con.thensubcon, ctx), least(con.elsesubcon, ctx))
+        return least(branch, ctx)
+    if isinstance(con, Const | StringEncoded | Validator):
+        return least(con.subcon, ctx)
+    return 0  # Pass, Optional blocks, hooked payloads: possibly nothing
+
+
 class Records(Sequence):
     """An array of flat records read in bulk: a column per field (numbers as
     numpy arrays, strings as lists) and where each field of each record starts.
@@ -251,6 +300,9 @@ class Places(dict):
     def __contains__(self, parts: object) -> bool:
         return self.get(parts) is not None
 
+    def __bool__(self) -> bool:  # without making an entry for every record, as len() would
+        return bool(self.records) or dict.__len__(self) > 0
+
     def get(self, parts: Any, default: Any = None) -> Any:
         try:
             return self[parts]
@@ -299,11 +351,36 @@ class Spans(Mapping):
     def __contains__(self, parts: object) -> bool:
         return parts in self.walk.offsets
 
+    def __bool__(self) -> bool:
+        return bool(self.walk.offsets)
+
     def __iter__(self) -> Iterator[Parts]:
         return iter(self.walk.offsets)
 
     def __len__(self) -> int:
         return len(self.walk.offsets)
+
+
+class _Known(NamedTuple):
+    """What walks of one configuration (names, hooked constructs, ``counts``) work
+    out about the grammar, kept for the next walk: a check walks a file in well
+    under a millisecond, as long as this is not worked out again each time."""
+
+    names: Mapping[Any, tuple[str, ...]]
+    plans: dict[Construct, list[tuple[Any, ...]]]
+    flats: dict[Construct, tuple[_Flat, ...] | None]
+
+
+_KNOWN: dict[tuple[int, frozenset[Construct], bool], _Known] = {}
+
+
+def _known(names: Mapping[Any, tuple[str, ...]], hooks: Mapping[Construct, Hook], counts: bool) -> _Known:
+    # keyed by the names' id: the entry holds them, so no other mapping can take the id
+    key = (id(names), frozenset(hooks), counts)
+    known = _KNOWN.get(key)
+    if known is None:
+        known = _KNOWN[key] = _Known(names, {}, {})
+    return known
 
 
 class Walk:
@@ -333,8 +410,7 @@ class Walk:
         self.ends = Places(end=True)
         self.elements: dict[Parts, tuple[np.ndarray, np.ndarray]] = {}
         self.trailing = 0  # bytes after a Terminated
-        self._plans: dict[int, list[tuple[Any, ...]]] = {}
-        self._flats: dict[Construct, tuple[_Flat, ...] | None] = {}
+        self._known = _known(self.names, self.hooks, counts)
 
     def take(self, size: int, offset: int, parts: Parts) -> bytes:
         end = offset + size
@@ -368,32 +444,6 @@ class Walk:
         if end is None and parts[:-1] in self.elements and isinstance(parts[-1], int):
             end = start + int(self.elements[parts[:-1]][1][parts[-1]])
         return start, min(len(self.data) if end is None else end, len(self.data)) - start
-
-    def least(self, con: Construct, ctx: Any = None) -> int:
-        """The fewest bytes ``con`` can take (in ``ctx``, for its conditions)."""
-        con = unwrap(con)
-        if isinstance(con, Struct):
-            child = Container(_=ctx)
-            return sum(self.least(sc, child) for sc in con.subcons)
-        if isinstance(con, Array):
-            return con.count * self.least(con.subcon, ctx) if isinstance(con.count, int) else 0
-        if isinstance(con, FormatField):
-            return con.length
-        if isinstance(con, Bytes):
-            return con.length if isinstance(con.length, int) else 0
-        if isinstance(con, NullTerminated):
-            return len(con.term)
-        if isinstance(con, Prefixed):
-            return self.least(con.lengthfield, ctx)
-        if isinstance(con, IfThenElse):
-            try:
-                branch = con.thensubcon if evaluate(con.condfunc, ctx) else con.elsesubcon
-            except (KeyError, AttributeError):  # its condition reads what is not known yet
-                return min(self.least(con.thensubcon, ctx), self.least(con.elsesubcon, ctx))
-            return self.least(branch, ctx)
-        if isinstance(con, Const | StringEncoded | Validator):
-            return self.least(con.subcon, ctx)
-        return 0  # Pass, Optional blocks, hooked payloads: possibly nothing
 
     def read(self, con: Construct, offset: int, parts: Parts = (), ctx: Any = None,
              scope: Parts = ()) -> tuple[Any, int]:
@@ -465,7 +515,7 @@ class Walk:
         """What reading each field of ``con`` needs, worked out once per walk:
         (field, name, segments, is optional, arrays it counts, its struct format if a
         number, its terminator and encoding if a NUL-terminated string)."""
-        plan = self._plans.get(id(con))
+        plan = self._known.plans.get(con)
         if plan is None:
             plan = []
             for sc in con.subcons:
@@ -477,7 +527,7 @@ class Walk:
                              tuple(_counted(con).get(sc.name, ())) if self.counts else (),
                              struct.Struct(inner.fmtstr) if number else None,
                              None if text is None else (unwrap(text.subcon).term, text.encoding)))
-            self._plans[id(con)] = plan
+            self._known.plans[con] = plan
         return plan
 
     def _struct(self, con: Struct, obj: Container, offset: int, parts: Parts) -> int:
@@ -509,7 +559,7 @@ class Walk:
                 self.ends[sub] = end
             for array in counted:
                 # a count the bytes left cannot hold fails at once, at the count
-                need, left = value * self.least(unwrap(array).subcon, obj), len(data) - end
+                need, left = value * least(unwrap(array).subcon, obj), len(data) - end
                 if need > left:
                     raise TruncatedError(
                         f"declares {value} elements of {render_path(parts + self.segments(array))},"
@@ -521,12 +571,12 @@ class Walk:
         count = con.count(ctx) if callable(con.count) else con.count
         name = count_field(con.count)
         at = scope + self.names.get(name, (name,)) if name else parts  # where the count is
-        least = self.least(con.subcon, ctx)
+        each = least(con.subcon, ctx)
         left = len(self.data) - offset
-        if self.counts and name is None and count * least > left:  # a count field: where it is read
+        if self.counts and name is None and count * each > left:  # a count field: where it is read
             raise TruncatedError(
                 f"declares {count} elements of {render_path(parts)}, needing at least "
-                f"{count * least} bytes; {left} left",
+                f"{count * each} bytes; {left} left",
                 offset=self.offsets.get(at, offset), parts=at)
         if self.check_count is not None:
             self.check_count(self, parts, count, at, ctx)
@@ -534,9 +584,9 @@ class Walk:
         if strings is not None:
             return self._strings(strings, count, offset, parts)
         sub = unwrap(con.subcon)
-        flat = self._flats.get(sub, False)
+        flat = self._known.flats.get(sub, False)
         if flat is False:
-            flat = self._flats[sub] = _flat(sub, self)
+            flat = self._known.flats[sub] = _flat(sub, self)
         if flat is not None:
             return self._records(flat, sub, count, offset, parts, ctx)
         items: list[Any] = []
@@ -593,44 +643,28 @@ class Walk:
         """``count`` flat records from ``offset``, in bulk; the first that the data
         cannot hold is then read field by field, for its fault."""
         starts, end = self._chain(fields, count, offset)
-        data, n = self.data, len(starts)
-        view = np.frombuffer(data, np.uint8)
-        at = np.array(starts, np.int64)
+        view, n = np.frombuffer(self.data, np.uint8), len(starts)
+        at = starts
         places = np.empty((n, len(fields)), np.int64)
-        numbers: dict[str, np.ndarray] = {}
-        texts: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+        columns: dict[str, Any] = {}
         terms: dict[int, np.ndarray] = {}  # every byte value that ends a string, found in one search
         for j, f in enumerate(fields):
             places[:, j] = at
             if f.number is not None:
-                numbers[f.name] = _gather(view, at, f.number)
+                columns[f.name] = _gather(view, at, f.number)
                 at = at + f.number.itemsize
-            elif f.term is not None:
+                continue
+            if f.term is not None:
                 if f.term not in terms:
                     terms[f.term] = offset + np.flatnonzero(view[offset:end] == f.term)
+                text = at
                 stop = terms[f.term][np.searchsorted(terms[f.term], at)] if n else at
-                texts[f.name] = at, stop
                 at = stop + 1
             else:
                 text = at + f.prefix.size
                 stop = text + _gather(view, at, f.prefix_dtype).astype(np.int64)
-                texts[f.name] = text, stop
                 at = stop
-        columns: dict[str, Any] = dict(numbers)
-        region = None
-        for f in fields:
-            if f.number is not None:
-                continue
-            text, stop = texts[f.name]
-            if f.term is not None:  # each with its terminator: gathered, decoded and split in one go
-                size = stop + 1 - text
-                each = np.arange(int(size.sum())) + np.repeat(text - (np.cumsum(size) - size), size)
-                columns[f.name] = view[each].tobytes().decode("latin-1").split(chr(f.term))[:-1]
-                continue
-            if region is None:  # every string, decoded in one go, and sliced
-                region = bytes(data[offset:end]).decode("latin-1")
-            columns[f.name] = list(map(region.__getitem__, map(slice, (text - offset).tolist(),
-                                                              (stop - offset).tolist())))
+            columns[f.name] = _texts(view, text, stop)
         records = Records(fields, places, at, columns)
         self.offsets.records[parts] = records
         self.ends.records[parts] = records
@@ -644,43 +678,158 @@ class Walk:
             raise AssertionError(f"{render_path(parts + (n,))} was found incomplete, yet reads")
         return records, end
 
-    def _chain(self, fields: tuple[_Flat, ...], count: int, offset: int) -> tuple[list[int], int]:
+    def _chain(self, fields: tuple[_Flat, ...], count: int, offset: int) -> tuple[np.ndarray, int]:
         """Where each of the first ``count`` records from ``offset`` starts, as long
-        as the data holds them whole, and where the last of those ends: one tight
-        Python pass, a step per string (a terminator found by ``bytes.find``, a
-        length read by indexing)."""
-        data, size = self.data, len(self.data)
-        steps, skip = [], 0  # (fixed bytes before a string, its terminator or -1 for a u8 length)
-        for f in fields:
-            if f.number is not None:
-                skip += f.number.itemsize
+        as the data holds them whole, and where the last of those ends. Many
+        records are followed in bulk a window at a time (:func:`_chain_bulk`),
+        the last few, or one longer than a window, a step per string."""
+        steps, skip = _steps(fields)
+        view = np.frombuffer(self.data, np.uint8)
+        found: list[np.ndarray] = []
+        left, p = count, offset
+        while left > _BULK:
+            width = min(len(view) - p, _WINDOW)
+            starts, end = _chain_bulk(view[p:p + width], steps, skip, left)
+            if not len(starts):  # none whole in the window: one longer than it, or none at all
+                if p + width == len(view):
+                    return _joined(found), p
+                starts, end = _chain_loop(self.data, steps, skip, 1, p)
+                if not len(starts):
+                    return _joined(found), p
             else:
-                steps.append((skip, -1 if f.term is None else f.term))
-                skip = 0
-        out: list[int] = []
-        append, find = out.append, data.find
-        p = offset
-        for _ in range(count):
-            q = p
-            for fixed, term in steps:
-                if term >= 0:
-                    q = find(term, q + fixed) + 1
-                    if not q:
-                        return out, p
-                else:
-                    q += fixed
-                    if q >= size:
-                        return out, p
-                    q += 1 + data[q]
-            q += skip
-            if q > size:
-                return out, p
-            append(p)
-            p = q
-        return out, p
+                starts, end = starts + p, end + p
+            found.append(starts)
+            left -= len(starts)
+            p = end
+        starts, end = _chain_loop(self.data, steps, skip, left, p)
+        found.append(starts)
+        return _joined(found), end
+
+
+#: Fewer records than this are followed a step per string: the bulk pass costs
+#: some tens of numpy calls, whatever the count.
+_BULK = 64
+#: The bulk pass looks at this many bytes at a time (its arrays take about 40 times
+#: as much memory), and follows the records ``2**_JUMP`` at a time.
+_WINDOW = 1 << 16
+_JUMP = 3
+
+
+def _steps(fields: tuple[_Flat, ...]) -> tuple[list[tuple[int, int]], int]:
+    """A flat record as the steps that find its end: (the fixed bytes before a
+    string, its terminator or -1 for a u8 length) per string, and the fixed
+    bytes after the last."""
+    steps, skip = [], 0
+    for f in fields:
+        if f.number is not None:
+            skip += f.number.itemsize
+        else:
+            steps.append((skip, -1 if f.term is None else f.term))
+            skip = 0
+    return steps, skip
+
+
+def _joined(found: list[np.ndarray]) -> np.ndarray:
+    return np.concatenate(found) if found else np.zeros(0, np.int64)
+
+
+def _chain_loop(data: bytes | memoryview, steps: list[tuple[int, int]], skip: int, count: int,
+                offset: int) -> tuple[np.ndarray, int]:
+    """:meth:`Walk._chain` one Python step per string (a terminator found by
+    ``bytes.find``, a length read by indexing), from ``offset``."""
+    size = len(data)
+    out: list[int] = []
+    append, find = out.append, data.find
+    p = offset
+    for _ in range(count):
+        q = p
+        for fixed, term in steps:
+            if term >= 0:
+                q = find(term, q + fixed) + 1
+                if not q:
+                    return np.array(out, np.int64), p
+            else:
+                q += fixed
+                if q >= size:
+                    return np.array(out, np.int64), p
+                q += 1 + data[q]
+        q += skip
+        if q > size:
+            return np.array(out, np.int64), p
+        append(p)
+        p = q
+    return np.array(out, np.int64), p
+
+
+def _record_ends(window: np.ndarray, steps: list[tuple[int, int]], skip: int) -> np.ndarray:
+    """For each offset ``r`` of ``window`` (uint8), where a record starting there
+    ends, or ``len(window) + 1`` when the window does not hold it whole; the
+    two entries after the window's are that value too (the end of the window,
+    and no record: neither starts a record). Each step moves an offset forward
+    by at least a byte; one that reaches the window's end is held there (where
+    one zero byte is read), so it ends past the end: no record."""
+    size = len(window)
+    none = size + 1
+    padded = np.append(window, np.uint8(0))
+    q = np.arange(size + 2, dtype=np.int64)
+    nexts: dict[int, np.ndarray] = {}  # per terminator: where the first at or after each offset is
+    for fixed, term in steps:
+        q += fixed
+        np.minimum(q, size, out=q)
+        if term >= 0:
+            after = nexts.get(term)
+            if after is None:  # (the zero byte at the end, a NUL, changes nothing: it is past it)
+                at = np.where(padded == term, np.arange(size + 1), size)
+                after = nexts[term] = np.minimum.accumulate(at[::-1])[::-1]
+            q = after[q]
+        else:
+            q += padded[q]
+        q += 1
+    q += skip
+    q[q > size] = none
+    return q
+
+
+def _chain_bulk(window: np.ndarray, steps: list[tuple[int, int]], skip: int,
+                count: int) -> tuple[np.ndarray, int]:
+    """:meth:`Walk._chain` within ``window``, from its start, in bulk: each
+    offset's next record worked out at once (:func:`_record_ends`), then
+    followed ``2**_JUMP`` records at a time in Python and filled in between by
+    numpy; the starts and end are relative to the window."""
+    ends = _record_ends(window, steps, skip)
+    none = len(window) + 1
+    jump = ends
+    for _ in range(_JUMP):
+        jump = jump[jump]
+    ahead = memoryview(jump)
+    coarse, c = [0], 0
+    for _ in range(count >> _JUMP):  # every 2**_JUMP-th start, until one is none
+        c = ahead[c]
+        coarse.append(c)
+        if c == none:
+            break
+    rows = [np.array(coarse, np.int64)]
+    for _ in range((1 << _JUMP) - 1):
+        rows.append(ends[rows[-1]])
+    chain = np.stack(rows, axis=1).ravel()[:count + 1]  # where record i starts, i = 0 .. count
+    whole = chain[1:] != none
+    n = len(whole) if whole.all() else int(whole.argmin())
+    return chain[:n], int(chain[n]) if n < len(chain) else 0
 
 
 def _gather(view: np.ndarray, at: np.ndarray, dtype: np.dtype) -> np.ndarray:
     """The ``dtype`` values at byte offsets ``at`` of ``view`` (uint8)."""
     raw = view[at[:, None] + np.arange(dtype.itemsize)] if len(at) else np.zeros((0, dtype.itemsize), np.uint8)
     return raw.view(dtype).reshape(len(at))
+
+
+def _texts(view: np.ndarray, text: np.ndarray, stop: np.ndarray) -> list[str]:
+    """The latin-1 strings at ``[text, stop)`` of ``view``, decoded at once: their
+    bytes laid out as UTF-16 with U+0100 (which no latin-1 byte decodes to) after
+    each, decoded, and split there."""
+    sizes = stop - text
+    total, n = int(sizes.sum()), len(sizes)
+    within = np.arange(total)
+    out = np.full(total + n, 0x100, "<u2")
+    out[within + np.repeat(np.arange(n), sizes)] = view[within + np.repeat(text - (np.cumsum(sizes) - sizes), sizes)]
+    return out.tobytes().decode("utf-16-le").split("\u0100")[:-1]
