@@ -48,8 +48,8 @@ REPORT = ROOT / "docs" / "mutation.md"
 # first failure), so the quick ones that kill most come first and the slow ones last: in
 # the runs so far the first one or two files of each area (about a second each) killed
 # most of its mutants; test_grammar.py (4 s) killed 2 of grammar.py's 125, so it goes last.
-_GRAMMAR = ("test_codec.py", "test_offsets.py", "test_walk.py", "test_schema.py", "test_schema_drift.py",
-            "test_engines.py", "test_roundtrip_props.py", "test_grammar.py")
+_GRAMMAR = ("test_codec.py", "test_offsets.py", "test_schema.py", "test_schema_drift.py", "test_engines.py",
+            "test_roundtrip_props.py", "test_grammar.py")
 _BMTR = ("test_bmtr_bytes.py", "test_bmtr.py", "test_bmtr_load.py", "test_bmtr_check.py",
          "test_schema_drift_bmtr.py", "test_bmtr_limits.py", "test_bmtr_write.py")
 _RULES = ("test_rule_boundaries.py", "test_bmtr_bytes.py", "test_checker.py", "test_corpus_hand_checked.py",
