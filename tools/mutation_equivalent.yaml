@@ -293,3 +293,291 @@
   line: np.empty((3, n_frames, n_bones), np.float32),
   mutant: np.empty(( 4, n_frames, n_bones), np.float32),
   reason: 'The dot products are written for the three pairs (zip with _PAIRS) and read by pair index: a fourth row is never touched.'
+- module: rtmschema/bmtr/reader.py
+  line: return ArraySpan(start, data_at, size - data_at, False, 0)
+  mutant: return ArraySpan(start, data_at, size + data_at, False, 0)
+  reason: The span _array makes serves only _array_span, which never reads its n_elements.
+- module: rtmschema/bmtr/reader.py
+  line: 'return self.end, len(self.walk.data) - self.end  # past the last frame: what is left'
+  mutant: 'return self.end, len(self.walk.data) + self.end  # past the last frame: what is left'
+  reason: span_of cuts the length to the bytes after the start, len(data) - end, which len(data) + end exceeds.
+- module: rtmschema/bmtr/reader.py
+  line: weights[3 * i + j, 4 * a + b] += coefficient * _ROTATION_SIGNS[i, j]
+  mutant: weights[3 * i + j, 4 * a + b] += coefficient / _ROTATION_SIGNS[i, j]
+  reason: The signs are +1 and -1, so dividing by them is multiplying by them.
+- module: rtmschema/bmtr/reader.py
+  line: return weights, (np.eye(3, dtype=np.float32) * _ROTATION_SIGNS).reshape(9, 1)
+  mutant: return weights, (np.eye(3, dtype=np.float32) / _ROTATION_SIGNS).reshape(9, 1)
+  reason: The signs are +1 and -1, so dividing by them is multiplying by them (0 / -1 and 0 * -1 are both -0.0).
+- module: rtmschema/bmtr/reader.py
+  line: done = (up_here < 0) | (found >= 0)
+  mutant: done = (up_here <= 0) | (found >= 0)
+  reason: 'Skeleton orders parents first, so skeleton bone 0 is a root: stopping the climb at it gives found = animated[0] or -1, as climbing past it does.'
+- module: rtmschema/bmtr/reader.py
+  line: 'if span is not None and parts[2:3] == ("components",) and len(parts) > 3:'
+  mutant: 'if span is not None and parts[2:3] == ("components",) and len(parts) >= 3:'
+  reason: SPANPATHS (frames[f].components alone, with no bone index, is not one; no rule reports it).
+- module: rtmschema/bmtr/reader.py
+  line: 'if offset + count.format.size > len(data):'
+  mutant: 'if offset + count.format.size >= len(data):'
+  reason: TAKE.
+- module: rtmschema/bmtr/reader.py
+  line: 'if at + f.format.size > len(data):'
+  mutant: 'if at + f.format.size >= len(data):'
+  reason: TAKE.
+- module: rtmschema/bmtr/reader.py
+  line: 'if at + size > len(data):'
+  mutant: 'if at + size >= len(data):'
+  reason: TAKE.
+- module: rtmschema/bmtr/reader.py
+  line: trailing=walk.trailing if error is None or isinstance(error, TrailingBytesError) else 0,
+  mutant: trailing=walk.trailing if error is not None or isinstance(error, TrailingBytesError) else 0,
+  reason: 'walk.trailing is set only at the file''s final Terminated, after which the walk cannot fail: it is non-zero only with the TrailingBytesError read_bmtr then makes, where both conditions hold.'
+- module: rtmschema/bmtr/reader.py
+  line: products = (q[..., :, None] * q[..., None, :]).reshape(*q.shape[:-1], 16)
+  mutant: products = (q[..., :, None] * q[..., None, :]).reshape(*q.shape[:+1], 16)
+  reason: The one caller, the writer, passes (n, 4) quaternions, whose shape[:1] is shape[:-1].
+- module: rtmschema/bmtr/reader.py
+  line: return rotation.reshape(*q.shape[:-1], 3, 3)
+  mutant: return rotation.reshape(*q.shape[:+1], 3, 3)
+  reason: The one caller, the writer, passes (n, 4) quaternions, whose shape[:1] is shape[:-1].
+- module: rtmschema/bmtr/reader.py
+  line: trailing=walk.trailing if error is None or isinstance(error, TrailingBytesError) else 0,
+  mutant: trailing=walk.trailing if not error is None or isinstance(error, TrailingBytesError) else 0,
+  reason: 'walk.trailing is set only at the file''s final Terminated, after which the walk cannot fail: it is non-zero only with the TrailingBytesError read_bmtr then makes, where both conditions hold.'
+- module: rtmschema/bmtr/reader.py
+  line: break
+  mutant: continue
+  reason: 'Data (a BmtrPayload) is BmtrArray''s last field: after it there is nothing left to skip.'
+- module: rtmschema/bmtr/reader.py
+  line: 'version: int = 0'
+  mutant: 'version: int = 1'
+  reason: DEFAULTS.
+- module: rtmschema/bmtr/reader.py
+  line: 'version: int = 0'
+  mutant: 'version: int = -1'
+  reason: DEFAULTS.
+- module: rtmschema/bmtr/reader.py
+  line: 'always1: int = 0'
+  mutant: 'always1: int = 1'
+  reason: DEFAULTS.
+- module: rtmschema/bmtr/reader.py
+  line: 'always1: int = 0'
+  mutant: 'always1: int = -1'
+  reason: DEFAULTS.
+- module: rtmschema/bmtr/reader.py
+  line: 'displacement: np.ndarray = field(default_factory=lambda: np.zeros(3, np.float32))'
+  mutant: 'displacement: np.ndarray = field(default_factory=lambda: np.zeros( 4, np.float32))'
+  reason: DEFAULTS.
+- module: rtmschema/bmtr/reader.py
+  line: 'displacement: np.ndarray = field(default_factory=lambda: np.zeros(3, np.float32))'
+  mutant: 'displacement: np.ndarray = field(default_factory=lambda: np.zeros( 2, np.float32))'
+  reason: DEFAULTS.
+- module: rtmschema/bmtr/reader.py
+  line: 'header_frames: int = 0  # nFrames'
+  mutant: 'header_frames: int = 1  # nFrames'
+  reason: DEFAULTS.
+- module: rtmschema/bmtr/reader.py
+  line: 'header_frames: int = 0  # nFrames'
+  mutant: 'header_frames: int = -1  # nFrames'
+  reason: DEFAULTS.
+- module: rtmschema/bmtr/reader.py
+  line: 'generally0: int = 0'
+  mutant: 'generally0: int = 1'
+  reason: DEFAULTS.
+- module: rtmschema/bmtr/reader.py
+  line: 'generally0: int = 0'
+  mutant: 'generally0: int = -1'
+  reason: DEFAULTS.
+- module: rtmschema/bmtr/reader.py
+  line: 'n_bones: int = 0  # the header''s first bone count, nBones'
+  mutant: 'n_bones: int = 1  # the header''s first bone count, nBones'
+  reason: DEFAULTS.
+- module: rtmschema/bmtr/reader.py
+  line: 'n_bones: int = 0  # the header''s first bone count, nBones'
+  mutant: 'n_bones: int = -1  # the header''s first bone count, nBones'
+  reason: DEFAULTS.
+- module: rtmschema/bmtr/reader.py
+  line: 'times: np.ndarray = field(default_factory=lambda: np.zeros(0, np.float32))  # (T,)'
+  mutant: 'times: np.ndarray = field(default_factory=lambda: np.zeros( 1, np.float32))  # (T,)'
+  reason: DEFAULTS.
+- module: rtmschema/bmtr/reader.py
+  line: 'times: np.ndarray = field(default_factory=lambda: np.zeros(0, np.float32))  # (T,)'
+  mutant: 'times: np.ndarray = field(default_factory=lambda: np.zeros( -1, np.float32))  # (T,)'
+  reason: DEFAULTS.
+- module: rtmschema/bmtr/reader.py
+  line: 'end: int = 0  # offset just after the last frame (or after the last field before the fault)'
+  mutant: 'end: int = 1  # offset just after the last frame (or after the last field before the fault)'
+  reason: DEFAULTS.
+- module: rtmschema/bmtr/reader.py
+  line: 'end: int = 0  # offset just after the last frame (or after the last field before the fault)'
+  mutant: 'end: int = -1  # offset just after the last frame (or after the last field before the fault)'
+  reason: DEFAULTS.
+- module: rtmschema/bmtr/reader.py
+  line: return ArraySpan(start, data_at, size - data_at, False, 0)
+  mutant: return ArraySpan(start, data_at, size - data_at, False, 1)
+  reason: The span _array makes serves only _array_span, which never reads its n_elements.
+- module: rtmschema/bmtr/reader.py
+  line: return ArraySpan(start, data_at, size - data_at, False, 0)
+  mutant: return ArraySpan(start, data_at, size - data_at, False, -1)
+  reason: The span _array makes serves only _array_span, which never reads its n_elements.
+- module: rtmschema/bmtr/reader.py
+  line: 'if parts[2:3] == ("time",):'
+  mutant: 'if parts[2: 4] == ("time",):'
+  reason: 'A time is a leaf: no data path goes on after frames[f].time, so parts[2:3] and parts[2:4] are the same slice of every path that names it.'
+- module: rtmschema/bmtr/reader.py
+  line: 'if span is not None and parts[2:3] == ("components",) and len(parts) > 3:'
+  mutant: 'if span is not None and parts[2:3] == ("components",) and len(parts) > 2:'
+  reason: SPANPATHS (frames[f].components alone, with no bone index, is not one; no rule reports it).
+- module: rtmschema/bmtr/reader.py
+  line: 'if span.compressed or parts[4:5] not in (("quaternion",), ("translation",)):'
+  mutant: 'if span.compressed or parts[4: 6] not in (("quaternion",), ("translation",)):'
+  reason: 'SPANPATHS (quaternion and translation are leaves: nothing follows them).'
+- module: rtmschema/bmtr/reader.py
+  line: sub, at = TRANSFORM_DTYPE.fields[name][:2]
+  mutant: 'sub, at = TRANSFORM_DTYPE.fields[name][: 3]'
+  reason: 'A dtype field without a title is (dtype, offset): [:3] is [:2].'
+- module: rtmschema/bmtr/reader.py
+  line: 'for n in range(len(parts), 0, -1):'
+  mutant: 'for n in range(len(parts), -1, -1):'
+  reason: 'The walk knows no field at the empty path: trying parts[:0] too raises the KeyError the loop catches, and the KeyError after it is raised as before.'
+- module: rtmschema/bmtr/reader.py
+  line: return end, 0
+  mutant: return end, -1
+  reason: 'span_of cuts every length to max(0, ...): -1 is 0.'
+- module: rtmschema/bmtr/reader.py
+  line: 'if isinstance(rest[0], int):'
+  mutant: 'if isinstance(rest[ -1], int):'
+  reason: SPANPATHS (rest, what follows the array in the path, is at most one segment).
+- module: rtmschema/bmtr/reader.py
+  line: return span.data_offset + rest[0] * item, item
+  mutant: return span.data_offset + rest[ -1] * item, item
+  reason: SPANPATHS (rest, what follows the array in the path, is at most one segment).
+- module: rtmschema/bmtr/reader.py
+  line: 'if rest[:1] == _PREFIX_FIELDS["Data"]:'
+  mutant: 'if rest[: 2] == _PREFIX_FIELDS["Data"]:'
+  reason: SPANPATHS.
+- module: rtmschema/bmtr/reader.py
+  line: count = _prefix(BMTR_VERSIONS[0])[0].format.size
+  mutant: count = _prefix(BMTR_VERSIONS[ 1])[0].format.size
+  reason: Every version's arrays start with the same 4-byte count, so the count's size is the same from versions 3, 4 and 5.
+- module: rtmschema/bmtr/reader.py
+  line: count = _prefix(BMTR_VERSIONS[0])[0].format.size
+  mutant: count = _prefix(BMTR_VERSIONS[ -1])[0].format.size
+  reason: Every version's arrays start with the same 4-byte count, so the count's size is the same from versions 3, 4 and 5.
+- module: rtmschema/bmtr/reader.py
+  line: count = _prefix(BMTR_VERSIONS[0])[0].format.size
+  mutant: count = _prefix(BMTR_VERSIONS[0])[ -1].format.size
+  reason: Every version's arrays start with the same 4-byte count, so the count's size is the same from versions 3, 4 and 5.
+- module: rtmschema/bmtr/reader.py
+  line: 'if rest[:1] == _PREFIX_FIELDS["nElements"]:'
+  mutant: 'if rest[: 2] == _PREFIX_FIELDS["nElements"]:'
+  reason: SPANPATHS.
+- module: rtmschema/bmtr/reader.py
+  line: raise self.refuse(what, self.spent, walk.offsets.get(count_at, 0), count_at)
+  mutant: raise self.refuse(what, self.spent, walk.offsets.get(count_at, 1), count_at)
+  reason: 'check_count runs after its count field is read, so walk.offsets always holds count_at: the default is never used.'
+- module: rtmschema/bmtr/reader.py
+  line: raise self.refuse(what, self.spent, walk.offsets.get(count_at, 0), count_at)
+  mutant: raise self.refuse(what, self.spent, walk.offsets.get(count_at, -1), count_at)
+  reason: 'check_count runs after its count field is read, so walk.offsets always holds count_at: the default is never used.'
+- module: rtmschema/bmtr/reader.py
+  line: n = count.format.unpack_from(data, offset)[0]
+  mutant: n = count.format.unpack_from(data, offset)[ -1]
+  reason: 'The count''s struct holds one value: [-1] is [0].'
+- module: rtmschema/bmtr/reader.py
+  line: flag = f.format.unpack_from(data, at)[0]
+  mutant: flag = f.format.unpack_from(data, at)[ -1]
+  reason: 'The flag''s struct holds one value: [-1] is [0].'
+- module: rtmschema/bmtr/reader.py
+  line: end = max(walk.ends.values(), default=0)
+  mutant: end = max(walk.ends.values(), default= 1)
+  reason: read_bmtr is reached only for data starting with b"BMTR" (rtmschema.decode routes by those 4 bytes), so the signature is always read and walk.ends is never empty.
+- module: rtmschema/bmtr/reader.py
+  line: end = max(walk.ends.values(), default=0)
+  mutant: end = max(walk.ends.values(), default= -1)
+  reason: read_bmtr is reached only for data starting with b"BMTR" (rtmschema.decode routes by those 4 bytes), so the signature is always read and walk.ends is never empty.
+- module: rtmschema/bmtr/reader.py
+  line: rotation = np.einsum("ij,...j->...i", _ROTATION_WEIGHTS, products) + _ROTATION_ONES[:, 0]
+  mutant: rotation = np.einsum("ij,...j->...i", _ROTATION_WEIGHTS, products) + _ROTATION_ONES[:, -1]
+  reason: '_ROTATION_ONES is (9, 1): its column -1 is column 0.'
+- module: rtmschema/bmtr/reader.py
+  line: mapping = np.asarray(bone_to_skeleton, np.intp).reshape(-1)
+  mutant: mapping = np.asarray(bone_to_skeleton, np.intp).reshape(- 2)
+  reason: RESHAPE.
+- module: rtmschema/bmtr/reader.py
+  line: skeleton_parent = np.asarray(parent_indices, np.intp).reshape(-1)
+  mutant: skeleton_parent = np.asarray(parent_indices, np.intp).reshape(- 2)
+  reason: RESHAPE.
+- module: rtmschema/bmtr/reader.py
+  line: 'animated = np.full(len(skeleton_parent) + 1, -1, dtype=np.intp)  # the last entry: "none"'
+  mutant: 'animated = np.full(len(skeleton_parent) + 2, -1, dtype=np.intp)  # the last entry: "none"'
+  reason: 'One more "none" entry at the end, never read: up_here indexes 0 .. len(skeleton_parent) - 1, and -1 (masked by np.where) reads a -1 either way.'
+- module: rtmschema/bmtr/reader.py
+  line: 'animated = np.full(len(skeleton_parent) + 1, -1, dtype=np.intp)  # the last entry: "none"'
+  mutant: 'animated = np.full(len(skeleton_parent) + 0, -1, dtype=np.intp)  # the last entry: "none"'
+  reason: The "none" entry is read only where up_here < 0, and np.where masks what it reads there (-1 instead).
+- module: rtmschema/bmtr/reader.py
+  line: 'animated = np.full(len(skeleton_parent) + 1, -1, dtype=np.intp)  # the last entry: "none"'
+  mutant: 'animated = np.full(len(skeleton_parent) + 1, - 2, dtype=np.intp)  # the last entry: "none"'
+  reason: animated's fill marks a skeleton bone no animation bone stands for; it is only compared with >= 0 (and never assigned to a parent, which takes found only where found >= 0 or the climb is past the root), so -2 marks it as well as -1.
+- module: rtmschema/bmtr/reader.py
+  line: 'for _ in range(len(skeleton_parent) + 1):'
+  mutant: 'for _ in range(len(skeleton_parent) + 2):'
+  reason: 'A skeleton of n bones is at most n - 1 deep and has no cycle (Skeleton orders parents first), so every climb ends within n rounds: the round added is never reached.'
+- module: rtmschema/bmtr/reader.py
+  line: 'for _ in range(len(skeleton_parent) + 1):'
+  mutant: 'for _ in range(len(skeleton_parent) + 0):'
+  reason: The climb takes at most n rounds for a skeleton of n bones (a bone n - 1 deep meets the root's -1 in the n-th round), so n rounds are enough and the last of n + 1 is never reached.
+- module: rtmschema/bmtr/reader.py
+  line: found = np.where(up_here < 0, -1, animated[up_here])
+  mutant: found = np.where(up_here < -1, -1, animated[up_here])
+  reason: 'Parent indices are -1 for none (Skeleton.parent_indices), and animated''s last entry, which index -1 reads, is -1: found is -1 there either way.'
+- module: rtmschema/bmtr/reader.py
+  line: done = (up_here < 0) | (found >= 0)
+  mutant: done = (up_here < 1) | (found >= 0)
+  reason: 'Skeleton orders parents first, so skeleton bone 0 is a root: stopping the climb at it gives found = animated[0] or -1, as climbing past it does.'
+- module: rtmschema/bmtr/reader.py
+  line: 'if not (parents >= 0).any():'
+  mutant: 'if not (parents >= -1).any():'
+  reason: 'Without the early return, parents with no parent give no depth, one bound and so no level: [] as the early return gives.'
+- module: rtmschema/bmtr/reader.py
+  line: 'for _ in range(len(parents) + 1):'
+  mutant: 'for _ in range(len(parents) + 2):'
+  reason: 'The loop ends by its break for acyclic parents (depth below len(parents)), and animation_parents, the maker of parents, raises on a cycle first: the bound is never reached.'
+- module: rtmschema/bmtr/reader.py
+  line: 'for _ in range(len(parents) + 1):'
+  mutant: 'for _ in range(len(parents) + 0):'
+  reason: 'n bones are at most n - 1 deep, which takes n rounds to climb out of (the n-th breaks): the spare round is never reached.'
+- module: rtmschema/bmtr/reader.py
+  line: depth[below] += 1
+  mutant: depth[below] += 2
+  reason: Doubling every depth keeps the bones' order by depth; the odd depths become empty levels, which the conversion goes through as no-ops and the writer skips.
+- module: rtmschema/bmtr/reader.py
+  line: bounds = np.searchsorted(depth[order], np.arange(1, int(depth.max(initial=0)) + 2))
+  mutant: bounds = np.searchsorted(depth[order], np.arange(1, int(depth.max(initial= 1)) + 2))
+  reason: _depth_levels returns early unless a bone has a parent, so depth.max() is at least 1 and the initial value never counts.
+- module: rtmschema/bmtr/reader.py
+  line: bounds = np.searchsorted(depth[order], np.arange(1, int(depth.max(initial=0)) + 2))
+  mutant: bounds = np.searchsorted(depth[order], np.arange(1, int(depth.max(initial= -1)) + 2))
+  reason: _depth_levels returns early unless a bone has a parent, so depth.max() is at least 1 and the initial value never counts.
+- module: rtmschema/bmtr/reader.py
+  line: bounds = np.searchsorted(depth[order], np.arange(1, int(depth.max(initial=0)) + 2))
+  mutant: bounds = np.searchsorted(depth[order], np.arange(1, int(depth.max(initial=0)) + 3))
+  reason: One more bound past the deepest level adds an empty level at the end, which the conversion goes through as a no-op and the writer skips.
+- module: rtmschema/bmtr/reader.py
+  line: q = np.ascontiguousarray(bmtr.quaternions.transpose(2, 1, 0)).take(order, axis=1).reshape(4, -1)
+  mutant: q = np.ascontiguousarray(bmtr.quaternions.transpose(2, 1, 0)).take(order, axis=1).reshape(4, - 2)
+  reason: RESHAPE.
+- module: rtmschema/bmtr/reader.py
+  line: 'products = (q[:, None] * q[None]).reshape(16, -1)  # every q[a] * q[b]'
+  mutant: 'products = (q[:, None] * q[None]).reshape(16, - 2)  # every q[a] * q[b]'
+  reason: RESHAPE.
+- module: rtmschema/bmtr/reader.py
+  line: rotation = m[:3].reshape(9, -1)
+  mutant: rotation = m[:3].reshape(9, - 2)
+  reason: RESHAPE.
+- module: rtmschema/bmtr/reader.py
+  line: '@cache'
+  mutant: ''
+  reason: '_prefix is a pure function of the version: the cache saves time only.'
