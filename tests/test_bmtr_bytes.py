@@ -593,3 +593,12 @@ def test_a_bmtr_animation_is_read_only_as_a_plain_one_is():
             getattr(anim, name)[0] = 0
     assert anim.version == 5
     assert rtmschema.decode(V5[:6]).animation.version is None  # cut in the version
+
+
+def test_the_first_text_too_long_is_the_fault():
+    data = _file(["a" * 33, "b", "c" * 34], [[I, I, I]], times=[0.0])
+    with pytest.raises(DecodeError) as info:
+        rtmschema.loads(data)
+    assert (info.value.path, info.value.offset, info.value.reason) == (
+        "bones[0]", 37, "a bone name of 33 bytes; the plain format holds at most 32")
+    assert rtmschema.decode(data).animation.bones == ("a" * 32, "b", "c" * 32)

@@ -581,3 +581,11 @@
   line: '@cache'
   mutant: ''
   reason: '_prefix is a pure function of the version: the cache saves time only.'
+- module: rtmschema/bmtr/codec.py
+  line: 'def decode(data: bytes, skeleton: SkeletonSpec = None, *, limits: Limits | None = None) -> Decoded:'
+  mutant: 'def decode(data: bytes, skeleton: SkeletonSpec = None, /, limits: Limits | None = None) -> Decoded:'
+  reason: Its callers, rtmschema.decode and loads, pass data and skeleton by position and limits by name, which both signatures accept.
+- module: rtmschema/bmtr/codec.py
+  line: 'def loads(data: bytes, skeleton: SkeletonSpec = None, *, limits: Limits | None = None) -> Animation:'
+  mutant: 'def loads(data: bytes, skeleton: SkeletonSpec = None, /, limits: Limits | None = None) -> Animation:'
+  reason: Its caller, rtmschema.loads, passes data and skeleton by position and limits by name, which both signatures accept.
