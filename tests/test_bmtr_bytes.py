@@ -265,7 +265,10 @@ def test_an_empty_lzo_array():
     (b"\x00" * 200, "no LZO1X end of stream within 92 bytes (the most 14 bytes can take)"),  # 2 * 14 + 64
     (b"\x20" * 200, "LZO1X stream gives more than the 14 bytes declared"),
     (lzokay.compress(record()[:13]), "LZO1X stream gives fewer than the 14 bytes declared"),
-], ids=["no-end", "too-long", "too-short"])
+    # one byte short, its last byte not 0: only the padding's one zero tells
+    (lzokay.compress(b"\x01" * 13), "LZO1X stream gives fewer than the 14 bytes declared"),
+    (lzokay.compress(record() * 2), "LZO1X stream gives more than the 14 bytes declared"),
+], ids=["no-end", "too-long", "too-short", "one-short", "twice"])
 def test_lzo_streams_that_do_not_fit(stream, reason):
     with pytest.raises(DecodeError) as info:
         rtmschema.loads(_one_lzo_frame(stream))
@@ -602,3 +605,31 @@ def test_the_first_text_too_long_is_the_fault():
     assert (info.value.path, info.value.offset, info.value.reason) == (
         "bones[0]", 37, "a bone name of 33 bytes; the plain format holds at most 32")
     assert rtmschema.decode(data).animation.bones == ("a" * 32, "b", "c" * 32)
+
+
+def _look_alikes_after(declared: int) -> bytes:
+    """v5, 40 bones, two frames: frame 0 LZO1X with one look-alike of the end
+    instruction (11 00 00) early in its stream, frame 1 raw with three right
+    after the stream's true end, so that the search for the end meets some
+    too early, some too late; frame 0 declares ``declared`` bones."""
+    rng = np.random.default_rng(1)
+    raw = bytearray(rng.integers(0, 256, 14 * 40, dtype=np.uint8).tobytes())
+    raw[20:23] = bytes([0x11, 0, 0])
+    stream = lzokay.compress(bytes(raw))
+    second = bytearray(b"".join(record(translation=(float(b), 1.0, 2.0)) for b in range(40)))
+    for k in range(3):
+        second[14 * k + 2:14 * k + 5] = bytes([0x11, 0, 0])  # in the quaternions
+    data = (header(5, 2, [f"b{b}" for b in range(40)]) + struct.pack("<IB", 2, 0) + struct.pack("<2f", 0, 1)
+            + struct.pack("<IB", declared, 2) + stream + struct.pack("<IB", 40, 0) + bytes(second))
+    assert data.index(stream) == 213 and len(re.findall(rb"\x11\x00\x00", data[213:213 + 2 * 560 + 64])) == 5
+    return data
+
+
+def test_lzo_stream_end_found_between_look_alikes():
+    with np.errstate(invalid="ignore", over="ignore"):  # the random records: any half floats
+        anim = rtmschema.loads(_look_alikes_after(40), skeleton=Skeleton("flat", [(f"b{b}", None) for b in range(40)]))
+    assert np.array_equal(anim.transforms[1, 3:, 3], [[-b, 1.0, -2.0] for b in range(3, 40)])
+    with pytest.raises(DecodeError) as info:  # 20 bones declared, 40 in the stream
+        rtmschema.loads(_look_alikes_after(20))
+    assert (info.value.path, info.value.offset, info.value.reason) == (
+        "frames[0].data", 213, "LZO1X stream gives more than the 280 bytes declared")
