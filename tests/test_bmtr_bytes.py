@@ -633,3 +633,17 @@ def test_lzo_stream_end_found_between_look_alikes():
         rtmschema.loads(_look_alikes_after(20))
     assert (info.value.path, info.value.offset, info.value.reason) == (
         "frames[0].data", 213, "LZO1X stream gives more than the 280 bytes declared")
+
+
+def test_a_short_stream_found_past_a_look_alike():
+    """559 bytes (none 0) for 40 bones' 560, with a look-alike of the end early:
+    the end is found by the search, and the one zero of padding tells it short."""
+    rng = np.random.default_rng(2)
+    raw = bytearray(rng.integers(1, 256, 14 * 40 - 1, dtype=np.uint8).tobytes())
+    raw[20:23] = bytes([0x11, 0, 0])
+    data = (header(5, 1, [f"b{b}" for b in range(40)]) + struct.pack("<IB", 1, 0) + struct.pack("<f", 0)
+            + struct.pack("<IB", 40, 2) + lzokay.compress(bytes(raw)))
+    with pytest.raises(DecodeError) as info:
+        rtmschema.loads(data)
+    assert (info.value.path, info.value.offset, info.value.reason) == (
+        "frames[0].data", 209, "LZO1X stream gives fewer than the 560 bytes declared")
