@@ -589,3 +589,7 @@
   line: 'def loads(data: bytes, skeleton: SkeletonSpec = None, *, limits: Limits | None = None) -> Animation:'
   mutant: 'def loads(data: bytes, skeleton: SkeletonSpec = None, /, limits: Limits | None = None) -> Animation:'
   reason: Its caller, rtmschema.loads, passes data and skeleton by position and limits by name, which both signatures accept.
+- module: rtmschema/bmtr/lzo.py
+  line: lo, hi = 0, len(ends)
+  mutant: lo, hi = 1, len(ends)
+  reason: 'Candidate 0 is the end the first try (the same regex from the same start) already found wanting: the search reaches this line only then, and the outcomes are ordered (input overrun before the true end, input not consumed after it), so starting past it finds the same end or the same error.'
