@@ -226,3 +226,15 @@ def test_what_fix_did_in_each_format(tmp_path, monkeypatch, capsys):
         "  0x264 RTM101 [*] error frames[2].time: 0.4 is lower than the previous time 0.5",
         "  0x44C RTM003 error frames[4]: 1 bytes after the last declared frame (not a whole frame)", "",
         "ro.rtm:", "  cannot be written, left as it was: the file is read-only", f"  0x104 {case_line}", "", *tail]
+
+
+def test_json_summary_counts_a_file_of_info_findings_as_not_clean(tmp_path, monkeypatch, capsys):
+    """JSON carries every finding, info too, so its summary counts them whatever
+    --show-info says (the text summary counts what it shows)."""
+    (tmp_path / "info.rtm").write_bytes(build_example({"times": [0, 0.5, 0.75]}))  # RTM105 info only
+    monkeypatch.chdir(tmp_path)
+    code, out = _check(["--format", "json", "info.rtm"], capsys)
+    doc = json.loads(out)
+    assert code == 0 and [d["code"] for d in doc["files"][0]["diagnostics"]] == ["RTM105"]
+    assert doc["summary"] == {"files": 1, "clean": 0, "unreadable": 0, "error": 0, "warning": 0, "info": 1,
+                              "explained": 0, "fixed": 0}

@@ -593,3 +593,7 @@
   line: lo, hi = 0, len(ends)
   mutant: lo, hi = 1, len(ends)
   reason: 'Candidate 0 is the end the first try (the same regex from the same start) already found wanting: the search reaches this line only then, and the outcomes are ordered (input overrun before the true end, input not consumed after it), so starting past it finds the same end or the same error.'
+- module: rtmschema/checks/report/__init__.py
+  line: 'def listed(result: FileResult, show_info: bool = True) -> list[Diagnostic]:'
+  mutant: 'def listed(result: FileResult, show_info: bool = False) -> list[Diagnostic]:'
+  reason: 'Every caller (summary, text._groups, statistics) passes show_info: the default is never used.'
