@@ -167,6 +167,21 @@ def test_text_report_shows_info_unless_told_not_to():
         "1 file checked, 1 clean: 0 errors, 0 warnings, 1 info (not shown: --show-info)"]
 
 
+def test_text_report_marks_only_safe_fixes_unless_told():
+    from rtmschema import Diagnostic, Severity
+    from rtmschema.checks import report
+    from rtmschema.checks.report import text
+
+    unsafe = Diagnostic("RTM101", "time-order", Severity.ERROR, "m", "frames[2].time", 4, fix="unsafe")
+    results = [report.FileResult("x.rtm", [unsafe])]
+    # no mark and no hint: --fix alone would mend nothing (as ruff)
+    assert text.render(results).splitlines() == [
+        "x.rtm:0x4: RTM101 error frames[2].time: m", "1 file checked, 0 clean: 1 error, 0 warnings, 0 info"]
+    assert text.render(results, unsafe_fixes=True).splitlines() == [
+        "x.rtm:0x4: RTM101 [*] error frames[2].time: m", "[*] 1 fixable with --fix",
+        "1 file checked, 0 clean: 1 error, 0 warnings, 0 info"]
+
+
 def test_sarif_text_regions_of_config_findings():
     """A config's finding (RTM7xx) has a line and column, from 1; without a column
     the region starts at column 1."""
