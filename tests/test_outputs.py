@@ -182,6 +182,21 @@ def test_text_report_marks_only_safe_fixes_unless_told():
         "1 file checked, 0 clean: 1 error, 0 warnings, 0 info"]
 
 
+def test_the_explained_count_goes_on_the_fault_not_on_the_first_finding(tmp_path, monkeypatch, capsys):
+    """A cut file whose property finding (RTM501, at 0x10) comes before the fault
+    (RTM002), which explains the RTM101 of frame 2: the note is the fault's."""
+    data = build_example({"properties": [[1.5, "a", "x"]], "times": [0, 0.5, 0.4, 1]})
+    (tmp_path / "cut.rtm").write_bytes(data[:-10])
+    monkeypatch.chdir(tmp_path)
+    phase = "RTM501 warning properties[0].phase: 1.5; expected a finite phase in [0, 1]"
+    note = " [1 finding it explains not listed: --show-explained]"
+    for fmt, first, fault in (("text", f"cut.rtm:0x10: {phase}", "cut.rtm:0x45A: RTM002 error "),
+                              ("grouped", f"  0x10  {phase}", "  0x45A RTM002 error ")):
+        lines = _check(["--format", fmt, "cut.rtm"], capsys)[1].splitlines()
+        (i,) = [i for i, line in enumerate(lines) if first == line]
+        assert lines[i + 1].startswith(fault) and lines[i + 1].endswith(note), fmt
+
+
 def test_sarif_text_regions_of_config_findings():
     """A config's finding (RTM7xx) has a line and column, from 1; without a column
     the region starts at column 1."""

@@ -597,3 +597,11 @@
   line: 'def listed(result: FileResult, show_info: bool = True) -> list[Diagnostic]:'
   mutant: 'def listed(result: FileResult, show_info: bool = False) -> list[Diagnostic]:'
   reason: 'Every caller (summary, text._groups, statistics) passes show_info: the default is never used.'
+- module: rtmschema/checks/report/text.py
+  line: 'def grouped_lines(result: FileResult, show_info: bool = True, unsafe_fixes: bool = False) -> list[str]:'
+  mutant: 'def grouped_lines(result: FileResult, show_info: bool = True, unsafe_fixes: bool = True) -> list[str]:'
+  reason: 'Its one caller, check''s streamed report (cli/check.py), passes show_info and unsafe_fixes: the defaults are never used.'
+- module: rtmschema/checks/report/text.py
+  line: width = max((len(g.first.where) for g, _ in groups), default=0)
+  mutant: width = max((len(g.first.where) for g, _ in groups), default= 1)
+  reason: 'width only pads the findings'' lines: with no group (the default''s case) there is none to pad.'
