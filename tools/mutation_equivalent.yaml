@@ -605,3 +605,7 @@
   line: width = max((len(g.first.where) for g, _ in groups), default=0)
   mutant: width = max((len(g.first.where) for g, _ in groups), default= 1)
   reason: 'width only pads the findings'' lines: with no group (the default''s case) there is none to pad.'
+- module: rtmschema/checks/report/text.py
+  line: 'def fix_lines(results: Sequence[FileResult], unsafe_fixes: bool = False) -> list[str]:'
+  mutant: 'def fix_lines(results: Sequence[FileResult], unsafe_fixes: bool = True) -> list[str]:'
+  reason: 'Both callers, render and check''s report (cli/check.py), pass unsafe_fixes: the default is never used.'
