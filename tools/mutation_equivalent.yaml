@@ -609,3 +609,31 @@
   line: 'def fix_lines(results: Sequence[FileResult], unsafe_fixes: bool = False) -> list[str]:'
   mutant: 'def fix_lines(results: Sequence[FileResult], unsafe_fixes: bool = True) -> list[str]:'
   reason: 'Both callers, render and check''s report (cli/check.py), pass unsafe_fixes: the default is never used.'
+- module: rtmschema/checks/report/text.py
+  line: 'def text_lines(result: FileResult, show_info: bool = True, unsafe_fixes: bool = False) -> list[str]:'
+  mutant: 'def text_lines(result: FileResult, show_info: bool = False, unsafe_fixes: bool = False) -> list[str]:'
+  reason: 'Both callers, render and check''s streamed report (cli/check.py), pass show_info and unsafe_fixes: the defaults are never used.'
+- module: rtmschema/checks/report/text.py
+  line: 'def grouped_lines(result: FileResult, show_info: bool = True, unsafe_fixes: bool = False) -> list[str]:'
+  mutant: 'def grouped_lines(result: FileResult, show_info: bool = False, unsafe_fixes: bool = False) -> list[str]:'
+  reason: 'Its one caller, check''s streamed report (cli/check.py), passes show_info and unsafe_fixes: the defaults are never used.'
+- module: rtmschema/checks/report/text.py
+  line: 'def summary_line(results: Sequence[FileResult], show_info: bool = True) -> str:'
+  mutant: 'def summary_line(results: Sequence[FileResult], show_info: bool = False) -> str:'
+  reason: 'Both callers, render and check''s report (cli/check.py), pass show_info: the default is never used.'
+- module: rtmschema/checks/report/text.py
+  line: 'def text_lines(result: FileResult, show_info: bool = True, unsafe_fixes: bool = False) -> list[str]:'
+  mutant: 'def text_lines(result: FileResult, show_info: bool = True, unsafe_fixes: bool = True) -> list[str]:'
+  reason: 'Both callers, render and check''s streamed report (cli/check.py), pass show_info and unsafe_fixes: the defaults are never used.'
+- module: rtmschema/checks/report/text.py
+  line: noted = noted or fault
+  mutant: noted = noted and fault
+  reason: 'Only RTM002 explains other findings (the schema''s explains), and a file has at most one RTM002, its one decode fault: there is never a second explaining group for noted to hold back.'
+- module: rtmschema/checks/report/text.py
+  line: width = max((len(g.first.where) for g, _ in groups), default=0)
+  mutant: width = max((len(g.first.where) for g, _ in groups), default= -1)
+  reason: 'width only pads the findings'' lines: with no group (the default''s case) there is none to pad.'
+- module: rtmschema/checks/report/json.py
+  line: allow_nan=False) + "\n"
+  mutant: allow_nan=True) + "\n"
+  reason: No value of the JSON report is a float (messages and paths are text, offsets, lengths and counts ints), so no NaN ever reaches json.dumps.
