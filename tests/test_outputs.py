@@ -210,6 +210,12 @@ def test_sarif_text_regions_of_config_findings():
     (run,) = json.loads(sarif.render([report.FileResult("config.cpp", [finding(5), finding(None)])]))["runs"]
     assert [r["locations"][0]["physicalLocation"]["region"] for r in run["results"]] == [
         {"startLine": 3, "startColumn": 5}, {"startLine": 3, "startColumn": 1}]
+    # a byte region without a length is empty, at its offset; no place at all, no region
+    placed = Diagnostic("RTM101", "x", Severity.ERROR, "m", "frames[1].time", 0x20)
+    nowhere = Diagnostic("RTM101", "x", Severity.ERROR, "m", "frames", None)
+    (run,) = json.loads(sarif.render([report.FileResult("a.rtm", [placed, nowhere])]))["runs"]
+    assert [r["locations"][0]["physicalLocation"].get("region") for r in run["results"]] == [
+        {"byteOffset": 0x20, "byteLength": 0}, None]
 
 
 
