@@ -274,3 +274,12 @@ def test_json_summary_counts_a_file_of_info_findings_as_not_clean(tmp_path, monk
     assert code == 0 and [d["code"] for d in doc["files"][0]["diagnostics"]] == ["RTM105"]
     assert doc["summary"] == {"files": 1, "clean": 0, "unreadable": 0, "error": 0, "warning": 0, "info": 1,
                               "explained": 0, "fixed": 0}
+
+
+def test_statistics_ties_in_code_order(tmp_path, monkeypatch, capsys):
+    """RTM102 (frame 2) is found before RTM101 (frame 3), once each: equal counts
+    are listed by code."""
+    (tmp_path / "t.rtm").write_bytes(build_example({"times": [0, 0.5, 0.5, 0.4, 1]}))
+    monkeypatch.chdir(tmp_path)
+    assert _check(["--statistics", "t.rtm"], capsys) == (
+        1, "1\tRTM101\terror  \ttime-order\n1\tRTM102\twarning\ttime-duplicate\n")

@@ -637,3 +637,23 @@
   line: allow_nan=False) + "\n"
   mutant: allow_nan=True) + "\n"
   reason: No value of the JSON report is a float (messages and paths are text, offsets, lengths and counts ints), so no NaN ever reaches json.dumps.
+- module: rtmschema/checks/report/statistics.py
+  line: width = max((len(str(r["count"])) for r in rows), default=1)
+  mutant: width = max((len(str(r["count"])) for r in rows), default= 2)
+  reason: 'The default counts only for no rows, and then there is no line to pad: the text is empty.'
+- module: rtmschema/checks/report/statistics.py
+  line: width = max((len(str(r["count"])) for r in rows), default=1)
+  mutant: width = max((len(str(r["count"])) for r in rows), default= 0)
+  reason: 'The default counts only for no rows, and then there is no line to pad: the text is empty.'
+- module: rtmschema/checks/report/statistics.py
+  line: sev_w = max((len(r["severity"]) for r in rows), default=0)
+  mutant: sev_w = max((len(r["severity"]) for r in rows), default= 1)
+  reason: 'The default counts only for no rows, and then there is no line to pad: the text is empty.'
+- module: rtmschema/checks/report/statistics.py
+  line: sev_w = max((len(r["severity"]) for r in rows), default=0)
+  mutant: sev_w = max((len(r["severity"]) for r in rows), default= -1)
+  reason: 'The default counts only for no rows, and then there is no line to pad: the text is empty.'
+- module: rtmschema/checks/report/sarif.py
+  line: return json.dumps(log, indent=2, allow_nan=False) + "\n"
+  mutant: return json.dumps(log, indent=2, allow_nan=True) + "\n"
+  reason: No value of the SARIF log is a float (texts, offsets, lengths, lines and indexes), so no NaN ever reaches json.dumps.
