@@ -16,6 +16,8 @@
 # - TAKE: walk.take raises only for a field the data cuts; when the bytes are all
 #   there (to exactly the end of the data) the extra call returns and changes nothing.
 # - RESHAPE: numpy takes any negative size in reshape as the one unknown one, so -2 is -1.
+# - CACHE: the function is pure (its result depends on its arguments alone, and no caller
+#   changes what it returns), so its cache, of any size or none, only saves time.
 - module: rtmschema/checks/rules/names.py
   line: return np.where(zero.any(-1), zero.argmax(-1), NAME_SIZE)
   mutant: return np.where(zero.any(+1), zero.argmax(-1), NAME_SIZE)
@@ -657,3 +659,35 @@
   line: return json.dumps(log, indent=2, allow_nan=False) + "\n"
   mutant: return json.dumps(log, indent=2, allow_nan=True) + "\n"
   reason: No value of the SARIF log is a float (texts, offsets, lengths, lines and indexes), so no NaN ever reaches json.dumps.
+- module: rtmschema/checks/report/statistics.py
+  line: 'def statistics(results: Sequence[FileResult], show_info: bool = True) -> list[dict[str, Any]]:'
+  mutant: 'def statistics(results: Sequence[FileResult], show_info: bool = False) -> list[dict[str, Any]]:'
+  reason: 'Its one caller, check''s report (cli/check.py), passes show_info: the default is never used.'
+- module: rtmschema/layout.py
+  line: break
+  mutant: continue
+  reason: 'Every field of RtmFile after the first one a count sizes (BoneNames) cannot be sized either (Frames, the Terminated end): going on past it adds none.'
+- module: rtmschema/layout.py
+  line: '@lru_cache(maxsize=256)'
+  mutant: '@lru_cache(maxsize= 257)'
+  reason: CACHE.
+- module: rtmschema/layout.py
+  line: '@lru_cache(maxsize=256)'
+  mutant: '@lru_cache(maxsize= 255)'
+  reason: CACHE.
+- module: rtmschema/layout.py
+  line: count = dtype.shape[0]
+  mutant: count = dtype.shape[ -1]
+  reason: 'Every array dtype here has one dimension (an Array of the grammar is one count; numpy keeps a nested one as its subdtype): shape[-1] is shape[0].'
+- module: rtmschema/layout.py
+  line: '@lru_cache(maxsize=64)'
+  mutant: ''
+  reason: CACHE.
+- module: rtmschema/layout.py
+  line: '@lru_cache(maxsize=64)'
+  mutant: ''
+  reason: CACHE.
+- module: rtmschema/layout.py
+  line: '@lru_cache(maxsize=256)'
+  mutant: ''
+  reason: CACHE.
