@@ -691,3 +691,15 @@
   line: '@lru_cache(maxsize=256)'
   mutant: ''
   reason: CACHE.
+- module: rtmschema/checks/rules/base.py
+  line: 'if TYPE_CHECKING:'
+  mutant: 'if not TYPE_CHECKING:'
+  reason: Animation and Skeleton are named here only in annotations, which (from __future__ import annotations) are never evaluated; importing them at run time as well changes nothing (the package has imported both before any rule runs).
+- module: rtmschema/checks/rules/base.py
+  line: 'memo: dict[str, Any] = field(default_factory=dict, compare=False)'
+  mutant: 'memo: dict[str, Any] = field(default_factory=dict, compare=True)'
+  reason: Nothing compares two Contexts (one is made per file and handed to the rules), so what == would compare does not matter.
+- module: rtmschema/checks/rules/base.py
+  line: step = max(1, CHUNK // max(n_bones, 1))
+  mutant: step = max( 2, CHUNK // max(n_bones, 1))
+  reason: Only files of more than CHUNK // 2 bones differ (pieces of two frames instead of one), and the per-frame analyses give the same for any piece size.
