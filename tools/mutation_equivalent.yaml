@@ -703,3 +703,7 @@
   line: step = max(1, CHUNK // max(n_bones, 1))
   mutant: step = max( 2, CHUNK // max(n_bones, 1))
   reason: Only files of more than CHUNK // 2 bones differ (pieces of two frames instead of one), and the per-frame analyses give the same for any piece size.
+- module: rtmschema/bmtr/lzo.py
+  line: 'if not size or out[-1] == 0:'
+  mutant: 'if not not size or out[-1] == 0:'
+  reason: 'For size > 0 the mutant only runs _check_not_short on every stream found, which refuses only a short stream, whose output ends in a padding 0 that the original tests for too; size 0 never gets here: a stream of no output is its end instruction alone, which the first try finds.'
