@@ -144,6 +144,24 @@ def test_severity_and_diagnostic_values():
                            "path": "frames[1].time", "offset": 0x20, "length": 4, "fix": None}
 
 
+def test_severities_order_by_rank_with_each_other_and_their_texts():
+    import operator
+
+    from rtmschema import Severity
+
+    ranked = [Severity.INFO, Severity.WARNING, Severity.ERROR]
+    for op in (operator.lt, operator.le, operator.gt, operator.ge):
+        for i, a in enumerate(ranked):
+            for j, b in enumerate(ranked):
+                assert op(a, b) is op(i, j), (op, a, b)
+                assert op(a, str(b)) is op(i, j), (op, a, str(b))  # "warning" orders as WARNING
+    assert sorted([Severity.ERROR, Severity.INFO, Severity.WARNING]) == ranked
+    with pytest.raises(TypeError, match="cannot order a Severity and 'fatal'"):
+        Severity.INFO < "fatal"  # noqa: B015
+    with pytest.raises(TypeError, match="cannot order a Severity and"):
+        Severity.INFO >= []  # noqa: B015
+
+
 def test_json_layout_and_summary_order(files, capsys):
     _, out = _check(["--format", "json", "a.rtm"], capsys)
     assert out.startswith('{\n  "files": [\n    {\n      "path": "a.rtm",') and out.endswith("}\n")
