@@ -81,3 +81,66 @@ def test_a_failure_after_the_temporary_file_is_gone_raises_its_own_error(tmp_pat
         fileio.atomic_write(path, b"new")
     assert not isinstance(info.value, FileNotFoundError)
     assert path.read_bytes() == b"old" and sorted(p.name for p in tmp_path.iterdir()) == ["t.rtm"]
+
+
+@pytest.mark.parametrize(("n", "text"), [
+    (0, "0 bytes"), (1023, "1023 bytes"), (1024, "1 KiB"), (1025, "1025 bytes"), (3 * 1024, "3 KiB"),
+    (2**20, "1 MiB"), (2**20 + 1024, "1025 KiB"), (3 * 2**29, "1536 MiB"), (2**30, "1 GiB"),
+    (5 * 2**30, "5 GiB"), (2**40, "1024 GiB")])
+def test_sizes_in_the_largest_whole_unit(n, text):
+    assert fileio.format_size(n) == text
+
+
+def test_a_stream_is_refused_one_byte_past_the_limit_and_a_file_by_its_size(tmp_path):
+    assert fileio.read_source(io.BytesIO(b"x" * 1024), 1024) == b"x" * 1024
+    with pytest.raises(fileio.FileTooLargeError) as info:
+        fileio.read_source(io.BytesIO(b"x" * 1025), 1024)
+    assert str(info.value) == "larger than the limit of 1 KiB (1024 bytes): more than that"
+    path = tmp_path / "big.rtm"
+    path.write_bytes(b"x" * 2048)
+    with pytest.raises(fileio.FileTooLargeError) as info:
+        fileio.read_source(path, 1024)
+    assert str(info.value) == "larger than the limit of 1 KiB (1024 bytes): 2048 bytes"
+
+
+def test_reasons_name_the_os_error_not_the_file():
+    assert fileio.reason(FileNotFoundError(2, "No such file or directory", "a.rtm")) == "No such file or directory"
+    assert fileio.reason(OSError("no errno")) == "no errno"
+    assert fileio.reason(MemoryError()) == "out of memory"
+    assert fileio.reason(ValueError("bad value")) == "bad value"
+
+
+def test_regular_files_only(tmp_path):
+    path = tmp_path / "a.rtm"
+    path.write_bytes(b"data")
+    assert fileio.read_regular(path, None) == b"data"
+    os.mkfifo(tmp_path / "fifo.rtm")
+    for name, what in (("fifo.rtm", "a FIFO"), ("", "a folder")):
+        with pytest.raises(OSError) as info:
+            fileio.read_regular(tmp_path / name, None)  # a FIFO never blocks: it is not opened to read
+        assert (info.value.errno, info.value.strerror) == (22, f"{what}, not a regular file: skipped")
+
+
+def test_descriptor_paths_are_written_through_their_descriptor(capfdbinary):
+    fileio.write_file("/dev/stdout", b"to out")
+    fileio.write_file("/dev/stderr", b"to err")
+    assert capfdbinary.readouterr() == (b"to out", b"to err")
+    for name in ("/dev/fd/{}", "/proc/self/fd/{}"):
+        read, write = os.pipe()
+        try:
+            fileio.write_file(name.format(write), b"piped")
+            assert os.read(read, 100) == b"piped"
+        finally:
+            os.close(read)
+            os.close(write)
+
+
+def test_a_hard_linked_file_reserves_exactly_its_bytes(tmp_path, monkeypatch):
+    path = tmp_path / "a.rtm"
+    path.write_bytes(b"old bytes, longer")
+    os.link(path, tmp_path / "twin.rtm")
+    calls = []
+    real = fileio.os.posix_fallocate
+    monkeypatch.setattr(fileio.os, "posix_fallocate", lambda fd, at, n: (calls.append((at, n)), real(fd, at, n)))
+    fileio.write_file(path, b"new")
+    assert calls == [(0, 3)] and (tmp_path / "twin.rtm").read_bytes() == b"new"

@@ -707,3 +707,15 @@
   line: 'if not size or out[-1] == 0:'
   mutant: 'if not not size or out[-1] == 0:'
   reason: 'For size > 0 the mutant only runs _check_not_short on every stream found, which refuses only a short stream, whose output ends in a padding 0 that the original tests for too; size 0 never gets here: a stream of no output is its end instruction alone, which the first try finds.'
+- module: rtmschema/checks/diagnostics.py
+  line: 'def fixable(self, unsafe_fixes: bool = False) -> bool:'
+  mutant: 'def fixable(self, unsafe_fixes: bool = True) -> bool:'
+  reason: 'Every caller (text.py, fixing.py) passes unsafe_fixes: the default is never used.'
+- module: rtmschema/fileio.py
+  line: CHUNK = 1024**2
+  mutant: CHUNK = 1024** 3
+  reason: 'CHUNK only sizes the reads of a stream: the bytes read, and where the limit refuses them, are the same for any piece size.'
+- module: rtmschema/fileio.py
+  line: CHUNK = 1024**2
+  mutant: CHUNK = 1024** 1
+  reason: 'CHUNK only sizes the reads of a stream: the bytes read, and where the limit refuses them, are the same for any piece size.'
