@@ -144,3 +144,38 @@ def test_a_hard_linked_file_reserves_exactly_its_bytes(tmp_path, monkeypatch):
     monkeypatch.setattr(fileio.os, "posix_fallocate", lambda fd, at, n: (calls.append((at, n)), real(fd, at, n)))
     fileio.write_file(path, b"new")
     assert calls == [(0, 3)] and (tmp_path / "twin.rtm").read_bytes() == b"new"
+
+
+class _Trickle(io.RawIOBase):
+    """A stream that gives at most 512 bytes a read, as a pipe may."""
+
+    def __init__(self, data: bytes) -> None:
+        self.data = data
+
+    def readable(self) -> bool:
+        return True
+
+    def read(self, n: int = -1) -> bytes:
+        piece, self.data = self.data[:min(n, 512)], self.data[min(n, 512):]
+        return piece
+
+
+def test_a_trickling_stream_is_refused_past_the_limit_however_it_comes():
+    assert fileio.read_source(_Trickle(b"x" * 1024), 1024) == b"x" * 1024
+    with pytest.raises(fileio.FileTooLargeError):
+        fileio.read_source(_Trickle(b"x" * 1536), 1024)  # 512, 512: at the limit, and more follows
+
+
+def test_a_failed_write_through_a_symlink_names_the_link(tmp_path, monkeypatch):
+    (tmp_path / "real.rtm").write_bytes(b"old")
+    link = tmp_path / "link.rtm"
+    link.symlink_to(tmp_path / "real.rtm")
+
+    def refuse(**kw):
+        raise PermissionError(13, "Permission denied", os.path.join(kw["dir"], "tmpname"))
+
+    monkeypatch.setattr(fileio.tempfile, "mkstemp", refuse)
+    with pytest.raises(PermissionError) as info:
+        fileio.write_file(link, b"new")
+    assert (info.value.filename, info.value.strerror) == (str(link), "Permission denied")
+    assert (tmp_path / "real.rtm").read_bytes() == b"old"

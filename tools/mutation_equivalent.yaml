@@ -719,3 +719,7 @@
   line: CHUNK = 1024**2
   mutant: CHUNK = 1024** 1
   reason: 'CHUNK only sizes the reads of a stream: the bytes read, and where the limit refuses them, are the same for any piece size.'
+- module: rtmschema/fileio.py
+  line: 'def __init__(self, message: str, *, size: int | None, limit: int) -> None:'
+  mutant: 'def __init__(self, message: str, /, size: int | None, limit: int) -> None:'
+  reason: Its one maker, _too_large, passes size and limit by name, which both signatures accept.
