@@ -135,3 +135,18 @@ def test_bmtr_spans_worked_out_by_hand():
         ("frames", 1, "components", 1, "translation"): (143, 6),
         ("frames", 1, "components", 0, "quaternion"): (121, 8),
         ("frames", 2): (149, 2)}  # past the last frame: what is left
+
+
+def test_spans_from_a_place_inside_a_field_and_past_the_frames():
+    """``at`` inside a field: the rest of it; before it or at the end: nothing.
+    Past the last frame: all the bytes after it, more than a frame's worth too."""
+    from rtmschema import check
+    from rtmschema.schema.examples import build_example
+
+    data = build_example({})  # 3 frames of 3 bones, 856 bytes; frames[1].time at 368
+    decoded = rtmschema.decode(data)
+    assert decoded.span_of(("frames", 1, "time")) == (368, 4)
+    assert [decoded.span_of(("frames", 1, "time"), at=at) for at in (369, 367, 856)] == [(369, 3), (367, 0), (856, 0)]
+    longer = data + bytes(300)  # a whole frame (244 bytes) and 56 more
+    assert rtmschema.decode(longer).span_of(("frames", 3)) == (856, 300)
+    assert [(d.code, d.path, d.offset, d.length) for d in check(longer)] == [("RTM003", "frames[3]", 856, 300)]
