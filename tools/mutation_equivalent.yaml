@@ -723,3 +723,7 @@
   line: 'def __init__(self, message: str, *, size: int | None, limit: int) -> None:'
   mutant: 'def __init__(self, message: str, /, size: int | None, limit: int) -> None:'
   reason: Its one maker, _too_large, passes size and limit by name, which both signatures accept.
+- module: rtmschema/decoded.py
+  line: 'if at is not None and at >= self.size:'
+  mutant: 'if at is not None and at > self.size:'
+  reason: 'At at == size the field''s end is cut to size, so the rest from at is max(0, size - size) = 0, as the early return gives; the early return only spares the lookup (faults at the end name fields the walk or the layout knows: cut MDAT fields, a cut frame, checked for each).'
