@@ -6,7 +6,7 @@ from __future__ import annotations
 import struct
 
 import pytest
-from construct import Array, If, Int8ul, Int32ul, Struct, this
+from construct import Array, If, Int8ul, Int16ul, Int32ul, Struct, this
 
 from rtmschema.errors import CorruptError, DecodeError, TruncatedError
 from rtmschema.grammar import Asciiz, OneOf
@@ -266,3 +266,69 @@ def test_a_field_the_data_ends_in_is_not_in_the_partial_struct():
     with pytest.raises(TruncatedError) as info:
         Walk(b"\2\0\0\0\1", PATHS).read(Names, 0)  # "n" is cut after one byte
     assert dict(info.value.partial) == {"Version": 2}
+
+
+def test_records_with_an_unnamed_field_are_read_field_by_field():
+    """A record with an unnamed field is not a flat record: each item keeps its named
+    fields only, as construct gives them."""
+    Item = Struct("a" / Int8ul, Int8ul)
+    Outer = Struct("count" / Int8ul, "Items" / Array(this.count, Item))
+    data = bytes([70]) + bytes(range(140))
+    tree, end = Walk(data).read(Outer, 0)
+    assert end == len(data)
+    assert [dict(i) for i in tree.Items] == [{"a": 2 * k} for k in range(70)]
+
+
+def test_a_hooked_text_inside_a_struct_goes_through_its_hook():
+    from rtmschema.layout import unwrap
+
+    def hook(walk, offset, parts, ctx):
+        end = walk.data.index(b"\0", offset)
+        return walk.data[offset:end].decode().upper(), end + 1
+
+    Outer = Struct("n" / Int8ul, "name" / Asciiz)
+    tree, _ = Walk(b"\1ab\0", hooks={unwrap(Asciiz): hook}).read(Outer, 0)
+    assert tree.name == "AB"
+
+
+def test_a_count_of_items_of_fixed_arrays_asks_their_whole_size():
+    Item = Struct("pair" / Array(2, Int8ul))
+    Outer = Struct("count" / Int8ul, "Items" / Array(this.count, Item))
+    with pytest.raises(TruncatedError) as info:
+        Walk(b"\3" + b"\0" * 5, counts=True).read(Outer, 0)
+    assert info.value.parts == ("count",) and "at least 6 bytes; 5 left" in info.value.reason
+
+
+def test_a_count_from_the_parent_struct_is_held_against_the_bytes_left():
+    """A count that is not a sibling field (``this._.n``) is checked where the array
+    starts, against what its items take at least."""
+    Outer = Struct("n" / Int8ul, "inner" / Struct("Items" / Array(this._.n, Int32ul)))
+    with pytest.raises(TruncatedError) as info:
+        Walk(b"\3" + b"\0" * 8, counts=True).read(Outer, 0)
+    assert info.value.parts == ("inner", "Items") and "at least 12 bytes; 8 left" in info.value.reason
+
+
+def test_a_one_byte_field_cut_short_says_byte():
+    with pytest.raises(TruncatedError) as info:
+        Walk(b"").read(Struct("v" / Int8ul), 0)
+    assert info.value.reason == "expected 1 byte, the data ends after 0"
+    with pytest.raises(TruncatedError) as info:
+        Walk(b"\1").read(Struct("v" / Int16ul), 0)
+    assert info.value.reason == "expected 2 bytes, the data ends after 1"
+
+
+def test_many_records_declared_none_whole():
+    """100 properties declared, the data ends inside the first: none is read."""
+    data = _mdat([(0.5, "abc", "def")] * 100)[:16 + 6]
+    with pytest.raises(TruncatedError) as info:
+        Walk(data).read(grammar.RtmMdat, 0)
+    assert info.value.parts == ("properties", 0, "name") and len(info.value.partial.Properties) == 0
+
+
+def test_places_past_the_records_are_not_there():
+    data = _mdat()
+    walk = Walk(data)
+    walk.read(grammar.RtmMdat, 0)
+    for parts in (("properties", 3), ("properties", -1), ("properties", 3, "name"), ("properties", "x")):
+        assert parts not in walk.offsets and parts not in walk.ends
+        assert walk.offsets.get(parts) is None
