@@ -332,3 +332,15 @@ def test_places_past_the_records_are_not_there():
     for parts in (("properties", 3), ("properties", -1), ("properties", 3, "name"), ("properties", "x")):
         assert parts not in walk.offsets and parts not in walk.ends
         assert walk.offsets.get(parts) is None
+
+
+def test_an_array_of_structs_cut_short_keeps_the_items_before():
+    """Items that are not flat records (an optional field) are read one by one; the
+    partial array of the one the data ends in holds those before it."""
+    Item = Struct("flag" / Int8ul, "x" / If(this.flag == 1, Int32ul))
+    Outer = Struct("count" / Int8ul, "Items" / Array(this.count, Item))
+    data = b"\3" + b"\0" + b"\1\7\0\0\0" + b"\1\2"  # the third item's x is cut
+    with pytest.raises(TruncatedError) as info:
+        Walk(data).read(Outer, 0)
+    assert info.value.parts == ("Items", 2, "x")
+    assert [(i.flag, i.x) for i in info.value.partial.Items] == [(0, None), (1, 7)]
