@@ -344,3 +344,32 @@ def test_an_array_of_structs_cut_short_keeps_the_items_before():
         Walk(data).read(Outer, 0)
     assert info.value.parts == ("Items", 2, "x")
     assert [(i.flag, i.x) for i in info.value.partial.Items] == [(0, None), (1, 7)]
+
+
+def test_a_field_that_takes_nothing_counts_for_nothing():
+    from construct import Pass
+
+    Item = Struct("flag" / Int8ul, "nothing" / Pass)
+    Outer = Struct("count" / Int8ul, "Items" / Array(this.count, Item))
+    tree, end = Walk(b"\3\1\2\3", counts=True).read(Outer, 0)
+    assert [i.flag for i in tree.Items] == [1, 2, 3] and end == 4
+
+
+def test_a_text_field_without_its_nul_fails_at_the_field():
+    with pytest.raises(TruncatedError) as info:
+        Walk(b"\1abc").read(Struct("n" / Int8ul, "s" / Asciiz), 0)
+    assert info.value.parts == ("s",) and info.value.offset == 4
+
+
+def test_fields_that_are_there_keep_their_places():
+    """An optional field that is there, and a field that reads as None without being
+    optional, keep their offsets and ends; only an optional field that is not there has none."""
+    from construct import Pass
+
+    walk = Walk(_data([b"a"], version=2), PATHS, counts=True)
+    walk.read(Names, 0)
+    at = len(_data([b"a"], version=2)) - 1
+    assert walk.offsets[("Extra",)] == at and walk.ends[("Extra",)] == at + 1
+    walk = Walk(b"\1")
+    walk.read(Struct("v" / Int8ul, "p" / Pass), 0)
+    assert walk.offsets[("p",)] == 1 and walk.ends[("p",)] == 1

@@ -57,7 +57,9 @@ _OUTPUTS = ("test_outputs.py", "test_cli_check.py", "test_checker.py")
 MODULES: dict[str, tuple[str, tuple[str, ...]]] = {
     "rtmschema/grammar.py": ("grammar and codec", ("test_bmtr_bytes.py",) + _GRAMMAR),
     "rtmschema/layout.py": ("grammar and codec", _GRAMMAR),
-    "rtmschema/walk.py": ("grammar and codec", ("test_walk.py", "test_walk_records.py") + _GRAMMAR),
+    # the time bounds last: a mutant that only slows the bulk reading down is caught there
+    "rtmschema/walk.py": ("grammar and codec", ("test_walk.py", "test_walk_records.py") + _GRAMMAR
+                          + ("test_regressions.py",)),
     "rtmschema/codec.py": ("grammar and codec", _GRAMMAR),
     "rtmschema/decoded.py": ("grammar and codec", _GRAMMAR),
     "rtmschema/bmtr/reader.py": ("BMTR reader and conversion", _BMTR),
