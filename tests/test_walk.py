@@ -373,3 +373,25 @@ def test_fields_that_are_there_keep_their_places():
     walk = Walk(b"\1")
     walk.read(Struct("v" / Int8ul, "p" / Pass), 0)
     assert walk.offsets[("p",)] == 1 and walk.ends[("p",)] == 1
+
+
+def test_no_strings_and_strings_the_data_has_no_room_for():
+    walk = Walk(_data([]), PATHS, counts=True)
+    tree, end = walk.read(Names, 0)
+    assert tree.Names == [] and end == 9 and tree.Extra == 7
+    data = _data([b"a"])[:8]  # one name declared, the data ends where it would start
+    with pytest.raises(TruncatedError) as info:
+        Walk(data, PATHS).read(Names, 0)
+    assert info.value.parts == ("names", 0) and info.value.partial.Names == []
+
+
+def test_an_mdat_block_cut_in_its_header_is_located_in_it():
+    """The walker's places are what locate a fault in an RTM_MDAT block cut before
+    its properties, not the plain header's layout."""
+    import rtmschema
+
+    data = b"RTM_MDAT" + b"\0\0\0\0" + b"\1\0"  # cut in nProperties
+    decoded = rtmschema.decode(data)
+    assert decoded.error.parts == ("mdat", "nProperties")
+    assert decoded.span_of(("mdat", "nProperties")) == (12, 2)
+    assert decoded.span_of(("mdat", "Reserved")) == (8, 4)
