@@ -395,3 +395,38 @@ def test_an_mdat_block_cut_in_its_header_is_located_in_it():
     assert decoded.error.parts == ("mdat", "nProperties")
     assert decoded.span_of(("mdat", "nProperties")) == (12, 2)
     assert decoded.span_of(("mdat", "Reserved")) == (8, 4)
+
+
+def test_the_count_field_an_array_names():
+    from rtmschema.walk import count_field
+
+    assert count_field(this.n) == "n" and count_field(this.nBones) == "nBones"
+    assert count_field(this._.n) is None  # the parent's: not a sibling
+    assert count_field(this.n * 2) is None and count_field(5) is None
+
+
+def test_an_array_counted_by_an_expression_is_read():
+    Outer = Struct("n" / Int8ul, "Items" / Array(this.n * 2, Int8ul))
+    tree, end = Walk(b"\2\1\2\3\4", counts=True).read(Outer, 0)
+    assert tree.Items == [1, 2, 3, 4] and end == 5
+
+
+def test_a_count_of_items_whose_optional_field_the_parent_decides():
+    """An item's optional field decided by the parent's version: known when the count
+    is checked, so the item takes at least that field."""
+    Item = Struct("x" / If(this._.version >= 2, Int32ul))
+    Outer = Struct("version" / Int8ul, "count" / Int8ul, "Items" / Array(this.count, Item))
+    with pytest.raises(TruncatedError) as info:
+        Walk(b"\2\3" + b"\0" * 8, counts=True).read(Outer, 0)
+    assert info.value.parts == ("count",) and "at least 12 bytes; 8 left" in info.value.reason
+    tree, end = Walk(b"\1\3", counts=True).read(Outer, 0)  # version 1: items of nothing
+    assert [i.x for i in tree.Items] == [None] * 3 and end == 2
+
+
+def test_a_nul_terminated_text_read_on_its_own():
+    walk = Walk(b"ab\0cd")
+    assert walk.read(Asciiz, 0) == ("ab", 3)
+    assert Walk(b"\0x").read(Asciiz, 0) == ("", 1)
+    with pytest.raises(TruncatedError) as info:
+        Walk(b"abc").read(Asciiz, 0)
+    assert info.value.offset == 3
