@@ -224,3 +224,95 @@ def test_walker_reports_a_wrong_constant_as_a_signature_error():
         Walk(b"RTM_MDAX" + bytes(8)).read(grammar.RtmMdat, 0)
     assert (info.value.offset, info.value.path) == (0, "header.Signature")
     assert "b'RTM_MDAX'" in str(info.value)
+
+
+# --- what mutation found the codec's tests missed ---
+
+def _with_mdat(reserved: int = 0) -> bytes:
+    anim = make_animation(2, 2, properties=[(0.5, "step", "a"), (1.0, "", "b")])
+    data = bytearray(rtmschema.dumps(anim))
+    struct.pack_into("<I", data, 8, reserved)  # not 0: kept as it was, byte for byte
+    return bytes(data)
+
+
+def test_an_mdat_block_kept_as_read_and_rebuilt_when_the_properties_change():
+    data = _with_mdat(reserved=7)
+    anim = rtmschema.loads(data)
+    assert rtmschema.dumps(anim) == data  # the block as read, its Reserved of 7 with it
+    changed = Animation(anim.bones, anim.times, anim.transforms, anim.displacement,
+                        properties=anim.properties[:1], preserved=anim.preserved)
+    again = rtmschema.loads(rtmschema.dumps(changed))
+    assert again.properties == ((0.5, "step", "a"),)
+    assert rtmschema.dumps(changed)[8:12] == b"\0\0\0\0"  # rebuilt: Reserved 0
+
+
+def test_a_second_mdat_signature_is_a_wrong_signature_not_a_short_file():
+    data = _with_mdat()
+    start = data.index(b"RTM_0101")
+    with pytest.raises(SignatureError) as info:
+        rtmschema.loads(data[:start] + b"RTM_MDAT" + data[start + 8:])
+    assert info.value.offset == start and info.value.parts == ("header", "Signature")
+
+
+def test_a_bone_name_of_32_bytes_without_nul():
+    anim = make_animation(2, 3)
+    data = bytearray(rtmschema.dumps(anim))
+    data[28:60] = b"n" * 32  # bones[0], no NUL: the field holds 32 bytes of name
+    decoded = rtmschema.decode(bytes(data))
+    assert decoded.animation.bones[0] == "n" * 32 and decoded.animation.bones[1:] == anim.bones[1:]
+
+
+def test_decoded_arrays_are_read_only():
+    for data in (rtmschema.dumps(make_animation(2, 2)), _with_mdat()):
+        anim = rtmschema.loads(data)
+        for arr in (anim.times, anim.transforms, anim.displacement):
+            assert not arr.flags.writeable
+
+
+def test_decode_and_loads_take_skeleton_by_name_and_limits_only_by_name():
+    from rtmschema.limits import Limits
+
+    data = rtmschema.dumps(make_animation(2, 2))
+    assert rtmschema.decode(data, skeleton="OFP2_ManSkeleton").error is None
+    assert rtmschema.loads(data, skeleton="OFP2_ManSkeleton").n_bones == 2
+    for fn in (rtmschema.decode, rtmschema.loads):
+        with pytest.raises(TypeError):
+            fn(data, None, Limits())
+
+
+def _rotations(n_frames: int, n_bones: int) -> Animation:
+    """Identity rotations, moved about: matrices BMTR can hold."""
+    transforms = np.tile(np.eye(4, 3, dtype=np.float32), (n_frames, n_bones, 1, 1))
+    transforms[:, :, 3] = np.arange(n_frames * n_bones * 3, dtype=np.float32).reshape(n_frames, n_bones, 3)
+    return make_animation(n_frames, n_bones, transforms=transforms)
+
+
+def test_the_bmtr_version_dumps_chooses():
+    plain = _rotations(3, 2)
+    assert rtmschema.dumps(plain, "BMTR")[4:8] == struct.pack("<I", 5)  # a plain animation: 5
+    assert rtmschema.dumps(plain, "BMTR", 3)[4:8] == struct.pack("<I", 3)
+    v4 = rtmschema.loads(rtmschema.dumps(plain, "BMTR", 4))
+    assert v4.version == 4 and rtmschema.dumps(v4, "BMTR")[4:8] == struct.pack("<I", 4)  # its own
+    assert rtmschema.dumps(v4, "BMTR", 5)[4:8] == struct.pack("<I", 5)
+
+
+def test_dumps_refuses_a_matrix_that_is_no_rotation_unless_asked_to_mend_it(tmp_path):
+    from rtmschema.errors import EncodeError
+
+    anim = _rotations(2, 2)
+    transforms = anim.transforms.copy()
+    transforms[1, 1, 0] *= 2  # a scaled X axis: no rotation
+    scaled = Animation(anim.bones, anim.times, transforms)
+    with pytest.raises(EncodeError):
+        rtmschema.dumps(scaled, "BMTR")
+    with pytest.raises(EncodeError):
+        rtmschema.dump(scaled, tmp_path / "a.rtm", "BMTR")
+    assert not (tmp_path / "a.rtm").exists()
+    assert rtmschema.dumps(scaled, "BMTR", orthonormalize=True)[:4] == b"BMTR"
+
+
+def test_plain_size_is_the_size_dumps_writes():
+    from rtmschema.codec import plain_size
+
+    for anim in (make_animation(3, 2), rtmschema.loads(_with_mdat())):
+        assert plain_size(anim) == len(rtmschema.dumps(anim))
