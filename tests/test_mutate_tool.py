@@ -43,3 +43,14 @@ def test_annotations_are_found_only_where_they_are_not_evaluated(tmp_path):
     eager = tmp_path / "eager.py"
     eager.write_text(lazy.read_text().split("\n", 1)[1])
     assert mutate._annotation_lines(eager) == set()
+
+
+def test_a_measurement_stands_when_only_comments_and_docstrings_change(tmp_path):
+    a, b, c = tmp_path / "a.py", tmp_path / "b.py", tmp_path / "c.py"
+    a.write_text('"""Module."""\n\ndef f(x):\n    """Doc."""\n    return x + 1  # why\n')
+    b.write_text('"""Another."""\n\n\ndef f(x):\n    """Other doc,\n    two lines."""\n    # a comment\n    return x + 1\n')
+    c.write_text('"""Module."""\n\ndef f(x):\n    """Doc."""\n    return x + 2  # why\n')
+    assert mutate._sha(a) == mutate._sha(b) != mutate._sha(c)
+    assert mutate._same(mutate._sha(a), b) and not mutate._same(mutate._sha(a), c)
+    import hashlib
+    assert mutate._same(hashlib.sha256(a.read_bytes()).hexdigest()[:12], a)  # a run recorded before

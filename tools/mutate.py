@@ -104,7 +104,21 @@ def _slug(module: str) -> str:
 
 
 def _sha(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()[:12]
+    """The module's code, without its comments and docstrings (which no mutant
+    touches: editing them leaves a measurement standing), hashed."""
+    tree = ast.parse(path.read_text())
+    for node in ast.walk(tree):
+        body = getattr(node, "body", None)
+        if isinstance(body, list) and body and isinstance(body[0], ast.Expr) \
+                and isinstance(body[0].value, ast.Constant) and isinstance(body[0].value.value, str):
+            node.body = body[1:] or [ast.Pass()]
+    return hashlib.sha256(ast.dump(tree).encode()).hexdigest()[:12]
+
+
+def _same(recorded: str, path: Path) -> bool:
+    """Whether a run recorded as ``recorded`` measured the module as it is (runs
+    before the hash left comments out recorded the file's bytes)."""
+    return recorded in (_sha(path), hashlib.sha256(path.read_bytes()).hexdigest()[:12])
 
 
 def _git(*args: str) -> str:
@@ -170,7 +184,7 @@ def run_module(module: str, again: bool = False) -> None:
         "[cosmic-ray.distributor]\nname = \"local\"\n"
     )
     meta = WORK / f"{slug}.json"
-    same = meta.exists() and db.exists() and json.loads(meta.read_text())["source"] == _sha(COPY / module)
+    same = meta.exists() and db.exists() and _same(json.loads(meta.read_text())["source"], COPY / module)
     if again and same:
         # the same mutants: only those that survived are tried on the tests as they are now
         with sqlite3.connect(db) as con:
@@ -257,7 +271,7 @@ def collect(module: str) -> dict | None:
     info = json.loads(meta.read_text())
     equivalent = _equivalents()
     out = {**info, "area": MODULES[module][0], "killed": 0, "survived": [], "equivalent": [], "pending": 0,
-           "stale": info["source"] != _sha(ROOT / module)}
+           "stale": not _same(info["source"], ROOT / module)}
     with use_db(str(db), WorkDB.Mode.open) as work_db:
         results = dict(work_db.results)
         for item in work_db.work_items:
