@@ -243,3 +243,16 @@ def test_selecting_only_skeleton_rules_without_a_skeleton_is_refused():
     assert [d.code for d in check(data, select="RTM401", skeleton="OFP2_ManSkeleton")] == [
         "RTM401", "RTM401"]  # Bone0, Bone1 are not the builtin skeleton's
     assert RULES["RTM401"].needs_skeleton and not RULES["RTM101"].needs_skeleton
+
+
+def test_ignore_wins_a_tie_and_extend_select_adds():
+    from rtmschema.checks.checker import Checker, Selection, resolve_codes
+
+    assert select_codes("RTM101", ignore="RTM101") == []  # the same entry: ignore wins
+    assert select_codes("RTM1,RTM2", ignore="RTM2") == [c for c in sorted(RULES) if c.startswith("RTM1")]
+    levels = [Selection(select="RTM1"), Selection(extend_select="RTM201")]
+    assert resolve_codes(levels) == [c for c in sorted(RULES) if c.startswith("RTM1")] + ["RTM201"]
+    assert resolve_codes([Selection(select="RTM1", extend_select="RTM201", ignore="RTM201")]) == \
+        [c for c in sorted(RULES) if c.startswith("RTM1")]
+    with pytest.raises(TypeError):
+        Checker("OFP2_ManSkeleton")  # every option by name

@@ -280,6 +280,23 @@ def test_decode_and_loads_take_skeleton_by_name_and_limits_only_by_name():
             fn(data, None, Limits())
 
 
+def test_load_takes_limits_only_by_name(tmp_path):
+    from rtmschema.limits import Limits
+
+    path = tmp_path / "a.rtm"
+    rtmschema.dump(make_animation(2, 2), path)
+    assert rtmschema.load(path, limits=Limits()).n_bones == 2
+    with pytest.raises(TypeError):
+        rtmschema.load(path, None, Limits())
+
+
+def test_a_wrong_signature_shows_the_eight_bytes_found():
+    data = b"RTM_0102" + rtmschema.dumps(make_animation(2, 2))[8:]
+    with pytest.raises(SignatureError) as info:
+        rtmschema.loads(data)
+    assert info.value.reason == "expected b'RTM_0101' or b'RTM_MDAT', found b'RTM_0102'"
+
+
 def _rotations(n_frames: int, n_bones: int) -> Animation:
     """Identity rotations, moved about: matrices BMTR can hold."""
     transforms = np.tile(np.eye(4, 3, dtype=np.float32), (n_frames, n_bones, 1, 1))
