@@ -6,7 +6,7 @@ from __future__ import annotations
 import struct
 
 import pytest
-from construct import Array, If, Int8ul, Int32ul, Struct, this
+from construct import Array, If, Int8ul, Int16ul, Int32ul, Struct, this
 
 from rtmschema.errors import CorruptError, DecodeError, TruncatedError
 from rtmschema.grammar import Asciiz, OneOf
@@ -266,3 +266,167 @@ def test_a_field_the_data_ends_in_is_not_in_the_partial_struct():
     with pytest.raises(TruncatedError) as info:
         Walk(b"\2\0\0\0\1", PATHS).read(Names, 0)  # "n" is cut after one byte
     assert dict(info.value.partial) == {"Version": 2}
+
+
+def test_records_with_an_unnamed_field_are_read_field_by_field():
+    """A record with an unnamed field is not a flat record: each item keeps its named
+    fields only, as construct gives them."""
+    Item = Struct("a" / Int8ul, Int8ul)
+    Outer = Struct("count" / Int8ul, "Items" / Array(this.count, Item))
+    data = bytes([70]) + bytes(range(140))
+    tree, end = Walk(data).read(Outer, 0)
+    assert end == len(data)
+    assert [dict(i) for i in tree.Items] == [{"a": 2 * k} for k in range(70)]
+
+
+def test_a_hooked_text_inside_a_struct_goes_through_its_hook():
+    from rtmschema.layout import unwrap
+
+    def hook(walk, offset, parts, ctx):
+        end = walk.data.index(b"\0", offset)
+        return walk.data[offset:end].decode().upper(), end + 1
+
+    Outer = Struct("n" / Int8ul, "name" / Asciiz)
+    tree, _ = Walk(b"\1ab\0", hooks={unwrap(Asciiz): hook}).read(Outer, 0)
+    assert tree.name == "AB"
+
+
+def test_a_count_of_items_of_fixed_arrays_asks_their_whole_size():
+    Item = Struct("pair" / Array(2, Int8ul))
+    Outer = Struct("count" / Int8ul, "Items" / Array(this.count, Item))
+    with pytest.raises(TruncatedError) as info:
+        Walk(b"\3" + b"\0" * 5, counts=True).read(Outer, 0)
+    assert info.value.parts == ("count",) and "at least 6 bytes; 5 left" in info.value.reason
+
+
+def test_a_count_from_the_parent_struct_is_held_against_the_bytes_left():
+    """A count that is not a sibling field (``this._.n``) is checked where the array
+    starts, against what its items take at least."""
+    Outer = Struct("n" / Int8ul, "inner" / Struct("Items" / Array(this._.n, Int32ul)))
+    with pytest.raises(TruncatedError) as info:
+        Walk(b"\3" + b"\0" * 8, counts=True).read(Outer, 0)
+    assert info.value.parts == ("inner", "Items") and "at least 12 bytes; 8 left" in info.value.reason
+
+
+def test_a_one_byte_field_cut_short_says_byte():
+    with pytest.raises(TruncatedError) as info:
+        Walk(b"").read(Struct("v" / Int8ul), 0)
+    assert info.value.reason == "expected 1 byte, the data ends after 0"
+    with pytest.raises(TruncatedError) as info:
+        Walk(b"\1").read(Struct("v" / Int16ul), 0)
+    assert info.value.reason == "expected 2 bytes, the data ends after 1"
+
+
+def test_many_records_declared_none_whole():
+    """100 properties declared, the data ends inside the first: none is read."""
+    data = _mdat([(0.5, "abc", "def")] * 100)[:16 + 6]
+    with pytest.raises(TruncatedError) as info:
+        Walk(data).read(grammar.RtmMdat, 0)
+    assert info.value.parts == ("properties", 0, "name") and len(info.value.partial.Properties) == 0
+
+
+def test_places_past_the_records_are_not_there():
+    data = _mdat()
+    walk = Walk(data)
+    walk.read(grammar.RtmMdat, 0)
+    for parts in (("properties", 3), ("properties", -1), ("properties", 3, "name"), ("properties", "x")):
+        assert parts not in walk.offsets and parts not in walk.ends
+        assert walk.offsets.get(parts) is None
+
+
+def test_an_array_of_structs_cut_short_keeps_the_items_before():
+    """Items that are not flat records (an optional field) are read one by one; the
+    partial array of the one the data ends in holds those before it."""
+    Item = Struct("flag" / Int8ul, "x" / If(this.flag == 1, Int32ul))
+    Outer = Struct("count" / Int8ul, "Items" / Array(this.count, Item))
+    data = b"\3" + b"\0" + b"\1\7\0\0\0" + b"\1\2"  # the third item's x is cut
+    with pytest.raises(TruncatedError) as info:
+        Walk(data).read(Outer, 0)
+    assert info.value.parts == ("Items", 2, "x")
+    assert [(i.flag, i.x) for i in info.value.partial.Items] == [(0, None), (1, 7)]
+
+
+def test_a_field_that_takes_nothing_counts_for_nothing():
+    from construct import Pass
+
+    Item = Struct("flag" / Int8ul, "nothing" / Pass)
+    Outer = Struct("count" / Int8ul, "Items" / Array(this.count, Item))
+    tree, end = Walk(b"\3\1\2\3", counts=True).read(Outer, 0)
+    assert [i.flag for i in tree.Items] == [1, 2, 3] and end == 4
+
+
+def test_a_text_field_without_its_nul_fails_at_the_field():
+    with pytest.raises(TruncatedError) as info:
+        Walk(b"\1abc").read(Struct("n" / Int8ul, "s" / Asciiz), 0)
+    assert info.value.parts == ("s",) and info.value.offset == 4
+
+
+def test_fields_that_are_there_keep_their_places():
+    """An optional field that is there, and a field that reads as None without being
+    optional, keep their offsets and ends; only an optional field that is not there has none."""
+    from construct import Pass
+
+    walk = Walk(_data([b"a"], version=2), PATHS, counts=True)
+    walk.read(Names, 0)
+    at = len(_data([b"a"], version=2)) - 1
+    assert walk.offsets[("Extra",)] == at and walk.ends[("Extra",)] == at + 1
+    walk = Walk(b"\1")
+    walk.read(Struct("v" / Int8ul, "p" / Pass), 0)
+    assert walk.offsets[("p",)] == 1 and walk.ends[("p",)] == 1
+
+
+def test_no_strings_and_strings_the_data_has_no_room_for():
+    walk = Walk(_data([]), PATHS, counts=True)
+    tree, end = walk.read(Names, 0)
+    assert tree.Names == [] and end == 9 and tree.Extra == 7
+    data = _data([b"a"])[:8]  # one name declared, the data ends where it would start
+    with pytest.raises(TruncatedError) as info:
+        Walk(data, PATHS).read(Names, 0)
+    assert info.value.parts == ("names", 0) and info.value.partial.Names == []
+
+
+def test_an_mdat_block_cut_in_its_header_is_located_in_it():
+    """The walker's places are what locate a fault in an RTM_MDAT block cut before
+    its properties, not the plain header's layout."""
+    import rtmschema
+
+    data = b"RTM_MDAT" + b"\0\0\0\0" + b"\1\0"  # cut in nProperties
+    decoded = rtmschema.decode(data)
+    assert decoded.error.parts == ("mdat", "nProperties")
+    assert decoded.span_of(("mdat", "nProperties")) == (12, 2)
+    assert decoded.span_of(("mdat", "Reserved")) == (8, 4)
+
+
+def test_the_count_field_an_array_names():
+    from rtmschema.walk import count_field
+
+    assert count_field(this.n) == "n" and count_field(this.nBones) == "nBones"
+    assert count_field(this._.n) is None  # the parent's: not a sibling
+    assert count_field(this.n * 2) is None and count_field(5) is None
+
+
+def test_an_array_counted_by_an_expression_is_read():
+    Outer = Struct("n" / Int8ul, "Items" / Array(this.n * 2, Int8ul))
+    tree, end = Walk(b"\2\1\2\3\4", counts=True).read(Outer, 0)
+    assert tree.Items == [1, 2, 3, 4] and end == 5
+
+
+def test_a_count_of_items_whose_optional_field_the_parent_decides():
+    """An item's optional field decided by the parent's version: known when the count
+    is checked, so the item takes at least that field."""
+    Item = Struct("x" / If(this._.version >= 2, Int32ul))
+    Outer = Struct("version" / Int8ul, "count" / Int8ul, "Items" / Array(this.count, Item))
+    with pytest.raises(TruncatedError) as info:
+        Walk(b"\2\3" + b"\0" * 8, counts=True).read(Outer, 0)
+    assert info.value.parts == ("count",) and "at least 12 bytes; 8 left" in info.value.reason
+    tree, end = Walk(b"\1\3", counts=True).read(Outer, 0)  # version 1: items of nothing
+    assert [i.x for i in tree.Items] == [None] * 3 and end == 2
+
+
+def test_a_nul_terminated_text_read_on_its_own():
+    walk = Walk(b"ab\0cd")
+    assert walk.read(Asciiz, 0) == ("ab", 3)
+    assert Walk(b"\0x").read(Asciiz, 0) == ("", 1)
+    with pytest.raises(TruncatedError) as info:
+        Walk(b"abc").read(Asciiz, 0)
+    assert info.value.offset == 3
