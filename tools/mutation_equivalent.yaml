@@ -727,3 +727,7 @@
   line: 'if at is not None and at >= self.size:'
   mutant: 'if at is not None and at > self.size:'
   reason: 'At at == size the field''s end is cut to size, so the rest from at is max(0, size - size) = 0, as the early return gives; the early return only spares the lookup (faults at the end name fields the walk or the layout knows: cut MDAT fields, a cut frame, checked for each).'
+- module: rtmschema/fileio.py
+  line: piece = f.read(min(CHUNK, limit + 1 - have))
+  mutant: piece = f.read(min(CHUNK, limit + 2 - have))
+  reason: The read asks one byte more than it needs to see the limit passed; the outcome is the same (refused exactly when more than limit bytes come), only the most held is one byte more.
