@@ -135,6 +135,17 @@ def test_descriptor_paths_are_written_through_their_descriptor(capfdbinary):
             os.close(write)
 
 
+def test_a_descriptor_that_cannot_be_written_names_its_path():
+    read, write = os.pipe()
+    try:
+        with pytest.raises(OSError) as info:
+            fileio.write_file(f"/dev/fd/{read}", b"x")  # a pipe's reading end
+        assert (info.value.errno, info.value.filename) == (9, f"/dev/fd/{read}")
+    finally:
+        os.close(read)
+        os.close(write)
+
+
 def test_a_hard_linked_file_reserves_exactly_its_bytes(tmp_path, monkeypatch):
     path = tmp_path / "a.rtm"
     path.write_bytes(b"old bytes, longer")

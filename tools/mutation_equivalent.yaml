@@ -731,3 +731,15 @@
   line: piece = f.read(min(CHUNK, limit + 1 - have))
   mutant: piece = f.read(min(CHUNK, limit + 2 - have))
   reason: The read asks one byte more than it needs to see the limit passed; the outcome is the same (refused exactly when more than limit bytes come), only the most held is one byte more.
+- module: rtmschema/fileio.py
+  line: CHUNK = 1024**2
+  mutant: CHUNK = 1024*2
+  reason: 'CHUNK only sizes the reads of a stream: the bytes read, and where the limit refuses them, are the same for any piece size.'
+- module: rtmschema/fileio.py
+  line: CHUNK = 1024**2
+  mutant: CHUNK = 1025**2
+  reason: 'CHUNK only sizes the reads of a stream: the bytes read, and where the limit refuses them, are the same for any piece size.'
+- module: rtmschema/fileio.py
+  line: CHUNK = 1024**2
+  mutant: CHUNK = 1023**2
+  reason: 'CHUNK only sizes the reads of a stream: the bytes read, and where the limit refuses them, are the same for any piece size.'
