@@ -148,6 +148,9 @@ def test_spans_from_a_place_inside_a_field_and_past_the_frames():
     assert decoded.span_of(("frames", 1, "time")) == (368, 4)
     assert [decoded.span_of(("frames", 1, "time"), at=at) for at in (369, 372, 367, 856)] == [
         (369, 3), (372, 0), (367, 0), (856, 0)]
+    # a frame is its 244 bytes; one at the end, or past it, is empty
+    assert [decoded.span_of(p) for p in [("frames", 1), ("frames", 3), ("frames", 4), ("frames", 4, "time")]] == [
+        (368, 244), (856, 0), (1100, 0), (1100, 0)]
     longer = data + bytes(300)  # a whole frame (244 bytes) and 56 more
     assert rtmschema.decode(longer).span_of(("frames", 3)) == (856, 300)
     assert [(d.code, d.path, d.offset, d.length) for d in check(longer)] == [("RTM003", "frames[3]", 856, 300)]
