@@ -146,8 +146,8 @@ def test_spans_from_a_place_inside_a_field_and_past_the_frames():
     data = build_example({})  # 3 frames of 3 bones, 856 bytes; frames[1].time at 368
     decoded = rtmschema.decode(data)
     assert decoded.span_of(("frames", 1, "time")) == (368, 4)
-    assert [decoded.span_of(("frames", 1, "time"), at=at) for at in (369, 372, 367, 856)] == [
-        (369, 3), (372, 0), (367, 0), (856, 0)]
+    assert [decoded.span_of(("frames", 1, "time"), at=at) for at in (369, 372, 380, 367, 856)] == [
+        (369, 3), (372, 0), (380, 0), (367, 0), (856, 0)]
     # a frame is its 244 bytes; one at the end, or past it, is empty
     assert [decoded.span_of(p) for p in [("frames", 1), ("frames", 3), ("frames", 4), ("frames", 4, "time")]] == [
         (368, 244), (856, 0), (1100, 0), (1100, 0)]

@@ -743,3 +743,7 @@
   line: CHUNK = 1024**2
   mutant: CHUNK = 1023**2
   reason: 'CHUNK only sizes the reads of a stream: the bytes read, and where the limit refuses them, are the same for any piece size.'
+- module: rtmschema/fileio.py
+  line: piece = f.read(min(CHUNK, limit + 1 - have))
+  mutant: piece = f.read(min(CHUNK, limit + 1 + have))
+  reason: The reads ask more than they need to see the limit passed (at most CHUNK a piece, as before); the outcome is the same (refused exactly when more than limit bytes come), only the most held grows, by less than a piece.
