@@ -61,7 +61,7 @@ MODULES: dict[str, tuple[str, tuple[str, ...]]] = {
     "rtmschema/walk.py": ("grammar and codec", ("test_walk.py", "test_walk_records.py") + _GRAMMAR
                           + ("test_regressions.py",)),
     "rtmschema/codec.py": ("grammar and codec", _GRAMMAR),
-    "rtmschema/decoded.py": ("grammar and codec", _GRAMMAR),
+    "rtmschema/decoded.py": ("grammar and codec", ("test_spans.py",) + _GRAMMAR),  # spans: their own tests
     "rtmschema/bmtr/reader.py": ("BMTR reader and conversion", _BMTR),
     "rtmschema/bmtr/codec.py": ("BMTR reader and conversion", _BMTR),
     "rtmschema/bmtr/lzo.py": ("BMTR reader and conversion", _BMTR),
