@@ -333,3 +333,14 @@ def test_plain_size_is_the_size_dumps_writes():
 
     for anim in (make_animation(3, 2), rtmschema.loads(_with_mdat())):
         assert plain_size(anim) == len(rtmschema.dumps(anim))
+
+
+def test_dumps_and_dump_take_their_arguments_by_name(tmp_path):
+    anim = _rotations(2, 2)
+    data = rtmschema.dumps(anim, format="BMTR", version=4, skeleton="OFP2_ManSkeleton", orthonormalize=False)
+    assert data[:8] == b"BMTR" + struct.pack("<I", 4)
+    rtmschema.dump(anim, tmp_path / "a.rtm", format="BMTR", version=3, skeleton=None)
+    assert (tmp_path / "a.rtm").read_bytes()[:8] == b"BMTR" + struct.pack("<I", 3)
+    # a plain animation that names a version still binarises as v5: the version is a BMTR file's
+    plain = Animation(anim.bones, anim.times, anim.transforms, version=4)
+    assert rtmschema.dumps(plain, "BMTR")[4:8] == struct.pack("<I", 5)

@@ -430,3 +430,15 @@ def test_a_nul_terminated_text_read_on_its_own():
     with pytest.raises(TruncatedError) as info:
         Walk(b"abc").read(Asciiz, 0)
     assert info.value.offset == 3
+
+
+def test_a_count_of_items_holding_a_counted_array_asks_their_fixed_part():
+    """An item of a count and that many bytes takes at least its count: a nested array
+    whose count is read counts for nothing, no more and no less."""
+    Item = Struct("n" / Int8ul, "xs" / Array(this.n, Int8ul))
+    Outer = Struct("count" / Int8ul, "Items" / Array(this.count, Item))
+    tree, end = Walk(b"\3\0\0\0", counts=True).read(Outer, 0)
+    assert [i.xs for i in tree.Items] == [[], [], []] and end == 4
+    with pytest.raises(TruncatedError) as info:
+        Walk(b"\4\0\0\0", counts=True).read(Outer, 0)
+    assert info.value.parts == ("count",)
