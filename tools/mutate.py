@@ -1,7 +1,7 @@
 """Mutation testing: plant one small bug at a time in the package and see which the tests catch.
 
     python tools/mutate.py [MODULE ...]      # run the named modules (default: all below)
-    python tools/mutate.py --survivors [MODULE ...]  # only the last survivors, on the tests as they are
+    python tools/mutate.py --survivors [MODULE ...]  # only the last survivors not judged equivalent, on the tests as they are
     python tools/mutate.py --report          # only rewrite docs/mutation.md from the last runs
 
 `cosmic-ray <https://pypi.org/project/cosmic-ray/>`_ makes the mutants and runs the
@@ -186,10 +186,15 @@ def run_module(module: str, again: bool = False) -> None:
     meta = WORK / f"{slug}.json"
     same = meta.exists() and db.exists() and _same(json.loads(meta.read_text())["source"], COPY / module)
     if again and same:
-        # the same mutants: only those that survived are tried on the tests as they are now
+        # the same mutants: only those that survived, and are not judged equivalent, are
+        # tried on the tests as they are now (an equivalent one would survive again)
+        equivalent = _equivalents()
         with sqlite3.connect(db) as con:
-            n = con.execute("DELETE FROM work_results WHERE test_outcome = 'SURVIVED'").rowcount
-        print(f"{module}: baseline {took:.1f} s; {n} survivors tried again", flush=True)
+            again_ids = [job for job, diff in con.execute(
+                "SELECT job_id, diff FROM work_results WHERE test_outcome = 'SURVIVED'")
+                if (module, *_changed_lines(diff or "")) not in equivalent]
+            con.executemany("DELETE FROM work_results WHERE job_id = ?", [(j,) for j in again_ids])
+        print(f"{module}: baseline {took:.1f} s; {len(again_ids)} survivors tried again", flush=True)
     else:
         subprocess.run([sys.executable, "-m", "cosmic_ray.cli", "init", str(config), str(db), "--force"],
                        cwd=COPY, env=_env(), check=True)

@@ -253,3 +253,223 @@
   line: 'trailing: int = 0  # bytes after the last frame'
   mutant: 'trailing: int = -1  # bytes after the last frame'
   reason: read_bmtr, the only maker of BmtrData, always passes trailing.
+# Judged for the walker's bulk records, the codec and the checker (issue 16, this session).
+- module: rtmschema/walk.py
+  line: 'if p + width == len(view):'
+  mutant: 'if p - width == len(view):'
+  reason: 'A window at the data''s end that is not recognised as such takes one Python step, which finds
+    no record either (or the one there is): the same records.'
+- module: rtmschema/walk.py
+  line: 'chain = np.stack(rows, axis=1).ravel()[:count + 1]  # where record i starts, i = 0 .. count'
+  mutant: 'chain = np.stack(rows, axis=1).ravel()[:count - 1]  # where record i starts, i = 0 .. count'
+  reason: 'A window that gives fewer records than it could is followed by the next from where it stopped:
+    the same records.'
+- module: rtmschema/walk.py
+  line: sizes = np.append(sizes, len(self.data) - end)
+  mutant: sizes = np.append(sizes, len(self.data) + end)
+  reason: 'span_of cuts a length at the data''s end: the size of the string the data ends in only reaches
+    further past it.'
+- module: rtmschema/walk.py
+  line: width = min(len(view) - p, _WINDOW)
+  mutant: width = min(len(view) + p, _WINDOW)
+  reason: 'A window at the data''s end that is not recognised as such takes one Python step, which finds
+    no record either (or the one there is): the same records.'
+- module: rtmschema/walk.py
+  line: 'for _ in range(count >> _JUMP):  # every 2**_JUMP-th start, until one is none'
+  mutant: 'for _ in range(count << _JUMP):  # every 2**_JUMP-th start, until one is none'
+  reason: 'The coarse walk stops at the first none: more rounds allowed change nothing.'
+- module: rtmschema/walk.py
+  line: 'if number is not None and offset + number.size <= len(data):'
+  mutant: 'if number is not None and offset + number.size < len(data):'
+  reason: 'INLINE: a number that ends at the data''s end is read by the general path instead, which gives
+    the same value and end.'
+- module: rtmschema/walk.py
+  line: 'while left > _BULK:'
+  mutant: 'while left >= _BULK:'
+  reason: 'BULK: the bulk pass and the Python pass find the same records; only which one takes the last
+    64 changes.'
+- module: rtmschema/walk.py
+  line: 'elif text is not None and (nul := data.find(text[0], offset)) >= 0:'
+  mutant: 'elif text is not None and (nul := data.find(text[0], offset)) > 0:'
+  reason: 'INLINE: a text whose NUL is the data''s first byte is read by the general path instead, which
+    gives the same value and end.'
+- module: rtmschema/walk.py
+  line: return keys.keys[0] if len(keys.keys) == 1 else None
+  mutant: return keys.keys[ -1] if len(keys.keys) == 1 else None
+  reason: 'One key: [-1] is [0].'
+- module: rtmschema/walk.py
+  line: step, need = 1 << 16, count
+  mutant: step, need = 2 << 16, count
+  reason: 'PERF: the first chunk''s size; any size finds the same terminators.'
+- module: rtmschema/walk.py
+  line: step, need = 1 << 16, count
+  mutant: step, need = 1 << 17, count
+  reason: 'PERF: the first chunk''s size; any size finds the same terminators.'
+- module: rtmschema/walk.py
+  line: step, need = 1 << 16, count
+  mutant: step, need = 1 << 15, count
+  reason: 'PERF: the first chunk''s size; any size finds the same terminators.'
+- module: rtmschema/walk.py
+  line: return bool(self.records) or dict.__len__(self) > 0
+  mutant: return bool(self.records) or dict.__len__(self) > -1
+  reason: 'Places that say they are there when they are not: the lookup that follows finds nothing, as
+    without the test.'
+- module: rtmschema/walk.py
+  line: return struct.unpack(con.fmtstr, raw)[0], offset + con.length
+  mutant: return struct.unpack(con.fmtstr, raw)[ -1], offset + con.length
+  reason: 'A one-value format: [-1] is [0].'
+- module: rtmschema/walk.py
+  line: 'elif text is not None and (nul := data.find(text[0], offset)) >= 0:'
+  mutant: 'elif text is not None and (nul := data.find(text[0], offset)) >= 1:'
+  reason: 'INLINE: a text whose NUL is the data''s first byte is read by the general path instead, which
+    gives the same value and end.'
+- module: rtmschema/walk.py
+  line: starts, end = _chain_loop(self.data, steps, skip, 1, p)
+  mutant: starts, end = _chain_loop(self.data, steps, skip, 2, p)
+  reason: 'The step past a record longer than the window may take two records in the Python pass: the
+    same records.'
+- module: rtmschema/walk.py
+  line: _BULK = 64
+  mutant: _BULK = 65
+  reason: 'BULK: the bulk pass and the Python pass find the same records; only which one takes the last
+    64 changes.'
+- module: rtmschema/walk.py
+  line: _WINDOW = 1 << 16
+  mutant: _WINDOW = 1 << 17
+  reason: 'WINDOW: the window''s size; any size of a record or more gives the same records (a record longer
+    than it takes the Python step).'
+- module: rtmschema/walk.py
+  line: _WINDOW = 1 << 16
+  mutant: _WINDOW = 1 << 15
+  reason: 'WINDOW: the window''s size; any size of a record or more gives the same records (a record longer
+    than it takes the Python step).'
+- module: rtmschema/walk.py
+  line: _JUMP = 3
+  mutant: _JUMP = 4
+  reason: 'JUMP: the bulk pass follows 2**_JUMP records at a time and fills in between by numpy; any jump
+    of 2 or more records gives the same records.'
+- module: rtmschema/walk.py
+  line: _JUMP = 3
+  mutant: _JUMP = 2
+  reason: 'JUMP: the bulk pass follows 2**_JUMP records at a time and fills in between by numpy; any jump
+    of 2 or more records gives the same records.'
+- module: rtmschema/walk.py
+  line: steps.append((skip, -1 if f.term is None else f.term))
+  mutant: steps.append((skip, - 2 if f.term is None else f.term))
+  reason: 'A u8 length''s marker: any negative terminator is no terminator.'
+- module: rtmschema/walk.py
+  line: q = np.arange(size + 2, dtype=np.int64)
+  mutant: q = np.arange(size + 3, dtype=np.int64)
+  reason: One entry more past the none entry, which no offset reaches.
+- module: rtmschema/walk.py
+  line: 'chain = np.stack(rows, axis=1).ravel()[:count + 1]  # where record i starts, i = 0 .. count'
+  mutant: 'chain = np.stack(rows, axis=1).ravel()[:count + 0]  # where record i starts, i = 0 .. count'
+  reason: 'A window that gives fewer records than it could is followed by the next from where it stopped:
+    the same records.'
+- module: rtmschema/walk.py
+  line: return chain[:n], int(chain[n]) if n < len(chain) else 0
+  mutant: return chain[:n], int(chain[n]) if n < len(chain) else -1
+  reason: 'Unreachable: the chain holds count + 1 entries, or one that is none, so n is always less than
+    its length.'
+- module: rtmschema/walk.py
+  line: '@cache'
+  mutant: ''
+  reason: 'PERF: the cache of a pure function of a construct.'
+- module: rtmschema/walk.py
+  line: '@cache'
+  mutant: ''
+  reason: 'PERF: the cache of a pure function of a construct.'
+- module: rtmschema/codec.py
+  line: reach = min(n_bones, (len(data) - frame_at) // layout.COMPONENT.itemsize + 1)
+  mutant: reach = min(n_bones, (len(data) + frame_at) // layout.COMPONENT.itemsize + 1)
+  reason: 'LOCATE: the fault is found in a dtype that reaches past the data''s end; a larger one (at most
+    the bones the header names, whose names the data holds) finds the same field.'
+- module: rtmschema/codec.py
+  line: reach = min(n_bones, (len(data) - frame_at) // layout.COMPONENT.itemsize + 1)
+  mutant: reach = min(n_bones, (len(data) - frame_at) * layout.COMPONENT.itemsize + 1)
+  reason: 'LOCATE: the fault is found in a dtype that reaches past the data''s end; a larger one (at most
+    the bones the header names, whose names the data holds) finds the same field.'
+- module: rtmschema/codec.py
+  line: lengths = np.where(zero.any(-1), zero.argmax(-1), fields.shape[-1]).tolist()
+  mutant: lengths = np.where(zero.any(+1), zero.argmax(-1), fields.shape[-1]).tolist()
+  reason: AXIS (the name fields are (B, 32)).
+- module: rtmschema/codec.py
+  line: lengths = np.where(zero.any(-1), zero.argmax(-1), fields.shape[-1]).tolist()
+  mutant: lengths = np.where(zero.any(-1), zero.argmax(+1), fields.shape[-1]).tolist()
+  reason: AXIS (the name fields are (B, 32)).
+- module: rtmschema/codec.py
+  line: lengths = np.where(zero.any(-1), zero.argmax(-1), fields.shape[-1]).tolist()
+  mutant: lengths = np.where(zero.any(-1), zero.argmax(-1), fields.shape[+1]).tolist()
+  reason: AXIS (the name fields are (B, 32)).
+- module: rtmschema/codec.py
+  line: 'if TYPE_CHECKING:'
+  mutant: 'if not TYPE_CHECKING:'
+  reason: 'TYPECHECK: what is imported there is named only in annotations, which `from __future__ import
+    annotations` never evaluates.'
+- module: rtmschema/codec.py
+  line: return triplets.view(triplets.dtype[0]).reshape(*triplets.shape, len(triplets.dtype.names))
+  mutant: return triplets.view(triplets.dtype[ 1]).reshape(*triplets.shape, len(triplets.dtype.names))
+  reason: 'An XYZTriplet''s three fields are all float32: any of them is the view''s dtype.'
+- module: rtmschema/codec.py
+  line: return triplets.view(triplets.dtype[0]).reshape(*triplets.shape, len(triplets.dtype.names))
+  mutant: return triplets.view(triplets.dtype[ -1]).reshape(*triplets.shape, len(triplets.dtype.names))
+  reason: 'An XYZTriplet''s three fields are all float32: any of them is the view''s dtype.'
+- module: rtmschema/codec.py
+  line: return Decoded(_empty(), exc, len(data), 0, Spans(walk))
+  mutant: return Decoded(_empty(), exc, len(data), 1, Spans(walk))
+  reason: 'A file whose RTM_MDAT block could not be read decodes to an empty animation: its fault is located
+    in the block, and no rule finds a plain field in it, so the plain offset is never used.'
+- module: rtmschema/codec.py
+  line: return Decoded(_empty(), exc, len(data), 0, Spans(walk))
+  mutant: return Decoded(_empty(), exc, len(data), -1, Spans(walk))
+  reason: 'A file whose RTM_MDAT block could not be read decodes to an empty animation: its fault is located
+    in the block, and no rule finds a plain field in it, so the plain offset is never used.'
+- module: rtmschema/codec.py
+  line: header = np.frombuffer(data, layout.HEADER, count=1, offset=start)[0]
+  mutant: header = np.frombuffer(data, layout.HEADER, count=1, offset=start)[ -1]
+  reason: 'count=1: [-1] is [0].'
+- module: rtmschema/codec.py
+  line: error = _truncated(data, layout.names_dtype(have_bones + 1), head_end, ["bones"], claim)
+  mutant: error = _truncated(data, layout.names_dtype(have_bones + 2), head_end, ["bones"], claim)
+  reason: 'LOCATE: the fault is found in a dtype that reaches past the data''s end; a larger one finds
+    the same field.'
+- module: rtmschema/codec.py
+  line: reach = min(n_bones, (len(data) - frame_at) // layout.COMPONENT.itemsize + 1)
+  mutant: reach = min(n_bones, (len(data) - frame_at) // layout.COMPONENT.itemsize + 2)
+  reason: 'LOCATE: the fault is found in a dtype that reaches past the data''s end; a larger one (at most
+    the bones the header names, whose names the data holds) finds the same field.'
+- module: rtmschema/codec.py
+  line: displacement = _floats(header["Vertex"][None])[0].copy()
+  mutant: displacement = _floats(header["Vertex"][None])[ -1].copy()
+  reason: 'One Vertex: [-1] is [0].'
+- module: rtmschema/codec.py
+  line: out[names_at:frames_at] = kept.names.reshape(-1)
+  mutant: out[names_at:frames_at] = kept.names.reshape(- 2)
+  reason: numpy takes any negative size as the one it works out.
+- module: rtmschema/codec.py
+  line: out[names_at:frames_at] = names.reshape(-1)
+  mutant: out[names_at:frames_at] = names.reshape(- 2)
+  reason: numpy takes any negative size as the one it works out.
+- module: rtmschema/codec.py
+  line: '@paused_gc()'
+  mutant: ''
+  reason: 'PERF: pausing the garbage collector changes no result.'
+- module: rtmschema/codec.py
+  line: '@paused_gc()'
+  mutant: ''
+  reason: 'PERF: pausing the garbage collector changes no result.'
+- module: rtmschema/checks/checker.py
+  line: 'if TYPE_CHECKING:'
+  mutant: 'if not TYPE_CHECKING:'
+  reason: 'TYPECHECK: what is imported there is named only in annotations, which `from __future__ import
+    annotations` never evaluates.'
+- module: rtmschema/checks/checker.py
+  line: 'for (_, codes), enable in sorted(entries, key=lambda e: (e[0][0], e[1] is False)):'
+  mutant: 'for (_, codes), enable in sorted(entries, key=lambda e: (e[0][0], e[ 0] is False)):'
+  reason: 'The entries list the ignore selectors after the enabling ones and the sort is stable: by specificity
+    alone, ignore still comes last on a tie.'
+- module: rtmschema/checks/checker.py
+  line: '@paused_gc()'
+  mutant: ''
+  reason: 'PERF: pausing the garbage collector changes no result.'
+
