@@ -129,3 +129,24 @@ def test_sarif_and_json_regions_stay_inside_their_files(fuzzed):
         assert past == []
         regions += len(spans)
     assert regions > 1000
+
+
+def test_trailing_bytes_of_more_than_a_frame_span_all_of_them():
+    data = build_example({})
+    frame = decode(data).span_of(("frames", 1))[0] - decode(data).span_of(("frames", 0))[0]
+    longer = data + b"\1" * (2 * frame + 5)  # two frames and five bytes more than declared
+    decoded = decode(longer)
+    n = decoded.animation.n_frames
+    assert decoded.span_of(("frames", n)) == (len(data), 2 * frame + 5)
+    assert decoded.span_of(("frames", n - 1))[1] == frame  # a declared frame: its own size
+    [d] = check(longer)
+    assert (d.code, d.offset, d.length) == ("RTM003", len(data), 2 * frame + 5)
+
+
+def test_a_fault_at_a_fields_end_spans_nothing():
+    data = build_example({})
+    decoded = decode(data)
+    at, size = decoded.span_of(("frames", 1, "time"))
+    assert decoded.span_of(("frames", 1, "time"), at + 1) == (at + 1, size - 1)
+    assert decoded.span_of(("frames", 1, "time"), at + size) == (at + size, 0)
+    assert decoded.span_of(("frames", 1, "time"), at - 1) == (at - 1, 0)  # before the field: none of it

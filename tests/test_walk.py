@@ -442,3 +442,10 @@ def test_a_count_of_items_holding_a_counted_array_asks_their_fixed_part():
     with pytest.raises(TruncatedError) as info:
         Walk(b"\4\0\0\0", counts=True).read(Outer, 0)
     assert info.value.parts == ("count",)
+
+
+def test_a_negative_string_index_is_no_place():
+    walk = Walk(_data([b"ab", b"c"]), PATHS, counts=True)
+    walk.read(Names, 0)
+    with pytest.raises(KeyError):
+        walk.offset_of(("names", -1))
