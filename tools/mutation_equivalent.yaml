@@ -473,3 +473,54 @@
   mutant: ''
   reason: 'PERF: pausing the garbage collector changes no result.'
 
+- module: rtmschema/walk.py
+  line: raise AssertionError(f"{render_path(parts + (n,))} was found incomplete, yet reads")
+  mutant: raise AssertionError(f"{render_path(parts - (n,))} was found incomplete, yet reads")
+  reason: 'Unreachable: the message of an invariant (the record the data ends in cannot read whole).'
+- module: rtmschema/walk.py
+  line: 'while need and start < len(view):'
+  mutant: 'while need and start <= len(view):'
+  reason: 'A chunk starting at the data''s end is empty and finds nothing: one more round changes nothing.'
+- module: rtmschema/walk.py
+  line: return chain[:n], int(chain[n]) if n < len(chain) else 0
+  mutant: return chain[:n], int(chain[n]) if n <= len(chain) else 0
+  reason: 'Unreachable: the chain holds count + 1 entries, or one that is none, so n is always less than
+    its length.'
+- module: rtmschema/walk.py
+  line: step *= 2
+  mutant: step *= 3
+  reason: 'PERF: the chunks the terminator search doubles through; any growth of at least 1 finds the
+    same terminators.'
+- module: rtmschema/walk.py
+  line: step *= 2
+  mutant: step *= 1
+  reason: 'PERF: the chunks the terminator search doubles through; any growth of at least 1 finds the
+    same terminators.'
+- module: rtmschema/walk.py
+  line: fields.append(_Flat(sc.name, segs, term=raw.term[0]))
+  mutant: fields.append(_Flat(sc.name, segs, term=raw.term[ -1]))
+  reason: 'A one-byte terminator: [-1] is [0].'
+- module: rtmschema/walk.py
+  line: return bool(self.records) or dict.__len__(self) > 0
+  mutant: return bool(self.records) or dict.__len__(self) > 1
+  reason: 'No walk decode keeps holds exactly one place: RTM_MDAT is read only after its 8 bytes matched,
+    and the next field''s place is set before it is read.'
+- module: rtmschema/walk.py
+  line: value, end = number.unpack_from(data, offset)[0], offset + number.size
+  mutant: value, end = number.unpack_from(data, offset)[ -1], offset + number.size
+  reason: 'A one-value format: [-1] is [0].'
+- module: rtmschema/walk.py
+  line: _BULK = 64
+  mutant: _BULK = 63
+  reason: 'BULK: the bulk pass and the Python pass find the same records; only which one takes the last
+    64 changes.'
+- module: rtmschema/walk.py
+  line: padded = np.append(window, np.uint8(0))
+  mutant: padded = np.append(window, np.uint8( 1))
+  reason: 'The byte read at the window''s end only moves an offset already at it further past: any value
+    gives no record there.'
+- module: rtmschema/walk.py
+  line: return chain[:n], int(chain[n]) if n < len(chain) else 0
+  mutant: return chain[:n], int(chain[n]) if n < len(chain) else 1
+  reason: 'Unreachable: the chain holds count + 1 entries, or one that is none, so n is always less than
+    its length.'
