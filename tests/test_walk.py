@@ -449,3 +449,9 @@ def test_a_negative_string_index_is_no_place():
     walk.read(Names, 0)
     with pytest.raises(KeyError):
         walk.offset_of(("names", -1))
+
+
+def test_a_take_past_the_end_says_nothing_is_left():
+    with pytest.raises(TruncatedError) as info:
+        Walk(b"\1").take(4, 3, ("x",))
+    assert info.value.reason == "expected 4 bytes, the data ends after 0" and info.value.offset == 1

@@ -524,3 +524,17 @@
   mutant: return chain[:n], int(chain[n]) if n < len(chain) else 1
   reason: 'Unreachable: the chain holds count + 1 entries, or one that is none, so n is always less than
     its length.'
+- module: rtmschema/walk.py
+  line: return bool(self.records) or dict.__len__(self) > 0
+  mutant: return bool(self.records) or dict.__len__(self) >= 0
+  reason: 'Places that say they are there when they are not: the lookup that follows finds nothing, as
+    without the test.'
+- module: rtmschema/walk.py
+  line: terms = _find(self.data, term[0], offset, count)
+  mutant: terms = _find(self.data, term[ -1], offset, count)
+  reason: 'A one-byte terminator: [-1] is [0].'
+- module: rtmschema/walk.py
+  line: _WINDOW = 1 << 16
+  mutant: _WINDOW = 2 << 16
+  reason: 'WINDOW: the window''s size; any size of a record or more gives the same records (a record longer
+    than it takes the Python step).'
