@@ -47,10 +47,12 @@ except ImportError:  # optional peer
 
 
 def best(fn: Callable[[], object], budget: float = 2.0, most: int = 1000) -> float:
-    """Best wall time of ``fn`` over repeated runs within about ``budget`` seconds."""
+    """Best wall time of ``fn`` over repeated runs within about ``budget`` seconds, and
+    of at least two when ``most`` allows: a first call is often the slowest (armaio's
+    takes up to three times its best), and a ratio over it flatters us."""
     times: list[float] = []
     deadline = time.perf_counter() + budget
-    while len(times) < most and (not times or time.perf_counter() < deadline):
+    while len(times) < most and (len(times) < 2 or time.perf_counter() < deadline):
         start = time.perf_counter()
         fn()
         times.append(time.perf_counter() - start)
@@ -102,7 +104,7 @@ def bench_check(quick: bool) -> None:
     if ArmaioRtm is None:
         print("  armaio not installed (pip install armaio==0.1.0): peer skipped")
         return
-    t_read = best(lambda: ArmaioRtm.read(io.BytesIO(data)), budget, most=1 if quick else 5)
+    t_read = best(lambda: ArmaioRtm.read(io.BytesIO(data)), budget, most=3 if quick else 5)
     row("armaio RtmFile.read", t_read, len(data), t_check)
     verdict = "ok" if t_read / t_check >= 60 else "TOO SLOW"
     print(f"  check vs armaio read:   {t_read / t_check:.0f}x faster (target 60x): {verdict}")
@@ -156,7 +158,7 @@ def bench_bmtr(quick: bool) -> None:
         print("  armaio not installed (pip install armaio==0.1.0): peer skipped")
         return
     skeleton = armaio_rtm.OFP2_MANSKELETON_LOWERCASE
-    t_peer = best(lambda: armaio_rtm.read_rtm_file(str(path), skeleton), budget, most=1 if quick else 5)
+    t_peer = best(lambda: armaio_rtm.read_rtm_file(str(path), skeleton), budget, most=3 if quick else 5)
     row("armaio read_rtm_file", t_peer, len(data), t_loads)
     verdict = "ok" if t_peer / t_loads >= BMTR_TARGET else "TOO SLOW"
     print(f"  BMTR loads vs armaio:   {t_peer / t_loads:.0f}x faster (target {BMTR_TARGET}x): {verdict}")
@@ -228,7 +230,7 @@ def bench_binarise(quick: bool) -> None:
         print("  armaio not installed (pip install armaio==0.1.0): peer skipped")
         return
     peer = ArmaioRtm.read(io.BytesIO(data))
-    t_peer = best(lambda: peer.write(io.BytesIO()), budget, most=1 if quick else 5)
+    t_peer = best(lambda: peer.write(io.BytesIO()), budget, most=3 if quick else 5)
     row("armaio RtmFile.write (plain)", t_peer, len(data), t_ours)
     verdict = "ok" if t_peer / t_ours >= 3 else "TOO SLOW"
     print(f"  binarise vs armaio write: {t_peer / t_ours:.1f}x faster (target 3x): {verdict}")
@@ -268,8 +270,8 @@ def bench_file(name: str, data: bytes, quick: bool) -> dict[str, float]:
     row("construct RtmFile.parse", t["construct"], size, t["loads"])
     if ArmaioRtm is not None:
         peer = ArmaioRtm.read(io.BytesIO(data))
-        t["armaio_read"] = best(lambda: ArmaioRtm.read(io.BytesIO(data)), budget, most=1 if quick else 3)
-        t["armaio_write"] = best(lambda: peer.write(io.BytesIO()), budget, most=1 if quick else 3)
+        t["armaio_read"] = best(lambda: ArmaioRtm.read(io.BytesIO(data)), budget, most=3)
+        t["armaio_write"] = best(lambda: peer.write(io.BytesIO()), budget, most=3)
         row("armaio RtmFile.read", t["armaio_read"], size, t["loads"])
         row("armaio RtmFile.write", t["armaio_write"], size, t["dumps"])
     print(f"  loads / copy speed:     {t['copy'] / t['loads']:.2f}x of the limit")
