@@ -684,10 +684,6 @@
   mutant: ''
   reason: CACHE.
 - module: rtmschema/layout.py
-  line: '@lru_cache(maxsize=64)'
-  mutant: ''
-  reason: CACHE.
-- module: rtmschema/layout.py
   line: '@lru_cache(maxsize=256)'
   mutant: ''
   reason: CACHE.
@@ -869,10 +865,6 @@
   line: '@cache'
   mutant: ''
   reason: 'PERF: the cache of a pure function of a construct.'
-- module: rtmschema/walk.py
-  line: '@cache'
-  mutant: ''
-  reason: 'PERF: the cache of a pure function of a construct.'
 - module: rtmschema/codec.py
   line: reach = min(n_bones, (len(data) - frame_at) // layout.COMPONENT.itemsize + 1)
   mutant: reach = min(n_bones, (len(data) + frame_at) // layout.COMPONENT.itemsize + 1)
@@ -944,10 +936,6 @@
   line: out[names_at:frames_at] = names.reshape(-1)
   mutant: out[names_at:frames_at] = names.reshape(- 2)
   reason: numpy takes any negative size as the one it works out.
-- module: rtmschema/codec.py
-  line: '@paused_gc()'
-  mutant: ''
-  reason: 'PERF: pausing the garbage collector changes no result.'
 - module: rtmschema/codec.py
   line: '@paused_gc()'
   mutant: ''
