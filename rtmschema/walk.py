@@ -11,7 +11,7 @@ a hook the caller gives.
 
 With ``counts``, every counted array is checked against the bytes left as
 soon as its count is read: the count times the fewest bytes an element takes
-(:meth:`Walk.least`). A count the bytes cannot hold is reported at the count's
+(:func:`least`). A count the bytes cannot hold is reported at the count's
 own field, before anything of its size is read. An array of
 NUL-terminated strings is read in bulk (one search, one decode), so that a
 file of many short names costs no Python work per name; so is an array of
