@@ -157,3 +157,20 @@ def test_a_skipped_block_takes_no_branch_and_evaluates_none(tmp_path):
     got = values(tmp_path, "#ifdef NOPE\n#ifdef ALSO_NOPE\na = 1;\n#elif WHAT\na = 2;\n#else\n"
                            "a = 3;\n#endif\n#endif\n#\nb = 4;\n")
     assert got == {"b": (4, 11, 5)}
+
+
+def test_a_continuation_may_have_blanks_or_a_line_comment_after_its_backslash(tmp_path):
+    # CBA's script_macros_common.hpp (included by every CBA-based config) has a define whose
+    # second line is ``...;\ // comment``; read as ending there, its last lines were config
+    got = values(tmp_path,
+                 "#define F(n) class n {\\\n"
+                 "    file = #n;\\ // where the file is\n"
+                 "    v = 1;\\  \n"
+                 "}\n"
+                 "F(walk);\n"
+                 "after = 2;\n")
+    assert got == {"after": (2, 6, 9)}
+    mapped, _ = run(tmp_path, "#define F(n) class n {\\\n    file = #n;\\ // where\n    v = 1;\\\n}\nF(walk);\n")
+    root, errors = parse_mapped(mapped)
+    assert errors == [] and root.find_class("walk").get("file") == "walk"
+    assert root.find_class("walk").get("v") == 1

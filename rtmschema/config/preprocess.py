@@ -113,7 +113,9 @@ _PIECES = re.compile(
     r'(?P<str>"(?:[^"\n]|"")*"?)'
     r"|(?P<line>//[^\n]*)"
     r"|(?P<block>/\*(?:.|\n)*?(?:\*/|\Z))"
-    r"|(?P<cont>\\\r?\n)"
+    # a '\' ending a line continues it, also with blanks or a // comment after it, as in
+    # CBA's F_FILEPATH (``...;\ // \MAINPREFIX\...``), which every CBA-based config includes
+    r"|(?P<cont>\\[ \t]*(?://[^\n]*)?\r?\n)"
     r"|(?P<nl>\r?\n)"
     r'|(?P<text>[^"/\\\r\n]+|[/\\\r])'
 )
