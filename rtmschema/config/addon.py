@@ -7,7 +7,10 @@ of the root whose prefix it starts with: case-insensitive, backslashed, with or
 without the leading ``\\``. When no prefix matches, a root also answers to its
 CfgPatches class names (the PBO's name, usually), and a path whose rest names a file of
 exactly one root is taken as that root's: repositories name folders otherwise than the
-PBO. Any other path (the game's own ``\\A3\\...``) is outside the checked tree.
+PBO. A project built with HEMTT keeps the headers of other mods it includes (CBA's
+``\\x\\cba\\addons\\main\\script_macros_common.hpp``) in an ``include`` folder beside its
+``addons`` folder, at their game paths: an include found there is read from there. Any
+other path (the game's own ``\\A3\\...``) is outside the checked tree.
 """
 
 from __future__ import annotations
@@ -22,6 +25,8 @@ from ..fileio import open_regular
 from ..folders import real, walk as walk_folders
 
 PREFIX_FILES = ("$pboprefix$", "$pboprefix$.txt")
+#: HEMTT's folder of headers by game path, beside a project's ``addons`` folder.
+INCLUDE_FOLDER = "include"
 
 
 def _walk(folder: Path) -> Iterator[tuple[Path, list[str]]]:
@@ -39,6 +44,13 @@ class Root:
     prefix: str
     #: every file below the folder: lower-case relative path ('/'-separated) -> real one
     files: dict[str, str] = field(default_factory=dict)
+
+    def add(self, folder: Path, filenames: list[str]) -> None:
+        """The files of one of its folders."""
+        rel = folder.relative_to(self.folder).as_posix()
+        for name in filenames:
+            key = f"{rel}/{name}" if rel != "." else name
+            self.files[key.lower()] = key
 
     def configs(self) -> list[Path]:
         """Its config.cpp files, the root's first."""
@@ -60,6 +72,23 @@ def read_prefix(path: Path) -> str:
         if eq and key.strip().lower() == "prefix":
             return value.strip()
     return lines[0] if lines and "=" not in lines[0] else ""
+
+
+def _project_of(folder: Path) -> Path | None:
+    """The HEMTT project a folder is in: the nearest folder at or above it with both an
+    ``addons`` and an ``include`` folder (the include folder itself, when found)."""
+    for above in (real(folder), *real(folder).parents):
+        if (above / "addons").is_dir() and (above / INCLUDE_FOLDER).is_dir():
+            return above / INCLUDE_FOLDER
+    return None
+
+
+def _include_root(folder: Path) -> Root:
+    """An include folder as a root without prefix: its files by path below it."""
+    include = Root(folder, "")
+    for dirpath, filenames in _walk(folder):
+        include.add(dirpath, filenames)
+    return include
 
 
 def folders_around(path: Path) -> list[Path]:
@@ -88,9 +117,11 @@ class Resolved(NamedTuple):
 class Tree:
     """The addon roots under the checked folders."""
 
-    def __init__(self, roots: Iterable[Root], loose_model_cfgs: Iterable[Path] = ()) -> None:
+    def __init__(self, roots: Iterable[Root], loose_model_cfgs: Iterable[Path] = (),
+                 includes: Iterable[Root] = ()) -> None:
         self.roots = list(roots)
         self.loose_model_cfgs = list(loose_model_cfgs)  # model.cfg files outside every root
+        self.includes = list(includes)  # HEMTT include folders (prefix ""), for #include only
         # longest prefixes first, so x\cba\addons\main wins over x\cba
         self._by_prefix = sorted(((normalize(r.prefix), r) for r in self.roots),
                                  key=lambda pr: -len(pr[0]))
@@ -102,16 +133,21 @@ class Tree:
         roots: list[Root] = []
         tops: list[Path] = []  # each root's real folder
         loose: list[Path] = []
+        includes: dict[Path, Root] = {}  # by real folder
         for folder in folders:
             current: Root | None = None
+            project = _project_of(Path(folder))
+            if project is not None:  # a folder inside a HEMTT project: its include folder
+                includes.setdefault(real(project), _include_root(project))
             for dirpath, filenames in _walk(Path(folder)):
                 lower = {name.lower(): name for name in filenames}
                 if current is not None and dirpath.is_relative_to(current.folder):
-                    rel = dirpath.relative_to(current.folder).as_posix()
-                    for name in filenames:
-                        key = f"{rel}/{name}" if rel != "." else name
-                        current.files[key.lower()] = key
+                    current.add(dirpath, filenames)
                     continue
+                if dirpath.name.lower() == INCLUDE_FOLDER:  # outside every addon (just above)
+                    here = real(dirpath)
+                    if here not in includes and not any(here.is_relative_to(t) for t in tops):
+                        includes[here] = _include_root(dirpath)
                 if not {"config.cpp", "config.bin", "model.cfg"} & lower.keys():
                     continue  # nothing here makes a root (the real path costs a call a level)
                 here = real(dirpath)
@@ -125,10 +161,10 @@ class Tree:
                 prefix_file = next((dirpath / lower[n] for n in PREFIX_FILES if n in lower), None)
                 prefix = read_prefix(prefix_file) if prefix_file is not None else ""
                 current = Root(dirpath, prefix or dirpath.name)
-                current.files.update({name.lower(): name for name in filenames})
+                current.add(dirpath, filenames)
                 roots.append(current)
                 tops.append(here)
-        return cls(roots, loose)
+        return cls(roots, loose, includes.values())
 
     @classmethod
     def around(cls, path: Path) -> Tree:
@@ -189,6 +225,10 @@ class Tree:
         if found.kind in ("found", "case"):
             assert found.path is not None
             return found.path
+        key = normalize(written).replace("\\", "/")
+        for include in self.includes:
+            if key in include.files:
+                return include.folder / include.files[key]
         if found.kind == "outside" and written.startswith("\\"):
             return "outside"
         return "names no file"

@@ -1,0 +1,76 @@
+"""Configs as real mods write them (found sweeping ACE3, CBA_A3 and other public mods):
+each test is a small reproduction, written here, of a construct the game accepts."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from rtmschema.checks.addon import check_tree, diagnostics
+from rtmschema.schema.examples import write_tree
+
+ROOT = Path(__file__).resolve().parent.parent
+
+SKELETON = ('class CfgSkeletons { class A_Skeleton { skeletonBones[] = '
+            '{"Pelvis", "", "Spine", "Pelvis"}; }; };\n')
+
+
+def findings(*folders: Path, **kw) -> list:
+    return list(diagnostics(check_tree(list(folders), **kw)))
+
+
+def cli(*args: str, cwd: Path) -> subprocess.CompletedProcess:
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    return subprocess.run([sys.executable, "-m", "rtmschema", "check", *args], cwd=cwd,
+                          env=env, capture_output=True, text=True, timeout=120)
+
+
+# A HEMTT project: the headers of another mod it includes by game path live in include/.
+HEMTT_PROJECT = {
+    "proj/include/x/cba/addons/main/script_macros_common.hpp": (
+        "#define DOUBLES(var1,var2) ##var1##_##var2\n#define QUOTE(var1) #var1\n"
+        "#define ADDON DOUBLES(PREFIX,COMPONENT)\n#define GVAR(var1) DOUBLES(ADDON,var1)\n"
+        "#define PATHTOF(var1) \\MAINPREFIX\\PREFIX\\addons\\COMPONENT\\var1\n"),
+    "proj/addons/a/$PBOPREFIX$": "z\\p\\addons\\a\n",
+    "proj/addons/a/script_component.hpp": (
+        "#define MAINPREFIX z\n#define PREFIX p\n#define COMPONENT a\n"
+        '#include "\\x\\cba\\addons\\main\\script_macros_common.hpp"\n'),
+    "proj/addons/a/config.cpp": (
+        '#include "script_component.hpp"\n'
+        "class CfgMovesBasic;\n"
+        "class CfgMovesA: CfgMovesBasic {\n"
+        '    skeletonName = "A_Skeleton";\n'
+        "    class States {\n"
+        "        class GVAR(walk) { file = QUOTE(PATHTOF(anims\\walk.rtm)); looped = 0; };\n"
+        "        class GVAR(run) { file = QUOTE(PATHTOF(anims\\run.rtm)); looped = 0; };\n"
+        "    };\n};\n"),
+    "proj/addons/a/model.cfg": SKELETON,
+    "proj/addons/a/anims/walk.rtm": {"rtm": {}},
+}
+
+
+@pytest.mark.parametrize("checked", ["proj", "proj/addons", "proj/addons/a"])
+def test_a_hemtt_projects_include_folder_answers_game_path_includes(tmp_path, checked):
+    write_tree(HEMTT_PROJECT, tmp_path)
+    found = [(d.code, d.path, d.line) for d in findings(tmp_path / checked, select="RTM7")]
+    assert found == [("RTM701", "CfgMovesA.States.p_a_run.file", 7)]
+
+
+def test_without_the_include_folder_the_include_is_outside(tmp_path):
+    write_tree({k: v for k, v in HEMTT_PROJECT.items() if "/include/" not in k}, tmp_path)
+    found = findings(tmp_path / "proj", select="RTM708")
+    assert (found[0].code, Path(found[0].file).name, found[0].line) == (
+        "RTM708", "script_component.hpp", 4)
+
+
+def test_an_include_folder_after_an_addon_in_the_walk_is_found_too(tmp_path):
+    # "a_addon" sorts before "include": the walk has left the addon when it meets it
+    project = {k.replace("proj/addons/a/", "proj/a_addon/").replace("proj/", "top/"): v
+               for k, v in HEMTT_PROJECT.items()}
+    write_tree(project, tmp_path)
+    found = [(d.code, d.path) for d in findings(tmp_path / "top", select="RTM7")]
+    assert found == [("RTM701", "CfgMovesA.States.p_a_run.file")]
