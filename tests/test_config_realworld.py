@@ -74,3 +74,15 @@ def test_an_include_folder_after_an_addon_in_the_walk_is_found_too(tmp_path):
     write_tree(project, tmp_path)
     found = [(d.code, d.path) for d in findings(tmp_path / "top", select="RTM7")]
     assert found == [("RTM701", "CfgMovesA.States.p_a_run.file")]
+
+
+def test_a_header_every_addon_includes_has_its_problems_said_once(tmp_path):
+    # ACE3's addons/main/script_macros.hpp is included by every component's config
+    header = ('#include "\\x\\cba\\addons\\main\\script_macros_common.hpp"\n'
+              "oops = ;\n")
+    write_tree({"m/main/$PBOPREFIX$": "z\\m\\main\n", "m/main/config.cpp": '#include "macros.hpp"\n',
+                "m/main/macros.hpp": header,
+                "m/a/config.cpp": '#include "\\z\\m\\main\\macros.hpp"\n',
+                "m/b/config.cpp": '#include "\\z\\m\\main\\macros.hpp"\n'}, tmp_path)
+    found = [(d.code, Path(d.file).name, d.line) for d in findings(tmp_path / "m", select="RTM7")]
+    assert found == [("RTM708", "macros.hpp", 1), ("RTM710", "macros.hpp", 2)]

@@ -157,16 +157,22 @@ class Addons:
         pre = Preprocessor(self.tree.resolve_include)
         mapped = pre.run(path)
         self.files_read.extend(p for p in pre.files if p not in self.files_read)
-        self.issues.extend(Issue(p.code, p.loc, p.path or self.game_path(path), p.message)
-                           for p in pre.problems)
+        self._once(Issue(p.code, p.loc, p.path or self.game_path(path), p.message)
+                   for p in pre.problems)
         if pre.aborted:
             return
         _, errors = parse_mapped(mapped, into, unit, str(path))
         # macros from an include that was not read (e.g. CBA's) leave their uses unexpanded
         hint = ("; an #include outside the checked tree was not read, so its macros are "
                 "undefined" if any(p.code == "RTM708" for p in pre.problems) else "")
-        self.issues.extend(Issue("RTM710", e.loc, e.class_path or self.game_path(path),
-                                 e.reason + hint) for e in errors)
+        self._once(Issue("RTM710", e.loc, e.class_path or self.game_path(path), e.reason + hint)
+                   for e in errors)
+
+    def _once(self, issues: Iterable[Issue]) -> None:
+        """Problems of a config not yet said: a header several addons include (their
+        script_macros.hpp) is read once for each, its problems are said once."""
+        said = {(i.code, i.loc, i.message) for i in self.issues}
+        self.issues.extend(i for i in issues if (i.code, i.loc, i.message) not in said)
 
     def _read_model_cfg(self, path: Path) -> None:
         root = ConfigClass("", Loc(str(path), 1, 1))
