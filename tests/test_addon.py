@@ -281,8 +281,8 @@ def test_macros_from_outside_includes_are_said_not_guessed(tmp_path):
               '};\n')
     found = findings(tree(tmp_path, config))
     got = [(d.code, d.line) for d in found if d.code != "RTM707"]
-    assert got == [("RTM708", 1), ("RTM708", 5), ("RTM710", 6)]
-    assert "its macros are undefined" in next(d.message for d in found if d.code == "RTM710")
+    assert got == [("RTM708", 1), ("RTM708", 5), ("RTM708", 6)]
+    assert "not read: GVAR is used as a macro" in found[-1].message
 
 
 def test_the_library_checks_a_folder_and_answers_skeletons(tmp_path):

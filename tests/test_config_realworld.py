@@ -62,9 +62,8 @@ def test_a_hemtt_projects_include_folder_answers_game_path_includes(tmp_path, ch
 
 def test_without_the_include_folder_the_include_is_outside(tmp_path):
     write_tree({k: v for k, v in HEMTT_PROJECT.items() if "/include/" not in k}, tmp_path)
-    found = findings(tmp_path / "proj", select="RTM708")
-    assert (found[0].code, Path(found[0].file).name, found[0].line) == (
-        "RTM708", "script_component.hpp", 4)
+    found = [d for d in findings(tmp_path / "proj", select="RTM708") if d.path == "#include"]
+    assert [(Path(d.file).name, d.line) for d in found] == [("script_component.hpp", 4)]
 
 
 def test_an_include_folder_after_an_addon_in_the_walk_is_found_too(tmp_path):
@@ -86,3 +85,60 @@ def test_a_header_every_addon_includes_has_its_problems_said_once(tmp_path):
                 "m/b/config.cpp": '#include "\\z\\m\\main\\macros.hpp"\n'}, tmp_path)
     found = [(d.code, Path(d.file).name, d.line) for d in findings(tmp_path / "m", select="RTM7")]
     assert found == [("RTM708", "macros.hpp", 1), ("RTM710", "macros.hpp", 2)]
+
+
+# An ACE3-style component checked without the addon whose header defines its macros.
+COMPONENT = (
+    '#include "\\z\\ace\\addons\\main\\script_macros.hpp"\n'
+    "class CfgPatches { class ADDON { author = ECSTRING(common,ACETeam);\n"
+    "    PBO_URL\n    VERSION_CONFIG; units[] = {}; }; };\n"
+    "class CfgMovesBasic { class ManActions {\n"
+    + "".join(f"    GVAR(g{i}) = QGVAR(g{i});\n" for i in range(60))
+    + "}; };\n"
+    "class CfgGesturesMale { skeletonName = \"A_Skeleton\";\n"
+    "  class States { class GVAR(wave) { file = \"\\A\\anims\\wave.rtm\"; };\n"
+    "    class Plain { file = \"\\A\\anims\\gone.rtm\"; }; }; };\n")
+
+
+def test_macro_uses_of_an_unread_include_are_not_syntax_errors_and_the_rest_is_read(tmp_path):
+    write_tree({"A/config.cpp": COMPONENT, "A/model.cfg": SKELETON}, tmp_path)
+    found = findings(tmp_path, select="RTM7", ignore="RTM707")
+    assert not [d for d in found if d.code == "RTM710"]
+    unread = [(d.line, d.column, d.message.split(";")[0]) for d in found
+              if d.code == "RTM708" and "not read:" in d.message]
+    assert unread[:3] == [(2, 43, "not read: ECSTRING is used as a macro, and no #include read "
+                                  "defines it"),
+                          (3, 5, "not read: PBO_URL is used as a macro, and no #include read "
+                                 "defines it"),
+                          (6, 5, "not read: GVAR is used as a macro, and no #include read "
+                                 "defines it")]
+    assert len(unread) == 63  # one for each statement, more than the 50 syntax errors cap
+    assert "was not read (at A/config.cpp:1:1)" in found[1].message.replace(str(tmp_path) + "/", "")
+    # past them all, the states are read: the one without a macro is checked
+    assert [(d.code, d.path) for d in found if d.code == "RTM701"] == [
+        ("RTM701", "CfgGesturesMale.States.Plain.file")]
+
+
+def test_cli_exits_0_on_a_component_whose_macros_are_outside(tmp_path):
+    write_tree({"A/config.cpp": COMPONENT.replace("gone.rtm", "wave.rtm"), "A/model.cfg": SKELETON,
+                "A/anims/wave.rtm": {"rtm": {}}}, tmp_path)
+    done = cli("A", "--select", "RTM7", cwd=tmp_path)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "RTM710" not in done.stdout
+
+
+@pytest.mark.parametrize(("config", "code"), [
+    # a real syntax error stays one, include read or not
+    ('#include "\\x\\y\\z.hpp"\nclass A { looped 0; };\n', "RTM710"),
+    ('#include "\\x\\y\\z.hpp"\nclass A { x = ; };\n', "RTM710"),
+    ('#include "\\x\\y\\z.hpp"\nclass A { class ; };\n', "RTM710"),
+    # with every include read, an undefined macro is the config's error
+    ("// every include read\nclass A { class GVAR(x) {}; };\n", "RTM710"),
+    ("// every include read\nclass A { VERSION_CONFIG; };\n", "RTM710"),
+    # only an include not read makes it a macro use
+    ('#include "\\x\\y\\z.hpp"\nclass A { class GVAR(x) {}; };\n', "RTM708"),
+])
+def test_what_counts_as_a_macro_use_of_an_unread_include(tmp_path, config, code):
+    write_tree({"A/config.cpp": config}, tmp_path)
+    found = findings(tmp_path, select="RTM708,RTM710")
+    assert [d.code for d in found if d.line == 2] == [code]

@@ -26,6 +26,8 @@ Value: TypeAlias = "str | int | float | list[Value]"
 MAX_NESTING = 128
 #: After this many syntax errors in one config the rest of it is skipped.
 MAX_ERRORS = 50
+#: At most this many statements left unread for a macro that was not defined are told.
+MAX_UNREAD = 1000
 
 
 class ConfigError(RtmError):
@@ -155,6 +157,12 @@ _INT = re.compile(r"[+-]?(?:0[xX][0-9a-fA-F]+|[0-9]+)")
 _FLOAT = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
 _BARE_END = re.compile(r'[;,{}="\n]')
 _BLANKS = re.compile(r"\s*")
+_STRING = re.compile(r'"(?:[^"\n]|"")*"?')
+# What only a macro use left unexpanded makes of a statement: a call ``GVAR(x)`` (never
+# config syntax outside a string), or a word standing alone (``VERSION_CONFIG;``, or
+# ``PBO_URL`` before the next statement's first word).
+_MACRO_USE = re.compile(r"([A-Za-z_]\w*)[ \t]*\("
+                        r"|\A\s*(?!(?:class|delete|enum)\b)([A-Za-z_]\w*)(?!\w)\s*(?:;|[A-Za-z_])")
 
 
 # An array element that is a whole string or bare word, with the ',' or '}' after it.
@@ -174,14 +182,18 @@ class _Parser:
     """Recursive descent over the preprocessed text; positions become locations
     through the source map only where something is kept or reported."""
 
-    def __init__(self, mapped: Mapped, root: ConfigClass, unit: int, path: str) -> None:
+    def __init__(self, mapped: Mapped, root: ConfigClass, unit: int, path: str,
+                 macros_missing: bool = False) -> None:
         self.mapped = mapped
+        self.macros_missing = macros_missing
         self.text = mapped.text
         self.root = root
         self.unit = unit
         self.path = path
         self.pos = 0
         self.errors: list[ConfigError] = []
+        self.failed = 0  # syntax errors (not unread macro uses), towards MAX_ERRORS
+        self.unread = 0  # statements not read for a macro use left unexpanded
         self.depth = 0
         self.seen: set[tuple[int, str]] = set()  # (class, property) defined by this unit
 
@@ -232,13 +244,36 @@ class _Parser:
         try:
             self.statement(cls)
         except ConfigError as exc:
+            use = self.macro_use(start) if self.macros_missing else None
+            if use is not None:  # an #include not read defines it: not a syntax error
+                self.unread += 1
+                if self.unread <= MAX_UNREAD:
+                    self.note(use, cls)
+                self.recover(start)
+                return
+            self.failed += 1
             self.note(exc, cls)
-            if len(self.errors) >= MAX_ERRORS:
+            if self.failed >= MAX_ERRORS:
                 self.errors.append(self.error(f"{MAX_ERRORS} syntax errors; the rest of the "
                                               "config is not read"))
                 self.pos = len(self.text)
                 return
             self.recover(start)
+
+    def macro_use(self, start: int) -> ConfigError | None:
+        """If what broke the statement from ``start`` up to the token it stopped at is a
+        word that only a macro can be (the use of one no #include read defined), that
+        word, located."""
+        statement = _STRING.sub(lambda m: " " * len(m.group()), self.text[start:self.pos + 1])
+        match = _MACRO_USE.search(statement)
+        if match is None:
+            return None
+        name = match.group(1) or match.group(2)
+        at = start + match.start(1 if match.group(1) else 2)
+        found = self.error(f"not read: {name} is used as a macro, and no #include read defines "
+                           "it", at)
+        found.code = "RTM708"
+        return found
 
     def note(self, error: ConfigError, cls: ConfigClass) -> None:
         """Keep a syntax error found in the body of ``cls``."""
@@ -461,11 +496,14 @@ class _Parser:
 
 
 def parse_mapped(mapped: Mapped, root: ConfigClass | None = None, unit: int = 0,
-                 path: str = "<string>") -> tuple[ConfigClass, list[ConfigError]]:
+                 path: str = "<string>", macros_missing: bool = False
+                 ) -> tuple[ConfigClass, list[ConfigError]]:
     """Preprocessed text into ``root`` (a new one by default): every config read into
     the same root makes the game's one tree (a later unit may reopen a class). Returns
-    the root and the syntax errors, in order."""
+    the root and the syntax errors, in order. With ``macros_missing`` (an #include was
+    not read), a statement broken by what only a macro use can be is not an error: it is
+    told with code RTM708, and the statement is skipped."""
     root = root if root is not None else ConfigClass("", Loc(path, 1, 1))
-    parser = _Parser(mapped, root, unit, path)
+    parser = _Parser(mapped, root, unit, path, macros_missing)
     parser.parse_file()
     return root, parser.errors

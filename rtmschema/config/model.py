@@ -161,11 +161,12 @@ class Addons:
                    for p in pre.problems)
         if pre.aborted:
             return
-        _, errors = parse_mapped(mapped, into, unit, str(path))
         # macros from an include that was not read (e.g. CBA's) leave their uses unexpanded
-        hint = ("; an #include outside the checked tree was not read, so its macros are "
-                "undefined" if any(p.code == "RTM708" for p in pre.problems) else "")
-        self._once(Issue("RTM710", e.loc, e.class_path or self.game_path(path), e.reason + hint)
+        unread = [p for p in pre.problems if p.code == "RTM708"]  # includes not read
+        _, errors = parse_mapped(mapped, into, unit, str(path), macros_missing=bool(unread))
+        hint = ("" if not unread else f"; an #include outside the checked tree was not read "
+                f"(at {unread[0].loc}{f', and {len(unread) - 1} more' if len(unread) > 1 else ''})")
+        self._once(Issue(e.code, e.loc, e.class_path or self.game_path(path), e.reason + hint)
                    for e in errors)
 
     def _once(self, issues: Iterable[Issue]) -> None:
