@@ -256,3 +256,21 @@ def test_ignore_wins_a_tie_and_extend_select_adds():
         [c for c in sorted(RULES) if c.startswith("RTM1")]
     with pytest.raises(TypeError):
         Checker("OFP2_ManSkeleton")  # every option by name
+
+
+def test_the_checker_counts_the_rules_it_is_told_to_count():
+    from rtmschema.checks.checker import Checker
+    from rtmschema.checks.diagnostics import Counted
+
+    bones = [f"b{i}" for i in range(5)]
+    skew = [[1, 0, 0], [0.7, 0.7, 0], [0, 0, 1], [0, 0, 0]]
+    data = bytearray(build_example({"bones": bones, "times": [0, 0.5, 1],
+                                    "transforms": [{"frame": 1, "bone": 2, "matrix": skew}]}))
+    for b, name in enumerate(bones):  # junk after every header name's NUL: RTM206 a bone
+        data[28 + 32 * b + len(name) + 1] = ord("J")
+    checker = Checker()
+    made = checker(bytes(data))
+    assert sorted({d.code for d in made}) == ["RTM206", "RTM302"]
+    found, counted = checker.run(bytes(data), frozenset({"RTM206", "RTM101"}))
+    assert found == [d for d in made if d.code != "RTM206"]
+    assert counted == [Counted("RTM206", Severity.INFO, "safe", 5)]  # none where none is found

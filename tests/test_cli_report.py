@@ -37,7 +37,7 @@ def skewed() -> bytes:
 
 def test_a_lying_count_gives_one_fault_and_says_how_many_it_explains(tmp_path, capsys):
     found = check_bytes(lying_bones())
-    kept, n = explain(found)
+    kept, _, n = explain(found)
     assert [d.code for d in kept] == ["RTM002"] and n == len(found) - 1 > 1000
     assert {d.code[:4] for d in found} - {"RTM0"} <= {"RTM1", "RTM2", "RTM3", "RTM4"}
     (tmp_path / "lie.rtm").write_bytes(lying_bones())
@@ -109,3 +109,62 @@ def test_rule_command_errors(argv):
                           text=True)
     assert proc.returncode == 2 and proc.stdout == "" and "Traceback" not in proc.stderr
     assert "error: " in proc.stderr.splitlines()[-1]
+
+
+def padded(n_bones: int) -> bytes:
+    """Junk after the NUL of every header name: RTM206 (info, a safe fix) once a bone."""
+    bones = [f"b{i}" for i in range(n_bones)]
+    data = bytearray(build_example({"bones": bones, "times": [0, 0.5, 1]}))
+    for b, name in enumerate(bones):
+        data[28 + 32 * b + len(name) + 1] = ord("J")
+    return bytes(data)
+
+
+def _summary(text: str) -> tuple[str, str]:
+    *_, hint, summary = text.splitlines()
+    return hint, summary
+
+
+def test_info_a_text_report_does_not_list_is_counted_as_if_it_were(tmp_path):
+    """Without --show-info the workers send the info findings as numbers, a rule a file:
+    the report's counts (info, fixable, explained) are those of the findings themselves,
+    across worker processes, with per-file ignores and severities applied to them."""
+    folder = tmp_path / "anims"
+    folder.mkdir()
+    for name, data in [("a.rtm", padded(4)), ("b.rtm", padded(7)), ("lie.rtm", lying_bones()),
+                       ("skew.rtm", skewed())]:
+        (folder / name).write_bytes(data)
+
+    def run(*args: str) -> subprocess.CompletedProcess[str]:
+        return subprocess.run([sys.executable, "-m", "rtmschema", "check", "-j", "2", *args,
+                               str(folder)], capture_output=True, text=True, cwd=tmp_path)
+
+    doc = json.loads(run("--format", "json").stdout)
+    found = [d for f in doc["files"] for d in f["diagnostics"]]
+    info = sum(d["severity"] == "info" for d in found)
+    safe = sum(d["fix"] == "safe" for d in found)
+    unsafe = sum(d["fix"] == "unsafe" for d in found)
+    explained = doc["summary"]["explained"]
+    assert info >= 11 and safe >= 11 and explained > 1000  # RTM206: a bone of a.rtm, b.rtm
+    for fmt in ("text", "grouped"):
+        hint, summary = _summary(run("--format", fmt).stdout)
+        assert hint == (f"[*] {safe} fixable with --fix"
+                        + (f" ({unsafe} more with --unsafe-fixes)" if unsafe else ""))
+        assert summary == (f"4 files checked, 2 clean: 1 error, 8 warnings, {info} info "
+                           f"(not shown: --show-info); {explained} findings explained by a "
+                           f"fault, not listed")
+    listed = run("--show-info").stdout
+    assert listed.count(" RTM206 [*] info ") == info
+    assert _summary(listed)[1].startswith(f"4 files checked, 0 clean: 1 error, 8 warnings, {info} info;")
+
+    (tmp_path / "rtmschema.toml").write_text('[per-file-ignores]\n"b.rtm" = ["RTM206"]\n')
+    hint, summary = _summary(run().stdout)
+    assert f"8 warnings, {info - 7} info (not shown" in summary
+    assert hint.startswith(f"[*] {safe - 7} fixable with --fix")
+    (tmp_path / "rtmschema.toml").write_text('[severity]\nRTM206 = "warning"\n')
+    text = run().stdout
+    assert text.count(" RTM206 [*] warning ") == info
+    assert f"1 error, {8 + info} warnings, 0 info;" in _summary(text)[1]
+    (tmp_path / "rtmschema.toml").write_text('[severity]\ntransform-skew = "info"\n')
+    assert f"1 error, 0 warnings, {info + 8} info (not shown" in _summary(run().stdout)[1]
+

@@ -28,7 +28,7 @@ from ..schema import rule_specs
 from ..skeleton import Skeleton
 from . import rules as _rules
 from .checker import Checker, Codes, select_codes, skeleton_only
-from .diagnostics import Diagnostic, Severity
+from .diagnostics import Counted, Diagnostic, Severity
 from .files import Input, expand, read_input
 from .report import FileResult
 from .rules.addon import AddonContext
@@ -63,27 +63,31 @@ class Job(NamedTuple):
 PerFile = Callable[[Job, tuple[str, ...], Limits], FileResult]
 
 
-def check_animation(job: Job, codes: tuple[str, ...], limits: Limits) -> FileResult:
-    """One animation checked as its plan says, read once (a module function: it runs
-    in workers)."""
+def check_animation(job: Job, codes: tuple[str, ...], limits: Limits,
+                    counted: frozenset[str] = frozenset()) -> FileResult:
+    """One animation checked as its plan says, read once, the findings of the rules in
+    ``counted`` only counted (a module function: it runs in workers)."""
     item, plan = job
     if item.error is not None:
         return FileResult(item.path, [], item.error)
     found: list[Diagnostic] = []
+    counts: list[Counted] = []  # a rule's for each skeleton it is checked against
     try:
         data = read_input(item, limits.file_bytes)
         for i, (skeleton, note) in enumerate(plan):
             chosen = codes if i == 0 else tuple(c for c in codes if c.startswith("RTM4"))
             if not chosen:
                 continue
-            for d in checker_for(skeleton, chosen, limits)(data):
+            diagnostics, numbers = checker_for(skeleton, chosen, limits).run(data, counted)
+            counts += numbers
+            for d in diagnostics:
                 if note and d.code.startswith("RTM4"):
                     d = replace(d, message=f"{d.message} ({note})")
                 found.append(d)
     except (OSError, RtmError, MemoryError) as exc:
-        return FileResult(item.path, found, reason(exc))
+        return FileResult(item.path, found, reason(exc), counted=tuple(counts))
     found.sort(key=lambda d: (d.offset or 0, d.code))
-    return FileResult(item.path, found)
+    return FileResult(item.path, found, counted=tuple(counts))
 
 
 def _lost(job: Job, exitcode: int) -> FileResult:
@@ -140,16 +144,17 @@ def iter_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | s
               select: Codes = None, ignore: Codes = None, configs: bool = True, jobs: int = 1,
               excluded: Callable[[str], bool] | None = None, force_exclude: bool = False,
               progress: Progress | None = None, limits: Limits | None = None,
-              note: Callable[[str], None] | None = None, per_file: PerFile | None = None
-              ) -> Iterator[FileResult]:
+              note: Callable[[str], None] | None = None, per_file: PerFile | None = None,
+              counted: Iterable[str] = ()) -> Iterator[FileResult]:
     """:func:`check_tree`'s results one at a time, each animation's as soon as it is
     checked (with the config findings on it; in the order named, whatever order the
     ``jobs`` worker processes finish in), then the config files'. ``excluded`` paths
     are left out as :func:`~rtmschema.checks.files.expand` says, and config findings
     on them too; ``progress`` is handed the animations' results and their number;
     ``note`` hears what was not followed (a symlink loop); ``per_file`` does the work
-    on each animation (default :func:`check_animation`; it runs in the workers).
-    Closing the generator early stops the workers."""
+    on each animation (default :func:`check_animation`; it runs in the workers), and
+    the findings of the rules in ``counted`` are only counted (:class:`FileResult`'s
+    ``counted``; not with ``per_file``). Closing the generator early stops the workers."""
     limits = limits or DEFAULT_LIMITS
     paths = [os.fspath(p) for p in paths]
     override = Skeleton.resolve(skeleton) if skeleton is not None else None
@@ -172,7 +177,10 @@ def iter_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | s
     by_file: dict[str, list[Diagnostic]] = {}
     for d in _addon_diagnostics(addons, addon_codes, limits) if addons is not None else ():
         by_file.setdefault(d.file or "", []).append(d)
-    one = partial(per_file or check_animation, codes=file_codes, limits=limits)
+    if per_file is not None and counted:
+        raise ValueError("counted: the findings of a per_file's work are all made")
+    one = partial(per_file or partial(check_animation, counted=frozenset(counted)),
+                  codes=file_codes, limits=limits)
     with mapped(one, jobs_list, jobs, _lost) as done:
         for r in done if progress is None else progress(done, len(files)):
             extra = by_file.pop(r.path, [])

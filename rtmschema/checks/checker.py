@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, NamedTuple
 from . import rules as _rules
 from ..animation import paused_gc
 from ..codec import decode
-from .diagnostics import Diagnostic, Severity
+from .diagnostics import Counted, Diagnostic, Severity
 from ..errors import render_path
 from ..fileio import Source, read_source
 from ..limits import DEFAULT as DEFAULT_LIMITS, Limits
@@ -122,19 +122,31 @@ class Checker:
             for code in self.codes
         ]
 
-    @paused_gc()
     def __call__(self, source: Source) -> list[Diagnostic]:
+        """Every finding on ``source``, sorted by offset."""
+        return self.run(source)[0]
+
+    @paused_gc()
+    def run(self, source: Source, counted: frozenset[str] = frozenset()
+            ) -> tuple[list[Diagnostic], list[Counted]]:
+        """The findings on ``source``, sorted by offset, but those of the rules in
+        ``counted``: how many of them each rule found (none where it found none)."""
         data = read_source(source, self.limits.file_bytes)
         # a BMTR file is converted through the skeleton
         decoded = decode(data, self.skeleton, limits=self.limits)
         ctx = _rules.Context(decoded, data, self.skeleton)
-        found = []
+        found, numbers = [], []
         span_of, add = decoded.span_of, found.append  # a file may have thousands of findings
         for code, implementation, slug, severity, params, fix in self._rules:
+            if code in counted:
+                n = sum(1 for _ in implementation(ctx, params))
+                if n:
+                    numbers.append(Counted(code, severity, fix, n))
+                continue
             for finding in implementation(ctx, params):
                 parts = finding.parts
                 offset, length = span_of(parts, finding.offset)
                 add(Diagnostic(code, slug, severity, finding.message, render_path(parts), offset,
                                parts, length=length, fix=fix))
         found.sort(key=_BY_PLACE)
-        return found
+        return found, numbers

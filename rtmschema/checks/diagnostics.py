@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import enum
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 from ..errors import PathPart
 
@@ -49,6 +49,10 @@ def _rank(other: object) -> int:
         raise TypeError(f"cannot order a Severity and {other!r}") from None
 
 
+def _fixable(fix: str | None, unsafe_fixes: bool) -> bool:
+    return fix == "safe" or (unsafe_fixes and fix == "unsafe")
+
+
 @dataclass(frozen=True)
 class Diagnostic:
     """One finding: which rule, how bad, what was expected and found, and where.
@@ -90,7 +94,7 @@ class Diagnostic:
 
     def fixable(self, unsafe_fixes: bool = False) -> bool:
         """Whether ``--fix`` mends this finding (an unsafe fix only with ``unsafe_fixes``)."""
-        return self.fix == "safe" or (unsafe_fixes and self.fix == "unsafe")
+        return _fixable(self.fix, unsafe_fixes)
 
     def to_dict(self) -> dict[str, Any]:
         """The JSON form: code, rule, severity, message, path, fix, then offset and
@@ -108,3 +112,20 @@ class Diagnostic:
         if self.line is not None:
             out["line"], out["column"] = self.line, self.column
         return out
+
+
+class Counted(NamedTuple):
+    """The findings of one rule on one file that a report only counts (``check``'s
+    text without ``--show-info`` lists no info finding): ``n`` of them, made as a
+    number rather than ``n`` diagnostics. Most real files pad every name with junk,
+    and the diagnostics of that info (RTM206) would otherwise be a quarter of the
+    work on a folder."""
+
+    code: str
+    severity: Severity
+    fix: str | None
+    n: int
+
+    def fixable(self, unsafe_fixes: bool = False) -> bool:
+        """Whether ``--fix`` mends these findings (as :meth:`Diagnostic.fixable`)."""
+        return _fixable(self.fix, unsafe_fixes)

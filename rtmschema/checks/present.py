@@ -14,7 +14,7 @@ from typing import NamedTuple
 
 from ..errors import PathPart
 from ..schema import rule_specs
-from .diagnostics import Diagnostic
+from .diagnostics import Counted, Diagnostic
 
 
 @cache
@@ -24,13 +24,18 @@ def explains(code: str) -> tuple[str, ...]:
     return () if rule is None else rule.explains
 
 
-def explain(diagnostics: Sequence[Diagnostic]) -> tuple[list[Diagnostic], int]:
-    """The findings no other finding of the file explains, and how many are explained."""
-    prefixes = tuple(p for d in diagnostics for p in explains(d.code))
+def explain(diagnostics: Sequence[Diagnostic], counted: Sequence[Counted] = ()
+            ) -> tuple[list[Diagnostic], list[Counted], int]:
+    """The findings no other finding of the file explains (those made and those
+    counted), and how many are explained."""
+    prefixes = tuple(p for code in [*(d.code for d in diagnostics), *(c.code for c in counted)]
+                     for p in explains(code))
     if not prefixes:
-        return list(diagnostics), 0
+        return list(diagnostics), list(counted), 0
     kept = [d for d in diagnostics if not d.code.startswith(prefixes)]
-    return kept, len(diagnostics) - len(kept)
+    kept_counted = [c for c in counted if not c.code.startswith(prefixes)]
+    n = len(diagnostics) - len(kept) + sum(c.n for c in counted) - sum(c.n for c in kept_counted)
+    return kept, kept_counted, n
 
 
 class Group(NamedTuple):

@@ -27,6 +27,7 @@ from ..checks.report.text import fix_lines, grouped_lines, summary_line, text_li
 from ..display import shown
 from ..errors import RtmError
 from ..fileio import reason
+from ..schema import rule_specs
 from ..schema.settings import SettingsError, settings_schema
 from .arguments import whole_number
 from .errors import error, note
@@ -119,8 +120,9 @@ def _finish(settings: Settings, explained: bool, r: FileResult) -> FileResult:
     """A result as the report shows it: per-file ignores and severities of the settings
     applied, and (unless ``explained``) what a fault explains counted, not listed."""
     overrides = settings["severity"]
+    # by file, looked up once a file: a file may have thousands of findings
+    ignored: dict[str, frozenset[str]] = {r.path: settings.ignored_codes(r.path)}
     found: list[Diagnostic] = []
-    ignored: dict[str, frozenset[str]] = {}  # by file: a file may have thousands of findings
     for d in r.diagnostics:
         where = d.file or r.path
         if where not in ignored:
@@ -130,10 +132,23 @@ def _finish(settings: Settings, explained: bool, r: FileResult) -> FileResult:
         if d.code in overrides:
             d = replace(d, severity=Severity.parse(overrides[d.code]))
         found.append(d)
+    counted = [c._replace(severity=Severity.parse(overrides[c.code])) if c.code in overrides else c
+               for c in r.counted if c.code not in ignored[r.path]]
     if explained:
-        return r._replace(diagnostics=found)
-    kept, n = explain(found)
-    return r._replace(diagnostics=kept, explained=n)
+        return r._replace(diagnostics=found, counted=tuple(counted))
+    kept, kept_counted, n = explain(found, counted)
+    return r._replace(diagnostics=kept, counted=tuple(kept_counted), explained=n)
+
+
+def counted_codes(settings: Settings, listing: bool) -> frozenset[str]:
+    """The rules whose findings a report only counts: with ``listing`` (a text report
+    of the findings), those of severity info (after the settings' ``severity``) unless
+    ``show-info``; else none."""
+    if not listing or settings["show-info"]:
+        return frozenset()
+    specs, overrides = rule_specs(), settings["severity"]
+    return frozenset(code for code, spec in specs.items()
+                     if Severity.parse(overrides.get(code, spec.severity)) == Severity.INFO)
 
 
 def _stdin(checker: Checker, name: str) -> Iterator[FileResult]:
@@ -266,12 +281,14 @@ def run(args: argparse.Namespace) -> int:
         checker = Checker(skeleton=settings["skeleton"], select=settings.codes, limits=limits)
         results = _stdin(checker, args.stdin_filename or STDIN)
     else:
+        per_file = check_fix.job(args, settings["format"])
         # a generator: a bad skeleton raises at the first result
         results = iter_tree(args.paths, skeleton=settings["skeleton"], select=settings.codes,
                             configs=not args.no_config, jobs=workers(args.jobs, sys.maxsize),
                             excluded=excluded, force_exclude=args.force_exclude,
-                            progress=progress, limits=limits, note=note,
-                            per_file=check_fix.job(args, settings["format"]))
+                            progress=progress, limits=limits, note=note, per_file=per_file,
+                            counted=counted_codes(settings, per_file is None
+                                                  and settings["format"] in STREAMED))
     with closing(results):  # however the run ends, the workers are stopped then
         return _report(args, settings, out, (_finish(settings, args.show_explained, r)
                                              for r in results), left_out)

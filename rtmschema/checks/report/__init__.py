@@ -9,7 +9,7 @@ from collections import Counter
 from collections.abc import Sequence
 from typing import Any, NamedTuple
 
-from ..diagnostics import Diagnostic, Severity
+from ..diagnostics import Counted, Diagnostic, Severity
 
 
 class FileResult(NamedTuple):
@@ -19,7 +19,8 @@ class FileResult(NamedTuple):
     the fixes removed, ``note`` why fixable ones were left (the file cannot be
     read whole), ``unwritable`` why the fixed file could not be written (it is
     then as it was, and ``diagnostics`` are its findings), ``changes`` what
-    fixing changed."""
+    fixing changed. ``counted``: findings made only as numbers, a rule each, which
+    no report lists (:class:`~rtmschema.checks.diagnostics.Counted`)."""
 
     path: str
     diagnostics: list[Diagnostic]
@@ -29,6 +30,7 @@ class FileResult(NamedTuple):
     note: str | None = None
     unwritable: str | None = None
     changes: tuple[Any, ...] = ()  # rtmschema.diff.Change
+    counted: tuple[Counted, ...] = ()
 
 
 def listed(result: FileResult, show_info: bool = True) -> list[Diagnostic]:
@@ -40,6 +42,8 @@ def summary(results: Sequence[FileResult], show_info: bool = True) -> dict[str, 
     """Files checked, clean (nothing listed) and unreadable, findings by severity, and
     findings explained by a fault (counted, not listed)."""
     counts = Counter(str(d.severity) for r in results for d in r.diagnostics)
+    for c in (c for r in results for c in r.counted):
+        counts[str(c.severity)] += c.n
     return {
         "files": len(results),
         "clean": sum(1 for r in results if r.error is None and not listed(r, show_info)),

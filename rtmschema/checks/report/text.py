@@ -98,8 +98,10 @@ def fix_lines(results: Sequence[FileResult], unsafe_fixes: bool = False) -> list
         files = sum(1 for r in results if r.fixed)
         lines.append(f"fixed {_plural(fixed, 'finding')} in {_plural(files, 'file')}")
     found = [d for r in results for d in r.diagnostics]
-    now = sum(1 for d in found if d.fixable(unsafe_fixes))
-    more = sum(1 for d in found if d.fixable(True)) - now
+    counted = [c for r in results for c in r.counted]
+    now = (sum(1 for d in found if d.fixable(unsafe_fixes))
+           + sum(c.n for c in counted if c.fixable(unsafe_fixes)))
+    more = sum(1 for d in found if d.fixable(True)) + sum(c.n for c in counted if c.fixable(True)) - now
     if now:  # as ruff, a hint only where --fix would do something
         lines.append(f"[*] {now} fixable with --fix" + (f" ({more} more with --unsafe-fixes)"
                                                         if more else ""))
