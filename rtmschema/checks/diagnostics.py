@@ -118,8 +118,8 @@ class Counted(NamedTuple):
     """The findings of one rule on one file that a report only counts (``check``'s
     text without ``--show-info`` lists no info finding): ``n`` of them, made as a
     number rather than ``n`` diagnostics. Most real files pad every name with junk,
-    and the diagnostics of that info (RTM206) would otherwise be a quarter of the
-    work on a folder."""
+    and making, locating and sending back that info (RTM206, once a bone) took a
+    fifth of the time a folder's check took."""
 
     code: str
     severity: Severity
