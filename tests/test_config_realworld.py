@@ -142,3 +142,22 @@ def test_what_counts_as_a_macro_use_of_an_unread_include(tmp_path, config, code)
     write_tree({"A/config.cpp": config}, tmp_path)
     found = findings(tmp_path, select="RTM708,RTM710")
     assert [d.code for d in found if d.line == 2] == [code]
+
+
+def test_has_include_of_another_addon_follows_the_checked_tree(tmp_path):
+    # an optional dependency, as mods write their CfgPatches and compatibility states
+    config = ('#if __has_include("\\z\\ace\\addons\\main\\script_component.hpp")\n'
+              "class CfgPatches { class a { requiredAddons[] = {\"ace_main\"}; }; };\n"
+              "#else\n"
+              "class CfgPatches { class a { requiredAddons[] = {}; }; };\n"
+              "#endif\n")
+    write_tree({"A/config.cpp": config}, tmp_path)
+    (absent,) = findings(tmp_path / "A", select="RTM7")
+    assert (absent.code, absent.line, absent.path) == ("RTM708", 1, "#if")
+    assert "taken as absent" in absent.message
+    write_tree({"ace/$PBOPREFIX$": "z\\ace\\addons\\main\n", "ace/config.cpp": "x = 1;\n",
+                "ace/script_component.hpp": ""}, tmp_path)
+    assert findings(tmp_path, select="RTM7") == []
+    import rtmschema.config
+    root = rtmschema.config.load(tmp_path / "A" / "config.cpp", [tmp_path])
+    assert root.find_class("CfgPatches").find_class("a").get("requiredAddons") == ["ace_main"]

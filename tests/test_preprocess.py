@@ -174,3 +174,31 @@ def test_a_continuation_may_have_blanks_or_a_line_comment_after_its_backslash(tm
     root, errors = parse_mapped(mapped)
     assert errors == [] and root.find_class("walk").get("file") == "walk"
     assert root.find_class("walk").get("v") == 1
+
+
+def test_if_compares_two_values_as_the_game_does(tmp_path):
+    got = values(tmp_path,
+                 "#define A 1\n#define B 2\n#define X 16\n#define Y -18\n#define V ace\n"
+                 "#if B > A\na = 1;\n#endif\n"
+                 "#if X < Y\nb = 1;\n#else\nb = 2;\n#endif\n"
+                 "#if V == ace\nc = 1;\n#endif\n"
+                 "#if A != 1\nd = 1;\n#elif B >= 2\nd = 2;\n#endif\n"
+                 "#if A<=0\ne = 1;\n#endif\n")
+    assert {k: v[0] for k, v in got.items()} == {"a": 1, "b": 2, "c": 1, "d": 2}
+
+
+def test_if_has_include_asks_whether_the_file_is_there(tmp_path):
+    (tmp_path / "there.hpp").write_text("")
+    mapped, problems = run(tmp_path,
+                           '#if __has_include("there.hpp")\na = 1;\n#endif\n'
+                           '#if __has_include("gone.hpp")\nb = 1;\n#else\nb = 2;\n#endif\n'
+                           '#if __has_include("x < y")\nc = 1;\n#endif\n')
+    root, errors = parse_mapped(mapped)
+    assert (problems, errors) == ([], [])
+    assert (root.get("a"), root.get("b"), root.get("c")) == (1, 2, None)
+
+
+def test_if_on_what_cannot_be_compared_is_a_finding(tmp_path):
+    _, problems = run(tmp_path, "#if a < b\n#endif\n")
+    (p,) = problems
+    assert (p.code, p.loc.line) == ("RTM710", 1) and "numbers for the last four" in p.message

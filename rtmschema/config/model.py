@@ -162,7 +162,7 @@ class Addons:
         if pre.aborted:
             return
         # macros from an include that was not read (e.g. CBA's) leave their uses unexpanded
-        unread = [p for p in pre.problems if p.code == "RTM708"]  # includes not read
+        unread = [p for p in pre.problems if p.code == "RTM708" and p.path == "#include"]
         _, errors = parse_mapped(mapped, into, unit, str(path), macros_missing=bool(unread))
         hint = ("" if not unread else f"; an #include outside the checked tree was not read "
                 f"(at {unread[0].loc}{f', and {len(unread) - 1} more' if len(unread) > 1 else ''})")

@@ -1,7 +1,8 @@
 """The game's config preprocessor: ``#include``, ``#define`` (with and without
-arguments, ``#`` and ``##``), ``#undef``, ``#ifdef``/``#ifndef``/``#if``/``#else``/``#endif``,
-line continuations and comments, with every output character traced back to its
-file, line and column.
+arguments, ``#`` and ``##``), ``#undef``, ``#ifdef``/``#ifndef``/``#if``/``#else``/``#endif``
+(``#if`` on a value, two values compared, or ``__has_include("file")``), line
+continuations and comments, with every output character traced back to its file, line
+and column.
 
 Written here rather than taken from pcpp (a C99 preprocessor): the game's lexical
 rules are not C's (strings escape quotes as ``""`` and keep backslashes, as in
@@ -122,6 +123,9 @@ _PIECES = re.compile(
 _IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 _DIRECTIVE = re.compile(r"\s*#\s*([A-Za-z_]*)\s*")
 _DEFINE = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)(\([^)]*\))?")
+# ``#if`` as the game (and HEMTT) take it: one value, or two compared; or whether a file exists
+_COMPARISON = re.compile(r"(\S+?)\s*(==|!=|<=|>=|<|>)\s*(\S+)")
+_HAS_INCLUDE = re.compile(r'__has_include\s*\(\s*(?:"([^"]*)"|<([^>]*)>)\s*\)')
 # Inside macro text: strings, identifiers, the operators # and ##, everything else.
 _MACRO_TOKENS = re.compile(r'"(?:[^"]|"")*"?|[A-Za-z_][A-Za-z0-9_]*|##|#|[^"A-Za-z_#]+')
 
@@ -261,7 +265,7 @@ class Preprocessor:
             name, rest = directive.group(1), line.text[directive.end():].strip()
             where = source.loc(line.offset(line.text.index("#")))
             if name in ("ifdef", "ifndef", "if"):
-                truth = self._condition(name, rest, where) if active else False
+                truth = self._condition(name, rest, where, path) if active else False
                 conditions.append((truth, truth or not active, where))  # inside a skipped
                 # block no branch is taken, nor evaluated
             elif name in ("else", "elif"):
@@ -269,7 +273,8 @@ class Preprocessor:
                     self._problem("RTM710", where, f"#{name} without #if, #ifdef or #ifndef", name)
                     continue
                 _, taken, opened = conditions[-1]
-                truth = not taken and (name == "else" or self._condition("if", rest, where))
+                truth = not taken and (name == "else"
+                                       or self._condition("if", rest, where, path))
                 conditions[-1] = (truth, taken or truth, opened)
             elif name == "endif":
                 if conditions:
@@ -292,20 +297,36 @@ class Preprocessor:
     def _problem(self, code: str, loc: Loc, message: str, directive: str = "") -> None:
         self.problems.append(Problem(code, loc, message, f"#{directive}" if directive else "macro"))
 
-    def _condition(self, name: str, rest: str, where: Loc) -> bool:
+    def _condition(self, name: str, rest: str, where: Loc, including: Path) -> bool:
         if name != "if":
             word = _IDENT.match(rest)
             if word is None:
                 self._problem("RTM710", where, f"#{name} needs a macro name", name)
                 return False
             return (word.group() in self.macros) == (name == "ifdef")
+        has = _HAS_INCLUDE.fullmatch(rest)
+        if has is not None:  # evaluated by the game when it loads the config
+            written = has.group(1) if has.group(1) is not None else has.group(2)
+            target = self.resolve(written, str(including))
+            if target == "outside":
+                self._problem("RTM708", where, f"#if __has_include(\"{written}\"): outside the "
+                                               "checked tree; taken as absent", "if")
+            return not isinstance(target, str)
         value = self._expand(rest, frozenset(), 0, where).strip()
+        compared = _COMPARISON.fullmatch(value)
         try:
-            return int(value, 0) != 0
+            if compared is None:
+                return int(value, 0) != 0
+            left, operator, right = compared.groups()
+            if operator in ("==", "!="):  # as text, as the game compares them
+                return (left == right) == (operator == "==")
+            a, b = float(left), float(right)
         except ValueError:
-            self._problem("RTM710", where, f"#if {rest}: cannot evaluate {value!r}; "
-                                           "expected an integer", "if")
+            self._problem("RTM710", where, f"#if {rest}: cannot evaluate {value!r}; expected an "
+                                           "integer, or two values compared with ==, !=, <, <=, "
+                                           ">, >= (numbers for the last four)", "if")
             return False
+        return {"<": a < b, "<=": a <= b, ">": a > b, ">=": a >= b}[operator]
 
     def _include(self, rest: str, where: Loc, chain: tuple[Path, ...]) -> None:
         m = re.fullmatch(r'"([^"]*)"|<([^>]*)>', rest)
