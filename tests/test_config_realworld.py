@@ -161,3 +161,25 @@ def test_has_include_of_another_addon_follows_the_checked_tree(tmp_path):
     import rtmschema.config
     root = rtmschema.config.load(tmp_path / "A" / "config.cpp", [tmp_path])
     assert root.find_class("CfgPatches").find_class("a").get("requiredAddons") == ["ace_main"]
+
+
+def test_exec_and_eval_are_read_as_the_game_reads_them(tmp_path):
+    # dialog configs compute their layout with __EXEC and __EVAL (SQF run while loading)
+    from rtmschema.config.classes import parse_mapped
+    from rtmschema.config.preprocess import preprocess
+    (tmp_path / "config.cpp").write_text(
+        "class Dialog {\n"
+        "    __EXEC( _x = 0.0075;  _y = 0.01;)\n"
+        "    __EXEC(_w = \"a;)\" + str 2);\n"
+        "    x = __EVAL(_x * 12);\n"
+        "    list[] = {__EVAL(format [\"%1,%2\", 1, 2]), 3, __EVAL(max(1, 2))};\n"
+        "    after = 1;\n"
+        "};\n")
+    mapped, problems = preprocess(tmp_path / "config.cpp")
+    root, errors = parse_mapped(mapped)
+    assert (problems, errors) == ([], [])
+    dialog = root.find_class("Dialog")
+    assert set(dialog.members) == {"x", "list", "after"}
+    assert dialog.get("x") == "__EVAL(_x * 12)"
+    assert dialog.get("list") == ['__EVAL(format ["%1,%2", 1, 2])', 3, "__EVAL(max(1, 2))"]
+    assert dialog.get("after") == 1

@@ -2,7 +2,8 @@
 preprocessor: ``class A { ... };``, ``class B: A { ... };``, ``class A;`` (forward
 declaration), ``delete A;``, ``name = value;``, ``name[] = {...};`` (nested braces),
 ``name[] += {...};`` (append to the inherited array), strings with ``""`` escaping,
-numbers and bare words; ``enum {...};`` blocks (constants for the engine) are skipped.
+numbers and bare words; ``enum {...};`` blocks (constants for the engine) and
+``__EXEC(...)`` statements are skipped, an ``__EVAL(...)`` value is kept as written.
 
 Names are matched ignoring case everywhere, as the game does. Every class and value
 keeps its :class:`~rtmschema.config.preprocess.Loc` (file, line, column) through the
@@ -158,6 +159,7 @@ _FLOAT = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
 _BARE_END = re.compile(r'[;,{}="\n]')
 _BLANKS = re.compile(r"\s*")
 _STRING = re.compile(r'"(?:[^"\n]|"")*"?')
+_EVAL = re.compile(r"__EVAL[ \t]*\(")
 # What only a macro use left unexpanded makes of a statement: a call ``GVAR(x)`` (never
 # config syntax outside a string), or a word standing alone (``VERSION_CONFIG;``, or
 # ``PBO_URL`` before the next statement's first word).
@@ -328,8 +330,29 @@ class _Parser:
                 raise self.error("enum is not closed with '}'", start)
             self.pos = close + 1
             self.expect(";", "after the enum")
+        elif word == "__EXEC" and self.peek("("):  # ``__EXEC(_x = 1;)``: SQF run while loading
+            self.pos = self.parenthesised(start)
+            if self.peek(";"):
+                self.pos += 1
         else:
             self.property_statement(cls, word, start)
+
+    def parenthesised(self, start: int) -> int:
+        """Where the '(' here is closed (strings skipped), for ``__EXEC``/``__EVAL``."""
+        depth, i = 0, self.pos
+        while i < len(self.text):
+            c = self.text[i]
+            if c == '"':
+                close = self.text.find('"', i + 1)
+                i = len(self.text) if close < 0 else close
+            elif c == "(":
+                depth += 1
+            elif c == ")":
+                depth -= 1
+                if depth == 0:
+                    return i + 1
+            i += 1
+        raise self.error("'(' is not closed with ')'", start)
 
     def class_statement(self, outer: ConfigClass) -> None:
         self.skip()
@@ -440,7 +463,8 @@ class _Parser:
                 raise self.error("array is not closed with '}'", start)
             if positions is not None:
                 positions.append(self.pos)
-            simple = _ITEM.match(self.text, self.pos)  # the common case, in one match
+            simple = (_ITEM.match(self.text, self.pos)  # the common case, in one match
+                      if not self.text.startswith("__EVAL", self.pos) else None)
             if simple is not None:
                 quoted, quoted_end, bare, bare_end = simple.groups()
                 end = quoted_end or bare_end
@@ -471,6 +495,11 @@ class _Parser:
         self.skip()
         if self.peek('"'):
             return self.string()
+        evaluated = _EVAL.match(self.text, self.pos)
+        if evaluated is not None:  # ``__EVAL(1 + 2)``: SQF the game evaluates; kept as written
+            start, self.pos = self.pos, evaluated.end() - 1
+            self.pos = self.parenthesised(start)
+            return self.text[start:self.pos]
         match = _BARE_END.search(self.text, self.pos)
         end = len(self.text) if match is None else match.start()
         word = self.text[self.pos : end].strip()
