@@ -183,3 +183,20 @@ def test_exec_and_eval_are_read_as_the_game_reads_them(tmp_path):
     assert dialog.get("x") == "__EVAL(_x * 12)"
     assert dialog.get("list") == ['__EVAL(format ["%1,%2", 1, 2])', 3, "__EVAL(max(1, 2))"]
     assert dialog.get("after") == 1
+
+
+def test_addons_are_read_in_the_order_their_required_addons_give(tmp_path):
+    # a compatibility addon that sorts first changes a state of the addon it requires: the
+    # game loads it after that one, so its file is the one played
+    write_tree({
+        "m/a_compat/config.cpp": (
+            'class CfgPatches { class a_compat { requiredAddons[] = {"Z_Main"}; }; };\n'
+            "class CfgMovesBasic;\nclass CfgMovesMaleSdr: CfgMovesBasic { class States {\n"
+            '    class z_Walk { file = "\\a_compat\\anims\\walk2.rtm"; }; }; };\n'),
+        "m/a_compat/anims/walk2.rtm": {"rtm": {}},
+        "m/z_main/config.cpp": (
+            'class CfgPatches { class z_main { requiredAddons[] = {"A3_Anims_F"}; }; };\n'
+            "class CfgMovesBasic;\nclass CfgMovesMaleSdr: CfgMovesBasic { class States {\n"
+            '    class z_Walk { file = "\\A3\\anims_f\\data\\anim\\walk.rtm"; looped = 1; }; }; };\n'),
+    }, tmp_path)
+    assert findings(tmp_path / "m", select="RTM7") == []

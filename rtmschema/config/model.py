@@ -35,7 +35,7 @@ from ..skeleton import Skeleton, SkeletonError
 from .addon import Resolved, Tree, folders_around
 from .classes import ConfigClass, Property, parse_mapped
 from .modelcfg import skeleton_pairs_located
-from .preprocess import Loc, Preprocessor
+from .preprocess import Loc, Mapped, Preprocessor, Problem
 
 GAME_SKELETONS = Path(__file__).resolve().parents[1] / "data" / "game_skeletons.yaml"
 
@@ -97,6 +97,30 @@ def game_skeletons() -> dict[str, tuple[str, str, Loc]]:
     return out
 
 
+def _load_order(root: ConfigClass, units: int) -> list[int]:
+    """The configs (by unit) in the order the game loads them: each after the ones whose
+    CfgPatches classes its requiredAddons[] name, else in the order found (a loop, or a
+    name no checked config defines, leaves that order)."""
+    patches = root.find_class("CfgPatches")
+    addons = [a for a in patches.classes() if a.defined] if patches is not None else []
+    unit_of = {a.name.lower(): a.unit for a in addons}
+    needs: list[set[int]] = [set() for _ in range(units)]
+    for addon in addons:
+        required = addon.get("requiredAddons", [])
+        for name in required if isinstance(required, list) else []:
+            if isinstance(name, str) and unit_of.get(name.lower(), addon.unit) != addon.unit:
+                needs[addon.unit].add(unit_of[name.lower()])
+    order: list[int] = []
+    done: set[int] = set()
+    waiting = list(range(units))
+    while waiting:
+        ready = next((u for u in waiting if needs[u] <= done), waiting[0])
+        order.append(ready)
+        done.add(ready)
+        waiting.remove(ready)
+    return order
+
+
 def _unexpanded(value: str) -> bool:
     """``QUOTE(PATHTOF(anims\\x.rtm))`` left as a bare word: a macro the configs read do
     not define."""
@@ -125,8 +149,17 @@ class Addons:
     def read(cls, folders: Iterable[str | os.PathLike[str]]) -> Addons:
         self = cls(Tree.find(folders))
         units = [(root, config) for root in self.tree.roots for config in root.configs()]
-        for unit, (_, config) in enumerate(units):
-            self._preprocess(config, self.root, unit)
+        prepared = [(config, *self._preprocess(config)) for _, config in units]
+        # in the game's load order: an addon after those its CfgPatches requiredAddons[] name
+        order = list(range(len(units)))
+        for _ in range(2):  # read again only when that order is another
+            self.root = ConfigClass("", Loc("", 1, 1))
+            found = [issue for unit in order for issue in self._parse(*prepared[unit], self.root, unit)]
+            loaded = _load_order(self.root, len(units))
+            if loaded == order:
+                break
+            order = loaded
+        self._once(found)
         patches = self.root.members.get("cfgpatches")
         if isinstance(patches, ConfigClass):
             for addon in patches.classes():
@@ -150,34 +183,48 @@ class Addons:
         if path.name.lower() == "model.cfg":
             self._read_model_cfg(path)
         else:
-            self._preprocess(path, self.root, 0)
+            self._read(path, self.root)
         return self
 
-    def _preprocess(self, path: Path, into: ConfigClass, unit: int) -> None:
+    def _read(self, path: Path, into: ConfigClass) -> None:
+        """One config (with its includes) read into ``into``, its problems said."""
+        self._once(self._parse(path, *self._preprocess(path), into, 0))
+
+    def _preprocess(self, path: Path) -> tuple[Mapped | None, list[Problem]]:
+        """A config preprocessed (None when it cannot be read), and the #includes not
+        read; its preprocessor problems are said."""
         pre = Preprocessor(self.tree.resolve_include)
         mapped = pre.run(path)
         self.files_read.extend(p for p in pre.files if p not in self.files_read)
         self._once(Issue(p.code, p.loc, p.path or self.game_path(path), p.message)
                    for p in pre.problems)
-        if pre.aborted:
-            return
         # macros from an include that was not read (e.g. CBA's) leave their uses unexpanded
         unread = [p for p in pre.problems if p.code == "RTM708" and p.path == "#include"]
+        return (None if pre.aborted else mapped), unread
+
+    def _parse(self, path: Path, mapped: Mapped | None, unread: list[Problem], into: ConfigClass,
+               unit: int) -> list[Issue]:
+        """A preprocessed config parsed into ``into``: its syntax problems."""
+        if mapped is None:
+            return []
         _, errors = parse_mapped(mapped, into, unit, str(path), macros_missing=bool(unread))
         hint = ("" if not unread else f"; an #include outside the checked tree was not read "
                 f"(at {unread[0].loc}{f', and {len(unread) - 1} more' if len(unread) > 1 else ''})")
-        self._once(Issue(e.code, e.loc, e.class_path or self.game_path(path), e.reason + hint)
-                   for e in errors)
+        return [Issue(e.code, e.loc, e.class_path or self.game_path(path), e.reason + hint)
+                for e in errors]
 
     def _once(self, issues: Iterable[Issue]) -> None:
         """Problems of a config not yet said: a header several addons include (their
         script_macros.hpp) is read once for each, its problems are said once."""
         said = {(i.code, i.loc, i.message) for i in self.issues}
-        self.issues.extend(i for i in issues if (i.code, i.loc, i.message) not in said)
+        for issue in issues:
+            if (issue.code, issue.loc, issue.message) not in said:
+                said.add((issue.code, issue.loc, issue.message))
+                self.issues.append(issue)
 
     def _read_model_cfg(self, path: Path) -> None:
         root = ConfigClass("", Loc(str(path), 1, 1))
-        self._preprocess(path, root, 0)
+        self._read(path, root)
         skeletons = root.find_class("CfgSkeletons")
         if skeletons is None:
             return
