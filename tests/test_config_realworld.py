@@ -200,3 +200,16 @@ def test_addons_are_read_in_the_order_their_required_addons_give(tmp_path):
             '    class z_Walk { file = "\\A3\\anims_f\\data\\anim\\walk.rtm"; looped = 1; }; }; };\n'),
     }, tmp_path)
     assert findings(tmp_path / "m", select="RTM7") == []
+
+
+def test_a_handanim_left_as_a_macro_use_is_said_so_not_called_outside(tmp_path):
+    # as LS and other CBA-based weapon mods write it, checked without CBA's macros
+    write_tree({"W/config.cpp": (
+        '#include "\\x\\cba\\addons\\main\\script_macros_common.hpp"\n'
+        "class CfgWeapons { class Rifle_Base_F; class W_Gun: Rifle_Base_F {\n"
+        '    handAnim[] = {"OFP2_ManSkeleton", QPATHTOF(anims\\gun_handanim.rtm)}; }; };\n')},
+        tmp_path)
+    found = [d for d in findings(tmp_path, select="RTM708") if d.path != "#include"]
+    assert [(d.path, d.line, d.column) for d in found] == [("CfgWeapons.W_Gun.handAnim[1]", 3, 39)]
+    assert found[0].message == ("QPATHTOF(anims\\gun_handanim.rtm) is a macro use that was not "
+                                "expanded (no #define of it was read); not checked")

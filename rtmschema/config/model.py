@@ -296,10 +296,7 @@ class Addons:
         if prop is None or not isinstance(prop.value, str) or not prop.value.strip():
             return
         written = prop.value
-        if _unexpanded(written):
-            self.issues.append(Issue("RTM708", prop.value_loc, f"{state.path}.file",
-                                     f"{written} is a macro use that was not expanded (its "
-                                     "#define is outside the checked tree); not checked"))
+        if not self._expanded(written, prop.value_loc, f"{state.path}.file"):
             return
         target = written if written.lower().endswith(".rtm") else written + ".rtm"
         looped = None
@@ -310,6 +307,14 @@ class Addons:
                                          prop.value_loc, choice, looped,
                                          self.tree.resolve(target)))
 
+    def _expanded(self, written: str, loc: Loc, path: str) -> bool:
+        """Whether a file name is one, not a macro use left as written (then said)."""
+        if _unexpanded(written):
+            self.issues.append(Issue("RTM708", loc, path, f"{written} is a macro use that was not "
+                                     "expanded (no #define of it was read); not checked"))
+            return False
+        return True
+
     def _hand_anims(self, weapon: ConfigClass) -> None:
         prop = weapon.members.get("handanim")
         if not isinstance(prop, Property) or not isinstance(prop.value, list):
@@ -318,6 +323,8 @@ class Addons:
         for i in range(0, len(values) - 1, 2):
             skeleton, written = values[i], values[i + 1]
             if not isinstance(skeleton, str) or not isinstance(written, str) or not written:
+                continue
+            if not self._expanded(written, prop.item_loc(i + 1), f"{weapon.path}.handAnim[{i + 1}]"):
                 continue
             target = written if written.lower().endswith(".rtm") else written + ".rtm"
             choice = Choice(skeleton, f"{weapon.path}.handAnim[{i}]", prop.item_loc(i))
