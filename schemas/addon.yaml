@@ -110,11 +110,12 @@ rules:
   - code: RTM703
     slug: skeleton-unknown
     severity: error
-    summary: A skeleton name that no model.cfg under the tree nor the game defines.
+    summary: A skeleton name that no model.cfg or config under the tree nor the game defines.
     path: "*"
     doc: >-
       A `skeletonName` (or a `handAnim[]` skeleton, or a `skeletonInherit`) names a skeleton
-      that is neither a CfgSkeletons class of a model.cfg under the checked folders nor one
+      that is neither a CfgSkeletons class of a model.cfg (or of a config.cpp, where the game's
+      animation configs and older mods define theirs) under the checked folders nor one
       rtmschema knows as the game's (OFP2_ManSkeleton); the message quotes the name. The
       game cannot map the animation's bones and logs "Skeleton ... not found"; the
       animations it chooses for are checked without a skeleton. Fix the name, or check the

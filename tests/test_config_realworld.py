@@ -213,3 +213,21 @@ def test_a_handanim_left_as_a_macro_use_is_said_so_not_called_outside(tmp_path):
     assert [(d.path, d.line, d.column) for d in found] == [("CfgWeapons.W_Gun.handAnim[1]", 3, 39)]
     assert found[0].message == ("QPATHTOF(anims\\gun_handanim.rtm) is a macro use that was not "
                                 "expanded (no #define of it was read); not checked")
+
+
+def test_a_skeleton_a_config_defines_is_known_and_checked_against(tmp_path):
+    # DayZ-era animation addons define their creatures' skeletons in config.cpp, as the
+    # game's own animation configs do, not in a model.cfg
+    write_tree({
+        "D/config.cpp": (
+            "class CfgSkeletons {\n"
+            "    class Default { isDiscrete = 1; skeletonInherit = \"\"; skeletonBones[] = {}; };\n"
+            "    class D_Skeleton: Default { isDiscrete = 0;\n"
+            '        skeletonBones[] = {"Hips", "", "spine", "Hips", "tail", "Hips",}; };\n'
+            "};\n"
+            'class CfgMovesD { skeletonName = "D_Skeleton";\n'
+            '    class States { class Bark { file = "\\D\\bark.rtm"; looped = 0; }; }; };\n'),
+        "D/bark.rtm": {"rtm": {"bones": ["Hips", "spine", "tail", "wing"]}},
+    }, tmp_path)
+    found = [(d.code, d.message.split(" (")[0]) for d in findings(tmp_path, select="RTM4,RTM7")]
+    assert found == [("RTM401", "'wing' is not a bone of the skeleton 'D_Skeleton'")]

@@ -10,8 +10,8 @@
 - for each, the skeleton chosen (:class:`Choice`): the ``skeletonName`` of its moves or
   gestures class (inherited), or for the game's own classes the data file
   ``rtmschema/data/game_skeletons.yaml``; ``handAnim[]`` names its own;
-- the skeletons: ``CfgSkeletons`` classes of the model.cfg files (``skeletonInherit``
-  followed), then the built-ins;
+- the skeletons: ``CfgSkeletons`` classes of the model.cfg files, then of the configs
+  (``skeletonInherit`` followed), then the built-ins;
 - every problem met on the way (:class:`Issue`, with its rule code and place).
 
 :meth:`Addons.skeletons_of` answers, for one animation, which skeletons the
@@ -171,6 +171,7 @@ class Addons:
                                      "config.cpp it was made from"))
         for model_cfg in self.tree.model_cfgs():
             self._read_model_cfg(model_cfg)
+        self._define_skeletons(self.root)
         self._find_references()
         return self
 
@@ -225,6 +226,11 @@ class Addons:
     def _read_model_cfg(self, path: Path) -> None:
         root = ConfigClass("", Loc(str(path), 1, 1))
         self._read(path, root)
+        self._define_skeletons(root)
+
+    def _define_skeletons(self, root: ConfigClass) -> None:
+        """The ``CfgSkeletons`` classes of a model.cfg, or of the configs (as the game's own
+        animation configs and older mods define theirs), not defined before."""
         skeletons = root.find_class("CfgSkeletons")
         if skeletons is None:
             return

@@ -75,8 +75,8 @@ def skeleton_unknown(ctx: AddonContext, params: Mapping[str, Any]) -> Iterator[A
             continue
         seen.add(choice.loc)
         path = choice.chooser if not choice.chooser.startswith("the game's") else ref.path
-        yield AddonFinding(path, f"{choice.name!r} names no skeleton: no model.cfg under the "
-                                 f"checked folders defines it, nor is it the game's; known: "
+        yield AddonFinding(path, f"{choice.name!r} names no skeleton: no model.cfg or config "
+                                 f"under the checked folders defines it, nor is it the game's; known: "
                                  f"{known}", choice.loc)
 
 
