@@ -231,3 +231,14 @@ def test_a_skeleton_a_config_defines_is_known_and_checked_against(tmp_path):
     }, tmp_path)
     found = [(d.code, d.message.split(" (")[0]) for d in findings(tmp_path, select="RTM4,RTM7")]
     assert found == [("RTM401", "'wing' is not a bone of the skeleton 'D_Skeleton'")]
+
+
+def test_after_the_syntax_error_cap_the_unread_rest_is_not_also_unclosed(tmp_path):
+    from rtmschema.config.classes import MAX_ERRORS, parse_mapped
+    from rtmschema.config.preprocess import preprocess
+    (tmp_path / "config.cpp").write_text(
+        "class A {\n  class B {\n" + "    x 1;\n" * (MAX_ERRORS + 5) + "  };\n};\n")
+    mapped, _ = preprocess(tmp_path / "config.cpp")
+    _, errors = parse_mapped(mapped)
+    assert len(errors) == MAX_ERRORS + 1
+    assert errors[-1].reason == f"{MAX_ERRORS} syntax errors; the rest of the config is not read"

@@ -309,6 +309,8 @@ class _Parser:
 
     def body(self, cls: ConfigClass) -> None:
         while not self.peek("}"):
+            if self.failed >= MAX_ERRORS:  # the rest is not read: nor said to be unclosed
+                return
             if self.pos >= len(self.text):
                 raise self.error(f"class {cls.name!r} (line {cls.line}) is not closed with '}}'")
             self.guarded(cls)
