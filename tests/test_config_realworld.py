@@ -242,3 +242,21 @@ def test_after_the_syntax_error_cap_the_unread_rest_is_not_also_unclosed(tmp_pat
     _, errors = parse_mapped(mapped)
     assert len(errors) == MAX_ERRORS + 1
     assert errors[-1].reason == f"{MAX_ERRORS} syntax errors; the rest of the config is not read"
+
+
+def test_an_hpp_named_alone_is_read_where_its_config_includes_it(tmp_path):
+    # a pre-commit hook or an editor passes the changed CfgMoves.hpp: its macros come from
+    # the config.cpp that includes it
+    write_tree({
+        "A/config.cpp": '#define GVAR(x) A_##x\nclass CfgMovesBasic;\n#include "CfgMoves.hpp"\n'
+                        "oops 1;\n",
+        "A/CfgMoves.hpp": ("class CfgMovesA: CfgMovesBasic { class States {\n"
+                           "    class GVAR(walk) { looped 0; };\n"
+                           "    class GVAR(run) { looped = 0; }; }; };\n"),
+    }, tmp_path)
+    results = check_tree([str(tmp_path / "A" / "CfgMoves.hpp")])
+    assert [(Path(r.path).name, [(d.code, d.line, d.path) for d in r.diagnostics])
+            for r in results] == [("CfgMoves.hpp", [("RTM710", 2, "CfgMovesA.States.A_walk")])]
+    done = cli(str(Path("A") / "CfgMoves.hpp"), cwd=tmp_path)
+    assert done.returncode == 1 and done.stdout.splitlines()[0].startswith(
+        "A/CfgMoves.hpp:2:31: RTM710 error CfgMovesA.States.A_walk: expected '='")

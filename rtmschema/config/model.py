@@ -178,14 +178,32 @@ class Addons:
     @classmethod
     def read_alone(cls, path: str | os.PathLike[str]) -> Addons:
         """One config file named alone (a config.cpp, an .hpp, a model.cfg): its own
-        problems only, its includes found in the addons around it."""
+        problems only, its includes found in the addons around it. An .hpp that a
+        config.cpp of its addon includes is read there, with the macros defined before it."""
         path = Path(path)
         self = cls(Tree.around(path))
+        including = self._including(path)
         if path.name.lower() == "model.cfg":
             self._read_model_cfg(path)
         else:
-            self._read(path, self.root)
+            self._read(including or path, self.root)
+        if including is not None:  # what the rest of that config says is not this file's
+            self.issues = [i for i in self.issues if real(i.loc.file) == real(path)]
+            self.files_read = [f for f in self.files_read if real(f) == real(path)]
         return self
+
+    def _including(self, path: Path) -> Path | None:
+        """The config.cpp of the file's addon that includes it (a config.cpp, a model.cfg
+        is read itself)."""
+        root = self.tree.root_of(real(path))
+        if root is None or path.name.lower() in ("config.cpp", "model.cfg"):
+            return None
+        for config in root.configs():
+            pre = Preprocessor(self.tree.resolve_include)
+            pre.run(config)
+            if any(real(f) == real(path) for f in pre.files):  # named as the file was named
+                return path.parent / os.path.relpath(config, real(path).parent)
+        return None
 
     def _read(self, path: Path, into: ConfigClass) -> None:
         """One config (with its includes) read into ``into``, its problems said."""
