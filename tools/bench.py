@@ -206,10 +206,17 @@ def bench_folder(quick: bool) -> None:
         check()  # compiles the byte-code; the files are then in the page cache too
         t_read = best(read, budget / 4)
         t_check = best(check, budget, most=5)
+        # what any check costs before its first file: Python, numpy, the package, the schemas
+        smallest = min(corpus, key=lambda p: p.stat().st_size)
+        one = [sys.executable, "-m", "rtmschema", "check", str(smallest)]
+        t_start = best(lambda: subprocess.run(one, env=env, stdout=subprocess.DEVNULL), budget / 4,
+                       most=10)
     row("plain Python loop reading them", t_read, size)
     row("rtmschema check -j 2", t_check, size, t_read)
     verdict = "ok" if t_check / t_read <= 8 else "TOO SLOW"
     print(f"  check vs reading:       {t_check / t_read:.1f}x the time (target within 8x): {verdict}")
+    print(f"  startup alone:          {t_start:.3f} s, {t_start / t_read:.1f}x the reading "
+          f"(rtmschema check of the smallest file, {smallest.stat().st_size} bytes)")
     print(f"  CPU time, check/read:   {min(cpu['check'][1:]) / min(cpu['read']):.1f}x "
           f"(both workers' and the parent's; on two idle cores the time is about half that)")
 
