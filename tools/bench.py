@@ -34,6 +34,7 @@ import numpy as np
 
 import rtmschema
 from rtmschema import layout
+from rtmschema.codec import decode
 from rtmschema.grammar import RtmFile
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -168,7 +169,9 @@ def bench_folder(quick: bool) -> None:
     """``rtmschema check -j 2`` of a game's worth of files, 60 copies of the corpus
     (symbolic links in a temporary folder), against a plain Python loop reading
     the same files: target within 8x. The command runs as a user runs it, a new
-    process with its byte-code compiled (into a temporary cache)."""
+    process with its byte-code compiled (into a temporary cache). Printed beside it:
+    what any check pays before its first file (startup), and the floor under every
+    check of these files, startup and decoding them with no rule run."""
     corpus = sorted(CORPUS.glob("*.rtm"))
     if not corpus:
         return
@@ -211,12 +214,17 @@ def bench_folder(quick: bool) -> None:
         one = [sys.executable, "-m", "rtmschema", "check", str(smallest)]
         t_start = best(lambda: subprocess.run(one, env=env, stdout=subprocess.DEVNULL), budget / 4,
                        most=10)
+        # and what no check can go below: decoding every file, no rule run, in this process
+        t_decode = best(lambda: [decode(p.read_bytes()) for p in paths], budget / 4, most=3)
     row("plain Python loop reading them", t_read, size)
     row("rtmschema check -j 2", t_check, size, t_read)
     verdict = "ok" if t_check / t_read <= 8 else "TOO SLOW"
     print(f"  check vs reading:       {t_check / t_read:.1f}x the time (target within 8x): {verdict}")
     print(f"  startup alone:          {t_start:.3f} s, {t_start / t_read:.1f}x the reading "
           f"(rtmschema check of the smallest file, {smallest.stat().st_size} bytes)")
+    floor = t_start + t_decode / 2
+    print(f"  floor, no rule run:     {floor:.3f} s, {floor / t_read:.1f}x the reading (startup, then "
+          f"decoding every file, {t_decode:.3f} s, split over two cores)")
     print(f"  CPU time, check/read:   {min(cpu['check'][1:]) / min(cpu['read']):.1f}x "
           f"(both workers' and the parent's; on two idle cores the time is about half that)")
 
