@@ -166,5 +166,7 @@ def test_info_a_text_report_does_not_list_is_counted_as_if_it_were(tmp_path):
     assert text.count(" RTM206 [*] warning ") == info
     assert f"1 error, {8 + info} warnings, 0 info;" in _summary(text)[1]
     (tmp_path / "rtmschema.toml").write_text('[severity]\ntransform-skew = "info"\n')
-    assert f"1 error, 0 warnings, {info + 8} info (not shown" in _summary(run().stdout)[1]
+    hint, summary = _summary(run().stdout)
+    assert f"1 error, 0 warnings, {info + 8} info (not shown" in summary
+    assert unsafe == 8 and hint == f"[*] {safe} fixable with --fix (8 more with --unsafe-fixes)"
 
