@@ -113,7 +113,8 @@ def test_macro_uses_of_an_unread_include_are_not_syntax_errors_and_the_rest_is_r
                           (6, 5, "not read: GVAR is used as a macro, and no #include read "
                                  "defines it")]
     assert len(unread) == 63  # one for each statement, more than the 50 syntax errors cap
-    assert "was not read (at A/config.cpp:1:1)" in found[1].message.replace(str(tmp_path) + "/", "")
+    assert "; an #include was not read (at A/config.cpp:1:1)" in found[1].message.replace(
+        str(tmp_path) + "/", "")
     # past them all, the states are read: the one without a macro is checked
     assert [(d.code, d.path) for d in found if d.code == "RTM701"] == [
         ("RTM701", "CfgGesturesMale.States.Plain.file")]
@@ -137,6 +138,7 @@ def test_cli_exits_0_on_a_component_whose_macros_are_outside(tmp_path):
     ("// every include read\nclass A { VERSION_CONFIG; };\n", "RTM710"),
     # only an include not read makes it a macro use
     ('#include "\\x\\y\\z.hpp"\nclass A { class GVAR(x) {}; };\n', "RTM708"),
+    ('#include "missing.hpp"\nclass A { class GVAR(x) {}; };\n', "RTM708"),
 ])
 def test_what_counts_as_a_macro_use_of_an_unread_include(tmp_path, config, code):
     write_tree({"A/config.cpp": config}, tmp_path)

@@ -34,7 +34,7 @@ def read(path: str | os.PathLike[str], folders: Iterable[str | os.PathLike[str]]
     mapped = pre.run(path)
     problems = [ConfigError(p.message, path=p.loc.file, line=p.loc.line, column=p.loc.column,
                             code=p.code) for p in pre.problems]
-    root, errors = parse_mapped(mapped, path=str(path))
+    root, errors = parse_mapped(mapped, path=str(path), macros_missing=bool(pre.unread))
     return root, problems + errors
 
 

@@ -218,8 +218,7 @@ class Addons:
         self._once(Issue(p.code, p.loc, p.path or self.game_path(path), p.message)
                    for p in pre.problems)
         # macros from an include that was not read (e.g. CBA's) leave their uses unexpanded
-        unread = [p for p in pre.problems if p.code == "RTM708" and p.path == "#include"]
-        return (None if pre.aborted else mapped), unread
+        return (None if pre.aborted else mapped), pre.unread
 
     def _parse(self, path: Path, mapped: Mapped | None, unread: list[Problem], into: ConfigClass,
                unit: int) -> list[Issue]:
@@ -227,8 +226,8 @@ class Addons:
         if mapped is None:
             return []
         _, errors = parse_mapped(mapped, into, unit, str(path), macros_missing=bool(unread))
-        hint = ("" if not unread else f"; an #include outside the checked tree was not read "
-                f"(at {unread[0].loc}{f', and {len(unread) - 1} more' if len(unread) > 1 else ''})")
+        hint = ("" if not unread else f"; an #include was not read (at {unread[0].loc}"
+                f"{f', and {len(unread) - 1} more' if len(unread) > 1 else ''})")
         return [Issue(e.code, e.loc, e.class_path or self.game_path(path), e.reason + hint)
                 for e in errors]
 

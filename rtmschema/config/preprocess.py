@@ -232,6 +232,12 @@ class Preprocessor:
         self.aborted = False
         self.expanded = 0  # characters made by macro expansion, at every nesting level
 
+    @property
+    def unread(self) -> list[Problem]:
+        """The #includes not read (outside the checked tree, missing, or a loop): the
+        macros they define are undefined."""
+        return [p for p in self.problems if p.path == "#include" and p.code in ("RTM708", "RTM711")]
+
     def run(self, path: Path, text: str | None = None) -> Mapped:
         """The file at ``path`` (or ``text`` as if it were that file) preprocessed."""
         if text is None:
