@@ -240,8 +240,11 @@ rules:
       reported as missing. A statement that the macros of an include not read (this one, or
       a missing one: RTM711) would make readable (`class GVAR(wave)`, `author =
       ECSTRING(common,Team);`, `VERSION_CONFIG;`) is not read either, and said here at the
-      macro, not as a syntax error. Informational: check the folders together (or keep the
-      other mod's headers in a HEMTT `include/` folder) to check it too.
+      macro, not as a syntax error. So is a `skeletonInherit` naming a class the model.cfg
+      only declares (`class Vehicle;`, defined by another model.cfg): its bones are not
+      known, and the animations of that skeleton are checked without one. Informational:
+      check the folders together (or keep the other mod's headers in a HEMTT `include/`
+      folder) to check it too.
     examples:
       pass:
         tree: *tree

@@ -262,3 +262,20 @@ def test_an_hpp_named_alone_is_read_where_its_config_includes_it(tmp_path):
     done = cli(str(Path("A") / "CfgMoves.hpp"), cwd=tmp_path)
     assert done.returncode == 1 and done.stdout.splitlines()[0].startswith(
         "A/CfgMoves.hpp:2:31: RTM710 error CfgMovesA.States.A_walk: expected '='")
+
+
+def test_a_skeleton_inheriting_a_class_only_declared_is_outside_not_unknown(tmp_path):
+    # a model.cfg that declares the base skeletons another model.cfg (the game's, a parent
+    # folder's) defines: 'class Vehicle;'
+    write_tree({
+        "V/config.cpp": ('class CfgMovesBasic;\nclass CfgMovesV: CfgMovesBasic { skeletonName = '
+                         '"V_Skeleton";\n  class States { class Open { file = "\\V\\open.rtm"; }; }; };\n'),
+        "V/model.cfg": ("class CfgSkeletons {\n    class Vehicle;\n    class V_Skeleton: Vehicle {\n"
+                        '        skeletonInherit = "Vehicle";\n'
+                        '        skeletonBones[] = {"door", ""}; };\n};\n'),
+        "V/open.rtm": {"rtm": {"bones": ["door", "wheel"]}},
+    }, tmp_path)
+    found = [(d.code, d.line) for d in findings(tmp_path, select="RTM4,RTM7")]
+    assert found == [("RTM708", 4)]  # and no RTM401 for 'wheel': the skeleton is not known
+    (outside,) = [d for d in findings(tmp_path, select="RTM708")]
+    assert "is declared here (class Vehicle;) but defined outside the checked tree" in outside.message

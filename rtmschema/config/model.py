@@ -274,7 +274,7 @@ class Addons:
 
         triples, problems = skeleton_pairs_located(skeletons, cls, outside)
         self.issues.extend(Issue(p.code, p.loc, path, p.message) for p in problems)
-        if any(p.code == "RTM705" for p in problems):
+        if any(p.code in ("RTM705", "RTM708") for p in problems):  # a loop, or bones not known
             return SkeletonDef(cls.name, None, cls.loc)
         return SkeletonDef(cls.name, self._tree_of(cls.name, triples, path), cls.loc)
 

@@ -45,7 +45,8 @@ def load(path: str | os.PathLike[str]) -> ConfigClass:
 
 
 class SkeletonProblem(NamedTuple):
-    code: str  # RTM703 (unknown skeletonInherit), RTM704 (odd), RTM705 (loop), RTM710
+    code: str  # RTM703 (unknown skeletonInherit), RTM704 (odd), RTM705 (loop), RTM708
+    # (skeletonInherit of a class only declared here: defined outside), RTM710
     loc: Loc
     message: str
 
@@ -83,7 +84,13 @@ def skeleton_pairs_located(skeletons: ConfigClass, cls: ConfigClass, outside: Ou
         base = skeletons.find_class(inherit)
         if base is None or not base.defined:
             found = outside(inherit) if outside is not None else None
-            if found is None:
+            if found is None and base is not None:  # ``class Vehicle;``: another model.cfg's
+                problems.append(SkeletonProblem(
+                    "RTM708", loc, f"skeletonInherit {inherit!r} of {node.name!r} is declared "
+                                   f"here (class {base.name};) but defined outside the checked "
+                                   "tree; its bones are not known, so the skeleton is not "
+                                   "checked against"))
+            elif found is None:
                 problems.append(SkeletonProblem(
                     "RTM703", loc, f"skeletonInherit {inherit!r} of {node.name!r} names no "
                                    "class defined in CfgSkeletons"))
