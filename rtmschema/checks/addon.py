@@ -105,7 +105,7 @@ def _plans(files: list[str], addons: Addons | None, override: Skeleton | None) -
         plan: Plan = []
         uses = addons.uses_of(path)
         for choice, skeleton in addons.skeletons_of(path):
-            if skeleton is None:  # RTM703 says so
+            if skeleton is None:  # RTM703 or RTM708 says so
                 continue
             user = next(r.user for r in uses if r.choice == choice)
             plan.append((skeleton, f"{choice}, for {user}"))
