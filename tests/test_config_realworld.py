@@ -279,3 +279,14 @@ def test_a_skeleton_inheriting_a_class_only_declared_is_outside_not_unknown(tmp_
     assert found == [("RTM708", 4)]  # and no RTM401 for 'wheel': the skeleton is not known
     (outside,) = [d for d in findings(tmp_path, select="RTM708")]
     assert "is declared here (class Vehicle;) but defined outside the checked tree" in outside.message
+
+
+def test_an_include_with_a_leading_slash_is_a_game_path_never_a_path_of_this_machine(tmp_path):
+    # '/x/cba/...' is how some mods write '\x\cba\...'; '/etc/...' must not be read from the host
+    host = tmp_path / "host.hpp"
+    host.write_text("class FromTheHost {};\n")
+    write_tree({"A/config.cpp": (f'#include "/x/cba/addons/main/script_macros_common.hpp"\n'
+                                 f'#include "{host}"\nclass X {{}};\n')}, tmp_path)
+    results = check_tree([tmp_path / "A"], select="RTM7")
+    assert [Path(r.path).name for r in results] == ["config.cpp"]
+    assert [(d.code, d.line) for d in results[0].diagnostics] == [("RTM708", 1), ("RTM708", 2)]

@@ -210,7 +210,8 @@ class Tree:
         """An ``#include``: relative to the including file, else a game path."""
         here = Path(including).parent
         relative = written.replace("\\", "/")
-        if not written.startswith("\\"):
+        game_path = relative.startswith("/")  # never a path of this machine: /etc/... too
+        if not game_path:
             candidate = Path(os.path.normpath(here / relative))  # "..\common.hpp" too
             if candidate.is_file():
                 return candidate
@@ -229,7 +230,7 @@ class Tree:
         for include in self.includes:
             if key in include.files:
                 return include.folder / include.files[key]
-        if found.kind == "outside" and written.startswith("\\"):
+        if found.kind == "outside" and game_path:
             return "outside"
         return "names no file"
 
