@@ -290,3 +290,16 @@ def test_an_include_with_a_leading_slash_is_a_game_path_never_a_path_of_this_mac
     results = check_tree([tmp_path / "A"], select="RTM7")
     assert [Path(r.path).name for r in results] == ["config.cpp"]
     assert [(d.code, d.line) for d in results[0].diagnostics] == [("RTM708", 1), ("RTM708", 2)]
+
+
+def test_the_unread_macro_uses_told_are_bounded(tmp_path, monkeypatch):
+    from rtmschema.config import classes
+    from rtmschema.config.classes import parse_mapped
+    from rtmschema.config.preprocess import preprocess
+    monkeypatch.setattr(classes, "MAX_UNREAD", 3)
+    (tmp_path / "config.cpp").write_text("".join(f"GVAR(g{i}) = 1;\n" for i in range(10))
+                                         + "after = 2;\n")
+    mapped, _ = preprocess(tmp_path / "config.cpp")
+    root, errors = parse_mapped(mapped, macros_missing=True)
+    assert [(e.code, e.line) for e in errors] == [("RTM708", 1), ("RTM708", 2), ("RTM708", 3)]
+    assert root.get("after") == 2  # and the rest is read
