@@ -110,11 +110,12 @@ rules:
   - code: RTM703
     slug: skeleton-unknown
     severity: error
-    summary: A skeleton name that no model.cfg under the tree nor the game defines.
+    summary: A skeleton name that no model.cfg or config under the tree nor the game defines.
     path: "*"
     doc: >-
       A `skeletonName` (or a `handAnim[]` skeleton, or a `skeletonInherit`) names a skeleton
-      that is neither a CfgSkeletons class of a model.cfg under the checked folders nor one
+      that is neither a CfgSkeletons class of a model.cfg (or of a config.cpp, where the game's
+      animation configs and older mods define theirs) under the checked folders nor one
       rtmschema knows as the game's (OFP2_ManSkeleton); the message quotes the name. The
       game cannot map the animation's bones and logs "Skeleton ... not found"; the
       animations it chooses for are checked without a skeleton. Fix the name, or check the
@@ -233,10 +234,17 @@ rules:
     summary: A reference outside the checked tree, not checked.
     path: "*"
     doc: >-
-      A game path (an animation, or an `#include`) into a prefix that no addon under the
-      checked folders provides, such as the game's own `\A3\...` or another mod's. It cannot
-      be checked here, and it is not reported as missing. Informational: check the folders
-      together to check it too.
+      A game path (an animation, an `#include`, or an `#if __has_include(...)`, then taken
+      as absent) into a prefix that no addon under the checked folders provides, such as the
+      game's own `\A3\...` or another mod's. It cannot be checked here, and it is not
+      reported as missing. A statement that the macros of an include not read (this one, or
+      a missing one: RTM711) would make readable (`class GVAR(wave)`, `author =
+      ECSTRING(common,Team);`, `VERSION_CONFIG;`) is not read either, and said here at the
+      macro, not as a syntax error. So is a `skeletonInherit` naming a class the model.cfg
+      only declares (`class Vehicle;`, defined by another model.cfg): its bones are not
+      known, and the animations of that skeleton are checked without one. Informational:
+      check the folders together (or keep the other mod's headers in a HEMTT `include/`
+      folder) to check it too.
     examples:
       pass:
         tree: *tree

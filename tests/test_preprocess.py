@@ -157,3 +157,48 @@ def test_a_skipped_block_takes_no_branch_and_evaluates_none(tmp_path):
     got = values(tmp_path, "#ifdef NOPE\n#ifdef ALSO_NOPE\na = 1;\n#elif WHAT\na = 2;\n#else\n"
                            "a = 3;\n#endif\n#endif\n#\nb = 4;\n")
     assert got == {"b": (4, 11, 5)}
+
+
+def test_a_continuation_may_have_blanks_or_a_line_comment_after_its_backslash(tmp_path):
+    # CBA's script_macros_common.hpp (included by every CBA-based config) has a define whose
+    # second line is ``...;\ // comment``; read as ending there, its last lines were config
+    got = values(tmp_path,
+                 "#define F(n) class n {\\\n"
+                 "    file = #n;\\ // where the file is\n"
+                 "    v = 1;\\  \n"
+                 "}\n"
+                 "F(walk);\n"
+                 "after = 2;\n")
+    assert got == {"after": (2, 6, 9)}
+    mapped, _ = run(tmp_path, "#define F(n) class n {\\\n    file = #n;\\ // where\n    v = 1;\\\n}\nF(walk);\n")
+    root, errors = parse_mapped(mapped)
+    assert errors == [] and root.find_class("walk").get("file") == "walk"
+    assert root.find_class("walk").get("v") == 1
+
+
+def test_if_compares_two_values_as_the_game_does(tmp_path):
+    got = values(tmp_path,
+                 "#define A 1\n#define B 2\n#define X 16\n#define Y -18\n#define V ace\n"
+                 "#if B > A\na = 1;\n#endif\n"
+                 "#if X < Y\nb = 1;\n#else\nb = 2;\n#endif\n"
+                 "#if V == ace\nc = 1;\n#endif\n"
+                 "#if A != 1\nd = 1;\n#elif B >= 2\nd = 2;\n#endif\n"
+                 "#if A<=0\ne = 1;\n#endif\n")
+    assert {k: v[0] for k, v in got.items()} == {"a": 1, "b": 2, "c": 1, "d": 2}
+
+
+def test_if_has_include_asks_whether_the_file_is_there(tmp_path):
+    (tmp_path / "there.hpp").write_text("")
+    mapped, problems = run(tmp_path,
+                           '#if __has_include("there.hpp")\na = 1;\n#endif\n'
+                           '#if __has_include("gone.hpp")\nb = 1;\n#else\nb = 2;\n#endif\n'
+                           '#if __has_include("x < y")\nc = 1;\n#endif\n')
+    root, errors = parse_mapped(mapped)
+    assert (problems, errors) == ([], [])
+    assert (root.get("a"), root.get("b"), root.get("c")) == (1, 2, None)
+
+
+def test_if_on_what_cannot_be_compared_is_a_finding(tmp_path):
+    _, problems = run(tmp_path, "#if a < b\n#endif\n")
+    (p,) = problems
+    assert (p.code, p.loc.line) == ("RTM710", 1) and "numbers for the last four" in p.message

@@ -10,8 +10,8 @@
 - for each, the skeleton chosen (:class:`Choice`): the ``skeletonName`` of its moves or
   gestures class (inherited), or for the game's own classes the data file
   ``rtmschema/data/game_skeletons.yaml``; ``handAnim[]`` names its own;
-- the skeletons: ``CfgSkeletons`` classes of the model.cfg files (``skeletonInherit``
-  followed), then the built-ins;
+- the skeletons: ``CfgSkeletons`` classes of the model.cfg files, then of the configs
+  (``skeletonInherit`` followed), then the built-ins;
 - every problem met on the way (:class:`Issue`, with its rule code and place).
 
 :meth:`Addons.skeletons_of` answers, for one animation, which skeletons the
@@ -35,7 +35,7 @@ from ..skeleton import Skeleton, SkeletonError
 from .addon import Resolved, Tree, folders_around
 from .classes import ConfigClass, Property, parse_mapped
 from .modelcfg import skeleton_pairs_located
-from .preprocess import Loc, Preprocessor
+from .preprocess import Loc, Mapped, Preprocessor, Problem
 
 GAME_SKELETONS = Path(__file__).resolve().parents[1] / "data" / "game_skeletons.yaml"
 
@@ -97,6 +97,30 @@ def game_skeletons() -> dict[str, tuple[str, str, Loc]]:
     return out
 
 
+def _load_order(root: ConfigClass, units: int) -> list[int]:
+    """The configs (by unit) in the order the game loads them: each after the ones whose
+    CfgPatches classes its requiredAddons[] name, else in the order found (a loop, or a
+    name no checked config defines, leaves that order)."""
+    patches = root.find_class("CfgPatches")
+    addons = [a for a in patches.classes() if a.defined] if patches is not None else []
+    unit_of = {a.name.lower(): a.unit for a in addons}
+    needs: list[set[int]] = [set() for _ in range(units)]
+    for addon in addons:
+        required = addon.get("requiredAddons", [])
+        for name in required if isinstance(required, list) else []:
+            if isinstance(name, str) and unit_of.get(name.lower(), addon.unit) != addon.unit:
+                needs[addon.unit].add(unit_of[name.lower()])
+    order: list[int] = []
+    done: set[int] = set()
+    waiting = list(range(units))
+    while waiting:
+        ready = next((u for u in waiting if needs[u] <= done), waiting[0])
+        order.append(ready)
+        done.add(ready)
+        waiting.remove(ready)
+    return order
+
+
 def _unexpanded(value: str) -> bool:
     """``QUOTE(PATHTOF(anims\\x.rtm))`` left as a bare word: a macro the configs read do
     not define."""
@@ -125,8 +149,17 @@ class Addons:
     def read(cls, folders: Iterable[str | os.PathLike[str]]) -> Addons:
         self = cls(Tree.find(folders))
         units = [(root, config) for root in self.tree.roots for config in root.configs()]
-        for unit, (_, config) in enumerate(units):
-            self._preprocess(config, self.root, unit)
+        prepared = [(config, *self._preprocess(config)) for _, config in units]
+        # in the game's load order: an addon after those its CfgPatches requiredAddons[] name
+        order = list(range(len(units)))
+        for _ in range(2):  # read again only when that order is another
+            self.root = ConfigClass("", Loc("", 1, 1))
+            found = [issue for unit in order for issue in self._parse(*prepared[unit], self.root, unit)]
+            loaded = _load_order(self.root, len(units))
+            if loaded == order:
+                break
+            order = loaded
+        self._once(found)
         patches = self.root.members.get("cfgpatches")
         if isinstance(patches, ConfigClass):
             for addon in patches.classes():
@@ -138,39 +171,83 @@ class Addons:
                                      "config.cpp it was made from"))
         for model_cfg in self.tree.model_cfgs():
             self._read_model_cfg(model_cfg)
+        self._define_skeletons(self.root)
         self._find_references()
         return self
 
     @classmethod
     def read_alone(cls, path: str | os.PathLike[str]) -> Addons:
         """One config file named alone (a config.cpp, an .hpp, a model.cfg): its own
-        problems only, its includes found in the addons around it."""
+        problems only, its includes found in the addons around it. An .hpp that a
+        config.cpp of its addon includes is read there, with the macros defined before it."""
         path = Path(path)
         self = cls(Tree.around(path))
+        including = self._including(path)
         if path.name.lower() == "model.cfg":
             self._read_model_cfg(path)
         else:
-            self._preprocess(path, self.root, 0)
+            self._read(including or path, self.root)
+        if including is not None:  # what the rest of that config says is not this file's
+            self.issues = [i for i in self.issues if real(i.loc.file) == real(path)]
+            self.files_read = [f for f in self.files_read if real(f) == real(path)]
         return self
 
-    def _preprocess(self, path: Path, into: ConfigClass, unit: int) -> None:
+    def _including(self, path: Path) -> Path | None:
+        """The config.cpp of the file's addon that includes it (a config.cpp, a model.cfg
+        is read itself)."""
+        root = self.tree.root_of(real(path))
+        if root is None or path.name.lower() in ("config.cpp", "model.cfg"):
+            return None
+        for config in root.configs():
+            pre = Preprocessor(self.tree.resolve_include)
+            pre.run(config)
+            if any(real(f) == real(path) for f in pre.files):  # named as the file was named
+                return path.parent / os.path.relpath(config, real(path).parent)
+        return None
+
+    def _read(self, path: Path, into: ConfigClass) -> None:
+        """One config (with its includes) read into ``into``, its problems said."""
+        self._once(self._parse(path, *self._preprocess(path), into, 0))
+
+    def _preprocess(self, path: Path) -> tuple[Mapped | None, list[Problem]]:
+        """A config preprocessed (None when it cannot be read), and the #includes not
+        read; its preprocessor problems are said."""
         pre = Preprocessor(self.tree.resolve_include)
         mapped = pre.run(path)
         self.files_read.extend(p for p in pre.files if p not in self.files_read)
-        self.issues.extend(Issue(p.code, p.loc, p.path or self.game_path(path), p.message)
-                           for p in pre.problems)
-        if pre.aborted:
-            return
-        _, errors = parse_mapped(mapped, into, unit, str(path))
+        self._once(Issue(p.code, p.loc, p.path or self.game_path(path), p.message)
+                   for p in pre.problems)
         # macros from an include that was not read (e.g. CBA's) leave their uses unexpanded
-        hint = ("; an #include outside the checked tree was not read, so its macros are "
-                "undefined" if any(p.code == "RTM708" for p in pre.problems) else "")
-        self.issues.extend(Issue("RTM710", e.loc, e.class_path or self.game_path(path),
-                                 e.reason + hint) for e in errors)
+        return (None if pre.aborted else mapped), pre.unread
+
+    def _parse(self, path: Path, mapped: Mapped | None, unread: list[Problem], into: ConfigClass,
+               unit: int) -> list[Issue]:
+        """A preprocessed config parsed into ``into``: its syntax problems."""
+        if mapped is None:
+            return []
+        _, errors = parse_mapped(mapped, into, unit, str(path), macros_missing=bool(unread))
+        hint = ("" if not unread else f"; an #include was not read (at {unread[0].loc}"
+                f"{f', and {len(unread) - 1} more' if len(unread) > 1 else ''})")
+        return [Issue(e.code, e.loc, e.class_path or self.game_path(path), e.reason + hint)
+                for e in errors]
+
+    def _once(self, issues: Iterable[Issue]) -> None:
+        """Problems of a config not yet said: a header several addons include (their
+        script_macros.hpp) is read once for each, its problems are said once."""
+        said = {(i.code, i.loc, i.message) for i in self.issues}
+        for issue in issues:
+            if (issue.code, issue.loc, issue.message) not in said:
+                said.add((issue.code, issue.loc, issue.message))
+                self.issues.append(issue)
 
     def _read_model_cfg(self, path: Path) -> None:
         root = ConfigClass("", Loc(str(path), 1, 1))
-        self._preprocess(path, root, 0)
+        self._read(path, root)
+        self._define_skeletons(root)
+
+    def _define_skeletons(self, root: ConfigClass) -> None:
+        """The ``CfgSkeletons`` classes of a model.cfg, or of the configs (as the game's own
+        animation configs and older mods define theirs), not defined before."""
         skeletons = root.find_class("CfgSkeletons")
         if skeletons is None:
             return
@@ -197,7 +274,7 @@ class Addons:
 
         triples, problems = skeleton_pairs_located(skeletons, cls, outside)
         self.issues.extend(Issue(p.code, p.loc, path, p.message) for p in problems)
-        if any(p.code == "RTM705" for p in problems):
+        if any(p.code in ("RTM705", "RTM708") for p in problems):  # a loop, or bones not known
             return SkeletonDef(cls.name, None, cls.loc)
         return SkeletonDef(cls.name, self._tree_of(cls.name, triples, path), cls.loc)
 
@@ -242,10 +319,7 @@ class Addons:
         if prop is None or not isinstance(prop.value, str) or not prop.value.strip():
             return
         written = prop.value
-        if _unexpanded(written):
-            self.issues.append(Issue("RTM708", prop.value_loc, f"{state.path}.file",
-                                     f"{written} is a macro use that was not expanded (its "
-                                     "#define is outside the checked tree); not checked"))
+        if not self._expanded(written, prop.value_loc, f"{state.path}.file"):
             return
         target = written if written.lower().endswith(".rtm") else written + ".rtm"
         looped = None
@@ -256,6 +330,14 @@ class Addons:
                                          prop.value_loc, choice, looped,
                                          self.tree.resolve(target)))
 
+    def _expanded(self, written: str, loc: Loc, path: str) -> bool:
+        """Whether a file name is one, not a macro use left as written (then said)."""
+        if _unexpanded(written):
+            self.issues.append(Issue("RTM708", loc, path, f"{written} is a macro use that was not "
+                                     "expanded (no #define of it was read); not checked"))
+            return False
+        return True
+
     def _hand_anims(self, weapon: ConfigClass) -> None:
         prop = weapon.members.get("handanim")
         if not isinstance(prop, Property) or not isinstance(prop.value, list):
@@ -264,6 +346,8 @@ class Addons:
         for i in range(0, len(values) - 1, 2):
             skeleton, written = values[i], values[i + 1]
             if not isinstance(skeleton, str) or not isinstance(written, str) or not written:
+                continue
+            if not self._expanded(written, prop.item_loc(i + 1), f"{weapon.path}.handAnim[{i + 1}]"):
                 continue
             target = written if written.lower().endswith(".rtm") else written + ".rtm"
             choice = Choice(skeleton, f"{weapon.path}.handAnim[{i}]", prop.item_loc(i))

@@ -1,0 +1,305 @@
+"""Configs as real mods write them (found sweeping ACE3, CBA_A3 and other public mods):
+each test is a small reproduction, written here, of a construct the game accepts."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from rtmschema.checks.addon import check_tree, diagnostics
+from rtmschema.schema.examples import write_tree
+
+ROOT = Path(__file__).resolve().parent.parent
+
+SKELETON = ('class CfgSkeletons { class A_Skeleton { skeletonBones[] = '
+            '{"Pelvis", "", "Spine", "Pelvis"}; }; };\n')
+
+
+def findings(*folders: Path, **kw) -> list:
+    return list(diagnostics(check_tree(list(folders), **kw)))
+
+
+def cli(*args: str, cwd: Path) -> subprocess.CompletedProcess:
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    return subprocess.run([sys.executable, "-m", "rtmschema", "check", *args], cwd=cwd,
+                          env=env, capture_output=True, text=True, timeout=120)
+
+
+# A HEMTT project: the headers of another mod it includes by game path live in include/.
+HEMTT_PROJECT = {
+    "proj/include/x/cba/addons/main/script_macros_common.hpp": (
+        "#define DOUBLES(var1,var2) ##var1##_##var2\n#define QUOTE(var1) #var1\n"
+        "#define ADDON DOUBLES(PREFIX,COMPONENT)\n#define GVAR(var1) DOUBLES(ADDON,var1)\n"
+        "#define PATHTOF(var1) \\MAINPREFIX\\PREFIX\\addons\\COMPONENT\\var1\n"),
+    "proj/addons/a/$PBOPREFIX$": "z\\p\\addons\\a\n",
+    "proj/addons/a/script_component.hpp": (
+        "#define MAINPREFIX z\n#define PREFIX p\n#define COMPONENT a\n"
+        '#include "\\x\\cba\\addons\\main\\script_macros_common.hpp"\n'),
+    "proj/addons/a/config.cpp": (
+        '#include "script_component.hpp"\n'
+        "class CfgMovesBasic;\n"
+        "class CfgMovesA: CfgMovesBasic {\n"
+        '    skeletonName = "A_Skeleton";\n'
+        "    class States {\n"
+        "        class GVAR(walk) { file = QUOTE(PATHTOF(anims\\walk.rtm)); looped = 0; };\n"
+        "        class GVAR(run) { file = QUOTE(PATHTOF(anims\\run.rtm)); looped = 0; };\n"
+        "    };\n};\n"),
+    "proj/addons/a/model.cfg": SKELETON,
+    "proj/addons/a/anims/walk.rtm": {"rtm": {}},
+}
+
+
+@pytest.mark.parametrize("checked", ["proj", "proj/addons", "proj/addons/a"])
+def test_a_hemtt_projects_include_folder_answers_game_path_includes(tmp_path, checked):
+    write_tree(HEMTT_PROJECT, tmp_path)
+    found = [(d.code, d.path, d.line) for d in findings(tmp_path / checked, select="RTM7")]
+    assert found == [("RTM701", "CfgMovesA.States.p_a_run.file", 7)]
+
+
+def test_without_the_include_folder_the_include_is_outside(tmp_path):
+    write_tree({k: v for k, v in HEMTT_PROJECT.items() if "/include/" not in k}, tmp_path)
+    found = [d for d in findings(tmp_path / "proj", select="RTM708") if d.path == "#include"]
+    assert [(Path(d.file).name, d.line) for d in found] == [("script_component.hpp", 4)]
+
+
+def test_an_include_folder_after_an_addon_in_the_walk_is_found_too(tmp_path):
+    # "a_addon" sorts before "include": the walk has left the addon when it meets it
+    project = {k.replace("proj/addons/a/", "proj/a_addon/").replace("proj/", "top/"): v
+               for k, v in HEMTT_PROJECT.items()}
+    write_tree(project, tmp_path)
+    found = [(d.code, d.path) for d in findings(tmp_path / "top", select="RTM7")]
+    assert found == [("RTM701", "CfgMovesA.States.p_a_run.file")]
+
+
+def test_a_header_every_addon_includes_has_its_problems_said_once(tmp_path):
+    # ACE3's addons/main/script_macros.hpp is included by every component's config
+    header = ('#include "\\x\\cba\\addons\\main\\script_macros_common.hpp"\n'
+              "oops = ;\n")
+    write_tree({"m/main/$PBOPREFIX$": "z\\m\\main\n", "m/main/config.cpp": '#include "macros.hpp"\n',
+                "m/main/macros.hpp": header,
+                "m/a/config.cpp": '#include "\\z\\m\\main\\macros.hpp"\n',
+                "m/b/config.cpp": '#include "\\z\\m\\main\\macros.hpp"\n'}, tmp_path)
+    found = [(d.code, Path(d.file).name, d.line) for d in findings(tmp_path / "m", select="RTM7")]
+    assert found == [("RTM708", "macros.hpp", 1), ("RTM710", "macros.hpp", 2)]
+
+
+# An ACE3-style component checked without the addon whose header defines its macros.
+COMPONENT = (
+    '#include "\\z\\ace\\addons\\main\\script_macros.hpp"\n'
+    "class CfgPatches { class ADDON { author = ECSTRING(common,ACETeam);\n"
+    "    PBO_URL\n    VERSION_CONFIG; units[] = {}; }; };\n"
+    "class CfgMovesBasic { class ManActions {\n"
+    + "".join(f"    GVAR(g{i}) = QGVAR(g{i});\n" for i in range(60))
+    + "}; };\n"
+    "class CfgGesturesMale { skeletonName = \"A_Skeleton\";\n"
+    "  class States { class GVAR(wave) { file = \"\\A\\anims\\wave.rtm\"; };\n"
+    "    class Plain { file = \"\\A\\anims\\gone.rtm\"; }; }; };\n")
+
+
+def test_macro_uses_of_an_unread_include_are_not_syntax_errors_and_the_rest_is_read(tmp_path):
+    write_tree({"A/config.cpp": COMPONENT, "A/model.cfg": SKELETON}, tmp_path)
+    found = findings(tmp_path, select="RTM7", ignore="RTM707")
+    assert not [d for d in found if d.code == "RTM710"]
+    unread = [(d.line, d.column, d.message.split(";")[0]) for d in found
+              if d.code == "RTM708" and "not read:" in d.message]
+    assert unread[:3] == [(2, 43, "not read: ECSTRING is used as a macro, and no #include read "
+                                  "defines it"),
+                          (3, 5, "not read: PBO_URL is used as a macro, and no #include read "
+                                 "defines it"),
+                          (6, 5, "not read: GVAR is used as a macro, and no #include read "
+                                 "defines it")]
+    assert len(unread) == 63  # one for each statement, more than the 50 syntax errors cap
+    assert "; an #include was not read (at A/config.cpp:1:1)" in found[1].message.replace(
+        str(tmp_path) + "/", "")
+    # past them all, the states are read: the one without a macro is checked
+    assert [(d.code, d.path) for d in found if d.code == "RTM701"] == [
+        ("RTM701", "CfgGesturesMale.States.Plain.file")]
+
+
+def test_cli_exits_0_on_a_component_whose_macros_are_outside(tmp_path):
+    write_tree({"A/config.cpp": COMPONENT.replace("gone.rtm", "wave.rtm"), "A/model.cfg": SKELETON,
+                "A/anims/wave.rtm": {"rtm": {}}}, tmp_path)
+    done = cli("A", "--select", "RTM7", cwd=tmp_path)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "RTM710" not in done.stdout
+
+
+@pytest.mark.parametrize(("config", "code"), [
+    # a real syntax error stays one, include read or not
+    ('#include "\\x\\y\\z.hpp"\nclass A { looped 0; };\n', "RTM710"),
+    ('#include "\\x\\y\\z.hpp"\nclass A { x = ; };\n', "RTM710"),
+    ('#include "\\x\\y\\z.hpp"\nclass A { class ; };\n', "RTM710"),
+    # with every include read, an undefined macro is the config's error
+    ("// every include read\nclass A { class GVAR(x) {}; };\n", "RTM710"),
+    ("// every include read\nclass A { VERSION_CONFIG; };\n", "RTM710"),
+    # only an include not read makes it a macro use
+    ('#include "\\x\\y\\z.hpp"\nclass A { class GVAR(x) {}; };\n', "RTM708"),
+    ('#include "missing.hpp"\nclass A { class GVAR(x) {}; };\n', "RTM708"),
+])
+def test_what_counts_as_a_macro_use_of_an_unread_include(tmp_path, config, code):
+    write_tree({"A/config.cpp": config}, tmp_path)
+    found = findings(tmp_path, select="RTM708,RTM710")
+    assert [d.code for d in found if d.line == 2] == [code]
+
+
+def test_has_include_of_another_addon_follows_the_checked_tree(tmp_path):
+    # an optional dependency, as mods write their CfgPatches and compatibility states
+    config = ('#if __has_include("\\z\\ace\\addons\\main\\script_component.hpp")\n'
+              "class CfgPatches { class a { requiredAddons[] = {\"ace_main\"}; }; };\n"
+              "#else\n"
+              "class CfgPatches { class a { requiredAddons[] = {}; }; };\n"
+              "#endif\n")
+    write_tree({"A/config.cpp": config}, tmp_path)
+    (absent,) = findings(tmp_path / "A", select="RTM7")
+    assert (absent.code, absent.line, absent.path) == ("RTM708", 1, "#if")
+    assert "taken as absent" in absent.message
+    write_tree({"ace/$PBOPREFIX$": "z\\ace\\addons\\main\n", "ace/config.cpp": "x = 1;\n",
+                "ace/script_component.hpp": ""}, tmp_path)
+    assert findings(tmp_path, select="RTM7") == []
+    import rtmschema.config
+    root = rtmschema.config.load(tmp_path / "A" / "config.cpp", [tmp_path])
+    assert root.find_class("CfgPatches").find_class("a").get("requiredAddons") == ["ace_main"]
+
+
+def test_exec_and_eval_are_read_as_the_game_reads_them(tmp_path):
+    # dialog configs compute their layout with __EXEC and __EVAL (SQF run while loading)
+    from rtmschema.config.classes import parse_mapped
+    from rtmschema.config.preprocess import preprocess
+    (tmp_path / "config.cpp").write_text(
+        "class Dialog {\n"
+        "    __EXEC( _x = 0.0075;  _y = 0.01;)\n"
+        "    __EXEC(_w = \"a;)\" + str 2);\n"
+        "    x = __EVAL(_x * 12);\n"
+        "    list[] = {__EVAL(format [\"%1,%2\", 1, 2]), 3, __EVAL(max(1, 2))};\n"
+        "    after = 1;\n"
+        "};\n")
+    mapped, problems = preprocess(tmp_path / "config.cpp")
+    root, errors = parse_mapped(mapped)
+    assert (problems, errors) == ([], [])
+    dialog = root.find_class("Dialog")
+    assert set(dialog.members) == {"x", "list", "after"}
+    assert dialog.get("x") == "__EVAL(_x * 12)"
+    assert dialog.get("list") == ['__EVAL(format ["%1,%2", 1, 2])', 3, "__EVAL(max(1, 2))"]
+    assert dialog.get("after") == 1
+
+
+def test_addons_are_read_in_the_order_their_required_addons_give(tmp_path):
+    # a compatibility addon that sorts first changes a state of the addon it requires: the
+    # game loads it after that one, so its file is the one played
+    write_tree({
+        "m/a_compat/config.cpp": (
+            'class CfgPatches { class a_compat { requiredAddons[] = {"Z_Main"}; }; };\n'
+            "class CfgMovesBasic;\nclass CfgMovesMaleSdr: CfgMovesBasic { class States {\n"
+            '    class z_Walk { file = "\\a_compat\\anims\\walk2.rtm"; }; }; };\n'),
+        "m/a_compat/anims/walk2.rtm": {"rtm": {}},
+        "m/z_main/config.cpp": (
+            'class CfgPatches { class z_main { requiredAddons[] = {"A3_Anims_F"}; }; };\n'
+            "class CfgMovesBasic;\nclass CfgMovesMaleSdr: CfgMovesBasic { class States {\n"
+            '    class z_Walk { file = "\\A3\\anims_f\\data\\anim\\walk.rtm"; looped = 1; }; }; };\n'),
+    }, tmp_path)
+    assert findings(tmp_path / "m", select="RTM7") == []
+
+
+def test_a_handanim_left_as_a_macro_use_is_said_so_not_called_outside(tmp_path):
+    # as LS and other CBA-based weapon mods write it, checked without CBA's macros
+    write_tree({"W/config.cpp": (
+        '#include "\\x\\cba\\addons\\main\\script_macros_common.hpp"\n'
+        "class CfgWeapons { class Rifle_Base_F; class W_Gun: Rifle_Base_F {\n"
+        '    handAnim[] = {"OFP2_ManSkeleton", QPATHTOF(anims\\gun_handanim.rtm)}; }; };\n')},
+        tmp_path)
+    found = [d for d in findings(tmp_path, select="RTM708") if d.path != "#include"]
+    assert [(d.path, d.line, d.column) for d in found] == [("CfgWeapons.W_Gun.handAnim[1]", 3, 39)]
+    assert found[0].message == ("QPATHTOF(anims\\gun_handanim.rtm) is a macro use that was not "
+                                "expanded (no #define of it was read); not checked")
+
+
+def test_a_skeleton_a_config_defines_is_known_and_checked_against(tmp_path):
+    # DayZ-era animation addons define their creatures' skeletons in config.cpp, as the
+    # game's own animation configs do, not in a model.cfg
+    write_tree({
+        "D/config.cpp": (
+            "class CfgSkeletons {\n"
+            "    class Default { isDiscrete = 1; skeletonInherit = \"\"; skeletonBones[] = {}; };\n"
+            "    class D_Skeleton: Default { isDiscrete = 0;\n"
+            '        skeletonBones[] = {"Hips", "", "spine", "Hips", "tail", "Hips",}; };\n'
+            "};\n"
+            'class CfgMovesD { skeletonName = "D_Skeleton";\n'
+            '    class States { class Bark { file = "\\D\\bark.rtm"; looped = 0; }; }; };\n'),
+        "D/bark.rtm": {"rtm": {"bones": ["Hips", "spine", "tail", "wing"]}},
+    }, tmp_path)
+    found = [(d.code, d.message.split(" (")[0]) for d in findings(tmp_path, select="RTM4,RTM7")]
+    assert found == [("RTM401", "'wing' is not a bone of the skeleton 'D_Skeleton'")]
+
+
+def test_after_the_syntax_error_cap_the_unread_rest_is_not_also_unclosed(tmp_path):
+    from rtmschema.config.classes import MAX_ERRORS, parse_mapped
+    from rtmschema.config.preprocess import preprocess
+    (tmp_path / "config.cpp").write_text(
+        "class A {\n  class B {\n" + "    x 1;\n" * (MAX_ERRORS + 5) + "  };\n};\n")
+    mapped, _ = preprocess(tmp_path / "config.cpp")
+    _, errors = parse_mapped(mapped)
+    assert len(errors) == MAX_ERRORS + 1
+    assert errors[-1].reason == f"{MAX_ERRORS} syntax errors; the rest of the config is not read"
+
+
+def test_an_hpp_named_alone_is_read_where_its_config_includes_it(tmp_path):
+    # a pre-commit hook or an editor passes the changed CfgMoves.hpp: its macros come from
+    # the config.cpp that includes it
+    write_tree({
+        "A/config.cpp": '#define GVAR(x) A_##x\nclass CfgMovesBasic;\n#include "CfgMoves.hpp"\n'
+                        "oops 1;\n",
+        "A/CfgMoves.hpp": ("class CfgMovesA: CfgMovesBasic { class States {\n"
+                           "    class GVAR(walk) { looped 0; };\n"
+                           "    class GVAR(run) { looped = 0; }; }; };\n"),
+    }, tmp_path)
+    results = check_tree([str(tmp_path / "A" / "CfgMoves.hpp")])
+    assert [(Path(r.path).name, [(d.code, d.line, d.path) for d in r.diagnostics])
+            for r in results] == [("CfgMoves.hpp", [("RTM710", 2, "CfgMovesA.States.A_walk")])]
+    done = cli(str(Path("A") / "CfgMoves.hpp"), cwd=tmp_path)
+    assert done.returncode == 1 and done.stdout.splitlines()[0].startswith(
+        "A/CfgMoves.hpp:2:31: RTM710 error CfgMovesA.States.A_walk: expected '='")
+
+
+def test_a_skeleton_inheriting_a_class_only_declared_is_outside_not_unknown(tmp_path):
+    # a model.cfg that declares the base skeletons another model.cfg (the game's, a parent
+    # folder's) defines: 'class Vehicle;'
+    write_tree({
+        "V/config.cpp": ('class CfgMovesBasic;\nclass CfgMovesV: CfgMovesBasic { skeletonName = '
+                         '"V_Skeleton";\n  class States { class Open { file = "\\V\\open.rtm"; }; }; };\n'),
+        "V/model.cfg": ("class CfgSkeletons {\n    class Vehicle;\n    class V_Skeleton: Vehicle {\n"
+                        '        skeletonInherit = "Vehicle";\n'
+                        '        skeletonBones[] = {"door", ""}; };\n};\n'),
+        "V/open.rtm": {"rtm": {"bones": ["door", "wheel"]}},
+    }, tmp_path)
+    found = [(d.code, d.line) for d in findings(tmp_path, select="RTM4,RTM7")]
+    assert found == [("RTM708", 4)]  # and no RTM401 for 'wheel': the skeleton is not known
+    (outside,) = [d for d in findings(tmp_path, select="RTM708")]
+    assert "is declared here (class Vehicle;) but defined outside the checked tree" in outside.message
+
+
+def test_an_include_with_a_leading_slash_is_a_game_path_never_a_path_of_this_machine(tmp_path):
+    # '/x/cba/...' is how some mods write '\x\cba\...'; '/etc/...' must not be read from the host
+    host = tmp_path / "host.hpp"
+    host.write_text("class FromTheHost {};\n")
+    write_tree({"A/config.cpp": (f'#include "/x/cba/addons/main/script_macros_common.hpp"\n'
+                                 f'#include "{host}"\nclass X {{}};\n')}, tmp_path)
+    results = check_tree([tmp_path / "A"], select="RTM7")
+    assert [Path(r.path).name for r in results] == ["config.cpp"]
+    assert [(d.code, d.line) for d in results[0].diagnostics] == [("RTM708", 1), ("RTM708", 2)]
+
+
+def test_the_unread_macro_uses_told_are_bounded(tmp_path, monkeypatch):
+    from rtmschema.config import classes
+    from rtmschema.config.classes import parse_mapped
+    from rtmschema.config.preprocess import preprocess
+    monkeypatch.setattr(classes, "MAX_UNREAD", 3)
+    (tmp_path / "config.cpp").write_text("".join(f"GVAR(g{i}) = 1;\n" for i in range(10))
+                                         + "after = 2;\n")
+    mapped, _ = preprocess(tmp_path / "config.cpp")
+    root, errors = parse_mapped(mapped, macros_missing=True)
+    assert [(e.code, e.line) for e in errors] == [("RTM708", 1), ("RTM708", 2), ("RTM708", 3)]
+    assert root.get("after") == 2  # and the rest is read
