@@ -67,6 +67,33 @@ def test_a_huge_lzo_array_is_refused_before_decompressing():
     assert (info.value.path, info.value.offset) == ("frames[0].nElements", span.offset)
 
 
+def test_arrays_of_counts_the_header_does_not_declare_are_charged_too():
+    """Frames whose own count is not the header's bone count are not covered by what the
+    header's counts charged: 40 frames of 300,000 poses each, LZO1X from 22 kB of zeros,
+    would decompress to 168 MB of a 0.9 MB file; each frame alone is within the limit."""
+    import lzokay
+    import tracemalloc
+
+    n_frames, poses = 40, 300_000
+    head = b"BMTR" + struct.pack("<IB3fIIII", 5, 1, 0, 0, 0, n_frames, 0, 1, 1) + b"a\0" \
+        + struct.pack("<II", 0, 0)
+    times = struct.pack("<IB", n_frames, 0) + struct.pack(f"<{n_frames}f", *range(n_frames))
+    frame = struct.pack("<IB", poses, 2) + lzokay.compress(bytes(14 * poses))
+    data = head + times + frame * n_frames
+    limit = 16 * 2**20  # four frames' 4.2 MB
+    tracemalloc.start()
+    try:
+        decoded = rtmschema.decode(data, limits=Limits(memory_bytes=limit))
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    err = decoded.error
+    assert isinstance(err, LimitError) and err.path == "frames[3].nElements"
+    assert err.offset == len(head + times) + 3 * len(frame)
+    assert "arrays of counts the header does not declare (this one: 300000 bones)" in err.reason
+    assert peak < 2 * limit
+
+
 def test_check_cli_reports_the_limit_without_a_traceback(tmp_path):
     path = tmp_path / "hostile.rtm"
     path.write_bytes(_hostile())

@@ -307,6 +307,11 @@ class _Reader:
                     f"can hold", offset=offset, parts=parts + count.segments)
             if size > self.budget:
                 raise self.refuse(f"an array of {n} {what}", size, offset, parts + count.segments)
+            if n != expect:  # the header's count charged other sizes: this one is charged here
+                self.spent += size
+                if self.spent > self.budget:
+                    raise self.refuse(f"arrays of counts the header does not declare (this one: "
+                                      f"{n} {what})", self.spent, offset, parts + count.segments)
             raw, used = lzo.decompress(data, at, size, parts + _PREFIX_FIELDS["Data"])
             return (raw, ArraySpan(offset, at, used, True, n)), at + used
 
