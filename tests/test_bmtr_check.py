@@ -149,3 +149,22 @@ def test_a_bone_name_count_too_large_for_the_data_is_reported_with_its_value():
     assert diags["RTM601"].message == ("nBones is 3, NoOfBones is 4294967295; "
                                        "expected the same count twice")
     assert (diags["RTM002"].path, diags["RTM002"].offset) == ("header.NoOfBones", 33)
+
+
+@pytest.mark.parametrize("version", [3, 5])
+def test_the_header_count_rules_read_a_bmtr_header_as_a_plain_one(version):
+    """RTM208 (no frames), RTM209 (no bones) and RTM403 (a skeleton bone not animated)
+    take the counts a BMTR header declares as they take the plain header's."""
+    empty = _file(n_frames=0, version=version)
+    assert _found(empty) == {("RTM208", "header.nFrames")}
+    assert {(d.code, d.offset) for d in check(empty)} == {
+        ("RTM208", rtmschema.decode(empty).offset_of(("header", "nFrames")))}
+    no_bones = build_bmtr([], np.linspace(0, 1, 3), *rest_pose(3, 0), version=version)
+    assert ("RTM209", "header.nBones") in _found(no_bones)
+    skeleton = rtmschema.Skeleton("Three", [("pelvis", None), ("spine", "pelvis"),
+                                            ("spine1", "spine"), ("head", "spine1")])
+    assert [d.message for d in check(_file(version=version), skeleton=skeleton, select="RTM403")] \
+        == ["the skeleton 'Three' has 'head', which the file does not animate"]
+    # cut short in the bone names: which bones are missing is unknown
+    cut = _file(version=version)[:40]
+    assert check(cut, skeleton=skeleton, select="RTM403") == []

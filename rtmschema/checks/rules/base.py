@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 import numpy as np
 
 from ... import grammar, layout
+from ...bmtr.codec import BmtrSource
 from ...decoded import Decoded
 from ...errors import PathPart
 
@@ -49,13 +50,19 @@ class Context:
         return self.decoded.animation
 
     @cached_property
-    def header(self) -> np.void | None:
-        """The fixed RTM_0101 header (counts as declared), if the bytes hold one."""
+    def counts(self) -> tuple[int, int] | None:
+        """``(nFrames, nBones)`` as the file's header declares them, plain or BMTR; None
+        when the bytes end before them (or hold no header)."""
+        source = self.decoded.bmtr
+        if isinstance(source, BmtrSource):  # both counts are read once NoOfBones, after them, is
+            data = source.data
+            return None if data.n_names is None else (data.header_frames, data.n_bones)
         at = self.decoded.plain_offset
         if (self.data[at:at + len(grammar.SIGNATURE)] != grammar.SIGNATURE
                 or len(self.data) < at + layout.HEADER.itemsize):
             return None
-        return np.frombuffer(self.data, layout.HEADER, count=1, offset=at)[0]
+        header = np.frombuffer(self.data, layout.HEADER, count=1, offset=at)[0]
+        return int(header["nFrames"]), int(header["nBones"])
 
     @property
     def header_names(self) -> np.ndarray:

@@ -38,7 +38,7 @@ def skeleton_bone_case(ctx: Context, params: Mapping[str, Any]) -> Iterator[Find
 @rule("RTM403")
 def skeleton_missing_bone(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
     skeleton = ctx.skeleton
-    if skeleton is None or ctx.header is None or ctx.anim.n_bones < ctx.header["nBones"]:
+    if skeleton is None or ctx.counts is None or ctx.anim.n_bones < ctx.counts[1]:
         return  # not every bone name could be read: what is missing is unknown
     animated = {skeleton.canonical(bone) for bone in ctx.anim.bones}
     for bone in skeleton.bones:

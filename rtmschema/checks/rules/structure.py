@@ -33,12 +33,12 @@ def trailing_bytes(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]
 
 @rule("RTM208")
 def no_frames(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
-    if (ctx.header is not None and ctx.header["nFrames"] == 0
+    if (ctx.counts is not None and ctx.counts[0] == 0
             and not isinstance(ctx.decoded.error, TruncatedError)):
         yield Finding(("header", "nFrames"), "nFrames is 0; expected at least one frame")
 
 
 @rule("RTM209")
 def no_bones(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
-    if ctx.header is not None and ctx.header["nBones"] == 0:
+    if ctx.counts is not None and ctx.counts[1] == 0:
         yield Finding(("header", "nBones"), "nBones is 0; expected at least one bone")
