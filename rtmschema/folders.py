@@ -28,7 +28,8 @@ class Listing(NamedTuple):
     error: OSError | None = None
 
 
-def _never(path: str) -> bool:
+def never(path: str) -> bool:
+    """Excludes nothing (the default ``excluded``)."""
     return False
 
 
@@ -57,7 +58,7 @@ def _again(path: Path, first: str) -> str:
 
 
 def walk(root: str | os.PathLike[str], notes: list[str] | None = None,
-         excluded: Callable[[str], bool] = _never,
+         excluded: Callable[[str], bool] = never,
          searched: dict[tuple[int, int], str] | None = None) -> Iterator[Listing]:
     """A :class:`Listing` of ``root`` and of every folder below it, parents first.
     ``excluded`` paths are neither listed nor entered; a folder reached again is

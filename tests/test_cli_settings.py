@@ -341,3 +341,50 @@ def test_the_text_report_streams_as_files_finish(proj, monkeypatch):
                                             "checked", "printed", "printed"]
     assert events[1][1].startswith("anims/broken.rtm:0x264: RTM101")
     assert events[-1][1].startswith("4 files checked")
+
+
+@pytest.mark.parametrize("pattern", ["[abc]", "[!abc]", "[]a]", "[!]a]", "[z-a]", "[a-c-e]", "[!]",
+                                     "[", "[\\]", "[^x]", "[.]", "[]]", "[--0]", "[!z-a]"])
+def test_a_glob_class_is_read_as_fnmatch_reads_it_within_a_name(pattern):
+    from rtmschema.globs import char_class
+
+    found = char_class(pattern, 0)
+    if found is None:  # no ] closes it: the [ is an ordinary character
+        assert fnmatch_case(pattern, pattern)
+        return
+    regex, end = found
+    assert end == len(pattern)
+    for ch in "abcdexz]!^\\.-0":
+        assert bool(re.fullmatch(regex, ch)) == fnmatch_case(ch, pattern), ch
+    assert not re.fullmatch(regex, "/")  # a class matches a character of a name
+
+
+def fnmatch_case(name: str, pattern: str) -> bool:
+    import fnmatch
+
+    return fnmatch.fnmatchcase(name, pattern)
+
+
+def test_character_classes_fnmatch_refuses_are_no_traceback(proj, capsys):
+    """A backwards range ([z-a]) or a class of nothing but its negation ([!]) in a path
+    glob, --exclude or per-file-ignores: read as fnmatch reads them, never re.error."""
+    code, out, err = check(["**/[z-a].rtm"], capsys)
+    assert (code, err) == (2, "rtmschema: error: **/[z-a].rtm: no such file, folder or match\n")
+    code, out, err = check(["--no-config", "anims/**/[!]b]*.rtm"], capsys)  # not b..., not ]...
+    assert code == 1 and "warns.rtm" in out and "broken.rtm" not in out and "old.rtm" in out
+    code, out, err = check(["--no-config", "--exclude", "[z-a]", "anims"], capsys)
+    assert code == 1 and out.endswith("4 files checked, 1 clean: 2 errors, 1 warning, 0 info\n")
+    configure(proj, '[tool.rtmschema.per-file-ignores]\n"[!]x]*" = ["RTM1"]\n"[z-a]" = ["RTM2"]\n')
+    code, out, err = check(["--no-config", "anims"], capsys)
+    assert code == 0 and out.endswith("4 files checked, 4 clean: 0 errors, 0 warnings, 0 info\n")
+
+
+def test_a_settings_file_that_is_not_utf8_or_nests_too_deep_is_a_settings_error(proj, capsys):
+    (proj / "pyproject.toml").write_bytes(b'[tool.rtmschema]\nselect = ["\xff"]\n')
+    code, out, err = check(["anims"], capsys)
+    assert (code, err) == (2, f"rtmschema: error: {proj / 'pyproject.toml'}: not valid TOML: "
+                              "not UTF-8 (byte 0xFF at offset 28)\n")
+    (proj / "pyproject.toml").write_text("[tool.rtmschema]\nx = " + "[" * 5000 + "]" * 5000 + "\n")
+    code, out, err = check(["anims"], capsys)
+    assert (code, err) == (2, f"rtmschema: error: {proj / 'pyproject.toml'}: not valid TOML: "
+                              "nested too deeply to read\n")

@@ -24,6 +24,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .. import folders
+from ..folders import never
+from ..globs import char_class
 from ..fileio import kind, read_limited, read_regular
 
 #: The extension searched for in folders (in any case).
@@ -56,12 +58,8 @@ def _found(path: str) -> Input:
 Excluded = Callable[[str], bool]
 
 
-def _never(path: str) -> bool:
-    return False
-
-
 def _search(root: str, notes: list[str], wanted: Callable[[Path], bool],
-            excluded: Excluded = _never, searched: dict[tuple[int, int], str] | None = None
+            excluded: Excluded = never, searched: dict[tuple[int, int], str] | None = None
             ) -> list[Input]:
     """Every file under ``root`` that is ``wanted`` and not ``excluded``, sorted
     (:func:`rtmschema.folders.walk`: symlinked folders followed once, excluded
@@ -90,18 +88,12 @@ def _component(part: str) -> str:
     i = 0
     while i < len(part):
         ch = part[i]
-        end = part.find("]", i + 2) if ch == "[" else -1
-        if ch == "*":
-            out += "[^/]*"
-        elif ch == "?":
-            out += "[^/]"
-        elif end > 0:
-            inside = part[i + 1:end]
-            inside = inside.replace("\\", "\\\\").replace("[", "\\[")
-            out += "[" + ("^" + inside[1:] if inside.startswith("!") else inside) + "]"
-            i = end
-        else:
-            out += re.escape(ch)
+        found = char_class(part, i) if ch == "[" else None
+        if found is not None:
+            regex, i = found
+            out += regex
+            continue
+        out += "[^/]*" if ch == "*" else "[^/]" if ch == "?" else re.escape(ch)
         i += 1
     return out
 
@@ -132,7 +124,7 @@ def _glob(pattern: str, notes: list[str], excluded: Excluded) -> list[Input]:
                    excluded)
 
 
-def expand(paths: Iterable[str], excluded: Excluded = _never, force_exclude: bool = False
+def expand(paths: Iterable[str], excluded: Excluded = never, force_exclude: bool = False
            ) -> tuple[list[Input], list[str]]:
     """The files to read for ``paths`` (files, folders searched for ``*.rtm``,
     globs), in order, each once; and notes on what was not followed. ``excluded``

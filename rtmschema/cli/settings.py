@@ -21,6 +21,7 @@ from pathlib import Path, PurePosixPath
 from typing import Any
 
 from ..checks.checker import Selection, resolve_codes
+from ..globs import char_class
 from ..schema.settings import (SettingsError, parse_flag, selector_codes, settings_schema,
                                toml_text, validate)
 from ..skeleton import Skeleton
@@ -96,17 +97,12 @@ def _pattern(pattern: str) -> re.Pattern[str]:
             out.append(".*")
             i += 2
             continue
-        if c == "*":
-            out.append("[^/]*")
-        elif c == "?":
-            out.append("[^/]")
-        elif c == "[" and "]" in pattern[i + 2:]:
-            end = pattern.index("]", i + 2)
-            body = pattern[i + 1:end]
-            out.append("[" + ("^" + body[1:] if body.startswith("!") else body).replace("\\", "\\\\") + "]")
-            i = end
-        else:
-            out.append(re.escape(c))
+        found = char_class(pattern, i) if c == "[" else None
+        if found is not None:
+            regex, i = found
+            out.append(regex)
+            continue
+        out.append("[^/]*" if c == "*" else "[^/]" if c == "?" else re.escape(c))
         i += 1
     return re.compile("".join(out))
 
@@ -137,6 +133,11 @@ def _read(path: Path) -> dict[str, Any] | None:
             data = tomllib.load(f)
     except tomllib.TOMLDecodeError as exc:
         raise SettingsError(f"{path}: not valid TOML: {exc}") from None
+    except UnicodeDecodeError as exc:
+        raise SettingsError(f"{path}: not valid TOML: not UTF-8 (byte 0x{exc.object[exc.start]:02X} "
+                            f"at offset {exc.start})") from None
+    except RecursionError:
+        raise SettingsError(f"{path}: not valid TOML: nested too deeply to read") from None
     if path.name != PYPROJECT:
         return data
     table = data.get("tool", {}).get("rtmschema") if isinstance(data.get("tool"), dict) else None
