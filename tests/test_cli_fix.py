@@ -219,3 +219,26 @@ def test_a_bmtr_file_is_fixed_as_bmtr(files, capsys, monkeypatch):
     anim = rtmschema.load(files / "bin.rtm")
     assert (anim.format, anim.version) == ("BMTR", 4)
     assert anim.times.tolist() == [0, np.float32(1 / 3), 1]
+
+
+def test_fix_reads_a_file_within_the_limits_the_check_was_given(tmp_path):
+    """A BMTR file that takes more than the default 64 MiB to decode (2,400 frames of 100
+    bones) is checked and fixed with --memory-ratio raised: the fix reads it within the same
+    limits the check did (it used the defaults, and left the file 'not fixed')."""
+    n_frames, n_bones = 2400, 100
+    times = np.linspace(0, 1, n_frames, dtype=np.float32)
+    times[1] = times[0]  # a duplicate frame time: RTM102, an unsafe fix
+    matrices = np.zeros((n_frames, n_bones, 4, 3), np.float32)
+    matrices[..., 0, 0] = matrices[..., 1, 1] = matrices[..., 2, 2] = 1
+    anim = rtmschema.Animation(tuple(f"b{i}" for i in range(n_bones)), times, matrices)
+    path = tmp_path / "big.rtm"
+    path.write_bytes(rtmschema.dumps(anim, format="BMTR"))
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    base = [sys.executable, "-m", "rtmschema", "check", "--isolated", "--select", "RTM102"]
+    assert "64.0 MiB" in rtmschema.decode(path.read_bytes()).error.reason  # the default refuses
+    run = subprocess.run([*base, "--memory-ratio", "10000", "--fix", "--unsafe-fixes", str(path)],
+                         capture_output=True, text=True, env=env)
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert "fixed 1 finding in 1 file" in run.stdout and "not fixed" not in run.stdout
+    assert rtmschema.loads(path.read_bytes(), limits=rtmschema.limits.Limits(memory_ratio=10000)
+                           ).n_frames == n_frames - 1

@@ -68,7 +68,7 @@ class FixResult:
 
 def _whole(data: bytes, checker: Checker) -> Animation:
     """The animation of bytes that decode without a fault, else NotFixable."""
-    decoded = decode(data, checker.skeleton)
+    decoded = decode(data, checker.skeleton, limits=checker.limits)
     error = decoded.error
     if decoded.bmtr is not None:
         from ..bmtr.codec import strict_error
