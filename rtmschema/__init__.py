@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, Any
 _EXPORTS = {
     "Animation": "animation",
     "Property": "animation",
-    "check": "checks.addon",
+    "check": "checks.tree",
     "Diagnostic": "checks.diagnostics",
     "Severity": "checks.diagnostics",
     "decode": "codec",
@@ -38,7 +38,7 @@ __all__ = sorted(_EXPORTS)
 
 if TYPE_CHECKING:
     from .animation import Animation, Property
-    from .checks.addon import check
+    from .checks.tree import check
     from .codec import decode, dump, dumps, load, loads
     from .checks.diagnostics import Diagnostic, Severity
     from .errors import DecodeError, RtmError

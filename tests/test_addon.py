@@ -12,7 +12,7 @@ import pytest
 
 import rtmschema
 import rtmschema.config
-from rtmschema.checks.addon import check_tree, diagnostics
+from rtmschema.checks.tree import check_tree, diagnostics
 from rtmschema.config.model import Addons
 from rtmschema.schema import rule_specs
 from rtmschema.schema.examples import write_tree

@@ -315,7 +315,7 @@ def test_streamed_text_and_grouped_format(proj, capsys):
 
 
 def test_the_text_report_streams_as_files_finish(proj, monkeypatch):
-    import rtmschema.checks.addon as tree
+    import rtmschema.checks.tree as tree
 
     events = []
     real = tree.check_animation

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from rtmschema.checks.addon import check_tree, diagnostics
+from rtmschema.checks.tree import check_tree, diagnostics
 from rtmschema.schema.examples import write_tree
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -111,7 +111,7 @@ class Checker:
         self.skeleton = skeleton
         self.limits = limits or DEFAULT_LIMITS
         metadata = rule_specs()
-        # The rules on one file; those on a tree (configs, scope "addon") run in checks.addon.
+        # The rules on one file; those on a tree (configs, scope "addon") run in checks.tree.
         self.codes = [c for c in select_codes(select, ignore) if metadata[c].scope != "addon"]
         # What each selected rule needs, worked out once rather than for every file.
         self._rules = [

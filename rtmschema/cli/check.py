@@ -1,5 +1,5 @@
 """``rtmschema check PATH...``: every deviation of RTM files from the format and the rules,
-and of the addons' configs in folders (:mod:`rtmschema.checks.addon`).
+and of the addons' configs in folders (:mod:`rtmschema.checks.tree`).
 
 Flags and settings are ruff's where ruff has one (names and meaning); every setting can
 also come from a configuration file (:mod:`rtmschema.cli.settings`).
@@ -17,7 +17,7 @@ from dataclasses import replace
 from contextlib import closing
 from typing import Any
 
-from ..checks.addon import iter_tree
+from ..checks.tree import iter_tree
 from ..checks.checker import Checker, skeleton_only
 from ..checks.diagnostics import Diagnostic, Severity
 from ..checks.present import explain

@@ -15,7 +15,7 @@ import stat
 from collections.abc import Sequence
 from functools import partial
 
-from ..checks.addon import Job, PerFile, Plan, check_animation, checker_for
+from ..checks.tree import Job, PerFile, Plan, check_animation, checker_for
 from ..checks.diagnostics import Diagnostic
 from ..checks.fixing import fix_bytes
 from ..checks.report import FileResult

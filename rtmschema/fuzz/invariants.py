@@ -29,7 +29,7 @@ def check_invariants(data: bytes) -> Animation | None:
     if anim is not None and anim.format != "BMTR" and dumps(anim) != data:
         raise InvariantError("dumps(loads(data)) differs from data")
     # Imported here: the checker is heavier, and a fuzzer may target loads alone.
-    from ..checks.addon import check
+    from ..checks.tree import check
 
     found = check(data)
     if not isinstance(found, list):

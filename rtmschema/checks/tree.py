@@ -1,6 +1,7 @@
 """Checking a tree: the animations, and (for folders) the addons' configs with them.
 
-:func:`check_tree` is what ``rtmschema check PATH...`` runs. Files named alone are
+:func:`iter_tree` is what ``rtmschema check PATH...`` runs (:func:`check_tree` and
+:func:`check` of a folder list its results). Files named alone are
 checked alone; in folders, the configs of every addon root (``config.cpp`` with its
 includes, ``model.cfg``) are read (:class:`~rtmschema.config.model.Addons`), the
 RTM7xx rules run on them, and every animation is checked with the RTM4xx rules
@@ -240,7 +241,8 @@ def check(source: Source, *, skeleton: Skeleton | str | None = None, select: Cod
           ignore: Codes = None, limits: Limits | None = None) -> list[Diagnostic]:
     """Every finding on ``source`` (a path, a binary file object or bytes),
     sorted by offset; ``[]`` for a clean file. Bad bytes never raise: a fault
-    is reported as RTM001..RTM003 and what was read before it is checked too.
+    is reported as RTM001..RTM003 (a BMTR file's also as RTM606..RTM608) and what was read
+    before it is checked too.
     Skeleton rules (RTM4xx) run only with a ``skeleton``: selecting only them
     without one, on a file, is a ValueError. A file larger than
     ``limits.file_bytes`` raises :class:`~rtmschema.fileio.FileTooLargeError`
