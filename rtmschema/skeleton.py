@@ -14,8 +14,11 @@ import numpy.typing as npt
 from .config import modelcfg
 from .errors import RtmError
 
+#: The game's default character skeleton: what binarised files are converted through,
+#: and pictures drawn with, when nothing else says which.
+DEFAULT_SKELETON = "OFP2_ManSkeleton"
 #: Builtin skeletons: lower-case name -> (name, package data file).
-_BUILTINS = {"ofp2_manskeleton": ("OFP2_ManSkeleton", "ofp2_manskeleton.tsv")}
+_BUILTINS = {DEFAULT_SKELETON.lower(): (DEFAULT_SKELETON, "ofp2_manskeleton.tsv")}
 
 #: ``model.cfg:Class`` in ``--skeleton``; the class part cannot hold a path separator,
 #: so a Windows drive letter (``C:\\...``) is not taken for one.

@@ -41,10 +41,7 @@ from ..errors import CorruptError, DecodeError, PathPart
 from ..grammar import NAME_SIZE
 from ..layout import BMTR_PATH_NAMES
 from ..limits import Limits
-from ..skeleton import Skeleton
-
-#: The game's default character skeleton, which binarised files are converted through.
-DEFAULT_SKELETON = "OFP2_ManSkeleton"
+from ..skeleton import DEFAULT_SKELETON, Skeleton
 
 #: The most bytes an ``RTM_MDAT`` property name or value holds (a u8 length).
 _PROPERTY_TEXT = 255

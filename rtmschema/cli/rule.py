@@ -8,6 +8,7 @@ import sys
 
 from ..schema import rule_specs
 from ..schema.docs import rule_section
+from .errors import error
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -40,9 +41,8 @@ def run(args: argparse.Namespace) -> int:
     else:
         code = find(args.rule)
         if code is None:
-            print(f"rtmschema: error: {args.rule}: no rule has this code or slug (codes look like "
-                  f"RTM101, slugs like time-order; `rtmschema rule --all` lists them)",
-                  file=sys.stderr)
+            error(f"{args.rule}: no rule has this code or slug (codes look like "
+                  f"RTM101, slugs like time-order; `rtmschema rule --all` lists them)")
             return 2
         codes = [code]
     if args.format == "json":

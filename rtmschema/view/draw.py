@@ -37,8 +37,7 @@ except ImportError as exc:  # the `plot` extra is not installed
     raise MissingExtra((exc.name or "matplotlib").split(".")[0]) from exc
 
 from ..animation import Animation
-from ..skeleton import Skeleton
-from .skeleton import DEFAULT_SKELETON
+from ..skeleton import DEFAULT_SKELETON, Skeleton
 
 SkeletonSpec = Skeleton | str | None
 #: Line colours by side: left, centre, right (the game's bone names say which).

@@ -4,9 +4,7 @@ from __future__ import annotations
 
 import os
 
-from ..skeleton import Skeleton
-
-DEFAULT_SKELETON = "OFP2_ManSkeleton"
+from ..skeleton import DEFAULT_SKELETON, Skeleton
 
 
 def choose_skeleton(path: str | os.PathLike[str], spec: str | Skeleton | None) -> tuple[Skeleton, str]:

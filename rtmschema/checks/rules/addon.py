@@ -17,6 +17,7 @@ import numpy as np
 
 from ...config.model import Addons
 from ...config.preprocess import Loc
+from ...skeleton import Skeleton
 from .base import rule
 
 
@@ -68,7 +69,7 @@ def skeleton_unknown(ctx: AddonContext, params: Mapping[str, Any]) -> Iterator[A
     yield from _issues(ctx, "RTM703")
     seen: set[Loc] = set()
     known = ", ".join(sorted({d.name for d in ctx.addons.skeleton_defs.values()}
-                             | {"OFP2_ManSkeleton"}))
+                             | set(Skeleton.builtin_names())))
     for ref in ctx.addons.references:
         choice = ref.choice
         if choice is None or choice.loc in seen or ctx.addons.knows_skeleton(choice.name):
