@@ -6,12 +6,15 @@ import csv
 import os
 import time
 import tracemalloc
+from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
 
 import rtmschema
+from rtmschema.schema.examples import build_example
 
 ROOT = Path(__file__).resolve().parent.parent
 CORPUS = ROOT.parent / "shared" / "corpus"
@@ -107,3 +110,19 @@ def assert_bounded(data: bytes) -> None:
     bound = UNITS_FIXED + UNITS_PER_KB * len(data) / 1000
     assert elapsed < bound * unit, f"{elapsed / unit:.1f} reference units on {len(data)} bytes; bound {bound:.0f}"
     assert peak < 64 * len(data) + 4_000_000, f"{peak} bytes on {len(data)} bytes"
+
+
+def write_tree(tree: Mapping[str, Any], folder: Path) -> None:
+    """Write an addon rule's example ``tree`` (schemas/addon.yaml) into ``folder``: a
+    string is a text file, ``{rtm: EXAMPLE}`` an animation, ``{hex: "..."}`` raw bytes."""
+    for name, content in tree.items():
+        path = folder / name
+        path.parent.mkdir(parents=True, exist_ok=True)
+        if isinstance(content, str):
+            path.write_text(content, encoding="utf-8", newline="\n")
+        elif isinstance(content, Mapping) and set(content) == {"rtm"}:
+            path.write_bytes(build_example(content["rtm"] or {}))
+        elif isinstance(content, Mapping) and set(content) == {"hex"}:
+            path.write_bytes(bytes.fromhex(content["hex"]))
+        else:
+            raise ValueError(f"tree.{name}: expected text, {{rtm: ...}} or {{hex: ...}}")

@@ -15,7 +15,7 @@ import rtmschema.config
 from rtmschema.checks.tree import check_tree, diagnostics
 from rtmschema.config.model import Addons
 from rtmschema.schema import rule_specs
-from rtmschema.schema.examples import write_tree
+from conftest import write_tree
 
 ROOT = Path(__file__).resolve().parent.parent
 ADDONS = ROOT.parent / "shared" / "addons"

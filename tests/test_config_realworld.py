@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from rtmschema.checks.tree import check_tree, diagnostics
-from rtmschema.schema.examples import write_tree
+from conftest import write_tree
 
 ROOT = Path(__file__).resolve().parent.parent
 

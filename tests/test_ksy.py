@@ -9,7 +9,7 @@ import yaml
 
 from rtmschema.cli import main
 from rtmschema.schema import format_layout
-from rtmschema.schema.ksy import dump_ksy, ksy_text, snake_case, to_ksy
+from rtmschema.schema.ksy import ksy_text, snake_case, to_ksy
 
 COMMITTED = Path(__file__).resolve().parents[1] / "schemas" / "rtm.ksy"
 
@@ -96,12 +96,6 @@ def test_meta_and_docs_come_from_the_schema_then_the_grammar_then_notes() -> Non
     assert frame["doc"] == "One frame."
     assert (frame["seq"][0]["doc"], frame["seq"][0]["doc-ref"]) == ("Time.", "X")
     assert spec["doc"] == "Root."
-
-
-def test_dump_ksy_writes_the_text(tmp_path: Path) -> None:
-    out = tmp_path / "rtm.ksy"
-    dump_ksy(out)
-    assert out.read_bytes() == ksy_text().encode("utf-8")
 
 
 def test_cli_writes_the_file(tmp_path: Path) -> None:

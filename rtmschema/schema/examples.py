@@ -15,7 +15,6 @@ reports for the data paths.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -163,19 +162,3 @@ def build_example(example: Example | Mapping[str, Any]) -> bytes:
         _name_fields(spec, data)
     _damage(spec.get("raw", {}), data)
     return bytes(data)
-
-
-def write_tree(tree: Mapping[str, Any], folder: Path) -> None:
-    """Write an addon rule's example ``tree`` (schemas/addon.yaml) into ``folder``: a
-    string is a text file, ``{rtm: EXAMPLE}`` an animation, ``{hex: "..."}`` raw bytes."""
-    for name, content in tree.items():
-        path = folder / name
-        path.parent.mkdir(parents=True, exist_ok=True)
-        if isinstance(content, str):
-            path.write_text(content, encoding="utf-8", newline="\n")
-        elif isinstance(content, Mapping) and set(content) == {"rtm"}:
-            path.write_bytes(build_example(content["rtm"] or {}))
-        elif isinstance(content, Mapping) and set(content) == {"hex"}:
-            path.write_bytes(bytes.fromhex(content["hex"]))
-        else:
-            raise SchemaError(f"tree.{name}: expected text, {{rtm: ...}} or {{hex: ...}}")

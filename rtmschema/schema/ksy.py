@@ -19,7 +19,6 @@ so a schema with per-field docs can feed it.
 from __future__ import annotations
 
 import codecs
-import os
 import re
 from collections.abc import Mapping
 from typing import Any
@@ -41,7 +40,6 @@ from construct import (
 )
 
 from .. import grammar
-from ..fileio import write_file
 
 KSY_ID = "rtm"
 
@@ -258,7 +256,3 @@ def ksy_text(notes: Notes | None = None) -> str:
     body = yaml.safe_dump(to_ksy(notes), sort_keys=False, allow_unicode=False, width=100)
     return HEADER + body
 
-
-def dump_ksy(path: str | os.PathLike[str], notes: Notes | None = None) -> None:
-    """Write the spec to ``path`` (``schemas/rtm.ksy`` in the repository), atomically."""
-    write_file(path, ksy_text(notes).encode("utf-8"))
