@@ -237,17 +237,20 @@ def padded_names(bones: tuple[str, ...]) -> np.ndarray:
     return fresh
 
 
+def mdat_block(properties: Sequence[Property], reserved: int = 0) -> bytes:
+    """The ``RTM_MDAT`` block of ``properties``, built by the grammar."""
+    return grammar.RtmMdat.build(dict(
+        Reserved=reserved,
+        nProperties=len(properties),
+        Properties=[dict(Phase=p.phase, Name=p.name, Value=p.value) for p in properties],
+    ))
+
+
 def _mdat_block(anim: Animation) -> bytes:
     kept = anim.preserved
     if kept is not None and kept.mdat is not None and anim.properties is kept.mdat_properties:
         return kept.mdat
-    if not anim.properties:
-        return b""
-    return grammar.RtmMdat.build(dict(
-        Reserved=0,
-        nProperties=len(anim.properties),
-        Properties=[dict(Phase=p.phase, Name=p.name, Value=p.value) for p in anim.properties],
-    ))
+    return mdat_block(anim.properties) if anim.properties else b""
 
 
 def _encode_plain(anim: Animation, out: np.ndarray) -> None:

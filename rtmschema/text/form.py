@@ -24,7 +24,7 @@ from yaml.resolver import Resolver
 
 from .. import grammar
 from ..animation import ENCODING, Animation, Preserved, Property
-from ..codec import decode, dumps, padded_names
+from ..codec import decode, dumps, mdat_block, padded_names
 from ..errors import PathPart, render_path
 from .floats import NUMBER, OutOfRange, format_f32, parse_f32
 from .reader import Reader, TextError, compose, schema, too_deep
@@ -294,11 +294,7 @@ def _mdat_block(mdat: dict[str, Any], phases: np.ndarray) -> tuple[tuple[Propert
     """The properties of an ``mdat`` text with their parsed ``phases``, and the block's bytes."""
     items = mdat["properties"]
     properties = tuple(Property(float(phase), p["name"], p["value"]) for phase, p in zip(phases, items))
-    block = bytearray(grammar.RtmMdat.build(dict(
-        Reserved=mdat["reserved"],
-        nProperties=len(items),
-        Properties=[dict(Phase=p.phase, Name=p.name, Value=p.value) for p in properties],
-    )))
+    block = bytearray(mdat_block(properties, mdat["reserved"]))
     walk = Walk(bytes(block))
     walk.read(grammar.RtmMdat, 0)
     for i, bits in enumerate(phases.view(np.uint32)):
