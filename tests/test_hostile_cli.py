@@ -429,7 +429,7 @@ def test_symlinked_folders_are_followed_once_and_loops_reported(tmp_path):
 
 def test_links_that_loop_or_lead_into_the_system_are_said_and_the_rest_checked(tmp_path):
     from rtmschema.schema import rule_specs
-    from rtmschema.schema.examples import write_tree
+    from conftest import write_tree
     write_tree(rule_specs()["RTM701"].examples["fail"].spec["tree"], tmp_path / "addon")
     anims = next(p.parent for p in (tmp_path / "addon").rglob("*.rtm"))
     (anims / "good.rtm").write_bytes(BROKEN)

@@ -13,8 +13,9 @@ from pathlib import Path
 import pytest
 import yaml
 
+from conftest import write_tree
 from rtmschema.schema import rule_specs
-from rtmschema.schema.examples import build_example, write_tree
+from rtmschema.schema.examples import build_example
 
 ROOT = Path(__file__).resolve().parent.parent
 HOOKS = ROOT / ".pre-commit-hooks.yaml"
