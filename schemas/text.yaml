@@ -44,9 +44,11 @@ properties:
     type: string
     enum: [RTM_0101, BMTR]
   version:
-    description: The BMTR version of a binarised source (3, 4 or 5); absent for plain files.
+    description: >-
+      The BMTR version of a binarised source, which `build` writes again; absent for plain
+      files. The versions here are those the BMTR writer can write (`rtmschema.grammar.BMTR_VERSIONS`).
     type: integer
-    minimum: 0
+    enum: [3, 4, 5]
   n_frames:
     description: >-
       The header's nFrames, for reading; optional. When present it must equal the number of

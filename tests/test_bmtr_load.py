@@ -17,7 +17,7 @@ import rtmschema
 from rtmschema.bmtr.reader import Keystone
 from rtmschema.bmtr.writer import build_bmtr, rest_pose
 from rtmschema.cli import main
-from rtmschema.errors import CorruptError, DecodeError, RtmError, TrailingBytesError, TruncatedError
+from rtmschema.errors import CorruptError, DecodeError, EncodeError, RtmError, TrailingBytesError, TruncatedError
 from rtmschema.skeleton import SkeletonError
 
 PLAIN_TWIN = CORPUS / "MrClock8163__armaio__animation.rtm"
@@ -199,8 +199,9 @@ def test_writer_round_trip(version, compress):
 
 
 def test_writer_refuses_an_unknown_version():
-    with pytest.raises(ValueError, match="version 6"):
+    with pytest.raises(EncodeError, match="BMTR version 6 cannot be written") as err:
         _file(version=6)
+    assert err.value.parts == ("version",)
 
 
 # --- convert ------------------------------------------------------------------------

@@ -333,8 +333,9 @@ def test_a_translation_beyond_half_float_range_is_refused():
 
 
 def test_bad_arguments():
-    with pytest.raises(ValueError, match="version 6"):
+    with pytest.raises(EncodeError, match=r"BMTR version 6 cannot be written \(the versions are 3, 4, 5\)") as err:
         rtmschema.dumps(TWO, format="BMTR", version=6)
+    assert err.value.parts == ("version",)
     with pytest.raises(ValueError, match="format 'bmtr'"):
         rtmschema.dumps(TWO, format="bmtr")
     with pytest.raises(ValueError, match="no version"):

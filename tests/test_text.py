@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
 import time
 from pathlib import Path
 
@@ -14,9 +16,10 @@ import rtmschema
 from rtmschema import Animation, Property, TextError, from_text, to_text
 from rtmschema.animation import Preserved
 from rtmschema.cli import main
+from rtmschema import grammar
 from rtmschema.grammar import RtmFile
 
-from conftest import make_animation, needs_corpus, plain_params, reference_time
+from conftest import make_animation, needs_corpus, plain_params, reference_time, tree_env
 
 FORMATS = ("yaml", "json")
 
@@ -229,6 +232,7 @@ def edited(old: str, new: str, text: str = SMALL) -> str:
         ("n_frames: 2\n", "n_frames: 3\n", "n_frames", "says 3, the text has 2 frames"),
         ("n_bones: 2\n", "n_bones: -1\n", "n_bones", "-1 is outside 0..4294967295"),
         ("format: RTM_0101\n", "format: RTM_0101\nversion: 5\n", "version", "only with format BMTR"),
+        ("format: RTM_0101\n", "format: BMTR\nversion: 9\n", "version", "must be one of 3, 4, 5, got 9"),
         ("displacement: 0.0 0.0 0.0\n", "displacement: 0.0 0.0\n", "displacement",
          "expected 3 values separated by spaces, got 2"),
         ("- Bone1\n", "- yes\n", "bones[1]", "'yes' reads as a bool in YAML: quote it"),
@@ -338,6 +342,26 @@ def test_cli_build_fault_is_one_line_and_writes_nothing(tmp_path: Path, capsys: 
     line = line_of(text.read_text(), "- time: soon")
     assert err == f"rtmschema: error: line {line}, frames[1].time: expected a float32 value (a decimal, " \
                   ".inf, -.inf or nan:0xHHHHHHHH), got 'soon'\n"
+    assert not out.exists()
+
+
+def test_text_versions_are_the_writers() -> None:
+    """The text schema states the BMTR versions the writer can write: a text that
+    passes its schema never reaches the writer with another."""
+    from rtmschema.text.reader import schema
+
+    assert tuple(schema()["properties"]["version"]["enum"]) == grammar.BMTR_VERSIONS
+
+
+def test_cli_build_of_an_unwritable_version_is_one_line(tmp_path: Path) -> None:
+    text = tmp_path / "v9.yaml"
+    text.write_text(edited("format: RTM_0101\n", "format: BMTR\nversion: 9\n"), encoding="utf-8")
+    out = tmp_path / "out.rtm"
+    run = subprocess.run([sys.executable, "-m", "rtmschema", "build", str(text), "-o", str(out)],
+                         capture_output=True, text=True, env=tree_env(), timeout=60)
+    line = line_of(text.read_text(), "version: 9")
+    assert (run.returncode, run.stdout) == (2, "")
+    assert run.stderr == f"rtmschema: error: line {line}, version: must be one of 3, 4, 5, got 9\n"
     assert not out.exists()
 
 
