@@ -6,6 +6,7 @@ import io
 import os
 import subprocess
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -191,6 +192,49 @@ def test_gif_has_every_frame_at_the_files_pace(tmp_path: Path) -> None:
     assert changed(0, 20) < changed(0, 5) / 20  # the loop closes: the last pose is the first
     cli("preview", str(walk), "-o", str(tmp_path / "few.webp"), "--max-frames", "5")
     assert Image.open(tmp_path / "few.webp").n_frames == 5
+
+
+@pytest.mark.parametrize(("suffix", "duration", "limit"), [
+    (".gif", "1e308", "655.35"), (".gif", "14000", "655.35"), (".gif", "655.36", "655.35"),
+    (".webp", "1e12", "16777.215"), (".webp", "16777.216", "16777.215"),
+])
+def test_a_duration_the_picture_cannot_hold_is_a_usage_error(tmp_path: Path, suffix: str, duration: str,
+                                                             limit: str) -> None:
+    walk = str(ROOT / "examples" / "walk.rtm")
+    done = cli("preview", walk, "-o", str(tmp_path / f"x{suffix}"), "--duration", duration, code=2)
+    assert done.stderr.splitlines()[-1] == (
+        f"rtmschema preview: error: argument --duration: {float(duration):.15g} s is more than a "
+        f"{suffix} picture can show a frame for (at most {limit} s), and one frame may take nearly all of it")
+    assert not list(tmp_path.iterdir())
+    with pytest.raises(ValueError, match=f"at most {limit} s"):
+        draw.preview(rtmschema.load(walk), suffix, duration=float(duration))
+
+
+def test_the_longest_durations_are_written(tmp_path: Path) -> None:
+    """At the limit: the one frame of a GIF of one frame takes all of it; the first of
+    a WebP of ten frames, whose first step is most of the time, 89% (14,948,499 ms)."""
+    one = tmp_path / "one.rtm"
+    rtmschema.dump(posed([POSE], BONES), one)
+    cli("preview", str(one), "-o", str(tmp_path / "one.gif"), "--duration", "655.35")
+    assert Image.open(tmp_path / "one.gif").info["duration"] == 655350
+    uneven = tmp_path / "uneven.rtm"
+    times = np.array([0, 0.99, *np.linspace(0.99, 1, 9)[1:]], np.float32)
+    rtmschema.dump(replace(posed([POSE] * 10, BONES), times=times), uneven)
+    cli("preview", str(uneven), "-o", str(tmp_path / "uneven.webp"), "--duration", "16777.215")
+    webp = Image.open(tmp_path / "uneven.webp")
+    durations = []
+    for i in range(webp.n_frames):
+        webp.seek(i)
+        webp.load()
+        durations.append(webp.info["duration"])
+    assert durations == [round(s * 1000) for s in preview_timing(times, 16777.215, 100).seconds]
+    assert durations[0] == 14948499
+
+
+def test_the_timing_of_a_huge_duration() -> None:
+    times = np.linspace(0, 1, 300, dtype=np.float32)
+    timing = preview_timing(times, 1e308, 100)  # min before floor: no inf to floor
+    assert len(timing.frames) == 100 and sum(timing.seconds) == pytest.approx(1e308)
 
 
 def test_rotation_angle_and_the_bones_that_move_most() -> None:

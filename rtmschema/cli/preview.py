@@ -8,6 +8,7 @@ from pathlib import Path
 
 from ..checks.files import Input, read_input
 from ..codec import loads
+from ..view.geometry import MAX_PREVIEW_SECONDS, duration_fault
 from ..view.skeleton import choose_skeleton
 from .arguments import positive_number, whole_number
 from .errors import error
@@ -38,7 +39,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--duration", type=positive_number, default=1.0, metavar="SECONDS",
                    help="how long one pass of the animation takes in a GIF or WebP (the file's "
                         "times say only how it is divided; the game takes it from the config's "
-                        "speed); default 1")
+                        "speed); default 1, at most "
+                        + ", ".join(f"{s:.15g} for {x}" for x, s in MAX_PREVIEW_SECONDS.items()))
     p.add_argument("--max-frames", type=whole_number(1), default=100, metavar="N",
                    help="at most this many pictures in a GIF or WebP, sampled evenly; default 100")
     add_limit_arguments(p)
@@ -51,6 +53,9 @@ def run(args: argparse.Namespace) -> int:
         args.parser.error(f"-o {args.output}: the picture must end in {', '.join(PICTURE_SUFFIXES)}")
     if suffix != ".png" and args.frame != [0]:
         args.parser.error("--frame picks the frames of a PNG; a GIF or WebP shows every frame")
+    fault = None if suffix == ".png" else duration_fault(suffix, args.duration)
+    if fault:
+        args.parser.error(f"argument --duration: {fault}")
     refuse_input(args.output, [args.input])
     from ..view import draw  # matplotlib: only for this command
 

@@ -20,6 +20,7 @@ from .geometry import (
     VIEWS,
     bone_indices,
     bounds,
+    duration_fault,
     moving_bones,
     parent_links,
     pick_frames,
@@ -202,8 +203,9 @@ def preview(anim: Animation, suffix: str, skeleton: SkeletonSpec = DEFAULT_SKELE
     kind = PREVIEW_FORMATS.get(suffix.lower())
     if kind is None:
         raise ValueError(f"a preview is written as {' or '.join(PREVIEW_FORMATS)}, not {suffix!r}")
-    if not (duration > 0 and np.isfinite(duration)):
-        raise ValueError(f"the duration must be a positive number of seconds, not {duration}")
+    fault = duration_fault(suffix, duration)
+    if fault:
+        raise ValueError(fault)
     timing = preview_timing(anim.times, duration, max_frames)
     points, links = positions(anim), parent_links(anim.bones, _skeleton(skeleton))
     fig = _figure(9, 4.8, dpi)

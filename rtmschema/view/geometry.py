@@ -23,6 +23,11 @@ VIEWS = (("front", 0, 1), ("side", 2, 1))
 AXIS_NAMES = "xyz"
 #: Browsers show a GIF frame shorter than this for 0.1 s, so previews sample down to it.
 MIN_FRAME_SECONDS = 0.02
+#: The longest pass of an animated preview, in seconds, by picture suffix: what one
+#: frame can be shown for, since one frame may take nearly all of it (a file of one
+#: frame, or of uneven times). A GIF frame's delay is 16-bit centiseconds (its Graphic
+#: Control Extension), a WebP frame's 24-bit milliseconds (its ANMF chunk).
+MAX_PREVIEW_SECONDS = {".gif": 0xFFFF / 100, ".webp": 0xFFFFFF / 1000}
 
 
 def parent_links(bones: tuple[str, ...], skeleton: Skeleton | None) -> npt.NDArray[np.intp]:
@@ -119,7 +124,7 @@ def preview_timing(times: npt.NDArray[np.float32], duration: float, max_frames: 
     n = len(times)
     if n == 0:
         raise ValueError("the animation has no frames to show")
-    keep = max(1, min(n, max_frames, math.floor(duration / MIN_FRAME_SECONDS)))
+    keep = max(1, math.floor(min(n, max_frames, duration / MIN_FRAME_SECONDS)))  # min first: no inf to floor
     frames = np.unique(np.round(np.linspace(0, n - 1, keep)).astype(np.intp))
     t = times[frames].astype(np.float64)
     steps = np.diff(t)
@@ -130,6 +135,18 @@ def preview_timing(times: npt.NDArray[np.float32], duration: float, max_frames: 
     else:
         seconds = np.full(len(frames), duration / len(frames))
     return Timing(tuple(int(f) for f in frames), tuple(float(s) for s in seconds), rising)
+
+
+def duration_fault(suffix: str, duration: float) -> str | None:
+    """Why an animated preview (``.gif``, ``.webp``) cannot last ``duration`` seconds,
+    or None when it can (see :data:`MAX_PREVIEW_SECONDS`)."""
+    longest = MAX_PREVIEW_SECONDS[suffix.lower()]
+    if not (duration > 0 and math.isfinite(duration)):
+        return f"the duration must be a positive number of seconds, not {duration}"
+    if duration > longest:
+        return (f"{duration:.15g} s is more than a {suffix.lower()} picture can show a frame "
+                f"for (at most {longest:.15g} s), and one frame may take nearly all of it")
+    return None
 
 
 def moving_bones(anim: Animation, count: int) -> list[int]:
