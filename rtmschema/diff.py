@@ -9,8 +9,10 @@ name fields of every frame (names and the padding after their NUL). Floats
 are the same within ``tolerance`` (NaN equals NaN); names and texts exactly.
 
 Frames pair by index when both files have as many; else by time, as ``diff``
-pairs lines; bones by index when the counts agree, else by name (ignoring
-case). What only one file holds is reported at its index in that file
+pairs lines, within a bound on the work (:data:`MAX_ALIGN_WORK`; past it the
+common start and end pair first, and what they leave, if still too much, by
+index, with a note saying so); bones by index when the counts agree, else by
+name (ignoring case). What only one file holds is reported at its index in that file
 (``frames[2]: only in A (time 0.5)``). A change repeated over many
 frames is one line, its largest instance named::
 
@@ -20,6 +22,7 @@ frames is one line, its largest instance named::
 
 from __future__ import annotations
 
+import bisect
 import difflib
 from collections.abc import Callable, Sequence
 from typing import Any, NamedTuple
@@ -74,28 +77,131 @@ def _vector(v: np.ndarray) -> str:
     return "(" + ", ".join(fmt(x) for x in v) + ")"
 
 
-def _pairs(a: Sequence[Any], b: Sequence[Any], coarse: tuple[Sequence[Any], Sequence[Any]] | None = None
-           ) -> tuple[list[tuple[int, int]], list[int], list[int]]:
+#: How much work aligning may take, in steps of difflib's longest-match search (a
+#: key of one side met on the other): 1000 equal frames against 999 take 1,000,000,
+#: about 0.1 s. Past it, the common start and end are paired first, and what they
+#: leave, if still too much, by index (8000 equal frames against 7999 took 5.6 s).
+MAX_ALIGN_WORK = 2_000_000
+
+
+class _Spent(Exception):
+    """The alignment ran out of :class:`_Work`."""
+
+
+class _Work:
+    """What is left of :data:`MAX_ALIGN_WORK` for one alignment, shared by its parts."""
+
+    def __init__(self) -> None:
+        self.left = MAX_ALIGN_WORK
+
+    def spend(self, steps: int) -> None:
+        self.left -= steps
+        if self.left < 0:
+            raise _Spent
+
+
+class _Matcher(difflib.SequenceMatcher):
+    """difflib's matcher, charging each longest-match search to a :class:`_Work`
+    before it runs: its loop meets, for each key of ``a`` in the range, that key's
+    places in ``b`` up to the range's end."""
+
+    def __init__(self, a: Sequence[Any], b: Sequence[Any], work: _Work) -> None:
+        self.work = work
+        super().__init__(None, a, b, autojunk=False)
+
+    def find_longest_match(self, alo: int = 0, ahi: int | None = None, blo: int = 0,
+                           bhi: int | None = None) -> difflib.Match:
+        ahi = len(self.a) if ahi is None else ahi
+        bhi = len(self.b) if bhi is None else bhi
+        self.work.spend(ahi - alo)  # first the bound of the sum below, so that it is paid for
+        self.work.spend(sum(bisect.bisect_left(self.b2j.get(key, ()), bhi) for key in self.a[alo:ahi]))
+        return super().find_longest_match(alo, ahi, blo, bhi)
+
+
+class _Aligned(NamedTuple):
+    """Index pairs, what only A and only B hold, and the stretches ``(i1, i2, j1, j2)``
+    that were too much work to align and are paired by index."""
+
+    pairs: list[tuple[int, int]]
+    only_a: list[int]
+    only_b: list[int]
+    rough: list[tuple[int, int, int, int]]
+
+
+def _opcodes(a: Sequence[Any], b: Sequence[Any], work: _Work) -> list[tuple[str, int, int, int, int]] | None:
+    try:
+        return _Matcher(a, b, work).get_opcodes()
+    except _Spent:
+        return None
+
+
+def _common(a: Sequence[Any], b: Sequence[Any]) -> int:
+    """How many keys ``a`` and ``b`` start with in common."""
+    n = 0
+    for x, y in zip(a, b):
+        if x != y:
+            break
+        n += 1
+    return n
+
+
+def _pairs(a: Sequence[Any], b: Sequence[Any], coarse: tuple[Sequence[Any], Sequence[Any]] | None = None,
+           work: _Work | None = None) -> _Aligned:
     """Index pairs, and what only ``a`` / only ``b`` holds: by index when the
     lengths agree, else aligned as ``diff`` aligns lines, on the keys ``a`` and
     ``b`` and then, where those differ, on the ``coarse`` keys (frames: their
     whole content, then their time). Blocks that differ but are as long on
-    both sides pair by index."""
+    both sides pair by index. The work is bounded (:data:`MAX_ALIGN_WORK`):
+    past it the common start and end pair first, then the rest by index."""
     if len(a) == len(b):
-        return list(zip(range(len(a)), range(len(b)))), [], []
-    pairs, only_a, only_b = [], [], []
-    for op, i1, i2, j1, j2 in difflib.SequenceMatcher(None, a, b, autojunk=False).get_opcodes():
+        return _Aligned(list(zip(range(len(a)), range(len(b)))), [], [], [])
+    if not a or not b:  # nothing to align, whatever work is left
+        return _Aligned([], list(range(len(a))), list(range(len(b))), [])
+    top = work is None
+    work = _Work() if work is None else work
+    ops = _opcodes(a, b, work)
+    head = tail = 0
+    if ops is None:  # too much to align as a whole: first the common start and end
+        head = _common(a, b)
+        tail = _common(a[head:][::-1], b[head:][::-1])
+        if top:  # the rest is aligned afresh, once
+            work = _Work()
+        ops = _opcodes(a[head:len(a) - tail], b[head:len(b) - tail], work)
+    pairs = [(i, i) for i in range(head)] + [(len(a) - k, len(b) - k) for k in range(tail, 0, -1)]
+    only_a: list[int] = []
+    only_b: list[int] = []
+    rough: list[tuple[int, int, int, int]] = []
+    if ops is None:  # still too much: by index
+        i1, i2, j1, j2 = head, len(a) - tail, head, len(b) - tail
+        n = min(i2 - i1, j2 - j1)
+        return _Aligned(sorted(pairs + [(i1 + k, j1 + k) for k in range(n)]), list(range(i1 + n, i2)),
+                       list(range(j1 + n, j2)), [(i1, i2, j1, j2)])
+    for op, i1, i2, j1, j2 in ops:
+        i1, i2, j1, j2 = i1 + head, i2 + head, j1 + head, j2 + head
         if op == "equal" or (op == "replace" and i2 - i1 == j2 - j1):
             pairs += zip(range(i1, i2), range(j1, j2))
         elif coarse is not None:
-            inner = _pairs(coarse[0][i1:i2], coarse[1][j1:j2])
-            pairs += [(i1 + i, j1 + j) for i, j in inner[0]]
-            only_a += [i1 + i for i in inner[1]]
-            only_b += [j1 + j for j in inner[2]]
+            inner = _pairs(coarse[0][i1:i2], coarse[1][j1:j2], work=work)
+            pairs += [(i1 + i, j1 + j) for i, j in inner.pairs]
+            only_a += [i1 + i for i in inner.only_a]
+            only_b += [j1 + j for j in inner.only_b]
+            rough += [(i1 + p, i1 + q, j1 + r, j1 + t) for p, q, r, t in inner.rough]
         else:
             only_a += range(i1, i2)
             only_b += range(j1, j2)
-    return sorted(pairs), only_a, only_b
+    return _Aligned(sorted(pairs), only_a, only_b, rough)
+
+
+def _rough(name: str, rough: list[tuple[int, int, int, int]]) -> list[Change]:
+    """The note that some of ``name`` (frames, properties) were paired by index."""
+    if not rough:
+        return []
+    i1, i2, j1, j2 = rough[0]
+    where = f"{name}[{i1}:{i2}] of A and [{j1}:{j2}] of B"
+    if len(rough) > 1:
+        where = f"{len(rough)} stretches, the first {where}"
+    return [Change((name,), detail=f"too much work to align (more than {MAX_ALIGN_WORK:,} steps), "
+                                   f"so paired by index: {where}")]
 
 
 def _bone_pairs(a: Animation, b: Animation) -> tuple[list[tuple[int, int]], list[Change]]:
@@ -122,9 +228,10 @@ def _bone_pairs(a: Animation, b: Animation) -> tuple[list[tuple[int, int]], list
 def _properties(a: Animation, b: Animation, tolerance: float) -> list[Change]:
     pa, pb = a.properties, b.properties
     whole = [(fmt(p.phase), p.name, p.value) for p in pa], [(fmt(p.phase), p.name, p.value) for p in pb]
-    pairs, only_a, only_b = _pairs(*whole, coarse=([k[:2] for k in whole[0]], [k[:2] for k in whole[1]]))
-    changes = [Change(("properties", i), detail=f"only in A: {pa[i].name!r} at {fmt(pa[i].phase)}")
-               for i in only_a]
+    pairs, only_a, only_b, rough = _pairs(*whole, coarse=([k[:2] for k in whole[0]], [k[:2] for k in whole[1]]))
+    changes = _rough("properties", rough)
+    changes += [Change(("properties", i), detail=f"only in A: {pa[i].name!r} at {fmt(pa[i].phase)}")
+                for i in only_a]
     changes += [Change(("properties", j), detail=f"only in B: {pb[j].name!r} at {fmt(pb[j].phase)}")
                 for j in only_b]
     for i, j in pairs:
@@ -269,7 +376,8 @@ def diff(a: Animation, b: Animation, *, tolerance: float = 0.0) -> list[Change]:
                                  f"A's frames {', '.join(map(str, order))}")]
     times = [t.tobytes() for t in a.times], [t.tobytes() for t in b.times]
     whole = (_frame_keys(a, False), _frame_keys(b, False)) if a.n_bones == b.n_bones else times
-    pairs, only_a, only_b = _pairs(*whole, coarse=times)
+    pairs, only_a, only_b, rough = _pairs(*whole, coarse=times)
+    changes += _rough("frames", rough)
     changes += [Change(("frames", i), detail=f"only in A (time {fmt(a.times[i])})") for i in only_a]
     changes += [Change(("frames", j), detail=f"only in B (time {fmt(b.times[j])})") for j in only_b]
     if not pairs:

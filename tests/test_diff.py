@@ -4,11 +4,13 @@ across formats, with diff's exit codes."""
 from __future__ import annotations
 
 import dataclasses
+import difflib
 import json
 import os
 import re
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -18,9 +20,9 @@ import rtmschema
 from rtmschema.bmtr.writer import build_bmtr, rest_pose
 from rtmschema.checks.rules.base import fmt
 from rtmschema.cli import main
-from rtmschema.diff import LISTED, Change, diff
+from rtmschema.diff import LISTED, Change, _pairs, diff
 
-from conftest import BMTR, make_animation
+from conftest import BMTR, make_animation, reference_time
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -109,6 +111,72 @@ def test_frames_pair_by_content_then_time_when_the_counts_differ():
     assert changes[1] == f"frames[2]: only in A (time {fmt(a.times[2])})"
     assert changes[2].startswith("frames[4].components[1].transform: largest change 1 at M11")
     assert len(changes) == 3
+
+
+def frames_of(poses: list[int]) -> rtmschema.Animation:
+    """One bone at time 0, frame f posed as ``poses[f]``: a pose number p is the
+    identity with p added to its translation's x."""
+    m = np.tile(np.eye(4, 3, dtype=np.float32), (len(poses), 1, 1, 1))
+    m[:, 0, 3, 0] = poses
+    return rtmschema.Animation(("pelvis",), np.zeros(len(poses), np.float32), m)
+
+
+def timed(a: rtmschema.Animation, b: rtmschema.Animation) -> tuple[list[str], float]:
+    start = time.perf_counter()
+    changes = lines(a, b)
+    return changes, (time.perf_counter() - start) / reference_time()
+
+
+def test_many_equal_frames_align_in_bounded_time():
+    """4000 equal frames against 3999: difflib alone took 1.4 s (and 4x per doubling);
+    the common start and end pair first. About 20 reference units now."""
+    changes, units = timed(frames_of([0] * 4000), frames_of([0] * 3999))
+    assert changes == ["header.nFrames: 4000 -> 3999", "frames[3999]: only in A (time 0)"]
+    assert units < 300, f"{units:.0f} reference units"
+
+
+def test_frames_too_alike_to_align_pair_by_index_with_a_note():
+    """What the common start and end leave, too much work to align, pairs by index,
+    and is still told frame by frame: first nothing in common (difflib took 10 s),
+    then ten poses over and over against them backwards (the matching itself runs
+    out of work; difflib took 18 s)."""
+    changes, units = timed(frames_of([1] + [0] * 3000 + [2]), frames_of([3] + [0] * 2999 + [4]))
+    assert changes == [
+        "header.nFrames: 3002 -> 3001",
+        "frames: too much work to align (more than 2,000,000 steps), so paired by index: "
+        "frames[0:3002] of A and [0:3001] of B",
+        "frames[3001]: only in A (time 0)",
+        "frames[0].components[0].transform: largest change 2 at M41 (1 -> 3)",
+        "frames[3000].components[0].transform: largest change 4 at M41 (0 -> 4)",
+    ]
+    assert units < 300, f"{units:.0f} reference units"
+    poses = [p % 10 for p in range(3000)]  # B's frame k is A's when k is 4 mod 5: 600 of 2999
+    changes, units = timed(frames_of(poses), frames_of(poses[:-1][::-1]))
+    assert changes[:3] == [
+        "header.nFrames: 3000 -> 2999",
+        "frames: too much work to align (more than 2,000,000 steps), so paired by index: "
+        "frames[0:3000] of A and [0:2999] of B",
+        "frames[2999]: only in A (time 0)",
+    ]
+    assert changes[3] == "frames[*].components[0].transform: largest change 8 at frames[0], in 2400 of 2999 frames"
+    assert units < 1500, f"{units:.0f} reference units"
+
+
+def test_alignment_within_the_work_bound_is_difflibs():
+    """Where the work fits, the pairs are what difflib's matching gives, unchanged."""
+    rng = np.random.default_rng(0)
+    for _ in range(300):
+        a, b = (list(rng.integers(0, int(rng.integers(1, 6)), int(rng.integers(0, 12)))) for _ in "ab")
+        if len(a) == len(b):
+            continue
+        pairs, only_a, only_b = [], [], []
+        for op, i1, i2, j1, j2 in difflib.SequenceMatcher(None, a, b, autojunk=False).get_opcodes():
+            if op == "equal" or (op == "replace" and i2 - i1 == j2 - j1):
+                pairs += zip(range(i1, i2), range(j1, j2))
+            else:
+                only_a += range(i1, i2)
+                only_b += range(j1, j2)
+        assert _pairs(a, b) == (sorted(pairs), only_a, only_b, [])
 
 
 def test_reordered_frames_are_one_line():
