@@ -118,6 +118,21 @@ def test_diff_writes_nothing_and_says_what_would_change(files, capsys, monkeypat
     assert usage.value.code == 2
 
 
+def test_diff_shows_a_name_with_a_newline_escaped(tmp_path):
+    """A file name cannot forge a line of ``--diff``'s report: it is shown escaped,
+    as the plain report shows it."""
+    (tmp_path / "x\nFORGED.rtm").write_bytes(BROKEN)
+    cut = build_example({"times": [0, 0.5, 0.5, 1], "raw": {"truncate": 900}})
+    (tmp_path / "y\nCUT.rtm").write_bytes(cut)
+    done = cli("check", "--diff", "--unsafe-fixes", ".", cwd=tmp_path)
+    assert done.returncode == 1
+    out = done.stdout.splitlines()
+    assert out[0].startswith("y\\nCUT.rtm: not fixed: the file cannot be read whole")
+    assert out[1] == "x\\nFORGED.rtm: would fix 5 findings"
+    assert not any(line.startswith(("FORGED", "CUT")) for line in out)
+    assert (tmp_path / "x\nFORGED.rtm").read_bytes() == BROKEN
+
+
 def test_a_file_that_cannot_be_written_is_reported_and_left(files, monkeypatch, capsys):
     def refuse(path, data):
         raise PermissionError(13, "Permission denied", str(path))

@@ -20,6 +20,7 @@ from ..checks.diagnostics import Diagnostic
 from ..checks.fixing import fix_bytes
 from ..checks.report import FileResult
 from ..diff import diff
+from ..display import shown
 from ..checks.files import read_input
 from ..errors import RtmError
 from ..fileio import reason, write_file
@@ -117,9 +118,9 @@ def diff_report(results: Sequence[FileResult], fmt: str = "text") -> tuple[str, 
                             for r in results if r.note is not None],
                "summary": {"files": len(would), "fixed": total}}
         return json.dumps(doc, indent=2) + "\n", code
-    out = [f"{r.path}: not fixed: {r.note}" for r in results if r.note is not None]
+    out = [f"{shown(r.path)}: not fixed: {r.note}" for r in results if r.note is not None]
     for r in would:
-        out.append(f"{r.path}: would fix {_count(r.fixed)}")
+        out.append(f"{shown(r.path)}: would fix {_count(r.fixed)}")
         out += [f"  {change}" for change in r.changes]
     out.append(f"would fix {_count(total)} in {len(would)} file{'s' * (len(would) != 1)}"
                if would else "nothing to fix")
