@@ -133,7 +133,7 @@ def damaged_with_the_grammar(data: bytes) -> list[bytes]:
 
 
 def fuzz_inputs(data: bytes, out: Path) -> tuple[str, list[bytes]]:
-    try:  # the schema-driven generator (issue 4), when this rtmschema has it
+    try:  # the schema-driven generator, when this rtmschema has it (older ones lack it)
         from rtmschema.fuzz import generate
     except ImportError:
         return "built here with the grammar", damaged_with_the_grammar(data)

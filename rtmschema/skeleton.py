@@ -243,8 +243,6 @@ def _frozen(array: npt.NDArray[np.intp]) -> npt.NDArray[np.intp]:
 @cache
 def _load_builtin(key: str) -> Skeleton:
     spelled, filename = _BUILTINS[key]
-    # Beside this module rather than importlib.resources.files(): the latter fails on the
-    # namespace package an editable install makes while rtmschema has no __init__.py.
     text = (Path(__file__).parent / "data" / filename).read_text(encoding="utf-8")
     rows = [line.split("\t") for line in text.splitlines()[1:] if line]  # after the header
     return Skeleton(spelled, ((row[0], row[1] if len(row) > 1 else None) for row in rows))

@@ -1,4 +1,5 @@
-"""``rtmschema docs (-o DIR | NAME)``: docs/format.md, bmtr.md, rules.md and text.md from the schemas."""
+"""``rtmschema docs (-o DIR | NAME)``: docs/format.md, bmtr.md, rules.md, text.md and settings.md
+from the schemas."""
 
 from __future__ import annotations
 
@@ -12,12 +13,13 @@ from .outputs import write_output
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
         "docs",
-        help="write the format, rule and text-form docs generated from the schemas",
+        help="write the format, rule, text-form and settings docs generated from the schemas",
         description="Write format.md and bmtr.md (the plain and binarised layouts as tables) "
         "and rules.md (every check rule with its doc and examples), generated from "
-        "schemas/rtm.yaml, schemas/bmtr.yaml and schemas/addon.yaml, and text.md (the text "
-        "form of `rtmschema dump`), generated from schemas/text.yaml: all of them into the "
-        "folder -o names, or one of them to stdout.",
+        "schemas/rtm.yaml, schemas/bmtr.yaml and schemas/addon.yaml, text.md (the text "
+        "form of `rtmschema dump`), generated from schemas/text.yaml, and settings.md (the "
+        "settings of `rtmschema check`), generated from schemas/settings.yaml: all of them "
+        "into the folder -o names, or one of them to stdout.",
     )
     parser.add_argument("name", nargs="?", choices=sorted(DOCS), metavar="NAME",
                         help=f"write only this one ({', '.join(sorted(DOCS))}); "

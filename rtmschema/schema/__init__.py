@@ -1,5 +1,7 @@
-"""The schema (``schemas/rtm.yaml``, the plain format, and ``schemas/bmtr.yaml``, the
-binarised one) as typed objects: the layouts, the value domains, the rules of both.
+"""The schema (``schemas/rtm.yaml``, the plain format, ``schemas/bmtr.yaml``, the
+binarised one, and ``schemas/addon.yaml``, the rules of an addon's configs read with
+its animations) as typed objects: the two layouts, their value domains, and the rules
+of all three.
 
 The file is read once and checked as it is read, so a broken schema fails with
 a :class:`SchemaError` naming the key, not later in the checker or the docs::

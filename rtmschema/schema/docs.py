@@ -1,7 +1,8 @@
 """Markdown docs generated from the schemas: ``docs/format.md`` (the plain layout),
 ``docs/bmtr.md`` (the binarised layout), ``docs/rules.md`` (the rules of all three
-schemas, the addon rules of ``schemas/addon.yaml`` too) and
-``docs/text.md`` (the text form, from ``schemas/text.yaml``).
+schemas, the addon rules of ``schemas/addon.yaml`` too), ``docs/text.md`` (the
+text form, from ``schemas/text.yaml``) and ``docs/settings.md`` (the check settings,
+from ``schemas/settings.yaml``).
 
 The output depends on the schema alone (no dates, no paths of this machine),
 so the committed files can be compared with a fresh run.

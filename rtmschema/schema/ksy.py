@@ -10,10 +10,11 @@ Ids are the grammar's (= the spec's) names in snake_case: ``nFrames`` ->
 ``n_frames``, ``RtmFrame`` -> ``rtm_frame``. Each type is named after the
 grammar variable that holds its struct.
 
-Docs: a field's doc is its construct doc (``"Vertex" / XYZTriplet * "..."``);
-``to_ksy(docs=...)`` adds or overrides docs by Kaitai path, ``"rtm_frame"``
-for a type, ``"rtm_frame.frame_time"`` for a field, ``"rtm"`` for the root,
-so a schema with per-field docs can feed it.
+Docs: a field's doc is its construct doc (``"Vertex" / XYZTriplet * "..."``),
+replaced by schemas/rtm.yaml's (:func:`schema_notes`); ``to_ksy(notes=...)``
+adds or overrides docs by Kaitai path, ``"rtm_frame"`` for a type,
+``"rtm_frame.frame_time"`` for a field, ``"rtm"`` for the root, so a schema
+with per-field docs can feed it.
 """
 
 from __future__ import annotations

@@ -21,7 +21,8 @@ def statistics(results: Sequence[FileResult], show_info: bool = True) -> list[di
 
 
 def statistics_text(rows: Sequence[dict[str, Any]]) -> str:
-    """``  25  RTM302  warning  transform-skew``, a line a rule."""
+    """``25<TAB>RTM302<TAB>warning<TAB>transform-skew``, a line a rule: tab-separated
+    columns, the counts right-aligned and the severities padded to one width."""
     width = max((len(str(r["count"])) for r in rows), default=1)
     sev_w = max((len(r["severity"]) for r in rows), default=0)
     return "".join(f"{r['count']:>{width}}\t{r['code']}\t{r['severity']:<{sev_w}}\t{r['name']}\n"
