@@ -270,8 +270,8 @@
   mutant: '@dataclass(frozen=False)'
   reason: 'Nothing assigns to a Context or hashes one (rules only read it; its memo is a dict filled in place): frozen only guards against a rule that would.'
 - module: rtmschema/checks/rules/base.py
-  line: return np.frombuffer(self.data, layout.HEADER, count=1, offset=at)[0]
-  mutant: return np.frombuffer(self.data, layout.HEADER, count=1, offset=at)[ -1]
+  line: header = np.frombuffer(self.data, layout.HEADER, count=1, offset=at)[0]
+  mutant: header = np.frombuffer(self.data, layout.HEADER, count=1, offset=at)[ -1]
   reason: 'frombuffer with count=1 gives one record: [-1] is [0].'
 - module: rtmschema/checks/rules/base.py
   line: CHUNK = 16384
