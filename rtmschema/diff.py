@@ -29,9 +29,9 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from .animation import ENCODING, Animation
+from .animation import Animation
 from .checks.rules.base import fmt
-from .checks.rules.names import _COLUMNS as COLUMNS, _lengths as name_lengths
+from .checks.rules.names import _COLUMNS as COLUMNS, _lengths as name_lengths, _text as name_text
 from .errors import PathPart, render_path
 
 #: A change in more frames than this is summarised in one line.
@@ -228,7 +228,8 @@ def _bone_pairs(a: Animation, b: Animation) -> tuple[list[tuple[int, int]], list
 def _properties(a: Animation, b: Animation, tolerance: float) -> list[Change]:
     pa, pb = a.properties, b.properties
     whole = [(fmt(p.phase), p.name, p.value) for p in pa], [(fmt(p.phase), p.name, p.value) for p in pb]
-    pairs, only_a, only_b, rough = _pairs(*whole, coarse=([k[:2] for k in whole[0]], [k[:2] for k in whole[1]]))
+    coarse = [k[:2] for k in whole[0]], [k[:2] for k in whole[1]]  # phase and name
+    pairs, only_a, only_b, rough = _pairs(*whole, coarse=coarse)
     changes = _rough("properties", rough)
     changes += [Change(("properties", i), detail=f"only in A: {pa[i].name!r} at {fmt(pa[i].phase)}")
                 for i in only_a]
@@ -299,10 +300,6 @@ def _matrix_change(parts: Parts, ma: np.ndarray, mb: np.ndarray) -> Change:
                                 f"({fmt(ma[r, c])} -> {fmt(mb[r, c])})")
 
 
-def _name(field: np.ndarray) -> str:
-    return repr(field.tobytes().split(b"\0", 1)[0].decode(ENCODING))
-
-
 def _padding(fields: np.ndarray) -> np.ndarray:
     """(..., 32) name fields with their names zeroed: what follows each NUL."""
     return np.where(COLUMNS > name_lengths(fields)[..., None], fields, 0)
@@ -353,8 +350,8 @@ def _name_fields(a: Animation, b: Animation, frames: tuple[np.ndarray, np.ndarra
     for c, (i, _) in enumerate(bones):
         parts = ("components", i, "name")
         changes += _summary(parts, names_differ[:, c].astype(float), fa, lambda k, c=c, p=parts:
-                            Change(("frames", int(fa[k]), *p), _name(na[k, c]), _name(nb[k, c])),
-                            lambda k, c=c: f"{_name(na[k, c])} -> {_name(nb[k, c])}")
+                            Change(("frames", int(fa[k]), *p), name_text(na[k, c]), name_text(nb[k, c])),
+                            lambda k, c=c: f"{name_text(na[k, c])} -> {name_text(nb[k, c])}")
     pad_differ = (_padding(na) != _padding(nb)).any(-1) & ~names_differ
     return changes + _frame_padding(pad_differ, fa, bones)
 

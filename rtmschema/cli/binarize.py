@@ -7,10 +7,9 @@ import argparse
 
 import numpy as np
 
-from ..checks.files import Input, read_input
-from ..codec import dumps, loads
+from ..codec import dumps
 from ..grammar import BMTR_VERSIONS
-from .limits import add_limit_arguments, limits_from
+from .limits import add_limit_arguments, limits_from, load_named
 from .outputs import refuse_input, write_output
 
 
@@ -47,8 +46,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     refuse_input(args.output, [args.input])
     limits = limits_from(args)
-    anim = loads(read_input(Input(args.input, named=True), limits.file_bytes), args.skeleton,
-                 limits=limits)
+    anim = load_named(args.input, args.skeleton, limits)
     data = dumps(anim, "BMTR", args.version, args.skeleton, orthonormalize=args.orthonormalize)
     write_output(args.output, data)
     if args.report:

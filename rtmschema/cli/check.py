@@ -281,7 +281,7 @@ def run(args: argparse.Namespace) -> int:
         checker = Checker(skeleton=settings["skeleton"], select=settings.codes, limits=limits)
         results = _stdin(checker, args.stdin_filename or STDIN)
     else:
-        per_file = check_fix.job(args, settings["format"])
+        per_file = check_fix.per_file(args, settings["format"])
         # a generator: a bad skeleton raises at the first result
         results = iter_tree(args.paths, skeleton=settings["skeleton"], select=settings.codes,
                             configs=not args.no_config, jobs=workers(args.jobs, sys.maxsize),

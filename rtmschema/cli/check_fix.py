@@ -94,7 +94,7 @@ def _unwritable(path: str) -> str | None:
     return None
 
 
-def job(args: argparse.Namespace, fmt: str) -> PerFile | None:
+def per_file(args: argparse.Namespace, fmt: str) -> PerFile | None:
     """The per-animation work of ``--fix`` / ``--diff`` for :func:`iter_tree`
     (``fmt``: the report format); None for a plain check."""
     if not (args.fix or args.diff):

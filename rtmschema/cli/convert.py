@@ -4,10 +4,9 @@ from __future__ import annotations
 
 import argparse
 
-from ..checks.files import Input, read_input
-from ..codec import FORMATS, dumps, loads
+from ..codec import FORMATS, dumps
 from ..grammar import BMTR_VERSIONS
-from .limits import add_limit_arguments, limits_from
+from .limits import add_limit_arguments, limits_from, load_named
 from .outputs import refuse_input, write_output
 
 
@@ -41,7 +40,6 @@ def run(args: argparse.Namespace) -> int:
         args.parser.error("--version is for --format BMTR")
     refuse_input(args.output, [args.input])
     limits = limits_from(args)
-    anim = loads(read_input(Input(args.input, named=True), limits.file_bytes), args.skeleton,
-                 limits=limits)
+    anim = load_named(args.input, args.skeleton, limits)
     write_output(args.output, dumps(anim, args.format, args.version, args.skeleton))
     return 0

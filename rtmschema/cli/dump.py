@@ -5,10 +5,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from ..codec import loads
 from ..text.form import FORMATS, to_text
-from ..checks.files import Input, read_input
-from .limits import add_limit_arguments, limits_from
+from .limits import add_limit_arguments, limits_from, load_named
 from .outputs import STDOUT, refuse_input, write_output
 
 #: Output extension -> text format, when --format is not given.
@@ -41,7 +39,6 @@ def run(args: argparse.Namespace) -> int:
     if fmt is None and args.output not in (None, STDOUT):
         fmt = EXTENSIONS.get(Path(args.output).suffix.lower())
     limits = limits_from(args)
-    anim = loads(read_input(Input(args.file, named=True), limits.file_bytes), args.skeleton,
-                 limits=limits)
+    anim = load_named(args.file, args.skeleton, limits)
     write_output(args.output, to_text(anim, fmt or "yaml"))
     return 0

@@ -1,14 +1,22 @@
 """``--max-file-size``, ``--max-memory`` and ``--memory-ratio``: the limits of
-:class:`rtmschema.limits.Limits` from the command line."""
+:class:`rtmschema.limits.Limits` from the command line, and the animation a command
+names read within them."""
 
 from __future__ import annotations
 
 import argparse
 import re
+from typing import TYPE_CHECKING
 
+from ..animation import Animation
+from ..checks.files import Input, read_input
+from ..codec import loads
 from ..fileio import format_size
 from ..limits import DEFAULT, Limits
 from .arguments import whole_number
+
+if TYPE_CHECKING:
+    from ..bmtr.codec import SkeletonSpec
 
 _SIZE = re.compile(r"(?P<n>[0-9]+)\s*(?P<unit>[KMGT]?)(?:i?B)?", re.IGNORECASE)
 _UNITS = {"": 1, "K": 1024, "M": 1024**2, "G": 1024**3, "T": 1024**4}
@@ -46,3 +54,9 @@ def limits_from(args: argparse.Namespace) -> Limits:
     return Limits(file_bytes=args.max_file_size,
                   memory_bytes=getattr(args, "max_memory", DEFAULT.memory_bytes),
                   memory_ratio=getattr(args, "memory_ratio", DEFAULT.memory_ratio))
+
+
+def load_named(path: str, skeleton: SkeletonSpec, limits: Limits) -> Animation:
+    """The animation in the file a command line names (``-``: standard input), read
+    and decoded within ``limits``."""
+    return loads(read_input(Input(path, named=True), limits.file_bytes), skeleton, limits=limits)

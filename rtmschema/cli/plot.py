@@ -5,11 +5,9 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from ..checks.files import Input, read_input
-from ..codec import loads
 from ..view.skeleton import choose_skeleton
 from .errors import error
-from .limits import add_limit_arguments, limits_from
+from .limits import add_limit_arguments, limits_from, load_named
 from .outputs import refuse_input, write_output
 
 
@@ -40,7 +38,7 @@ def run(args: argparse.Namespace) -> int:
 
     skeleton, why = choose_skeleton(args.input, args.skeleton)
     limits = limits_from(args)
-    anim = loads(read_input(Input(args.input, named=True), limits.file_bytes), skeleton, limits=limits)
+    anim = load_named(args.input, skeleton, limits)
     try:
         fig = draw.curves_figure(anim, args.bones, title=f"{Path(args.input).name}\n{why}")
     except ValueError as exc:  # a bone the file lacks, nothing to plot

@@ -6,13 +6,11 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from ..checks.files import Input, read_input
-from ..codec import loads
 from ..view.geometry import MAX_PREVIEW_SECONDS, duration_fault
 from ..view.skeleton import choose_skeleton
 from .arguments import positive_number, whole_number
 from .errors import error
-from .limits import add_limit_arguments, limits_from
+from .limits import add_limit_arguments, limits_from, load_named
 from .outputs import refuse_input, write_output
 
 PICTURE_SUFFIXES = (".png", ".gif", ".webp")
@@ -61,7 +59,7 @@ def run(args: argparse.Namespace) -> int:
 
     skeleton, why = choose_skeleton(args.input, args.skeleton)
     limits = limits_from(args)
-    anim = loads(read_input(Input(args.input, named=True), limits.file_bytes), skeleton, limits=limits)
+    anim = load_named(args.input, skeleton, limits)
     title = f"{Path(args.input).name}\n{why}"
     try:
         if suffix == ".png":
