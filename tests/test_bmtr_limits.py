@@ -92,6 +92,11 @@ def test_arrays_of_counts_the_header_does_not_declare_are_charged_too():
     assert err.offset == len(head + times) + 3 * len(frame)
     assert "arrays of counts the header does not declare (this one: 300000 bones)" in err.reason
     assert peak < 2 * limit
+    # a limit of exactly the header's charge (a name, 40 poses) and four such frames takes four
+    charged = 128 + n_frames * 288 + 4 * 14 * poses
+    for budget, refused in [(charged, 4), (charged - 1, 3)]:
+        err = rtmschema.decode(data, limits=Limits(memory_bytes=budget)).error
+        assert isinstance(err, LimitError) and err.path == f"frames[{refused}].nElements"
 
 
 def test_check_cli_reports_the_limit_without_a_traceback(tmp_path):
