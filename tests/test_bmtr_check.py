@@ -163,7 +163,9 @@ def test_the_header_count_rules_read_a_bmtr_header_as_a_plain_one(version):
     assert ("RTM209", "header.nBones") in _found(no_bones)
     skeleton = rtmschema.Skeleton("Three", [("pelvis", None), ("spine", "pelvis"),
                                             ("spine1", "spine"), ("head", "spine1")])
-    assert [d.message for d in check(_file(version=version), skeleton=skeleton, select="RTM403")] \
+    # more frames than bones: nBones, not nFrames, tells whether every name was read
+    assert [d.message for d in check(_file(n_frames=5, version=version), skeleton=skeleton,
+                                     select="RTM403")] \
         == ["the skeleton 'Three' has 'head', which the file does not animate"]
     # cut short in the bone names: which bones are missing is unknown
     cut = _file(version=version)[:40]
