@@ -264,6 +264,18 @@ def test_an_hpp_named_alone_is_read_where_its_config_includes_it(tmp_path):
         "A/CfgMoves.hpp:2:31: RTM710 error CfgMovesA.States.A_walk: expected '='")
 
 
+def test_a_link_to_an_hpp_named_alone_is_read_through_the_real_config(tmp_path):
+    # the link is outside the addon: the config.cpp beside its target includes it, and the
+    # findings are said under the name the user gave
+    write_tree({"a/config.cpp": 'class C1 {\n#include "twice.hpp"\n};\n',
+                "a/twice.hpp": "class Twice { y = ; };\n"}, tmp_path)
+    (tmp_path / "link.hpp").symlink_to(Path("a") / "twice.hpp")
+    done = cli("--show-info", "link.hpp", cwd=tmp_path)
+    assert done.returncode == 1, done.stderr
+    assert done.stdout.splitlines()[0] == ("link.hpp:1:19: RTM710 error C1.Twice: expected a "
+                                           "value, found ';'")
+
+
 def test_a_skeleton_inheriting_a_class_only_declared_is_outside_not_unknown(tmp_path):
     # a model.cfg that declares the base skeletons another model.cfg (the game's, a parent
     # folder's) defines: 'class Vehicle;'

@@ -179,7 +179,8 @@ class Addons:
     def read_alone(cls, path: str | os.PathLike[str]) -> Addons:
         """One config file named alone (a config.cpp, an .hpp, a model.cfg): its own
         problems only, its includes found in the addons around it. An .hpp that a
-        config.cpp of its addon includes is read there, with the macros defined before it."""
+        config.cpp of its addon includes is read there, with the macros defined before it;
+        its findings are said under its name as given (a link's too)."""
         path = Path(path)
         self = cls(Tree.around(path))
         including = self._including(path)
@@ -188,21 +189,23 @@ class Addons:
         else:
             self._read(including or path, self.root)
         if including is not None:  # what the rest of that config says is not this file's
-            self.issues = [i for i in self.issues if real(i.loc.file) == real(path)]
-            self.files_read = [f for f in self.files_read if real(f) == real(path)]
+            named = real(path)
+            self.issues = [i._replace(loc=i.loc._replace(file=str(path))) for i in self.issues
+                           if real(i.loc.file) == named]
+            self.files_read = [path]
         return self
 
     def _including(self, path: Path) -> Path | None:
-        """The config.cpp of the file's addon that includes it (a config.cpp, a model.cfg
-        is read itself)."""
+        """The config.cpp of the file's addon that includes it, as it is (a config.cpp, a
+        model.cfg is read itself)."""
         root = self.tree.root_of(real(path))
         if root is None or path.name.lower() in ("config.cpp", "model.cfg"):
             return None
         for config in root.configs():
             pre = Preprocessor(self.tree.resolve_include)
             pre.run(config)
-            if any(real(f) == real(path) for f in pre.files):  # named as the file was named
-                return path.parent / os.path.relpath(config, real(path).parent)
+            if any(real(f) == real(path) for f in pre.files):
+                return config
         return None
 
     def _read(self, path: Path, into: ConfigClass) -> None:
