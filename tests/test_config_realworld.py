@@ -276,6 +276,25 @@ def test_a_link_to_an_hpp_named_alone_is_read_through_the_real_config(tmp_path):
                                            "value, found ';'")
 
 
+def test_an_hpp_named_alone_is_read_alone_when_its_config_stops_before_it(tmp_path):
+    from rtmschema.config.classes import MAX_ERRORS
+    bad = "bad bad;\n" * (MAX_ERRORS + 5)
+    bomb = "".join(f"#define M{i} M{i - 1}\n" for i in range(1, 80)) + "class B { x = M79; };\n"
+    hpp = "class InHpp { x = ; };\nclass Uses { PROP };\n"
+    write_tree({"capped/config.cpp": bad + '#include "a.hpp"\n', "capped/a.hpp": hpp,
+                "bomb/config.cpp": '#include "a.hpp"\n' + bomb, "bomb/a.hpp": hpp,
+                # the cap after it: read through the config, whose macro it uses
+                "after/config.cpp": '#define PROP y = 1;\n#include "a.hpp"\n' + bad,
+                "after/a.hpp": hpp}, tmp_path)
+    for folder, count in (("capped", 2), ("bomb", 2), ("after", 1)):
+        results = check_tree([str(tmp_path / folder / "a.hpp")])
+        assert [(Path(r.path).name, [(d.code, d.line, d.column) for d in r.diagnostics][:1],
+                 len(r.diagnostics)) for r in results] == [("a.hpp", [("RTM710", 1, 19)], count)]
+    done = cli("--show-info", "a.hpp", cwd=tmp_path / "capped")
+    assert done.returncode == 1 and done.stdout.splitlines()[0] == (
+        "a.hpp:1:19: RTM710 error InHpp: expected a value, found ';'")
+
+
 def test_a_skeleton_inheriting_a_class_only_declared_is_outside_not_unknown(tmp_path):
     # a model.cfg that declares the base skeletons another model.cfg (the game's, a parent
     # folder's) defines: 'class Vehicle;'

@@ -33,7 +33,7 @@ import yaml
 from ..folders import real
 from ..skeleton import Skeleton, SkeletonError
 from .addon import Resolved, Tree, folders_around
-from .classes import ConfigClass, Property, parse_mapped
+from .classes import MAX_ERRORS, ConfigClass, Property, parse_mapped
 from .modelcfg import skeleton_pairs_located
 from .preprocess import Loc, Mapped, Preprocessor, Problem
 
@@ -121,6 +121,22 @@ def _load_order(root: ConfigClass, units: int) -> list[int]:
     return order
 
 
+def _capped_before(mapped: Mapped, found: list[Issue], named: Path) -> bool:
+    """Whether a config's syntax errors reached their cap (MAX_ERRORS, then one saying the
+    rest is not read, at the place it stopped) before any of its text from ``named``."""
+    if sum(i.code == "RTM710" for i in found) <= MAX_ERRORS:
+        return False
+    stop = found[-1].loc
+    is_named: dict[str, bool] = {}  # a file's shown path -> whether it is ``named``
+    for (source, offset, literal), part in zip(mapped.spans, mapped.parts):
+        if is_named.setdefault(source.path, real(source.path) == named):
+            return False
+        last = source.loc(offset + len(part) - 1) if literal else source.loc(offset)
+        if source.path == stop.file and source.loc(offset)[1:] <= stop[1:] <= last[1:]:
+            return True
+    return False
+
+
 def _unexpanded(value: str) -> bool:
     """``QUOTE(PATHTOF(anims\\x.rtm))`` left as a bare word: a macro the configs read do
     not define."""
@@ -179,34 +195,47 @@ class Addons:
     def read_alone(cls, path: str | os.PathLike[str]) -> Addons:
         """One config file named alone (a config.cpp, an .hpp, a model.cfg): its own
         problems only, its includes found in the addons around it. An .hpp that a
-        config.cpp of its addon includes is read there, with the macros defined before it;
-        its findings are said under its name as given (a link's too)."""
+        config.cpp of its addon includes is read there, with the macros defined before it
+        (:meth:`_read_through`); its findings are said under its name as given (a link's
+        too)."""
         path = Path(path)
         self = cls(Tree.around(path))
-        including = self._including(path)
         if path.name.lower() == "model.cfg":
             self._read_model_cfg(path)
-        else:
-            self._read(including or path, self.root)
-        if including is not None:  # what the rest of that config says is not this file's
+        elif self._read_through(path):  # what the rest of that config says is not this file's
             named = real(path)
             self.issues = [i._replace(loc=i.loc._replace(file=str(path))) for i in self.issues
                            if real(i.loc.file) == named]
             self.files_read = [path]
+        else:
+            self._read(path, self.root)
         return self
 
-    def _including(self, path: Path) -> Path | None:
-        """The config.cpp of the file's addon that includes it, as it is (a config.cpp, a
-        model.cfg is read itself)."""
+    def _read_through(self, path: Path) -> bool:
+        """The file read as part of the config.cpp of its addon that includes it, as that
+        config is (a config.cpp is read itself). False when none includes it, or when that
+        reading does not reach it: the preprocessor stopped (a macro bomb), or the syntax
+        errors reached their cap before its text."""
         root = self.tree.root_of(real(path))
-        if root is None or path.name.lower() in ("config.cpp", "model.cfg"):
-            return None
+        if root is None or path.name.lower() == "config.cpp":
+            return False
+        named = real(path)
         for config in root.configs():
             pre = Preprocessor(self.tree.resolve_include)
-            pre.run(config)
-            if any(real(f) == real(path) for f in pre.files):
-                return config
-        return None
+            mapped = pre.run(config)
+            if not any(real(f) == named for f in pre.files):
+                continue
+            if pre.aborted:
+                return False
+            into = ConfigClass("", Loc("", 1, 1))
+            found = self._parse(config, mapped, pre.unread, into, 0)
+            if _capped_before(mapped, found, named):
+                return False
+            self.root = into
+            self._once([*(Issue(p.code, p.loc, p.path or self.game_path(config), p.message)
+                          for p in pre.problems), *found])
+            return True
+        return False
 
     def _read(self, path: Path, into: ConfigClass) -> None:
         """One config (with its includes) read into ``into``, its problems said."""
