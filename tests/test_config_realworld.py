@@ -295,6 +295,15 @@ def test_an_hpp_named_alone_is_read_alone_when_its_config_stops_before_it(tmp_pa
         "a.hpp:1:19: RTM710 error InHpp: expected a value, found ';'")
 
 
+def test_the_includes_of_an_aborted_config_are_not_counted_clean(tmp_path):
+    bomb = "".join(f"#define M{i} M{i - 1}\n" for i in range(1, 80)) + "class B { x = M79; };\n"
+    write_tree({"bomb/config.cpp": '#include "a.hpp"\n' + bomb,
+                "bomb/a.hpp": "class InHpp { x = ; };\n"}, tmp_path)
+    results = check_tree([str(tmp_path / "bomb")])
+    assert [(Path(r.path).name, [d.code for d in r.diagnostics]) for r in results] == [
+        ("config.cpp", ["RTM710"])]
+
+
 def test_a_skeleton_inheriting_a_class_only_declared_is_outside_not_unknown(tmp_path):
     # a model.cfg that declares the base skeletons another model.cfg (the game's, a parent
     # folder's) defines: 'class Vehicle;'

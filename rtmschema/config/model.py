@@ -246,7 +246,9 @@ class Addons:
         read; its preprocessor problems are said."""
         pre = Preprocessor(self.tree.resolve_include)
         mapped = pre.run(path)
-        self.files_read.extend(p for p in pre.files if p not in self.files_read)
+        # an aborted config is not parsed: the files it includes are not checked (nor clean)
+        read = pre.files[:1] if pre.aborted else pre.files
+        self.files_read.extend(p for p in read if p not in self.files_read)
         self._once(Issue(p.code, p.loc, p.path or self.game_path(path), p.message)
                    for p in pre.problems)
         # macros from an include that was not read (e.g. CBA's) leave their uses unexpanded
