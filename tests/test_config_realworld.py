@@ -67,10 +67,9 @@ def test_without_the_include_folder_the_include_is_outside(tmp_path):
 
 
 def test_an_include_folder_after_an_addon_in_the_walk_is_found_too(tmp_path):
-    # "a_addon" sorts before "include": the walk has left the addon when it meets it
-    project = {k.replace("proj/addons/a/", "proj/a_addon/").replace("proj/", "top/"): v
-               for k, v in HEMTT_PROJECT.items()}
-    write_tree(project, tmp_path)
+    # a folder above the project checked: "addons" sorts before "include", the walk has
+    # left the addon when it meets the include folder beside it
+    write_tree({f"top/{k}": v for k, v in HEMTT_PROJECT.items()}, tmp_path)
     found = [(d.code, d.path) for d in findings(tmp_path / "top", select="RTM7")]
     assert found == [("RTM701", "CfgMovesA.States.p_a_run.file")]
 
@@ -302,6 +301,28 @@ def test_the_includes_of_an_aborted_config_are_not_counted_clean(tmp_path):
     results = check_tree([str(tmp_path / "bomb")])
     assert [(Path(r.path).name, [d.code for d in r.diagnostics]) for r in results] == [
         ("config.cpp", ["RTM710"])]
+
+
+def test_only_a_hemtt_projects_include_folder_answers_and_only_its_own_addons(tmp_path):
+    uses = 'class CfgPatches { class a { units[] = {}; }; };\n#include "\\x.hpp"\nFOO;\n'
+    write_tree({
+        # a folder named include with no addons/ beside it is no project's
+        "t10/mod/a/config.cpp": uses, "t10/tools/deep/include/x.hpp": "class Broken { x = ; };\n",
+        # a project whose addons/ does not hold the checked folder
+        "t8/addons/.keep": "", "t8/include/x.hpp": "class Broken { x = ; };\n",
+        "t8/other/mod/a/config.cpp": uses,
+        # two projects checked together: each addon reads its own project's include/
+        "p1/addons/a/config.cpp": uses, "p1/include/x.hpp": "#define FOO class P1 {}\n",
+        "p2/addons/a/config.cpp": uses, "p2/include/x.hpp": "#define FOO class P2 {}\n",
+    }, tmp_path)
+    for checked in ("t10", "t8/other/mod", "t8/other"):
+        found = findings(tmp_path / checked)
+        assert [(d.code, Path(d.file).name) for d in found] == [
+            ("RTM708", "config.cpp"), ("RTM708", "config.cpp")], checked  # the #include, FOO
+    from rtmschema.config.model import Addons
+    addons = Addons.read([tmp_path / "p1", tmp_path / "p2"])
+    assert addons.issues == [] and sorted(c.name for c in addons.root.classes()) == [
+        "CfgPatches", "P1", "P2"]
 
 
 def test_a_skeleton_inheriting_a_class_only_declared_is_outside_not_unknown(tmp_path):

@@ -9,8 +9,11 @@ CfgPatches class names (the PBO's name, usually), and a path whose rest names a 
 exactly one root is taken as that root's: repositories name folders otherwise than the
 PBO. A project built with HEMTT keeps the headers of other mods it includes (CBA's
 ``\\x\\cba\\addons\\main\\script_macros_common.hpp``) in an ``include`` folder beside its
-``addons`` folder, at their game paths: an include found there is read from there. Any
-other path (the game's own ``\\A3\\...``) is outside the checked tree.
+``addons`` folder, at their game paths (HEMTT mounts ``<project>/include`` as a layer
+over the project): an include that a file of the project's ``addons`` (or ``include``)
+folder makes is read from there, and only such an include; no other folder named
+``include`` is one. Any other path (the game's own ``\\A3\\...``) is outside the checked
+tree.
 """
 
 from __future__ import annotations
@@ -75,12 +78,20 @@ def read_prefix(path: Path) -> str:
 
 
 def _project_of(folder: Path) -> Path | None:
-    """The HEMTT project a folder is in: the nearest folder at or above it with both an
-    ``addons`` and an ``include`` folder (the include folder itself, when found)."""
-    for above in (real(folder), *real(folder).parents):
-        if (above / "addons").is_dir() and (above / INCLUDE_FOLDER).is_dir():
+    """The include folder of the HEMTT project a folder is in: of the nearest folder at or
+    above it with both an ``addons`` and an ``include`` folder that is the folder itself,
+    or holds it in its ``addons`` or ``include`` folder (HEMTT builds only those)."""
+    here = real(folder)
+    for above in (here, *here.parents):
+        if (above / "addons").is_dir() and (above / INCLUDE_FOLDER).is_dir() and (
+                here == above or _in_project(here, above)):
             return above / INCLUDE_FOLDER
     return None
+
+
+def _in_project(path: Path, project: Path) -> bool:
+    """Whether a real path is in a HEMTT project's ``addons`` or ``include`` folder."""
+    return path.is_relative_to(project / "addons") or path.is_relative_to(project / INCLUDE_FOLDER)
 
 
 def _include_root(folder: Path) -> Root:
@@ -122,6 +133,9 @@ class Tree:
         self.roots = list(roots)
         self.loose_model_cfgs = list(loose_model_cfgs)  # model.cfg files outside every root
         self.includes = list(includes)  # HEMTT include folders (prefix ""), for #include only
+        # by project, the deepest first: a project inside another's addons/ reads its own
+        self._projects = sorted(((real(r.folder).parent, r) for r in self.includes),
+                                key=lambda pr: -len(pr[0].parts))
         # longest prefixes first, so x\cba\addons\main wins over x\cba
         self._by_prefix = sorted(((normalize(r.prefix), r) for r in self.roots),
                                  key=lambda pr: -len(pr[0]))
@@ -144,8 +158,8 @@ class Tree:
                 if current is not None and dirpath.is_relative_to(current.folder):
                     current.add(dirpath, filenames)
                     continue
-                if dirpath.name.lower() == INCLUDE_FOLDER:  # outside every addon (just above)
-                    here = real(dirpath)
+                if dirpath.name.lower() == INCLUDE_FOLDER and (dirpath.parent / "addons").is_dir():
+                    here = real(dirpath)  # a project's, outside every addon (just above)
                     if here not in includes and not any(here.is_relative_to(t) for t in tops):
                         includes[here] = _include_root(dirpath)
                 if not {"config.cpp", "config.bin", "model.cfg"} & lower.keys():
@@ -219,16 +233,17 @@ class Tree:
             if root is not None:  # the same file in other letter case, as Windows finds it
                 rel = (candidate.relative_to(root.folder).as_posix()
                        if candidate.is_relative_to(root.folder) else "")
-                real = root.files.get(os.path.normpath(rel).replace("\\", "/").lower()) if rel else None
-                if real is not None:
-                    return root.folder / real
+                spelled = root.files.get(os.path.normpath(rel).replace("\\", "/").lower()) if rel else None
+                if spelled is not None:
+                    return root.folder / spelled
         found = self.resolve(written)
         if found.kind in ("found", "case"):
             assert found.path is not None
             return found.path
         key = normalize(written).replace("\\", "/")
-        for include in self.includes:
-            if key in include.files:
+        including_real = real(including)
+        for project, include in self._projects:  # the including file's project's only
+            if _in_project(including_real, project) and key in include.files:
                 return include.folder / include.files[key]
         if found.kind == "outside" and game_path:
             return "outside"
