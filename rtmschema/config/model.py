@@ -47,6 +47,9 @@ class Issue(NamedTuple):
     loc: Loc
     path: str
     message: str
+    #: the message without what one config adds (an #include it did not read): what says
+    #: the problem once, however many configs meet it ("" when the message is that)
+    reason: str = ""
 
 
 @dataclass(frozen=True)
@@ -262,16 +265,17 @@ class Addons:
         _, errors = parse_mapped(mapped, into, unit, str(path), macros_missing=bool(unread))
         hint = ("" if not unread else f"; an #include was not read (at {unread[0].loc}"
                 f"{f', and {len(unread) - 1} more' if len(unread) > 1 else ''})")
-        return [Issue(e.code, e.loc, e.class_path or self.game_path(path), e.reason + hint)
-                for e in errors]
+        return [Issue(e.code, e.loc, e.class_path or self.game_path(path), e.reason + hint,
+                      e.reason) for e in errors]
 
     def _once(self, issues: Iterable[Issue]) -> None:
         """Problems of a config not yet said: a header several addons include (their
         script_macros.hpp) is read once for each, its problems are said once."""
-        said = {(i.code, i.loc, i.message) for i in self.issues}
+        said = {(i.code, i.loc, i.reason or i.message) for i in self.issues}
         for issue in issues:
-            if (issue.code, issue.loc, issue.message) not in said:
-                said.add((issue.code, issue.loc, issue.message))
+            key = (issue.code, issue.loc, issue.reason or issue.message)
+            if key not in said:  # the first config's kept
+                said.add(key)
                 self.issues.append(issue)
 
     def _read_model_cfg(self, path: Path) -> None:
