@@ -367,6 +367,22 @@ def test_a_config_named_alone_is_checked_alone(tmp_path):
     assert got == {"config.cpp": [("RTM710", 7)], "model.cfg": []}
 
 
+def test_a_config_named_alone_has_its_cfgskeletons_checked(tmp_path):
+    # the same RTM703..706/708 findings as when its folder is checked
+    write_tree({"a/config.cpp": (
+        "class CfgSkeletons {\n  class Vehicle;\n"
+        '  class FromDeclared: Vehicle { skeletonInherit = "Vehicle"; skeletonBones[] = {"c", ""}; };\n'
+        '  class Odd { skeletonBones[] = {"c", "a", "d"}; };\n'
+        '  class Loop1 { skeletonInherit = "Loop2"; };\n  class Loop2 { skeletonInherit = "Loop1"; };\n'
+        '  class Unknown { skeletonInherit = "NoSuch"; };\n};\n')}, tmp_path)
+    expected = ["a/config.cpp:3:51: RTM708", "a/config.cpp:4:33: RTM704",
+                "a/config.cpp:4:34: RTM706", "a/config.cpp:5:35: RTM705",
+                "a/config.cpp:6:35: RTM705", "a/config.cpp:7:37: RTM703"]
+    for named in ("a", str(Path("a") / "config.cpp")):
+        done = cli("--show-info", named, cwd=tmp_path)
+        assert [" ".join(line.split()[:2]) for line in done.stdout.splitlines()[:-1]] == expected
+
+
 def test_a_symlinked_addon_folder_is_checked_with_its_configs(tmp_path):
     # modders link addons into a work folder: its configs are read as its animations are
     tree(tmp_path / "real", MOVES.replace("walk.rtm", "gone.rtm"))

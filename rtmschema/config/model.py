@@ -205,13 +205,16 @@ class Addons:
         self = cls(Tree.around(path))
         if path.name.lower() == "model.cfg":
             self._read_model_cfg(path)
-        elif self._read_through(path):  # what the rest of that config says is not this file's
+            return self
+        through = self._read_through(path)
+        if not through:
+            self._read(path, self.root)
+        self._define_skeletons(self.root)  # its CfgSkeletons, as a folder's read defines them
+        if through:  # what the rest of that config says is not this file's
             named = real(path)
             self.issues = [i._replace(loc=i.loc._replace(file=str(path))) for i in self.issues
                            if real(i.loc.file) == named]
             self.files_read = [path]
-        else:
-            self._read(path, self.root)
         return self
 
     def _read_through(self, path: Path) -> bool:
