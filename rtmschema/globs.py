@@ -1,6 +1,7 @@
-"""What the two pattern languages share: a glob's character class as a regular
+"""What the two pattern languages share: a glob's wildcards within a name as a regular
 expression (the path globs of ``check PATH`` in :mod:`rtmschema.checks.files`, the
-``exclude`` and ``per-file-ignores`` patterns in :mod:`rtmschema.cli.settings`)."""
+``exclude`` and ``per-file-ignores`` patterns in :mod:`rtmschema.cli.settings`; each
+reads ``**`` its own way)."""
 
 from __future__ import annotations
 
@@ -32,3 +33,13 @@ def char_class(pattern: str, at: int) -> tuple[str, int] | None:
     if negate:
         return f"[^/{''.join(members)}]", end + 1
     return (f"(?!/)[{''.join(members)}]" if members else "(?!)"), end + 1  # [--0] holds /
+
+
+def name_piece(pattern: str, at: int) -> tuple[str, int]:
+    """The glob token at ``pattern[at]`` within a name (``*``, ``?``, a class, or an
+    ordinary character) as a regex, and the index after it."""
+    ch = pattern[at]
+    found = char_class(pattern, at) if ch == "[" else None
+    if found is not None:
+        return found
+    return ("[^/]*" if ch == "*" else "[^/]" if ch == "?" else re.escape(ch)), at + 1

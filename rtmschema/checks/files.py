@@ -25,7 +25,7 @@ from pathlib import Path
 
 from .. import folders
 from ..folders import never
-from ..globs import char_class
+from ..globs import name_piece
 from ..fileio import kind, read_limited, read_regular
 
 #: The extension searched for in folders (in any case).
@@ -87,14 +87,8 @@ def _component(part: str) -> str:
     out = "" if part.startswith(".") else r"(?!\.)"
     i = 0
     while i < len(part):
-        ch = part[i]
-        found = char_class(part, i) if ch == "[" else None
-        if found is not None:
-            regex, i = found
-            out += regex
-            continue
-        out += "[^/]*" if ch == "*" else "[^/]" if ch == "?" else re.escape(ch)
-        i += 1
+        regex, i = name_piece(part, i)
+        out += regex
     return out
 
 

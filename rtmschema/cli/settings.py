@@ -21,7 +21,7 @@ from pathlib import Path, PurePosixPath
 from typing import Any
 
 from ..checks.checker import Selection, resolve_codes
-from ..globs import char_class
+from ..globs import name_piece
 from ..schema.settings import (SettingsError, parse_flag, selector_codes, settings_schema,
                                toml_text, validate)
 from ..skeleton import Skeleton
@@ -88,7 +88,6 @@ def _pattern(pattern: str) -> re.Pattern[str]:
     ``**`` crosses folders, ``[...]`` is a class; a trailing ``/`` is dropped."""
     out, i, pattern = [], 0, pattern.rstrip("/")
     while i < len(pattern):
-        c = pattern[i]
         if pattern.startswith("**/", i):
             out.append("(?:.*/)?")
             i += 3
@@ -97,13 +96,8 @@ def _pattern(pattern: str) -> re.Pattern[str]:
             out.append(".*")
             i += 2
             continue
-        found = char_class(pattern, i) if c == "[" else None
-        if found is not None:
-            regex, i = found
-            out.append(regex)
-            continue
-        out.append("[^/]*" if c == "*" else "[^/]" if c == "?" else re.escape(c))
-        i += 1
+        regex, i = name_piece(pattern, i)
+        out.append(regex)
     return re.compile("".join(out))
 
 
