@@ -86,14 +86,13 @@ def test_a_header_every_addon_includes_has_its_problems_said_once(tmp_path):
     assert found == [("RTM708", "macros.hpp", 1), ("RTM710", "macros.hpp", 2)]
 
 
-
 def test_a_header_two_addons_include_is_said_once_whatever_each_did_not_read(tmp_path):
     # each addon has an #include of its own not read: the hint of each differs
+    uses = '#include "\\common\\macros.hpp"\n};\n'
     write_tree({"m/common/config.cpp": "class CfgPatches { class common {}; };\n",
                 "m/common/macros.hpp": "class Shared { x = ; };\n",
-                "m/a/config.cpp": '#include "\\A3\\a.hpp"\nclass CA {\n#include "\\common\\macros.hpp"\n};\n',
-                "m/b/config.cpp": '\n\n#include "\\A3\\b.hpp"\nclass CB {\n#include "\\common\\macros.hpp"\n};\n',
-                }, tmp_path)
+                "m/a/config.cpp": '#include "\\A3\\a.hpp"\nclass CA {\n' + uses,
+                "m/b/config.cpp": '\n\n#include "\\A3\\b.hpp"\nclass CB {\n' + uses}, tmp_path)
     found = [(d.code, Path(d.file).name, d.line, d.path) for d in findings(tmp_path / "m")
              if d.code == "RTM710"]
     assert found == [("RTM710", "macros.hpp", 1, "CA.Shared")]

@@ -233,7 +233,8 @@ class Tree:
             if root is not None:  # the same file in other letter case, as Windows finds it
                 rel = (candidate.relative_to(root.folder).as_posix()
                        if candidate.is_relative_to(root.folder) else "")
-                spelled = root.files.get(os.path.normpath(rel).replace("\\", "/").lower()) if rel else None
+                spelled = (root.files.get(os.path.normpath(rel).replace("\\", "/").lower())
+                           if rel else None)
                 if spelled is not None:
                     return root.folder / spelled
         found = self.resolve(written)

@@ -238,8 +238,7 @@ class Addons:
             if _capped_before(mapped, found, named):
                 return False
             self.root = into
-            self._once([*(Issue(p.code, p.loc, p.path or self.game_path(config), p.message)
-                          for p in pre.problems), *found])
+            self._once([*self._problems(config, pre), *found])
             return True
         return False
 
@@ -255,10 +254,13 @@ class Addons:
         # an aborted config is not parsed: the files it includes are not checked (nor clean)
         read = pre.files[:1] if pre.aborted else pre.files
         self.files_read.extend(p for p in read if p not in self.files_read)
-        self._once(Issue(p.code, p.loc, p.path or self.game_path(path), p.message)
-                   for p in pre.problems)
+        self._once(self._problems(path, pre))
         # macros from an include that was not read (e.g. CBA's) leave their uses unexpanded
         return (None if pre.aborted else mapped), pre.unread
+
+    def _problems(self, path: Path, pre: Preprocessor) -> list[Issue]:
+        """The preprocessor problems of a config."""
+        return [Issue(p.code, p.loc, p.path or self.game_path(path), p.message) for p in pre.problems]
 
     def _parse(self, path: Path, mapped: Mapped | None, unread: list[Problem], into: ConfigClass,
                unit: int) -> list[Issue]:
