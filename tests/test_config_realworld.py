@@ -277,13 +277,14 @@ def test_an_hpp_named_alone_is_read_where_its_config_includes_it(tmp_path):
 def test_a_link_to_an_hpp_named_alone_is_read_through_the_real_config(tmp_path):
     # the link is outside the addon: the config.cpp beside its target includes it, and the
     # findings are said under the name the user gave
-    write_tree({"a/config.cpp": 'class C1 {\n#include "twice.hpp"\n};\n',
+    write_tree({"a/config.cpp": '#include "\\A3\\x.hpp"\nclass C1 {\n#include "twice.hpp"\n};\n',
                 "a/twice.hpp": "class Twice { y = ; };\n"}, tmp_path)
     (tmp_path / "link.hpp").symlink_to(Path("a") / "twice.hpp")
     done = cli("--show-info", "link.hpp", cwd=tmp_path)
     assert done.returncode == 1, done.stderr
-    assert done.stdout.splitlines()[0] == ("link.hpp:1:19: RTM710 error C1.Twice: expected a "
-                                           "value, found ';'")
+    assert done.stdout.splitlines()[0] == (  # the other files named as the user names them
+        "link.hpp:1:19: RTM710 error C1.Twice: expected a value, found ';'; an #include was "
+        f"not read (at {Path('a') / 'config.cpp'}:1:1)")
 
 
 def test_an_hpp_named_alone_is_read_alone_when_its_config_stops_before_it(tmp_path):

@@ -124,15 +124,15 @@ def _load_order(root: ConfigClass, units: int) -> list[int]:
     return order
 
 
-def _capped_before(mapped: Mapped, found: list[Issue], named: Path) -> bool:
+def _capped_before(mapped: Mapped, found: list[Issue], named: str) -> bool:
     """Whether a config's syntax errors reached their cap (MAX_ERRORS, then one saying the
-    rest is not read, at the place it stopped) before any of its text from ``named``."""
+    rest is not read, at the place it stopped) before any of its text from the file shown
+    as ``named``."""
     if sum(i.code == "RTM710" for i in found) <= MAX_ERRORS:
         return False
     stop = found[-1].loc
-    is_named: dict[str, bool] = {}  # a file's shown path -> whether it is ``named``
     for (source, offset, literal), part in zip(mapped.spans, mapped.parts):
-        if is_named.setdefault(source.path, real(source.path) == named):
+        if source.path == named:
             return False
         last = source.loc(offset + len(part) - 1) if literal else source.loc(offset)
         if source.path == stop.file and source.loc(offset)[1:] <= stop[1:] <= last[1:]:
@@ -211,23 +211,28 @@ class Addons:
             self._read(path, self.root)
         self._define_skeletons(self.root)  # its CfgSkeletons, as a folder's read defines them
         if through:  # what the rest of that config says is not this file's
-            named = real(path)
-            self.issues = [i._replace(loc=i.loc._replace(file=str(path))) for i in self.issues
-                           if real(i.loc.file) == named]
+            self.issues = [i for i in self.issues if i.loc.file == str(path)]
             self.files_read = [path]
         return self
 
     def _read_through(self, path: Path) -> bool:
         """The file read as part of the config.cpp of its addon that includes it, as that
-        config is (a config.cpp is read itself). False when none includes it, or when that
+        config is (a config.cpp is read itself), its findings said under its name as given.
+        False when none includes it, or when that
         reading does not reach it: the preprocessor stopped (a macro bomb), or the syntax
         errors reached their cap before its text."""
         root = self.tree.root_of(real(path))
         if root is None or path.name.lower() == "config.cpp":
             return False
         named = real(path)
+
+        def shown(file: Path) -> str:  # the file as named; the others as the user names files
+            if real(file) == named:
+                return str(path)
+            return str(file) if path.is_absolute() else os.path.relpath(file)
+
         for config in root.configs():
-            pre = Preprocessor(self.tree.resolve_include)
+            pre = Preprocessor(self.tree.resolve_include, shown)
             mapped = pre.run(config)
             if not any(real(f) == named for f in pre.files):
                 continue
@@ -235,7 +240,7 @@ class Addons:
                 return False
             into = ConfigClass("", Loc("", 1, 1))
             found = self._parse(config, mapped, pre.unread, into, 0)
-            if _capped_before(mapped, found, named):
+            if _capped_before(mapped, found, str(path)):
                 return False
             self.root = into
             self._once([*self._problems(config, pre), *found])
