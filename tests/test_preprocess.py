@@ -202,3 +202,32 @@ def test_if_on_what_cannot_be_compared_is_a_finding(tmp_path):
     _, problems = run(tmp_path, "#if a < b\n#endif\n")
     (p,) = problems
     assert (p.code, p.loc.line) == ("RTM710", 1) and "numbers for the last four" in p.message
+
+
+def test_if_on_a_long_run_of_operators_is_refused_in_linear_time(tmp_path):
+    # the old comparison regex backtracked quadratically: 40000 '==' took 24 s
+    import time
+
+    took = []
+    for n in (2000, 20000):
+        started = time.perf_counter()
+        _, problems = run(tmp_path, "#if " + "==" * n + " x y\n#endif\n")
+        took.append(time.perf_counter() - started)
+        (p,) = problems
+        assert p.code == "RTM710" and "cannot evaluate" in p.message and len(p.message) < 400
+    assert took[1] < 0.5 and took[1] < 30 * took[0] + 0.05
+
+
+def test_if_numbers_are_the_games_not_pythons(tmp_path):
+    big = "1" * 5000
+    got = values(tmp_path,
+                 "#if 0x10 > 5\na = 1;\n#endif\n"
+                 "#if 0x0\nb = 1;\n#else\nb = 2;\n#endif\n"
+                 f"#if {big}\nc = 1;\n#endif\n"
+                 f"#if {big} > 0x10\nd = 1;\n#endif\n"
+                 "#if 1.5e1 >= 15\ne = 1;\n#endif\n")
+    assert {k: v[0] for k, v in got.items()} == {"a": 1, "b": 2, "c": 1, "d": 1, "e": 1}
+    for nonsense in ("1_0", "nan > 1", "1 < inf", "1_0 > 5", "0o7", f"{big} z"):
+        _, problems = run(tmp_path, f"#if {nonsense}\n#endif\n")
+        (p,) = problems
+        assert p.code == "RTM710" and "cannot evaluate" in p.message and len(p.message) < 400

@@ -123,8 +123,17 @@ _PIECES = re.compile(
 _IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 _DIRECTIVE = re.compile(r"\s*#\s*([A-Za-z_]*)\s*")
 _DEFINE = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)(\([^)]*\))?")
-# ``#if`` as the game (and HEMTT) take it: one value, or two compared; or whether a file exists
-_COMPARISON = re.compile(r"(\S+?)\s*(==|!=|<=|>=|<|>)\s*(\S+)")
+# ``#if`` as the game (and HEMTT) take it: one value, or two compared; or whether a file exists.
+# The operands hold no operator character, so the match cannot backtrack (a run of
+# operators is refused in one pass).
+_COMPARISON = re.compile(r"([^\s=!<>]+)\s*(==|!=|<=|>=|<|>)\s*([^\s=!<>]+)")
+# The numbers ``#if`` takes: hex or decimal integers (alone or compared), decimals with a
+# fraction or exponent (compared); not Python's extras (``1_0``, ``nan``, ``inf``, ``0o7``).
+_HEX = re.compile(r"[+-]?0[xX]([0-9a-fA-F]+)")
+_DECIMAL = re.compile(r"[+-]?([0-9]+)")
+_REAL = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
+#: A message quotes at most this much of what it cannot evaluate.
+_SHOWN_CHARS = 60
 _HAS_INCLUDE = re.compile(r'__has_include\s*\(\s*(?:"([^"]*)"|<([^>]*)>)\s*\)')
 # Inside macro text: strings, identifiers, the operators # and ##, everything else.
 _MACRO_TOKENS = re.compile(r'"(?:[^"]|"")*"?|[A-Za-z_][A-Za-z0-9_]*|##|#|[^"A-Za-z_#]+')
@@ -320,19 +329,22 @@ class Preprocessor:
             return not isinstance(target, str)
         value = self._expand(rest, frozenset(), 0, where).strip()
         compared = _COMPARISON.fullmatch(value)
-        try:
-            if compared is None:
-                return int(value, 0) != 0
+        if compared is None:
+            integer = _HEX.fullmatch(value) or _DECIMAL.fullmatch(value)
+            if integer is not None:  # nonzero: no int() of what may be 5000 digits
+                return integer.group(1).strip("0") != ""
+        else:
             left, operator, right = compared.groups()
             if operator in ("==", "!="):  # as text, as the game compares them
                 return (left == right) == (operator == "==")
-            a, b = float(left), float(right)
-        except ValueError:
-            self._problem("RTM710", where, f"#if {rest}: cannot evaluate {value!r}; expected an "
-                                           "integer, or two values compared with ==, !=, <, <=, "
-                                           ">, >= (numbers for the last four)", "if")
-            return False
-        return {"<": a < b, "<=": a <= b, ">": a > b, ">=": a >= b}[operator]
+            a, b = _if_number(left), _if_number(right)
+            if a is not None and b is not None:
+                return {"<": a < b, "<=": a <= b, ">": a > b, ">=": a >= b}[operator]
+        self._problem("RTM710", where, f"#if {_shorten(rest)}: cannot evaluate "
+                                       f"{_shorten(value)!r}; expected an integer, or two values "
+                                       "compared with ==, !=, <, <=, >, >= (numbers for the "
+                                       "last four)", "if")
+        return False
 
     def _include(self, rest: str, where: Loc, chain: tuple[Path, ...]) -> None:
         m = re.fullmatch(r'"([^"]*)"|<([^>]*)>', rest)
@@ -457,6 +469,18 @@ class Preprocessor:
                                            f"{MAX_OUTPUT_CHARS} characters; expansion stopped")
             raise _Abort
         return result, end
+
+
+def _if_number(word: str) -> int | float | None:
+    """An operand of ``#if a < b`` as a number (hex as ``#if 0x10`` takes it), or None."""
+    if _HEX.fullmatch(word):
+        return int(word, 16)
+    return float(word) if _REAL.fullmatch(word) else None
+
+
+def _shorten(text: str) -> str:
+    """``text``, cut to what a message can quote."""
+    return text if len(text) <= _SHOWN_CHARS else f"{text[:_SHOWN_CHARS]}... ({len(text)} chars)"
 
 
 def _arguments(text: str, at: int) -> tuple[list[str], int] | None:
