@@ -231,3 +231,26 @@ def test_if_numbers_are_the_games_not_pythons(tmp_path):
         _, problems = run(tmp_path, f"#if {nonsense}\n#endif\n")
         (p,) = problems
         assert p.code == "RTM710" and "cannot evaluate" in p.message and len(p.message) < 400
+
+
+def parse_unread(tmp_path: Path, text: str):
+    """``text`` after an #include outside the checked tree: (problems, syntax errors)."""
+    pre = Preprocessor(lambda written, including: "outside")
+    mapped = pre.run(tmp_path / "config.cpp", '#include "\\x\\y.hpp"\n' + text)
+    _, errors = parse_mapped(mapped, macros_missing=bool(pre.unread))
+    return pre.problems, errors
+
+
+def test_an_unclosed_class_with_a_long_word_is_read_in_linear_time(tmp_path):
+    # with an #include unread, the macro-use search ran over the rest of the file and
+    # backtracked quadratically inside each long word (65536 letters took 32 s)
+    import time
+
+    took = []
+    for n in (5000, 50000):
+        started = time.perf_counter()
+        _, errors = parse_unread(tmp_path, "class A { v = " + "a" * n + ";\n")
+        took.append(time.perf_counter() - started)
+        assert [(e.code, e.line) for e in errors] == [("RTM710", 3)]
+        assert "is not closed" in errors[0].reason
+    assert took[1] < 0.5 and took[1] < 30 * took[0] + 0.05

@@ -163,8 +163,10 @@ _EVAL = re.compile(r"__EVAL[ \t]*\(")
 # What only a macro use left unexpanded makes of a statement: a call ``GVAR(x)`` (never
 # config syntax outside a string), or a word standing alone (``VERSION_CONFIG;``, or
 # ``PBO_URL`` before the next statement's first word).
-_MACRO_USE = re.compile(r"([A-Za-z_]\w*)[ \t]*\("
-                        r"|\A\s*(?!(?:class|delete|enum)\b)([A-Za-z_]\w*)(?!\w)\s*(?:;|[A-Za-z_])")
+# A word starts only after a non-word character and is taken whole (possessive), so the
+# search is linear even over a long word (a statement may be the rest of the file).
+_MACRO_USE = re.compile(r"(?<!\w)([A-Za-z_]\w*+)[ \t]*+\("
+                        r"|\A\s*+(?!(?:class|delete|enum)\b)([A-Za-z_]\w*+)\s*+(?:;|[A-Za-z_])")
 
 
 # An array element that is a whole string or bare word, with the ',' or '}' after it.
