@@ -254,3 +254,34 @@ def test_an_unclosed_class_with_a_long_word_is_read_in_linear_time(tmp_path):
         assert [(e.code, e.line) for e in errors] == [("RTM710", 3)]
         assert "is not closed" in errors[0].reason
     assert took[1] < 0.5 and took[1] < 30 * took[0] + 0.05
+
+
+def test_exec_and_eval_are_built_in_and_an_unclosed_one_is_an_error(tmp_path):
+    # an unclosed __EXEC was told as "used as a macro" (exit 0), and each rescanned the
+    # rest of the file: 50 KB of it took 18 s
+    import time
+
+    from rtmschema.config.classes import MAX_ERRORS
+
+    took = []
+    for n in (500, 5000):
+        started = time.perf_counter()
+        problems, errors = parse_unread(tmp_path, "__EXEC((;" * n)
+        took.append(time.perf_counter() - started)
+        assert [p.code for p in problems] == ["RTM708"]  # the #include only
+        assert [e.code for e in errors] == ["RTM710"] * (MAX_ERRORS + 1)
+        assert "'(' of __EXEC is not closed with ')'" in errors[0].reason
+    assert took[1] < 0.5 and took[1] < 30 * took[0] + 0.05
+    _, errors = parse_unread(tmp_path, "class A { v = __EVAL((1 + 2); w = 1; };\n")
+    assert [(e.code, e.reason) for e in errors][:1] == [
+        ("RTM710", "'(' of __EVAL is not closed with ')'")]
+
+
+def test_parentheses_in_sqf_strings_of_exec_and_eval_do_not_count(tmp_path):
+    # SQF, the language of __EXEC and __EVAL, quotes strings in "" or ''
+    mapped, problems = run(tmp_path, "__EXEC(_s = ')'; _t = \"(\";)\n"
+                                     "class A { v = __EVAL(')' + \"(\"); w = 2; };\n")
+    root, errors = parse_mapped(mapped)
+    assert (problems, errors) == ([], [])
+    assert root.find_class("a").get("v") == "__EVAL(')' + \"(\")"
+    assert root.find_class("a").get("w") == 2

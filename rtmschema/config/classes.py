@@ -160,13 +160,17 @@ _BARE_END = re.compile(r'[;,{}="\n]')
 _BLANKS = re.compile(r"\s*")
 _STRING = re.compile(r'"(?:[^"\n]|"")*"?')
 _EVAL = re.compile(r"__EVAL[ \t]*\(")
+# What the parentheses of __EXEC/__EVAL are counted through: SQF strings may hold them.
+_SQF_PIECE = re.compile(r"[()\"']")
 # What only a macro use left unexpanded makes of a statement: a call ``GVAR(x)`` (never
 # config syntax outside a string), or a word standing alone (``VERSION_CONFIG;``, or
 # ``PBO_URL`` before the next statement's first word).
 # A word starts only after a non-word character and is taken whole (possessive), so the
 # search is linear even over a long word (a statement may be the rest of the file).
-_MACRO_USE = re.compile(r"(?<!\w)([A-Za-z_]\w*+)[ \t]*+\("
-                        r"|\A\s*+(?!(?:class|delete|enum)\b)([A-Za-z_]\w*+)\s*+(?:;|[A-Za-z_])")
+# __EXEC and __EVAL are the config parser's own, never a macro.
+_MACRO_USE = re.compile(r"(?<!\w)(?!__EXEC\b|__EVAL\b)([A-Za-z_]\w*+)[ \t]*+\("
+                        r"|\A\s*+(?!(?:class|delete|enum|__EXEC|__EVAL)\b)([A-Za-z_]\w*+)\s*+"
+                        r"(?:;|[A-Za-z_])")
 
 
 # An array element that is a whole string or bare word, with the ',' or '}' after it.
@@ -200,6 +204,8 @@ class _Parser:
         self.unread = 0  # statements not read for a macro use left unexpanded
         self.depth = 0
         self.seen: set[tuple[int, str]] = set()  # (class, property) defined by this unit
+        self.closes: dict[int, int] = {}  # '(' of __EXEC/__EVAL -> after its ')'
+        self.unclosed: bytearray | None = None  # 1 at each '(' never closed
 
     def loc(self, pos: int) -> Loc:
         return self.mapped.locate(pos) or Loc(self.path, 1, 1)
@@ -335,28 +341,55 @@ class _Parser:
             self.pos = close + 1
             self.expect(";", "after the enum")
         elif word == "__EXEC" and self.peek("("):  # ``__EXEC(_x = 1;)``: SQF run while loading
-            self.pos = self.parenthesised(start)
+            self.pos = self.parenthesised(start, "__EXEC")
             if self.peek(";"):
                 self.pos += 1
         else:
             self.property_statement(cls, word, start)
 
-    def parenthesised(self, start: int) -> int:
-        """Where the '(' here is closed (strings skipped), for ``__EXEC``/``__EVAL``."""
-        depth, i = 0, self.pos
-        while i < len(self.text):
-            c = self.text[i]
-            if c == '"':
-                close = self.text.find('"', i + 1)
-                i = len(self.text) if close < 0 else close
-            elif c == "(":
-                depth += 1
+    def parenthesised(self, start: int, what: str) -> int:
+        """Where the '(' here is closed, for ``__EXEC``/``__EVAL`` (``what``): their text is
+        SQF, whose strings are in "" or ''. Every '(' a scan passes is remembered with its
+        ')', and a later scan jumps over one it knows, so unbalanced uses, each going to
+        the end of the file, are read in linear time overall."""
+        close = self.closes.get(self.pos) or self.scan_parentheses(self.pos)
+        if close is None:
+            raise self.error(f"'(' of {what} is not closed with ')'", start)
+        return close
+
+    def scan_parentheses(self, at: int) -> int | None:
+        """The end of the parenthesis opened at ``at``, or None; remembered for every '('
+        met on the way."""
+        if self.unclosed is not None and self.unclosed[at]:
+            return None
+        text, closes, opened, i = self.text, self.closes, [at], at + 1
+        while opened:
+            m = _SQF_PIECE.search(text, i)
+            if m is None:
+                break
+            j, c = m.start(), m.group()
+            if c == "(":
+                if self.unclosed is not None and self.unclosed[j]:
+                    break  # unclosed: so is every '(' still open here
+                if j in closes:
+                    i = closes[j]
+                    continue
+                opened.append(j)
             elif c == ")":
-                depth -= 1
-                if depth == 0:
-                    return i + 1
-            i += 1
-        raise self.error("'(' is not closed with ')'", start)
+                closes[opened.pop()] = j + 1
+            else:
+                end = text.find(c, j + 1)  # "" or '' inside is two strings side by side
+                if end < 0:
+                    break
+                j = end
+            i = j + 1
+        if not opened:
+            return closes[at]
+        if self.unclosed is None:  # a byte per character, not a dict entry per '('
+            self.unclosed = bytearray(len(text))
+        for j in opened:
+            self.unclosed[j] = 1
+        return None
 
     def class_statement(self, outer: ConfigClass) -> None:
         self.skip()
@@ -502,7 +535,7 @@ class _Parser:
         evaluated = _EVAL.match(self.text, self.pos)
         if evaluated is not None:  # ``__EVAL(1 + 2)``: SQF the game evaluates; kept as written
             start, self.pos = self.pos, evaluated.end() - 1
-            self.pos = self.parenthesised(start)
+            self.pos = self.parenthesised(start, "__EVAL")
             return self.text[start:self.pos]
         match = _BARE_END.search(self.text, self.pos)
         end = len(self.text) if match is None else match.start()
