@@ -285,3 +285,18 @@ def test_parentheses_in_sqf_strings_of_exec_and_eval_do_not_count(tmp_path):
     assert (problems, errors) == ([], [])
     assert root.find_class("a").get("v") == "__EVAL(')' + \"(\")"
     assert root.find_class("a").get("w") == 2
+
+
+def test_a_stray_word_before_a_class_does_not_swallow_it_and_a_skip_says_how_far(tmp_path):
+    text = ("PBO_URL\nclass A { v = 1; };\n"
+            "classs B {\n  w = 1;\n};\nclass C { x = 1; };\n")
+    pre = Preprocessor(lambda written, including: "outside")
+    mapped = pre.run(tmp_path / "config.cpp", '#include "\\x\\y.hpp"\n' + text)
+    root, errors = parse_mapped(mapped, macros_missing=True)
+    assert [(e.code, e.line, e.reason) for e in errors] == [
+        ("RTM708", 2, "not read: PBO_URL is used as a macro, and no #include read defines it; "
+                      "the class after it is read"),
+        ("RTM708", 4, "not read: classs is used as a macro, and no #include read defines it; "
+                      "the statement up to line 6 is not read")]
+    assert (root.find_class("a").get("v"), root.find_class("b"), root.find_class("c").get("x")) \
+        == (1, None, 1)

@@ -171,6 +171,8 @@ _SQF_PIECE = re.compile(r"[()\"']")
 _MACRO_USE = re.compile(r"(?<!\w)(?!__EXEC\b|__EVAL\b)([A-Za-z_]\w*+)[ \t]*+\("
                         r"|\A\s*+(?!(?:class|delete|enum|__EXEC|__EVAL)\b)([A-Za-z_]\w*+)\s*+"
                         r"(?:;|[A-Za-z_])")
+# After a word standing alone: a class statement, read rather than skipped with the word.
+_CLASS_NEXT = re.compile(r"\s*+(?=class\b)")
 
 
 # An array element that is a whole string or bare word, with the ',' or '}' after it.
@@ -256,10 +258,19 @@ class _Parser:
         except ConfigError as exc:
             use = self.macro_use(start) if self.macros_missing else None
             if use is not None:  # an #include not read defines it: not a syntax error
+                name, at, resume = use
+                if resume is None:
+                    self.recover(start)
+                    skipped = f"the statement up to line {self.loc(self.pos - 1).line} is not read"
+                else:  # a word alone before a class: the class is read
+                    self.pos = resume
+                    skipped = "the class after it is read"
                 self.unread += 1
                 if self.unread <= MAX_UNREAD:
-                    self.note(use, cls)
-                self.recover(start)
+                    found = self.error(f"not read: {name} is used as a macro, and no #include "
+                                       f"read defines it; {skipped}", at)
+                    found.code = "RTM708"
+                    self.note(found, cls)
                 return
             self.failed += 1
             self.note(exc, cls)
@@ -270,20 +281,19 @@ class _Parser:
                 return
             self.recover(start)
 
-    def macro_use(self, start: int) -> ConfigError | None:
+    def macro_use(self, start: int) -> tuple[str, int, int | None] | None:
         """If what broke the statement from ``start`` up to the token it stopped at is a
-        word that only a macro can be (the use of one no #include read defined), that
-        word, located."""
+        word that only a macro can be (the use of one no #include read defined): that
+        word, where it is, and where to go on if it stands alone before a ``class``
+        (else None: the statement is skipped)."""
         statement = _STRING.sub(lambda m: " " * len(m.group()), self.text[start:self.pos + 1])
         match = _MACRO_USE.search(statement)
         if match is None:
             return None
-        name = match.group(1) or match.group(2)
-        at = start + match.start(1 if match.group(1) else 2)
-        found = self.error(f"not read: {name} is used as a macro, and no #include read defines "
-                           "it", at)
-        found.code = "RTM708"
-        return found
+        if match.group(1):
+            return match.group(1), start + match.start(1), None
+        then = _CLASS_NEXT.match(self.text, start + match.end(2))
+        return match.group(2), start + match.start(2), None if then is None else then.end()
 
     def note(self, error: ConfigError, cls: ConfigClass) -> None:
         """Keep a syntax error found in the body of ``cls``."""
