@@ -301,5 +301,8 @@ def test_the_unread_macro_uses_told_are_bounded(tmp_path, monkeypatch):
                                          + "after = 2;\n")
     mapped, _ = preprocess(tmp_path / "config.cpp")
     root, errors = parse_mapped(mapped, macros_missing=True)
-    assert [(e.code, e.line) for e in errors] == [("RTM708", 1), ("RTM708", 2), ("RTM708", 3)]
+    assert [(e.code, e.line) for e in errors] == [("RTM708", 1), ("RTM708", 2), ("RTM708", 3),
+                                                  ("RTM708", 4)]
+    assert errors[-1].reason == ("7 more statements not read for a macro use are not told "
+                                 "(the first 3 are)")
     assert root.get("after") == 2  # and the rest is read

@@ -204,6 +204,7 @@ class _Parser:
         self.errors: list[ConfigError] = []
         self.failed = 0  # syntax errors (not unread macro uses), towards MAX_ERRORS
         self.unread = 0  # statements not read for a macro use left unexpanded
+        self.first_untold = 0  # where the first of them past MAX_UNREAD is
         self.depth = 0
         self.seen: set[tuple[int, str]] = set()  # (class, property) defined by this unit
         self.closes: dict[int, int] = {}  # '(' of __EXEC/__EVAL -> after its ')'
@@ -247,8 +248,14 @@ class _Parser:
         while True:
             self.skip()
             if self.pos >= len(self.text):
-                return
+                break
             self.guarded(self.root)
+        if self.unread > MAX_UNREAD:  # as MAX_ERRORS ends with a line, so does this
+            told = self.error(f"{self.unread - MAX_UNREAD} more statements not read for a "
+                              f"macro use are not told (the first {MAX_UNREAD} are)",
+                              self.first_untold)
+            told.code = "RTM708"
+            self.errors.append(told)
 
     def guarded(self, cls: ConfigClass) -> None:
         """One statement; on a syntax error, note it and skip to the statement's end."""
@@ -266,6 +273,8 @@ class _Parser:
                     self.pos = resume
                     skipped = "the class after it is read"
                 self.unread += 1
+                if self.unread == MAX_UNREAD + 1:
+                    self.first_untold = at
                 if self.unread <= MAX_UNREAD:
                     found = self.error(f"not read: {name} is used as a macro, and no #include "
                                        f"read defines it; {skipped}", at)
