@@ -306,3 +306,25 @@ def test_the_unread_macro_uses_told_are_bounded(tmp_path, monkeypatch):
     assert errors[-1].reason == ("7 more statements not read for a macro use are not told "
                                  "(the first 3 are)")
     assert root.get("after") == 2  # and the rest is read
+
+
+def test_an_include_loop_is_no_unread_include_and_gives_no_hint(tmp_path):
+    # a loop names a file being read: its macros are defined, so neither a hint "an
+    # #include was not read" on errors elsewhere nor macro uses taken for granted
+    write_tree({"A/config.cpp": '#include "self.hpp"\nclass C1 {\n#include "twice.hpp"\n};\n',
+                "A/self.hpp": 'class InHpp { x = 1; };\n#include "self.hpp"\n',
+                "A/twice.hpp": "class Twice { y = ; };\nGVAR(z) = 1;\n"}, tmp_path)
+    found = [(d.code, d.path, d.message) for d in findings(tmp_path, select="RTM71")]
+    assert [f[:2] for f in found] == [("RTM711", "#include"), ("RTM710", "C1.Twice"),
+                                      ("RTM710", "C1")]
+    assert not [f for f in found if "not read" in f[2]]
+
+
+def test_an_unreadable_include_is_an_unread_one(tmp_path):
+    from rtmschema.config.preprocess import Preprocessor, relative_resolver
+
+    (tmp_path / "bin.hpp").write_bytes(b"\0raP")
+    (tmp_path / "self.hpp").write_text('#include "self.hpp"\n')
+    pre = Preprocessor(relative_resolver)
+    pre.run(tmp_path / "config.cpp", '#include "bin.hpp"\n#include "self.hpp"\n#include "gone.hpp"\n')
+    assert [(p.code, p.loc.line) for p in pre.unread] == [("RTM710", 1), ("RTM711", 3)]

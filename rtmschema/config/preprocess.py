@@ -240,12 +240,10 @@ class Preprocessor:
         self.files: list[Path] = []
         self.aborted = False
         self.expanded = 0  # characters made by macro expansion, at every nesting level
+        # The #includes not read (outside the checked tree, missing, too deep): the macros
+        # they define are undefined. A loop is not one: the file it names is being read.
+        self.unread: list[Problem] = []
 
-    @property
-    def unread(self) -> list[Problem]:
-        """The #includes not read (outside the checked tree, missing, or a loop): the
-        macros they define are undefined."""
-        return [p for p in self.problems if p.path == "#include" and p.code in ("RTM708", "RTM711")]
 
     def run(self, path: Path, text: str | None = None) -> Mapped:
         """The file at ``path`` (or ``text`` as if it were that file) preprocessed."""
@@ -349,32 +347,36 @@ class Preprocessor:
     def _include(self, rest: str, where: Loc, chain: tuple[Path, ...]) -> None:
         m = re.fullmatch(r'"([^"]*)"|<([^>]*)>', rest)
         if m is None:
-            self._problem("RTM711", where, f"#include {rest}: expected \"file\" or <file>", "include")
+            self._not_read("RTM711", where, f"#include {rest}: expected \"file\" or <file>")
             return
         written = m.group(1) if m.group(1) is not None else m.group(2)
         target = self.resolve(written, str(chain[-1]))
         if isinstance(target, str):
             if target == "outside":
-                self._problem("RTM708", where, f"#include \"{written}\" is outside the checked "
-                                               "tree; not read (macros it defines stay undefined)",
-                              "include")
+                self._not_read("RTM708", where, f"#include \"{written}\" is outside the checked "
+                                                "tree; not read (macros it defines stay undefined)")
             else:
-                self._problem("RTM711", where, f"#include \"{written}\": {target}", "include")
+                self._not_read("RTM711", where, f"#include \"{written}\": {target}")
             return
-        if target in chain:
+        if target in chain:  # not an unread include: the file it names is being read
             loop = " -> ".join(self.shown(p) for p in chain[chain.index(target):] + (target,))
             self._problem("RTM711", where, f"#include \"{written}\" includes itself: {loop}",
                           "include")
             return
         if len(chain) > MAX_INCLUDE_DEPTH:
-            self._problem("RTM711", where, f"#include \"{written}\": includes nested deeper than "
-                                           f"{MAX_INCLUDE_DEPTH}", "include")
+            self._not_read("RTM711", where, f"#include \"{written}\": includes nested deeper "
+                                            f"than {MAX_INCLUDE_DEPTH}")
             return
         text = read_config(target, self.shown(target))
         if isinstance(text, Problem):
-            self._problem(text.code, where, f"#include \"{written}\": {text.message}", "include")
+            self._not_read(text.code, where, f"#include \"{written}\": {text.message}")
             return
         self._file(target, text, chain)
+
+    def _not_read(self, code: str, where: Loc, message: str) -> None:
+        """An #include whose file is not read: the macros it defines are undefined."""
+        self._problem(code, where, message, "include")
+        self.unread.append(self.problems[-1])
 
     def _define(self, rest: str, where: Loc) -> None:
         m = _DEFINE.match(rest)
