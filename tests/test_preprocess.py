@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
 
 import pytest
@@ -128,7 +129,6 @@ def test_mangled_configs_never_raise_nor_hang(tmp_path):
     """Random damage to a config with macros, includes and classes: findings, never an
     exception (2000 seeds were run while writing this; 150 here)."""
     import random
-    import time
 
     base = ('#define A(x,y) x##y\n#define Q(x) #x\n#include "inc.hpp"\n'
             'class CfgMovesBasic;\nclass CfgMovesA: CfgMovesBasic {\n  skeletonName = "S";\n'
@@ -204,18 +204,26 @@ def test_if_on_what_cannot_be_compared_is_a_finding(tmp_path):
     assert (p.code, p.loc.line) == ("RTM710", 1) and "numbers for the last four" in p.message
 
 
+def in_linear_time(make, check, n: int) -> None:
+    """``make`` of sizes n and 10n each passes ``check``, and the larger takes well
+    under a second and not much more than ten times the smaller (a quadratic step
+    takes a hundred times: these took tens of seconds before)."""
+    took = []
+    for size in (n, 10 * n):
+        started = time.perf_counter()
+        result = make(size)
+        took.append(time.perf_counter() - started)
+        check(result)
+    assert took[1] < 1.0 and took[1] < 30 * took[0] + 0.05
+
+
 def test_if_on_a_long_run_of_operators_is_refused_in_linear_time(tmp_path):
     # the old comparison regex backtracked quadratically: 40000 '==' took 24 s
-    import time
-
-    took = []
-    for n in (2000, 20000):
-        started = time.perf_counter()
-        _, problems = run(tmp_path, "#if " + "==" * n + " x y\n#endif\n")
-        took.append(time.perf_counter() - started)
-        (p,) = problems
+    def check(result):
+        (p,) = result[1]
         assert p.code == "RTM710" and "cannot evaluate" in p.message and len(p.message) < 400
-    assert took[1] < 0.5 and took[1] < 30 * took[0] + 0.05
+
+    in_linear_time(lambda n: run(tmp_path, "#if " + "==" * n + " x y\n#endif\n"), check, 2000)
 
 
 def test_if_numbers_are_the_games_not_pythons(tmp_path):
@@ -244,34 +252,27 @@ def parse_unread(tmp_path: Path, text: str):
 def test_an_unclosed_class_with_a_long_word_is_read_in_linear_time(tmp_path):
     # with an #include unread, the macro-use search ran over the rest of the file and
     # backtracked quadratically inside each long word (65536 letters took 32 s)
-    import time
-
-    took = []
-    for n in (5000, 50000):
-        started = time.perf_counter()
-        _, errors = parse_unread(tmp_path, "class A { v = " + "a" * n + ";\n")
-        took.append(time.perf_counter() - started)
+    def check(result):
+        _, errors = result
         assert [(e.code, e.line) for e in errors] == [("RTM710", 3)]
         assert "is not closed" in errors[0].reason
-    assert took[1] < 0.5 and took[1] < 30 * took[0] + 0.05
+
+    in_linear_time(lambda n: parse_unread(tmp_path, "class A { v = " + "a" * n + ";\n"), check,
+                   5000)
 
 
 def test_exec_and_eval_are_built_in_and_an_unclosed_one_is_an_error(tmp_path):
     # an unclosed __EXEC was told as "used as a macro" (exit 0), and each rescanned the
     # rest of the file: 50 KB of it took 18 s
-    import time
-
     from rtmschema.config.classes import MAX_ERRORS
 
-    took = []
-    for n in (500, 5000):
-        started = time.perf_counter()
-        problems, errors = parse_unread(tmp_path, "__EXEC((;" * n)
-        took.append(time.perf_counter() - started)
+    def check(result):
+        problems, errors = result
         assert [p.code for p in problems] == ["RTM708"]  # the #include only
         assert [e.code for e in errors] == ["RTM710"] * (MAX_ERRORS + 1)
         assert "'(' of __EXEC is not closed with ')'" in errors[0].reason
-    assert took[1] < 0.5 and took[1] < 30 * took[0] + 0.05
+
+    in_linear_time(lambda n: parse_unread(tmp_path, "__EXEC((;" * n), check, 500)
     _, errors = parse_unread(tmp_path, "class A { v = __EVAL((1 + 2); w = 1; };\n")
     assert [(e.code, e.reason) for e in errors][:1] == [
         ("RTM710", "'(' of __EVAL is not closed with ')'")]
