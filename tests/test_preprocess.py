@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
 
 import pytest
@@ -128,7 +129,6 @@ def test_mangled_configs_never_raise_nor_hang(tmp_path):
     """Random damage to a config with macros, includes and classes: findings, never an
     exception (2000 seeds were run while writing this; 150 here)."""
     import random
-    import time
 
     base = ('#define A(x,y) x##y\n#define Q(x) #x\n#include "inc.hpp"\n'
             'class CfgMovesBasic;\nclass CfgMovesA: CfgMovesBasic {\n  skeletonName = "S";\n'
@@ -202,3 +202,102 @@ def test_if_on_what_cannot_be_compared_is_a_finding(tmp_path):
     _, problems = run(tmp_path, "#if a < b\n#endif\n")
     (p,) = problems
     assert (p.code, p.loc.line) == ("RTM710", 1) and "numbers for the last four" in p.message
+
+
+def in_linear_time(make, check, n: int) -> None:
+    """``make`` of sizes n and 10n each passes ``check``, and the larger takes well
+    under a second and not much more than ten times the smaller (a quadratic step
+    takes a hundred times: these took tens of seconds before)."""
+    took = []
+    for size in (n, 10 * n):
+        started = time.perf_counter()
+        result = make(size)
+        took.append(time.perf_counter() - started)
+        check(result)
+    assert took[1] < 1.0 and took[1] < 30 * took[0] + 0.05
+
+
+def test_if_on_a_long_run_of_operators_is_refused_in_linear_time(tmp_path):
+    # the old comparison regex backtracked quadratically: 40000 '==' took 24 s
+    def check(result):
+        (p,) = result[1]
+        assert p.code == "RTM710" and "cannot evaluate" in p.message and len(p.message) < 400
+
+    in_linear_time(lambda n: run(tmp_path, "#if " + "==" * n + " x y\n#endif\n"), check, 2000)
+
+
+def test_if_numbers_are_the_games_not_pythons(tmp_path):
+    big = "1" * 5000
+    got = values(tmp_path,
+                 "#if 0x10 > 5\na = 1;\n#endif\n"
+                 "#if 0x0\nb = 1;\n#else\nb = 2;\n#endif\n"
+                 f"#if {big}\nc = 1;\n#endif\n"
+                 f"#if {big} > 0x10\nd = 1;\n#endif\n"
+                 "#if 1.5e1 >= 15\ne = 1;\n#endif\n")
+    assert {k: v[0] for k, v in got.items()} == {"a": 1, "b": 2, "c": 1, "d": 1, "e": 1}
+    for nonsense in ("1_0", "nan > 1", "1 < inf", "1_0 > 5", "0o7", f"{big} z"):
+        _, problems = run(tmp_path, f"#if {nonsense}\n#endif\n")
+        (p,) = problems
+        assert p.code == "RTM710" and "cannot evaluate" in p.message and len(p.message) < 400
+
+
+def parse_unread(tmp_path: Path, text: str):
+    """``text`` after an #include outside the checked tree: (problems, syntax errors)."""
+    pre = Preprocessor(lambda written, including: "outside")
+    mapped = pre.run(tmp_path / "config.cpp", '#include "\\x\\y.hpp"\n' + text)
+    _, errors = parse_mapped(mapped, macros_missing=bool(pre.unread))
+    return pre.problems, errors
+
+
+def test_an_unclosed_class_with_a_long_word_is_read_in_linear_time(tmp_path):
+    # with an #include unread, the macro-use search ran over the rest of the file and
+    # backtracked quadratically inside each long word (65536 letters took 32 s)
+    def check(result):
+        _, errors = result
+        assert [(e.code, e.line) for e in errors] == [("RTM710", 3)]
+        assert "is not closed" in errors[0].reason
+
+    in_linear_time(lambda n: parse_unread(tmp_path, "class A { v = " + "a" * n + ";\n"), check,
+                   5000)
+
+
+def test_exec_and_eval_are_built_in_and_an_unclosed_one_is_an_error(tmp_path):
+    # an unclosed __EXEC was told as "used as a macro" (exit 0), and each rescanned the
+    # rest of the file: 50 KB of it took 18 s
+    from rtmschema.config.classes import MAX_ERRORS
+
+    def check(result):
+        problems, errors = result
+        assert [p.code for p in problems] == ["RTM708"]  # the #include only
+        assert [e.code for e in errors] == ["RTM710"] * (MAX_ERRORS + 1)
+        assert "'(' of __EXEC is not closed with ')'" in errors[0].reason
+
+    in_linear_time(lambda n: parse_unread(tmp_path, "__EXEC((;" * n), check, 500)
+    _, errors = parse_unread(tmp_path, "class A { v = __EVAL((1 + 2); w = 1; };\n")
+    assert [(e.code, e.reason) for e in errors][:1] == [
+        ("RTM710", "'(' of __EVAL is not closed with ')'")]
+
+
+def test_parentheses_in_sqf_strings_of_exec_and_eval_do_not_count(tmp_path):
+    # SQF, the language of __EXEC and __EVAL, quotes strings in "" or ''
+    mapped, problems = run(tmp_path, "__EXEC(_s = ')'; _t = \"(\";)\n"
+                                     "class A { v = __EVAL(')' + \"(\"); w = 2; };\n")
+    root, errors = parse_mapped(mapped)
+    assert (problems, errors) == ([], [])
+    assert root.find_class("a").get("v") == "__EVAL(')' + \"(\")"
+    assert root.find_class("a").get("w") == 2
+
+
+def test_a_stray_word_before_a_class_does_not_swallow_it_and_a_skip_says_how_far(tmp_path):
+    text = ("PBO_URL\nclass A { v = 1; };\n"
+            "classs B {\n  w = 1;\n};\nclass C { x = 1; };\n")
+    pre = Preprocessor(lambda written, including: "outside")
+    mapped = pre.run(tmp_path / "config.cpp", '#include "\\x\\y.hpp"\n' + text)
+    root, errors = parse_mapped(mapped, macros_missing=True)
+    assert [(e.code, e.line, e.reason) for e in errors] == [
+        ("RTM708", 2, "not read: PBO_URL is used as a macro, and no #include read defines it; "
+                      "the class after it is read"),
+        ("RTM708", 4, "not read: classs is used as a macro, and no #include read defines it; "
+                      "the statement up to line 6 is not read")]
+    assert (root.find_class("a").get("v"), root.find_class("b"), root.find_class("c").get("x")) \
+        == (1, None, 1)

@@ -123,8 +123,17 @@ _PIECES = re.compile(
 _IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 _DIRECTIVE = re.compile(r"\s*#\s*([A-Za-z_]*)\s*")
 _DEFINE = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)(\([^)]*\))?")
-# ``#if`` as the game (and HEMTT) take it: one value, or two compared; or whether a file exists
-_COMPARISON = re.compile(r"(\S+?)\s*(==|!=|<=|>=|<|>)\s*(\S+)")
+# ``#if`` as the game (and HEMTT) take it: one value, or two compared; or whether a file exists.
+# The operands hold no operator character, so the match cannot backtrack (a run of
+# operators is refused in one pass).
+_COMPARISON = re.compile(r"([^\s=!<>]+)\s*(==|!=|<=|>=|<|>)\s*([^\s=!<>]+)")
+# The numbers ``#if`` takes: hex or decimal integers (alone or compared), decimals with a
+# fraction or exponent (compared); not Python's extras (``1_0``, ``nan``, ``inf``, ``0o7``).
+_HEX = re.compile(r"[+-]?0[xX]([0-9a-fA-F]+)")
+_DECIMAL = re.compile(r"[+-]?([0-9]+)")
+_REAL = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
+#: A message quotes at most this much of what it cannot evaluate.
+_SHOWN_CHARS = 60
 _HAS_INCLUDE = re.compile(r'__has_include\s*\(\s*(?:"([^"]*)"|<([^>]*)>)\s*\)')
 # Inside macro text: strings, identifiers, the operators # and ##, everything else.
 _MACRO_TOKENS = re.compile(r'"(?:[^"]|"")*"?|[A-Za-z_][A-Za-z0-9_]*|##|#|[^"A-Za-z_#]+')
@@ -231,12 +240,10 @@ class Preprocessor:
         self.files: list[Path] = []
         self.aborted = False
         self.expanded = 0  # characters made by macro expansion, at every nesting level
+        # The #includes not read (outside the checked tree, missing, too deep): the macros
+        # they define are undefined. A loop is not one: the file it names is being read.
+        self.unread: list[Problem] = []
 
-    @property
-    def unread(self) -> list[Problem]:
-        """The #includes not read (outside the checked tree, missing, or a loop): the
-        macros they define are undefined."""
-        return [p for p in self.problems if p.path == "#include" and p.code in ("RTM708", "RTM711")]
 
     def run(self, path: Path, text: str | None = None) -> Mapped:
         """The file at ``path`` (or ``text`` as if it were that file) preprocessed."""
@@ -320,49 +327,56 @@ class Preprocessor:
             return not isinstance(target, str)
         value = self._expand(rest, frozenset(), 0, where).strip()
         compared = _COMPARISON.fullmatch(value)
-        try:
-            if compared is None:
-                return int(value, 0) != 0
+        if compared is None:
+            integer = _HEX.fullmatch(value) or _DECIMAL.fullmatch(value)
+            if integer is not None:  # nonzero: no int() of what may be 5000 digits
+                return integer.group(1).strip("0") != ""
+        else:
             left, operator, right = compared.groups()
             if operator in ("==", "!="):  # as text, as the game compares them
                 return (left == right) == (operator == "==")
-            a, b = float(left), float(right)
-        except ValueError:
-            self._problem("RTM710", where, f"#if {rest}: cannot evaluate {value!r}; expected an "
-                                           "integer, or two values compared with ==, !=, <, <=, "
-                                           ">, >= (numbers for the last four)", "if")
-            return False
-        return {"<": a < b, "<=": a <= b, ">": a > b, ">=": a >= b}[operator]
+            a, b = _if_number(left), _if_number(right)
+            if a is not None and b is not None:
+                return {"<": a < b, "<=": a <= b, ">": a > b, ">=": a >= b}[operator]
+        self._problem("RTM710", where, f"#if {_shorten(rest)}: cannot evaluate "
+                                       f"{_shorten(value)!r}; expected an integer, or two values "
+                                       "compared with ==, !=, <, <=, >, >= (numbers for the "
+                                       "last four)", "if")
+        return False
 
     def _include(self, rest: str, where: Loc, chain: tuple[Path, ...]) -> None:
         m = re.fullmatch(r'"([^"]*)"|<([^>]*)>', rest)
         if m is None:
-            self._problem("RTM711", where, f"#include {rest}: expected \"file\" or <file>", "include")
+            self._not_read("RTM711", where, f"#include {rest}: expected \"file\" or <file>")
             return
         written = m.group(1) if m.group(1) is not None else m.group(2)
         target = self.resolve(written, str(chain[-1]))
         if isinstance(target, str):
             if target == "outside":
-                self._problem("RTM708", where, f"#include \"{written}\" is outside the checked "
-                                               "tree; not read (macros it defines stay undefined)",
-                              "include")
+                self._not_read("RTM708", where, f"#include \"{written}\" is outside the checked "
+                                                "tree; not read (macros it defines stay undefined)")
             else:
-                self._problem("RTM711", where, f"#include \"{written}\": {target}", "include")
+                self._not_read("RTM711", where, f"#include \"{written}\": {target}")
             return
-        if target in chain:
+        if target in chain:  # not an unread include: the file it names is being read
             loop = " -> ".join(self.shown(p) for p in chain[chain.index(target):] + (target,))
             self._problem("RTM711", where, f"#include \"{written}\" includes itself: {loop}",
                           "include")
             return
         if len(chain) > MAX_INCLUDE_DEPTH:
-            self._problem("RTM711", where, f"#include \"{written}\": includes nested deeper than "
-                                           f"{MAX_INCLUDE_DEPTH}", "include")
+            self._not_read("RTM711", where, f"#include \"{written}\": includes nested deeper "
+                                            f"than {MAX_INCLUDE_DEPTH}")
             return
         text = read_config(target, self.shown(target))
         if isinstance(text, Problem):
-            self._problem(text.code, where, f"#include \"{written}\": {text.message}", "include")
+            self._not_read(text.code, where, f"#include \"{written}\": {text.message}")
             return
         self._file(target, text, chain)
+
+    def _not_read(self, code: str, where: Loc, message: str) -> None:
+        """An #include whose file is not read: the macros it defines are undefined."""
+        self._problem(code, where, message, "include")
+        self.unread.append(self.problems[-1])
 
     def _define(self, rest: str, where: Loc) -> None:
         m = _DEFINE.match(rest)
@@ -457,6 +471,18 @@ class Preprocessor:
                                            f"{MAX_OUTPUT_CHARS} characters; expansion stopped")
             raise _Abort
         return result, end
+
+
+def _if_number(word: str) -> int | float | None:
+    """An operand of ``#if a < b`` as a number (hex as ``#if 0x10`` takes it), or None."""
+    if _HEX.fullmatch(word):
+        return int(word, 16)
+    return float(word) if _REAL.fullmatch(word) else None
+
+
+def _shorten(text: str) -> str:
+    """``text``, cut to what a message can quote."""
+    return text if len(text) <= _SHOWN_CHARS else f"{text[:_SHOWN_CHARS]}... ({len(text)} chars)"
 
 
 def _arguments(text: str, at: int) -> tuple[list[str], int] | None:
