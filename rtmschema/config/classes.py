@@ -160,11 +160,19 @@ _BARE_END = re.compile(r'[;,{}="\n]')
 _BLANKS = re.compile(r"\s*")
 _STRING = re.compile(r'"(?:[^"\n]|"")*"?')
 _EVAL = re.compile(r"__EVAL[ \t]*\(")
+# What the parentheses of __EXEC/__EVAL are counted through: SQF strings may hold them.
+_SQF_PIECE = re.compile(r"[()\"']")
 # What only a macro use left unexpanded makes of a statement: a call ``GVAR(x)`` (never
 # config syntax outside a string), or a word standing alone (``VERSION_CONFIG;``, or
 # ``PBO_URL`` before the next statement's first word).
-_MACRO_USE = re.compile(r"([A-Za-z_]\w*)[ \t]*\("
-                        r"|\A\s*(?!(?:class|delete|enum)\b)([A-Za-z_]\w*)(?!\w)\s*(?:;|[A-Za-z_])")
+# A word starts only after a non-word character and is taken whole (possessive), so the
+# search is linear even over a long word (a statement may be the rest of the file).
+# __EXEC and __EVAL are the config parser's own, never a macro.
+_MACRO_USE = re.compile(r"(?<!\w)(?!__EXEC\b|__EVAL\b)([A-Za-z_]\w*+)[ \t]*+\("
+                        r"|\A\s*+(?!(?:class|delete|enum|__EXEC|__EVAL)\b)([A-Za-z_]\w*+)\s*+"
+                        r"(?:;|[A-Za-z_])")
+# After a word standing alone: a class statement, read rather than skipped with the word.
+_CLASS_NEXT = re.compile(r"\s*+(?=class\b)")
 
 
 # An array element that is a whole string or bare word, with the ',' or '}' after it.
@@ -196,8 +204,11 @@ class _Parser:
         self.errors: list[ConfigError] = []
         self.failed = 0  # syntax errors (not unread macro uses), towards MAX_ERRORS
         self.unread = 0  # statements not read for a macro use left unexpanded
+        self.first_untold = 0  # where the first of them past MAX_UNREAD is
         self.depth = 0
         self.seen: set[tuple[int, str]] = set()  # (class, property) defined by this unit
+        self.closes: dict[int, int] = {}  # '(' of __EXEC/__EVAL -> after its ')'
+        self.unclosed: bytearray | None = None  # 1 at each '(' never closed
 
     def loc(self, pos: int) -> Loc:
         return self.mapped.locate(pos) or Loc(self.path, 1, 1)
@@ -237,8 +248,14 @@ class _Parser:
         while True:
             self.skip()
             if self.pos >= len(self.text):
-                return
+                break
             self.guarded(self.root)
+        if self.unread > MAX_UNREAD:  # as MAX_ERRORS ends with a line, so does this
+            told = self.error(f"{self.unread - MAX_UNREAD} more statements not read for a "
+                              f"macro use are not told (the first {MAX_UNREAD} are)",
+                              self.first_untold)
+            told.code = "RTM708"
+            self.errors.append(told)
 
     def guarded(self, cls: ConfigClass) -> None:
         """One statement; on a syntax error, note it and skip to the statement's end."""
@@ -248,10 +265,21 @@ class _Parser:
         except ConfigError as exc:
             use = self.macro_use(start) if self.macros_missing else None
             if use is not None:  # an #include not read defines it: not a syntax error
+                name, at, resume = use
+                if resume is None:
+                    self.recover(start)
+                    skipped = f"the statement up to line {self.loc(self.pos - 1).line} is not read"
+                else:  # a word alone before a class: the class is read
+                    self.pos = resume
+                    skipped = "the class after it is read"
                 self.unread += 1
+                if self.unread == MAX_UNREAD + 1:
+                    self.first_untold = at
                 if self.unread <= MAX_UNREAD:
-                    self.note(use, cls)
-                self.recover(start)
+                    found = self.error(f"not read: {name} is used as a macro, and no #include "
+                                       f"read defines it; {skipped}", at)
+                    found.code = "RTM708"
+                    self.note(found, cls)
                 return
             self.failed += 1
             self.note(exc, cls)
@@ -262,20 +290,19 @@ class _Parser:
                 return
             self.recover(start)
 
-    def macro_use(self, start: int) -> ConfigError | None:
+    def macro_use(self, start: int) -> tuple[str, int, int | None] | None:
         """If what broke the statement from ``start`` up to the token it stopped at is a
-        word that only a macro can be (the use of one no #include read defined), that
-        word, located."""
+        word that only a macro can be (the use of one no #include read defined): that
+        word, where it is, and where to go on if it stands alone before a ``class``
+        (else None: the statement is skipped)."""
         statement = _STRING.sub(lambda m: " " * len(m.group()), self.text[start:self.pos + 1])
         match = _MACRO_USE.search(statement)
         if match is None:
             return None
-        name = match.group(1) or match.group(2)
-        at = start + match.start(1 if match.group(1) else 2)
-        found = self.error(f"not read: {name} is used as a macro, and no #include read defines "
-                           "it", at)
-        found.code = "RTM708"
-        return found
+        if match.group(1):
+            return match.group(1), start + match.start(1), None
+        then = _CLASS_NEXT.match(self.text, start + match.end(2))
+        return match.group(2), start + match.start(2), None if then is None else then.end()
 
     def note(self, error: ConfigError, cls: ConfigClass) -> None:
         """Keep a syntax error found in the body of ``cls``."""
@@ -333,28 +360,55 @@ class _Parser:
             self.pos = close + 1
             self.expect(";", "after the enum")
         elif word == "__EXEC" and self.peek("("):  # ``__EXEC(_x = 1;)``: SQF run while loading
-            self.pos = self.parenthesised(start)
+            self.pos = self.parenthesised(start, "__EXEC")
             if self.peek(";"):
                 self.pos += 1
         else:
             self.property_statement(cls, word, start)
 
-    def parenthesised(self, start: int) -> int:
-        """Where the '(' here is closed (strings skipped), for ``__EXEC``/``__EVAL``."""
-        depth, i = 0, self.pos
-        while i < len(self.text):
-            c = self.text[i]
-            if c == '"':
-                close = self.text.find('"', i + 1)
-                i = len(self.text) if close < 0 else close
-            elif c == "(":
-                depth += 1
+    def parenthesised(self, start: int, what: str) -> int:
+        """Where the '(' here is closed, for ``__EXEC``/``__EVAL`` (``what``): their text is
+        SQF, whose strings are in "" or ''. Every '(' a scan passes is remembered with its
+        ')', and a later scan jumps over one it knows, so unbalanced uses, each going to
+        the end of the file, are read in linear time overall."""
+        close = self.closes.get(self.pos) or self.scan_parentheses(self.pos)
+        if close is None:
+            raise self.error(f"'(' of {what} is not closed with ')'", start)
+        return close
+
+    def scan_parentheses(self, at: int) -> int | None:
+        """The end of the parenthesis opened at ``at``, or None; remembered for every '('
+        met on the way."""
+        if self.unclosed is not None and self.unclosed[at]:
+            return None
+        text, closes, opened, i = self.text, self.closes, [at], at + 1
+        while opened:
+            m = _SQF_PIECE.search(text, i)
+            if m is None:
+                break
+            j, c = m.start(), m.group()
+            if c == "(":
+                if self.unclosed is not None and self.unclosed[j]:
+                    break  # unclosed: so is every '(' still open here
+                if j in closes:
+                    i = closes[j]
+                    continue
+                opened.append(j)
             elif c == ")":
-                depth -= 1
-                if depth == 0:
-                    return i + 1
-            i += 1
-        raise self.error("'(' is not closed with ')'", start)
+                closes[opened.pop()] = j + 1
+            else:
+                end = text.find(c, j + 1)  # "" or '' inside is two strings side by side
+                if end < 0:
+                    break
+                j = end
+            i = j + 1
+        if not opened:
+            return closes[at]
+        if self.unclosed is None:  # a byte per character, not a dict entry per '('
+            self.unclosed = bytearray(len(text))
+        for j in opened:
+            self.unclosed[j] = 1
+        return None
 
     def class_statement(self, outer: ConfigClass) -> None:
         self.skip()
@@ -500,7 +554,7 @@ class _Parser:
         evaluated = _EVAL.match(self.text, self.pos)
         if evaluated is not None:  # ``__EVAL(1 + 2)``: SQF the game evaluates; kept as written
             start, self.pos = self.pos, evaluated.end() - 1
-            self.pos = self.parenthesised(start)
+            self.pos = self.parenthesised(start, "__EVAL")
             return self.text[start:self.pos]
         match = _BARE_END.search(self.text, self.pos)
         end = len(self.text) if match is None else match.start()
