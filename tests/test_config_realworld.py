@@ -288,7 +288,7 @@ def test_a_link_to_an_hpp_named_alone_is_read_through_the_real_config(tmp_path):
 
 
 def test_an_hpp_named_alone_is_read_alone_when_its_config_stops_before_it(tmp_path):
-    from rtmschema.config.classes import MAX_ERRORS
+    from rtmschema.config.classes import MAX_ERRORS, MAX_UNREAD
     bad = "bad bad;\n" * (MAX_ERRORS + 5)
     bomb = "".join(f"#define M{i} M{i - 1}\n" for i in range(1, 80)) + "class B { x = M79; };\n"
     hpp = "class InHpp { x = ; };\nclass Uses { PROP };\n"
@@ -296,8 +296,12 @@ def test_an_hpp_named_alone_is_read_alone_when_its_config_stops_before_it(tmp_pa
                 "bomb/config.cpp": '#include "a.hpp"\n' + bomb, "bomb/a.hpp": hpp,
                 # the cap after it: read through the config, whose macro it uses
                 "after/config.cpp": '#define PROP y = 1;\n#include "a.hpp"\n' + bad,
-                "after/a.hpp": hpp}, tmp_path)
-    for folder, count in (("capped", 2), ("bomb", 2), ("after", 1)):
+                "after/a.hpp": hpp,
+                # and past MAX_UNREAD macro uses before it, told by a line after the cap's
+                "untold/config.cpp": ('#include "\\A3\\x.hpp"\n' + "VERSION_CONFIG;\n" * (MAX_UNREAD + 5)
+                                      + '#define PROP y = 1;\n#include "a.hpp"\n' + "x = ;\n" * MAX_ERRORS),
+                "untold/a.hpp": hpp}, tmp_path)
+    for folder, count in (("capped", 2), ("bomb", 2), ("after", 1), ("untold", 1)):
         results = check_tree([str(tmp_path / folder / "a.hpp")])
         assert [(Path(r.path).name, [(d.code, d.line, d.column) for d in r.diagnostics][:1],
                  len(r.diagnostics)) for r in results] == [("a.hpp", [("RTM710", 1, 19)], count)]

@@ -128,9 +128,10 @@ def _capped_before(mapped: Mapped, found: list[Issue], named: str) -> bool:
     """Whether a config's syntax errors reached their cap (MAX_ERRORS, then one saying the
     rest is not read, at the place it stopped) before any of its text from the file shown
     as ``named``."""
-    if sum(i.code == "RTM710" for i in found) <= MAX_ERRORS:
+    syntax = [i for i in found if i.code == "RTM710"]  # not the RTM708 lines of macro uses
+    if len(syntax) <= MAX_ERRORS:
         return False
-    stop = found[-1].loc
+    stop = syntax[-1].loc  # the last line, saying the rest is not read
     for (source, offset, literal), part in zip(mapped.spans, mapped.parts):
         if source.path == named:
             return False
