@@ -298,8 +298,10 @@ def test_an_hpp_named_alone_is_read_alone_when_its_config_stops_before_it(tmp_pa
                 "after/config.cpp": '#define PROP y = 1;\n#include "a.hpp"\n' + bad,
                 "after/a.hpp": hpp,
                 # and past MAX_UNREAD macro uses before it, told by a line after the cap's
-                "untold/config.cpp": ('#include "\\A3\\x.hpp"\n' + "VERSION_CONFIG;\n" * (MAX_UNREAD + 5)
-                                      + '#define PROP y = 1;\n#include "a.hpp"\n' + "x = ;\n" * MAX_ERRORS),
+                "untold/config.cpp": ('#include "\\A3\\x.hpp"\n'
+                                      + "VERSION_CONFIG;\n" * (MAX_UNREAD + 5)
+                                      + '#define PROP y = 1;\n#include "a.hpp"\n'
+                                      + "x = ;\n" * MAX_ERRORS),
                 "untold/a.hpp": hpp}, tmp_path)
     for folder, count in (("capped", 2), ("bomb", 2), ("after", 1), ("untold", 1)):
         results = check_tree([str(tmp_path / folder / "a.hpp")])
