@@ -67,10 +67,9 @@ def test_without_the_include_folder_the_include_is_outside(tmp_path):
 
 
 def test_an_include_folder_after_an_addon_in_the_walk_is_found_too(tmp_path):
-    # "a_addon" sorts before "include": the walk has left the addon when it meets it
-    project = {k.replace("proj/addons/a/", "proj/a_addon/").replace("proj/", "top/"): v
-               for k, v in HEMTT_PROJECT.items()}
-    write_tree(project, tmp_path)
+    # a folder above the project checked: "addons" sorts before "include", the walk has
+    # left the addon when it meets the include folder beside it
+    write_tree({f"top/{k}": v for k, v in HEMTT_PROJECT.items()}, tmp_path)
     found = [(d.code, d.path) for d in findings(tmp_path / "top", select="RTM7")]
     assert found == [("RTM701", "CfgMovesA.States.p_a_run.file")]
 
@@ -86,6 +85,17 @@ def test_a_header_every_addon_includes_has_its_problems_said_once(tmp_path):
     found = [(d.code, Path(d.file).name, d.line) for d in findings(tmp_path / "m", select="RTM7")]
     assert found == [("RTM708", "macros.hpp", 1), ("RTM710", "macros.hpp", 2)]
 
+
+def test_a_header_two_addons_include_is_said_once_whatever_each_did_not_read(tmp_path):
+    # each addon has an #include of its own not read: the hint of each differs
+    uses = '#include "\\common\\macros.hpp"\n};\n'
+    write_tree({"m/common/config.cpp": "class CfgPatches { class common {}; };\n",
+                "m/common/macros.hpp": "class Shared { x = ; };\n",
+                "m/a/config.cpp": '#include "\\A3\\a.hpp"\nclass CA {\n' + uses,
+                "m/b/config.cpp": '\n\n#include "\\A3\\b.hpp"\nclass CB {\n' + uses}, tmp_path)
+    found = [(d.code, Path(d.file).name, d.line, d.path) for d in findings(tmp_path / "m")
+             if d.code == "RTM710"]
+    assert found == [("RTM710", "macros.hpp", 1, "CA.Shared")]
 
 # An ACE3-style component checked without the addon whose header defines its macros.
 COMPONENT = (
@@ -262,6 +272,75 @@ def test_an_hpp_named_alone_is_read_where_its_config_includes_it(tmp_path):
     done = cli(str(Path("A") / "CfgMoves.hpp"), cwd=tmp_path)
     assert done.returncode == 1 and done.stdout.splitlines()[0].startswith(
         "A/CfgMoves.hpp:2:31: RTM710 error CfgMovesA.States.A_walk: expected '='")
+
+
+def test_a_link_to_an_hpp_named_alone_is_read_through_the_real_config(tmp_path):
+    # the link is outside the addon: the config.cpp beside its target includes it, and the
+    # findings are said under the name the user gave
+    write_tree({"a/config.cpp": '#include "\\A3\\x.hpp"\nclass C1 {\n#include "twice.hpp"\n};\n',
+                "a/twice.hpp": "class Twice { y = ; };\n"}, tmp_path)
+    (tmp_path / "link.hpp").symlink_to(Path("a") / "twice.hpp")
+    done = cli("--show-info", "link.hpp", cwd=tmp_path)
+    assert done.returncode == 1, done.stderr
+    assert done.stdout.splitlines()[0] == (  # the other files named as the user names them
+        "link.hpp:1:19: RTM710 error C1.Twice: expected a value, found ';'; an #include was "
+        f"not read (at {Path('a') / 'config.cpp'}:1:1)")
+
+
+def test_an_hpp_named_alone_is_read_alone_when_its_config_stops_before_it(tmp_path):
+    from rtmschema.config.classes import MAX_ERRORS, MAX_UNREAD
+    bad = "bad bad;\n" * (MAX_ERRORS + 5)
+    bomb = "".join(f"#define M{i} M{i - 1}\n" for i in range(1, 80)) + "class B { x = M79; };\n"
+    hpp = "class InHpp { x = ; };\nclass Uses { PROP };\n"
+    write_tree({"capped/config.cpp": bad + '#include "a.hpp"\n', "capped/a.hpp": hpp,
+                "bomb/config.cpp": '#include "a.hpp"\n' + bomb, "bomb/a.hpp": hpp,
+                # the cap after it: read through the config, whose macro it uses
+                "after/config.cpp": '#define PROP y = 1;\n#include "a.hpp"\n' + bad,
+                "after/a.hpp": hpp,
+                # and past MAX_UNREAD macro uses before it, told by a line after the cap's
+                "untold/config.cpp": ('#include "\\A3\\x.hpp"\n'
+                                      + "VERSION_CONFIG;\n" * (MAX_UNREAD + 5)
+                                      + '#define PROP y = 1;\n#include "a.hpp"\n'
+                                      + "x = ;\n" * MAX_ERRORS),
+                "untold/a.hpp": hpp}, tmp_path)
+    for folder, count in (("capped", 2), ("bomb", 2), ("after", 1), ("untold", 1)):
+        results = check_tree([str(tmp_path / folder / "a.hpp")])
+        assert [(Path(r.path).name, [(d.code, d.line, d.column) for d in r.diagnostics][:1],
+                 len(r.diagnostics)) for r in results] == [("a.hpp", [("RTM710", 1, 19)], count)]
+    done = cli("--show-info", "a.hpp", cwd=tmp_path / "capped")
+    assert done.returncode == 1 and done.stdout.splitlines()[0] == (
+        "a.hpp:1:19: RTM710 error InHpp: expected a value, found ';'")
+
+
+def test_the_includes_of_an_aborted_config_are_not_counted_clean(tmp_path):
+    bomb = "".join(f"#define M{i} M{i - 1}\n" for i in range(1, 80)) + "class B { x = M79; };\n"
+    write_tree({"bomb/config.cpp": '#include "a.hpp"\n' + bomb,
+                "bomb/a.hpp": "class InHpp { x = ; };\n"}, tmp_path)
+    results = check_tree([str(tmp_path / "bomb")])
+    assert [(Path(r.path).name, [d.code for d in r.diagnostics]) for r in results] == [
+        ("config.cpp", ["RTM710"])]
+
+
+def test_only_a_hemtt_projects_include_folder_answers_and_only_its_own_addons(tmp_path):
+    uses = 'class CfgPatches { class a { units[] = {}; }; };\n#include "\\x.hpp"\nFOO;\n'
+    write_tree({
+        # a folder named include with no addons/ beside it is no project's
+        "t10/mod/a/config.cpp": uses, "t10/tools/deep/include/x.hpp": "class Broken { x = ; };\n",
+        # a project whose addons/ does not hold the checked folder
+        "t8/addons/.keep": "", "t8/include/x.hpp": "class Broken { x = ; };\n",
+        "t8/other/mod/a/config.cpp": uses,
+        # two projects checked together: each addon reads its own project's include/
+        "p1/addons/a/config.cpp": uses, "p1/include/x.hpp": "#define FOO class P1 {}\n",
+        "p2/addons/a/config.cpp": uses, "p2/include/x.hpp": "#define FOO class P2 {}\n",
+    }, tmp_path)
+    for checked in ("t10", "t8/other/mod", "t8/other"):
+        found = findings(tmp_path / checked)
+        assert [(d.code, Path(d.file).name) for d in found] == [
+            ("RTM708", "config.cpp"), ("RTM708", "config.cpp")], checked  # the #include, FOO
+    from rtmschema.config.model import Addons
+    addons = Addons.read([tmp_path / "p1", tmp_path / "p2"])
+    assert addons.issues == [] and sorted(c.name for c in addons.root.classes()) == [
+        "CfgPatches", "P1", "P2"]
 
 
 def test_a_skeleton_inheriting_a_class_only_declared_is_outside_not_unknown(tmp_path):

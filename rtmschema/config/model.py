@@ -33,7 +33,7 @@ import yaml
 from ..folders import real
 from ..skeleton import Skeleton, SkeletonError
 from .addon import Resolved, Tree, folders_around
-from .classes import ConfigClass, Property, parse_mapped
+from .classes import MAX_ERRORS, ConfigClass, Property, parse_mapped
 from .modelcfg import skeleton_pairs_located
 from .preprocess import Loc, Mapped, Preprocessor, Problem
 
@@ -47,6 +47,9 @@ class Issue(NamedTuple):
     loc: Loc
     path: str
     message: str
+    #: the message without what one config adds (an #include it did not read): what says
+    #: the problem once, however many configs meet it ("" when the message is that)
+    reason: str = ""
 
 
 @dataclass(frozen=True)
@@ -121,6 +124,23 @@ def _load_order(root: ConfigClass, units: int) -> list[int]:
     return order
 
 
+def _capped_before(mapped: Mapped, found: list[Issue], named: str) -> bool:
+    """Whether a config's syntax errors reached their cap (MAX_ERRORS, then one saying the
+    rest is not read, at the place it stopped) before any of its text from the file shown
+    as ``named``."""
+    syntax = [i for i in found if i.code == "RTM710"]  # not the RTM708 lines of macro uses
+    if len(syntax) <= MAX_ERRORS:
+        return False
+    stop = syntax[-1].loc  # the last line, saying the rest is not read
+    for (source, offset, literal), part in zip(mapped.spans, mapped.parts):
+        if source.path == named:
+            return False
+        last = source.loc(offset + len(part) - 1) if literal else source.loc(offset)
+        if source.path == stop.file and source.loc(offset)[1:] <= stop[1:] <= last[1:]:
+            return True
+    return False
+
+
 def _unexpanded(value: str) -> bool:
     """``QUOTE(PATHTOF(anims\\x.rtm))`` left as a bare word: a macro the configs read do
     not define."""
@@ -179,31 +199,54 @@ class Addons:
     def read_alone(cls, path: str | os.PathLike[str]) -> Addons:
         """One config file named alone (a config.cpp, an .hpp, a model.cfg): its own
         problems only, its includes found in the addons around it. An .hpp that a
-        config.cpp of its addon includes is read there, with the macros defined before it."""
+        config.cpp of its addon includes is read there, with the macros defined before it
+        (:meth:`_read_through`); its findings are said under its name as given (a link's
+        too)."""
         path = Path(path)
         self = cls(Tree.around(path))
-        including = self._including(path)
         if path.name.lower() == "model.cfg":
             self._read_model_cfg(path)
-        else:
-            self._read(including or path, self.root)
-        if including is not None:  # what the rest of that config says is not this file's
-            self.issues = [i for i in self.issues if real(i.loc.file) == real(path)]
-            self.files_read = [f for f in self.files_read if real(f) == real(path)]
+            return self
+        through = self._read_through(path)
+        if not through:
+            self._read(path, self.root)
+        self._define_skeletons(self.root)  # its CfgSkeletons, as a folder's read defines them
+        if through:  # what the rest of that config says is not this file's
+            self.issues = [i for i in self.issues if i.loc.file == str(path)]
+            self.files_read = [path]
         return self
 
-    def _including(self, path: Path) -> Path | None:
-        """The config.cpp of the file's addon that includes it (a config.cpp, a model.cfg
-        is read itself)."""
+    def _read_through(self, path: Path) -> bool:
+        """The file read as part of the config.cpp of its addon that includes it, as that
+        config is (a config.cpp is read itself), its findings said under its name as given.
+        False when none includes it, or when that
+        reading does not reach it: the preprocessor stopped (a macro bomb), or the syntax
+        errors reached their cap before its text."""
         root = self.tree.root_of(real(path))
-        if root is None or path.name.lower() in ("config.cpp", "model.cfg"):
-            return None
+        if root is None or path.name.lower() == "config.cpp":
+            return False
+        named = real(path)
+
+        def shown(file: Path) -> str:  # the file as named; the others as the user names files
+            if real(file) == named:
+                return str(path)
+            return str(file) if path.is_absolute() else os.path.relpath(file)
+
         for config in root.configs():
-            pre = Preprocessor(self.tree.resolve_include)
-            pre.run(config)
-            if any(real(f) == real(path) for f in pre.files):  # named as the file was named
-                return path.parent / os.path.relpath(config, real(path).parent)
-        return None
+            pre = Preprocessor(self.tree.resolve_include, shown)
+            mapped = pre.run(config)
+            if not any(real(f) == named for f in pre.files):
+                continue
+            if pre.aborted:
+                return False
+            into = ConfigClass("", Loc("", 1, 1))
+            found = self._parse(config, mapped, pre.unread, into, 0)
+            if _capped_before(mapped, found, str(path)):
+                return False
+            self.root = into
+            self._once([*self._problems(config, pre), *found])
+            return True
+        return False
 
     def _read(self, path: Path, into: ConfigClass) -> None:
         """One config (with its includes) read into ``into``, its problems said."""
@@ -214,11 +257,16 @@ class Addons:
         read; its preprocessor problems are said."""
         pre = Preprocessor(self.tree.resolve_include)
         mapped = pre.run(path)
-        self.files_read.extend(p for p in pre.files if p not in self.files_read)
-        self._once(Issue(p.code, p.loc, p.path or self.game_path(path), p.message)
-                   for p in pre.problems)
+        # an aborted config is not parsed: the files it includes are not checked (nor clean)
+        read = pre.files[:1] if pre.aborted else pre.files
+        self.files_read.extend(p for p in read if p not in self.files_read)
+        self._once(self._problems(path, pre))
         # macros from an include that was not read (e.g. CBA's) leave their uses unexpanded
         return (None if pre.aborted else mapped), pre.unread
+
+    def _problems(self, path: Path, pre: Preprocessor) -> list[Issue]:
+        """The preprocessor problems of a config."""
+        return [Issue(p.code, p.loc, p.path or self.game_path(path), p.message) for p in pre.problems]
 
     def _parse(self, path: Path, mapped: Mapped | None, unread: list[Problem], into: ConfigClass,
                unit: int) -> list[Issue]:
@@ -228,16 +276,17 @@ class Addons:
         _, errors = parse_mapped(mapped, into, unit, str(path), macros_missing=bool(unread))
         hint = ("" if not unread else f"; an #include was not read (at {unread[0].loc}"
                 f"{f', and {len(unread) - 1} more' if len(unread) > 1 else ''})")
-        return [Issue(e.code, e.loc, e.class_path or self.game_path(path), e.reason + hint)
-                for e in errors]
+        return [Issue(e.code, e.loc, e.class_path or self.game_path(path), e.reason + hint,
+                      e.reason) for e in errors]
 
     def _once(self, issues: Iterable[Issue]) -> None:
         """Problems of a config not yet said: a header several addons include (their
         script_macros.hpp) is read once for each, its problems are said once."""
-        said = {(i.code, i.loc, i.message) for i in self.issues}
+        said = {(i.code, i.loc, i.reason or i.message) for i in self.issues}
         for issue in issues:
-            if (issue.code, issue.loc, issue.message) not in said:
-                said.add((issue.code, issue.loc, issue.message))
+            key = (issue.code, issue.loc, issue.reason or issue.message)
+            if key not in said:  # the first config's kept
+                said.add(key)
                 self.issues.append(issue)
 
     def _read_model_cfg(self, path: Path) -> None:
