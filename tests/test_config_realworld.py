@@ -407,3 +407,18 @@ def test_an_unreadable_include_is_an_unread_one(tmp_path):
     pre = Preprocessor(relative_resolver)
     pre.run(tmp_path / "config.cpp", '#include "bin.hpp"\n#include "self.hpp"\n#include "gone.hpp"\n')
     assert [(p.code, p.loc.line) for p in pre.unread] == [("RTM710", 1), ("RTM711", 3)]
+
+
+def test_a_file_given_as_an_eval_is_said_to_be_one_not_an_undefined_macro(tmp_path):
+    write_tree({"a/config.cpp": (
+        "class CfgPatches { class a { units[] = {}; requiredAddons[] = {}; }; };\n"
+        "class CfgMovesBasic;\n"
+        "class CfgMovesMaleSdr: CfgMovesBasic { class States {\n"
+        '    class S { file = __EVAL("\\a\\b.rtm"); };\n'
+        "    class T { file = GVAR(x); };\n"
+        "}; };\n")}, tmp_path)
+    told = {(d.line, d.message) for d in findings(tmp_path) if d.code == "RTM708"}
+    assert told == {
+        (4, '__EVAL("\\a\\b.rtm") is an __EVAL value, which the game works out as it loads the '
+            'config; not checked'),
+        (5, "GVAR(x) is a macro use that was not expanded (no #define of it was read); not checked")}

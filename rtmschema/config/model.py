@@ -380,12 +380,15 @@ class Addons:
                                          self.tree.resolve(target)))
 
     def _expanded(self, written: str, loc: Loc, path: str) -> bool:
-        """Whether a file name is one, not a macro use left as written (then said)."""
-        if _unexpanded(written):
-            self.issues.append(Issue("RTM708", loc, path, f"{written} is a macro use that was not "
-                                     "expanded (no #define of it was read); not checked"))
-            return False
-        return True
+        """Whether a file name is one, not a macro use left as written or an ``__EVAL``
+        the game works out when it loads the config (then said)."""
+        if not _unexpanded(written):
+            return True
+        what = ("an __EVAL value, which the game works out as it loads the config"
+                if re.match(r"__EVAL\s*\(", written) else
+                "a macro use that was not expanded (no #define of it was read)")
+        self.issues.append(Issue("RTM708", loc, path, f"{written} is {what}; not checked"))
+        return False
 
     def _hand_anims(self, weapon: ConfigClass) -> None:
         prop = weapon.members.get("handanim")
