@@ -422,3 +422,25 @@ def test_a_file_given_as_an_eval_is_said_to_be_one_not_an_undefined_macro(tmp_pa
         (4, '__EVAL("\\a\\b.rtm") is an __EVAL value, which the game works out as it loads the '
             'config; not checked'),
         (5, "GVAR(x) is a macro use that was not expanded (no #define of it was read); not checked")}
+
+
+def test_a_relative_include_climbs_no_further_than_the_addons_beside_it(tmp_path):
+    """``..\\main\\macros.hpp`` reads the mod's other addon, named or not; a relative include
+    that climbs out of the mod's folder of addons names no file of this machine."""
+    write_tree({
+        "secret.hpp": "root:x:0:0:root:/root:/bin/bash\n",  # not a config: an error if read
+        "mod/addons/a/config.cpp": (
+            "class CfgPatches { class a { units[] = {}; requiredAddons[] = {}; }; };\n"
+            '#include "..\\..\\..\\secret.hpp"\n'
+            '#include "..\\main\\macros.hpp"\n'
+            "class X { v = M; };\n"),
+        "mod/addons/main/config.cpp": "class CfgPatches { class main { units[] = {}; requiredAddons[] = {}; }; };\n",
+        "mod/addons/main/macros.hpp": "#define M 1\n",
+    }, tmp_path)
+    for checked in (tmp_path / "mod" / "addons", tmp_path / "mod" / "addons" / "a"):
+        found = findings(checked)
+        assert [(d.code, d.line, Path(d.file).name) for d in found] == [("RTM708", 2, "config.cpp")]
+        assert "is outside the checked tree; not read" in found[0].message
+    run = cli("--show-info", "mod/addons/a", cwd=tmp_path)
+    assert "secret.hpp" not in run.stdout.replace('"..\\..\\..\\secret.hpp"', "")
+    assert run.stdout.endswith("2 files checked, 1 clean: 0 errors, 0 warnings, 1 info\n")

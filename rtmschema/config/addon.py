@@ -19,6 +19,7 @@ tree.
 from __future__ import annotations
 
 import os
+import posixpath
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -107,6 +108,14 @@ def folders_around(path: Path) -> list[Path]:
     and so the addons beside it: mods include their other addons' macros by game path."""
     tops = [f for f in real(path).parents if (f / "config.cpp").is_file()]
     return [tops[-1].parent] if tops else []
+
+
+def _climbed(root: Root, candidate: Path) -> str | None:
+    """The game path a relative include that climbs out of ``root`` makes (None: above
+    the game's own root)."""
+    prefix = normalize(root.prefix).replace("\\", "/")
+    joined = posixpath.normpath(f"{prefix}/{Path(os.path.relpath(candidate, root.folder)).as_posix()}")
+    return None if joined.startswith("..") else "\\" + joined.replace("/", "\\")
 
 
 def normalize(game_path: str) -> str:
@@ -221,20 +230,33 @@ class Tree:
         return Resolved(kind, root, root.folder / real, real.replace("/", "\\"))
 
     def resolve_include(self, written: str, including: str) -> Path | str:
-        """An ``#include``: relative to the including file, else a game path."""
+        """An ``#include``: relative to the including file, else a game path. A relative
+        one that climbs out of its addon names what the game reads there, by the game
+        path it makes (a checked addon's file), else a file of an addon beside it; any
+        other file of this machine is outside, as is one out of a HEMTT include folder."""
         here = Path(including).parent
         relative = written.replace("\\", "/")
         game_path = relative.startswith("/")  # never a path of this machine: /etc/... too
         if not game_path:
             candidate = Path(os.path.normpath(here / relative))  # "..\common.hpp" too
-            if candidate.is_file():
-                return candidate
             root = self.root_of(here)
-            if root is not None:  # the same file in other letter case, as Windows finds it
-                rel = (candidate.relative_to(root.folder).as_posix()
-                       if candidate.is_relative_to(root.folder) else "")
-                spelled = (root.files.get(os.path.normpath(rel).replace("\\", "/").lower())
-                           if rel else None)
+            if root is not None and not candidate.is_relative_to(root.folder):
+                climbed = _climbed(root, candidate)
+                found = self.resolve(climbed) if climbed is not None else Resolved("outside")
+                if found.path is not None:
+                    return found.path
+                # an addon beside it that was not named (one of a mod's others), else outside
+                beside = candidate.is_relative_to(root.folder.parent) and candidate.is_file()
+                return candidate if beside else "outside"
+            elif root is None and any(here.is_relative_to(i.folder)
+                                      and not candidate.is_relative_to(i.folder)
+                                      for i in self.includes):
+                return "outside"
+            elif candidate.is_file():
+                return candidate
+            elif root is not None:  # the same file in other letter case, as Windows finds it
+                rel = candidate.relative_to(root.folder).as_posix()
+                spelled = root.files.get(os.path.normpath(rel).replace("\\", "/").lower())
                 if spelled is not None:
                     return root.folder / spelled
         found = self.resolve(written)
