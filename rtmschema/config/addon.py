@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import os
 import posixpath
+from bisect import insort
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -110,6 +111,12 @@ def folders_around(path: Path) -> list[Path]:
     return [tops[-1].parent] if tops else []
 
 
+def _root_above(tops: dict[Path, Root], folder: Path) -> Root | None:
+    """The root whose real folder is ``folder`` (real) or holds it: a lookup a level, not
+    a test a root (a tree of thousands of addons)."""
+    return next((tops[f] for f in (folder, *folder.parents) if f in tops), None)
+
+
 def _climbed(root: Root, candidate: Path) -> str | None:
     """The game path a relative include that climbs out of ``root`` makes (None: above
     the game's own root)."""
@@ -154,7 +161,7 @@ class Tree:
     def find(cls, folders: Iterable[str | os.PathLike[str]]) -> Tree:
         """The roots at or below each folder (the topmost folder with a config.cpp)."""
         roots: list[Root] = []
-        tops: list[Path] = []  # each root's real folder
+        tops: dict[Path, Root] = {}  # by its real folder: a folder's root is one of its own
         loose: list[Path] = []
         includes: dict[Path, Root] = {}  # by real folder
         for folder in folders:
@@ -169,12 +176,12 @@ class Tree:
                     continue
                 if dirpath.name.lower() == INCLUDE_FOLDER and (dirpath.parent / "addons").is_dir():
                     here = real(dirpath)  # a project's, outside every addon (just above)
-                    if here not in includes and not any(here.is_relative_to(t) for t in tops):
+                    if here not in includes and _root_above(tops, here) is None:
                         includes[here] = _include_root(dirpath)
                 if not {"config.cpp", "config.bin", "model.cfg"} & lower.keys():
                     continue  # nothing here makes a root (the real path costs a call a level)
                 here = real(dirpath)
-                known = next((r for r, top in zip(roots, tops) if here.is_relative_to(top)), None)
+                known = _root_above(tops, here)
                 if known is not None:  # a folder named twice, inside another one named, or
                     current = known  # reached again through a link: its root has its files
                     continue
@@ -186,7 +193,7 @@ class Tree:
                 current = Root(dirpath, prefix or dirpath.name)
                 current.add(dirpath, filenames)
                 roots.append(current)
-                tops.append(here)
+                tops[here] = current
         return cls(roots, loose, includes.values())
 
     @classmethod
@@ -203,8 +210,7 @@ class Tree:
     def add_alias(self, name: str, root: Root) -> None:
         """Another name the root answers to when no prefix matches: the PBO's name, which
         is usually its CfgPatches class when the folder is named otherwise."""
-        self._aliases.append((normalize(name), root))
-        self._aliases.sort(key=lambda pr: -len(pr[0]))
+        insort(self._aliases, (normalize(name), root), key=lambda pr: -len(pr[0]))
 
     def resolve(self, game_path: str) -> Resolved:
         """The file a game path names: by prefix; else by a root's alias; else, when the

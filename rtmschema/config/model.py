@@ -160,7 +160,7 @@ class Addons:
     tree: Tree
     root: ConfigClass = field(default_factory=lambda: ConfigClass("", Loc("", 1, 1)))
     issues: list[Issue] = field(default_factory=list)
-    files_read: list[Path] = field(default_factory=list)
+    files_read: dict[Path, None] = field(default_factory=dict)  # in order, each once
     references: list[Reference] = field(default_factory=list)
     skeleton_defs: dict[str, SkeletonDef] = field(default_factory=dict)  # by lower name
     _uses: dict[Path, list[Reference]] = field(default_factory=dict, repr=False)
@@ -213,7 +213,7 @@ class Addons:
         self._define_skeletons(self.root)  # its CfgSkeletons, as a folder's read defines them
         if through:  # what the rest of that config says is not this file's
             self.issues = [i for i in self.issues if i.loc.file == str(path)]
-            self.files_read = [path]
+            self.files_read = {path: None}
         return self
 
     def _read_through(self, path: Path) -> bool:
@@ -259,7 +259,7 @@ class Addons:
         mapped = pre.run(path)
         # an aborted config is not parsed: the files it includes are not checked (nor clean)
         read = pre.files[:1] if pre.aborted else pre.files
-        self.files_read.extend(p for p in read if p not in self.files_read)
+        self.files_read.update(dict.fromkeys(read))
         self._once(self._problems(path, pre))
         # macros from an include that was not read (e.g. CBA's) leave their uses unexpanded
         return (None if pre.aborted else mapped), pre.unread
