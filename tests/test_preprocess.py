@@ -301,3 +301,15 @@ def test_a_stray_word_before_a_class_does_not_swallow_it_and_a_skip_says_how_far
                       "the statement up to line 6 is not read")]
     assert (root.find_class("a").get("v"), root.find_class("b"), root.find_class("c").get("x")) \
         == (1, None, 1)
+
+
+def test_deeply_nested_ifs_are_read_in_linear_time(tmp_path):
+    # each line looked at every enclosing #if: n levels around n lines took n * n steps
+    def make(n):
+        return run(tmp_path, "#if 1\n" * n + "x = 1;\n" * n + "#endif\n" * n)
+
+    def check(result):
+        mapped, problems = result
+        assert problems == [] and mapped.text.count("x = 1;") >= 300
+
+    in_linear_time(make, check, 300)

@@ -111,10 +111,10 @@ def folders_around(path: Path) -> list[Path]:
     return [tops[-1].parent] if tops else []
 
 
-def _root_above(tops: dict[Path, Root], folder: Path) -> Root | None:
-    """The root whose real folder is ``folder`` (real) or holds it: a lookup a level, not
-    a test a root (a tree of thousands of addons)."""
-    return next((tops[f] for f in (folder, *folder.parents) if f in tops), None)
+def _root_above(roots: dict[Path, Root], folder: Path) -> Root | None:
+    """The root of ``roots`` (by folder) that is ``folder`` or holds it: a lookup a level,
+    not a test a root (a tree of thousands of addons)."""
+    return next((roots[f] for f in (folder, *folder.parents) if f in roots), None)
 
 
 def _climbed(root: Root, candidate: Path) -> str | None:
@@ -147,6 +147,7 @@ class Tree:
     def __init__(self, roots: Iterable[Root], loose_model_cfgs: Iterable[Path] = (),
                  includes: Iterable[Root] = ()) -> None:
         self.roots = list(roots)
+        self._by_folder = {root.folder: root for root in self.roots}
         self.loose_model_cfgs = list(loose_model_cfgs)  # model.cfg files outside every root
         self.includes = list(includes)  # HEMTT include folders (prefix ""), for #include only
         # by project, the deepest first: a project inside another's addons/ reads its own
@@ -202,10 +203,8 @@ class Tree:
         return cls.find(folders_around(path))
 
     def root_of(self, path: Path) -> Root | None:
-        for root in self.roots:
-            if path.is_relative_to(root.folder):
-                return root
-        return None
+        """The root whose folder holds ``path`` (a lookup a level: asked for every finding)."""
+        return _root_above(self._by_folder, path)
 
     def add_alias(self, name: str, root: Root) -> None:
         """Another name the root answers to when no prefix matches: the PBO's name, which

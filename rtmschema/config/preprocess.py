@@ -266,9 +266,11 @@ class Preprocessor:
         source = _Source(self.shown(path), text)
         self.files.append(path)
         chain = chain + (path,)
-        conditions: list[tuple[bool, bool, Loc]] = []  # (active, taken, where it opened)
+        # (active, taken, where it opened); a block inside a skipped one is never active, so
+        # the innermost says whether every enclosing block is (no pass over them a line)
+        conditions: list[tuple[bool, bool, Loc]] = []
         for line in _lines(source, self.problems):
-            active = all(c[0] for c in conditions)
+            active = conditions[-1][0] if conditions else True
             directive = _DIRECTIVE.match(line.text)
             if directive is None:
                 if active:
