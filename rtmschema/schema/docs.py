@@ -11,7 +11,6 @@ so the committed files can be compared with a fresh run.
 from __future__ import annotations
 
 import os
-from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
