@@ -244,7 +244,6 @@ class Preprocessor:
         # they define are undefined. A loop is not one: the file it names is being read.
         self.unread: list[Problem] = []
 
-
     def run(self, path: Path, text: str | None = None) -> Mapped:
         """The file at ``path`` (or ``text`` as if it were that file) preprocessed."""
         if text is None:
