@@ -301,3 +301,30 @@ def test_statistics_ties_in_code_order(tmp_path, monkeypatch, capsys):
     monkeypatch.chdir(tmp_path)
     assert _check(["--statistics", "t.rtm"], capsys) == (
         1, "1\tRTM101\terror  \ttime-order\n1\tRTM102\twarning\ttime-duplicate\n")
+
+
+def test_json_text_is_indented_json_with_a_line_a_row():
+    from rtmschema.checks.report import json_text
+    doc = {"a": [1, {"b": []}, {}], "rows": [{"x": [1, 2], "y": "é\n"}, [3]], "n": None,
+           "deep": {"rows": [True]}}
+    # nothing in rows: exactly json's own indented text
+    assert json_text(doc, frozenset()) == json.dumps(doc, indent=2) + "\n"
+    text = json_text(doc, frozenset({"rows"}))
+    assert json.loads(text) == doc
+    assert text.splitlines()[8:12] == ['  "rows": [', '    {"x": [1, 2], "y": "\\u00e9\\n"},',
+                                       '    [3]', '  ],']
+    assert '      true' in text.splitlines()  # a key's rows, at any depth
+    with pytest.raises(ValueError):
+        json_text({"rows": [float("nan")]}, frozenset({"rows"}))
+
+
+def test_reports_write_a_line_a_finding(files, capsys):
+    """Each JSON diagnostic and SARIF result is one line, the whole of one object."""
+    _, out = _check(["--format", "json", *files], capsys)
+    lines = [line for line in out.splitlines() if '"code": ' in line]
+    assert len(lines) == 3 and all(json.loads(line.strip().rstrip(","))["code"] for line in lines)
+    _, out = _check(["--format", "sarif", *files], capsys)
+    lines = [line for line in out.splitlines() if '"ruleId": ' in line]
+    (run,) = json.loads(out)["runs"]
+    assert [json.loads(line.strip().rstrip(",")) for line in lines] == run["results"]
+    assert len(lines) == 3

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from collections import Counter
 from collections.abc import Sequence
+from json import JSONEncoder  # not ``import json``: it would hide the submodule .json
 from typing import Any, NamedTuple
 
 from ..diagnostics import Counted, Diagnostic, Severity
@@ -52,3 +53,37 @@ def summary(results: Sequence[FileResult], show_info: bool = True) -> dict[str, 
         "explained": sum(r.explained for r in results),
         "fixed": sum(r.fixed for r in results),
     }
+
+
+#: json's C encoder, which runs only when nothing is indented.
+_flat = JSONEncoder(allow_nan=False, separators=(", ", ": ")).encode
+
+
+def json_text(document: Any, rows: frozenset[str]) -> str:
+    """``document`` (its keys strings) as JSON indented by two, as ``json.dumps(indent=2)`` writes it,
+    but the items of a list under a key in ``rows`` are one to a line. A report
+    has a line a finding, and is written ten times faster: ``indent`` runs json's
+    pure-Python encoder (2 s for the SARIF log of a folder's 58,000 findings)."""
+    out: list[str] = []
+
+    def write(value: Any, pad: str, row: bool) -> None:
+        if isinstance(value, dict) and value:
+            out.append("{")
+            for i, (key, item) in enumerate(value.items()):
+                out.append(f"{',' if i else ''}\n{pad}  {_flat(key)}: ")
+                write(item, pad + "  ", key in rows)
+            out.append(f"\n{pad}}}")
+        elif isinstance(value, list) and value:
+            out.append("[")
+            for i, item in enumerate(value):
+                out.append(f"{',' if i else ''}\n{pad}  ")
+                if row:
+                    out.append(_flat(item))
+                else:
+                    write(item, pad + "  ", False)
+            out.append(f"\n{pad}]")
+        else:
+            out.append(_flat(value))
+
+    write(document, "", False)
+    return "".join(out) + "\n"

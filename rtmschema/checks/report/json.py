@@ -2,18 +2,17 @@
 
 from __future__ import annotations
 
-import json
 from collections.abc import Sequence
 from typing import Any
 
-from . import FileResult, summary
+from . import FileResult, json_text, summary
 
 
 def render(results: Sequence[FileResult]) -> str:
     """The report of ``results``: every file is listed, a clean one with an
     empty list, an unreadable one with ``"error"``, one with findings a fault
     explains with their count ``"explained"``; a diagnostic is its
-    :meth:`~rtmschema.Diagnostic.to_dict`."""
+    :meth:`~rtmschema.Diagnostic.to_dict`, on a line of its own."""
     files: list[dict[str, Any]] = []
     for r in results:
         entry: dict[str, Any] = {"path": r.path,
@@ -28,5 +27,4 @@ def render(results: Sequence[FileResult]) -> str:
             if why is not None:
                 entry[key] = why
         files.append(entry)
-    return json.dumps({"files": files, "summary": summary(results)}, indent=2,
-                      allow_nan=False) + "\n"
+    return json_text({"files": files, "summary": summary(results)}, frozenset({"diagnostics"}))

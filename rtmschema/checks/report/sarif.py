@@ -7,7 +7,6 @@ column (``startLine``/``startColumn``); the data or class path is the logical lo
 
 from __future__ import annotations
 
-import json
 import os
 from collections.abc import Sequence
 from pathlib import Path
@@ -16,7 +15,7 @@ from urllib.parse import quote
 
 from ... import __version__
 from ..diagnostics import Severity
-from . import FileResult
+from . import FileResult, json_text
 from ...schema import rule_specs
 
 SCHEMA_URI = "https://json.schemastore.org/sarif-2.1.0.json"
@@ -53,17 +52,18 @@ def _rule_metadata() -> list[dict[str, Any]]:
 
 
 def render(results: Sequence[FileResult]) -> str:
-    """The SARIF 2.1.0 log of ``results`` as JSON text."""
+    """The SARIF 2.1.0 log of ``results`` as JSON text, a line a result, artifact and
+    notification."""
     rules = _rule_metadata()
     index = {rule["id"]: i for i, rule in enumerate(rules)}
     artifacts, found, notes = [], [], []
     for i, r in enumerate(results):
         uri, base = _uri(r.path)
         artifacts.append({"location": _location(uri, base)})
+        artifact = {**_location(uri, base), "index": i}  # one object for all the file's results
         if r.error is not None:
             notes.append({"level": "error", "message": {"text": f"{r.path}: {r.error}"},
-                          "locations": [{"physicalLocation": {
-                              "artifactLocation": {**_location(uri, base), "index": i}}}]})
+                          "locations": [{"physicalLocation": {"artifactLocation": artifact}}]})
         for d in r.diagnostics:
             region: dict[str, int] = {}
             if d.line is not None:  # a config's finding: a text region
@@ -77,7 +77,7 @@ def render(results: Sequence[FileResult]) -> str:
                 "message": {"text": f"{d.path}: {d.message}"},
                 "locations": [{
                     "physicalLocation": {
-                        "artifactLocation": {**_location(uri, base), "index": i},
+                        "artifactLocation": artifact,
                         **({"region": region} if region else {}),
                     },
                     "logicalLocations": [{"fullyQualifiedName": d.path}],
@@ -93,4 +93,4 @@ def render(results: Sequence[FileResult]) -> str:
         "results": found,
     }
     log = {"$schema": SCHEMA_URI, "version": "2.1.0", "runs": [run]}
-    return json.dumps(log, indent=2, allow_nan=False) + "\n"
+    return json_text(log, frozenset({"results", "artifacts", "toolExecutionNotifications"}))
