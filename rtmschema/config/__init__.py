@@ -2,9 +2,10 @@
 (:mod:`.classes`), ``model.cfg`` skeletons (:mod:`.modelcfg`), addon roots and game paths
 (:mod:`.addon`), and what an addon's configs say about its animations (:mod:`.model`).
 
-:func:`load` reads one config on its own::
+:func:`load` reads one config on its own (raising its first problem; :func:`read`
+returns them all)::
 
-    root = rtmschema.config.load("MFR_Dogs/config.cpp")
+    root, problems = rtmschema.config.read("MFR_Dogs/config.cpp")
     moves = root.find_class("CfgMovesDogs")
     moves.get("skeletonName"), moves.lookup("skeletonName").loc   # value, file:line:column
 """
