@@ -1,5 +1,5 @@
 """The :class:`Checker`: every deviation of one file, as diagnostics
-(:func:`rtmschema.check`, in :mod:`.addon`, also takes folders).
+(:func:`rtmschema.check`, in :mod:`.tree`, also takes folders).
 
 The bytes are decoded as far as they go (:func:`rtmschema.codec.decode`), then
 every selected rule runs on what could be read. A rule's slug, severity and

@@ -2,7 +2,8 @@
 
 Each sub-command lives in its own module here with ``register(subparsers)``
 (adds its parser and sets ``func``); ``func(args) -> int`` returns the exit
-code: 0 clean, 1 findings at error level, 2 usage or input errors.
+code: 0 clean, 1 findings at the failing level (or differences: ``diff``,
+``check --diff``), 2 usage or input errors (:func:`main` gives 130 after Ctrl-C).
 """
 
 from __future__ import annotations

@@ -1,4 +1,5 @@
-"""``rtmschema convert IN -o OUT [--skeleton NAME|model.cfg[:Class]]``: any readable file as plain RTM."""
+"""``rtmschema convert IN -o OUT [--skeleton NAME|model.cfg[:Class]] [--format RTM_0101|BMTR]
+[--version 3|4|5]``: any readable file as plain RTM (the default) or as BMTR."""
 
 from __future__ import annotations
 
