@@ -17,8 +17,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from . import grammar, layout
-from .animation import ENCODING, Animation, Preserved, Property
+from . import grammar, layout, namefields
+from .animation import Animation, Preserved, Property
 from .animation import paused_gc, properties as make_properties
 from .errors import (
     DecodeError,
@@ -38,15 +38,6 @@ if TYPE_CHECKING:
 
 NAME = grammar.NAME_SIZE
 SIGNATURES = (grammar.SIGNATURE, grammar.MDAT_SIGNATURE)
-
-
-def _names(fields: np.ndarray) -> tuple[str, ...]:
-    """(B, 32) uint8 name fields -> each name, up to its first NUL: one decode,
-    and a slice a name (a file may hold thousands)."""
-    zero = fields == 0
-    lengths = np.where(zero.any(-1), zero.argmax(-1), fields.shape[-1]).tolist()
-    text = fields.tobytes().decode(ENCODING)
-    return tuple(text[i:i + n] for i, n in zip(range(0, len(text), NAME), lengths))
 
 
 def _floats(triplets: np.ndarray) -> np.ndarray:
@@ -184,7 +175,7 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, 
     displacement = _floats(header["Vertex"][None])[0].copy()
     _readonly(times, transforms, displacement)
     animation = Animation(
-        bones=_names(names),
+        bones=namefields.texts(names),
         times=times,
         transforms=transforms,
         displacement=displacement,
@@ -223,18 +214,9 @@ def _kept(anim: Animation, frame: np.dtype) -> Preserved | None:
     and the shapes fit; their name fields are then written again."""
     kept = anim.preserved
     if (kept is not None and kept.frames.dtype == frame and len(kept.frames) == anim.n_frames
-            and _names(kept.names) == anim.bones):
+            and namefields.texts(kept.names) == anim.bones):
         return kept
     return None
-
-
-def padded_names(bones: tuple[str, ...]) -> np.ndarray:
-    """(B, 32) zero-padded name fields."""
-    fresh = np.zeros((len(bones), NAME), np.uint8)
-    for b, name in enumerate(bones):
-        raw = name.encode(ENCODING)
-        fresh[b, :len(raw)] = np.frombuffer(raw, np.uint8)
-    return fresh
 
 
 def mdat_block(properties: Sequence[Property], reserved: int = 0) -> bytes:
@@ -272,7 +254,7 @@ def _encode_plain(anim: Animation, out: np.ndarray) -> None:
         out[names_at:frames_at] = kept.names.reshape(-1)
         out[frames_at:] = kept.frames.view(np.uint8)  # as bytes: a structured copy goes field by field
     else:
-        names = padded_names(anim.bones)
+        names = namefields.fields_of(anim.bones)
         out[names_at:frames_at] = names.reshape(-1)
         frames["Components"]["BoneName"] = names
     frames["FrameTime"] = anim.times

@@ -31,8 +31,8 @@ import numpy as np
 
 from .animation import Animation
 from .checks.rules.base import fmt
-from .checks.rules.names import _COLUMNS as COLUMNS, _lengths as name_lengths, _text as name_text
 from .errors import PathPart, render_path
+from .namefields import COLUMNS, lengths as name_lengths, padding, text
 
 #: A change in more frames than this is summarised in one line.
 LISTED = 5
@@ -300,11 +300,6 @@ def _matrix_change(parts: Parts, ma: np.ndarray, mb: np.ndarray) -> Change:
                                 f"({fmt(ma[r, c])} -> {fmt(mb[r, c])})")
 
 
-def _padding(fields: np.ndarray) -> np.ndarray:
-    """(..., 32) name fields with their names zeroed: what follows each NUL."""
-    return np.where(COLUMNS > name_lengths(fields)[..., None], fields, 0)
-
-
 def _header_padding(header: list[Change], n_bones: int) -> list[Change]:
     """The header fields whose padding differs, as one line beyond LISTED."""
     if len(header) <= LISTED:
@@ -341,7 +336,7 @@ def _name_fields(a: Animation, b: Animation, frames: tuple[np.ndarray, np.ndarra
     header = [Change(("bones", i), detail=f"padding after the NUL: {np.count_nonzero(pa)} "
                                           f"non-zero bytes -> {np.count_nonzero(pb)}")
               for i, j in bones
-              for pa, pb in [(_padding(ka.names[i]), _padding(kb.names[j]))]
+              for pa, pb in [(padding(ka.names[i]), padding(kb.names[j]))]
               if not np.array_equal(pa, pb)]
     na, nb = ka.frame_names[fa][:, ba], kb.frame_names[fb][:, bb]   # (n, k, 32)
     la, lb = name_lengths(na), name_lengths(nb)
@@ -350,9 +345,9 @@ def _name_fields(a: Animation, b: Animation, frames: tuple[np.ndarray, np.ndarra
     for c, (i, _) in enumerate(bones):
         parts = ("components", i, "name")
         changes += _summary(parts, names_differ[:, c].astype(float), fa, lambda k, c=c, p=parts:
-                            Change(("frames", int(fa[k]), *p), name_text(na[k, c]), name_text(nb[k, c])),
-                            lambda k, c=c: f"{name_text(na[k, c])} -> {name_text(nb[k, c])}")
-    pad_differ = (_padding(na) != _padding(nb)).any(-1) & ~names_differ
+                            Change(("frames", int(fa[k]), *p), repr(text(na[k, c])), repr(text(nb[k, c]))),
+                            lambda k, c=c: f"{text(na[k, c])!r} -> {text(nb[k, c])!r}")
+    pad_differ = (padding(na) != padding(nb)).any(-1) & ~names_differ
     return changes + _frame_padding(pad_differ, fa, bones)
 
 

@@ -306,9 +306,10 @@ def test_statistics_ties_in_code_order(tmp_path, monkeypatch, capsys):
 def test_json_text_is_indented_json_with_a_line_a_row():
     from rtmschema.checks.report import json_text
     doc = {"a": [1, {"b": []}, {}], "rows": [{"x": [1, 2], "y": "é\n"}, [3]], "n": None,
-           "deep": {"rows": [True]}}
-    # nothing in rows: exactly json's own indented text
+           "deep": {"rows": [True]}, "lists": [[{"in": "a list"}]]}
+    # nothing in rows: exactly json's own indented text, for a list as well
     assert json_text(doc, frozenset()) == json.dumps(doc, indent=2) + "\n"
+    assert json_text([doc], frozenset()) == json.dumps([doc], indent=2) + "\n"
     text = json_text(doc, frozenset({"rows"}))
     assert json.loads(text) == doc
     assert text.splitlines()[8:12] == ['  "rows": [', '    {"x": [1, 2], "y": "\\u00e9\\n"},',

@@ -66,6 +66,8 @@ MODULES: dict[str, tuple[str, tuple[str, ...]]] = {
                           + ("test_regressions.py",)),
     "rtmschema/codec.py": ("grammar and codec", _GRAMMAR),
     "rtmschema/decoded.py": ("grammar and codec", ("test_spans.py",) + _GRAMMAR),  # spans: their own tests
+    "rtmschema/namefields.py": ("grammar and codec", ("test_rule_boundaries.py", "test_fixes.py", "test_diff.py")
+                                + _GRAMMAR + ("test_text.py",)),
     "rtmschema/bmtr/reader.py": ("BMTR reader and conversion", _BMTR),
     "rtmschema/bmtr/codec.py": ("BMTR reader and conversion", _BMTR),
     "rtmschema/bmtr/lzo.py": ("BMTR reader and conversion", _BMTR),

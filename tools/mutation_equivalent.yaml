@@ -20,42 +20,18 @@
 # - PLANES: planes of one array all have the same shape; a scratch one is written before it is read.
 # - CACHE: the function is pure (its result depends on its arguments alone, and no caller
 #   changes what it returns), so its cache, of any size or none, only saves time.
-- module: rtmschema/checks/rules/names.py
+- module: rtmschema/namefields.py
   line: return np.where(zero.any(-1), zero.argmax(-1), NAME_SIZE)
   mutant: return np.where(zero.any(+1), zero.argmax(-1), NAME_SIZE)
   reason: AXIS (every array here is (n, 32) name fields).
-- module: rtmschema/checks/rules/names.py
+- module: rtmschema/namefields.py
   line: return np.where(zero.any(-1), zero.argmax(-1), NAME_SIZE)
   mutant: return np.where(zero.any(-1), zero.argmax(+1), NAME_SIZE)
-  reason: AXIS (every array here is (n, 32) name fields).
-- module: rtmschema/checks/rules/names.py
-  line: padded[differs] = (np.where(_COLUMNS > odd_lengths[:, None], odd, 0) != 0).any(-1)
-  mutant: padded[differs] = (np.where(_COLUMNS > odd_lengths[:, None], odd, 0) != 0).any(+1)
-  reason: AXIS (every array here is (n, 32) name fields).
-- module: rtmschema/checks/rules/names.py
-  line: same_folded = (_fold(names.frame_keys) == _fold(names.keys[b])).all(-1)
-  mutant: same_folded = (_fold(names.frame_keys) == _fold(names.keys[b])).all(+1)
-  reason: AXIS (every array here is (n, 32) name fields).
-- module: rtmschema/checks/rules/names.py
-  line: in_header = (np.where(_COLUMNS > names.lengths[:, None], header, 0) != 0).any(-1)
-  mutant: in_header = (np.where(_COLUMNS > names.lengths[:, None], header, 0) != 0).any(+1)
   reason: AXIS (every array here is (n, 32) name fields).
 - module: rtmschema/checks/rules/names.py
   line: 'for b in np.nonzero(bad.any(-1))[0]:'
   mutant: 'for b in np.nonzero(bad.any(+1))[0]:'
   reason: AXIS (every array here is (n, 32) name fields).
-- module: rtmschema/checks/rules/names.py
-  line: padded[differs] = (np.where(_COLUMNS > odd_lengths[:, None], odd, 0) != 0).any(-1)
-  mutant: padded[differs] = (np.where(_COLUMNS >= odd_lengths[:, None], odd, 0) != 0).any(-1)
-  reason: NUL.
-- module: rtmschema/checks/rules/names.py
-  line: in_header = (np.where(_COLUMNS > names.lengths[:, None], header, 0) != 0).any(-1)
-  mutant: in_header = (np.where(_COLUMNS >= names.lengths[:, None], header, 0) != 0).any(-1)
-  reason: NUL.
-- module: rtmschema/checks/rules/names.py
-  line: return np.where(_COLUMNS < lengths[..., None], fields, 0).astype(np.uint8)
-  mutant: return np.where(_COLUMNS <= lengths[..., None], fields, 0).astype(np.uint8)
-  reason: NUL (the key then keeps the NUL itself, which is 0 anyway).
 - module: rtmschema/checks/rules/names.py
   line: 'for i in np.nonzero(same_folded == by_case)[0]:'
   mutant: 'for i in np.nonzero(same_folded == by_case)[ -1]:'
@@ -63,10 +39,6 @@
 - module: rtmschema/checks/rules/names.py
   line: 'for b in np.nonzero(ctx.header_names[:, 0] == 0)[0]:'
   mutant: 'for b in np.nonzero(ctx.header_names[:, 0] == 0)[ -1]:'
-  reason: NONZERO.
-- module: rtmschema/checks/rules/names.py
-  line: 'for b in np.nonzero(_lengths(ctx.header_names) == NAME_SIZE)[0]:'
-  mutant: 'for b in np.nonzero(_lengths(ctx.header_names) == NAME_SIZE)[ -1]:'
   reason: NONZERO.
 - module: rtmschema/checks/rules/names.py
   line: 'for b in np.nonzero(in_header | (in_frames > 0))[0].tolist():'
@@ -80,10 +52,6 @@
   line: found = ", ".join(f"0x{keys[b, i]:02X} at {i}" for i in np.nonzero(bad[b])[0])
   mutant: found = ", ".join(f"0x{keys[b, i]:02X} at {i}" for i in np.nonzero(bad[b])[ -1])
   reason: NONZERO.
-- module: rtmschema/checks/rules/names.py
-  line: return repr(key.tobytes().split(b"\0", 1)[0].decode(ENCODING))
-  mutant: return repr(key.tobytes().split(b"\0", 2)[0].decode(ENCODING))
-  reason: The first part of a split is the same for any split count from 1.
 - module: rtmschema/checks/rules/names.py
   line: '@dataclass(frozen=True)'
   mutant: '@dataclass(frozen=False)'
@@ -601,10 +569,6 @@
   line: width = max((len(g.first.where) for g, _ in groups), default=0)
   mutant: width = max((len(g.first.where) for g, _ in groups), default= -1)
   reason: 'width only pads the findings'' lines: with no group (the default''s case) there is none to pad.'
-- module: rtmschema/checks/report/json.py
-  line: allow_nan=False) + "\n"
-  mutant: allow_nan=True) + "\n"
-  reason: No value of the JSON report is a float (messages and paths are text, offsets, lengths and counts ints), so no NaN ever reaches json.dumps.
 - module: rtmschema/checks/report/statistics.py
   line: width = max((len(str(r["count"])) for r in rows), default=1)
   mutant: width = max((len(str(r["count"])) for r in rows), default= 2)
@@ -621,10 +585,6 @@
   line: sev_w = max((len(r["severity"]) for r in rows), default=0)
   mutant: sev_w = max((len(r["severity"]) for r in rows), default= -1)
   reason: 'The default counts only for no rows, and then there is no line to pad: the text is empty.'
-- module: rtmschema/checks/report/sarif.py
-  line: return json.dumps(log, indent=2, allow_nan=False) + "\n"
-  mutant: return json.dumps(log, indent=2, allow_nan=True) + "\n"
-  reason: No value of the SARIF log is a float (texts, offsets, lengths, lines and indexes), so no NaN ever reaches json.dumps.
 - module: rtmschema/checks/report/statistics.py
   line: 'def statistics(results: Sequence[FileResult], show_info: bool = True) -> list[dict[str, Any]]:'
   mutant: 'def statistics(results: Sequence[FileResult], show_info: bool = False) -> list[dict[str, Any]]:'
@@ -841,18 +801,6 @@
   mutant: reach = min(n_bones, (len(data) - frame_at) * layout.COMPONENT.itemsize + 1)
   reason: 'LOCATE: the fault is found in a dtype that reaches past the data''s end; a larger one (at most
     the bones the header names, whose names the data holds) finds the same field.'
-- module: rtmschema/codec.py
-  line: lengths = np.where(zero.any(-1), zero.argmax(-1), fields.shape[-1]).tolist()
-  mutant: lengths = np.where(zero.any(+1), zero.argmax(-1), fields.shape[-1]).tolist()
-  reason: AXIS (the name fields are (B, 32)).
-- module: rtmschema/codec.py
-  line: lengths = np.where(zero.any(-1), zero.argmax(-1), fields.shape[-1]).tolist()
-  mutant: lengths = np.where(zero.any(-1), zero.argmax(+1), fields.shape[-1]).tolist()
-  reason: AXIS (the name fields are (B, 32)).
-- module: rtmschema/codec.py
-  line: lengths = np.where(zero.any(-1), zero.argmax(-1), fields.shape[-1]).tolist()
-  mutant: lengths = np.where(zero.any(-1), zero.argmax(-1), fields.shape[+1]).tolist()
-  reason: AXIS (the name fields are (B, 32)).
 - module: rtmschema/codec.py
   line: 'if TYPE_CHECKING:'
   mutant: 'if not TYPE_CHECKING:'

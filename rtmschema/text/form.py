@@ -24,7 +24,8 @@ from yaml.resolver import Resolver
 
 from .. import grammar
 from ..animation import ENCODING, Animation, Preserved, Property
-from ..codec import decode, dumps, mdat_block, padded_names
+from ..codec import decode, dumps, mdat_block
+from ..namefields import fields_of
 from ..errors import PathPart, render_path
 from .floats import NUMBER, OutOfRange, format_f32, parse_f32
 from .reader import Reader, TextError, compose, schema, too_deep
@@ -82,7 +83,7 @@ def _document(anim: Animation) -> dict[str, Any]:
     """Every value of the text form, numbers already as text."""
     written = _as_written(anim)
     header_names, frame_names = written.names, written.frame_names
-    padded = padded_names(anim.bones)
+    padded = fields_of(anim.bones)
     frame_raw: list[dict[int, str]] = [{} for _ in range(anim.n_frames)]
     for f, b in _raw_fields(frame_names, padded[None]):
         frame_raw[f][int(b)] = _field_hex(frame_names[f, b])

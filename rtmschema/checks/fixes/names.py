@@ -12,7 +12,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from ...animation import Animation
-from ..rules.names import _COLUMNS as COLUMNS, _key as name_keys, _lengths as name_lengths
+from ...namefields import COLUMNS, lengths, names_only
 from .base import Parts, fix, index, with_names, writable_names
 
 
@@ -20,14 +20,9 @@ def write_names(fields: np.ndarray, keys: np.ndarray) -> None:
     """Write names (``keys``: (n, 32), zero from each name's NUL on) into the
     fields (n, 32) in place, over each old name and its NUL; the padding
     after the longer of the two stays."""
-    end = np.maximum(name_lengths(fields), name_lengths(keys))
+    end = np.maximum(lengths(fields), lengths(keys))
     region = COLUMNS <= end[:, None]
     fields[region] = keys[region]
-
-
-def names_only(names: np.ndarray) -> np.ndarray:
-    """(..., 32) name fields -> their names alone, zero from each NUL on."""
-    return name_keys(names, name_lengths(names))
 
 
 @fix("RTM201", "RTM202")
@@ -56,11 +51,6 @@ def zero_padding(anim: Animation, paths: Sequence[Parts], skeleton: object) -> A
     # a finding sits at the bone's first field with junk: bones[b] or frames[f].components[b].name
     bones = np.unique([int(p[1] if p[0] == "bones" else p[3]) for p in paths])
     frame_names = frames["Components"]["BoneName"]
-    names[bones] = _cleared(names[bones])
-    frame_names[:, bones] = _cleared(frame_names[:, bones])
+    names[bones] = names_only(names[bones])
+    frame_names[:, bones] = names_only(frame_names[:, bones])
     return with_names(anim, anim.bones, names, frames)
-
-
-def _cleared(fields: np.ndarray) -> np.ndarray:
-    """Fields (..., 32) with every byte after the first NUL zero."""
-    return np.where(COLUMNS <= name_lengths(fields)[..., None], fields, 0).astype(np.uint8)

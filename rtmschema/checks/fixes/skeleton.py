@@ -7,10 +7,9 @@ from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 from ...animation import Animation
-from ...codec import padded_names
-from ..rules.names import _fold as fold_case
+from ...namefields import fields_of, folded as fold_case, names_only
 from .base import Parts, fix, index, with_names, writable_names
-from .names import names_only, write_names
+from .names import write_names
 
 if TYPE_CHECKING:
     from ...skeleton import Skeleton
@@ -35,7 +34,7 @@ def skeleton_spelling(anim: Animation, paths: Sequence[Parts], skeleton: Skeleto
     names, frames = fields
     frame_names = frames["Components"]["BoneName"]
     for b, canonical in renamed.items():
-        key = padded_names((canonical,))[0]
+        key = fields_of((canonical,))[0]
         header = names_only(names[b:b + 1])[0]
         column = frame_names[:, b]
         same = (fold_case(names_only(column)) == fold_case(header)).all(-1)

@@ -1,9 +1,9 @@
 """Rules on the 32-byte bone-name fields: the header's (``bones[b]``) and each
 frame's copy (``frames[f].components[b].name``).
 
-Names are compared as uint8 arrays. A frame's field matches the header's name
-when it holds the same bytes up to and including the header name's NUL; the
-bytes after that are padding (often junk in real files) and do not count.
+Names are compared as uint8 arrays (what a name is: :mod:`rtmschema.namefields`). A
+frame's field matches the header's name when it holds the same bytes up to and
+including the header name's NUL; the padding after it does not count.
 The per-frame fields are compared eight bytes at a time, as uint64 words.
 """
 
@@ -15,28 +15,10 @@ from typing import Any
 
 import numpy as np
 
-from ...animation import ENCODING
+from ... import namefields
 from ...grammar import NAME_SIZE
+from ...namefields import COLUMNS
 from .base import Context, Finding, frame_chunks, rule
-
-_COLUMNS = np.arange(NAME_SIZE)
-
-
-def _lengths(fields: np.ndarray) -> np.ndarray:
-    """Index of each field's first NUL (along the last axis); NAME_SIZE if none."""
-    zero = fields == 0
-    return np.where(zero.any(-1), zero.argmax(-1), NAME_SIZE)
-
-
-def _fold(fields: np.ndarray) -> np.ndarray:
-    """ASCII letters in lower case, as the game compares names."""
-    upper = (fields >= ord("A")) & (fields <= ord("Z"))
-    return np.where(upper, fields + 32, fields).astype(np.uint8)
-
-
-def _key(fields: np.ndarray, lengths: np.ndarray) -> np.ndarray:
-    """The name bytes, zeroed from the NUL on."""
-    return np.where(_COLUMNS < lengths[..., None], fields, 0).astype(np.uint8)
 
 
 def _any_word(words: np.ndarray) -> np.ndarray:
@@ -47,8 +29,8 @@ def _any_word(words: np.ndarray) -> np.ndarray:
     return out != 0
 
 
-def _text(key: np.ndarray) -> str:
-    return repr(key.tobytes().split(b"\0", 1)[0].decode(ENCODING))
+def _text(field: np.ndarray) -> str:
+    return repr(namefields.text(field))
 
 
 def _bone(b: int | np.integer) -> tuple[str, int]:
@@ -72,10 +54,10 @@ class _Names:
 
 def _analyse(ctx: Context) -> _Names:
     header, frames = ctx.header_names, ctx.frame_names
-    lengths = _lengths(header)
-    keys = _key(header, lengths)
+    lengths = namefields.lengths(header)
+    keys = namefields.names_only(header, lengths)
     # bytes that must equal the header's: the name and its NUL (if it has one)
-    expect = np.where(_COLUMNS <= lengths[:, None], 0xFF, 0).astype(np.uint8)
+    expect = np.where(COLUMNS <= lengths[:, None], 0xFF, 0).astype(np.uint8)
     key_words, expect_words = keys.view("<u8"), expect.view("<u8")  # (B, 4)
     # words past every name's NUL cannot differ from the header
     n_name = min(4, (int(lengths.max(initial=0)) + 8) // 8)
@@ -95,9 +77,9 @@ def _analyse(ctx: Context) -> _Names:
     padded &= ~differs
     # fields whose name differs: measure from their own NUL
     odd = frames[differs]
-    odd_lengths = _lengths(odd)
-    padded[differs] = (np.where(_COLUMNS > odd_lengths[:, None], odd, 0) != 0).any(-1)
-    return _Names(lengths, keys, differs, _key(odd, odd_lengths), padded)
+    odd_lengths = namefields.lengths(odd)
+    padded[differs] = (namefields.padding(odd, odd_lengths) != 0).any(-1)
+    return _Names(lengths, keys, differs, namefields.names_only(odd, odd_lengths), padded)
 
 
 def _names(ctx: Context) -> _Names:
@@ -110,7 +92,7 @@ def _renamed(ctx: Context, by_case: bool) -> Iterator[Finding]:
     if not names.differs.any():
         return
     f, b = np.nonzero(names.differs)
-    same_folded = (_fold(names.frame_keys) == _fold(names.keys[b])).all(-1)
+    same_folded = (namefields.folded(names.frame_keys) == namefields.folded(names.keys[b])).all(-1)
     for i in np.nonzero(same_folded == by_case)[0]:
         found, expected = _text(names.frame_keys[i]), _text(names.keys[b[i]])
         how = "only in letter case" if by_case else "at this index"
@@ -132,8 +114,8 @@ def component_name_case(ctx: Context, params: Mapping[str, Any]) -> Iterator[Fin
 @rule("RTM203")
 def bone_duplicate(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
     header = ctx.header_names
-    lengths = _lengths(header)
-    keys = _fold(_key(header, lengths)).tobytes()
+    lengths = namefields.lengths(header)
+    keys = namefields.folded(namefields.names_only(header, lengths)).tobytes()
     first: dict[bytes, int] = {}  # (np.unique(axis=0) costs a quarter of a small file's check)
     for b, empty in enumerate((lengths == 0).tolist()):
         a = first.setdefault(keys[b * NAME_SIZE:(b + 1) * NAME_SIZE], b)
@@ -151,7 +133,7 @@ def bone_name_empty(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding
 
 @rule("RTM205")
 def bone_name_unterminated(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
-    for b in np.nonzero(_lengths(ctx.header_names) == NAME_SIZE)[0]:
+    for b in np.nonzero(namefields.lengths(ctx.header_names) == NAME_SIZE)[0]:
         yield Finding(_bone(b), f"the {NAME_SIZE}-byte field holds no NUL; expected a name of "
                                 f"at most {NAME_SIZE - 1} bytes and its terminator")
 
@@ -161,7 +143,7 @@ def bone_name_padding(ctx: Context, params: Mapping[str, Any]) -> Iterator[Findi
     """One finding per bone, at its first field with junk (header, then frames)."""
     header = ctx.header_names
     names = _names(ctx)
-    in_header = (np.where(_COLUMNS > names.lengths[:, None], header, 0) != 0).any(-1)
+    in_header = (namefields.padding(header, names.lengths) != 0).any(-1)
     in_frames = names.padded.sum(0)
     first_frame = names.padded.argmax(0).tolist() if len(names.padded) else []  # no frames: unused
     counts = (in_frames + in_header).tolist()
@@ -177,7 +159,7 @@ def bone_name_padding(ctx: Context, params: Mapping[str, Any]) -> Iterator[Findi
 def bone_name_charset(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
     names = _names(ctx)
     keys = names.keys
-    bad = ((keys < 0x20) | (keys >= 0x7F)) & (_COLUMNS < names.lengths[:, None])
+    bad = ((keys < 0x20) | (keys >= 0x7F)) & (COLUMNS < names.lengths[:, None])
     for b in np.nonzero(bad.any(-1))[0]:
         found = ", ".join(f"0x{keys[b, i]:02X} at {i}" for i in np.nonzero(bad[b])[0])
         yield Finding(_bone(b), f"{_text(keys[b])} holds non-ASCII or control bytes "
