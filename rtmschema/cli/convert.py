@@ -14,15 +14,15 @@ from .outputs import refuse_input, write_output
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "convert",
-        help="write the plain RTM of a file (binarised BMTR or plain)",
+        help="write a file (BMTR or plain) as plain RTM, or as BMTR with --format BMTR",
         description="Read IN (plain RTM_0101 / RTM_MDAT, or binarised BMTR v3, v4, v5) and write "
-        "it to OUT as a plain RTM file, atomically (OUT holds its old bytes or the new, never "
-        "half). Binarised poses are relative to their parent bone: --skeleton gives the "
+        "it to OUT as a plain RTM file (--format BMTR: binarised), atomically (OUT holds its "
+        "old bytes or the new, never half). Binarised poses are relative to their parent bone: --skeleton gives the "
         "hierarchy that turns them into the plain format's absolute matrices.",
     )
     p.add_argument("input", metavar="IN")
     p.add_argument("-o", "--output", metavar="OUT", required=True,
-                   help="the plain RTM file to write ('-': stdout); never IN itself")
+                   help="the file to write ('-': stdout); never IN itself")
     p.add_argument(
         "--skeleton",
         metavar="NAME|model.cfg[:Class]",
