@@ -978,3 +978,39 @@
   line: 'fields = frames.view(f"V{NAME_SIZE}")[..., 0]  # (F, B): each field one opaque item'
   mutant: 'fields = frames.view(f"V{NAME_SIZE}")[..., -1]  # (F, B): each field one opaque item'
   reason: viewing 32 bytes as one V32 item leaves a last axis of length 1, whose index 0 is its index -1.
+- module: rtmschema/namefields.py
+  line: return np.where(COLUMNS < length[..., None], fields, 0).astype(np.uint8, copy=False)
+  mutant: return np.where(COLUMNS <= length[..., None], fields, 0).astype(np.uint8, copy=False)
+  reason: NUL (names_only then keeps the NUL itself, which is 0 anyway).
+- module: rtmschema/namefields.py
+  line: return np.where(COLUMNS > length[..., None], fields, 0).astype(np.uint8, copy=False)
+  mutant: return np.where(COLUMNS >= length[..., None], fields, 0).astype(np.uint8, copy=False)
+  reason: NUL.
+- module: rtmschema/namefields.py
+  line: return np.where(COLUMNS < length[..., None], fields, 0).astype(np.uint8, copy=False)
+  mutant: return np.where(COLUMNS < length[..., None], fields, 0).astype(np.uint8, copy=True)
+  reason: np.where makes a new uint8 array that nothing else holds; a copy of it (copy=True) is the same values.
+- module: rtmschema/namefields.py
+  line: return np.where(COLUMNS > length[..., None], fields, 0).astype(np.uint8, copy=False)
+  mutant: return np.where(COLUMNS > length[..., None], fields, 0).astype(np.uint8, copy=True)
+  reason: np.where makes a new uint8 array that nothing else holds; a copy of it (copy=True) is the same values.
+- module: rtmschema/namefields.py
+  line: return field.tobytes().split(b"\0", 1)[0].decode(ENCODING)
+  mutant: return field.tobytes().split(b"\0", 2)[0].decode(ENCODING)
+  reason: The first part of a split is the same for any split count from 1.
+- module: rtmschema/checks/rules/names.py
+  line: padded[differs] = (namefields.padding(odd, odd_lengths) != 0).any(-1)
+  mutant: padded[differs] = (namefields.padding(odd, odd_lengths) != 0).any(+1)
+  reason: AXIS (every array here is (n, 32) name fields).
+- module: rtmschema/checks/rules/names.py
+  line: same_folded = (namefields.folded(names.frame_keys) == namefields.folded(names.keys[b])).all(-1)
+  mutant: same_folded = (namefields.folded(names.frame_keys) == namefields.folded(names.keys[b])).all(+1)
+  reason: AXIS (every array here is (n, 32) name fields).
+- module: rtmschema/checks/rules/names.py
+  line: in_header = (namefields.padding(header, names.lengths) != 0).any(-1)
+  mutant: in_header = (namefields.padding(header, names.lengths) != 0).any(+1)
+  reason: AXIS (every array here is (n, 32) name fields).
+- module: rtmschema/checks/rules/names.py
+  line: 'for b in np.nonzero(namefields.lengths(ctx.header_names) == NAME_SIZE)[0]:'
+  mutant: 'for b in np.nonzero(namefields.lengths(ctx.header_names) == NAME_SIZE)[ -1]:'
+  reason: NONZERO.
