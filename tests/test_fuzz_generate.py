@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import errno
 import json
 import os
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -20,7 +23,7 @@ from rtmschema.fuzz.variants_bmtr import REFUSED
 from rtmschema.fuzz.variants_bmtr import rule_file as bmtr_rule_file
 from rtmschema.schema.examples import build_example
 from rtmschema.fuzz import DEFAULT_COUNT, generate
-from rtmschema.fuzz.generator import SCHEDULE, damage_names, is_bmtr
+from rtmschema.fuzz.generator import SCHEDULE, damage_names, file_name, is_bmtr
 from rtmschema.fuzz.manifest import Entry, Manifest
 from rtmschema.schema import file_rule_specs, rule_specs
 
@@ -303,9 +306,13 @@ ENTRY = {"file": "0000-valid.rtm", "kind": "valid", "expect": "valid", "descript
     {"version": True},
     {"seed": "0"},
     {"seed": -5},
+    {"pending": "0000-valid.rtm"},
+    {"pending": [5]},
+    {"pending": ["../escape.rtm"]},
     "deep",
 ], ids=["file-not-text", "kind", "description", "nul", "surrogate", "parent", "folder",
-        "skeleton", "version-true", "seed-text", "seed-negative", "deep"])
+        "skeleton", "version-true", "seed-text", "seed-negative", "pending-text",
+        "pending-number", "pending-parent", "deep"])
 def test_a_crafted_manifest_is_refused_before_anything_is_written(tmp_path, manifest):
     out = tmp_path / "out"
     out.mkdir()
@@ -337,12 +344,125 @@ def test_a_run_cut_short_lists_nothing_and_the_next_run_clears_it(tmp_path, monk
     monkeypatch.setattr(generator, "_entry", cut)
     with pytest.raises(KeyboardInterrupt):
         generate(out, count=9, seed=2)
-    assert json.loads((out / "manifest.json").read_text())["files"] == []  # no stale entries
+    doc = json.loads((out / "manifest.json").read_text())
+    assert doc["files"] == []  # no stale entries
+    assert doc["pending"] == [file_name(i) for i in range(9)]  # the first run's among them
     assert len(list(out.glob("*.rtm"))) == 6
     monkeypatch.setattr(generator, "_entry", made)
     again = generate(out, count=2, seed=3)
     assert sorted(p.name for p in out.iterdir()) == sorted([e.file for e in again.entries]
                                                            + ["manifest.json"])
+
+
+@pytest.mark.parametrize("mine", ["0099-valid.rtm", "0001-RULE-RTM001.rtm"])
+def test_a_users_file_among_a_runs_is_refused_not_removed(tmp_path, mine):
+    out = tmp_path / "f2"
+    assert _fuzz_cli(out, "--count", "5", "--seed", "1").returncode == 0
+    (out / mine).write_bytes(b"mine\n")  # named as a generated file, which no run wrote
+    before = _snapshot(out)
+    proc = _fuzz_cli(out, "--count", "5", "--seed", "1")
+    assert (proc.returncode, proc.stdout) == (2, "")
+    assert proc.stderr == f"rtmschema: error: {out / mine}: not written over: the manifest.json " \
+                          "here does not list it as an earlier `rtmschema fuzz` run's; move it " \
+                          "away or choose a new or empty folder\n"
+    assert _snapshot(out) == before and before[mine] == b"mine\n"
+
+
+def test_a_killed_run_is_cleared_by_the_next_and_nothing_else_is_touched(tmp_path):
+    out = tmp_path / "out"
+    generate(out, count=12, seed=3)
+    mine = {"notes.txt": b"mine\n", "walk.rtm": b"mine", "0020-valid.rtm.bak": b"mine"}
+    for name, data in mine.items():
+        (out / name).write_bytes(data)
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    run = subprocess.Popen([sys.executable, "-m", "rtmschema", "fuzz", "-o", str(out),
+                            "--count", "2000", "--seed", "4"], env=env,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 60
+        while not (out / file_name(21)).exists() and run.poll() is None:
+            assert time.monotonic() < deadline
+            time.sleep(0.01)
+    finally:
+        run.send_signal(signal.SIGKILL)
+        run.wait()
+    assert run.returncode == -signal.SIGKILL  # cut short, not finished
+    doc = json.loads((out / "manifest.json").read_text())
+    assert doc["files"] == [] and doc["pending"] == [file_name(i) for i in range(2000)]
+    left = {p.name for p in out.glob("[0-9]*.rtm")}
+    assert {file_name(i) for i in range(22)} <= left <= set(doc["pending"])
+    proc = _fuzz_cli(out, "--count", "3", "--seed", "5")
+    assert proc.returncode == 0, proc.stderr
+    files = _snapshot(out)
+    assert sorted(files) == sorted([file_name(i) for i in range(3)] + ["manifest.json", *mine])
+    assert {name: files[name] for name in mine} == mine
+
+
+def test_a_failed_write_leaves_a_run_the_next_clears_the_earlier_runs_files_too(tmp_path,
+                                                                                monkeypatch):
+    from rtmschema.fuzz import generator
+    out = tmp_path / "out"
+    generate(out, count=12, seed=3)
+    (out / "notes.txt").write_bytes(b"mine")
+    put, calls = generator._put, []
+
+    def full(path: Path, data: bytes, *, replace: bool) -> None:
+        calls.append(path.name)
+        if len(calls) == 3:
+            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC), str(path))
+        put(path, data, replace=replace)
+
+    monkeypatch.setattr(generator, "_put", full)
+    with pytest.raises(OSError, match="No space left"):
+        generate(out, count=5, seed=4)  # fewer files: the first run's 0005..0011 not yet removed
+    doc = json.loads((out / "manifest.json").read_text())
+    assert doc["files"] == [] and doc["pending"] == [file_name(i) for i in range(12)]
+    assert len(list(out.glob("*.rtm"))) == 12
+    monkeypatch.setattr(generator, "_put", put)
+    again = generate(out, count=3, seed=5)
+    assert _snapshot(out).keys() == {*(e.file for e in again.entries), "manifest.json", "notes.txt"}
+    assert (out / "notes.txt").read_bytes() == b"mine"
+
+
+def test_a_file_made_meanwhile_under_a_name_the_run_writes_is_refused_and_not_listed(
+        tmp_path, monkeypatch):
+    from rtmschema.fuzz import generator
+    out = tmp_path / "out"
+    generate(out, count=2, seed=1)
+    looked, mine = generator._earlier_run, out / file_name(3)
+
+    def then_made(folder: Path) -> set[str]:
+        ours = looked(folder)
+        mine.write_bytes(b"mine")
+        return ours
+
+    monkeypatch.setattr(generator, "_earlier_run", then_made)
+    with pytest.raises(FileExistsError, match="made while this run was writing"):
+        generate(out, count=5, seed=2)
+    assert mine.read_bytes() == b"mine"
+    pending = json.loads((out / "manifest.json").read_text())["pending"]
+    assert pending == [file_name(i) for i in (0, 1, 2, 4)]  # so the next run will not remove it
+    monkeypatch.setattr(generator, "_earlier_run", looked)
+    with pytest.raises(FileExistsError, match="does not list it"):
+        generate(out, count=1, seed=3)
+    assert mine.read_bytes() == b"mine"
+
+
+def test_a_manifest_written_before_pending_was_added_is_read(tmp_path):
+    out = tmp_path / "out"
+    generate(out, count=4, seed=1)
+    doc = json.loads((out / "manifest.json").read_text())
+    del doc["pending"]
+    (out / "manifest.json").write_text(json.dumps(doc))
+    assert len(generate(out, count=2, seed=2).entries) == 2  # its files are the earlier run's
+    assert sorted(p.name for p in out.iterdir()) == [file_name(0), file_name(1), "manifest.json"]
+    # one of a run cut short lists no file: they are refused, with what to do
+    (out / "manifest.json").write_text(json.dumps({**doc, "files": [], "pending": ["notes.txt"]}))
+    (out / "notes.txt").write_bytes(b"mine")
+    with pytest.raises(FileExistsError, match="move it away or choose a new") as refused:
+        generate(out, count=2, seed=3)
+    assert refused.value.filename == str(out / file_name(0))
+    assert (out / "notes.txt").read_bytes() == b"mine"  # not a generated name: never removed
 
 
 def test_only_names_of_ascii_digits_are_taken_for_generated_ones(tmp_path):

@@ -24,18 +24,22 @@ writes ``count`` files and ``manifest.json``. Three kinds, in turn:
 File ``i`` depends only on ``seed`` and ``i``: the same seed gives the same
 bytes, and a larger ``count`` adds files after the same ones.
 
-Nothing else in the folder is written over. In a folder an earlier run wrote
-(its ``manifest.json`` says so) the generated files (``NNNN-kind...rtm``) are
-replaced by new ones (a hard link elsewhere keeps its bytes), and those this run
-does not write are removed, a run cut short's too: until its last file is written
-a run's manifest lists none. Anywhere else, a file named as a generated one (in any
-letter case), a ``manifest.json`` that is not a fuzz manifest, or anything but a
-regular file under such a name is refused (:class:`FileExistsError`) before a
-file is written.
+A run writes over or removes only files an earlier run wrote. In a folder an
+earlier run wrote (its ``manifest.json`` says so) the files that manifest lists, as written
+(``files``) or as pending (a run cut short's), are replaced by new ones (a hard
+link elsewhere keeps its bytes) or, those this run does not write, removed. Before
+it writes a file, a run lists as pending every name it will write and the earlier
+run's files it has yet to replace or remove; once all are written and those
+removed, the manifest lists its files and nothing pending. Refused
+(:class:`FileExistsError`) before a file is written: a file named as a generated
+one (``NNNN-kind...rtm``, in any letter case) that no fuzz manifest here lists, a
+``manifest.json`` that is not a fuzz manifest, and anything but a regular file
+under such a name.
 
 The manifest (JSON, ``"format": "rtmschema-fuzz-manifest"``, ``"version": 1``)
-holds ``seed``, ``count``, ``rules`` (code -> ``slug``, ``severity``) and
-``files``, one entry a file::
+holds ``seed``, ``count``, ``rules`` (code -> ``slug``, ``severity``),
+``pending`` (file names, above; ``[]`` once a run is complete) and ``files``, one
+entry a file::
 
     {"file": "0001-rule-RTM101.rtm", "kind": "rule",
      "expect": {"codes": [{"code": "RTM101", "path": "frames[4].time"}]},
@@ -68,6 +72,7 @@ from __future__ import annotations
 import errno
 import os
 import re
+from functools import cache
 from pathlib import Path
 
 import numpy as np
@@ -106,37 +111,58 @@ def _file_name(i: int, kind: str, detail: str = "") -> str:
     return f"{i:04d}-{kind}{'-' + detail if detail else ''}.rtm"
 
 
+@cache
+def _turns() -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """The rule codes and the damages that files of their kind take turns over."""
+    return tuple(file_rule_specs()), tuple(damage_names())
+
+
+def _plan(i: int) -> tuple[str, int, str]:
+    """File ``i``'s kind, its turn (earlier files of its kind) and what its name ends in
+    (``bmtr``, a rule code, a damage or nothing): from ``i`` alone, before its bytes."""
+    kind = SCHEDULE[i % len(SCHEDULE)]
+    cycles, at = divmod(i, len(SCHEDULE))
+    turn = cycles * SCHEDULE.count(kind) + SCHEDULE[:at].count(kind)
+    codes, damages = _turns()
+    if kind == "valid":
+        detail = "bmtr" if turn % BMTR_VALID_EVERY == BMTR_VALID_EVERY - 1 else ""
+    else:
+        detail = codes[turn % len(codes)] if kind == "rule" else damages[turn % len(damages)]
+    return kind, turn, detail
+
+
+def file_name(i: int) -> str:
+    """The name file ``i`` is written under (a run lists it before it writes the file)."""
+    kind, _, detail = _plan(i)
+    return _file_name(i, kind, detail)
+
+
 def _entry(i: int, seed: int) -> tuple[bytes, Entry]:
     """File ``i``: its bytes and manifest entry."""
-    kind = SCHEDULE[i % len(SCHEDULE)]
-    cycles, at = divmod(i, len(SCHEDULE))  # earlier files of this kind: its turn
-    turn = cycles * SCHEDULE.count(kind) + SCHEDULE[:at].count(kind)
+    kind, turn, detail = _plan(i)
+    name = _file_name(i, kind, detail)
     rng = np.random.default_rng([seed, i])
     if kind == "valid":
-        if turn % BMTR_VALID_EVERY == BMTR_VALID_EVERY - 1:
+        if detail:
             made = bmtr_draw.draft(rng)
-            return made.build(), Entry(_file_name(i, kind, "bmtr"), kind, Expect(),
+            return made.build(), Entry(name, kind, Expect(),
                                        f"drawn from the value domains: {made.describe()}")
         data = dumps(draw.animation(rng, budget=16384 if turn % 10 == 9 else 4096))
-        return data, Entry(_file_name(i, kind), kind, Expect(), "drawn from the value domains")
+        return data, Entry(name, kind, Expect(), "drawn from the value domains")
     if kind == "rule":
-        every = list(file_rule_specs().values())  # a rule on configs needs no bytes
-        rule = every[turn % len(every)]
+        rule = file_rule_specs()[detail]
         made = (bmtr_variants.rule_file if is_bmtr(rule) else rule_file)(rule, rng)
-        return made.data, Entry(_file_name(i, kind, rule.code), kind, made.expect,
-                                made.description, made.skeleton)
-    names = damage_names()
-    name = names[turn % len(names)]
+        return made.data, Entry(name, kind, made.expect, made.description, made.skeleton)
     while True:  # a damage that does not apply to the drawn file: draw another file
-        if name in bmtr_damage.DAMAGES:
-            made = bmtr_damage.apply(name, rng, bmtr_draw.draft(rng, budget=1024).build())
+        if detail in bmtr_damage.DAMAGES:
+            made = bmtr_damage.apply(detail, rng, bmtr_draw.draft(rng, budget=1024).build())
         else:
             base = dumps(draw.animation(rng, budget=1024,
-                                        with_properties=True if name == "lie-nProperties" else None))
-            made = damage.apply(name, rng, base)
+                                        with_properties=True if detail == "lie-nProperties" else None))
+            made = damage.apply(detail, rng, base)
         if made is not None:
             data, expect, description = made
-            return data, Entry(_file_name(i, kind, name), kind, expect, description)
+            return data, Entry(name, kind, expect, description)
 
 
 def generate(folder: str | os.PathLike[str], *, count: int = DEFAULT_COUNT, seed: int = 0) -> Manifest:
@@ -145,20 +171,28 @@ def generate(folder: str | os.PathLike[str], *, count: int = DEFAULT_COUNT, seed
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)
     ours = _earlier_run(out)
-    # Until every file is written the manifest lists none: a run cut short leaves no
-    # file described by another run's entry, and the folder still says it is a fuzz folder.
-    Manifest(seed, ()).write(out)
+    names = [file_name(i) for i in range(count)]
+    stale = sorted(ours.difference(names))
+    # Before a file is written the manifest lists, as pending, every file this run may
+    # leave here, so the next run clears a run cut short and removes nothing else; it
+    # lists no entry until every file is written (none describes another run's file).
+    pending = Manifest(seed, (), (*names, *stale))
+    pending.write(out)
     entries = []
-    for i in range(count):
+    for i, name in enumerate(names):
         data, entry = _entry(i, seed)
-        _put(out / entry.file, data)
+        try:
+            _put(out / name, data, replace=name in ours)
+        except FileExistsError:  # made by another hand meanwhile: not ours to list
+            Manifest(seed, (), tuple(n for n in pending.pending if n != name)).write(out)
+            raise
         entries.append(entry)
-    manifest = Manifest(seed, tuple(entries))
-    manifest.write(out)
-    for name in sorted(ours - {e.file for e in entries}):
+    for name in stale:  # before the manifest stops listing them
         path = out / name
         if path.is_file() and not path.is_symlink():  # as it was when looked at
             path.unlink(missing_ok=True)
+    manifest = Manifest(seed, tuple(entries))
+    manifest.write(out)
     return manifest
 
 
@@ -167,40 +201,49 @@ def _refused(path: Path, why: str) -> FileExistsError:
 
 
 def _earlier_run(out: Path) -> set[str]:
-    """The generated files of earlier runs in ``out`` (those of a run cut short too),
-    which this one replaces or removes: only in a folder whose manifest.json is a fuzz
-    manifest. Refused: any other file this run could write over (in any letter case: a
-    file system may ignore it), and anything but a regular file under such a name."""
+    """The generated files of earlier runs in ``out``, which this one replaces or removes:
+    those its manifest.json (a fuzz manifest) lists as written or pending. Refused: any
+    other file this run could write over or that is named as a generated one (in any
+    letter case: a file system may ignore it), and anything but a regular file under
+    such a name."""
     manifest = out / MANIFEST
-    fuzz_folder = os.path.lexists(manifest)
-    if fuzz_folder:
+    listed: set[str] | None = None  # no fuzz manifest here
+    if os.path.lexists(manifest):
         if not manifest.is_file() or manifest.is_symlink():
             raise _refused(manifest, "not a regular file")
         try:
-            Manifest.from_bytes(read_regular(manifest, MANIFEST_BYTES), manifest)
+            earlier = Manifest.from_bytes(read_regular(manifest, MANIFEST_BYTES), manifest)
         except ValueError:
             raise _refused(manifest, "not an rtmschema fuzz manifest; choose a new or empty "
                                      "folder") from None
+        listed = {e.file for e in earlier.entries}.union(earlier.pending)
     with os.scandir(out) as found:
         named = sorted((e for e in found if GENERATED.fullmatch(e.name.lower())),
                        key=lambda e: e.name)
     for entry in named:
         if not entry.is_file(follow_symlinks=False):
             raise _refused(Path(entry.path), "not a regular file")
-        if not fuzz_folder:
+        if listed is None:
             raise _refused(Path(entry.path), f"no {MANIFEST} here says an earlier "
                                              "`rtmschema fuzz` run wrote it; choose a new or "
                                              "empty folder")
-    return {e.name for e in named if GENERATED.fullmatch(e.name)}
+        if entry.name not in listed:
+            raise _refused(Path(entry.path), f"the {MANIFEST} here does not list it as an "
+                                             "earlier `rtmschema fuzz` run's; move it away or "
+                                             "choose a new or empty folder")
+    return {e.name for e in named}
 
 
-def _put(path: Path, data: bytes) -> None:
-    """A new file is created where nothing is; a file of an earlier run is replaced by a
-    new one, never written through a link or into its inode (a hard link elsewhere
-    keeps its bytes)."""
+def _put(path: Path, data: bytes, *, replace: bool) -> None:
+    """A new file is created where nothing is; a file of an earlier run (``replace``) is
+    replaced by a new one, never written through a link or into its inode (a hard link
+    elsewhere keeps its bytes); any other file is refused."""
     try:
         fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
     except FileExistsError:
+        if not replace:
+            raise _refused(path, "made while this run was writing; choose a new or empty "
+                                 "folder") from None
         atomic_write(path, data)
         return
     with os.fdopen(fd, "wb") as f:

@@ -100,8 +100,13 @@ class Entry:
 
 @dataclass(frozen=True)
 class Manifest:
+    """A run's files. ``pending`` names the files a run not yet complete may have left in
+    the folder: those it is about to write and the earlier run's it has yet to replace or
+    remove (empty once complete), so that the next run removes them and nothing else."""
+
     seed: int
     entries: tuple[Entry, ...]
+    pending: tuple[str, ...] = ()
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -111,6 +116,7 @@ class Manifest:
             "count": len(self.entries),
             "rules": {code: {"slug": r.slug, "severity": r.severity} for code, r in rule_specs().items()},
             "files": [e.to_json() for e in self.entries],
+            "pending": list(self.pending),
         }
 
     def write(self, folder: str | os.PathLike[str]) -> Path:
@@ -132,7 +138,12 @@ class Manifest:
             if (doc.get("format") == FORMAT and type(doc.get("version")) is int
                     and doc["version"] == VERSION and type(doc.get("seed")) is int
                     and 0 <= doc["seed"] <= MAX_SEED):
-                return cls(doc["seed"], tuple(Entry.from_json(e) for e in doc["files"]))
+                pending = doc.get("pending", [])  # absent from manifests written before it was
+                if not (isinstance(pending, list)
+                        and all(isinstance(name, str) and _FILE.fullmatch(name) for name in pending)):
+                    raise ValueError("pending: not file names")
+                return cls(doc["seed"], tuple(Entry.from_json(e) for e in doc["files"]),
+                           tuple(pending))
         except (ValueError, AttributeError, KeyError, TypeError, AssertionError, RecursionError):
             pass
         raise ValueError(f"{path}: not a {FORMAT} version {VERSION}")
