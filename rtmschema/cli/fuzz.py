@@ -16,8 +16,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("fuzz", help="write valid, rule-breaking and damaged files with a "
                                     "manifest of what a checker must report")
     p.add_argument("-o", "--output", required=True, metavar="DIR",
-                   help="folder to write (created); an earlier fuzz run's files there are "
-                        "replaced, nothing else is written over")
+                   help="folder to write (created); the files an earlier run's manifest.json "
+                        "there lists are replaced or removed, nothing else is written over")
     p.add_argument("--count", type=whole_number(0, MAX_COUNT), default=DEFAULT_COUNT, metavar="N",
                    help=f"files to write, 0..{MAX_COUNT} ({DEFAULT_COUNT})")
     p.add_argument("--seed", type=whole_number(0, MAX_SEED), default=0, metavar="S",
