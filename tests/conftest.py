@@ -85,6 +85,19 @@ def reference_time() -> float:
     return best_time(_reference_workload, runs=5)
 
 
+def in_linear_time(make, check, n: int) -> None:
+    """``make`` of sizes n and 10n each passes ``check``, and the larger takes well
+    under a second and not much more than ten times the smaller (a quadratic step
+    takes a hundred times: these took tens of seconds before)."""
+    took = []
+    for size in (n, 10 * n):
+        started = time.perf_counter()
+        result = make(size)
+        took.append(time.perf_counter() - started)
+        check(result)
+    assert took[1] < 1.0 and took[1] < 30 * took[0] + 0.05
+
+
 #: check_invariants on a mutated seed (up to 3.3 KB) took at most 7 reference units
 #: in 300 hypothesis examples; the regressions, 82 (65 KB) and 196 (48 KB, 15,210
 #: bone names). The bound is about 3x those: 15 units plus 10 per KB.

@@ -13,9 +13,11 @@ import pytest
 import rtmschema
 import rtmschema.config
 from rtmschema.checks.tree import check_tree, diagnostics
-from rtmschema.config.model import Addons
+from rtmschema.config.addon import Tree
+from rtmschema.config.model import Addons, Issue
+from rtmschema.config.preprocess import Loc
 from rtmschema.schema import rule_specs
-from conftest import write_tree
+from conftest import in_linear_time, write_tree
 
 ROOT = Path(__file__).resolve().parent.parent
 ADDONS = ROOT.parent / "shared" / "addons"
@@ -435,3 +437,28 @@ def test_an_addon_reached_twice_reads_its_nested_configs_once(tmp_path):
         found = [(f["path"], d["code"]) for f in report["files"] for d in f["diagnostics"]]
         assert len(found) == 1 and found[0][1] == "RTM710", (named, found)
         assert sum(f["path"].endswith("config.cpp") for f in report["files"]) == 2, named
+
+
+def test_problems_are_said_once_in_linear_time_over_thousands_of_configs():
+    # each config's problems were checked against a set of every issue said before,
+    # rebuilt for each config: quadratic (3000 tiny addons spent a third of their time there)
+    def make(n):
+        addons = Addons(Tree([]))
+        addons._tell([Issue("RTM705", Loc("model.cfg", 1, 1), "CfgSkeletons.S", "a loop")])
+        for i in range(n):  # a config, and the header it includes, said again by the next
+            header = Issue("RTM710", Loc("common.hpp", 1, i % 100 + 1), "", f"e{i % 100}; hint {i}",
+                           f"e{i % 100}")
+            own = Issue("RTM710", Loc(f"a{i}/config.cpp", 2, 1), "A", "e; hint", "e")
+            addons._once([own, own._replace(message="e; another hint"), header])
+        # said by another way (a skeleton's problem), and again by a config: said once
+        addons._once([Issue("RTM705", Loc("model.cfg", 1, 1), "CfgSkeletons.S", "a loop")])
+        return n, addons.issues
+
+    def check(result):
+        n, issues = result
+        assert len(issues) == 1 + n + 100
+        assert [(i.loc.file, i.message) for i in issues[:4]] == [
+            ("model.cfg", "a loop"), ("a0/config.cpp", "e; hint"), ("common.hpp", "e0; hint 0"),
+            ("a1/config.cpp", "e; hint")]
+
+    in_linear_time(make, check, 500)

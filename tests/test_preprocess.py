@@ -9,6 +9,7 @@ import pytest
 
 from rtmschema.config.classes import parse_mapped
 from rtmschema.config.preprocess import Preprocessor, preprocess, relative_resolver
+from conftest import in_linear_time
 
 
 def run(tmp_path: Path, text: str, **files: str):
@@ -202,19 +203,6 @@ def test_if_on_what_cannot_be_compared_is_a_finding(tmp_path):
     _, problems = run(tmp_path, "#if a < b\n#endif\n")
     (p,) = problems
     assert (p.code, p.loc.line) == ("RTM710", 1) and "numbers for the last four" in p.message
-
-
-def in_linear_time(make, check, n: int) -> None:
-    """``make`` of sizes n and 10n each passes ``check``, and the larger takes well
-    under a second and not much more than ten times the smaller (a quadratic step
-    takes a hundred times: these took tens of seconds before)."""
-    took = []
-    for size in (n, 10 * n):
-        started = time.perf_counter()
-        result = make(size)
-        took.append(time.perf_counter() - started)
-        check(result)
-    assert took[1] < 1.0 and took[1] < 30 * took[0] + 0.05
 
 
 def test_if_on_a_long_run_of_operators_is_refused_in_linear_time(tmp_path):

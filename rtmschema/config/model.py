@@ -141,6 +141,11 @@ def _capped_before(mapped: Mapped, found: list[Issue], named: str) -> bool:
     return False
 
 
+def _said_key(issue: Issue) -> tuple[str, Loc, str]:
+    """What an issue says: the same from two configs is said once."""
+    return issue.code, issue.loc, issue.reason or issue.message
+
+
 def _unexpanded(value: str) -> bool:
     """``QUOTE(PATHTOF(anims\\x.rtm))`` left as a bare word: a macro the configs read do
     not define."""
@@ -164,6 +169,9 @@ class Addons:
     references: list[Reference] = field(default_factory=list)
     skeleton_defs: dict[str, SkeletonDef] = field(default_factory=dict)  # by lower name
     _uses: dict[Path, list[Reference]] = field(default_factory=dict, repr=False)
+    # what the issues say (:func:`_said_key`), kept as they are told: a set rebuilt for every
+    # config would be quadratic in thousands of addons
+    _said: set[tuple[str, Loc, str]] = field(default_factory=set, repr=False)
 
     @classmethod
     def read(cls, folders: Iterable[str | os.PathLike[str]]) -> Addons:
@@ -186,9 +194,9 @@ class Addons:
                 if addon.defined and addon.unit < len(units):
                     self.tree.add_alias(addon.name, units[addon.unit][0])
         for binarised in self.tree.binarised_configs():
-            self.issues.append(Issue("RTM712", Loc(str(binarised), 1, 1), self.game_path(binarised),
-                                     "a rapified (binarised) config; not checked: check the "
-                                     "config.cpp it was made from"))
+            self._tell([Issue("RTM712", Loc(str(binarised), 1, 1), self.game_path(binarised),
+                              "a rapified (binarised) config; not checked: check the "
+                              "config.cpp it was made from")])
         for model_cfg in self.tree.model_cfgs():
             self._read_model_cfg(model_cfg)
         self._define_skeletons(self.root)
@@ -212,7 +220,9 @@ class Addons:
             self._read(path, self.root)
         self._define_skeletons(self.root)  # its CfgSkeletons, as a folder's read defines them
         if through:  # what the rest of that config says is not this file's
-            self.issues = [i for i in self.issues if i.loc.file == str(path)]
+            kept = [i for i in self.issues if i.loc.file == str(path)]
+            self.issues, self._said = [], set()
+            self._tell(kept)
             self.files_read = {path: None}
         return self
 
@@ -279,15 +289,18 @@ class Addons:
         return [Issue(e.code, e.loc, e.class_path or self.game_path(path), e.reason + hint,
                       e.reason) for e in errors]
 
+    def _tell(self, issues: Iterable[Issue]) -> None:
+        """Issues said: every one is added here, so :meth:`_once` knows them all."""
+        for issue in issues:
+            self._said.add(_said_key(issue))
+            self.issues.append(issue)
+
     def _once(self, issues: Iterable[Issue]) -> None:
         """Problems of a config not yet said: a header several addons include (their
         script_macros.hpp) is read once for each, its problems are said once."""
-        said = {(i.code, i.loc, i.reason or i.message) for i in self.issues}
         for issue in issues:
-            key = (issue.code, issue.loc, issue.reason or issue.message)
-            if key not in said:  # the first config's kept
-                said.add(key)
-                self.issues.append(issue)
+            if _said_key(issue) not in self._said:  # the first config's kept
+                self._tell([issue])
 
     def _read_model_cfg(self, path: Path) -> None:
         root = ConfigClass("", Loc(str(path), 1, 1))
@@ -322,7 +335,7 @@ class Addons:
             return list(zip(builtin.bones, (p or "" for p in builtin.parents)))
 
         triples, problems = skeleton_pairs_located(skeletons, cls, outside)
-        self.issues.extend(Issue(p.code, p.loc, path, p.message) for p in problems)
+        self._tell(Issue(p.code, p.loc, path, p.message) for p in problems)
         if any(p.code in ("RTM705", "RTM708") for p in problems):  # a loop, or bones not known
             return SkeletonDef(cls.name, None, cls.loc)
         return SkeletonDef(cls.name, self._tree_of(cls.name, triples, path), cls.loc)
@@ -331,7 +344,7 @@ class Addons:
         """The skeleton as the game reads it (:meth:`Skeleton.repaired`), its problems
         located at the bones' places."""
         skeleton, problems = Skeleton.repaired(name, ((b, p) for b, p, _ in triples))
-        self.issues.extend(Issue(code, triples[i][2], path, message) for code, i, message in problems)
+        self._tell(Issue(code, triples[i][2], path, message) for code, i, message in problems)
         return skeleton
 
     # --- references -----------------------------------------------------------------
@@ -387,7 +400,7 @@ class Addons:
         what = ("an __EVAL value, which the game works out as it loads the config"
                 if re.match(r"__EVAL\s*\(", written) else
                 "a macro use that was not expanded (no #define of it was read)")
-        self.issues.append(Issue("RTM708", loc, path, f"{written} is {what}; not checked"))
+        self._tell([Issue("RTM708", loc, path, f"{written} is {what}; not checked")])
         return False
 
     def _hand_anims(self, weapon: ConfigClass) -> None:
