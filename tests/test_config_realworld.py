@@ -138,6 +138,15 @@ def test_cli_exits_0_on_a_component_whose_macros_are_outside(tmp_path):
     assert "RTM710" not in done.stdout
 
 
+def test_cli_exits_0_on_a_config_ending_in_a_macro_of_an_include_outside(tmp_path):
+    write_tree({"A/config.cpp": '#include "\\x\\y\\z.hpp"\nclass A { x = 1; };\nPBO_URL'}, tmp_path)
+    done = cli("A", "--show-info", cwd=tmp_path)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert done.stdout.splitlines()[1].startswith(
+        f"{Path('A') / 'config.cpp'}:3:1: RTM708 info A\\config.cpp: not read: PBO_URL is used as a "
+        "macro, and no #include read defines it; the statement up to line 3 is not read")
+
+
 @pytest.mark.parametrize(("config", "code"), [
     # a real syntax error stays one, include read or not
     ('#include "\\x\\y\\z.hpp"\nclass A { looped 0; };\n', "RTM710"),
@@ -149,6 +158,12 @@ def test_cli_exits_0_on_a_component_whose_macros_are_outside(tmp_path):
     # only an include not read makes it a macro use
     ('#include "\\x\\y\\z.hpp"\nclass A { class GVAR(x) {}; };\n', "RTM708"),
     ('#include "missing.hpp"\nclass A { class GVAR(x) {}; };\n', "RTM708"),
+    # a word alone at the end of the file or of its class, as before the next statement
+    ('#include "\\x\\y\\z.hpp"\nPBO_URL', "RTM708"),
+    ('#include "\\x\\y\\z.hpp"\nPBO_URL\n\n', "RTM708"),
+    ('#include "\\x\\y\\z.hpp"\nclass A { x = 1; PBO_URL };\n', "RTM708"),
+    ("// every include read\nPBO_URL", "RTM710"),
+    ("// every include read\nclass A { x = 1; PBO_URL };\n", "RTM710"),
 ])
 def test_what_counts_as_a_macro_use_of_an_unread_include(tmp_path, config, code):
     write_tree({"A/config.cpp": config}, tmp_path)

@@ -291,6 +291,19 @@ def test_a_stray_word_before_a_class_does_not_swallow_it_and_a_skip_says_how_far
         == (1, None, 1)
 
 
+def test_a_word_alone_at_the_end_of_a_file_or_class_is_a_macro_use_as_elsewhere(tmp_path):
+    # it was a syntax error (RTM710), where the same word before a statement is RTM708
+    problems, errors = parse_unread(tmp_path, "class A { v = 1;\n  VERSION_CONFIG\n\n};\nPBO_URL\n\n\n")
+    assert [p.code for p in problems] == ["RTM708"]  # the #include
+    assert [(e.code, e.line, e.column, e.reason) for e in errors] == [
+        ("RTM708", 3, 3, "not read: VERSION_CONFIG is used as a macro, and no #include read "
+                         "defines it; the statement up to line 3 is not read"),
+        ("RTM708", 6, 1, "not read: PBO_URL is used as a macro, and no #include read defines "
+                         "it; the statement up to line 6 is not read")]
+    _, errors = parse_unread(tmp_path, "class A { v = 1; };\nclass")
+    assert [(e.code, e.line) for e in errors] == [("RTM710", 3)]  # 'class' is no macro
+
+
 def test_deeply_nested_ifs_are_read_in_linear_time(tmp_path):
     # each line looked at every enclosing #if: n levels around n lines took n * n steps
     def make(n):

@@ -164,13 +164,14 @@ _EVAL = re.compile(r"__EVAL[ \t]*\(")
 _SQF_PIECE = re.compile(r"[()\"']")
 # What only a macro use left unexpanded makes of a statement: a call ``GVAR(x)`` (never
 # config syntax outside a string), or a word standing alone (``VERSION_CONFIG;``, or
-# ``PBO_URL`` before the next statement's first word).
+# ``PBO_URL`` before the next statement's first word, the '}' closing its class or the end
+# of the file: the statement is cut at the token it broke at, so its end is the file's).
 # A word starts only after a non-word character and is taken whole (possessive), so the
 # search is linear even over a long word (a statement may be the rest of the file).
 # __EXEC and __EVAL are the config parser's own, never a macro.
 _MACRO_USE = re.compile(r"(?<!\w)(?!__EXEC\b|__EVAL\b)([A-Za-z_]\w*+)[ \t]*+\("
                         r"|\A\s*+(?!(?:class|delete|enum|__EXEC|__EVAL)\b)([A-Za-z_]\w*+)\s*+"
-                        r"(?:;|[A-Za-z_])")
+                        r"(?:[;}]|[A-Za-z_]|\Z)")
 # After a word standing alone: a class statement, read rather than skipped with the word.
 _CLASS_NEXT = re.compile(r"\s*+(?=class\b)")
 
@@ -268,7 +269,10 @@ class _Parser:
                 name, at, resume = use
                 if resume is None:
                     self.recover(start)
-                    skipped = f"the statement up to line {self.loc(self.pos - 1).line} is not read"
+                    last = self.pos - 1  # its last character, not the blank lines after it
+                    while last > at and self.text[last].isspace():  # (recover went over them)
+                        last -= 1
+                    skipped = f"the statement up to line {self.loc(last).line} is not read"
                 else:  # a word alone before a class: the class is read
                     self.pos = resume
                     skipped = "the class after it is read"
