@@ -237,10 +237,10 @@ rules:
       A game path (an animation, an `#include`, or an `#if __has_include(...)`, then taken
       as absent) into a prefix that no addon under the checked folders provides, such as the
       game's own `\A3\...` or another mod's. It cannot be checked here, and it is not
-      reported as missing. A statement that the macros of an include not read (this one, or
-      a missing one: RTM711) would make readable (`class GVAR(wave)`, `author =
+      reported as missing. A statement after an include not read (this one, or a missing
+      one: RTM711) that its macros would make readable (`class GVAR(wave)`, `author =
       ECSTRING(common,Team);`, `VERSION_CONFIG;`) is not read either, and said here at the
-      macro, not as a syntax error. So is a `skeletonInherit` naming a class the model.cfg
+      macro, not as a syntax error (before that include, it is one). So is a `skeletonInherit` naming a class the model.cfg
       only declares (`class Vehicle;`, defined by another model.cfg): its bones are not
       known, and the animations of that skeleton are checked without one. Informational:
       check the folders together (or keep the other mod's headers in a HEMTT `include/`

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import gc
 import os
 import time
 import tracemalloc
@@ -91,9 +92,14 @@ def in_linear_time(make, check, n: int) -> None:
     takes a hundred times: these took tens of seconds before)."""
     took = []
     for size in (n, 10 * n):
-        started = time.perf_counter()
-        result = make(size)
-        took.append(time.perf_counter() - started)
+        gc.collect()  # a collection of what earlier tests left is not the code's time
+        gc.disable()
+        try:
+            started = time.perf_counter()
+            result = make(size)
+            took.append(time.perf_counter() - started)
+        finally:
+            gc.enable()
         check(result)
     assert took[1] < 1.0 and took[1] < 30 * took[0] + 0.05
 

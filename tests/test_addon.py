@@ -461,4 +461,4 @@ def test_problems_are_said_once_in_linear_time_over_thousands_of_configs():
             ("model.cfg", "a loop"), ("a0/config.cpp", "e; hint"), ("common.hpp", "e0; hint 0"),
             ("a1/config.cpp", "e; hint")]
 
-    in_linear_time(make, check, 500)
+    in_linear_time(make, check, 1000)

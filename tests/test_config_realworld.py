@@ -459,3 +459,21 @@ def test_a_relative_include_climbs_no_further_than_the_addons_beside_it(tmp_path
     run = cli("--show-info", "mod/addons/a", cwd=tmp_path)
     assert "secret.hpp" not in run.stdout.replace('"..\\..\\..\\secret.hpp"', "")
     assert run.stdout.endswith("2 files checked, 1 clean: 0 errors, 0 warnings, 1 info\n")
+
+
+def test_what_comes_before_the_first_unread_include_is_not_blamed_on_it(tmp_path):
+    # the hint went on every error, and a word before the #include was taken for its macro
+    write_tree({"A/config.cpp": ('class A { x = ; };\nFOO;\n'
+                                 'class Outer {\n#include "\\x\\y.hpp"\n};\n'
+                                 'class B { y = ; };\nBAR;\n')}, tmp_path)
+    done = cli("A", "--show-info", cwd=tmp_path)
+    config = Path("A") / "config.cpp"
+    hint = f"; an #include was not read (at {config}:4:1)"
+    assert done.returncode == 1 and done.stdout.splitlines()[:-1] == [
+        f"{config}:1:15: RTM710 error A: expected a value, found ';'",
+        f"{config}:2:4: RTM710 error A\\config.cpp: expected '=' after 'FOO', found ';'",
+        f"{config}:4:1: RTM708 info #include: #include \"\\x\\y.hpp\" is outside the checked "
+        "tree; not read (macros it defines stay undefined)",
+        f"{config}:6:15: RTM710 error B: expected a value, found ';'{hint}",
+        f"{config}:7:1: RTM708 info A\\config.cpp: not read: BAR is used as a macro, and no "
+        f"#include read defines it; the statement up to line 7 is not read{hint}"]

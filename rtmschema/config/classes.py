@@ -42,6 +42,8 @@ class ConfigError(RtmError):
         self.column = column
         self.code = code
         self.class_path = ""  # the class whose body holds the error (set by the parser)
+        #: found at or after the first #include not read, whose macros may be its cause
+        self.after_unread = False
         where = path if line is None else f"{path}:{line}:{column}"
         super().__init__(f"{where}: {reason}")
 
@@ -197,6 +199,8 @@ class _Parser:
                  macros_missing: bool = False) -> None:
         self.mapped = mapped
         self.macros_missing = macros_missing
+        # before the first #include not read, its macros are not missing yet
+        self.unread_from = mapped.unread_from or 0
         self.text = mapped.text
         self.root = root
         self.unit = unit
@@ -215,8 +219,11 @@ class _Parser:
         return self.mapped.locate(pos) or Loc(self.path, 1, 1)
 
     def error(self, reason: str, pos: int | None = None) -> ConfigError:
-        loc = self.loc(self.pos if pos is None else pos)
-        return ConfigError(reason, path=loc.file, line=loc.line, column=loc.column)
+        pos = self.pos if pos is None else pos
+        loc = self.loc(pos)
+        error = ConfigError(reason, path=loc.file, line=loc.line, column=loc.column)
+        error.after_unread = self.macros_missing and pos >= self.unread_from
+        return error
 
     def found(self) -> str:
         if self.pos >= len(self.text):
@@ -300,7 +307,7 @@ class _Parser:
         word, where it is, and where to go on if it stands alone before a ``class``
         (else None: the statement is skipped)."""
         statement = _STRING.sub(lambda m: " " * len(m.group()), self.text[start:self.pos + 1])
-        match = _MACRO_USE.search(statement)
+        match = _MACRO_USE.search(statement, max(0, self.unread_from - start))
         if match is None:
             return None
         if match.group(1):

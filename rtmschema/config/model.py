@@ -286,8 +286,8 @@ class Addons:
         _, errors = parse_mapped(mapped, into, unit, str(path), macros_missing=bool(unread))
         hint = ("" if not unread else f"; an #include was not read (at {unread[0].loc}"
                 f"{f', and {len(unread) - 1} more' if len(unread) > 1 else ''})")
-        return [Issue(e.code, e.loc, e.class_path or self.game_path(path), e.reason + hint,
-                      e.reason) for e in errors]
+        return [Issue(e.code, e.loc, e.class_path or self.game_path(path),
+                      e.reason + (hint if e.after_unread else ""), e.reason) for e in errors]
 
     def _tell(self, issues: Iterable[Issue]) -> None:
         """Issues said: every one is added here, so :meth:`_once` knows them all."""

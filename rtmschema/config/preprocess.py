@@ -76,13 +76,15 @@ class Mapped:
     A span ``(start, source, offset, literal)`` covers the output from ``start`` to the
     next span: a literal span copies the source from ``offset`` on, character for
     character; another (a macro's expansion) is located as a whole at ``offset``, the
-    macro's use.
+    macro's use. ``unread_from`` is where the first ``#include`` not read would have put
+    its text (None: every one was read): what comes before it cannot be its fault.
     """
 
     parts: list[str] = field(default_factory=list)
     starts: list[int] = field(default_factory=list)
     spans: list[tuple[_Source, int, bool]] = field(default_factory=list)
     size: int = 0
+    unread_from: int | None = None
 
     def add(self, text: str, source: _Source, offset: int, literal: bool) -> None:
         if text:
@@ -378,6 +380,8 @@ class Preprocessor:
         """An #include whose file is not read: the macros it defines are undefined."""
         self._problem(code, where, message, "include")
         self.unread.append(self.problems[-1])
+        if self.out.unread_from is None:
+            self.out.unread_from = self.out.size
 
     def _define(self, rest: str, where: Loc) -> None:
         m = _DEFINE.match(rest)
