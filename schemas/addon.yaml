@@ -332,7 +332,9 @@ rules:
       an empty array element, an unknown `#` directive, a macro used with the wrong number
       of arguments, a file that is binary or too large to be config text). The game's
       binariser refuses the file, or reads something else than was meant. The check goes on
-      after the statement. Fix the syntax at that place.
+      after the statement; it stops after many errors, at a macro that nests or expands
+      without end, or past the size limit of its text: that finding names the included files
+      it did not read (they are not counted clean). Fix the syntax at that place.
     examples:
       pass:
         tree: *tree

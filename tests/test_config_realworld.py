@@ -477,3 +477,40 @@ def test_what_comes_before_the_first_unread_include_is_not_blamed_on_it(tmp_path
         f"{config}:6:15: RTM710 error B: expected a value, found ';'{hint}",
         f"{config}:7:1: RTM708 info A\\config.cpp: not read: BAR is used as a macro, and no "
         f"#include read defines it; the statement up to line 7 is not read{hint}"]
+
+
+def test_a_config_that_stops_says_what_it_did_not_read_and_counts_none_of_it_clean(tmp_path):
+    # the files such a config includes got no finding: one past the syntax errors' cap
+    # was even counted clean, unread
+    bomb = "".join(f"#define M{i} M{i - 1}\n" for i in range(1, 80)) + "class B { x = M79; };\n"
+    write_tree({"bomb/config.cpp": '#include "a.hpp"\n' + bomb + '#include "b.hpp"\n',
+                "bomb/a.hpp": "class InA { x = ; };\n", "bomb/b.hpp": "class InB { x = ; };\n",
+                "capped/config.cpp": ('#include "a.hpp"\n' + "bad bad;\n" * 55
+                                      + '#include "b.hpp"\n#include "c.hpp"\n'),
+                "capped/a.hpp": "class InA { x = 1; };\n",
+                "capped/b.hpp": "class InB { x = ; };\n", "capped/c.hpp": ""}, tmp_path)
+    done = cli("--show-info", "bomb", "capped", cwd=tmp_path)
+    lines = done.stdout.splitlines()
+    assert done.returncode == 1 and [line for line in lines if "not read" in line] == [
+        f"{Path('bomb') / 'config.cpp'}:81:15: RTM710 error macro: macros nest deeper than 64 "
+        "(at 'M15'); expansion stopped; bomb\\config.cpp is not read, nor the files it includes "
+        "(bomb\\a.hpp)",
+        f"{Path('capped') / 'config.cpp'}:51:5: RTM710 error capped\\config.cpp: 50 syntax errors; "
+        "the rest of the config is not read, nor the files it includes after this "
+        "(capped\\b.hpp, capped\\c.hpp)"]
+    # checked: the two configs and capped/a.hpp, read before the cap (the one clean)
+    assert lines[-1] == "3 files checked, 1 clean: 52 errors, 0 warnings, 0 info"
+
+
+def test_a_config_past_the_size_limit_is_said_not_counted_clean(tmp_path, monkeypatch):
+    # a config too large for MAX_OUTPUT_CHARS stopped without a word, and was clean
+    from rtmschema.config import preprocess
+    monkeypatch.setattr(preprocess, "MAX_OUTPUT_CHARS", 1000)
+    write_tree({"A/config.cpp": '#include "a.hpp"\n' + "class C { x = 1; };\n" * 100,
+                "A/a.hpp": "class InA { x = ; };\n"}, tmp_path)
+    results = check_tree([str(tmp_path / "A")])
+    assert [(Path(r.path).name, [(d.code, d.line, d.message) for d in r.diagnostics])
+            for r in results] == [("config.cpp", [(
+                "RTM710", 50, "the config is more than 1000 characters, its includes and macros "
+                              "expanded; reading stopped; A\\config.cpp is not read, nor the files "
+                              "it includes (A\\a.hpp)")])]

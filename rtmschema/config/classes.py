@@ -44,6 +44,9 @@ class ConfigError(RtmError):
         self.class_path = ""  # the class whose body holds the error (set by the parser)
         #: found at or after the first #include not read, whose macros may be its cause
         self.after_unread = False
+        #: for the error after which the rest of the config is not read: where that rest
+        #: starts in the preprocessed text
+        self.rest_from: int | None = None
         where = path if line is None else f"{path}:{line}:{column}"
         super().__init__(f"{where}: {reason}")
 
@@ -295,8 +298,10 @@ class _Parser:
             self.failed += 1
             self.note(exc, cls)
             if self.failed >= MAX_ERRORS:
-                self.errors.append(self.error(f"{MAX_ERRORS} syntax errors; the rest of the "
-                                              "config is not read"))
+                stop = self.error(f"{MAX_ERRORS} syntax errors; the rest of the config is not "
+                                  "read")
+                stop.rest_from = self.pos
+                self.errors.append(stop)
                 self.pos = len(self.text)
                 return
             self.recover(start)

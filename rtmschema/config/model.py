@@ -33,7 +33,7 @@ import yaml
 from ..folders import real
 from ..skeleton import Skeleton, SkeletonError
 from .addon import Resolved, Tree, folders_around
-from .classes import MAX_ERRORS, ConfigClass, Property, parse_mapped
+from .classes import ConfigClass, Property, parse_mapped
 from .modelcfg import skeleton_pairs_located
 from .preprocess import Loc, Mapped, Preprocessor, Problem
 
@@ -124,21 +124,8 @@ def _load_order(root: ConfigClass, units: int) -> list[int]:
     return order
 
 
-def _capped_before(mapped: Mapped, found: list[Issue], named: str) -> bool:
-    """Whether a config's syntax errors reached their cap (MAX_ERRORS, then one saying the
-    rest is not read, at the place it stopped) before any of its text from the file shown
-    as ``named``."""
-    syntax = [i for i in found if i.code == "RTM710"]  # not the RTM708 lines of macro uses
-    if len(syntax) <= MAX_ERRORS:
-        return False
-    stop = syntax[-1].loc  # the last line, saying the rest is not read
-    for (source, offset, literal), part in zip(mapped.spans, mapped.parts):
-        if source.path == named:
-            return False
-        last = source.loc(offset + len(part) - 1) if literal else source.loc(offset)
-        if source.path == stop.file and source.loc(offset)[1:] <= stop[1:] <= last[1:]:
-            return True
-    return False
+#: A finding that says what a config that stopped did not read names at most this many files.
+_NAMED_FILES = 5
 
 
 def _said_key(issue: Issue) -> tuple[str, Loc, str]:
@@ -182,7 +169,8 @@ class Addons:
         order = list(range(len(units)))
         for _ in range(2):  # read again only when that order is another
             self.root = ConfigClass("", Loc("", 1, 1))
-            found = [issue for unit in order for issue in self._parse(*prepared[unit], self.root, unit)]
+            found = [issue for unit in order
+                     for issue in self._parse(*prepared[unit], self.root, unit)[0]]
             loaded = _load_order(self.root, len(units))
             if loaded == order:
                 break
@@ -250,8 +238,8 @@ class Addons:
             if pre.aborted:
                 return False
             into = ConfigClass("", Loc("", 1, 1))
-            found = self._parse(config, mapped, pre.unread, into, 0)
-            if _capped_before(mapped, found, str(path)):
+            found, unreached = self._parse(config, mapped, pre.unread, into, 0)
+            if any(real(f) == named for f in unreached):
                 return False
             self.root = into
             self._once([*self._problems(config, pre), *found])
@@ -260,7 +248,7 @@ class Addons:
 
     def _read(self, path: Path, into: ConfigClass) -> None:
         """One config (with its includes) read into ``into``, its problems said."""
-        self._once(self._parse(path, *self._preprocess(path), into, 0))
+        self._once(self._parse(path, *self._preprocess(path), into, 0)[0])
 
     def _preprocess(self, path: Path) -> tuple[Mapped | None, list[Problem]]:
         """A config preprocessed (None when it cannot be read), and the #includes not
@@ -275,19 +263,47 @@ class Addons:
         return (None if pre.aborted else mapped), pre.unread
 
     def _problems(self, path: Path, pre: Preprocessor) -> list[Issue]:
-        """The preprocessor problems of a config."""
-        return [Issue(p.code, p.loc, p.path or self.game_path(path), p.message) for p in pre.problems]
+        """The preprocessor problems of a config; the last one of a config that stopped
+        (a macro bomb, the size limit) says that it, and what it includes, is not read."""
+        issues = [Issue(p.code, p.loc, p.path or self.game_path(path), p.message)
+                  for p in pre.problems]
+        if pre.aborted and pre.files:  # not when the config itself cannot be read: said so
+            stop = issues[-1]
+            # named: two configs stopping in the header both include are both said
+            issues[-1] = stop._replace(message=f"{stop.message}; {self.game_path(path)} is not "
+                                               "read, nor the files it includes"
+                                               f"{self._named(pre.files[1:])}")
+        return issues
+
+    def _named(self, files: list[Path]) -> str:
+        """The files a config that stopped did not read, as its finding names them."""
+        if not files:
+            return ""
+        more = f" and {len(files) - _NAMED_FILES} more" if len(files) > _NAMED_FILES else ""
+        return f" ({', '.join(self.game_path(f) for f in files[:_NAMED_FILES])}{more})"
 
     def _parse(self, path: Path, mapped: Mapped | None, unread: list[Problem], into: ConfigClass,
-               unit: int) -> list[Issue]:
-        """A preprocessed config parsed into ``into``: its syntax problems."""
+               unit: int) -> tuple[list[Issue], list[Path]]:
+        """A preprocessed config parsed into ``into``: its syntax problems, and the files it
+        includes that the parser did not reach (the syntax errors reached their cap before
+        them): they are not checked, nor counted clean."""
         if mapped is None:
-            return []
+            return [], []
         _, errors = parse_mapped(mapped, into, unit, str(path), macros_missing=bool(unread))
         hint = ("" if not unread else f"; an #include was not read (at {unread[0].loc}"
                 f"{f', and {len(unread) - 1} more' if len(unread) > 1 else ''})")
-        return [Issue(e.code, e.loc, e.class_path or self.game_path(path),
-                      e.reason + (hint if e.after_unread else ""), e.reason) for e in errors]
+        issues, unreached = [], []
+        for e in errors:
+            reason = e.reason
+            if e.rest_from is not None:
+                unreached = [f for f, start in mapped.files if start >= e.rest_from]
+                if unreached:
+                    reason += f", nor the files it includes after this{self._named(unreached)}"
+            issues.append(Issue(e.code, e.loc, e.class_path or self.game_path(path),
+                                reason + (hint if e.after_unread else ""), reason))
+        for file in unreached:
+            self.files_read.pop(file, None)
+        return issues, unreached
 
     def _tell(self, issues: Iterable[Issue]) -> None:
         """Issues said: every one is added here, so :meth:`_once` knows them all."""

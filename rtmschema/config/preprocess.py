@@ -78,6 +78,7 @@ class Mapped:
     character; another (a macro's expansion) is located as a whole at ``offset``, the
     macro's use. ``unread_from`` is where the first ``#include`` not read would have put
     its text (None: every one was read): what comes before it cannot be its fault.
+    ``files`` are the files read into it, in order, each with where its text starts.
     """
 
     parts: list[str] = field(default_factory=list)
@@ -85,6 +86,7 @@ class Mapped:
     spans: list[tuple[_Source, int, bool]] = field(default_factory=list)
     size: int = 0
     unread_from: int | None = None
+    files: list[tuple[Path, int]] = field(default_factory=list)
 
     def add(self, text: str, source: _Source, offset: int, literal: bool) -> None:
         if text:
@@ -147,7 +149,7 @@ class _Macro(NamedTuple):
 
 
 class _Abort(Exception):
-    """The output limit was hit: the rest of the config is not read."""
+    """A limit was hit (and said): the rest of the config is not read."""
 
 
 class _Line(NamedTuple):
@@ -239,12 +241,16 @@ class Preprocessor:
         self.macros: dict[str, _Macro] = {}
         self.problems: list[Problem] = []
         self.out = Mapped()
-        self.files: list[Path] = []
         self.aborted = False
         self.expanded = 0  # characters made by macro expansion, at every nesting level
         # The #includes not read (outside the checked tree, missing, too deep): the macros
         # they define are undefined. A loop is not one: the file it names is being read.
         self.unread: list[Problem] = []
+
+    @property
+    def files(self) -> list[Path]:
+        """The files read, in order (the config first)."""
+        return [file for file, _ in self.out.files]
 
     def run(self, path: Path, text: str | None = None) -> Mapped:
         """The file at ``path`` (or ``text`` as if it were that file) preprocessed."""
@@ -265,7 +271,7 @@ class Preprocessor:
 
     def _file(self, path: Path, text: str, chain: tuple[Path, ...]) -> None:
         source = _Source(self.shown(path), text)
-        self.files.append(path)
+        self.out.files.append((path, self.out.size))
         chain = chain + (path,)
         # (active, taken, where it opened); a block inside a skipped one is never active, so
         # the innermost says whether every enclosing block is (no pass over them a line)
@@ -277,6 +283,7 @@ class Preprocessor:
                 if active:
                     self._emit(line, source)
                     self.out.add("\n", source, line.end, True)
+                    self._check_size(source, line.end)
                 continue
             name, rest = directive.group(1), line.text[directive.end():].strip()
             where = source.loc(line.offset(line.text.index("#")))
@@ -399,7 +406,6 @@ class Preprocessor:
         text = line.text
         if not self.macros or not any(w in self.macros for w in _IDENT.findall(text)):
             self._copy(line, source, 0, len(text))  # the common case: no macro on the line
-            self._check_size()
             return
         done = 0  # text before this is written
         for m in _MACRO_TOKENS.finditer(text):
@@ -413,7 +419,6 @@ class Preprocessor:
             self._copy(line, source, done, m.start())
             self.out.add(expansion, source, line.offset(m.start()), False)
             done = end
-            self._check_size()
         self._copy(line, source, done, len(text))
 
     def _copy(self, line: _Line, source: _Source, start: int, end: int) -> None:
@@ -424,8 +429,13 @@ class Preprocessor:
             if lo < hi:
                 self.out.add(line.text[lo:hi], source, at + lo - p_start, True)
 
-    def _check_size(self) -> None:
+    def _check_size(self, source: _Source, offset: int) -> None:
+        """Stop (said at the end of the line just read) past MAX_OUTPUT_CHARS: a
+        macro's expansion is bounded as it is made, the text it is put in here."""
         if self.out.size > MAX_OUTPUT_CHARS:
+            self.problems.append(Problem("RTM710", source.loc(offset), f"the config is more "
+                                         f"than {MAX_OUTPUT_CHARS} characters, its includes "
+                                         "and macros expanded; reading stopped"))
             raise _Abort
 
     def _expand(self, text: str, disabled: frozenset[str], depth: int, where: Loc) -> str:
