@@ -314,3 +314,27 @@ def test_deeply_nested_ifs_are_read_in_linear_time(tmp_path):
         assert problems == [] and mapped.text.count("x = 1;") >= 300
 
     in_linear_time(make, check, 300)
+
+
+@pytest.mark.parametrize("make", [
+    lambda n: "__EXEC(_x = 1;)\n" * (n // 16),  # a statement a line
+    lambda n: "__EXEC(" + "(a)" * (n // 3) + ")\n",  # one statement, every '(' closed
+    lambda n: "__EXEC(" + "(" * n + "\n",  # nothing closed
+    lambda n: "__EXEC(_x = 1;)\r\n" * (n // 17),  # Windows line ends: no run of lines
+])
+def test_memory_is_a_few_bytes_a_character_of_config(tmp_path, make):
+    # a 4 MB config of __EXEC(...) took 343 MB: a string, a tuple and an int object for
+    # each line of the preprocessed text, every logical line kept at once, and a dict
+    # entry for each '(' of the parser's __EXEC scan
+    import tracemalloc
+    text = make(128 * 1024)
+    tracemalloc.start()
+    try:
+        mapped = Preprocessor(relative_resolver).run(tmp_path / "config.cpp", text)
+        _, errors = parse_mapped(mapped)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert [e.code for e in errors] in ([], ["RTM710"])
+    assert mapped.locate(mapped.size - 2).line == text.count("\n")  # still located
+    assert peak < 12 * len(text) + 1_000_000, f"{peak / len(text):.1f} bytes a character"

@@ -14,6 +14,7 @@ statement), so one run reports every error, each at its place.
 from __future__ import annotations
 
 import re
+from array import array
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from typing import NamedTuple, TypeAlias
@@ -215,7 +216,6 @@ class _Parser:
         self.first_untold = 0  # where the first of them past MAX_UNREAD is
         self.depth = 0
         self.seen: set[tuple[int, str]] = set()  # (class, property) defined by this unit
-        self.closes: dict[int, int] = {}  # '(' of __EXEC/__EVAL -> after its ')'
         self.unclosed: bytearray | None = None  # 1 at each '(' never closed
 
     def loc(self, pos: int) -> Loc:
@@ -384,21 +384,23 @@ class _Parser:
 
     def parenthesised(self, start: int, what: str) -> int:
         """Where the '(' here is closed, for ``__EXEC``/``__EVAL`` (``what``): their text is
-        SQF, whose strings are in "" or ''. Every '(' a scan passes is remembered with its
-        ')', and a later scan jumps over one it knows, so unbalanced uses, each going to
-        the end of the file, are read in linear time overall."""
-        close = self.closes.get(self.pos) or self.scan_parentheses(self.pos)
+        SQF, whose strings are in "" or ''. Unbalanced uses, each going to the end of the
+        file, are read in linear time overall: a scan that finds no ')' marks every '('
+        left open, and a later one stops at a mark (the parser skips past a use that is
+        closed, so the scans of those never overlap)."""
+        close = self.scan_parentheses(self.pos)
         if close is None:
             raise self.error(f"'(' of {what} is not closed with ')'", start)
         return close
 
     def scan_parentheses(self, at: int) -> int | None:
-        """The end of the parenthesis opened at ``at``, or None; remembered for every '('
-        met on the way."""
+        """The end of the parenthesis opened at ``at``, or None (then every '(' still open
+        is marked unclosed)."""
         if self.unclosed is not None and self.unclosed[at]:
             return None
-        text, closes, opened, i = self.text, self.closes, [at], at + 1
-        while opened:
+        # the '(' open, 8 bytes each (a dict of every pair took 100 bytes a '(')
+        text, opened, i = self.text, array("q", [at]), at + 1
+        while True:
             m = _SQF_PIECE.search(text, i)
             if m is None:
                 break
@@ -406,20 +408,17 @@ class _Parser:
             if c == "(":
                 if self.unclosed is not None and self.unclosed[j]:
                     break  # unclosed: so is every '(' still open here
-                if j in closes:
-                    i = closes[j]
-                    continue
                 opened.append(j)
             elif c == ")":
-                closes[opened.pop()] = j + 1
+                opened.pop()
+                if not opened:
+                    return j + 1
             else:
                 end = text.find(c, j + 1)  # "" or '' inside is two strings side by side
                 if end < 0:
                     break
                 j = end
             i = j + 1
-        if not opened:
-            return closes[at]
         if self.unclosed is None:  # a byte per character, not a dict entry per '('
             self.unclosed = bytearray(len(text))
         for j in opened:

@@ -15,10 +15,12 @@ gives a finding in bounded time and memory.
 
 from __future__ import annotations
 
+import io
 import os
 import re
+from array import array
 from bisect import bisect_right
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import NamedTuple
@@ -62,7 +64,8 @@ class _Source:
     def __init__(self, path: str, text: str) -> None:
         self.path = path
         self.text = text
-        self.line_starts = [0] + [m.end() for m in re.finditer("\n", text)]
+        self.line_starts = array("q", [0])  # 8 bytes a line, not an int object
+        self.line_starts.extend(m.end() for m in re.finditer("\n", text))
 
     def loc(self, offset: int) -> Loc:
         line = bisect_right(self.line_starts, offset)
@@ -73,41 +76,56 @@ class _Source:
 class Mapped:
     """Preprocessed text and, for every run of it, where it came from.
 
-    A span ``(start, source, offset, literal)`` covers the output from ``start`` to the
-    next span: a literal span copies the source from ``offset`` on, character for
-    character; another (a macro's expansion) is located as a whole at ``offset``, the
-    macro's use. ``unread_from`` is where the first ``#include`` not read would have put
-    its text (None: every one was read): what comes before it cannot be its fault.
-    ``files`` are the files read into it, in order, each with where its text starts.
+    Span ``i`` covers the output from ``starts[i]`` to the next span: a literal one copies
+    ``sources[i]`` from ``offsets[i]`` on, character for character (text copied on from
+    where the last one ends extends it); another (a macro's expansion) is located as a
+    whole at ``offsets[i]``, the macro's use. The text and the spans are kept compact (a
+    few bytes a character and a span, no object a line): a config of a few MB is one
+    string, not a string and a tuple a line. ``unread_from`` is where the first
+    ``#include`` not read would have put its text (None: every one was read): what comes
+    before it cannot be its fault. ``files`` are the files read into it, in order, each
+    with where its text starts.
     """
 
-    parts: list[str] = field(default_factory=list)
-    starts: list[int] = field(default_factory=list)
-    spans: list[tuple[_Source, int, bool]] = field(default_factory=list)
+    starts: array[int] = field(default_factory=lambda: array("q"))
+    offsets: array[int] = field(default_factory=lambda: array("q"))
+    literal: bytearray = field(default_factory=bytearray)
+    sources: list[_Source] = field(default_factory=list)
     size: int = 0
     unread_from: int | None = None
     files: list[tuple[Path, int]] = field(default_factory=list)
+    _buffer: io.StringIO = field(default_factory=io.StringIO, repr=False)
+    _text: str | None = field(default=None, repr=False)
 
     def add(self, text: str, source: _Source, offset: int, literal: bool) -> None:
-        if text:
-            self.parts.append(text)
+        if not text:
+            return
+        self._buffer.write(text)
+        self._text = None
+        if not (literal and self.literal and self.literal[-1] and self.sources[-1] is source
+                and self.offsets[-1] + self.size - self.starts[-1] == offset):
             self.starts.append(self.size)
-            self.spans.append((source, offset, literal))
-            self.size += len(text)
+            self.offsets.append(offset)
+            self.literal.append(literal)
+            self.sources.append(source)
+        self.size += len(text)
 
     @property
     def text(self) -> str:
-        return "".join(self.parts)
+        if self._text is None:
+            self._text = self._buffer.getvalue()
+        return self._text
 
     def locate(self, pos: int) -> Loc | None:
         """The source place of output character ``pos`` (the end maps to the last one)."""
         if not self.starts:
             return None
         i = max(0, bisect_right(self.starts, pos) - 1)
-        source, offset, literal = self.spans[i]
-        if literal:
-            offset += min(pos - self.starts[i], len(self.parts[i]) - (pos >= self.size))
-        return source.loc(offset)
+        offset = self.offsets[i]
+        if self.literal[i]:
+            end = self.starts[i + 1] if i + 1 < len(self.starts) else self.size
+            offset += min(pos - self.starts[i], end - self.starts[i] - (pos >= self.size))
+        return self.sources[i].loc(offset)
 
 
 #: Game path resolution: (path as written, the including file) -> a file, or a reason.
@@ -168,8 +186,8 @@ class _Line(NamedTuple):
         return at + i - start
 
 
-def _lines(source: _Source, problems: list[Problem]) -> list[_Line]:
-    lines: list[_Line] = []
+def _lines(source: _Source, problems: list[Problem]) -> Iterator[_Line]:
+    """The logical lines, one at a time (a list of them took ten times the file)."""
     text_parts: list[str] = []
     pieces: list[tuple[int, int]] = []
     length = 0
@@ -177,7 +195,7 @@ def _lines(source: _Source, problems: list[Problem]) -> list[_Line]:
     for m in _PIECES.finditer(source.text):
         kind = m.lastgroup
         if kind == "nl":
-            lines.append(_Line("".join(text_parts), pieces, first, m.start()))
+            yield _Line("".join(text_parts), pieces, first, m.start())
             text_parts, pieces, length, first = [], [], 0, m.end()
             continue
         if kind == "cont":
@@ -195,8 +213,7 @@ def _lines(source: _Source, problems: list[Problem]) -> list[_Line]:
         pieces.append((length, m.start()))
         text_parts.append(piece)
         length += len(piece)
-    lines.append(_Line("".join(text_parts), pieces, first, len(source.text)))
-    return lines
+    yield _Line("".join(text_parts), pieces, first, len(source.text))
 
 
 def decode_text(data: bytes) -> str:
