@@ -514,3 +514,16 @@ def test_a_config_past_the_size_limit_is_said_not_counted_clean(tmp_path, monkey
                 "RTM710", 50, "the config is more than 1000 characters, its includes and macros "
                               "expanded; reading stopped; A\\config.cpp is not read, nor the files "
                               "it includes (A\\a.hpp)")])]
+
+
+def test_a_header_one_config_stops_before_is_checked_where_another_reads_it(tmp_path):
+    header = '#include "\\B\\common.hpp"\n'
+    write_tree({"A/config.cpp": "bad bad;\n" * 55 + header, "B/config.cpp": header,
+                "B/common.hpp": "class Common { x = ; };\n"}, tmp_path)
+    results = check_tree([str(tmp_path)])
+    assert [(Path(r.path).relative_to(tmp_path).as_posix(), len(r.diagnostics))
+            for r in results] == [("A/config.cpp", 51), ("B/common.hpp", 1),
+                                  ("B/config.cpp", 0)]
+    assert results[0].diagnostics[-1].message.endswith(
+        "the rest of the config is not read, nor the files it includes after this "
+        "(B\\common.hpp)")

@@ -159,6 +159,10 @@ class Addons:
     # what the issues say (:func:`_said_key`), kept as they are told: a set rebuilt for every
     # config would be quadratic in thousands of addons
     _said: set[tuple[str, Loc, str]] = field(default_factory=set, repr=False)
+    # files a config read but did not parse (it stopped before them), and files one parsed:
+    # a header one config stopped before is checked when another parses it
+    _unparsed: set[Path] = field(default_factory=set, repr=False)
+    _parsed: set[Path] = field(default_factory=set, repr=False)
 
     @classmethod
     def read(cls, folders: Iterable[str | os.PathLike[str]]) -> Addons:
@@ -189,6 +193,7 @@ class Addons:
             self._read_model_cfg(model_cfg)
         self._define_skeletons(self.root)
         self._find_references()
+        self._uncount_unparsed()
         return self
 
     @classmethod
@@ -206,6 +211,7 @@ class Addons:
         through = self._read_through(path)
         if not through:
             self._read(path, self.root)
+            self._uncount_unparsed()
         self._define_skeletons(self.root)  # its CfgSkeletons, as a folder's read defines them
         if through:  # what the rest of that config says is not this file's
             kept = [i for i in self.issues if i.loc.file == str(path)]
@@ -286,7 +292,7 @@ class Addons:
                unit: int) -> tuple[list[Issue], list[Path]]:
         """A preprocessed config parsed into ``into``: its syntax problems, and the files it
         includes that the parser did not reach (the syntax errors reached their cap before
-        them): they are not checked, nor counted clean."""
+        them)."""
         if mapped is None:
             return [], []
         _, errors = parse_mapped(mapped, into, unit, str(path), macros_missing=bool(unread))
@@ -301,9 +307,15 @@ class Addons:
                     reason += f", nor the files it includes after this{self._named(unreached)}"
             issues.append(Issue(e.code, e.loc, e.class_path or self.game_path(path),
                                 reason + (hint if e.after_unread else ""), reason))
-        for file in unreached:
-            self.files_read.pop(file, None)
+        self._unparsed.update(unreached)
+        self._parsed.update({f for f, _ in mapped.files} - set(unreached))
         return issues, unreached
+
+    def _uncount_unparsed(self) -> None:
+        """The files no config parsed are not checked: named by the finding of the config
+        that stopped before them, not counted clean."""
+        for file in self._unparsed - self._parsed:
+            self.files_read.pop(file, None)
 
     def _tell(self, issues: Iterable[Issue]) -> None:
         """Issues said: every one is added here, so :meth:`_once` knows them all."""
