@@ -143,8 +143,8 @@ def test_cli_exits_0_on_a_config_ending_in_a_macro_of_an_include_outside(tmp_pat
     done = cli("A", "--show-info", cwd=tmp_path)
     assert done.returncode == 0, done.stdout + done.stderr
     assert done.stdout.splitlines()[1].startswith(
-        f"{Path('A') / 'config.cpp'}:3:1: RTM708 info A\\config.cpp: not read: PBO_URL is used as a "
-        "macro, and no #include read defines it; the statement up to line 3 is not read")
+        f"{Path('A') / 'config.cpp'}:3:1: RTM708 info A\\config.cpp: not read: PBO_URL is used "
+        "as a macro, and no #include read defines it; the statement up to line 3 is not read")
 
 
 @pytest.mark.parametrize(("config", "code"), [

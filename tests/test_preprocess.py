@@ -293,7 +293,8 @@ def test_a_stray_word_before_a_class_does_not_swallow_it_and_a_skip_says_how_far
 
 def test_a_word_alone_at_the_end_of_a_file_or_class_is_a_macro_use_as_elsewhere(tmp_path):
     # it was a syntax error (RTM710), where the same word before a statement is RTM708
-    problems, errors = parse_unread(tmp_path, "class A { v = 1;\n  VERSION_CONFIG\n\n};\nPBO_URL\n\n\n")
+    problems, errors = parse_unread(tmp_path,
+                                    "class A { v = 1;\n  VERSION_CONFIG\n\n};\nPBO_URL\n\n\n")
     assert [p.code for p in problems] == ["RTM708"]  # the #include
     assert [(e.code, e.line, e.column, e.reason) for e in errors] == [
         ("RTM708", 3, 3, "not read: VERSION_CONFIG is used as a macro, and no #include read "
