@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import gc
 import os
 import time
 import tracemalloc
@@ -83,6 +84,24 @@ def reference_time() -> float:
     or slow machine slows both sides: a bound then catches a 10x slowdown of
     the code under test without failing on a noisy CI machine."""
     return best_time(_reference_workload, runs=5)
+
+
+def in_linear_time(make, check, n: int) -> None:
+    """``make`` of sizes n and 10n each passes ``check``, and the larger takes well
+    under a second and not much more than ten times the smaller (a quadratic step
+    takes a hundred times: these took tens of seconds before)."""
+    took = []
+    for size in (n, 10 * n):
+        gc.collect()  # a collection of what earlier tests left is not the code's time
+        gc.disable()
+        try:
+            started = time.perf_counter()
+            result = make(size)
+            took.append(time.perf_counter() - started)
+        finally:
+            gc.enable()
+        check(result)
+    assert took[1] < 1.0 and took[1] < 30 * took[0] + 0.05
 
 
 #: check_invariants on a mutated seed (up to 3.3 KB) took at most 7 reference units

@@ -15,10 +15,12 @@ gives a finding in bounded time and memory.
 
 from __future__ import annotations
 
+import io
 import os
 import re
+from array import array
 from bisect import bisect_right
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import NamedTuple
@@ -62,7 +64,8 @@ class _Source:
     def __init__(self, path: str, text: str) -> None:
         self.path = path
         self.text = text
-        self.line_starts = [0] + [m.end() for m in re.finditer("\n", text)]
+        self.line_starts = array("q", [0])  # 8 bytes a line, not an int object
+        self.line_starts.extend(m.end() for m in re.finditer("\n", text))
 
     def loc(self, offset: int) -> Loc:
         line = bisect_right(self.line_starts, offset)
@@ -73,37 +76,56 @@ class _Source:
 class Mapped:
     """Preprocessed text and, for every run of it, where it came from.
 
-    A span ``(start, source, offset, literal)`` covers the output from ``start`` to the
-    next span: a literal span copies the source from ``offset`` on, character for
-    character; another (a macro's expansion) is located as a whole at ``offset``, the
-    macro's use.
+    Span ``i`` covers the output from ``starts[i]`` to the next span: a literal one copies
+    ``sources[i]`` from ``offsets[i]`` on, character for character (text copied on from
+    where the last one ends extends it); another (a macro's expansion) is located as a
+    whole at ``offsets[i]``, the macro's use. The text and the spans are kept compact (a
+    few bytes a character and a span, no object a line): a config of a few MB is one
+    string, not a string and a tuple a line. ``unread_from`` is where the first
+    ``#include`` not read would have put its text (None: every one was read): what comes
+    before it cannot be its fault. ``files`` are the files read into it, in order, each
+    with where its text starts.
     """
 
-    parts: list[str] = field(default_factory=list)
-    starts: list[int] = field(default_factory=list)
-    spans: list[tuple[_Source, int, bool]] = field(default_factory=list)
+    starts: array[int] = field(default_factory=lambda: array("q"))
+    offsets: array[int] = field(default_factory=lambda: array("q"))
+    literal: bytearray = field(default_factory=bytearray)
+    sources: list[_Source] = field(default_factory=list)
     size: int = 0
+    unread_from: int | None = None
+    files: list[tuple[Path, int]] = field(default_factory=list)
+    _buffer: io.StringIO = field(default_factory=io.StringIO, repr=False)
+    _text: str | None = field(default=None, repr=False)
 
     def add(self, text: str, source: _Source, offset: int, literal: bool) -> None:
-        if text:
-            self.parts.append(text)
+        if not text:
+            return
+        self._buffer.write(text)
+        self._text = None
+        if not (literal and self.literal and self.literal[-1] and self.sources[-1] is source
+                and self.offsets[-1] + self.size - self.starts[-1] == offset):
             self.starts.append(self.size)
-            self.spans.append((source, offset, literal))
-            self.size += len(text)
+            self.offsets.append(offset)
+            self.literal.append(literal)
+            self.sources.append(source)
+        self.size += len(text)
 
     @property
     def text(self) -> str:
-        return "".join(self.parts)
+        if self._text is None:
+            self._text = self._buffer.getvalue()
+        return self._text
 
     def locate(self, pos: int) -> Loc | None:
         """The source place of output character ``pos`` (the end maps to the last one)."""
         if not self.starts:
             return None
         i = max(0, bisect_right(self.starts, pos) - 1)
-        source, offset, literal = self.spans[i]
-        if literal:
-            offset += min(pos - self.starts[i], len(self.parts[i]) - (pos >= self.size))
-        return source.loc(offset)
+        offset = self.offsets[i]
+        if self.literal[i]:
+            end = self.starts[i + 1] if i + 1 < len(self.starts) else self.size
+            offset += min(pos - self.starts[i], end - self.starts[i] - (pos >= self.size))
+        return self.sources[i].loc(offset)
 
 
 #: Game path resolution: (path as written, the including file) -> a file, or a reason.
@@ -145,7 +167,7 @@ class _Macro(NamedTuple):
 
 
 class _Abort(Exception):
-    """The output limit was hit: the rest of the config is not read."""
+    """A limit was hit (and said): the rest of the config is not read."""
 
 
 class _Line(NamedTuple):
@@ -164,8 +186,8 @@ class _Line(NamedTuple):
         return at + i - start
 
 
-def _lines(source: _Source, problems: list[Problem]) -> list[_Line]:
-    lines: list[_Line] = []
+def _lines(source: _Source, problems: list[Problem]) -> Iterator[_Line]:
+    """The logical lines, one at a time (a list of them took ten times the file)."""
     text_parts: list[str] = []
     pieces: list[tuple[int, int]] = []
     length = 0
@@ -173,7 +195,7 @@ def _lines(source: _Source, problems: list[Problem]) -> list[_Line]:
     for m in _PIECES.finditer(source.text):
         kind = m.lastgroup
         if kind == "nl":
-            lines.append(_Line("".join(text_parts), pieces, first, m.start()))
+            yield _Line("".join(text_parts), pieces, first, m.start())
             text_parts, pieces, length, first = [], [], 0, m.end()
             continue
         if kind == "cont":
@@ -191,8 +213,7 @@ def _lines(source: _Source, problems: list[Problem]) -> list[_Line]:
         pieces.append((length, m.start()))
         text_parts.append(piece)
         length += len(piece)
-    lines.append(_Line("".join(text_parts), pieces, first, len(source.text)))
-    return lines
+    yield _Line("".join(text_parts), pieces, first, len(source.text))
 
 
 def decode_text(data: bytes) -> str:
@@ -237,12 +258,16 @@ class Preprocessor:
         self.macros: dict[str, _Macro] = {}
         self.problems: list[Problem] = []
         self.out = Mapped()
-        self.files: list[Path] = []
         self.aborted = False
         self.expanded = 0  # characters made by macro expansion, at every nesting level
         # The #includes not read (outside the checked tree, missing, too deep): the macros
         # they define are undefined. A loop is not one: the file it names is being read.
         self.unread: list[Problem] = []
+
+    @property
+    def files(self) -> list[Path]:
+        """The files read, in order (the config first)."""
+        return [file for file, _ in self.out.files]
 
     def run(self, path: Path, text: str | None = None) -> Mapped:
         """The file at ``path`` (or ``text`` as if it were that file) preprocessed."""
@@ -263,7 +288,7 @@ class Preprocessor:
 
     def _file(self, path: Path, text: str, chain: tuple[Path, ...]) -> None:
         source = _Source(self.shown(path), text)
-        self.files.append(path)
+        self.out.files.append((path, self.out.size))
         chain = chain + (path,)
         # (active, taken, where it opened); a block inside a skipped one is never active, so
         # the innermost says whether every enclosing block is (no pass over them a line)
@@ -275,6 +300,7 @@ class Preprocessor:
                 if active:
                     self._emit(line, source)
                     self.out.add("\n", source, line.end, True)
+                    self._check_size(source, line.end)
                 continue
             name, rest = directive.group(1), line.text[directive.end():].strip()
             where = source.loc(line.offset(line.text.index("#")))
@@ -378,6 +404,8 @@ class Preprocessor:
         """An #include whose file is not read: the macros it defines are undefined."""
         self._problem(code, where, message, "include")
         self.unread.append(self.problems[-1])
+        if self.out.unread_from is None:
+            self.out.unread_from = self.out.size
 
     def _define(self, rest: str, where: Loc) -> None:
         m = _DEFINE.match(rest)
@@ -395,7 +423,6 @@ class Preprocessor:
         text = line.text
         if not self.macros or not any(w in self.macros for w in _IDENT.findall(text)):
             self._copy(line, source, 0, len(text))  # the common case: no macro on the line
-            self._check_size()
             return
         done = 0  # text before this is written
         for m in _MACRO_TOKENS.finditer(text):
@@ -409,7 +436,6 @@ class Preprocessor:
             self._copy(line, source, done, m.start())
             self.out.add(expansion, source, line.offset(m.start()), False)
             done = end
-            self._check_size()
         self._copy(line, source, done, len(text))
 
     def _copy(self, line: _Line, source: _Source, start: int, end: int) -> None:
@@ -420,8 +446,13 @@ class Preprocessor:
             if lo < hi:
                 self.out.add(line.text[lo:hi], source, at + lo - p_start, True)
 
-    def _check_size(self) -> None:
+    def _check_size(self, source: _Source, offset: int) -> None:
+        """Stop (said at the end of the line just read) past MAX_OUTPUT_CHARS: a
+        macro's expansion is bounded as it is made, the text it is put in here."""
         if self.out.size > MAX_OUTPUT_CHARS:
+            self.problems.append(Problem("RTM710", source.loc(offset), f"the config is more "
+                                         f"than {MAX_OUTPUT_CHARS} characters, its includes "
+                                         "and macros expanded; reading stopped"))
             raise _Abort
 
     def _expand(self, text: str, disabled: frozenset[str], depth: int, where: Loc) -> str:
