@@ -297,3 +297,16 @@ def test_a_model_cfg_beyond_the_size_limit_is_refused_unread(tmp_path: Path) -> 
         f.truncate(3 * 1024**3)  # sparse: nothing on disk
     with pytest.raises(ConfigError, match=f"configs over {MAX_FILE_BYTES} bytes are not read"):
         load(path)
+
+
+def test_reprs_name_a_class_and_do_not_print_the_tree_or_the_text() -> None:
+    """repr of a class is one short line, whatever its tree and text hold (it printed the
+    enclosing classes, the bases and the whole preprocessed text: 220 MB for a real one)."""
+    body = "".join(f"  class C{i}: C{i - 1} {{ x[] = {{1, 2}}; }};\n" for i in range(1, 200))
+    root = parse("class Big {\n  class C0 {};\n" + body + "};\n", "config.cpp")
+    inner = root.find_class("Big").find_class("C199")
+    assert repr(inner) == "<ConfigClass Big.C199 at config.cpp:201:9, 1 members>"
+    assert repr(root) == "<ConfigClass (file) at config.cpp:1:1, 1 members>"
+    prop = inner.members["x"]
+    assert prop.mapped is not None and repr(prop.mapped).startswith("<Mapped: ")
+    assert len(repr(prop)) < 400

@@ -90,6 +90,10 @@ class ConfigClass:
     unit: int = 0  # which config (config.cpp with its includes) defined it
     members: dict[str, Property | ConfigClass] = field(default_factory=dict)  # by lower name
 
+    def __repr__(self) -> str:  # not the fields: outer and base lead to the whole tree
+        return (f"<ConfigClass {self.path or '(file)'} at {self.loc}, "
+                f"{len(self.members)} members>")
+
     @property
     def line(self) -> int:
         return self.loc.line

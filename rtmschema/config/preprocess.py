@@ -97,6 +97,9 @@ class Mapped:
     _buffer: io.StringIO = field(default_factory=io.StringIO, repr=False)
     _text: str | None = field(default=None, repr=False)
 
+    def __repr__(self) -> str:  # the fields hold the whole text: a REPL would print megabytes
+        return f"<Mapped: {self.size:,} characters from {len(self.files)} files>"
+
     def add(self, text: str, source: _Source, offset: int, literal: bool) -> None:
         if not text:
             return
