@@ -462,3 +462,41 @@ def test_problems_are_said_once_in_linear_time_over_thousands_of_configs():
             ("a1/config.cpp", "e; hint")]
 
     in_linear_time(make, check, 1000)
+
+
+def test_game_paths_resolve_in_linear_time_over_thousands_of_addons():
+    # each game path was tested against every root's prefix and alias, and one of no
+    # prefix had every root's files searched: quadratic in addons
+    from rtmschema.config.addon import Root
+
+    def make(n):
+        roots = [Root(Path(f"/mods/a{i}"), f"x\\mod{i}\\addons\\a{i}",
+                      {"anims/walk.rtm": "anims/Walk.rtm", "config.cpp": "config.cpp",
+                       f"own{i}.hpp": f"own{i}.hpp"}) for i in range(n)]
+        roots.append(Root(Path("/mods/main"), "x\\mod0", {"data/main.paa": "data/main.paa"}))
+        tree = Tree(roots)
+        tree.add_alias("pbo_0", roots[0])
+        tree.add_alias("pbo_0_twice", roots[1])
+        tree.add_alias("PBO_0", roots[2])  # a name already given: the first root keeps it
+        found = [tree.resolve(f"\\x\\mod{i}\\addons\\a{i}\\anims\\walk.rtm") for i in range(n)]
+        others = [tree.resolve(p) for p in (
+            "\\X\\MOD0\\data\\main.paa",             # the shorter prefix, when the longer one is not it
+            "\\x\\mod0\\addons\\a0",                 # the prefix itself
+            "pbo_0\\anims\\walk.rtm",                # by alias
+            "pbo_0_twice\\config.cpp",
+            f"\\elsewhere\\own{n - 1}.hpp",          # no prefix: the one root that holds it
+            "\\elsewhere\\config.cpp",               # held by every root: not one
+            "\\a3\\anims_f\\data\\anim\\sdr.rtm",    # the game's own
+            "\\x\\mod0\\addons\\a0\\anims\\missing.rtm")]
+        return n, roots, found, others
+
+    def check(result):
+        n, roots, found, others = result
+        assert [(r.kind, r.root) for r in found] == [("case", roots[i]) for i in range(n)]
+        assert found[0].path == Path("/mods/a0/anims/Walk.rtm")
+        assert [(r.kind, r.root and r.root.folder.name, r.real) for r in others] == [
+            ("found", "main", "data\\main.paa"), ("missing", "a0", ""), ("case", "a0", "anims\\Walk.rtm"),
+            ("found", "a1", "config.cpp"), ("found", f"a{n - 1}", f"own{n - 1}.hpp"),
+            ("outside", None, ""), ("outside", None, ""), ("missing", "a0", "")]
+
+    in_linear_time(make, check, 300)

@@ -20,9 +20,9 @@ from __future__ import annotations
 
 import os
 import posixpath
-from bisect import insort
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 from typing import NamedTuple
 
@@ -153,10 +153,12 @@ class Tree:
         # by project, the deepest first: a project inside another's addons/ reads its own
         self._projects = sorted(((real(r.folder).parent, r) for r in self.includes),
                                 key=lambda pr: -len(pr[0].parts))
-        # longest prefixes first, so x\cba\addons\main wins over x\cba
-        self._by_prefix = sorted(((normalize(r.prefix), r) for r in self.roots),
-                                 key=lambda pr: -len(pr[0]))
-        self._aliases: list[tuple[str, Root]] = []
+        # by prefix, and by alias, the first root of each; a game path asks each of its
+        # own prefixes, the longest first (x\cba\addons\main wins over x\cba)
+        self._by_prefix: dict[str, Root] = {}
+        for root in self.roots:
+            self._by_prefix.setdefault(normalize(root.prefix), root)
+        self._aliases: dict[str, Root] = {}
 
     @classmethod
     def find(cls, folders: Iterable[str | os.PathLike[str]]) -> Tree:
@@ -209,21 +211,32 @@ class Tree:
     def add_alias(self, name: str, root: Root) -> None:
         """Another name the root answers to when no prefix matches: the PBO's name, which
         is usually its CfgPatches class when the folder is named otherwise."""
-        insort(self._aliases, (normalize(name), root), key=lambda pr: -len(pr[0]))
+        self._aliases.setdefault(normalize(name), root)
+
+    @cached_property
+    def _holders(self) -> dict[str, Root | None]:
+        """Each file (lower-case relative path) of the roots -> its root; None where more
+        than one holds it."""
+        holders: dict[str, Root | None] = {}
+        for root in self.roots:
+            for rel in root.files:
+                holders[rel] = root if rel not in holders else None
+        return holders
 
     def resolve(self, game_path: str) -> Resolved:
         """The file a game path names: by prefix; else by a root's alias; else, when the
         rest of the path after its first part is a file of exactly one root, that one
         (a folder named neither as the prefix nor as the PBO)."""
         key = normalize(game_path)
-        for prefix, root in self._by_prefix + self._aliases:
-            if key == prefix or key.startswith(prefix + "\\"):
-                return self._in(root, key[len(prefix) + 1:], game_path)
-        head, _, rest = key.partition("\\")
-        holders = [r for r in self.roots if rest.replace("\\", "/") in r.files]
-        if rest and len(holders) == 1:
-            return self._in(holders[0], rest, game_path)
-        return Resolved("outside")
+        # the key and each prefix of it (whole parts), the longest first
+        prefixes = [key, *(key[:i] for i in reversed(range(len(key))) if key[i] == "\\")]
+        for by in (self._by_prefix, self._aliases):
+            for prefix in prefixes:
+                if prefix in by:
+                    return self._in(by[prefix], key[len(prefix) + 1:], game_path)
+        rest = key.partition("\\")[2]
+        holder = self._holders.get(rest.replace("\\", "/")) if rest else None
+        return self._in(holder, rest, game_path) if holder is not None else Resolved("outside")
 
     @staticmethod
     def _in(root: Root, rel: str, game_path: str) -> Resolved:
