@@ -232,8 +232,11 @@ def write_file(path: str | os.PathLike[str], data: bytes) -> None:
     if info is not None and stat.S_ISDIR(info.st_mode):
         raise IsADirectoryError(errno.EISDIR, os.strerror(errno.EISDIR), path)
     if info is not None and not stat.S_ISREG(info.st_mode):
-        with open(path, "wb") as f:
-            f.write(data)
+        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o666)
+        try:
+            _write_fd(fd, data, path)  # an error names the path (a file object's did not)
+        finally:
+            os.close(fd)
     elif info is not None and info.st_nlink > 1:
         _write_in_place(path, data)
     else:

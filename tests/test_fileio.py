@@ -3,6 +3,7 @@ what a source may be, and that a failed write surfaces its own error."""
 
 from __future__ import annotations
 
+import errno
 import io
 import os
 import stat
@@ -190,3 +191,23 @@ def test_a_failed_write_through_a_symlink_names_the_link(tmp_path, monkeypatch):
         fileio.write_file(link, b"new")
     assert (info.value.filename, info.value.strerror) == (str(link), "Permission denied")
     assert (tmp_path / "real.rtm").read_bytes() == b"old"
+
+
+@pytest.mark.skipif(not os.path.exists("/dev/full"), reason="no /dev/full on this system")
+def test_a_device_that_cannot_take_the_bytes_is_named():
+    # `check -o /dev/full` said only "No space left on device"
+    with pytest.raises(OSError) as failed:
+        fileio.write_file("/dev/full", b"report\n")
+    assert (failed.value.errno, failed.value.filename) == (errno.ENOSPC, "/dev/full")
+
+
+def test_a_fifo_is_written_to_not_replaced(tmp_path):
+    fifo = tmp_path / "fifo"
+    os.mkfifo(fifo)
+    reader = os.open(fifo, os.O_RDONLY | os.O_NONBLOCK)  # so the writer's open does not wait
+    try:
+        fileio.write_file(fifo, b"report\n")
+        assert os.read(reader, 100) == b"report\n"
+    finally:
+        os.close(reader)
+    assert stat.S_ISFIFO(os.lstat(fifo).st_mode)

@@ -211,6 +211,24 @@ def _fuzz_cli(out: Path, *args: str) -> subprocess.CompletedProcess[str]:
                           env=env, capture_output=True, text=True, timeout=120)
 
 
+def _running(out: Path, count: int, seed: int, until: str) -> subprocess.Popen[bytes]:
+    """A ``fuzz`` run under way, once it has written ``until`` (killed if the wait fails)."""
+    run = subprocess.Popen([sys.executable, "-m", "rtmschema", "fuzz", "-o", str(out),
+                            "--count", str(count), "--seed", str(seed)],
+                           env={**os.environ, "PYTHONPATH": str(ROOT)},
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 60
+        while not (out / until).exists():
+            assert run.poll() is None and time.monotonic() < deadline
+            time.sleep(0.01)
+    except BaseException:
+        run.kill()
+        run.wait()
+        raise
+    return run
+
+
 def _snapshot(folder: Path) -> dict[str, bytes]:
     return {p.name: p.read_bytes() for p in sorted(folder.iterdir()) if p.is_file()}
 
@@ -374,18 +392,9 @@ def test_a_killed_run_is_cleared_by_the_next_and_nothing_else_is_touched(tmp_pat
     mine = {"notes.txt": b"mine\n", "walk.rtm": b"mine", "0020-valid.rtm.bak": b"mine"}
     for name, data in mine.items():
         (out / name).write_bytes(data)
-    env = {**os.environ, "PYTHONPATH": str(ROOT)}
-    run = subprocess.Popen([sys.executable, "-m", "rtmschema", "fuzz", "-o", str(out),
-                            "--count", "2000", "--seed", "4"], env=env,
-                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    try:
-        deadline = time.monotonic() + 60
-        while not (out / file_name(21)).exists() and run.poll() is None:
-            assert time.monotonic() < deadline
-            time.sleep(0.01)
-    finally:
-        run.send_signal(signal.SIGKILL)
-        run.wait()
+    run = _running(out, 2000, 4, until=file_name(21))
+    run.send_signal(signal.SIGKILL)
+    run.wait()
     assert run.returncode == -signal.SIGKILL  # cut short, not finished
     doc = json.loads((out / "manifest.json").read_text())
     assert doc["files"] == [] and doc["pending"] == [file_name(i) for i in range(2000)]
@@ -501,3 +510,43 @@ def test_infinite_times_are_rtm104s_alone(times):
     assert {d.code for d in diags} == {"RTM104"}
     assert [d.path for d in diags] == [f"frames[{i}].time" for i, t in enumerate(times)
                                        if t in ("inf", "-inf")]
+
+
+def test_a_second_run_at_once_into_the_same_folder_is_refused(tmp_path):
+    # two at once each replaced the other's files, and the manifest the last one wrote
+    # described 22 files the other run had made
+    out = tmp_path / "out"
+    generate(out, count=3, seed=1)
+    first = _running(out, 2000, 2, until=file_name(5))
+    try:
+        before = json.loads((out / "manifest.json").read_text())
+        second = _fuzz_cli(out, "--count", "4", "--seed", "3")
+        assert second.returncode == 2
+        assert second.stderr == (f"rtmschema: error: {out}: another `rtmschema fuzz` run is "
+                                 "writing this folder; wait for it to end or choose another\n")
+        assert json.loads((out / "manifest.json").read_text()) == before  # not touched
+    finally:
+        first.send_signal(signal.SIGKILL)
+        first.wait()
+    assert first.returncode == -signal.SIGKILL
+    again = generate(out, count=4, seed=3)  # the killed run's lock went with it
+    assert _snapshot(out).keys() == {*(e.file for e in again.entries), "manifest.json"}
+
+
+def test_a_file_that_cannot_be_written_whole_is_named(tmp_path):
+    # a full disk, here a limit on a file's size: the error named no file
+    resource = pytest.importorskip("resource")
+    out = tmp_path / "out"
+
+    def small_files() -> None:
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # the write fails with EFBIG instead
+        resource.setrlimit(resource.RLIMIT_FSIZE, (20_000, 20_000))  # the manifest fits
+
+    proc = subprocess.run([sys.executable, "-m", "rtmschema", "fuzz", "-o", str(out),
+                           "--count", "2"],
+                          env={**os.environ, "PYTHONPATH": str(ROOT)}, capture_output=True,
+                          text=True, timeout=120, preexec_fn=small_files)
+    assert proc.returncode == 2
+    assert proc.stderr == f"rtmschema: error: {out / file_name(0)}: {os.strerror(errno.EFBIG)}\n"
+    pending = json.loads((out / "manifest.json").read_text())["pending"]
+    assert pending == [file_name(0), file_name(1)]  # the next run clears the half-written one

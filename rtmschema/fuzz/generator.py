@@ -34,7 +34,8 @@ removed, the manifest lists its files and nothing pending. Refused
 (:class:`FileExistsError`) before a file is written: a file named as a generated
 one (``NNNN-kind...rtm``, in any letter case) that no fuzz manifest here lists, a
 ``manifest.json`` that is not a fuzz manifest, and anything but a regular file
-under such a name.
+under such a name. One run at a time writes a folder: another at once is refused
+(:class:`BlockingIOError`).
 
 The manifest (JSON, ``"format": "rtmschema-fuzz-manifest"``, ``"version": 1``)
 holds ``seed``, ``count``, ``rules`` (code -> ``slug``, ``severity``),
@@ -72,6 +73,8 @@ from __future__ import annotations
 import errno
 import os
 import re
+from collections.abc import Iterator
+from contextlib import contextmanager
 from functools import cache
 from pathlib import Path
 
@@ -170,6 +173,11 @@ def generate(folder: str | os.PathLike[str], *, count: int = DEFAULT_COUNT, seed
     a :class:`FileExistsError` for a folder whose files it would write over (above)."""
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)
+    with _alone(out):
+        return _generate(out, count, seed)
+
+
+def _generate(out: Path, count: int, seed: int) -> Manifest:
     ours = _earlier_run(out)
     names = [file_name(i) for i in range(count)]
     stale = sorted(ours.difference(names))
@@ -194,6 +202,32 @@ def generate(folder: str | os.PathLike[str], *, count: int = DEFAULT_COUNT, seed
     manifest = Manifest(seed, tuple(entries))
     manifest.write(out)
     return manifest
+
+
+@contextmanager
+def _alone(out: Path) -> Iterator[None]:
+    """The one run writing ``out``: another at once is refused (a lock on the folder,
+    held until this run ends; the system drops it when a run is killed). Two runs at
+    once each replaced the other's files, and the last manifest written described
+    files the other run had made."""
+    try:
+        import fcntl
+    except ImportError:  # Windows: no flock
+        yield
+        return
+    fd = os.open(out, os.O_RDONLY)
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            raise BlockingIOError(errno.EWOULDBLOCK, "another `rtmschema fuzz` run is writing "
+                                  "this folder; wait for it to end or choose another",
+                                  str(out)) from None
+        except OSError:  # a file system without locks (some network ones): run unlocked
+            pass
+        yield
+    finally:
+        os.close(fd)
 
 
 def _refused(path: Path, why: str) -> FileExistsError:
@@ -246,5 +280,8 @@ def _put(path: Path, data: bytes, *, replace: bool) -> None:
                                  "folder") from None
         atomic_write(path, data)
         return
-    with os.fdopen(fd, "wb") as f:
-        f.write(data)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+    except OSError as exc:  # a full disk: say which file (the error names none)
+        raise OSError(exc.errno, exc.strerror, str(path)) from None
