@@ -339,3 +339,22 @@ def test_memory_is_a_few_bytes_a_character_of_config(tmp_path, make):
     assert [e.code for e in errors] in ([], ["RTM710"])
     assert mapped.locate(mapped.size - 2).line == text.count("\n")  # still located
     assert peak < 12 * len(text) + 1_000_000, f"{peak / len(text):.1f} bytes a character"
+
+
+@pytest.mark.parametrize("size, tail, stopped", [
+    (1000, "\n", False), (1000, "", False), (1001, "\n", True), (1001, "", True)])
+def test_the_size_limit_is_the_configs_own_characters(tmp_path, monkeypatch, size, tail, stopped):
+    # a config of exactly MAX_OUTPUT_CHARS characters was stopped: the '\n' given to its
+    # last line (the empty one after its last '\n', or one without) was counted
+    from rtmschema.config import preprocess as module
+    monkeypatch.setattr(module, "MAX_OUTPUT_CHARS", 1000)
+    line = "class C { x = 1; };\n"
+    body = size - len(tail)
+    text = line * (body // len(line)) + " " * (body % len(line)) + tail
+    assert len(text) == size
+    mapped, problems = run(tmp_path, text)
+    assert [p.message for p in problems] == (
+        ["the config is more than 1000 characters, its includes and macros expanded; "
+         "reading stopped"] if stopped else [])
+    if not stopped:
+        assert mapped.text.startswith(text)

@@ -302,8 +302,8 @@ class Preprocessor:
             if directive is None:
                 if active:
                     self._emit(line, source)
+                    self._check_size(source, line.end)  # before the '\n' a last line is given
                     self.out.add("\n", source, line.end, True)
-                    self._check_size(source, line.end)
                 continue
             name, rest = directive.group(1), line.text[directive.end():].strip()
             where = source.loc(line.offset(line.text.index("#")))
