@@ -73,6 +73,26 @@ def test_output_that_is_an_input_is_refused_before_anything_is_written(files):
     assert os.stat(files / "a.rtm").st_nlink == 2
 
 
+def test_standard_input_redirected_from_the_output_is_refused(files):
+    # `check - -o a.rtm < a.rtm` replaced the animation with the report
+    before = _tree(files)
+    for argv in (["check", "-", "--format", "json", "-o", "a.rtm"], ["dump", "-", "-o", "a.rtm"],
+                 ["convert", "-", "-o", "a.rtm", "--format", "BMTR"]):
+        with open(files / "a.rtm", "rb") as given:
+            proc = subprocess.run([sys.executable, "-m", "rtmschema", *argv], cwd=files,
+                                  stdin=given, capture_output=True, env=ENV, timeout=60)
+        assert proc.returncode == 2, argv
+        assert err(proc) == ("rtmschema: error: the output a.rtm is an input (standard input "
+                             "reads it); refusing to overwrite it: write somewhere else\n"), argv
+    assert _tree(files) == before
+    # a pipe, or another file, is no input of the output's
+    with open(files / "a.rtm", "rb") as given:
+        proc = subprocess.run([sys.executable, "-m", "rtmschema", "dump", "-", "-o", "b.yaml"],
+                              cwd=files, stdin=given, capture_output=True, env=ENV, timeout=60)
+    assert proc.returncode == 0 and (files / "b.yaml").read_text() == (files / "a.yaml").read_text()
+    assert cli("check", "-", "-o", "a.yaml", cwd=files, stdin=CLEAN).returncode == 0
+
+
 def test_symlink_output_writes_its_target_and_hard_links_keep_their_links(files):
     target = files / "target.rtm"
     target.write_bytes(b"old")

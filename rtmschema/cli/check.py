@@ -260,7 +260,7 @@ def run(args: argparse.Namespace) -> int:
         except ValueError as exc:
             args.parser.error(str(exc))
     output = None if args.output == STDOUT else args.output
-    refuse_input(output, (p for p in args.paths if p != STDIN))
+    refuse_input(output, args.paths)
     out = _Out(output, False, 0)
     quiet = args.quiet or (args.silent and output is None)
 

@@ -9,6 +9,7 @@ is one of the command's inputs is refused before anything is read or written.
 from __future__ import annotations
 
 import os
+import stat
 import sys
 from collections.abc import Iterable
 
@@ -30,13 +31,27 @@ def _same(a: str, b: str) -> bool:
     return (sa.st_dev, sa.st_ino) == (sb.st_dev, sb.st_ino)
 
 
+def _stdin_is(output: str) -> bool:
+    """Whether standard input is the regular file ``output`` (``- < FILE -o FILE``)."""
+    try:
+        given, out = os.fstat(sys.stdin.fileno()), os.stat(output)
+    except (OSError, ValueError, AttributeError):  # no stdin (closed, replaced), no such file
+        return False
+    return stat.S_ISREG(given.st_mode) and (given.st_dev, given.st_ino) == (out.st_dev, out.st_ino)
+
+
 def refuse_input(output: str | None, inputs: Iterable[str]) -> None:
     """Raise :class:`UsageError` when ``output`` is one of ``inputs``: the same path,
-    or the same file (device and inode: a hard link, a symlink to it)."""
+    or the same file (device and inode: a hard link, a symlink to it); ``-`` is
+    standard input, the same file when it was redirected from it."""
     if output is None or output == STDOUT:
         return
     for path in inputs:
-        if path != STDOUT and _same(output, path):
+        if path == STDOUT:  # as an input: standard input
+            if _stdin_is(output):
+                raise UsageError(f"the output {shown(output)} is an input (standard input "
+                                 "reads it); refusing to overwrite it: write somewhere else")
+        elif _same(output, path):
             same = "" if path == output else f" (the same file as {shown(path)})"
             raise UsageError(f"the output {shown(output)} is an input{same}; "
                              "refusing to overwrite it: write somewhere else")
