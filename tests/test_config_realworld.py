@@ -171,6 +171,24 @@ def test_what_counts_as_a_macro_use_of_an_unread_include(tmp_path, config, code)
     assert [d.code for d in found if d.line == 2] == [code]
 
 
+_HAS_CBA = '#if __has_include("\\x\\cba\\main\\script_macros.hpp")\n'
+
+
+@pytest.mark.parametrize(("config", "code"), [
+    (_HAS_CBA + '#include "\\x\\cba\\main\\script_macros.hpp"\n#endif\n'
+     "class A { VERSION_CONFIG; };\n", "RTM708"),
+    (_HAS_CBA + "#endif\nclass A { class GVAR(x) {}; };\n", "RTM708"),
+    # before it, the config's own error
+    ("class A { VERSION_CONFIG; };\n" + _HAS_CBA + "#endif\n", "RTM710"),
+])
+def test_a_has_include_taken_as_absent_is_an_include_not_read(tmp_path, config, code):
+    # RTM708's docs say so, but what the true branch would have defined was a syntax error
+    write_tree({"A/config.cpp": config}, tmp_path)
+    found = findings(tmp_path, select="RTM708,RTM710")
+    assert [d.code for d in found if "VERSION_CONFIG" in d.message or "GVAR" in d.message] \
+        == [code]
+
+
 def test_has_include_of_another_addon_follows_the_checked_tree(tmp_path):
     # an optional dependency, as mods write their CfgPatches and compatibility states
     config = ('#if __has_include("\\z\\ace\\addons\\main\\script_component.hpp")\n'

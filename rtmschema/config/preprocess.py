@@ -351,9 +351,9 @@ class Preprocessor:
         if has is not None:  # evaluated by the game when it loads the config
             written = has.group(1) if has.group(1) is not None else has.group(2)
             target = self.resolve(written, str(including))
-            if target == "outside":
-                self._problem("RTM708", where, f"#if __has_include(\"{written}\"): outside the "
-                                               "checked tree; taken as absent", "if")
+            if target == "outside":  # the game may find it, and read what defines macros
+                self._not_read("RTM708", where, f"#if __has_include(\"{written}\"): outside the "
+                                                "checked tree; taken as absent", "if")
             return not isinstance(target, str)
         value = self._expand(rest, frozenset(), 0, where).strip()
         compared = _COMPARISON.fullmatch(value)
@@ -403,9 +403,10 @@ class Preprocessor:
             return
         self._file(target, text, chain)
 
-    def _not_read(self, code: str, where: Loc, message: str) -> None:
-        """An #include whose file is not read: the macros it defines are undefined."""
-        self._problem(code, where, message, "include")
+    def _not_read(self, code: str, where: Loc, message: str, directive: str = "include") -> None:
+        """An #include whose file is not read (or an ``#if __has_include`` of one outside,
+        taken as absent): the macros it defines are undefined."""
+        self._problem(code, where, message, directive)
         self.unread.append(self.problems[-1])
         if self.out.unread_from is None:
             self.out.unread_from = self.out.size
