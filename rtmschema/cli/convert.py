@@ -17,8 +17,10 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="write a file (BMTR or plain) as plain RTM, or as BMTR with --format BMTR",
         description="Read IN (plain RTM_0101 / RTM_MDAT, or binarised BMTR v3, v4, v5) and write "
         "it to OUT as a plain RTM file (--format BMTR: binarised), atomically (OUT holds its "
-        "old bytes or the new, never half). Binarised poses are relative to their parent bone: --skeleton gives the "
-        "hierarchy that turns them into the plain format's absolute matrices.",
+        "old bytes or the new, never half; a file with other hard links is written in place, "
+        "so that they keep it, and a device or FIFO is written to). Binarised poses are "
+        "relative to their parent bone: --skeleton gives the hierarchy that turns them into "
+        "the plain format's absolute matrices, and back (--format BMTR).",
     )
     p.add_argument("input", metavar="IN")
     p.add_argument("-o", "--output", metavar="OUT", required=True,
