@@ -29,7 +29,7 @@ from .errors import (
     render_path,
 )
 from .decoded import Decoded
-from .fileio import Source, Target, read_source, write_target
+from .fileio import Source, Target, as_bytes, read_source, write_target
 from .limits import DEFAULT as DEFAULT_LIMITS, Limits
 from .walk import Spans, Walk
 
@@ -117,7 +117,7 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, 
     :class:`~rtmschema.errors.LimitError` (a plain file takes a fixed multiple
     of its size, see the README).
     """
-    data = bytes(data)
+    data = as_bytes(data)
     if _is_bmtr(data):
         from .bmtr import codec as bmtr_codec
 
@@ -199,7 +199,7 @@ def loads(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, *
           limits: Limits | None = None) -> Animation:
     """Decode a whole RTM file, plain or BMTR (``skeleton`` and ``limits`` as
     for :func:`decode`); raises :class:`~rtmschema.DecodeError` on any fault."""
-    data = bytes(data)
+    data = as_bytes(data)
     if _is_bmtr(data):
         from .bmtr import codec as bmtr_codec
 

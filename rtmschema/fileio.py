@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import errno
+import io
 import os
 import re
 import stat
@@ -42,8 +43,14 @@ def _too_large(size: int | None, limit: int) -> FileTooLargeError:
                              f"({limit} bytes): {have}", size=size, limit=limit)
 
 
+def _not_binary(f: object) -> TypeError:
+    return TypeError(f"{f!r} is not opened in binary mode")
+
+
 def read_limited(f: BinaryIO, limit: int | None) -> bytes:
     """All of ``f``, refusing more than ``limit`` bytes before holding them."""
+    if isinstance(f, io.TextIOBase):  # before a read: it would fail decoding, or decode
+        raise _not_binary(f)
     if limit is None:
         data = f.read()
     else:
@@ -58,6 +65,8 @@ def read_limited(f: BinaryIO, limit: int | None) -> bytes:
             piece = f.read(min(CHUNK, limit + 1 - have))
             if not piece:
                 break
+            if not isinstance(piece, (bytes, bytearray)):
+                raise _not_binary(f)
             pieces.append(piece)
             have += len(piece)
         if have > limit:
@@ -65,8 +74,25 @@ def read_limited(f: BinaryIO, limit: int | None) -> bytes:
                              else have, limit)
         data = b"".join(pieces)
     if not isinstance(data, (bytes, bytearray)):
-        raise TypeError(f"{f!r} is not opened in binary mode")
+        raise _not_binary(f)
     return bytes(data)
+
+
+def as_bytes(data: object) -> bytes:
+    """The bytes of a bytes-like object (bytes, bytearray, memoryview, mmap, a numpy
+    array: anything with the buffer protocol). Anything else is a TypeError, not
+    what ``bytes()`` makes of it: an int would be that many zero bytes, a
+    ``pathlib.Path`` its own spelling, decoded as if it were the file."""
+    if isinstance(data, bytes):
+        return data
+    try:
+        view = memoryview(data)  # type: ignore[arg-type]
+    except TypeError:
+        hint = " (a path or a file object: load() reads it)" if isinstance(
+            data, (str, os.PathLike)) or hasattr(data, "read") else ""
+        raise TypeError(f"expected bytes-like data, got {type(data).__name__}{hint}") from None
+    with view:
+        return view.tobytes()
 
 
 _KINDS = ((stat.S_ISFIFO, "a FIFO"), (stat.S_ISCHR, "a character device"),
@@ -100,12 +126,16 @@ def read_regular(path: str | os.PathLike[str], limit: int | None) -> bytes:
 def read_source(source: Source, limit: int | None = None) -> bytes:
     """The bytes of a path, a binary file object, or a bytes-like object; a file
     or stream of more than ``limit`` bytes raises :class:`FileTooLargeError`."""
-    if isinstance(source, (bytes, bytearray, memoryview)):
-        return bytes(source)
     if isinstance(source, (str, os.PathLike)):
         with open(source, "rb") as f:
             return read_limited(f, limit)
-    return read_limited(source, limit)
+    if hasattr(source, "read"):
+        return read_limited(source, limit)
+    try:
+        return as_bytes(source)
+    except TypeError:
+        raise TypeError(f"expected a path, a binary file object or bytes-like data, "
+                        f"got {type(source).__name__}") from None
 
 
 def reason(exc: BaseException) -> str:

@@ -344,3 +344,27 @@ def test_dumps_and_dump_take_their_arguments_by_name(tmp_path):
     # a plain animation that names a version still binarises as v5: the version is a BMTR file's
     plain = Animation(anim.bones, anim.times, anim.transforms, version=4)
     assert rtmschema.dumps(plain, "BMTR")[4:8] == struct.pack("<I", 5)
+
+
+def test_decode_and_loads_take_bytes_like_data_only():
+    """Anything with the buffer protocol is data; anything else is a TypeError, not
+    what bytes() makes of it: an int is that many zero bytes (loads(2**40) would
+    allocate a TiB), a pathlib.Path its own spelling read as the file's bytes."""
+    import pathlib
+
+    data = rtmschema.dumps(make_animation(2, 2))
+    for same in (bytearray(data), memoryview(data), np.frombuffer(data, np.uint8)):
+        assert rtmschema.loads(same) == rtmschema.loads(data)
+        assert rtmschema.decode(same).error is None
+    tracemalloc.start()
+    try:
+        for bad in (2**24, 1.5, None, [82, 84, 77], "walk.rtm", pathlib.Path("walk.rtm")):
+            for fn in (rtmschema.loads, rtmschema.decode):
+                with pytest.raises(TypeError, match=f"expected bytes-like data, got {type(bad).__name__}"):
+                    fn(bad)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 2**20
+    with pytest.raises(TypeError, match=r"\(a path or a file object: load\(\) reads it\)"):
+        rtmschema.loads(pathlib.Path("walk.rtm"))

@@ -49,6 +49,27 @@ def test_sources():
     assert fileio.read_source(io.BytesIO(b"xyz")) == b"xyz"
     with pytest.raises(TypeError, match="binary mode"):
         fileio.read_source(io.StringIO("text"))
+    assert fileio.read_source(memoryview(b"abcd").cast("H")) == b"abcd"
+
+
+@pytest.mark.parametrize("source", [None, 3, 1.5, [1, 2]])
+def test_a_source_of_no_kind_is_a_type_error(source):
+    with pytest.raises(TypeError, match="expected a path, a binary file object or bytes-like data"):
+        fileio.read_source(source, 1024)
+
+
+def test_a_text_mode_file_is_refused_before_it_is_read(tmp_path):
+    """Not a UnicodeDecodeError of its bytes (utf-8), nor bytes decoded as latin-1."""
+    path = tmp_path / "f.rtm"
+    path.write_bytes(b"RTM_0101\x9a\xff")
+    for encoding in ("utf-8", "latin-1"):
+        with open(path, encoding=encoding) as f:
+            for limit in (None, 1024):
+                with pytest.raises(TypeError, match="binary mode"):
+                    fileio.read_source(f, limit)
+            assert f.tell() == 0
+    with pytest.raises(TypeError, match="binary mode"):
+        fileio.read_source(io.StringIO("text"), 1024)
 
 
 def test_source_paths(tmp_path):
