@@ -30,8 +30,9 @@ from construct import (
     Int32sl,
     Int32ul,
     NullTerminated,
-    Optional,
+    Pass,
     PascalString,
+    Select,
     Struct,
     SizeofError,
     StringEncoded,
@@ -90,9 +91,32 @@ RtmMdat = Struct(
     "Properties" / Array(this.nProperties, RtmProperty),
 )
 
+class OptionalBlock(Select):
+    """construct's ``Optional(block)`` (``Select(block, Pass)``, which the Kaitai
+    export reads as such) for a block that opens with a ``Const``, without its
+    guessing: the block is parsed when its signature is there, a fault inside it
+    being the block's own, and built whenever one is given, a fault raised.
+    ``Optional`` would build a block that fails (a 256-byte name, a count that
+    disagrees) as nothing, and the file would lose it without a word."""
+
+    def __init__(self, block: Struct) -> None:
+        super().__init__(block, Pass)
+        self.block = block
+        self.magic: bytes = block.subcons[0].subcon.value
+
+    def _parse(self, stream, context, path):
+        at = stream_tell(stream, path)
+        head = stream.read(len(self.magic))
+        stream_seek(stream, at, 0, path)
+        return self.block._parsereport(stream, context, path) if head == self.magic else None
+
+    def _build(self, obj, stream, context, path):
+        return None if obj is None else self.block._build(obj, stream, context, path)
+
+
 # Spec "RtmFile": the whole file; frames extend to its end (no checksum).
 RtmFile = Struct(
-    "Mdat" / Optional(RtmMdat) * "properties block, only in some files",
+    "Mdat" / OptionalBlock(RtmMdat) * "properties block, only in some files",
     "Signature" / Const(SIGNATURE) * "not asciiz",
     "Vertex" / XYZTriplet * "displacement of the whole animation per cycle",
     "nFrames" / Int32ul,

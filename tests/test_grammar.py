@@ -4,7 +4,7 @@ import subprocess
 import sys
 
 import pytest
-from construct import ConstError, TerminatedError
+from construct import ConstError, ConstructError, TerminatedError
 
 from rtmschema import grammar
 from rtmschema.grammar import RtmFile
@@ -48,6 +48,38 @@ def test_grammar_refuses_bad_signature_and_trailing_bytes():
         RtmFile.parse(b"RTM_0102" + bytes(20))
     with pytest.raises(TerminatedError):
         RtmFile.parse(good + b"\0")
+
+
+_EMPTY = dict(Vertex=dict(x=0, y=0, z=0), nFrames=0, nBones=0, BoneNames=[], Frames=[])
+
+
+def _mdat(*properties):
+    return dict(Reserved=0, nProperties=len(properties),
+                Properties=[dict(Phase=0.5, Name=name, Value="") for name in properties])
+
+
+def test_an_mdat_block_that_cannot_be_built_is_an_error_not_left_out():
+    """construct's Optional builds a failing block as nothing: the file came out
+    without its properties, and no error said so."""
+    built = RtmFile.build(dict(_EMPTY, Mdat=_mdat("StepSound")))
+    assert RtmFile.parse(built).Mdat.Properties[0].Name == "StepSound"
+    assert RtmFile.build(dict(_EMPTY, Mdat=None)) == grammar.SIGNATURE + bytes(20)
+    for bad in (_mdat("x" * 256), _mdat(b"bytes"), dict(_mdat("a"), nProperties=2)):
+        with pytest.raises(ConstructError) as info:
+            RtmFile.build(dict(_EMPTY, Mdat=bad))
+        assert "Mdat" in info.value.path
+    with pytest.raises(ConstructError):
+        RtmFile.build(dict(_EMPTY, Mdat=_mdat("\u65e5")))  # not latin-1
+
+
+def test_a_damaged_mdat_block_is_its_own_fault():
+    """Optional would read a broken block as none, and fail at the signature after it."""
+    built = RtmFile.build(dict(_EMPTY, Mdat=_mdat("StepSound")))
+    with pytest.raises(ConstructError) as info:
+        RtmFile.parse(built[:20])
+    assert "Mdat" in info.value.path
+    rest = built[len(grammar.RtmMdat.build(_mdat("StepSound"))):]
+    assert RtmFile.parse(rest).Mdat is None and RtmFile.build(RtmFile.parse(rest)) == rest
 
 
 def test_grammar_imports_only_construct():
