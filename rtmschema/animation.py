@@ -56,7 +56,11 @@ def _float32(name: str, value: object, shape: tuple[int | None, ...]) -> np.ndar
             raise ValueError(f"{name} must be float32, got {value.dtype}")
         arr = value
     else:
-        arr = np.asarray(value, dtype=np.float32)
+        try:
+            with np.errstate(over="raise"):
+                arr = np.asarray(value, dtype=np.float32)
+        except FloatingPointError:  # as the text form refuses it: not turned into infinity
+            raise ValueError(f"{name} holds a finite value beyond float32's range") from None
     if arr.ndim != len(shape) or any(
         want is not None and got != want for got, want in zip(arr.shape, shape)
     ):
@@ -152,7 +156,7 @@ def _check_property(i: int, prop: object) -> Property:
         prop = Property(*prop)
     try:
         struct.pack("<f", prop.phase)
-    except (struct.error, TypeError):
+    except (struct.error, TypeError, OverflowError):  # OverflowError: beyond float32
         raise ValueError(f"properties[{i}].phase {prop.phase!r} is not a float32") from None
     for key in ("name", "value"):
         text = getattr(prop, key)

@@ -191,6 +191,9 @@ def test_odd_floats_are_bit_exact():
     (dict(bones=("Ā", "B")), "not latin-1"),
     (dict(properties=[(0.5, "x" * 256, "")]), "at most 255"),
     (dict(properties=[("half", "x", "")]), "phase"),
+    (dict(properties=[(1e300, "x", "")]), r"properties\[0\]\.phase 1e\+300 is not a float32"),
+    (dict(times=[0, 0.5, 1e39]), "times holds a finite value beyond float32's range"),
+    (dict(displacement=[0, -1e300, 0]), "displacement holds a finite value beyond float32's range"),
 ])
 def test_animation_rejects_bad_input(kwargs, message):
     with pytest.raises(ValueError, match=message):
