@@ -21,7 +21,7 @@ from hypothesis import strategies as st
 from test_bmtr import LZO, MAN, ORACLE_SKELETON, SMALL, V3, needs_bmtr
 
 import rtmschema
-from rtmschema import Animation, grammar
+from rtmschema import Animation, Property, grammar
 from rtmschema.bmtr import lzo
 from rtmschema.bmtr.writer import _may_pay, nearest_rotations, precision
 from rtmschema.errors import EncodeError
@@ -486,3 +486,14 @@ def test_a_missing_parent_is_skipped_and_an_unknown_bone_is_a_root():
     tail = struct.pack("<4h3e", 0, 0, 0, S, 0, 1, 0)
     out = rtmschema.dumps(replace(TWO, bones=("pelvis", "tail")), format="BMTR")
     assert out.endswith(TWO_RECORDS[:14] + tail) and out.count(tail) == 2
+
+
+def test_a_nul_in_a_property_is_refused_not_written_unreadable():
+    """A plain file's counted strings may hold a NUL; BMTR's end at one: the file
+    written would read its name short and every field after it shifted."""
+    for prop, field in ((Property(0.5, "Step\0Sound", ""), "name"), (Property(0.5, "a", "b\0"), "value")):
+        anim = replace(TWO, properties=(prop,))
+        assert rtmschema.loads(rtmschema.dumps(anim)).properties == (prop,)  # plain holds it
+        with pytest.raises(EncodeError, match="holds a NUL") as err:
+            rtmschema.dumps(anim, format="BMTR")
+        assert err.value.parts == ("properties", 0, field)

@@ -456,6 +456,9 @@ def _header(version: int, bones: Sequence[str], n_frames: int, displacement: Seq
 def _ascii(text: str, parts: tuple[PathPart, ...]) -> str:
     if not text.isascii():
         raise EncodeError(f"{text!r} is not ASCII, which BMTR's strings are", parts=parts)
+    if "\0" in text:  # a plain file's property may hold one: its strings are counted
+        raise EncodeError(f"{text!r} holds a NUL, which would end it in BMTR's NUL-terminated "
+                          "strings (and shift everything after)", parts=parts)
     return text
 
 
