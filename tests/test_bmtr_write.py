@@ -7,6 +7,7 @@ through armaio, another reader."""
 from __future__ import annotations
 
 import os
+import re
 import struct
 import subprocess
 import sys
@@ -336,6 +337,10 @@ def test_bad_arguments():
     with pytest.raises(EncodeError, match=r"BMTR version 6 cannot be written \(the versions are 3, 4, 5\)") as err:
         rtmschema.dumps(TWO, format="BMTR", version=6)
     assert err.value.parts == ("version",)
+    for odd in (5.0, "5", True, np.float64(4)):
+        with pytest.raises(EncodeError, match=rf"BMTR version {re.escape(repr(odd))} cannot be written"):
+            rtmschema.dumps(TWO, format="BMTR", version=odd)
+    assert rtmschema.loads(rtmschema.dumps(TWO, format="BMTR", version=np.int64(4))).version == 4
     with pytest.raises(ValueError, match="format 'bmtr'"):
         rtmschema.dumps(TWO, format="bmtr")
     with pytest.raises(ValueError, match="no version"):

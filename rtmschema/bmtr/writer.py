@@ -524,13 +524,16 @@ def _kept(anim: Animation, version: int, skeleton: Skeleton) -> _Kept | None:
     return _Kept(records, same, frames, times)
 
 
-def _writable(version: int) -> None:
-    """Refuse a version the grammar has no layout for, as bad input (an
-    :class:`EncodeError` at ``version``), not a programming error."""
-    if version not in grammar.BMTR_VERSIONS:
-        versions = ", ".join(map(str, grammar.BMTR_VERSIONS))
-        raise EncodeError(f"BMTR version {version} cannot be written (the versions are {versions})",
-                          parts=("version",))
+def _writable(version: object) -> int:
+    """``version`` as an int; one the grammar has no layout for is bad input (an
+    :class:`EncodeError` at ``version``), not a programming error, and so is one
+    that merely equals a version (``5.0``, ``True``: construct fails on them)."""
+    if isinstance(version, int | np.integer) and not isinstance(version, bool) \
+            and version in grammar.BMTR_VERSIONS:
+        return int(version)
+    versions = ", ".join(map(str, grammar.BMTR_VERSIONS))
+    raise EncodeError(f"BMTR version {version!r} cannot be written (the versions are {versions})",
+                      parts=("version",))
 
 
 def binarise(anim: Animation, version: int = 5, skeleton: SkeletonSpec = None, *,
@@ -541,7 +544,7 @@ def binarise(anim: Animation, version: int = 5, skeleton: SkeletonSpec = None, *
     binarised file spells them. A decoded BMTR animation written unchanged,
     at its own version and hierarchy, gives back its bytes; what changed is
     written fresh."""
-    _writable(version)
+    version = _writable(version)
     if version < 4 and anim.properties:
         raise EncodeError(f"BMTR version {version} holds no keystones, and the animation has "
                           f"{len(anim.properties)} properties: write version 4 or 5, or drop them",
@@ -679,7 +682,7 @@ def build_bmtr(
     1.0), ``frame_bones`` maps frames to their own bone count (records cut, or
     padded with rest poses).
     """
-    _writable(version)
+    version = _writable(version)
     recs = records(quaternions, translations)
     time_values = _resized(np.asarray(times, np.float32), len(times) if n_times is None else n_times, np.float32(1))
     rest = records(np.array(REST), np.zeros(3))
