@@ -258,6 +258,24 @@ def test_ignore_wins_a_tie_and_extend_select_adds():
         Checker("OFP2_ManSkeleton")  # every option by name
 
 
+def test_a_selection_may_be_any_iterable_of_str_and_nothing_else(tmp_path):
+    """A generator was read by the first step only (the skeleton test): the checker
+    got none of its codes, ran no rule and called a broken file clean."""
+    data = build_example({"bones": ["a"], "times": [1, 0]})  # RTM101: times going back
+    assert [d.code for d in check(data, select=["RTM101"])] == ["RTM101"]
+    for select in ((c for c in ["RTM101"]), iter(["RTM101"]), {"RTM101"}, ("time-order",)):
+        assert [d.code for d in check(data, select=select)] == ["RTM101"]
+    assert check(data, select="RTM101,RTM102", ignore=(c for c in ["RTM101"])) == []
+    path = tmp_path / "a.rtm"
+    path.write_bytes(data)
+    assert [d.code for d in check(tmp_path, select=(c for c in ["RTM101"]))] == ["RTM101"]
+    for bad in (101, [101], b"RTM1", [None]):
+        with pytest.raises(TypeError, match="select: expected codes, prefixes or slugs as str"):
+            check(data, select=bad)
+    with pytest.raises(TypeError, match="ignore: expected codes"):
+        select_codes(ignore=[1])
+
+
 def test_the_checker_counts_the_rules_it_is_told_to_count():
     from rtmschema.checks.checker import Checker
     from rtmschema.checks.diagnostics import Counted

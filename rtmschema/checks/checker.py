@@ -40,13 +40,25 @@ class Selection(NamedTuple):
     ignore: Codes = None
 
 
-def _selectors(codes: Codes, what: str) -> list[tuple[int, frozenset[str]]]:
+def listed(codes: Codes, what: str) -> list[str] | None:
+    """The selectors of ``codes`` (a comma-separated str or an iterable of them) as a
+    list, None kept: a generator is then read by every step that reads a selection
+    (it would give its codes to the first only, and the rest would select nothing)."""
     if codes is None:
-        return []
-    if isinstance(codes, str):
-        codes = codes.split(",")
+        return None
     try:
-        return [selector_codes(code.strip()) for code in codes if code.strip()]
+        found = codes.split(",") if isinstance(codes, str) else list(codes)
+    except TypeError:  # not iterable
+        found = [codes]  # type: ignore[list-item]
+    odd = [code for code in found if not isinstance(code, str)]
+    if odd:
+        raise TypeError(f"{what}: expected codes, prefixes or slugs as str, got {odd[0]!r}")
+    return [code.strip() for code in found if code.strip()]
+
+
+def _selectors(codes: Codes, what: str) -> list[tuple[int, frozenset[str]]]:
+    try:
+        return [selector_codes(code) for code in listed(codes, what) or ()]
     except ValueError as exc:
         raise ValueError(f"{what}: {exc}") from None
 
@@ -84,8 +96,7 @@ def skeleton_only(select: Codes) -> list[str]:
     """Why each ``select`` entry whose every rule needs a skeleton (RTM4xx) would
     check nothing without one: a file is then reported clean of rules never run."""
     specs = rule_specs()
-    entries = [c.strip() for c in (select.split(",") if isinstance(select, str) else select or ())
-               if c.strip()]
+    entries = listed(select, "select") or []
     found = []
     for entry, (_, codes) in zip(entries, _selectors(entries, "select")):
         chosen = [specs[code] for code in sorted(codes)]

@@ -28,7 +28,7 @@ from ..limits import DEFAULT as DEFAULT_LIMITS, Limits
 from ..schema import rule_specs
 from ..skeleton import Skeleton
 from . import rules as _rules
-from .checker import Checker, Codes, select_codes, skeleton_only
+from .checker import Checker, Codes, listed, select_codes, skeleton_only
 from .diagnostics import Counted, Diagnostic, Severity
 from .files import Input, expand, read_input
 from .report import FileResult
@@ -251,6 +251,7 @@ def check(source: Source, *, skeleton: Skeleton | str | None = None, select: Cod
     A folder is checked as ``rtmschema check FOLDER`` does: its animations, and the
     configs of the addons in it (RTM7xx; each animation against the skeletons the
     configs choose, unless ``skeleton`` is given). Every finding then has its ``file``."""
+    select, ignore = listed(select, "select"), listed(ignore, "ignore")
     if isinstance(source, (str, os.PathLike)) and os.path.isdir(source):
         return list(diagnostics(check_tree([source], skeleton=skeleton, select=select,
                                            ignore=ignore, limits=limits)))
