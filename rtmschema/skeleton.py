@@ -200,11 +200,16 @@ class Skeleton:
         return cls.repaired(spelled, pairs)[0]
 
     @classmethod
-    def resolve(cls, spec: str | Skeleton) -> Skeleton:
+    def resolve(cls, spec: str | os.PathLike[str] | Skeleton) -> Skeleton:
         """The skeleton for ``--skeleton NAME|model.cfg[:Class]``: a builtin name, or a
-        path to a model.cfg with an optional ``:Class``."""
+        path (a str or a path object) to a model.cfg with an optional ``:Class``."""
         if isinstance(spec, Skeleton):
             return spec
+        if isinstance(spec, os.PathLike):
+            spec = os.fspath(spec)
+        if not isinstance(spec, str):
+            raise TypeError(f"a skeleton is a Skeleton, a builtin name or a model.cfg path, "
+                            f"not {type(spec).__name__}")
         if spec.lower() in _BUILTINS:
             return cls.builtin(spec)
         match = _PATH_CLASS.fullmatch(spec)

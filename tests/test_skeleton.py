@@ -198,6 +198,20 @@ def test_resolve_path_without_class(tmp_path: Path) -> None:
     assert Skeleton.resolve(str(path)).bones == ("a",)
 
 
+def test_resolve_a_path_object(tmp_path: Path) -> None:
+    """As every other path the library takes: a pathlib.Path was an AttributeError."""
+    import rtmschema
+
+    path = tmp_path / "model.cfg"
+    path.write_text('class CfgSkeletons { class Only { skeletonBones[] = {"a", ""}; }; };')
+    assert Skeleton.resolve(path).bones == ("a",)
+    data = rtmschema.dumps(rtmschema.Animation(("b",), np.zeros(1, np.float32), np.zeros((1, 1, 4, 3), np.float32)))
+    assert [d.code for d in rtmschema.check(data, select="RTM401", skeleton=path)] == ["RTM401"]
+    for spec in (5, None, ["OFP2_ManSkeleton"]):
+        with pytest.raises(TypeError, match="a skeleton is a Skeleton, a builtin name or a model.cfg path"):
+            Skeleton.resolve(spec)
+
+
 def test_resolve_unknown_class_in_a_file() -> None:
     with pytest.raises(ConfigError, match="no skeleton 'Nope' in CfgSkeletons; it defines: Default, "):
         Skeleton.resolve(f"{DATA / 'vehicle_model.cfg'}:Nope")

@@ -29,6 +29,7 @@ What ``loads`` accepts, and what only :func:`decode` reads (for the checker):
 
 from __future__ import annotations
 
+import os
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -46,7 +47,7 @@ from ..skeleton import DEFAULT_SKELETON, Skeleton
 #: The most bytes an ``RTM_MDAT`` property name or value holds (a u8 length).
 _PROPERTY_TEXT = 255
 
-SkeletonSpec = Skeleton | str | None
+SkeletonSpec = Skeleton | str | os.PathLike[str] | None
 
 
 def resolve_skeleton(skeleton: SkeletonSpec) -> Skeleton:

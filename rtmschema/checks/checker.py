@@ -24,6 +24,8 @@ from ..schema import rule_specs
 from ..schema.settings import selector_codes
 
 if TYPE_CHECKING:
+    import os
+
     from ..skeleton import Skeleton
 
 Codes = str | Iterable[str] | None
@@ -114,7 +116,7 @@ class Checker:
     ``limits`` bound what one file may make it read and allocate
     (:class:`~rtmschema.limits.Limits`; default :data:`rtmschema.limits.DEFAULT`)."""
 
-    def __init__(self, *, skeleton: Skeleton | str | None = None, select: Codes = None,
+    def __init__(self, *, skeleton: Skeleton | str | os.PathLike[str] | None = None, select: Codes = None,
                  ignore: Codes = None, limits: Limits | None = None) -> None:
         if skeleton is not None:
             from ..skeleton import Skeleton

@@ -141,7 +141,7 @@ def _addon_diagnostics(addons: Addons, codes: Iterable[str], limits: Limits) -> 
     return out
 
 
-def iter_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | str | None = None,
+def iter_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | str | os.PathLike[str] | None = None,
               select: Codes = None, ignore: Codes = None, configs: bool = True, jobs: int = 1,
               excluded: Callable[[str], bool] | None = None, force_exclude: bool = False,
               progress: Progress | None = None, limits: Limits | None = None,
@@ -197,7 +197,7 @@ def iter_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | s
                     if excluded is None or not excluded(r.path))
 
 
-def check_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | str | None = None,
+def check_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | str | os.PathLike[str] | None = None,
                select: Codes = None, ignore: Codes = None, configs: bool = True,
                jobs: int = 1, progress: Progress | None = None, limits: Limits | None = None,
                note: Callable[[str], None] | None = None) -> list[FileResult]:
@@ -237,7 +237,7 @@ def diagnostics(results: Iterable[FileResult]) -> Iterator[Diagnostic]:
             yield d if d.file else replace(d, file=r.path)
 
 
-def check(source: Source, *, skeleton: Skeleton | str | None = None, select: Codes = None,
+def check(source: Source, *, skeleton: Skeleton | str | os.PathLike[str] | None = None, select: Codes = None,
           ignore: Codes = None, limits: Limits | None = None) -> list[Diagnostic]:
     """Every finding on ``source`` (a path, a binary file object or bytes),
     sorted by offset; ``[]`` for a clean file. Bad bytes never raise: a fault
