@@ -50,6 +50,18 @@ class Preserved:
         return self.frames["Components"]["BoneName"]
 
 
+def frozen(array: np.ndarray) -> np.ndarray:
+    """``array`` read-only, as a view that numpy will not make writeable again: the
+    array and the array it views are made read-only (an array that owns its memory
+    may be set writeable again, and so may a view of a writeable one). A decoded
+    animation is written back by comparing it with what was decoded, which an
+    edit in place would change too: the edit would be lost."""
+    if isinstance(array.base, np.ndarray):
+        array.base.flags.writeable = False
+    array.flags.writeable = False
+    return array.view()
+
+
 def _float32(name: str, value: object, shape: tuple[int | None, ...]) -> np.ndarray:
     if isinstance(value, np.ndarray):
         if value.dtype != np.float32:

@@ -19,7 +19,7 @@ import numpy as np
 
 from . import grammar, layout
 from .animation import ENCODING, Animation, Preserved, Property
-from .animation import paused_gc, properties as make_properties
+from .animation import frozen, paused_gc, properties as make_properties
 from .errors import (
     DecodeError,
     PathPart,
@@ -65,11 +65,6 @@ def _records(matrices: np.ndarray) -> np.ndarray:
     copies one block per matrix instead of twelve floats."""
     f, b = matrices.shape[:2]
     return matrices.reshape(f, b, 12).view(f"V{12 * matrices.itemsize}")
-
-
-def _readonly(*arrays: np.ndarray) -> None:
-    for arr in arrays:
-        arr.flags.writeable = False
 
 
 def _truncated(data: bytes, dtype: np.dtype, start: int, prefix: list[PathPart],
@@ -182,7 +177,7 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, 
     transforms = np.empty((have_frames, have_bones, 4, 3), np.float32)
     _records(transforms)[...] = _records(_matrices(components))
     displacement = _floats(header["Vertex"][None])[0].copy()
-    _readonly(times, transforms, displacement)
+    times, transforms, displacement = map(frozen, (times, transforms, displacement))
     animation = Animation(
         bones=_names(names),
         times=times,

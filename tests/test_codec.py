@@ -266,10 +266,17 @@ def test_a_bone_name_of_32_bytes_without_nul():
 
 
 def test_decoded_arrays_are_read_only():
-    for data in (rtmschema.dumps(make_animation(2, 2)), _with_mdat()):
+    """Not merely flagged: numpy lets an array that owns its memory be set writeable
+    again, and a BMTR animation edited so was written back with its old poses."""
+    for data in (rtmschema.dumps(make_animation(2, 2)), _with_mdat(), rtmschema.dumps(make_animation(2, 0)),
+                 rtmschema.dumps(Animation(("pelvis",), np.zeros(2, np.float32),
+                                           np.tile(np.eye(4, 3, dtype=np.float32), (2, 1, 1, 1))),
+                                 format="BMTR")):
         anim = rtmschema.loads(data)
         for arr in (anim.times, anim.transforms, anim.displacement):
             assert not arr.flags.writeable
+            with pytest.raises(ValueError, match="cannot set WRITEABLE flag"):
+                arr.flags.writeable = True
 
 
 def test_decode_and_loads_take_skeleton_by_name_and_limits_only_by_name():

@@ -35,7 +35,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..animation import Animation, Property, properties
+from ..animation import Animation, Property, frozen, properties
 from .reader import BmtrData, convert, first_fault, read_bmtr
 from ..decoded import Decoded
 from ..errors import CorruptError, DecodeError, PathPart
@@ -126,16 +126,15 @@ def decode(data: bytes, skeleton: SkeletonSpec = None, *, limits: Limits | None 
     bones, properties, cut = _plain_fields(bmtr)
     if cut is not None and (error is None or cut.offset < error.offset):
         error = cut
-    times = bmtr.times[:bmtr.n_frames]
-    for arr in (times, transforms, bmtr.displacement):
-        arr.flags.writeable = False  # as plain files decode: the source below is compared with them
+    # as plain files decode: the source below is compared with them
+    times, transforms, displacement = map(frozen, (bmtr.times[:bmtr.n_frames], transforms, bmtr.displacement))
     unknown = tuple(np.flatnonzero(mapping < 0).tolist())
     source = BmtrSource(bmtr, skel, unknown, transforms, properties)
     animation = Animation(
         bones,
         times,
         transforms,
-        bmtr.displacement,
+        displacement,
         properties,
         format="BMTR",
         version=bmtr.version or None,
