@@ -13,11 +13,28 @@ an explicit stack, never recursion.
 from __future__ import annotations
 
 import os
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from pathlib import Path
 from typing import NamedTuple
 
 from .display import shown
+
+
+#: Paths to search: one path, or any iterable of them.
+Paths = str | os.PathLike[str] | Iterable[str | os.PathLike[str]]
+
+
+def path_list(paths: Paths) -> list[str | os.PathLike[str]]:
+    """``paths`` as a list, one path (a str or a path object) as a list of one, never
+    its characters: ``"/work/anims"`` iterated is ``"/"``, ``"w"``, ..., and ``"/"``
+    is the whole file system."""
+    if isinstance(paths, str | os.PathLike):
+        return [paths]
+    found = list(paths)
+    odd = [p for p in found if not isinstance(p, str | os.PathLike)]
+    if odd or isinstance(paths, bytes):
+        raise TypeError(f"expected paths as str or path objects, got {(odd or [paths])[0]!r}")
+    return found
 
 
 class Listing(NamedTuple):

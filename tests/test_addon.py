@@ -215,6 +215,26 @@ def test_no_config_and_a_file_named_alone_check_animations_alone(tmp_path):
     assert [(r.path, r.diagnostics) for r in alone] == [(str(folder / "A/anims/walk.rtm"), [])]
 
 
+def test_one_folder_given_alone_is_that_folder_not_its_characters(tmp_path, monkeypatch):
+    """A str was iterated a character at a time: "/", "w", ... and "/" is the whole
+    file system (Addons.read("/work/addons") read for minutes)."""
+    from rtmschema.config.model import skeletons_for
+
+    folder = tree(tmp_path / "mods")
+    monkeypatch.chdir(tmp_path)  # "mods" by its characters names nothing here
+    listed = [(r.path, r.diagnostics) for r in check_tree(["mods"])]
+    assert listed and [(r.path, r.diagnostics) for r in check_tree("mods")] == listed
+    assert [(r.path, r.diagnostics) for r in check_tree(Path("mods"))] == listed
+    assert Addons.read("mods").files_read == Addons.read(["mods"]).files_read != {}
+    rtm = folder / "A" / "anims" / "walk.rtm"
+    assert skeletons_for(rtm, "mods") == skeletons_for(rtm, ["mods"]) != []
+    from rtmschema.folders import path_list
+
+    for bad in (b"/work", [b"/work"], [1]):
+        with pytest.raises(TypeError, match="expected paths as str or path objects"):
+            path_list(bad)
+
+
 def test_skeleton_overrides_the_configs_choice(tmp_path):
     folder = tree(tmp_path)
     found = findings(folder, skeleton="OFP2_ManSkeleton", select="RTM403")  # 3 bones of many

@@ -25,6 +25,7 @@ from ..config.model import Addons
 from ..errors import RtmError
 from ..fileio import read_regular, reason
 from ..limits import DEFAULT as DEFAULT_LIMITS, Limits
+from ..folders import Paths, path_list
 from ..schema import rule_specs
 from ..skeleton import Skeleton
 from . import rules as _rules
@@ -141,7 +142,7 @@ def _addon_diagnostics(addons: Addons, codes: Iterable[str], limits: Limits) -> 
     return out
 
 
-def iter_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | str | os.PathLike[str] | None = None,
+def iter_tree(paths: Paths, *, skeleton: Skeleton | str | os.PathLike[str] | None = None,
               select: Codes = None, ignore: Codes = None, configs: bool = True, jobs: int = 1,
               excluded: Callable[[str], bool] | None = None, force_exclude: bool = False,
               progress: Progress | None = None, limits: Limits | None = None,
@@ -157,7 +158,7 @@ def iter_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | s
     the findings of the rules in ``counted`` are only counted (:class:`FileResult`'s
     ``counted``; not with ``per_file``). Closing the generator early stops the workers."""
     limits = limits or DEFAULT_LIMITS
-    paths = [os.fspath(p) for p in paths]
+    paths = [os.fspath(p) for p in path_list(paths)]
     override = Skeleton.resolve(skeleton) if skeleton is not None else None
     chosen = select_codes(select, ignore)
     specs = rule_specs()
@@ -197,7 +198,7 @@ def iter_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | s
                     if excluded is None or not excluded(r.path))
 
 
-def check_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | str | os.PathLike[str] | None = None,
+def check_tree(paths: Paths, *, skeleton: Skeleton | str | os.PathLike[str] | None = None,
                select: Codes = None, ignore: Codes = None, configs: bool = True,
                jobs: int = 1, progress: Progress | None = None, limits: Limits | None = None,
                note: Callable[[str], None] | None = None) -> list[FileResult]:

@@ -12,9 +12,9 @@
 from __future__ import annotations
 
 import os
-from collections.abc import Iterable
 from pathlib import Path
 
+from ..folders import Paths
 from .addon import Tree
 from .classes import ConfigClass, ConfigError, Property, parse_mapped
 from .preprocess import Loc, Preprocessor
@@ -22,7 +22,7 @@ from .preprocess import Loc, Preprocessor
 __all__ = ["ConfigClass", "ConfigError", "Loc", "Property", "load", "read"]
 
 
-def read(path: str | os.PathLike[str], folders: Iterable[str | os.PathLike[str]] | None = None
+def read(path: str | os.PathLike[str], folders: Paths | None = None
          ) -> tuple[ConfigClass, list[ConfigError]]:
     """A config file with what it includes (relative paths, and game paths into the
     addons under ``folders``, by default the addon it is in and those beside it) as an
@@ -38,7 +38,7 @@ def read(path: str | os.PathLike[str], folders: Iterable[str | os.PathLike[str]]
     return root, problems + errors
 
 
-def load(path: str | os.PathLike[str], folders: Iterable[str | os.PathLike[str]] | None = None
+def load(path: str | os.PathLike[str], folders: Paths | None = None
          ) -> ConfigClass:
     """:func:`read`, raising the first error as :class:`ConfigError` (an include outside
     the addons, RTM708, is not one: it is left out)."""

@@ -27,7 +27,7 @@ from pathlib import Path
 from typing import NamedTuple
 
 from ..fileio import open_regular
-from ..folders import real, walk as walk_folders
+from ..folders import Paths, path_list, real, walk as walk_folders
 
 PREFIX_FILES = ("$pboprefix$", "$pboprefix$.txt")
 #: HEMTT's folder of headers by game path, beside a project's ``addons`` folder.
@@ -159,13 +159,14 @@ class Tree:
         self._aliases: list[tuple[str, Root]] = []
 
     @classmethod
-    def find(cls, folders: Iterable[str | os.PathLike[str]]) -> Tree:
-        """The roots at or below each folder (the topmost folder with a config.cpp)."""
+    def find(cls, folders: Paths) -> Tree:
+        """The roots at or below each folder (the topmost folder with a config.cpp);
+        one folder may be given alone."""
         roots: list[Root] = []
         tops: dict[Path, Root] = {}  # by its real folder: a folder's root is one of its own
         loose: list[Path] = []
         includes: dict[Path, Root] = {}  # by real folder
-        for folder in folders:
+        for folder in path_list(folders):
             current: Root | None = None
             project = _project_of(Path(folder))
             if project is not None:  # a folder inside a HEMTT project: its include folder

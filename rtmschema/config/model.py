@@ -30,7 +30,7 @@ from typing import NamedTuple
 
 import yaml
 
-from ..folders import real
+from ..folders import Paths, real
 from ..skeleton import Skeleton, SkeletonError
 from .addon import Resolved, Tree, folders_around
 from .classes import MAX_ERRORS, ConfigClass, Property, parse_mapped
@@ -166,7 +166,7 @@ class Addons:
     _uses: dict[Path, list[Reference]] = field(default_factory=dict, repr=False)
 
     @classmethod
-    def read(cls, folders: Iterable[str | os.PathLike[str]]) -> Addons:
+    def read(cls, folders: Paths) -> Addons:
         self = cls(Tree.find(folders))
         units = [(root, config) for root in self.tree.roots for config in root.configs()]
         prepared = [(config, *self._preprocess(config)) for _, config in units]
@@ -459,7 +459,7 @@ class Addons:
         return [p for p in self.tree.rtm_files() if real(p) not in used]
 
 
-def skeletons_for(rtm: str | os.PathLike[str], folders: Iterable[str | os.PathLike[str]] | None = None
+def skeletons_for(rtm: str | os.PathLike[str], folders: Paths | None = None
                   ) -> list[tuple[Choice, Skeleton | None]]:
     """The skeletons the configs choose for one animation (e.g. to preview it), each with
     the choice (class, file and line) that made it: :meth:`Addons.skeletons_of` over
