@@ -69,7 +69,7 @@ class _Source:
         return Loc(self.path, line, offset - self.line_starts[line - 1] + 1)
 
 
-@dataclass
+@dataclass(repr=False)
 class Mapped:
     """Preprocessed text and, for every run of it, where it came from.
 
@@ -83,6 +83,10 @@ class Mapped:
     starts: list[int] = field(default_factory=list)
     spans: list[tuple[_Source, int, bool]] = field(default_factory=list)
     size: int = 0
+
+    def __repr__(self) -> str:
+        # Not its text: every Property of a config holds it, and would show it whole.
+        return f"<Mapped: {self.size} characters in {len(self.spans)} spans>"
 
     def add(self, text: str, source: _Source, offset: int, literal: bool) -> None:
         if text:
