@@ -30,7 +30,7 @@ from .errors import (
 )
 from .decoded import Decoded
 from .fileio import Source, Target, as_bytes, read_source, write_target
-from .limits import DEFAULT as DEFAULT_LIMITS, Limits
+from .limits import Limits, checked_limits
 from .walk import Spans, Walk
 
 if TYPE_CHECKING:
@@ -103,7 +103,7 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, 
     :class:`~rtmschema.errors.LimitError` (a plain file takes a fixed multiple
     of its size, see the README).
     """
-    data = as_bytes(data)
+    data, limits = as_bytes(data), checked_limits(limits)
     if _is_bmtr(data):
         from .bmtr import codec as bmtr_codec
 
@@ -185,7 +185,7 @@ def loads(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, *
           limits: Limits | None = None) -> Animation:
     """Decode a whole RTM file, plain or BMTR (``skeleton`` and ``limits`` as
     for :func:`decode`); raises :class:`~rtmschema.DecodeError` on any fault."""
-    data = as_bytes(data)
+    data, limits = as_bytes(data), checked_limits(limits)
     if _is_bmtr(data):
         from .bmtr import codec as bmtr_codec
 
@@ -200,7 +200,7 @@ def load(source: Source, skeleton: SkeletonSpec = None, *, limits: Limits | None
     """:func:`loads` of a path or a binary file object; one larger than
     ``limits.file_bytes`` raises :class:`~rtmschema.fileio.FileTooLargeError`
     before it is read."""
-    limits = limits or DEFAULT_LIMITS
+    limits = checked_limits(limits)
     return loads(read_source(source, limits.file_bytes), skeleton, limits=limits)
 
 

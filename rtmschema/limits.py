@@ -43,3 +43,13 @@ class Limits:
 
 
 DEFAULT = Limits()
+
+
+def checked_limits(limits: Limits | None) -> Limits:
+    """``limits``, or :data:`DEFAULT` for None; anything else is a TypeError up front
+    (an int or a dict failed later as an AttributeError, or for a plain file never)."""
+    if limits is None:
+        return DEFAULT
+    if not isinstance(limits, Limits):
+        raise TypeError(f"limits must be a rtmschema.limits.Limits, not {type(limits).__name__}")
+    return limits

@@ -378,3 +378,17 @@ def test_decode_and_loads_take_bytes_like_data_only():
     assert peak < 2**20
     with pytest.raises(TypeError, match=r"\(a path or a file object: load\(\) reads it\)"):
         rtmschema.loads(pathlib.Path("walk.rtm"))
+
+
+def test_limits_of_another_kind_are_a_type_error_up_front(tmp_path):
+    """A plain file needs no memory limit, so limits=5 passed for one and failed for
+    a BMTR file or a path (AttributeError: 'int' object has no attribute 'file_bytes')."""
+    data = rtmschema.dumps(make_animation(2, 2))
+    path = tmp_path / "a.rtm"
+    path.write_bytes(data)
+    for limits in (5, {"file_bytes": 1}, "64MiB"):
+        for call in (lambda: rtmschema.loads(data, limits=limits), lambda: rtmschema.decode(data, limits=limits),
+                     lambda: rtmschema.load(path, limits=limits), lambda: rtmschema.check(data, limits=limits),
+                     lambda: rtmschema.check(tmp_path, limits=limits)):
+            with pytest.raises(TypeError, match="limits must be a rtmschema.limits.Limits"):
+                call()

@@ -25,7 +25,7 @@ from construct import Container, FormatField, IfThenElse, evaluate
 from .. import grammar
 from . import lzo
 from ..layout import BMTR_PATH_NAMES, dtype_of, unwrap
-from ..limits import DEFAULT, Limits
+from ..limits import Limits, checked_limits
 from ..walk import Parts, Records, Walk
 from ..errors import (
     CorruptError,
@@ -324,7 +324,7 @@ def read_bmtr(data: bytes, limits: Limits | None = None) -> tuple[BmtrData, Deco
     fault, or the bytes after the last frame) beside what came before it.
     ``limits`` bounds the memory the declared counts may take."""
     data = bytes(data)
-    limits = limits or DEFAULT
+    limits = checked_limits(limits)
     reader = _Reader(data, limits.memory_for(len(data)), limits)
     walk = reader.walk
     error: DecodeError | None = None

@@ -19,7 +19,7 @@ from ..codec import decode
 from .diagnostics import Counted, Diagnostic, Severity
 from ..errors import render_path
 from ..fileio import Source, read_source
-from ..limits import DEFAULT as DEFAULT_LIMITS, Limits
+from ..limits import Limits, checked_limits
 from ..schema import rule_specs
 from ..schema.settings import selector_codes
 
@@ -122,7 +122,7 @@ class Checker:
             from ..skeleton import Skeleton
             skeleton = Skeleton.resolve(skeleton)
         self.skeleton = skeleton
-        self.limits = limits or DEFAULT_LIMITS
+        self.limits = checked_limits(limits)
         metadata = rule_specs()
         # The rules on one file; those on a tree (configs, scope "addon") run in checks.tree.
         self.codes = [c for c in select_codes(select, ignore) if metadata[c].scope != "addon"]

@@ -24,7 +24,7 @@ from ..fileio import Source
 from ..config.model import Addons
 from ..errors import RtmError
 from ..fileio import read_regular, reason
-from ..limits import DEFAULT as DEFAULT_LIMITS, Limits
+from ..limits import DEFAULT as DEFAULT_LIMITS, Limits, checked_limits
 from ..folders import Paths, path_list
 from ..schema import rule_specs
 from ..skeleton import Skeleton
@@ -157,7 +157,7 @@ def iter_tree(paths: Paths, *, skeleton: Skeleton | str | os.PathLike[str] | Non
     on each animation (default :func:`check_animation`; it runs in the workers), and
     the findings of the rules in ``counted`` are only counted (:class:`FileResult`'s
     ``counted``; not with ``per_file``). Closing the generator early stops the workers."""
-    limits = limits or DEFAULT_LIMITS
+    limits = checked_limits(limits)
     paths = [os.fspath(p) for p in path_list(paths)]
     override = Skeleton.resolve(skeleton) if skeleton is not None else None
     chosen = select_codes(select, ignore)
