@@ -138,6 +138,15 @@ def test_cli_exits_0_on_a_component_whose_macros_are_outside(tmp_path):
     assert "RTM710" not in done.stdout
 
 
+def test_cli_exits_0_on_a_config_ending_in_a_macro_of_an_include_outside(tmp_path):
+    write_tree({"A/config.cpp": '#include "\\x\\y\\z.hpp"\nclass A { x = 1; };\nPBO_URL'}, tmp_path)
+    done = cli("A", "--show-info", cwd=tmp_path)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert done.stdout.splitlines()[1].startswith(
+        f"{Path('A') / 'config.cpp'}:3:1: RTM708 info A\\config.cpp: not read: PBO_URL is used "
+        "as a macro, and no #include read defines it; the statement up to line 3 is not read")
+
+
 @pytest.mark.parametrize(("config", "code"), [
     # a real syntax error stays one, include read or not
     ('#include "\\x\\y\\z.hpp"\nclass A { looped 0; };\n', "RTM710"),
@@ -149,6 +158,12 @@ def test_cli_exits_0_on_a_component_whose_macros_are_outside(tmp_path):
     # only an include not read makes it a macro use
     ('#include "\\x\\y\\z.hpp"\nclass A { class GVAR(x) {}; };\n', "RTM708"),
     ('#include "missing.hpp"\nclass A { class GVAR(x) {}; };\n', "RTM708"),
+    # a word alone at the end of the file or of its class, as before the next statement
+    ('#include "\\x\\y\\z.hpp"\nPBO_URL', "RTM708"),
+    ('#include "\\x\\y\\z.hpp"\nPBO_URL\n\n', "RTM708"),
+    ('#include "\\x\\y\\z.hpp"\nclass A { x = 1; PBO_URL };\n', "RTM708"),
+    ("// every include read\nPBO_URL", "RTM710"),
+    ("// every include read\nclass A { x = 1; PBO_URL };\n", "RTM710"),
 ])
 def test_what_counts_as_a_macro_use_of_an_unread_include(tmp_path, config, code):
     write_tree({"A/config.cpp": config}, tmp_path)
@@ -444,3 +459,71 @@ def test_a_relative_include_climbs_no_further_than_the_addons_beside_it(tmp_path
     run = cli("--show-info", "mod/addons/a", cwd=tmp_path)
     assert "secret.hpp" not in run.stdout.replace('"..\\..\\..\\secret.hpp"', "")
     assert run.stdout.endswith("2 files checked, 1 clean: 0 errors, 0 warnings, 1 info\n")
+
+
+def test_what_comes_before_the_first_unread_include_is_not_blamed_on_it(tmp_path):
+    # the hint went on every error, and a word before the #include was taken for its macro
+    write_tree({"A/config.cpp": ('class A { x = ; };\nFOO;\n'
+                                 'class Outer {\n#include "\\x\\y.hpp"\n};\n'
+                                 'class B { y = ; };\nBAR;\n')}, tmp_path)
+    done = cli("A", "--show-info", cwd=tmp_path)
+    config = Path("A") / "config.cpp"
+    hint = f"; an #include was not read (at {config}:4:1)"
+    assert done.returncode == 1 and done.stdout.splitlines()[:-1] == [
+        f"{config}:1:15: RTM710 error A: expected a value, found ';'",
+        f"{config}:2:4: RTM710 error A\\config.cpp: expected '=' after 'FOO', found ';'",
+        f"{config}:4:1: RTM708 info #include: #include \"\\x\\y.hpp\" is outside the checked "
+        "tree; not read (macros it defines stay undefined)",
+        f"{config}:6:15: RTM710 error B: expected a value, found ';'{hint}",
+        f"{config}:7:1: RTM708 info A\\config.cpp: not read: BAR is used as a macro, and no "
+        f"#include read defines it; the statement up to line 7 is not read{hint}"]
+
+
+def test_a_config_that_stops_says_what_it_did_not_read_and_counts_none_of_it_clean(tmp_path):
+    # the files such a config includes got no finding: one past the syntax errors' cap
+    # was even counted clean, unread
+    bomb = "".join(f"#define M{i} M{i - 1}\n" for i in range(1, 80)) + "class B { x = M79; };\n"
+    write_tree({"bomb/config.cpp": '#include "a.hpp"\n' + bomb + '#include "b.hpp"\n',
+                "bomb/a.hpp": "class InA { x = ; };\n", "bomb/b.hpp": "class InB { x = ; };\n",
+                "capped/config.cpp": ('#include "a.hpp"\n' + "bad bad;\n" * 55
+                                      + '#include "b.hpp"\n#include "c.hpp"\n'),
+                "capped/a.hpp": "class InA { x = 1; };\n",
+                "capped/b.hpp": "class InB { x = ; };\n", "capped/c.hpp": ""}, tmp_path)
+    done = cli("--show-info", "bomb", "capped", cwd=tmp_path)
+    lines = done.stdout.splitlines()
+    assert done.returncode == 1 and [line for line in lines if "not read" in line] == [
+        f"{Path('bomb') / 'config.cpp'}:81:15: RTM710 error macro: macros nest deeper than 64 "
+        "(at 'M15'); expansion stopped; bomb\\config.cpp is not read, nor the files it includes "
+        "(bomb\\a.hpp)",
+        f"{Path('capped') / 'config.cpp'}:51:5: RTM710 error capped\\config.cpp: 50 syntax errors; "
+        "the rest of the config is not read, nor the files it includes after this "
+        "(capped\\b.hpp, capped\\c.hpp)"]
+    # checked: the two configs and capped/a.hpp, read before the cap (the one clean)
+    assert lines[-1] == "3 files checked, 1 clean: 52 errors, 0 warnings, 0 info"
+
+
+def test_a_config_past_the_size_limit_is_said_not_counted_clean(tmp_path, monkeypatch):
+    # a config too large for MAX_OUTPUT_CHARS stopped without a word, and was clean
+    from rtmschema.config import preprocess
+    monkeypatch.setattr(preprocess, "MAX_OUTPUT_CHARS", 1000)
+    write_tree({"A/config.cpp": '#include "a.hpp"\n' + "class C { x = 1; };\n" * 100,
+                "A/a.hpp": "class InA { x = ; };\n"}, tmp_path)
+    results = check_tree([str(tmp_path / "A")])
+    assert [(Path(r.path).name, [(d.code, d.line, d.message) for d in r.diagnostics])
+            for r in results] == [("config.cpp", [(
+                "RTM710", 50, "the config is more than 1000 characters, its includes and macros "
+                              "expanded; reading stopped; A\\config.cpp is not read, nor the files "
+                              "it includes (A\\a.hpp)")])]
+
+
+def test_a_header_one_config_stops_before_is_checked_where_another_reads_it(tmp_path):
+    header = '#include "\\B\\common.hpp"\n'
+    write_tree({"A/config.cpp": "bad bad;\n" * 55 + header, "B/config.cpp": header,
+                "B/common.hpp": "class Common { x = ; };\n"}, tmp_path)
+    results = check_tree([str(tmp_path)])
+    assert [(Path(r.path).relative_to(tmp_path).as_posix(), len(r.diagnostics))
+            for r in results] == [("A/config.cpp", 51), ("B/common.hpp", 1),
+                                  ("B/config.cpp", 0)]
+    assert results[0].diagnostics[-1].message.endswith(
+        "the rest of the config is not read, nor the files it includes after this "
+        "(B\\common.hpp)")

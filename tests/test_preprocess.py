@@ -9,6 +9,7 @@ import pytest
 
 from rtmschema.config.classes import parse_mapped
 from rtmschema.config.preprocess import Preprocessor, preprocess, relative_resolver
+from conftest import in_linear_time
 
 
 def run(tmp_path: Path, text: str, **files: str):
@@ -204,19 +205,6 @@ def test_if_on_what_cannot_be_compared_is_a_finding(tmp_path):
     assert (p.code, p.loc.line) == ("RTM710", 1) and "numbers for the last four" in p.message
 
 
-def in_linear_time(make, check, n: int) -> None:
-    """``make`` of sizes n and 10n each passes ``check``, and the larger takes well
-    under a second and not much more than ten times the smaller (a quadratic step
-    takes a hundred times: these took tens of seconds before)."""
-    took = []
-    for size in (n, 10 * n):
-        started = time.perf_counter()
-        result = make(size)
-        took.append(time.perf_counter() - started)
-        check(result)
-    assert took[1] < 1.0 and took[1] < 30 * took[0] + 0.05
-
-
 def test_if_on_a_long_run_of_operators_is_refused_in_linear_time(tmp_path):
     # the old comparison regex backtracked quadratically: 40000 '==' took 24 s
     def check(result):
@@ -303,6 +291,20 @@ def test_a_stray_word_before_a_class_does_not_swallow_it_and_a_skip_says_how_far
         == (1, None, 1)
 
 
+def test_a_word_alone_at_the_end_of_a_file_or_class_is_a_macro_use_as_elsewhere(tmp_path):
+    # it was a syntax error (RTM710), where the same word before a statement is RTM708
+    problems, errors = parse_unread(tmp_path,
+                                    "class A { v = 1;\n  VERSION_CONFIG\n\n};\nPBO_URL\n\n\n")
+    assert [p.code for p in problems] == ["RTM708"]  # the #include
+    assert [(e.code, e.line, e.column, e.reason) for e in errors] == [
+        ("RTM708", 3, 3, "not read: VERSION_CONFIG is used as a macro, and no #include read "
+                         "defines it; the statement up to line 3 is not read"),
+        ("RTM708", 6, 1, "not read: PBO_URL is used as a macro, and no #include read defines "
+                         "it; the statement up to line 6 is not read")]
+    _, errors = parse_unread(tmp_path, "class A { v = 1; };\nclass")
+    assert [(e.code, e.line) for e in errors] == [("RTM710", 3)]  # 'class' is no macro
+
+
 def test_deeply_nested_ifs_are_read_in_linear_time(tmp_path):
     # each line looked at every enclosing #if: n levels around n lines took n * n steps
     def make(n):
@@ -313,3 +315,27 @@ def test_deeply_nested_ifs_are_read_in_linear_time(tmp_path):
         assert problems == [] and mapped.text.count("x = 1;") >= 300
 
     in_linear_time(make, check, 300)
+
+
+@pytest.mark.parametrize("make", [
+    lambda n: "__EXEC(_x = 1;)\n" * (n // 16),  # a statement a line
+    lambda n: "__EXEC(" + "(a)" * (n // 3) + ")\n",  # one statement, every '(' closed
+    lambda n: "__EXEC(" + "(" * n + "\n",  # nothing closed
+    lambda n: "__EXEC(_x = 1;)\r\n" * (n // 17),  # Windows line ends: no run of lines
+])
+def test_memory_is_a_few_bytes_a_character_of_config(tmp_path, make):
+    # a 4 MB config of __EXEC(...) took 343 MB: a string, a tuple and an int object for
+    # each line of the preprocessed text, every logical line kept at once, and a dict
+    # entry for each '(' of the parser's __EXEC scan
+    import tracemalloc
+    text = make(128 * 1024)
+    tracemalloc.start()
+    try:
+        mapped = Preprocessor(relative_resolver).run(tmp_path / "config.cpp", text)
+        _, errors = parse_mapped(mapped)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert [e.code for e in errors] in ([], ["RTM710"])
+    assert mapped.locate(mapped.size - 2).line == text.count("\n")  # still located
+    assert peak < 12 * len(text) + 1_000_000, f"{peak / len(text):.1f} bytes a character"

@@ -14,6 +14,7 @@ statement), so one run reports every error, each at its place.
 from __future__ import annotations
 
 import re
+from array import array
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from typing import NamedTuple, TypeAlias
@@ -42,6 +43,11 @@ class ConfigError(RtmError):
         self.column = column
         self.code = code
         self.class_path = ""  # the class whose body holds the error (set by the parser)
+        #: found at or after the first #include not read, whose macros may be its cause
+        self.after_unread = False
+        #: for the error after which the rest of the config is not read: where that rest
+        #: starts in the preprocessed text
+        self.rest_from: int | None = None
         where = path if line is None else f"{path}:{line}:{column}"
         super().__init__(f"{where}: {reason}")
 
@@ -83,6 +89,10 @@ class ConfigClass:
     defined: bool = True  # False for a class only forward-declared with ``class A;``
     unit: int = 0  # which config (config.cpp with its includes) defined it
     members: dict[str, Property | ConfigClass] = field(default_factory=dict)  # by lower name
+
+    def __repr__(self) -> str:  # not the fields: outer and base lead to the whole tree
+        return (f"<ConfigClass {self.path or '(file)'} at {self.loc}, "
+                f"{len(self.members)} members>")
 
     @property
     def line(self) -> int:
@@ -170,13 +180,14 @@ _EVAL = re.compile(r"__EVAL[ \t]*\(")
 _SQF_PIECE = re.compile(r"[()\"']")
 # What only a macro use left unexpanded makes of a statement: a call ``GVAR(x)`` (never
 # config syntax outside a string), or a word standing alone (``VERSION_CONFIG;``, or
-# ``PBO_URL`` before the next statement's first word).
+# ``PBO_URL`` before the next statement's first word, the '}' closing its class or the end
+# of the file: the statement is cut at the token it broke at, so its end is the file's).
 # A word starts only after a non-word character and is taken whole (possessive), so the
 # search is linear even over a long word (a statement may be the rest of the file).
 # __EXEC and __EVAL are the config parser's own, never a macro.
 _MACRO_USE = re.compile(r"(?<!\w)(?!__EXEC\b|__EVAL\b)([A-Za-z_]\w*+)[ \t]*+\("
                         r"|\A\s*+(?!(?:class|delete|enum|__EXEC|__EVAL)\b)([A-Za-z_]\w*+)\s*+"
-                        r"(?:;|[A-Za-z_])")
+                        r"(?:[;}]|[A-Za-z_]|\Z)")
 # After a word standing alone: a class statement, read rather than skipped with the word.
 _CLASS_NEXT = re.compile(r"\s*+(?=class\b)")
 
@@ -202,6 +213,8 @@ class _Parser:
                  macros_missing: bool = False) -> None:
         self.mapped = mapped
         self.macros_missing = macros_missing
+        # before the first #include not read, its macros are not missing yet
+        self.unread_from = mapped.unread_from or 0
         self.text = mapped.text
         self.root = root
         self.unit = unit
@@ -213,15 +226,17 @@ class _Parser:
         self.first_untold = 0  # where the first of them past MAX_UNREAD is
         self.depth = 0
         self.seen: set[tuple[int, str]] = set()  # (class, property) defined by this unit
-        self.closes: dict[int, int] = {}  # '(' of __EXEC/__EVAL -> after its ')'
         self.unclosed: bytearray | None = None  # 1 at each '(' never closed
 
     def loc(self, pos: int) -> Loc:
         return self.mapped.locate(pos) or Loc(self.path, 1, 1)
 
     def error(self, reason: str, pos: int | None = None) -> ConfigError:
-        loc = self.loc(self.pos if pos is None else pos)
-        return ConfigError(reason, path=loc.file, line=loc.line, column=loc.column)
+        pos = self.pos if pos is None else pos
+        loc = self.loc(pos)
+        error = ConfigError(reason, path=loc.file, line=loc.line, column=loc.column)
+        error.after_unread = self.macros_missing and pos >= self.unread_from
+        return error
 
     def found(self) -> str:
         if self.pos >= len(self.text):
@@ -274,7 +289,10 @@ class _Parser:
                 name, at, resume = use
                 if resume is None:
                     self.recover(start)
-                    skipped = f"the statement up to line {self.loc(self.pos - 1).line} is not read"
+                    last = self.pos - 1  # its last character, not the blank lines after it
+                    while last > at and self.text[last].isspace():  # (recover went over them)
+                        last -= 1
+                    skipped = f"the statement up to line {self.loc(last).line} is not read"
                 else:  # a word alone before a class: the class is read
                     self.pos = resume
                     skipped = "the class after it is read"
@@ -290,8 +308,10 @@ class _Parser:
             self.failed += 1
             self.note(exc, cls)
             if self.failed >= MAX_ERRORS:
-                self.errors.append(self.error(f"{MAX_ERRORS} syntax errors; the rest of the "
-                                              "config is not read"))
+                stop = self.error(f"{MAX_ERRORS} syntax errors; the rest of the config is not "
+                                  "read")
+                stop.rest_from = self.pos
+                self.errors.append(stop)
                 self.pos = len(self.text)
                 return
             self.recover(start)
@@ -302,7 +322,7 @@ class _Parser:
         word, where it is, and where to go on if it stands alone before a ``class``
         (else None: the statement is skipped)."""
         statement = _STRING.sub(lambda m: " " * len(m.group()), self.text[start:self.pos + 1])
-        match = _MACRO_USE.search(statement)
+        match = _MACRO_USE.search(statement, max(0, self.unread_from - start))
         if match is None:
             return None
         if match.group(1):
@@ -374,21 +394,23 @@ class _Parser:
 
     def parenthesised(self, start: int, what: str) -> int:
         """Where the '(' here is closed, for ``__EXEC``/``__EVAL`` (``what``): their text is
-        SQF, whose strings are in "" or ''. Every '(' a scan passes is remembered with its
-        ')', and a later scan jumps over one it knows, so unbalanced uses, each going to
-        the end of the file, are read in linear time overall."""
-        close = self.closes.get(self.pos) or self.scan_parentheses(self.pos)
+        SQF, whose strings are in "" or ''. Unbalanced uses, each going to the end of the
+        file, are read in linear time overall: a scan that finds no ')' marks every '('
+        left open, and a later one stops at a mark (the parser skips past a use that is
+        closed, so the scans of those never overlap)."""
+        close = self.scan_parentheses(self.pos)
         if close is None:
             raise self.error(f"'(' of {what} is not closed with ')'", start)
         return close
 
     def scan_parentheses(self, at: int) -> int | None:
-        """The end of the parenthesis opened at ``at``, or None; remembered for every '('
-        met on the way."""
+        """The end of the parenthesis opened at ``at``, or None (then every '(' still open
+        is marked unclosed)."""
         if self.unclosed is not None and self.unclosed[at]:
             return None
-        text, closes, opened, i = self.text, self.closes, [at], at + 1
-        while opened:
+        # the '(' open, 8 bytes each (a dict of every pair took 100 bytes a '(')
+        text, opened, i = self.text, array("q", [at]), at + 1
+        while True:
             m = _SQF_PIECE.search(text, i)
             if m is None:
                 break
@@ -396,20 +418,17 @@ class _Parser:
             if c == "(":
                 if self.unclosed is not None and self.unclosed[j]:
                     break  # unclosed: so is every '(' still open here
-                if j in closes:
-                    i = closes[j]
-                    continue
                 opened.append(j)
             elif c == ")":
-                closes[opened.pop()] = j + 1
+                opened.pop()
+                if not opened:
+                    return j + 1
             else:
                 end = text.find(c, j + 1)  # "" or '' inside is two strings side by side
                 if end < 0:
                     break
                 j = end
             i = j + 1
-        if not opened:
-            return closes[at]
         if self.unclosed is None:  # a byte per character, not a dict entry per '('
             self.unclosed = bytearray(len(text))
         for j in opened:

@@ -33,7 +33,7 @@ import yaml
 from ..folders import Paths, real
 from ..skeleton import Skeleton, SkeletonError
 from .addon import Resolved, Tree, folders_around
-from .classes import MAX_ERRORS, ConfigClass, Property, parse_mapped
+from .classes import ConfigClass, Property, parse_mapped
 from .modelcfg import skeleton_pairs_located
 from .preprocess import Loc, Mapped, Preprocessor, Problem
 
@@ -124,21 +124,13 @@ def _load_order(root: ConfigClass, units: int) -> list[int]:
     return order
 
 
-def _capped_before(mapped: Mapped, found: list[Issue], named: str) -> bool:
-    """Whether a config's syntax errors reached their cap (MAX_ERRORS, then one saying the
-    rest is not read, at the place it stopped) before any of its text from the file shown
-    as ``named``."""
-    syntax = [i for i in found if i.code == "RTM710"]  # not the RTM708 lines of macro uses
-    if len(syntax) <= MAX_ERRORS:
-        return False
-    stop = syntax[-1].loc  # the last line, saying the rest is not read
-    for (source, offset, literal), part in zip(mapped.spans, mapped.parts):
-        if source.path == named:
-            return False
-        last = source.loc(offset + len(part) - 1) if literal else source.loc(offset)
-        if source.path == stop.file and source.loc(offset)[1:] <= stop[1:] <= last[1:]:
-            return True
-    return False
+#: A finding that says what a config that stopped did not read names at most this many files.
+_NAMED_FILES = 5
+
+
+def _said_key(issue: Issue) -> tuple[str, Loc, str]:
+    """What an issue says: the same from two configs is said once."""
+    return issue.code, issue.loc, issue.reason or issue.message
 
 
 def _unexpanded(value: str) -> bool:
@@ -164,6 +156,13 @@ class Addons:
     references: list[Reference] = field(default_factory=list)
     skeleton_defs: dict[str, SkeletonDef] = field(default_factory=dict)  # by lower name
     _uses: dict[Path, list[Reference]] = field(default_factory=dict, repr=False)
+    # what the issues say (:func:`_said_key`), kept as they are told: a set rebuilt for every
+    # config would be quadratic in thousands of addons
+    _said: set[tuple[str, Loc, str]] = field(default_factory=set, repr=False)
+    # files a config read but did not parse (it stopped before them), and files one parsed:
+    # a header one config stopped before is checked when another parses it
+    _unparsed: set[Path] = field(default_factory=set, repr=False)
+    _parsed: set[Path] = field(default_factory=set, repr=False)
 
     @classmethod
     def read(cls, folders: Paths) -> Addons:
@@ -174,7 +173,8 @@ class Addons:
         order = list(range(len(units)))
         for _ in range(2):  # read again only when that order is another
             self.root = ConfigClass("", Loc("", 1, 1))
-            found = [issue for unit in order for issue in self._parse(*prepared[unit], self.root, unit)]
+            found = [issue for unit in order
+                     for issue in self._parse(*prepared[unit], self.root, unit)[0]]
             loaded = _load_order(self.root, len(units))
             if loaded == order:
                 break
@@ -186,13 +186,14 @@ class Addons:
                 if addon.defined and addon.unit < len(units):
                     self.tree.add_alias(addon.name, units[addon.unit][0])
         for binarised in self.tree.binarised_configs():
-            self.issues.append(Issue("RTM712", Loc(str(binarised), 1, 1), self.game_path(binarised),
-                                     "a rapified (binarised) config; not checked: check the "
-                                     "config.cpp it was made from"))
+            self._tell([Issue("RTM712", Loc(str(binarised), 1, 1), self.game_path(binarised),
+                              "a rapified (binarised) config; not checked: check the "
+                              "config.cpp it was made from")])
         for model_cfg in self.tree.model_cfgs():
             self._read_model_cfg(model_cfg)
         self._define_skeletons(self.root)
         self._find_references()
+        self._uncount_unparsed()
         return self
 
     @classmethod
@@ -210,9 +211,12 @@ class Addons:
         through = self._read_through(path)
         if not through:
             self._read(path, self.root)
+            self._uncount_unparsed()
         self._define_skeletons(self.root)  # its CfgSkeletons, as a folder's read defines them
         if through:  # what the rest of that config says is not this file's
-            self.issues = [i for i in self.issues if i.loc.file == str(path)]
+            kept = [i for i in self.issues if i.loc.file == str(path)]
+            self.issues, self._said = [], set()
+            self._tell(kept)
             self.files_read = {path: None}
         return self
 
@@ -240,8 +244,8 @@ class Addons:
             if pre.aborted:
                 return False
             into = ConfigClass("", Loc("", 1, 1))
-            found = self._parse(config, mapped, pre.unread, into, 0)
-            if _capped_before(mapped, found, str(path)):
+            found, unreached = self._parse(config, mapped, pre.unread, into, 0)
+            if any(real(f) == named for f in unreached):
                 return False
             self.root = into
             self._once([*self._problems(config, pre), *found])
@@ -250,7 +254,7 @@ class Addons:
 
     def _read(self, path: Path, into: ConfigClass) -> None:
         """One config (with its includes) read into ``into``, its problems said."""
-        self._once(self._parse(path, *self._preprocess(path), into, 0))
+        self._once(self._parse(path, *self._preprocess(path), into, 0)[0])
 
     def _preprocess(self, path: Path) -> tuple[Mapped | None, list[Problem]]:
         """A config preprocessed (None when it cannot be read), and the #includes not
@@ -265,29 +269,66 @@ class Addons:
         return (None if pre.aborted else mapped), pre.unread
 
     def _problems(self, path: Path, pre: Preprocessor) -> list[Issue]:
-        """The preprocessor problems of a config."""
-        return [Issue(p.code, p.loc, p.path or self.game_path(path), p.message) for p in pre.problems]
+        """The preprocessor problems of a config; the last one of a config that stopped
+        (a macro bomb, the size limit) says that it, and what it includes, is not read."""
+        issues = [Issue(p.code, p.loc, p.path or self.game_path(path), p.message)
+                  for p in pre.problems]
+        if pre.aborted and pre.files:  # not when the config itself cannot be read: said so
+            stop = issues[-1]
+            # named: two configs stopping in the header both include are both said
+            issues[-1] = stop._replace(message=f"{stop.message}; {self.game_path(path)} is not "
+                                               "read, nor the files it includes"
+                                               f"{self._named(pre.files[1:])}")
+        return issues
+
+    def _named(self, files: list[Path]) -> str:
+        """The files a config that stopped did not read, as its finding names them."""
+        if not files:
+            return ""
+        more = f" and {len(files) - _NAMED_FILES} more" if len(files) > _NAMED_FILES else ""
+        return f" ({', '.join(self.game_path(f) for f in files[:_NAMED_FILES])}{more})"
 
     def _parse(self, path: Path, mapped: Mapped | None, unread: list[Problem], into: ConfigClass,
-               unit: int) -> list[Issue]:
-        """A preprocessed config parsed into ``into``: its syntax problems."""
+               unit: int) -> tuple[list[Issue], list[Path]]:
+        """A preprocessed config parsed into ``into``: its syntax problems, and the files it
+        includes that the parser did not reach (the syntax errors reached their cap before
+        them)."""
         if mapped is None:
-            return []
+            return [], []
         _, errors = parse_mapped(mapped, into, unit, str(path), macros_missing=bool(unread))
         hint = ("" if not unread else f"; an #include was not read (at {unread[0].loc}"
                 f"{f', and {len(unread) - 1} more' if len(unread) > 1 else ''})")
-        return [Issue(e.code, e.loc, e.class_path or self.game_path(path), e.reason + hint,
-                      e.reason) for e in errors]
+        issues, unreached = [], []
+        for e in errors:
+            reason = e.reason
+            if e.rest_from is not None:
+                unreached = [f for f, start in mapped.files if start >= e.rest_from]
+                if unreached:
+                    reason += f", nor the files it includes after this{self._named(unreached)}"
+            issues.append(Issue(e.code, e.loc, e.class_path or self.game_path(path),
+                                reason + (hint if e.after_unread else ""), reason))
+        self._unparsed.update(unreached)
+        self._parsed.update({f for f, _ in mapped.files} - set(unreached))
+        return issues, unreached
+
+    def _uncount_unparsed(self) -> None:
+        """The files no config parsed are not checked: named by the finding of the config
+        that stopped before them, not counted clean."""
+        for file in self._unparsed - self._parsed:
+            self.files_read.pop(file, None)
+
+    def _tell(self, issues: Iterable[Issue]) -> None:
+        """Issues said: every one is added here, so :meth:`_once` knows them all."""
+        for issue in issues:
+            self._said.add(_said_key(issue))
+            self.issues.append(issue)
 
     def _once(self, issues: Iterable[Issue]) -> None:
         """Problems of a config not yet said: a header several addons include (their
         script_macros.hpp) is read once for each, its problems are said once."""
-        said = {(i.code, i.loc, i.reason or i.message) for i in self.issues}
         for issue in issues:
-            key = (issue.code, issue.loc, issue.reason or issue.message)
-            if key not in said:  # the first config's kept
-                said.add(key)
-                self.issues.append(issue)
+            if _said_key(issue) not in self._said:  # the first config's kept
+                self._tell([issue])
 
     def _read_model_cfg(self, path: Path) -> None:
         root = ConfigClass("", Loc(str(path), 1, 1))
@@ -322,7 +363,7 @@ class Addons:
             return list(zip(builtin.bones, (p or "" for p in builtin.parents)))
 
         triples, problems = skeleton_pairs_located(skeletons, cls, outside)
-        self.issues.extend(Issue(p.code, p.loc, path, p.message) for p in problems)
+        self._tell(Issue(p.code, p.loc, path, p.message) for p in problems)
         if any(p.code in ("RTM705", "RTM708") for p in problems):  # a loop, or bones not known
             return SkeletonDef(cls.name, None, cls.loc)
         return SkeletonDef(cls.name, self._tree_of(cls.name, triples, path), cls.loc)
@@ -331,7 +372,7 @@ class Addons:
         """The skeleton as the game reads it (:meth:`Skeleton.repaired`), its problems
         located at the bones' places."""
         skeleton, problems = Skeleton.repaired(name, ((b, p) for b, p, _ in triples))
-        self.issues.extend(Issue(code, triples[i][2], path, message) for code, i, message in problems)
+        self._tell(Issue(code, triples[i][2], path, message) for code, i, message in problems)
         return skeleton
 
     # --- references -----------------------------------------------------------------
@@ -387,7 +428,7 @@ class Addons:
         what = ("an __EVAL value, which the game works out as it loads the config"
                 if re.match(r"__EVAL\s*\(", written) else
                 "a macro use that was not expanded (no #define of it was read)")
-        self.issues.append(Issue("RTM708", loc, path, f"{written} is {what}; not checked"))
+        self._tell([Issue("RTM708", loc, path, f"{written} is {what}; not checked")])
         return False
 
     def _hand_anims(self, weapon: ConfigClass) -> None:
