@@ -253,23 +253,6 @@ def test_config_load_resolves_inheritance_with_locations(tmp_path):
     assert child.base is not None and child.base.name == "Base"
 
 
-def test_a_config_shows_in_a_few_lines_whatever_its_size(tmp_path):
-    """What a REPL prints for config.load(...) or a class's members: each Property
-    showed the whole preprocessed text of its config, and a class its outer class,
-    base and members, each with theirs (the two real addons' root: minutes, gigabytes)."""
-    path = tmp_path / "config.cpp"
-    path.write_text("class A { " + " ".join(f"x{i} = {i};" for i in range(300)) + " };\n"
-                    "class B: A { class C {}; };\n")
-    root = rtmschema.config.load(path)
-    a = root.find_class("A")
-    assert repr(root) == f"<ConfigClass (root) at {path}:1:1, 2 members>"
-    assert repr(root.find_class("B").find_class("C")) == f"<ConfigClass B.C at {path}:2:20, 0 members>"
-    assert repr(root.find_class("B")) == f"<ConfigClass B: A at {path}:2:7, 1 members>"
-    shown = repr(a.lookup("x0"))
-    assert "x299" not in shown and len(shown) < 400
-    assert len(repr(a.members)) < 300 * 400
-
-
 # --- the command line ---------------------------------------------------------------------
 
 

@@ -76,7 +76,7 @@ class Property(NamedTuple):
         return self.mapped.locate(self.item_positions[i]) or self.value_loc
 
 
-@dataclass(eq=False, repr=False)
+@dataclass(eq=False)
 class ConfigClass:
     """One ``class`` (a file itself is an unnamed one). ``base`` is the resolved ``: A``
     (None for none, or a base outside the configs read: ``base_name`` keeps its name)."""
@@ -101,12 +101,6 @@ class ConfigClass:
     @property
     def column(self) -> int:
         return self.loc.column
-
-    def __repr__(self) -> str:
-        # Not the dataclass's, which shows outer, base and members, each showing theirs:
-        # classes point at each other, and the root of two addons took minutes to show.
-        base = f": {self.base_name}" if self.base_name else ""
-        return f"<ConfigClass {self.path or '(root)'}{base} at {self.loc}, {len(self.members)} members>"
 
     @property
     def path(self) -> str:

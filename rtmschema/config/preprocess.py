@@ -72,7 +72,7 @@ class _Source:
         return Loc(self.path, line, offset - self.line_starts[line - 1] + 1)
 
 
-@dataclass(repr=False)
+@dataclass
 class Mapped:
     """Preprocessed text and, for every run of it, where it came from.
 
@@ -99,10 +99,6 @@ class Mapped:
 
     def __repr__(self) -> str:  # the fields hold the whole text: a REPL would print megabytes
         return f"<Mapped: {self.size:,} characters from {len(self.files)} files>"
-
-    def __repr__(self) -> str:
-        # Not its text: every Property of a config holds it, and would show it whole.
-        return f"<Mapped: {self.size} characters in {len(self.spans)} spans>"
 
     def add(self, text: str, source: _Source, offset: int, literal: bool) -> None:
         if not text:
