@@ -220,6 +220,8 @@ class Animation:
     bmtr: BmtrKept | None = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
+        if isinstance(self.bones, str):  # ("Pelvis") for ("Pelvis",): six one-letter bones
+            raise ValueError(f"bones must be a sequence of names, not one str ({self.bones!r})")
         bones = tuple(self.bones)
         if not _names_fit(bones):  # then find the first that does not, and say why
             for b, name in enumerate(bones):

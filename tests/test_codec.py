@@ -188,6 +188,7 @@ def test_odd_floats_are_bit_exact():
     (dict(displacement=[0, 0]), "displacement must have shape"),
     (dict(bones=("A" * 33, "B")), "33 bytes, the field holds 32"),
     (dict(bones=("A\0B", "B")), "contains a NUL"),
+    (dict(bones="AB"), r"bones must be a sequence of names, not one str \('AB'\)"),
     (dict(bones=("Ā", "B")), "not latin-1"),
     (dict(properties=[(0.5, "x" * 256, "")]), "at most 255"),
     (dict(properties=[("half", "x", "")]), "phase"),
