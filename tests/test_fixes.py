@@ -330,3 +330,21 @@ def test_fixing_the_fuzz_files_never_raises_and_reports_what_is_left(tmp_path):
             assert result.data[:8] == data[:8]                 # RTM_MDAT stays RTM_MDAT
             assert not {d.code for d in result.remaining} & set(result.fixed) - {"RTM105", "RTM501"}
     assert fixed >= 5
+
+
+def test_fix_bytes_takes_bytes_like_data_only(tmp_path):
+    """A path was read by the checker, and with nothing to fix handed back as the "fixed
+    data" (a str); with something to fix it failed in the decoder."""
+    example = RULES["RTM202"].examples["fail"]
+    data = build_example(example)
+    want = fix_bytes(data, Checker(select="RTM202"))
+    assert want.fixed == {"RTM202": 1}
+    for same in (bytearray(data), memoryview(data)):
+        got = fix_bytes(same, Checker(select="RTM202"))
+        assert type(got.data) is bytes and got.data == want.data
+    path = tmp_path / "a.rtm"
+    path.write_bytes(data)
+    for bad in (str(path), path, None):
+        for select in ("RTM202", "RTM101"):  # something to fix, and nothing
+            with pytest.raises(TypeError, match="expected bytes-like data"):
+                fix_bytes(bad, Checker(select=select))

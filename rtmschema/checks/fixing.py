@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING
 from ..animation import Animation
 from ..codec import decode, dumps
 from ..errors import EncodeError, RtmError
+from ..fileio import as_bytes
 from .checker import Checker
 from .diagnostics import Diagnostic
 from .fixes import FIXES
@@ -78,8 +79,9 @@ def _whole(data: bytes, checker: Checker) -> Animation:
     return decoded.animation
 
 
-def fix_bytes(data: bytes, checker: Checker, *, unsafe: bool = False) -> FixResult:
+def fix_bytes(data: bytes | bytearray | memoryview, checker: Checker, *, unsafe: bool = False) -> FixResult:
     """Apply the fixes of ``checker``'s findings on ``data`` (the unsafe ones too with ``unsafe``)."""
+    data = as_bytes(data)  # the checker would read a path, and the result hand it back as "data"
     original = findings = checker(data)
     if not any(d.fixable(unsafe) for d in findings):
         return FixResult(data, data, findings, findings)
