@@ -292,3 +292,25 @@ def test_the_checker_counts_the_rules_it_is_told_to_count():
     found, counted = checker.run(bytes(data), frozenset({"RTM206", "RTM101"}))
     assert found == [d for d in made if d.code != "RTM206"]
     assert counted == [Counted("RTM206", Severity.INFO, "safe", 5)]  # none where none is found
+
+
+def test_a_folder_with_a_file_that_cannot_be_read_is_not_called_clean(tmp_path):
+    """check(folder) returned the findings alone: a FIFO among the animations, a file
+    over the size limit were left out without a word, and the folder came back []."""
+    import os
+
+    from rtmschema.checks.tree import UncheckedError
+    from rtmschema.limits import Limits
+
+    broken = build_example({"bones": ["a"], "times": [1, 0]})  # RTM101
+    (tmp_path / "a.rtm").write_bytes(broken)
+    assert [d.code for d in check(tmp_path, select="RTM101")] == ["RTM101"]
+    (tmp_path / "big.rtm").write_bytes(broken + bytes(4096))
+    os.mkfifo(tmp_path / "pipe.rtm")
+    with pytest.raises(UncheckedError) as info:
+        check(tmp_path, select="RTM101", limits=Limits(file_bytes=len(broken)))
+    assert [(Path(p).name, why) for p, why in info.value.unread] == [
+        ("big.rtm", f"larger than the limit of {len(broken)} bytes ({len(broken)} bytes): {len(broken) + 4096} bytes"),
+        ("pipe.rtm", "a FIFO, not a regular file: skipped")]
+    assert [(Path(d.file).name, d.code) for d in info.value.diagnostics] == [("a.rtm", "RTM101")]
+    assert str(info.value).startswith("2 of the files could not be checked: ")

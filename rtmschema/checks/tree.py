@@ -22,6 +22,7 @@ from typing import Any, NamedTuple
 from ..codec import decode
 from ..fileio import Source
 from ..config.model import Addons
+from ..display import shown
 from ..errors import RtmError
 from ..fileio import read_regular, reason
 from ..limits import DEFAULT as DEFAULT_LIMITS, Limits, checked_limits
@@ -238,6 +239,19 @@ def diagnostics(results: Iterable[FileResult]) -> Iterator[Diagnostic]:
             yield d if d.file else replace(d, file=r.path)
 
 
+class UncheckedError(RtmError):
+    """Files in a folder given to :func:`check` that could not be read (a FIFO, a file
+    over ``limits.file_bytes``), raised once every other file is checked: ``unread``
+    holds (path, why) for each, ``diagnostics`` the findings on the others. Returning
+    those alone would call the folder clean of files never checked."""
+
+    def __init__(self, unread: list[tuple[str, str]], found: list[Diagnostic]) -> None:
+        self.unread = unread
+        self.diagnostics = found
+        listed = "; ".join(f"{shown(path)}: {why}" for path, why in unread)
+        super().__init__(f"{len(unread)} of the files could not be checked: {listed}")
+
+
 def check(source: Source, *, skeleton: Skeleton | str | os.PathLike[str] | None = None, select: Codes = None,
           ignore: Codes = None, limits: Limits | None = None) -> list[Diagnostic]:
     """Every finding on ``source`` (a path, a binary file object or bytes),
@@ -251,11 +265,17 @@ def check(source: Source, *, skeleton: Skeleton | str | os.PathLike[str] | None 
 
     A folder is checked as ``rtmschema check FOLDER`` does: its animations, and the
     configs of the addons in it (RTM7xx; each animation against the skeletons the
-    configs choose, unless ``skeleton`` is given). Every finding then has its ``file``."""
+    configs choose, unless ``skeleton`` is given). Every finding then has its ``file``;
+    a file in it that cannot be read raises :class:`UncheckedError` once the others are
+    checked."""
     select, ignore = listed(select, "select"), listed(ignore, "ignore")
     if isinstance(source, (str, os.PathLike)) and os.path.isdir(source):
-        return list(diagnostics(check_tree([source], skeleton=skeleton, select=select,
-                                           ignore=ignore, limits=limits)))
+        results = check_tree([source], skeleton=skeleton, select=select, ignore=ignore, limits=limits)
+        found = list(diagnostics(results))
+        unread = [(r.path, r.error) for r in results if r.error is not None]
+        if unread:
+            raise UncheckedError(unread, found)
+        return found
     if skeleton is None and skeleton_only(select):
         raise ValueError(skeleton_only(select)[0])
     return Checker(skeleton=skeleton, select=select, ignore=ignore, limits=limits)(source)
