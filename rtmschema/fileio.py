@@ -277,5 +277,8 @@ def write_target(target: Target, data: bytes) -> None:
     """Write to a path (:func:`write_file`) or to an open binary file object."""
     if isinstance(target, (str, os.PathLike)):
         write_file(target, data)
+    elif isinstance(target, io.TextIOBase) or not hasattr(target, "write"):
+        # before anything is made of it: a bytes path, None, a text-mode file
+        raise TypeError(f"expected a path or a binary file object to write to, got {type(target).__name__}")
     else:
         target.write(data)

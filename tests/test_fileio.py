@@ -85,6 +85,10 @@ def test_targets(tmp_path):
     fileio.write_target(tmp_path / "p.rtm", b"to a path")
     fileio.write_target(str(tmp_path / "s.rtm"), b"to a str")
     assert (tmp_path / "p.rtm").read_bytes() == b"to a path" and (tmp_path / "s.rtm").read_bytes() == b"to a str"
+    for bad in (None, bytes(tmp_path / "b.rtm"), io.StringIO()):
+        with pytest.raises(TypeError, match="expected a path or a binary file object to write to"):
+            fileio.write_target(bad, b"data")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["p.rtm", "s.rtm"]
 
 
 def test_a_failure_after_the_temporary_file_is_gone_raises_its_own_error(tmp_path, monkeypatch):
