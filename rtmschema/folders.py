@@ -30,10 +30,10 @@ def path_list(paths: Paths) -> list[str | os.PathLike[str]]:
     is the whole file system."""
     if isinstance(paths, str | os.PathLike):
         return [paths]
-    found = list(paths)
+    found = [paths] if isinstance(paths, bytes) else list(paths)
     odd = [p for p in found if not isinstance(p, str | os.PathLike)]
-    if odd or isinstance(paths, bytes):
-        raise TypeError(f"expected paths as str or path objects, got {(odd or [paths])[0]!r}")
+    if odd:
+        raise TypeError(f"expected paths as str or path objects, got {odd[0]!r}")
     return found
 
 

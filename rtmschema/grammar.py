@@ -91,6 +91,7 @@ RtmMdat = Struct(
     "Properties" / Array(this.nProperties, RtmProperty),
 )
 
+
 class OptionalBlock(Select):
     """construct's ``Optional(block)`` (``Select(block, Pass)``, which the Kaitai
     export reads as such) for a block that opens with a ``Const``, without its

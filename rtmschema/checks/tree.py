@@ -248,8 +248,8 @@ class UncheckedError(RtmError):
     def __init__(self, unread: list[tuple[str, str]], found: list[Diagnostic]) -> None:
         self.unread = unread
         self.diagnostics = found
-        listed = "; ".join(f"{shown(path)}: {why}" for path, why in unread)
-        super().__init__(f"{len(unread)} of the files could not be checked: {listed}")
+        each = "; ".join(f"{shown(path)}: {why}" for path, why in unread)
+        super().__init__(f"{len(unread)} of the files could not be checked: {each}")
 
 
 def check(source: Source, *, skeleton: Skeleton | str | os.PathLike[str] | None = None, select: Codes = None,
