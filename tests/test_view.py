@@ -278,6 +278,9 @@ def test_library_figures_are_matplotlib_figures() -> None:
     assert isinstance(rtmschema.pose_figure(anim, [0, -1]), Figure)
     fig = rtmschema.curves_figure(anim)
     assert isinstance(fig, Figure) and len(fig.axes) == 2 * draw.DEFAULT_CURVE_BONES
+    # one bone or frame alone is that one (a str was read a letter a bone, an int refused)
+    assert len(rtmschema.curves_figure(anim, "LeftArm").axes) == 2
+    assert len(rtmschema.pose_figure(anim, -1).axes) == len(rtmschema.pose_figure(anim, [-1]).axes) == 2
 
 
 def test_without_matplotlib_the_commands_say_what_to_install(tmp_path: Path) -> None:

@@ -60,13 +60,13 @@ def _figure(width: float, height: float, dpi: int) -> Figure:
     return fig
 
 
-def pose_figure(anim: Animation, frames: Sequence[int] = (0,), skeleton: SkeletonSpec = DEFAULT_SKELETON,
+def pose_figure(anim: Animation, frames: int | Sequence[int] = (0,), skeleton: SkeletonSpec = DEFAULT_SKELETON,
                 *, title: str | None = None, dpi: int = 100) -> Figure:
-    """The pose at each of ``frames`` (negative: from the end) as a stick figure,
-    front (x, y) and side (z, y) views side by side, one row a frame.
+    """The pose at each of ``frames`` (one, or several; negative: from the end) as a
+    stick figure, front (x, y) and side (z, y) views side by side, one row a frame.
 
     Every view keeps the limits of the whole animation, so frames compare."""
-    picked = pick_frames(anim.n_frames, list(frames))
+    picked = pick_frames(anim.n_frames, [frames] if isinstance(frames, int) else list(frames))
     points, links = positions(anim), parent_links(anim.bones, _skeleton(skeleton))
     title = _wrapped(title) if title else ""
     # equal-aspect views cannot shrink to make room: the figure grows by the title's lines
@@ -126,13 +126,14 @@ def bad_time_frames(anim: Animation) -> dict[int, str]:
     return {int(d.parts[1]): d.code for d in found if d.parts[:1] == ("frames",)}
 
 
-def curves_figure(anim: Animation, bones: Sequence[str] | None = None, *, title: str | None = None,
+def curves_figure(anim: Animation, bones: str | Sequence[str] | None = None, *, title: str | None = None,
                   dpi: int = 100) -> Figure:
-    """Per bone (named ones, else the :data:`DEFAULT_CURVE_BONES` that move most), its
+    """Per bone (one named, or several, else the :data:`DEFAULT_CURVE_BONES` that move most), its
     translation (x, y, z) and its rotation angle from the rest pose against frame
     time; properties and keystones (step sounds) as labelled vertical lines; frames
     whose times break RTM101/RTM102 marked."""
-    picked = bone_indices(anim.bones, list(bones)) if bones else moving_bones(anim, DEFAULT_CURVE_BONES)
+    named = [bones] if isinstance(bones, str) else bones  # "LeftArm" is one bone, not seven
+    picked = bone_indices(anim.bones, list(named)) if named else moving_bones(anim, DEFAULT_CURVE_BONES)
     if not picked:
         raise ValueError("the animation has no frames or no bones to plot")
     times = anim.times.astype(np.float64)
