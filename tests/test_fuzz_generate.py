@@ -183,6 +183,14 @@ def test_same_seed_same_files_and_a_larger_count_extends(tmp_path):
     assert Manifest.load(tmp_path / "a" / "manifest.json") == a
 
 
+def test_a_negative_count_is_refused_before_anything_is_written(tmp_path):
+    """It made the folder and an empty run in it, where the CLI refuses --count -1."""
+    assert generate(tmp_path / "none", count=0).entries == ()
+    with pytest.raises(ValueError, match="count must be at least 0, not -1"):
+        generate(tmp_path / "neg", count=-1)
+    assert not (tmp_path / "neg").exists()
+
+
 def test_manifest_json_is_plain(generated):
     folder, manifest = generated
     doc = json.loads((folder / "manifest.json").read_text())

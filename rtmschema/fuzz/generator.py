@@ -168,6 +168,8 @@ def _entry(i: int, seed: int) -> tuple[bytes, Entry]:
 def generate(folder: str | os.PathLike[str], *, count: int = DEFAULT_COUNT, seed: int = 0) -> Manifest:
     """Write ``count`` fuzz files and ``manifest.json`` into ``folder`` (created);
     a :class:`FileExistsError` for a folder whose files it would write over (above)."""
+    if count < 0:  # before the folder is made: range() would make it an empty run
+        raise ValueError(f"count must be at least 0, not {count}")
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)
     ours = _earlier_run(out)
