@@ -50,13 +50,29 @@ class Preserved:
         return self.frames["Components"]["BoneName"]
 
 
+def frozen(array: np.ndarray) -> np.ndarray:
+    """``array`` read-only, as a view that numpy will not make writeable again: the
+    array and the array it views are made read-only (an array that owns its memory
+    may be set writeable again, and so may a view of a writeable one). A decoded
+    animation is written back by comparing it with what was decoded, which an
+    edit in place would change too: the edit would be lost."""
+    if isinstance(array.base, np.ndarray):
+        array.base.flags.writeable = False
+    array.flags.writeable = False
+    return array.view()
+
+
 def _float32(name: str, value: object, shape: tuple[int | None, ...]) -> np.ndarray:
     if isinstance(value, np.ndarray):
         if value.dtype != np.float32:
             raise ValueError(f"{name} must be float32, got {value.dtype}")
         arr = value
     else:
-        arr = np.asarray(value, dtype=np.float32)
+        try:
+            with np.errstate(over="raise"):
+                arr = np.asarray(value, dtype=np.float32)
+        except FloatingPointError:  # as the text form refuses it: not turned into infinity
+            raise ValueError(f"{name} holds a finite value beyond float32's range") from None
     if arr.ndim != len(shape) or any(
         want is not None and got != want for got, want in zip(arr.shape, shape)
     ):
@@ -152,7 +168,7 @@ def _check_property(i: int, prop: object) -> Property:
         prop = Property(*prop)
     try:
         struct.pack("<f", prop.phase)
-    except (struct.error, TypeError):
+    except (struct.error, TypeError, OverflowError):  # OverflowError: beyond float32
         raise ValueError(f"properties[{i}].phase {prop.phase!r} is not a float32") from None
     for key in ("name", "value"):
         text = getattr(prop, key)
@@ -204,6 +220,8 @@ class Animation:
     bmtr: BmtrKept | None = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
+        if isinstance(self.bones, str):  # ("Pelvis") for ("Pelvis",): six one-letter bones
+            raise ValueError(f"bones must be a sequence of names, not one str ({self.bones!r})")
         bones = tuple(self.bones)
         if not _names_fit(bones):  # then find the first that does not, and say why
             for b, name in enumerate(bones):

@@ -19,7 +19,7 @@ import numpy as np
 
 from . import grammar, layout, namefields
 from .animation import Animation, Preserved, Property
-from .animation import paused_gc, properties as make_properties
+from .animation import frozen, paused_gc, properties as make_properties
 from .errors import (
     DecodeError,
     PathPart,
@@ -29,8 +29,8 @@ from .errors import (
     render_path,
 )
 from .decoded import Decoded
-from .fileio import Source, Target, read_source, write_target
-from .limits import DEFAULT as DEFAULT_LIMITS, Limits
+from .fileio import Source, Target, as_bytes, read_source, write_target
+from .limits import Limits, checked_limits
 from .walk import Spans, Walk
 
 if TYPE_CHECKING:
@@ -56,11 +56,6 @@ def _records(matrices: np.ndarray) -> np.ndarray:
     copies one block per matrix instead of twelve floats."""
     f, b = matrices.shape[:2]
     return matrices.reshape(f, b, 12).view(f"V{12 * matrices.itemsize}")
-
-
-def _readonly(*arrays: np.ndarray) -> None:
-    for arr in arrays:
-        arr.flags.writeable = False
 
 
 def _truncated(data: bytes, dtype: np.dtype, start: int, prefix: list[PathPart],
@@ -108,7 +103,7 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, 
     :class:`~rtmschema.errors.LimitError` (a plain file takes a fixed multiple
     of its size, see the README).
     """
-    data = bytes(data)
+    data, limits = as_bytes(data), checked_limits(limits)
     if _is_bmtr(data):
         from .bmtr import codec as bmtr_codec
 
@@ -173,7 +168,7 @@ def decode(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, 
     transforms = np.empty((have_frames, have_bones, 4, 3), np.float32)
     _records(transforms)[...] = _records(_matrices(components))
     displacement = _floats(header["Vertex"][None])[0].copy()
-    _readonly(times, transforms, displacement)
+    times, transforms, displacement = map(frozen, (times, transforms, displacement))
     animation = Animation(
         bones=namefields.texts(names),
         times=times,
@@ -190,7 +185,7 @@ def loads(data: bytes | bytearray | memoryview, skeleton: SkeletonSpec = None, *
           limits: Limits | None = None) -> Animation:
     """Decode a whole RTM file, plain or BMTR (``skeleton`` and ``limits`` as
     for :func:`decode`); raises :class:`~rtmschema.DecodeError` on any fault."""
-    data = bytes(data)
+    data, limits = as_bytes(data), checked_limits(limits)
     if _is_bmtr(data):
         from .bmtr import codec as bmtr_codec
 
@@ -205,7 +200,7 @@ def load(source: Source, skeleton: SkeletonSpec = None, *, limits: Limits | None
     """:func:`loads` of a path or a binary file object; one larger than
     ``limits.file_bytes`` raises :class:`~rtmschema.fileio.FileTooLargeError`
     before it is read."""
-    limits = limits or DEFAULT_LIMITS
+    limits = checked_limits(limits)
     return loads(read_source(source, limits.file_bytes), skeleton, limits=limits)
 
 

@@ -258,6 +258,24 @@ def test_ignore_wins_a_tie_and_extend_select_adds():
         Checker("OFP2_ManSkeleton")  # every option by name
 
 
+def test_a_selection_may_be_any_iterable_of_str_and_nothing_else(tmp_path):
+    """A generator was read by the first step only (the skeleton test): the checker
+    got none of its codes, ran no rule and called a broken file clean."""
+    data = build_example({"bones": ["a"], "times": [1, 0]})  # RTM101: times going back
+    assert [d.code for d in check(data, select=["RTM101"])] == ["RTM101"]
+    for select in ((c for c in ["RTM101"]), iter(["RTM101"]), {"RTM101"}, ("time-order",)):
+        assert [d.code for d in check(data, select=select)] == ["RTM101"]
+    assert check(data, select="RTM101,RTM102", ignore=(c for c in ["RTM101"])) == []
+    path = tmp_path / "a.rtm"
+    path.write_bytes(data)
+    assert [d.code for d in check(tmp_path, select=(c for c in ["RTM101"]))] == ["RTM101"]
+    for bad in (101, [101], b"RTM1", [None]):
+        with pytest.raises(TypeError, match="select: expected codes, prefixes or slugs as str"):
+            check(data, select=bad)
+    with pytest.raises(TypeError, match="ignore: expected codes"):
+        select_codes(ignore=[1])
+
+
 def test_the_checker_counts_the_rules_it_is_told_to_count():
     from rtmschema.checks.checker import Checker
     from rtmschema.checks.diagnostics import Counted
@@ -274,3 +292,25 @@ def test_the_checker_counts_the_rules_it_is_told_to_count():
     found, counted = checker.run(bytes(data), frozenset({"RTM206", "RTM101"}))
     assert found == [d for d in made if d.code != "RTM206"]
     assert counted == [Counted("RTM206", Severity.INFO, "safe", 5)]  # none where none is found
+
+
+def test_a_folder_with_a_file_that_cannot_be_read_is_not_called_clean(tmp_path):
+    """check(folder) returned the findings alone: a FIFO among the animations, a file
+    over the size limit were left out without a word, and the folder came back []."""
+    import os
+
+    from rtmschema.checks.tree import UncheckedError
+    from rtmschema.limits import Limits
+
+    broken = build_example({"bones": ["a"], "times": [1, 0]})  # RTM101
+    (tmp_path / "a.rtm").write_bytes(broken)
+    assert [d.code for d in check(tmp_path, select="RTM101")] == ["RTM101"]
+    (tmp_path / "big.rtm").write_bytes(broken + bytes(4096))
+    os.mkfifo(tmp_path / "pipe.rtm")
+    with pytest.raises(UncheckedError) as info:
+        check(tmp_path, select="RTM101", limits=Limits(file_bytes=len(broken)))
+    assert [(Path(p).name, why) for p, why in info.value.unread] == [
+        ("big.rtm", f"larger than the limit of {len(broken)} bytes ({len(broken)} bytes): {len(broken) + 4096} bytes"),
+        ("pipe.rtm", "a FIFO, not a regular file: skipped")]
+    assert [(Path(d.file).name, d.code) for d in info.value.diagnostics] == [("a.rtm", "RTM101")]
+    assert str(info.value).startswith("2 of the files could not be checked: ")

@@ -188,9 +188,13 @@ def test_odd_floats_are_bit_exact():
     (dict(displacement=[0, 0]), "displacement must have shape"),
     (dict(bones=("A" * 33, "B")), "33 bytes, the field holds 32"),
     (dict(bones=("A\0B", "B")), "contains a NUL"),
+    (dict(bones="AB"), r"bones must be a sequence of names, not one str \('AB'\)"),
     (dict(bones=("Ā", "B")), "not latin-1"),
     (dict(properties=[(0.5, "x" * 256, "")]), "at most 255"),
     (dict(properties=[("half", "x", "")]), "phase"),
+    (dict(properties=[(1e300, "x", "")]), r"properties\[0\]\.phase 1e\+300 is not a float32"),
+    (dict(times=[0, 0.5, 1e39]), "times holds a finite value beyond float32's range"),
+    (dict(displacement=[0, -1e300, 0]), "displacement holds a finite value beyond float32's range"),
 ])
 def test_animation_rejects_bad_input(kwargs, message):
     with pytest.raises(ValueError, match=message):
@@ -263,10 +267,17 @@ def test_a_bone_name_of_32_bytes_without_nul():
 
 
 def test_decoded_arrays_are_read_only():
-    for data in (rtmschema.dumps(make_animation(2, 2)), _with_mdat()):
+    """Not merely flagged: numpy lets an array that owns its memory be set writeable
+    again, and a BMTR animation edited so was written back with its old poses."""
+    for data in (rtmschema.dumps(make_animation(2, 2)), _with_mdat(), rtmschema.dumps(make_animation(2, 0)),
+                 rtmschema.dumps(Animation(("pelvis",), np.zeros(2, np.float32),
+                                           np.tile(np.eye(4, 3, dtype=np.float32), (2, 1, 1, 1))),
+                                 format="BMTR")):
         anim = rtmschema.loads(data)
         for arr in (anim.times, anim.transforms, anim.displacement):
             assert not arr.flags.writeable
+            with pytest.raises(ValueError, match="cannot set WRITEABLE flag"):
+                arr.flags.writeable = True
 
 
 def test_decode_and_loads_take_skeleton_by_name_and_limits_only_by_name():
@@ -344,3 +355,41 @@ def test_dumps_and_dump_take_their_arguments_by_name(tmp_path):
     # a plain animation that names a version still binarises as v5: the version is a BMTR file's
     plain = Animation(anim.bones, anim.times, anim.transforms, version=4)
     assert rtmschema.dumps(plain, "BMTR")[4:8] == struct.pack("<I", 5)
+
+
+def test_decode_and_loads_take_bytes_like_data_only():
+    """Anything with the buffer protocol is data; anything else is a TypeError, not
+    what bytes() makes of it: an int is that many zero bytes (loads(2**40) would
+    allocate a TiB), a pathlib.Path its own spelling read as the file's bytes."""
+    import pathlib
+
+    data = rtmschema.dumps(make_animation(2, 2))
+    for same in (bytearray(data), memoryview(data), np.frombuffer(data, np.uint8)):
+        assert rtmschema.loads(same) == rtmschema.loads(data)
+        assert rtmschema.decode(same).error is None
+    tracemalloc.start()
+    try:
+        for bad in (2**24, 1.5, None, [82, 84, 77], "walk.rtm", pathlib.Path("walk.rtm")):
+            for fn in (rtmschema.loads, rtmschema.decode):
+                with pytest.raises(TypeError, match=f"expected bytes-like data, got {type(bad).__name__}"):
+                    fn(bad)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 2**20
+    with pytest.raises(TypeError, match=r"\(a path or a file object: load\(\) reads it\)"):
+        rtmschema.loads(pathlib.Path("walk.rtm"))
+
+
+def test_limits_of_another_kind_are_a_type_error_up_front(tmp_path):
+    """A plain file needs no memory limit, so limits=5 passed for one and failed for
+    a BMTR file or a path (AttributeError: 'int' object has no attribute 'file_bytes')."""
+    data = rtmschema.dumps(make_animation(2, 2))
+    path = tmp_path / "a.rtm"
+    path.write_bytes(data)
+    for limits in (5, {"file_bytes": 1}, "64MiB"):
+        for call in (lambda: rtmschema.loads(data, limits=limits), lambda: rtmschema.decode(data, limits=limits),
+                     lambda: rtmschema.load(path, limits=limits), lambda: rtmschema.check(data, limits=limits),
+                     lambda: rtmschema.check(tmp_path, limits=limits)):
+            with pytest.raises(TypeError, match="limits must be a rtmschema.limits.Limits"):
+                call()

@@ -22,13 +22,15 @@ from typing import Any, NamedTuple
 from ..codec import decode
 from ..fileio import Source
 from ..config.model import Addons
+from ..display import shown
 from ..errors import RtmError
 from ..fileio import read_regular, reason
-from ..limits import DEFAULT as DEFAULT_LIMITS, Limits
+from ..limits import DEFAULT as DEFAULT_LIMITS, Limits, checked_limits
+from ..folders import Paths, path_list
 from ..schema import rule_specs
 from ..skeleton import Skeleton
 from . import rules as _rules
-from .checker import Checker, Codes, select_codes, skeleton_only
+from .checker import Checker, Codes, listed, select_codes, skeleton_only
 from .diagnostics import Counted, Diagnostic, Severity
 from .files import Input, expand, read_input
 from .report import FileResult
@@ -141,7 +143,7 @@ def _addon_diagnostics(addons: Addons, codes: Iterable[str], limits: Limits) -> 
     return out
 
 
-def iter_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | str | None = None,
+def iter_tree(paths: Paths, *, skeleton: Skeleton | str | os.PathLike[str] | None = None,
               select: Codes = None, ignore: Codes = None, configs: bool = True, jobs: int = 1,
               excluded: Callable[[str], bool] | None = None, force_exclude: bool = False,
               progress: Progress | None = None, limits: Limits | None = None,
@@ -156,8 +158,8 @@ def iter_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | s
     on each animation (default :func:`check_animation`; it runs in the workers), and
     the findings of the rules in ``counted`` are only counted (:class:`FileResult`'s
     ``counted``; not with ``per_file``). Closing the generator early stops the workers."""
-    limits = limits or DEFAULT_LIMITS
-    paths = [os.fspath(p) for p in paths]
+    limits = checked_limits(limits)
+    paths = [os.fspath(p) for p in path_list(paths)]
     override = Skeleton.resolve(skeleton) if skeleton is not None else None
     chosen = select_codes(select, ignore)
     specs = rule_specs()
@@ -197,7 +199,7 @@ def iter_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | s
                     if excluded is None or not excluded(r.path))
 
 
-def check_tree(paths: Iterable[str | os.PathLike[str]], *, skeleton: Skeleton | str | None = None,
+def check_tree(paths: Paths, *, skeleton: Skeleton | str | os.PathLike[str] | None = None,
                select: Codes = None, ignore: Codes = None, configs: bool = True,
                jobs: int = 1, progress: Progress | None = None, limits: Limits | None = None,
                note: Callable[[str], None] | None = None) -> list[FileResult]:
@@ -237,7 +239,20 @@ def diagnostics(results: Iterable[FileResult]) -> Iterator[Diagnostic]:
             yield d if d.file else replace(d, file=r.path)
 
 
-def check(source: Source, *, skeleton: Skeleton | str | None = None, select: Codes = None,
+class UncheckedError(RtmError):
+    """Files in a folder given to :func:`check` that could not be read (a FIFO, a file
+    over ``limits.file_bytes``), raised once every other file is checked: ``unread``
+    holds (path, why) for each, ``diagnostics`` the findings on the others. Returning
+    those alone would call the folder clean of files never checked."""
+
+    def __init__(self, unread: list[tuple[str, str]], found: list[Diagnostic]) -> None:
+        self.unread = unread
+        self.diagnostics = found
+        each = "; ".join(f"{shown(path)}: {why}" for path, why in unread)
+        super().__init__(f"{len(unread)} of the files could not be checked: {each}")
+
+
+def check(source: Source, *, skeleton: Skeleton | str | os.PathLike[str] | None = None, select: Codes = None,
           ignore: Codes = None, limits: Limits | None = None) -> list[Diagnostic]:
     """Every finding on ``source`` (a path, a binary file object or bytes),
     sorted by offset; ``[]`` for a clean file. Bad bytes never raise: a fault
@@ -250,10 +265,17 @@ def check(source: Source, *, skeleton: Skeleton | str | None = None, select: Cod
 
     A folder is checked as ``rtmschema check FOLDER`` does: its animations, and the
     configs of the addons in it (RTM7xx; each animation against the skeletons the
-    configs choose, unless ``skeleton`` is given). Every finding then has its ``file``."""
+    configs choose, unless ``skeleton`` is given). Every finding then has its ``file``;
+    a file in it that cannot be read raises :class:`UncheckedError` once the others are
+    checked."""
+    select, ignore = listed(select, "select"), listed(ignore, "ignore")
     if isinstance(source, (str, os.PathLike)) and os.path.isdir(source):
-        return list(diagnostics(check_tree([source], skeleton=skeleton, select=select,
-                                           ignore=ignore, limits=limits)))
+        results = check_tree([source], skeleton=skeleton, select=select, ignore=ignore, limits=limits)
+        found = list(diagnostics(results))
+        unread = [(r.path, r.error) for r in results if r.error is not None]
+        if unread:
+            raise UncheckedError(unread, found)
+        return found
     if skeleton is None and skeleton_only(select):
         raise ValueError(skeleton_only(select)[0])
     return Checker(skeleton=skeleton, select=select, ignore=ignore, limits=limits)(source)
