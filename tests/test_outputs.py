@@ -317,6 +317,11 @@ def test_json_text_is_indented_json_with_a_line_a_row():
     assert '      true' in text.splitlines()  # a key's rows, at any depth
     with pytest.raises(ValueError):
         json_text({"rows": [float("nan")]}, frozenset({"rows"}))
+    # a key not a string was written unquoted ({1: 2} as '{\n  1: 2\n}'), not JSON
+    for doc in ({1: 2}, {"a": [{None: 1}]}):
+        with pytest.raises(TypeError, match="keys must be str"):
+            json_text(doc, frozenset())
+    assert json.loads(json_text({"rows": [{1: 2}]}, frozenset({"rows"}))) == {"rows": [{"1": 2}]}
 
 
 def test_reports_write_a_line_a_finding(files, capsys):

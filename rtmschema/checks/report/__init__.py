@@ -70,6 +70,8 @@ def json_text(document: Any, rows: frozenset[str]) -> str:
         if isinstance(value, dict) and value:
             out.append("{")
             for i, (key, item) in enumerate(value.items()):
+                if not isinstance(key, str):  # _flat(1) is 1, unquoted: not JSON
+                    raise TypeError(f"keys must be str, not {type(key).__name__}: {key!r}")
                 out.append(f"{',' if i else ''}\n{pad}  {_flat(key)}: ")
                 write(item, pad + "  ", key in rows)
             out.append(f"\n{pad}}}")
