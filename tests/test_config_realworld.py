@@ -520,6 +520,14 @@ def test_a_config_that_stops_says_what_it_did_not_read_and_counts_none_of_it_cle
     assert lines[-1] == "3 files checked, 1 clean: 52 errors, 0 warnings, 0 info"
 
 
+def test_a_header_included_twice_is_named_once_by_a_config_that_stops(tmp_path):
+    bomb = "".join(f"#define A{i} A{i - 1} A{i - 1}\n" for i in range(1, 41))
+    write_tree({"dup/config.cpp": '#include "a.hpp"\n#include "a.hpp"\n#define A0 x\n' + bomb
+                + "class M { v = A40; };\n", "dup/a.hpp": "class X {};\n"}, tmp_path)
+    (stop,) = [i for i in check_tree([str(tmp_path / "dup")])[0].diagnostics if "not read" in i.message]
+    assert stop.message.endswith("; dup\\config.cpp is not read, nor the files it includes (dup\\a.hpp)")
+
+
 def test_a_config_past_the_size_limit_is_said_not_counted_clean(tmp_path, monkeypatch):
     # a config too large for MAX_OUTPUT_CHARS stopped without a word, and was clean
     from rtmschema.config import preprocess

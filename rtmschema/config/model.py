@@ -282,7 +282,9 @@ class Addons:
         return issues
 
     def _named(self, files: list[Path]) -> str:
-        """The files a config that stopped did not read, as its finding names them."""
+        """The files a config that stopped did not read, as its finding names them (each
+        once: a header may be included twice)."""
+        files = list(dict.fromkeys(files))
         if not files:
             return ""
         more = f" and {len(files) - _NAMED_FILES} more" if len(files) > _NAMED_FILES else ""
