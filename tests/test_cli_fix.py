@@ -109,10 +109,14 @@ def test_diff_writes_nothing_and_says_what_would_change(files, capsys, monkeypat
     assert out[-1] == "would fix 5 findings in 1 file"
     clean = run("check", "--diff", "walk.rtm", cwd=files, capsys=capsys, monkeypatch=monkeypatch)
     assert (clean.returncode, clean.stdout) == (0, "nothing to fix\n")
-    doc = json.loads(run("check", "--diff", "--format", "json", ".", cwd=files, capsys=capsys,
-                         monkeypatch=monkeypatch).stdout)
+    text = run("check", "--diff", "--format", "json", ".", cwd=files, capsys=capsys,
+               monkeypatch=monkeypatch).stdout
+    doc = json.loads(text)
     assert doc["summary"] == {"files": 1, "fixed": 1}
     assert doc["files"][0]["changes"][0]["path"] == "frames[3].components[2].name"
+    # a change a line
+    assert [json.loads(line.strip().rstrip(",")) for line in text.splitlines()
+            if line.lstrip().startswith('{"path": ')] == doc["files"][0]["changes"]
     with pytest.raises(SystemExit) as usage:
         main(["check", "--diff", "--format", "sarif", "."])
     assert usage.value.code == 2

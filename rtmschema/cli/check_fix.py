@@ -9,7 +9,6 @@ change (:mod:`rtmschema.diff`) and exits 1 when anything would.
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import stat
 from collections.abc import Sequence
@@ -18,7 +17,7 @@ from functools import partial
 from ..checks.tree import Job, PerFile, Plan, check_animation, checker_for
 from ..checks.diagnostics import Diagnostic
 from ..checks.fixing import fix_bytes
-from ..checks.report import FileResult
+from ..checks.report import FileResult, json_text
 from ..diff import diff
 from ..display import shown
 from ..checks.files import read_input
@@ -117,7 +116,7 @@ def diff_report(results: Sequence[FileResult], fmt: str = "text") -> tuple[str, 
                          + [{"path": r.path, "fixed": 0, "not_fixed": r.note, "changes": []}
                             for r in results if r.note is not None],
                "summary": {"files": len(would), "fixed": total}}
-        return json.dumps(doc, indent=2) + "\n", code
+        return json_text(doc, frozenset({"changes"})), code
     out = [f"{shown(r.path)}: not fixed: {r.note}" for r in results if r.note is not None]
     for r in would:
         out.append(f"{shown(r.path)}: would fix {_count(r.fixed)}")
