@@ -274,6 +274,8 @@ def test_a_selection_may_be_any_iterable_of_str_and_nothing_else(tmp_path):
             check(data, select=bad)
     with pytest.raises(TypeError, match="ignore: expected codes"):
         select_codes(ignore=[1])
+    with pytest.raises(TypeError, match=r"as str, got 5$"):  # the first that is not
+        select_codes(select=["RTM101", 5, 6.5])
 
 
 def test_the_checker_counts_the_rules_it_is_told_to_count():

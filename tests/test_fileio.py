@@ -59,6 +59,18 @@ def test_a_source_of_no_kind_is_a_type_error(source):
         fileio.read_source(source, 1024)
 
 
+def test_data_that_is_not_bytes_like_is_a_type_error_with_a_hint_for_paths_and_files(tmp_path):
+    from pathlib import Path
+    assert fileio.as_bytes(memoryview(b"RTM_0101")[2:]) == b"M_0101"
+    hint = " (a path or a file object: load() reads it)"
+    with open(tmp_path / "f", "wb") as f:
+        for source, got in (("a.rtm", "str" + hint), (Path("a.rtm"), type(Path()).__name__ + hint),
+                            (f, "BufferedWriter" + hint), (5, "int"), (None, "NoneType")):
+            with pytest.raises(TypeError) as info:
+                fileio.as_bytes(source)
+            assert str(info.value) == f"expected bytes-like data, got {got}"
+
+
 def test_a_text_mode_file_is_refused_before_it_is_read(tmp_path):
     """Not a UnicodeDecodeError of its bytes (utf-8), nor bytes decoded as latin-1."""
     path = tmp_path / "f.rtm"
