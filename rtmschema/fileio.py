@@ -262,7 +262,7 @@ def write_file(path: str | os.PathLike[str], data: bytes) -> None:
     if info is not None and stat.S_ISDIR(info.st_mode):
         raise IsADirectoryError(errno.EISDIR, os.strerror(errno.EISDIR), path)
     if info is not None and not stat.S_ISREG(info.st_mode):
-        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o666)
+        fd = os.open(path, os.O_WRONLY)  # it is there: nothing to create or truncate
         try:
             _write_fd(fd, data, path)  # an error names the path (a file object's did not)
         finally:
