@@ -60,10 +60,11 @@ _flat = JSONEncoder(allow_nan=False, separators=(", ", ": ")).encode
 
 
 def json_text(document: Any, rows: frozenset[str]) -> str:
-    """``document`` (its keys strings) as JSON indented by two, as ``json.dumps(indent=2)`` writes it,
-    but the items of a list under a key in ``rows`` are one to a line. A report
-    has a line a finding, and is written ten times faster: ``indent`` runs json's
-    pure-Python encoder (2 s for the SARIF log of a folder's 58,000 findings)."""
+    """``document`` (its keys strings) as JSON indented by two, as
+    ``json.dumps(indent=2)`` writes it, but the items of a list under a key in
+    ``rows`` are one to a line. A report has a line a finding, and is written ten
+    times faster: ``indent`` runs json's pure-Python encoder (2 s for the SARIF log
+    of a folder's 58,000 findings)."""
     out: list[str] = []
 
     def write(value: Any, pad: str, row: bool) -> None:
