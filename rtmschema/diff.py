@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import bisect
 import difflib
+import math
 from collections.abc import Callable, Sequence
 from typing import Any, NamedTuple
 
@@ -351,9 +352,22 @@ def _name_fields(a: Animation, b: Animation, frames: tuple[np.ndarray, np.ndarra
     return changes + _frame_padding(pad_differ, fa, bones)
 
 
+def tolerance_of(value: float) -> float:
+    """``value`` as a tolerance: a finite number of at least 0 (a ValueError else:
+    a negative or NaN one would compare every value as unequal, silently)."""
+    if (isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer))
+            or not (math.isfinite(value) and value >= 0)):
+        raise ValueError(f"tolerance {value!r} is not a finite number of at least 0")
+    return float(value)
+
+
 def diff(a: Animation, b: Animation, *, tolerance: float = 0.0) -> list[Change]:
     """Every difference between ``a`` and ``b``, by data path; ``[]`` when they
     are the same within ``tolerance`` (not counting their formats)."""
+    for side in (a, b):
+        if not isinstance(side, Animation):
+            raise TypeError(f"diff compares two Animations, not {type(side).__name__}")
+    tolerance = tolerance_of(tolerance)
     changes = []
     bones, bone_changes = _bone_pairs(a, b)
     if not _close(a.displacement, b.displacement, tolerance).all():

@@ -50,6 +50,19 @@ def test_the_same_animation_has_no_difference():
     assert diff(anim, rtmschema.loads(rtmschema.dumps(anim))) == []
 
 
+def test_what_is_not_two_animations_and_a_tolerance_is_refused():
+    """A negative or NaN tolerance made every float unequal, silently (or equal: NaN
+    compares false both ways); diff(a, None) was an AttributeError deep inside."""
+    anim = make_animation(3, 2)
+    assert diff(anim, anim, tolerance=np.float32(0.5)) == [] and diff(anim, anim, tolerance=2) == []
+    for bad in (-1e-9, float("nan"), float("inf"), "0.1", None, True):
+        with pytest.raises(ValueError, match=f"tolerance {bad!r} is not a finite number of at least 0"):
+            diff(anim, anim, tolerance=bad)
+    for a, b in ((anim, None), (rtmschema.dumps(anim), anim)):
+        with pytest.raises(TypeError, match="diff compares two Animations, not (NoneType|bytes)"):
+            diff(a, b)
+
+
 def test_times_one_by_one_then_summarised():
     a = make_animation(20, 2)
     t = a.times.copy()

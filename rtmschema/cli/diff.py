@@ -4,20 +4,19 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 
 from ..codec import load
-from ..diff import diff
+from ..diff import diff, tolerance_of
 
 _FORMATS = ("text", "json")
 
 
 def _tolerance(text: str) -> float:
-    value = float(text)
-    if not (math.isfinite(value) and value >= 0):
-        raise argparse.ArgumentTypeError(f"{text!r} is not a finite number of at least 0")
-    return value
+    try:
+        return tolerance_of(float(text))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a finite number of at least 0") from None
 
 
 def register(sub: argparse._SubParsersAction) -> None:
