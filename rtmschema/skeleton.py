@@ -217,6 +217,10 @@ class Skeleton:
             path, name = spec, None
         else:
             path, name = match["path"], match["cls"]
+        head, colon, tail = spec.rpartition(":")
+        if match is None and colon and Path(head).is_file():  # the file is there, the class not
+            raise SkeletonError(f"skeleton {spec!r}: {tail!r} after ':' is not a class name "
+                                "(model.cfg:Class)")
         if not Path(path).is_file():
             raise SkeletonError(f"skeleton {spec!r} is neither a builtin "
                                 f"({', '.join(cls.builtin_names())}) nor a model.cfg file")

@@ -217,6 +217,15 @@ def test_resolve_unknown_class_in_a_file() -> None:
         Skeleton.resolve(f"{DATA / 'vehicle_model.cfg'}:Nope")
 
 
+@pytest.mark.parametrize("tail", ["", "1st", "Crew Skeleton"])
+def test_resolve_a_file_with_no_class_name_after_the_colon(tail: str) -> None:
+    # it said the file was not there: "neither a builtin nor a model.cfg file"
+    spec = f"{DATA / 'vehicle_model.cfg'}:{tail}"
+    with pytest.raises(SkeletonError) as info:
+        Skeleton.resolve(spec)
+    assert str(info.value) == f"skeleton {spec!r}: {tail!r} after ':' is not a class name (model.cfg:Class)"
+
+
 @pytest.mark.parametrize("spec", ["NoSuchSkeleton", "missing/model.cfg", "missing/model.cfg:Man"])
 def test_resolve_neither_builtin_nor_file(spec: str) -> None:
     with pytest.raises(SkeletonError, match="is neither a builtin .OFP2_ManSkeleton. nor a model.cfg file"):
