@@ -316,3 +316,16 @@ def test_a_folder_with_a_file_that_cannot_be_read_is_not_called_clean(tmp_path):
         ("pipe.rtm", "a FIFO, not a regular file: skipped")]
     assert [(Path(d.file).name, d.code) for d in info.value.diagnostics] == [("a.rtm", "RTM101")]
     assert str(info.value).startswith("2 of the files could not be checked: ")
+
+
+def test_jobs_is_a_whole_number_of_processes(tmp_path):
+    # 2.5 reached the pool's range() as a TypeError of its own; -1 and True ran serially
+    from rtmschema.checks.tree import check_tree
+    for name in ("a.rtm", "b.rtm"):
+        (tmp_path / name).write_bytes(build_example({"times": [1, 0]}))
+    serial = check_tree([tmp_path], jobs=0)
+    assert [("RTM101" in [d.code for d in r.diagnostics]) for r in serial] == [True, True]
+    assert check_tree([tmp_path], jobs=2) == serial
+    for bad, error in ((2.5, TypeError), (True, TypeError), ("2", TypeError), (-1, ValueError)):
+        with pytest.raises(error, match=f"jobs is a whole number of worker processes, not {bad!r}"):
+            check_tree([tmp_path], jobs=bad)

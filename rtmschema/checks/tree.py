@@ -159,6 +159,10 @@ def iter_tree(paths: Paths, *, skeleton: Skeleton | str | os.PathLike[str] | Non
     the findings of the rules in ``counted`` are only counted (:class:`FileResult`'s
     ``counted``; not with ``per_file``). Closing the generator early stops the workers."""
     limits = checked_limits(limits)
+    if isinstance(jobs, bool) or not isinstance(jobs, int):  # range(2.5) failed in the pool
+        raise TypeError(f"jobs is a whole number of worker processes, not {jobs!r}")
+    if jobs < 0:
+        raise ValueError(f"jobs is a whole number of worker processes, not {jobs!r}")
     paths = [os.fspath(p) for p in path_list(paths)]
     override = Skeleton.resolve(skeleton) if skeleton is not None else None
     chosen = select_codes(select, ignore)
