@@ -270,6 +270,8 @@ def test_cli_exit_codes_and_json(tmp_path, capsys):
     assert done.returncode == 1 and doc["same"] is False and doc["tolerance"] == 0
     assert doc["changes"] == [{"path": "frames[2].time", "parts": ["frames", 2, "time"],
                                "a": fmt(anim.times[2]), "b": "0.7", "detail": None}]
+    assert [json.loads(line.strip().rstrip(",")) for line in done.stdout.splitlines()
+            if line.lstrip().startswith('{"path": ')] == doc["changes"]  # a change a line, as check --diff
     missing = run("diff", str(a), str(tmp_path / "nope.rtm"), capsys=capsys)
     assert missing.returncode == 2 and "nope.rtm" in missing.stderr and "Traceback" not in missing.stderr
     (tmp_path / "junk.rtm").write_bytes(b"not an animation")

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 
+from ..checks.report import json_text
 from ..codec import load
 from ..diff import diff, tolerance_of
 
@@ -43,9 +43,9 @@ def run(args: argparse.Namespace) -> int:
     a, b = load(args.a, args.skeleton), load(args.b, args.skeleton)
     changes = diff(a, b, tolerance=args.tolerance)
     if args.format == "json":
-        sys.stdout.write(json.dumps({"a": args.a, "b": args.b, "tolerance": args.tolerance,
-                                     "same": not changes,
-                                     "changes": [c.to_dict() for c in changes]}, indent=2) + "\n")
+        sys.stdout.write(json_text({"a": args.a, "b": args.b, "tolerance": args.tolerance,
+                                    "same": not changes, "changes": [c.to_dict() for c in changes]},
+                                   frozenset({"changes"})))
     else:
         sys.stdout.write("".join(f"{c}\n" for c in changes))
     return 1 if changes else 0
