@@ -329,3 +329,73 @@ def test_jobs_is_a_whole_number_of_processes(tmp_path):
     for bad, error in ((2.5, TypeError), (True, TypeError), ("2", TypeError), (-1, ValueError)):
         with pytest.raises(error, match=f"jobs is a whole number of worker processes, not {bad!r}"):
             check_tree([tmp_path], jobs=bad)
+
+
+def _counts_both_ways(data: bytes) -> tuple[dict[str, int], dict[str, int]]:
+    """Per counted rule: the findings its rule makes, and what its counter says."""
+    from rtmschema.checks.checker import Checker
+    from rtmschema.checks.rules import COUNTERS
+
+    checker = Checker()
+    made: dict[str, int] = dict.fromkeys(COUNTERS, 0)
+    for d in checker(data):
+        if d.code in COUNTERS:
+            made[d.code] += 1
+    counted = dict.fromkeys(COUNTERS, 0)
+    counted.update({c.code: c.n for c in checker.run(data, frozenset(COUNTERS))[1]})
+    return made, counted
+
+
+@st.composite
+def _padded_and_scaled(draw) -> bytes:
+    """A plain file with junk after some names' NUL (header and frame fields), some
+    matrices scaled and some not finite: what RTM206's and RTM303's counters count."""
+    from rtmschema import layout
+
+    n_frames, n_bones = draw(st.integers(0, 4)), draw(st.integers(1, 4))
+    rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
+    m = np.zeros((n_frames, n_bones, 4, 3), np.float32)
+    m[..., :3, :] = np.eye(3, dtype=np.float32)
+    m[..., :3, :] *= rng.choice([1.0, 1.0, 0.5, 1.02, 1.2], (n_frames, n_bones, 3, 1))
+    m[rng.random((n_frames, n_bones)) < 0.2, 0, 0] = rng.choice([np.nan, np.inf])
+    anim = make_animation(n_frames, n_bones, bones=tuple(f"B{b}" * draw(st.integers(1, 9))
+                                                         for b in range(n_bones)), transforms=m)
+    data = bytearray(rtmschema.dumps(anim))
+    header = np.frombuffer(data, np.uint8, count=32 * n_bones, offset=28).reshape(n_bones, 32)
+    frames = np.frombuffer(data, layout.frame_dtype(n_bones), offset=28 + 32 * n_bones)
+    for fields in (header[None], frames["Components"]["BoneName"]):
+        junk = rng.random(fields.shape[:2]) < draw(st.sampled_from([0.0, 0.3, 1.0]))
+        fields[junk, 31] = rng.integers(1, 256, int(junk.sum()), dtype=np.uint8)
+    return bytes(data)
+
+
+@settings(max_examples=80, deadline=None)
+@given(_padded_and_scaled())
+def test_every_counter_counts_what_its_rule_finds(data):
+    made, counted = _counts_both_ways(data)
+    assert counted == made
+
+
+@pytest.mark.parametrize("code", ["RTM206", "RTM303"])
+def test_the_counted_rules_of_many_findings_have_counters_that_find_them(code):
+    from rtmschema.checks.rules import COUNTERS
+
+    bones = [f"b{i}" for i in range(3)]
+    wide = [[1.5, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0, 0]]
+    data = bytearray(build_example({"bones": bones, "times": [0, 0.5, 1], "transforms": [
+        {"frame": f, "bone": b, "matrix": wide} for f in range(3) for b in range(3)]}))
+    data[28 + 32 + 5] = ord("J")  # bones[1]'s header field
+    assert code in COUNTERS
+    made, counted = _counts_both_ways(bytes(data))
+    assert made[code] == counted[code] == {"RTM206": 1, "RTM303": 9}[code]
+
+
+@needs_corpus
+def test_the_counters_agree_with_their_rules_on_the_corpus():
+    totals = {}
+    for path in sorted(CORPUS.glob("*.rtm")):
+        made, counted = _counts_both_ways(path.read_bytes())
+        assert counted == made, path.name
+        for code, n in made.items():
+            totals[code] = totals.get(code, 0) + n
+    assert totals["RTM206"] > 0  # most real files pad their names with junk

@@ -152,7 +152,8 @@ class Checker:
         span_of, add = decoded.span_of, found.append  # a file may have thousands of findings
         for code, implementation, slug, severity, params, fix in self._rules:
             if code in counted:
-                n = sum(1 for _ in implementation(ctx, params))
+                count = _rules.COUNTERS.get(code)
+                n = count(ctx, params) if count else sum(1 for _ in implementation(ctx, params))
                 if n:
                     numbers.append(Counted(code, severity, fix, n))
                 continue

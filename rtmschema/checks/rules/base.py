@@ -86,20 +86,35 @@ class Context:
 
 
 RuleFunc = Callable[[Context, Mapping[str, Any]], Iterable[Finding]]
+CountFunc = Callable[[Context, Mapping[str, Any]], int]
 
 #: code -> the function that implements it; filled by the rule modules.
 IMPLEMENTATIONS: dict[str, RuleFunc] = {}
 
+#: code -> how many findings its rule yields, worked out without making them. For
+#: rules that may find one a bone or one a matrix and are mostly only counted (info
+#: severity, not shown): 130,000 messages cost 0.7 s to count, a sum of a mask 1 ms.
+COUNTERS: dict[str, CountFunc] = {}
+
+
+def _register(table: dict[str, Any], code: str, what: str) -> Callable[[Any], Any]:
+    def register(func: Any) -> Any:
+        if code in table:
+            raise ValueError(f"{code} {what} twice: {table[code].__name__} and {func.__name__}")
+        table[code] = func
+        return func
+    return register
+
 
 def rule(code: str) -> Callable[[RuleFunc], RuleFunc]:
     """Register the decorated function as the implementation of ``code``."""
-    def register(func: RuleFunc) -> RuleFunc:
-        if code in IMPLEMENTATIONS:
-            raise ValueError(f"{code} is implemented twice: {IMPLEMENTATIONS[code].__name__} "
-                             f"and {func.__name__}")
-        IMPLEMENTATIONS[code] = func
-        return func
-    return register
+    return _register(IMPLEMENTATIONS, code, "is implemented")
+
+
+def counter(code: str) -> Callable[[CountFunc], CountFunc]:
+    """Register the decorated function as the count of ``code``'s findings (it must
+    equal the number its rule yields: tests hold every counter to its rule)."""
+    return _register(COUNTERS, code, "is counted")
 
 
 #: Per-frame analyses run over this many components at a time: their

@@ -18,7 +18,7 @@ import numpy as np
 from ... import namefields
 from ...grammar import NAME_SIZE
 from ...namefields import COLUMNS
-from .base import Context, Finding, frame_chunks, rule
+from .base import Context, Finding, counter, frame_chunks, rule
 
 
 def _any_word(words: np.ndarray) -> np.ndarray:
@@ -140,12 +140,22 @@ def bone_name_unterminated(ctx: Context, params: Mapping[str, Any]) -> Iterator[
                                 f"at most {NAME_SIZE - 1} bytes and its terminator")
 
 
+def _header_padded(ctx: Context) -> np.ndarray:
+    """(B,) bool: the header's field of the bone holds junk after its NUL."""
+    return (namefields.padding(ctx.header_names, _names(ctx).lengths) != 0).any(-1)
+
+
+def _padded_bones(ctx: Context, in_header: np.ndarray) -> np.ndarray:
+    """(B,) bool: any of the bone's fields holds junk after its NUL (RTM206's findings)."""
+    return in_header | _names(ctx).padded.any(0)
+
+
 @rule("RTM206")
 def bone_name_padding(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
     """One finding per bone, at its first field with junk (header, then frames)."""
     header = ctx.header_names
     names = _names(ctx)
-    in_header = (namefields.padding(header, names.lengths) != 0).any(-1)
+    in_header = _header_padded(ctx)
     padded = names.padded
     # Most real files pad every name with junk: the fields are counted, and the first
     # padded one searched for, only for bones not padded in every frame (a sum and an
@@ -160,10 +170,15 @@ def bone_name_padding(ctx: Context, params: Mapping[str, Any]) -> Iterator[Findi
     first_frame = first.tolist()
     counts = (in_frames + in_header).tolist()
     fields = len(padded) + 1
-    for b in np.nonzero(in_header | (in_frames > 0))[0].tolist():
+    for b in np.nonzero(_padded_bones(ctx, in_header))[0].tolist():
         at = _bone(b) if in_header[b] else _component(first_frame[b], b)
         yield Finding(at, f"non-zero bytes after the NUL of {_text(names.keys[b])} in {counts[b]} "
                           f"of its {fields} name fields; expected zero padding")
+
+
+@counter("RTM206")
+def count_bone_name_padding(ctx: Context, params: Mapping[str, Any]) -> int:
+    return int(np.count_nonzero(_padded_bones(ctx, _header_padded(ctx))))
 
 
 @rule("RTM207")

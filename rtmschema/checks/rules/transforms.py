@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from .base import Context, Finding, fmt, frame_chunks, hits, rule
+from .base import Context, Finding, counter, fmt, frame_chunks, hits, rule
 
 _AXES = "XYZ"
 _PAIRS = ((0, 1), (0, 2), (1, 2))
@@ -115,16 +115,26 @@ def transform_skew(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]
                                  f"(|cos| {cos[k]:.3f}); expected |cos| at most {fmt(limit)}")
 
 
+def _scaled(ctx: Context, params: Mapping[str, Any]) -> np.ndarray:
+    """(F, B) bool: the finite matrices with an axis length off 1 (the non-finite
+    were zeroed by the analysis: RTM301's)."""
+    axes = _axes(ctx)
+    tol = float(params["tolerance"])
+    return ((axes.length2 < (1 - tol) ** 2) | (axes.length2 > (1 + tol) ** 2)).any(0) & axes.finite
+
+
 @rule("RTM303")
 def transform_scale(ctx: Context, params: Mapping[str, Any]) -> Iterator[Finding]:
     axes = _axes(ctx)
     tol = float(params["tolerance"])
-    off = ((axes.length2 < (1 - tol) ** 2) | (axes.length2 > (1 + tol) ** 2)).any(0)
-    for f, b in hits(off):
-        if not axes.finite[f, b]:
-            continue  # zeroed by the analysis; RTM301's
+    for f, b in hits(_scaled(ctx, params)):
         lengths = ", ".join(f"{_AXES[i]} {np.sqrt(axes.length2[i, f, b]):.4f}" for i in range(3))
         yield Finding(_at(f, b), f"axis lengths {lengths}; expected 1 within {fmt(tol)}")
+
+
+@counter("RTM303")
+def count_transform_scale(ctx: Context, params: Mapping[str, Any]) -> int:
+    return int(np.count_nonzero(_scaled(ctx, params)))
 
 
 @rule("RTM304")
