@@ -281,6 +281,7 @@ def test_a_selection_may_be_any_iterable_of_str_and_nothing_else(tmp_path):
 def test_the_checker_counts_the_rules_it_is_told_to_count():
     from rtmschema.checks.checker import Checker
     from rtmschema.checks.diagnostics import Counted
+    from rtmschema.checks.rules import COUNTERS
 
     bones = [f"b{i}" for i in range(5)]
     skew = [[1, 0, 0], [0.7, 0.7, 0], [0, 0, 1], [0, 0, 0]]
@@ -294,6 +295,10 @@ def test_the_checker_counts_the_rules_it_is_told_to_count():
     found, counted = checker.run(bytes(data), frozenset({"RTM206", "RTM101"}))
     assert found == [d for d in made if d.code != "RTM206"]
     assert counted == [Counted("RTM206", Severity.INFO, "safe", 5)]  # none where none is found
+    # a rule with no counter of its own is counted by its findings
+    found, counted = checker.run(bytes(data), frozenset({"RTM206", "RTM302"}))
+    assert found == [] and "RTM302" not in COUNTERS
+    assert counted == [Counted("RTM206", Severity.INFO, "safe", 5), Counted("RTM302", Severity.WARNING, "unsafe", 1)]
 
 
 def test_a_folder_with_a_file_that_cannot_be_read_is_not_called_clean(tmp_path):

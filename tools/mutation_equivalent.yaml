@@ -41,8 +41,8 @@
   mutant: 'for b in np.nonzero(ctx.header_names[:, 0] == 0)[ -1]:'
   reason: NONZERO.
 - module: rtmschema/checks/rules/names.py
-  line: 'for b in np.nonzero(in_header | (in_frames > 0))[0].tolist():'
-  mutant: 'for b in np.nonzero(in_header | (in_frames > 0))[ -1].tolist():'
+  line: 'for b in np.nonzero(_padded_bones(ctx, in_header))[0].tolist():'
+  mutant: 'for b in np.nonzero(_padded_bones(ctx, in_header))[ -1].tolist():'
   reason: NONZERO.
 - module: rtmschema/checks/rules/names.py
   line: 'for b in np.nonzero(bad.any(-1))[0]:'
@@ -1007,8 +1007,8 @@
   mutant: same_folded = (namefields.folded(names.frame_keys) == namefields.folded(names.keys[b])).all(+1)
   reason: AXIS (every array here is (n, 32) name fields).
 - module: rtmschema/checks/rules/names.py
-  line: in_header = (namefields.padding(header, names.lengths) != 0).any(-1)
-  mutant: in_header = (namefields.padding(header, names.lengths) != 0).any(+1)
+  line: return (namefields.padding(ctx.header_names, _names(ctx).lengths) != 0).any(-1)
+  mutant: return (namefields.padding(ctx.header_names, _names(ctx).lengths) != 0).any(+1)
   reason: AXIS (every array here is (n, 32) name fields).
 - module: rtmschema/checks/rules/names.py
   line: 'for b in np.nonzero(namefields.lengths(ctx.header_names) == NAME_SIZE)[0]:'
