@@ -105,14 +105,6 @@
   mutant: ratio = abs(dot) / norm if 0 < norm <= math.inf else 0.0
   reason: 'An infinite norm gives |dot| / inf, which is 0, or NaN for an infinite dot, which the next line turns into 0: the same 0.0 either way.'
 - module: rtmschema/checks/rules/transforms.py
-  line: off = ((axes.length2 < (1 - tol) ** 2) | (axes.length2 > (1 + tol) ** 2)).any(0)
-  mutant: off = ((axes.length2 <= (1 - tol) ** 2) | (axes.length2 > (1 + tol) ** 2)).any(0)
-  reason: The squared lengths are float32 and (1 - 0.02)**2 (the shipped tolerance; the checker uses the schema's defaults) is a float64 that no float32 equals, so < and <= agree.
-- module: rtmschema/checks/rules/transforms.py
-  line: off = ((axes.length2 < (1 - tol) ** 2) | (axes.length2 > (1 + tol) ** 2)).any(0)
-  mutant: off = ((axes.length2 < (1 - tol) ** 2) | (axes.length2 >= (1 + tol) ** 2)).any(0)
-  reason: The squared lengths are float32 and (1 + 0.02)**2 (the shipped tolerance) is a float64 that no float32 equals, so > and >= agree.
-- module: rtmschema/checks/rules/transforms.py
   line: return ratio if math.isfinite(ratio) else 0.0
   mutant: return ratio if math.isfinite(ratio) else 1.0
   reason: 'Unreachable with a finite norm: |dot| <= norm up to rounding, and a dot that overflows comes from axes whose squared lengths overflow too, which makes the norm infinite and is handled on the
