@@ -60,6 +60,26 @@ def real(path: str | os.PathLike[str]) -> Path:
     return Path(os.path.realpath(path))
 
 
+def named_like(folder: Path, given: str | os.PathLike[str]) -> Path:
+    """A folder found by its real path, named as the user named ``given``, a path that
+    leads into or near it: below the nearest folder on the way to ``given`` that holds
+    it (``mod/include`` for ``folder`` /home/me/mod/include and ``given`` mod/addons/a),
+    else relative to the working folder when ``given`` is, else as it is. The files found
+    in it are then shown as those of a folder the user named are (a header found by game
+    path beside ``mod/addons/a`` is ``mod/addons/main/x.hpp``, not an absolute path)."""
+    given = Path(given)
+    for above in (given, *given.parents):
+        at = real(above)
+        if folder.is_relative_to(at):
+            return above / folder.relative_to(at)
+    if given.is_absolute():
+        return folder
+    try:
+        return Path(os.path.relpath(folder))
+    except ValueError:  # on another drive than the working folder (Windows)
+        return folder
+
+
 def _system(target: str) -> str | None:
     """The system folder a folder's real path is in, if it is."""
     return next((s for s in SYSTEM if target == s or target.startswith(s + os.sep)), None)

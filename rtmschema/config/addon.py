@@ -31,7 +31,7 @@ from pathlib import Path
 from typing import NamedTuple
 
 from ..fileio import open_regular
-from ..folders import Paths, path_list, real, walk as walk_folders
+from ..folders import Paths, named_like, path_list, real, walk as walk_folders
 
 #: The names of the file holding a PBO's prefix, in lower case, the first found read
 #: (the BI wiki's "PBOPREFIX" page names the last two: Mikero's tools, PBO Manager).
@@ -134,7 +134,7 @@ def folders_around(path: Path) -> list[Path]:
     """The folder holding the addon a file is in (the topmost ancestor with a config.cpp)
     and so the addons beside it: mods include their other addons' macros by game path."""
     tops = [f for f in real(path).parents if (f / "config.cpp").is_file()]
-    return [tops[-1].parent] if tops else []
+    return [named_like(tops[-1].parent, path)] if tops else []
 
 
 def _root_above(roots: dict[Path, Root], folder: Path) -> Root | None:
@@ -200,7 +200,7 @@ class Tree:
             current: Root | None = None
             project = _project_of(Path(folder))
             if project is not None:  # a folder inside a HEMTT project: its include folder
-                includes.setdefault(real(project), _include_root(project))
+                includes.setdefault(real(project), _include_root(named_like(project, folder)))
             for dirpath, filenames in _walk(Path(folder)):
                 lower = {name.lower(): name for name in filenames}
                 if current is not None and dirpath.is_relative_to(current.folder):
@@ -341,7 +341,7 @@ class Tree:
         if any(folder.is_relative_to(checked) for checked in self._checked):
             return None  # its addons are the checked ones
         if folder not in self._beside:
-            self._beside[folder] = Tree.find(_addons_in(folder))
+            self._beside[folder] = Tree.find(_addons_in(named_like(folder, root.folder)))
         return self._beside[folder]
 
     def rtm_files(self) -> list[Path]:

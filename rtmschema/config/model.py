@@ -240,15 +240,14 @@ class Addons:
         False when none includes it, or when that
         reading does not reach it: the preprocessor stopped (a macro bomb), or the syntax
         errors reached their cap before its text."""
-        root = self.tree.root_of(real(path))
+        named = real(path)
+        # the tree's folders are named as the path is, or by another way (a link, '..')
+        root = next((r for r in self.tree.roots if named.is_relative_to(real(r.folder))), None)
         if root is None or path.name.lower() == "config.cpp":
             return False
-        named = real(path)
 
-        def shown(file: Path) -> str:  # the file as named; the others as the user names files
-            if real(file) == named:
-                return str(path)
-            return str(file) if path.is_absolute() else os.path.relpath(file)
+        def shown(file: Path) -> str:  # the file as named (a link's too), the others as found
+            return str(path) if real(file) == named else str(file)
 
         for config in root.configs():
             pre = Preprocessor(self.tree.resolve_include, shown)

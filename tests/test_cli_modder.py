@@ -1,0 +1,79 @@
+"""``rtmschema check`` on addons as modders lay them out: configs split over ``#include``d
+headers (by relative and by game path, HEMTT's ``include`` folder, a mod's other addons),
+each finding at a place named as the user names files. Through the CLI, in a subprocess."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from conftest import tree_env
+
+
+def cli(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "rtmschema", *args], cwd=cwd, env=tree_env(),
+                          capture_output=True, text=True, timeout=60)
+
+
+def write(path: Path, text: str) -> Path:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(text)
+    return path
+
+
+PATCHES = "class CfgPatches {{ class {0} {{ units[] = {{}}; requiredAddons[] = {{}}; }}; }};\n"
+
+
+@pytest.fixture
+def mod(tmp_path: Path) -> Path:
+    """A HEMTT project: ``addons/main`` (prefix z\\mod\\addons\\main) with a header that
+    redefines nothing, ``addons/b`` including it by game path, a header of its own by
+    relative path and CBA's by game path from ``include/``; every header has one syntax
+    error, and b's config redefines a class and a value the headers define."""
+    root = tmp_path / "mod"
+    write(root / "addons/main/$PBOPREFIX$", "z\\mod\\addons\\main\n")
+    write(root / "addons/main/config.cpp", PATCHES.format("mod_main"))
+    write(root / "addons/main/script_macros.hpp", "#define MAIN 1\nclass CfgMain { x = ; };\n")
+    write(root / "include/x/cba/addons/main/script_macros_common.hpp",
+          "#define CBA 1\nclass CfgCba { y = ; };\n")
+    write(root / "addons/b/$PBOPREFIX$", "z\\mod\\addons\\b\n")
+    write(root / "addons/b/include/moves.hpp",
+          "class CfgMovesBasic {\n    class Default;\n};\nclass CfgFoo {\n    a = 1;\n    z = ;\n};\n")
+    write(root / "addons/b/config.cpp",
+          '#include "\\x\\cba\\addons\\main\\script_macros_common.hpp"\n'
+          '#include "\\z\\mod\\addons\\main\\script_macros.hpp"\n'
+          + PATCHES.format("mod_b") +
+          '#include "include\\moves.hpp"\n'
+          "class CfgFoo {\n    a = 2;\n};\n"
+          "class CfgFoo {};\n")
+    return tmp_path
+
+
+def _findings(out: str) -> dict[str, list[str]]:
+    """Each finding line by the file it names (``path:line:column: ...``)."""
+    found: dict[str, list[str]] = {}
+    for line in out.splitlines():
+        if line.count(":") >= 3 and " RTM" in line:
+            found.setdefault(line.split(":", 1)[0], []).append(line)
+    return found
+
+
+@pytest.mark.parametrize("named", ["mod/addons/b", "mod/addons/b/config.cpp", "mod"])
+def test_headers_are_shown_as_the_user_names_files(mod: Path, named: str) -> None:
+    # a config named alone used to show the headers its includes found by game path (in
+    # another addon, in HEMTT's include folder) by their absolute paths
+    done = cli("check", named, cwd=mod)
+    assert done.returncode == 1, done.stderr
+    found = _findings(done.stdout)
+    assert sorted(found) == ["mod/addons/b/config.cpp", "mod/addons/b/include/moves.hpp",
+                             "mod/addons/main/script_macros.hpp",
+                             "mod/include/x/cba/addons/main/script_macros_common.hpp"], done.stdout
+    # and a config named by its absolute path, by absolute paths
+    absolute = cli("check", str(mod / "mod/addons/b/config.cpp"), cwd=mod / "mod")
+    assert sorted(_findings(absolute.stdout)) == [
+        str(mod / p) for p in ("mod/addons/b/config.cpp", "mod/addons/b/include/moves.hpp",
+                               "mod/addons/main/script_macros.hpp",
+                               "mod/include/x/cba/addons/main/script_macros_common.hpp")]
