@@ -77,3 +77,16 @@ def test_headers_are_shown_as_the_user_names_files(mod: Path, named: str) -> Non
         str(mod / p) for p in ("mod/addons/b/config.cpp", "mod/addons/b/include/moves.hpp",
                                "mod/addons/main/script_macros.hpp",
                                "mod/include/x/cba/addons/main/script_macros_common.hpp")]
+
+
+def test_an_earlier_definition_in_a_header_is_named_with_its_file(mod: Path) -> None:
+    # "already defined (line 4)" named a line of the header as if it were the config's
+    for named in ("mod/addons/b", "mod/addons/b/config.cpp"):
+        done = cli("check", named, cwd=mod)
+        lines = _findings(done.stdout)["mod/addons/b/config.cpp"]
+        assert [line.split(": ", 2)[2] for line in lines] == [
+            "class 'CfgFoo' is already defined (at mod/addons/b/include/moves.hpp:4)",
+            "'a' is already defined (at mod/addons/b/include/moves.hpp:5); the later value is used",
+            "class 'CfgFoo' is already defined (line 5)",  # the config's own line
+        ], done.stdout
+        assert [line.split(":")[1] for line in lines] == ["5", "6", "8"]

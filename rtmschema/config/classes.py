@@ -22,6 +22,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass, field
 from typing import NamedTuple, TypeAlias
 
+from ..display import shown
 from ..errors import RtmError
 from .preprocess import Loc, Mapped
 
@@ -274,6 +275,13 @@ class _Parser:
         error.after_unread = self.macros_missing and pos >= self.unread_from
         return error
 
+    def earlier(self, loc: Loc, pos: int) -> str:
+        """Where something met before the text at ``pos`` is: ``(line 12)`` in the same file,
+        else ``(at include/x.hpp:12)``: a header's line numbers are not the config's."""
+        if loc.file == self.loc(pos).file:
+            return f"(line {loc.line})"
+        return f"(at {shown(loc.file)}:{loc.line})"
+
     def found(self) -> str:
         if self.pos >= len(self.text):
             return "the end of the file"
@@ -424,7 +432,8 @@ class _Parser:
             if self.failed >= MAX_ERRORS:  # the rest is not read: nor said to be unclosed
                 return
             if self.pos >= len(self.text):
-                raise self.error(f"class {cls.name!r} (line {cls.line}) is not closed with '}}'")
+                raise self.error(f"class {cls.name!r} {self.earlier(cls.loc, self.pos)} is not "
+                                 "closed with '}'")
             self.guarded(cls)
         self.pos += 1
         missing = self.unended(f"after '}}' closing class {cls.name!r}")
@@ -503,7 +512,8 @@ class _Parser:
         loc = self.loc(start)
         existing = outer.members.get(name.lower())
         if isinstance(existing, Property):
-            raise self.error(f"{name!r} is already a property (line {existing.line})", start)
+            raise self.error(f"{name!r} is already a property {self.earlier(existing.loc, start)}",
+                             start)
         if self.peek(";"):  # forward declaration
             self.pos += 1
             if existing is None:
@@ -512,8 +522,8 @@ class _Parser:
             return
         if existing is not None and existing.defined and existing.unit == self.unit:
             # reported, and read into the first definition: nothing of it is lost
-            self.note(self.error(f"class {name!r} is already defined (line {existing.line})",
-                                 start), outer)
+            self.note(self.error(f"class {name!r} is already defined "
+                                 f"{self.earlier(existing.loc, start)}", start), outer)
         cls = existing or ConfigClass(name, loc, outer, unit=self.unit)
         declared = existing is not None and not existing.defined
         if self.depth >= MAX_NESTING:
@@ -590,10 +600,12 @@ class _Parser:
             value = existing.value + value
             extends, append = existing, existing.append
         elif isinstance(existing, ConfigClass):
-            raise self.error(f"{name!r} is already a class (line {existing.line})", start)
+            raise self.error(f"{name!r} is already a class {self.earlier(existing.loc, start)}",
+                             start)
         elif (id(cls), key) in self.seen and existing is not None:
-            self.note(self.error(f"{name!r} is already defined (line {existing.line}); the "
-                                 "later value is used", start), cls)
+            self.note(self.error(f"{name!r} is already defined "
+                                 f"{self.earlier(existing.loc, start)}; the later value is used",
+                                 start), cls)
         self.seen.add((id(cls), key))
         cls.members[key] = Property(name, value, append, self.mapped, start, value_at,
                                     tuple(item_positions), extends)
