@@ -15,17 +15,21 @@
 meta:
   id: addon
   title: Addon configs read with their animations (config.cpp, model.cfg, .rtm)
-  application: Arma 3 (Bohemia Interactive)
+  application: Operation Flashpoint, Arma, Arma 2 (and its mod DayZ), Arma 3 (Bohemia Interactive)
   file-extension: cpp
   license: MIT
 doc: |
   An addon is a folder with a config.cpp (a PBO's source); its prefix is the content of its
-  $PBOPREFIX$ file, else the folder's name. Its configs name animations by game path
-  (`\prefix\anims\walk.rtm`) in the `file` of CfgMoves*/CfgGestures* states (the classes
-  in their `States`, or in Operation Flashpoint's `StatesExt`: CfgMovesMC's, and of the
-  classes deriving from it) and in `handAnim[]` of CfgWeapons; a moves or gestures class
-  names the skeleton (`skeletonName`) whose bones its animations move, defined in
-  CfgSkeletons of a model.cfg or by the game.
+  $PBOPREFIX$ file, else the folder's name. The configs of the games that play RTM animations
+  are read alike: Operation Flashpoint (OFP), Arma, Arma 2 with its mods (DayZ, the Arma 2
+  mod; DayZ standalone plays .anm files, not RTM) and Arma 3. They name animations by game
+  path (`\prefix\anims\walk.rtm`) in the `file` of CfgMoves*/CfgGestures* states (the
+  classes in their `States`, or in OFP's `StatesExt`: CfgMovesMC's, and of the classes
+  deriving from it) and in `handAnim[]` of CfgWeapons; a moves or gestures class names the
+  skeleton (`skeletonName`) whose bones its animations move, defined in CfgSkeletons of a
+  model.cfg, of a config.cpp (as the game's own animation configs and DayZ's define theirs),
+  or by the game (Arma 3's CfgMovesMaleSdr and CfgGesturesMale, and its animals', as
+  `rtmschema/data/game_skeletons.yaml` lists them).
 
 rules:
   # --- 7xx: configs, skeletons and animations together ------------------------------------

@@ -339,3 +339,17 @@ def test_a_check_reads_the_compiled_schema_without_pyyaml(tmp_path) -> None:
     done = subprocess.run([sys.executable, "-c", probe, str(path)], capture_output=True, text=True,
                           env={"PYTHONPATH": str(Path(__file__).resolve().parents[1])}, check=True)
     assert done.stdout.split()[-2:] == ["0", "False"]
+
+
+def test_the_addon_schema_names_every_game_whose_configs_are_read() -> None:
+    # it said "Arma 3" alone, while the configs read include OFP's (CfgMovesMC's StatesExt)
+    # and the Arma 2 mod DayZ's (its skeletons in config.cpp)
+    from rtmschema.config.model import STATE_CLASSES
+    from rtmschema.schema import parse_yaml, shipped
+
+    top = parse_yaml((shipped() / "addon.yaml").read_text(encoding="utf-8"))
+    assert "statesext" in STATE_CLASSES
+    for game in ("Operation Flashpoint", "Arma 2", "DayZ", "Arma 3"):
+        assert game in top["meta"]["application"], game
+    assert "OFP" in top["doc"] and "StatesExt" in top["doc"] and "DayZ" in top["doc"]
+    assert "CfgSkeletons of a model.cfg, of a config.cpp" in " ".join(top["doc"].split())
