@@ -174,6 +174,17 @@ class Skeleton:
             raise SkeletonError(f"no builtin skeleton {name!r}; there are: "
                                 f"{', '.join(cls.builtin_names())}") from None
 
+    @classmethod
+    def builtin_pairs(cls, name: str) -> list[tuple[str, str]] | None:
+        """A built-in skeleton's (bone, parent) pairs as a model.cfg lists them (parent ""
+        for a root), or None when there is none by that name: what a model.cfg's
+        ``skeletonInherit`` of it (``class OFP2_ManSkeleton;`` declared there) inherits."""
+        try:
+            builtin = cls.builtin(name)
+        except SkeletonError:
+            return None
+        return list(zip(builtin.bones, (p or "" for p in builtin.parents)))
+
     @staticmethod
     def builtin_names() -> tuple[str, ...]:
         return tuple(spelled for spelled, _ in _BUILTINS.values())

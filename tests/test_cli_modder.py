@@ -90,3 +90,27 @@ def test_an_earlier_definition_in_a_header_is_named_with_its_file(mod: Path) -> 
             "class 'CfgFoo' is already defined (line 5)",  # the config's own line
         ], done.stdout
         assert [line.split(":")[1] for line in lines] == ["5", "6", "8"]
+
+
+def test_a_skeleton_inheriting_the_builtin_one_is_a_skeleton_option_too(tmp_path: Path) -> None:
+    # a mod's model.cfg declares the game's skeleton and inherits it: checked in a folder,
+    # its animations are checked against both bone lists; --skeleton model.cfg:Class said
+    # "its bones are not known" and exited 2
+    import numpy as np
+
+    import rtmschema
+
+    write(tmp_path / "S/model.cfg",
+          "class CfgSkeletons {\n    class OFP2_ManSkeleton;\n"
+          "    class S_Skel: OFP2_ManSkeleton {\n        skeletonInherit = \"OFP2_ManSkeleton\";\n"
+          "        skeletonBones[] = {\"s_tail\", \"Pelvis\"};\n    };\n};\n")
+    bones = ("Pelvis", "s_tail", "Spine3", "bogus")
+    transforms = np.zeros((2, len(bones), 4, 3), np.float32)
+    transforms[:, :, [0, 1, 2], [0, 1, 2]] = 1
+    (tmp_path / "S/idle.rtm").write_bytes(rtmschema.dumps(rtmschema.Animation(
+        bones=bones, times=np.array([0, 1], np.float32), transforms=transforms)))
+    done = cli("check", "--select", "RTM401", "--skeleton", "S/model.cfg:S_Skel", "S/idle.rtm",
+               cwd=tmp_path)
+    assert (done.returncode, done.stderr) == (1, ""), done.stderr
+    assert done.stdout.splitlines()[0] == (
+        "S/idle.rtm:0x7C: RTM401 error bones[3]: 'bogus' is not a bone of the skeleton 'S_Skel'")

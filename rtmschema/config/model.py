@@ -384,11 +384,7 @@ class Addons:
             if name.lower() in self.skeleton_defs:
                 found = self.skeleton_defs[name.lower()].skeleton
                 return [] if found is None else list(zip(found.bones, (p or "" for p in found.parents)))
-            try:
-                builtin = Skeleton.builtin(name)
-            except SkeletonError:
-                return None
-            return list(zip(builtin.bones, (p or "" for p in builtin.parents)))
+            return Skeleton.builtin_pairs(name)
 
         triples, problems = skeleton_pairs_located(skeletons, cls, outside)
         self._tell(Issue(p.code, p.loc, path, p.message) for p in problems)

@@ -13,6 +13,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import NamedTuple
 
+from ..skeleton import Skeleton
 from .classes import ConfigClass, ConfigError, Property, Value, parse_mapped
 from .preprocess import Loc, Preprocessor, relative_resolver
 
@@ -179,7 +180,8 @@ def skeleton_bones(
             f"{', '.join(skeleton_names(root, path)) or 'none'}",
             path=path,
         )
-    triples, problems = skeleton_pairs_located(skeletons, cls)
+    # a skeleton inheriting a built-in has its bones, as in a checked folder
+    triples, problems = skeleton_pairs_located(skeletons, cls, Skeleton.builtin_pairs)
     for p in problems:
         if p.code != "RTM704":
             raise ConfigError(p.message, path=p.loc.file, line=p.loc.line, column=p.loc.column,
