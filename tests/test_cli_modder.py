@@ -114,3 +114,22 @@ def test_a_skeleton_inheriting_the_builtin_one_is_a_skeleton_option_too(tmp_path
     assert (done.returncode, done.stderr) == (1, ""), done.stderr
     assert done.stdout.splitlines()[0] == (
         "S/idle.rtm:0x7C: RTM401 error bones[3]: 'bogus' is not a bone of the skeleton 'S_Skel'")
+
+
+def test_a_config_named_beside_its_folder_is_one_result(mod: Path) -> None:
+    # pre-commit or a shell glob names a config and its folder: it (and its headers) were
+    # reported twice, once read alone, and counted twice
+    import json
+
+    done = cli("check", "--format", "json", "mod/addons/b", "mod/addons/b/config.cpp",
+               "./mod/addons/b/include/moves.hpp", "mod/addons/b/config.cpp", cwd=mod)
+    report = json.loads(done.stdout)
+    paths = [f["path"] for f in report["files"]]
+    assert sorted(paths) == ["mod/addons/b/config.cpp", "mod/addons/b/include/moves.hpp",
+                             "mod/addons/main/script_macros.hpp",
+                             "mod/include/x/cba/addons/main/script_macros_common.hpp"]
+    assert report["summary"]["files"] == 4
+    # named alone twice, a config is read once
+    alone = json.loads(cli("check", "--format", "json", "mod/addons/main/script_macros.hpp",
+                           "mod/addons/main/script_macros.hpp", cwd=mod).stdout)
+    assert [f["path"] for f in alone["files"]] == ["mod/addons/main/script_macros.hpp"]

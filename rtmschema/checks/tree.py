@@ -25,7 +25,7 @@ from ..display import shown
 from ..errors import RtmError
 from ..fileio import read_regular, reason
 from ..limits import DEFAULT as DEFAULT_LIMITS, Limits, checked_limits
-from ..folders import Paths, path_list
+from ..folders import Paths, path_list, real
 from ..schema import rule_specs
 from ..skeleton import Skeleton
 from . import rules as _rules
@@ -171,8 +171,8 @@ def iter_tree(paths: Paths, *, skeleton: Skeleton | str | os.PathLike[str] | Non
     specs = rule_specs()
     file_codes = tuple(c for c in chosen if specs[c].scope != "addon")
     addon_codes = [c for c in chosen if specs[c].scope == "addon"]
-    named_configs = [p for p in paths if os.path.isfile(p)
-                     and Path(p).suffix.lower() in CONFIG_SUFFIXES] if configs else []
+    named_configs = list(dict.fromkeys(p for p in paths if os.path.isfile(p)  # each once
+                                       and Path(p).suffix.lower() in CONFIG_SUFFIXES)) if configs else []
     found, notes = expand(paths, excluded or (lambda path: False), force_exclude)
     for message in notes:
         if note is not None:
@@ -194,7 +194,13 @@ def iter_tree(paths: Paths, *, skeleton: Skeleton | str | os.PathLike[str] | Non
         for r in done if progress is None else progress(done, len(files)):
             extra = by_file.pop(r.path, [])
             yield r._replace(diagnostics=r.diagnostics + extra) if extra else r
+    # a folder named that reads a config named too checks it whole: not again alone (its
+    # result, and its includes', twice)
+    in_folders = {real(f) for f in addons.files_read if excluded is None
+                  or not excluded(str(f))} if addons is not None else set()
     for config in named_configs:  # checked alone: its own problems, no references
+        if real(config) in in_folders:
+            continue
         alone = _config_reader().read_alone(config)
         yield from _configs(alone, _addon_diagnostics(alone, [c for c in addon_codes
                                                               if c in ALONE_CODES], limits))
