@@ -25,7 +25,8 @@ doc: |
   mod; DayZ standalone plays .anm files, not RTM) and Arma 3. They name animations by game
   path (`\prefix\anims\walk.rtm`) in the `file` of CfgMoves*/CfgGestures* states (the
   classes in their `States`, or in OFP's `StatesExt`: CfgMovesMC's, and of the classes
-  deriving from it) and in `handAnim[]` of CfgWeapons; a moves or gestures class names the
+  deriving from it; a class deriving from another plays the states it inherits too, with
+  its own skeleton) and in `handAnim[]` of CfgWeapons; a moves or gestures class names the
   skeleton (`skeletonName`) whose bones its animations move, defined in CfgSkeletons of a
   model.cfg, of a config.cpp (as the game's own animation configs and DayZ's define theirs),
   or by the game (Arma 3's CfgMovesMaleSdr and CfgGesturesMale, and its animals', as

@@ -727,3 +727,33 @@ def test_the_addons_beside_are_found_without_walking_their_folder(tmp_path):
     assert codes(found) == [("config.cpp:1:1", "RTM708"), ("config.cpp:8:58", "RTM701")]
     assert found[0][2].startswith('#include "\\z\\mym\\addons\\backup\\defs.hpp" is outside')
     assert codes(check(tmp_path / "mod")) == [("addons/sit/config.cpp:8:58", "RTM701")]
+
+
+# --- states a moves class inherits ----------------------------------------------------------
+
+# A moves class deriving from another plays its states (the engine looks States up through
+# the base), with its own skeletonName: class CfgMovesE: CfgMovesD {} (a variant of a
+# creature), or class States: States adding one. Only the states a class wrote itself were
+# read: the base's animations went unchecked against the derived skeleton.
+def test_a_moves_class_plays_the_states_it_inherits_with_its_own_skeleton(tmp_path):
+    write({"D/config.cpp": (
+               "class CfgPatches { class D { units[] = {}; requiredAddons[] = {}; }; };\n"
+               "class CfgSkeletons {\n"
+               '    class D_Skel { skeletonInherit = ""; skeletonBones[] = {"Hips", "", "tail", "Hips"}; };\n'
+               '    class E_Skel { skeletonInherit = ""; skeletonBones[] = {"Root", "", "Hips", "Root"}; };\n'
+               '    class G_Skel { skeletonInherit = ""; skeletonBones[] = {"Hips", "", "head", "Hips"}; };\n'
+               "};\n"
+               'class CfgMovesD { skeletonName = "D_Skel";\n'
+               '    class States { class D_Idle { file = "\\D\\idle.rtm"; looped = 0; }; }; };\n'
+               'class CfgMovesE: CfgMovesD { skeletonName = "E_Skel"; };\n'
+               'class CfgMovesG: CfgMovesD { skeletonName = "G_Skel";\n'
+               '    class States: States { class G_Nod { file = "\\D\\nod.rtm"; }; }; };\n'),
+           "D/idle.rtm": rtm(("Hips", "tail")),
+           "D/nod.rtm": rtm(("Hips", "head"))}, tmp_path)
+    found = check(tmp_path, "--select", "RTM401")
+    assert [(where, code) for where, code, _ in found] == [("D/idle.rtm", "RTM401")] * 2
+    assert [message.rsplit(" (skeleton ", 1)[-1] for _, _, message in found] == [
+        "'E_Skel' chosen by CfgMovesE.skeletonName at D/config.cpp:9:45, for "
+        "CfgMovesE.States.D_Idle)",
+        "'G_Skel' chosen by CfgMovesG.skeletonName at D/config.cpp:10:45, for "
+        "CfgMovesG.States.D_Idle)"]

@@ -5,8 +5,9 @@
 ``model.cfg``'s ``CfgSkeletons``, then works out:
 
 - the references: the ``file`` of every state (in ``States``, or Operation
-  Flashpoint's ``StatesExt``) of every ``CfgMoves*`` and ``CfgGestures*`` class
-  (inherited; ``.rtm`` added when missing), and the skeleton/file pairs of
+  Flashpoint's ``StatesExt``) of every ``CfgMoves*`` and ``CfgGestures*`` class, those
+  it inherits from the class it derives from too (the ``file`` inherited; ``.rtm`` added
+  when missing), and the skeleton/file pairs of
   ``handAnim[]`` in ``CfgWeapons``, each resolved to a file;
 - for each, the skeleton chosen (:class:`Choice`): the ``skeletonName`` of its moves or
   gestures class (inherited), or for the game's own classes the data file
@@ -23,7 +24,7 @@ from __future__ import annotations
 
 import os
 import re
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
@@ -159,6 +160,24 @@ def _truthy(value: object) -> bool:
     if isinstance(value, (int, float)):
         return value != 0
     return isinstance(value, str) and value.strip().lower() in ("1", "true")
+
+
+def _states(top: ConfigClass, name: str) -> Iterator[tuple[str, ConfigClass]]:
+    """The states of a moves or gestures class in its ``States`` (or ``StatesExt``:
+    ``name``), as the game finds them: those inherited too, from the class it derives
+    from (``class CfgMovesE: CfgMovesD {};`` plays CfgMovesD's states, with its own
+    skeleton) or from the base of its ``States`` (``class States: States``); each by the
+    nearest definition of its name, with the name of the class holding them as spelled."""
+    own = next((cls.members[name] for cls in top.ancestors()
+                if isinstance(cls.members.get(name), ConfigClass) and cls.members[name].defined),
+               None)
+    seen: set[str] = set()
+    for states in own.ancestors() if isinstance(own, ConfigClass) else ():
+        for state in states.classes():
+            if state.name.lower() not in seen:
+                seen.add(state.name.lower())
+                if state.defined:
+                    yield own.name, state
 
 
 @dataclass
@@ -420,16 +439,15 @@ class Addons:
             if top.defined and (low.startswith("cfgmoves") or low.startswith("cfggestures")):
                 choice = self._choice(top)
                 for name in STATE_CLASSES:
-                    states = top.members.get(name)
-                    if isinstance(states, ConfigClass) and states.defined:
-                        for state in states.classes():
-                            if state.defined:
-                                self._state(state, choice)
+                    for spelled, state in _states(top, name):
+                        self._state(state, choice, f"{top.path}.{spelled}.{state.name}")
             elif top.defined and low == "cfgweapons":
                 for weapon in top.classes():
                     self._hand_anims(weapon)
 
-    def _state(self, state: ConfigClass, choice: Choice | None) -> None:
+    def _state(self, state: ConfigClass, choice: Choice | None, user: str) -> None:
+        """A state's file, played by ``user`` (the state's path, or a moves class deriving
+        from the one that defines it: ``CfgMovesE.States.Idle`` for CfgMovesD's)."""
         prop = state.lookup("file")
         if prop is None or not isinstance(prop.value, str) or not prop.value.strip():
             return
@@ -441,7 +459,7 @@ class Addons:
         looped_prop = state.lookup("looped")
         if looped_prop is not None and _truthy(looped_prop.value):
             looped = looped_prop.value_loc
-        self.references.append(Reference(f"{state.path}.file", state.path, written,
+        self.references.append(Reference(f"{user}.file", user, written,
                                          prop.value_loc, choice, looped,
                                          self.tree.resolve(target)))
 
@@ -453,7 +471,8 @@ class Addons:
         what = ("an __EVAL value, which the game works out as it loads the config"
                 if re.match(r"__EVAL\s*\(", written) else
                 "a macro use that was not expanded (no #define of it was read)")
-        self._tell([Issue("RTM708", loc, path, f"{written} is {what}; not checked")])
+        # once: a state a derived moves class inherits is met again
+        self._once([Issue("RTM708", loc, path, f"{written} is {what}; not checked")])
         return False
 
     def _hand_anims(self, weapon: ConfigClass) -> None:
