@@ -133,3 +133,22 @@ def test_a_config_named_beside_its_folder_is_one_result(mod: Path) -> None:
     alone = json.loads(cli("check", "--format", "json", "mod/addons/main/script_macros.hpp",
                            "mod/addons/main/script_macros.hpp", cwd=mod).stdout)
     assert [f["path"] for f in alone["files"]] == ["mod/addons/main/script_macros.hpp"]
+
+
+def test_check_dot_inside_an_addon_takes_its_prefix_from_the_folders_name(tmp_path: Path) -> None:
+    # `rtmschema check .` in an addon with no $PBOPREFIX$ (a one-addon repository, where
+    # the pre-commit hook runs it): the folder's name was "", no game path led into the
+    # addon, and a missing animation was an info "outside the checked tree", exit 0
+    write(tmp_path / "myanims/config.cpp",
+          PATCHES.format("my_anims_main") +
+          'class CfgMovesBasic;\nclass CfgMovesMy: CfgMovesBasic {\n'
+          '    skeletonName = "OFP2_ManSkeleton";\n'
+          '    class States { class My_Gone { file = "\\myanims\\anims\\gone.rtm"; }; };\n};\n')
+    for cwd, named in ((tmp_path / "myanims", "."), (tmp_path / "myanims/anims", "..")):
+        cwd.mkdir(exist_ok=True)
+        done = cli("check", "--select", "RTM7", named, cwd=cwd)
+        assert done.returncode == 1, done.stdout
+        assert done.stdout.splitlines()[0] == (
+            f"{Path(named) / 'config.cpp'}:5:43: RTM701 error CfgMovesMy.States.My_Gone.file: "
+            f'"\\myanims\\anims\\gone.rtm" names no file: the addon "myanims" ({named}) has '
+            "none there")

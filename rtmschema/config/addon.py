@@ -59,6 +59,12 @@ class Root:
     #: every file below the folder: lower-case relative path ('/'-separated) -> real one
     files: dict[str, str] = field(default_factory=dict)
 
+    @property
+    def name(self) -> str:
+        """Its folder's name, also for a folder named ``.`` or ``..`` (``check .`` in the
+        addon): what a packer names the PBO, and its prefix without a prefix file."""
+        return Path(os.path.abspath(self.folder)).name
+
     def add(self, folder: Path, filenames: list[str]) -> None:
         """The files of one of its folders."""
         rel = folder.relative_to(self.folder).as_posix()
@@ -222,7 +228,8 @@ class Tree:
                     continue
                 prefix_file = next((dirpath / lower[n] for n in PREFIX_FILES if n in lower), None)
                 prefix = read_prefix(prefix_file) if prefix_file is not None else ""
-                current = Root(dirpath, prefix or dirpath.name)
+                current = Root(dirpath, prefix)
+                current.prefix = prefix or current.name
                 current.add(dirpath, filenames)
                 roots.append(current)
                 tops[here] = current
@@ -268,7 +275,7 @@ class Tree:
         parts = key.split("\\")
         for i in range(1, len(parts)):
             holder = self._holders.get("/".join(parts[i:]))
-            if holder is not None and (i == 1 or holder.folder.name.lower() == parts[i - 1]):
+            if holder is not None and (i == 1 or holder.name.lower() == parts[i - 1]):
                 return self._in(holder, "\\".join(parts[i:]), game_path)
         return Resolved("outside")
 
