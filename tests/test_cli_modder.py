@@ -4,6 +4,7 @@ each finding at a place named as the user names files. Through the CLI, in a sub
 
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -119,7 +120,7 @@ def test_a_skeleton_inheriting_the_builtin_one_is_a_skeleton_option_too(tmp_path
 def test_a_config_named_beside_its_folder_is_one_result(mod: Path) -> None:
     # pre-commit or a shell glob names a config and its folder: it (and its headers) were
     # reported twice, once read alone, and counted twice
-    import json
+
 
     done = cli("check", "--format", "json", "mod/addons/b", "mod/addons/b/config.cpp",
                "./mod/addons/b/include/moves.hpp", "mod/addons/b/config.cpp", cwd=mod)
@@ -152,3 +153,20 @@ def test_check_dot_inside_an_addon_takes_its_prefix_from_the_folders_name(tmp_pa
             f"{Path(named) / 'config.cpp'}:5:43: RTM701 error CfgMovesMy.States.My_Gone.file: "
             f'"\\myanims\\anims\\gone.rtm" names no file: the addon "myanims" ({named}) has '
             "none there")
+
+
+def test_an_include_climbing_out_of_the_tree_is_not_read(tmp_path: Path) -> None:
+    # checked by a relative name ("A", "."), a folder's parent was "." lexically, which
+    # holds every relative path: #include "..\..\secret.hpp" read a file of the machine
+    # outside every addon (and quoted it in a syntax error)
+    write(tmp_path / "secret.hpp", "class Leak { password = ; };\n")
+    write(tmp_path / "work/A/config.cpp",
+          '#include "..\\..\\secret.hpp"\n' + PATCHES.format("A"))
+    for cwd, named in ((tmp_path / "work", "A"), (tmp_path / "work/A", "."),
+                       (tmp_path / "work/A", "config.cpp")):
+        done = cli("check", "--show-info", "--format", "json", named, cwd=cwd)
+        files = json.loads(done.stdout)["files"]
+        assert [f["path"] for f in files] == [str(Path(named) / "config.cpp")
+                                             if named != "config.cpp" else named], named
+        assert [(d["code"], d["line"]) for d in files[0]["diagnostics"]] == [("RTM708", 1)]
+        assert "outside the checked tree" in files[0]["diagnostics"][0]["message"]

@@ -143,6 +143,12 @@ def folders_around(path: Path) -> list[Path]:
     return [named_like(tops[-1].parent, path)] if tops else []
 
 
+def _inside(path: Path, folder: Path) -> bool:
+    """Whether ``path`` is ``folder`` or below it, as absolute paths: a folder named ``.``
+    or ``A`` holds ``../../etc/passwd`` as a relative path, lexically."""
+    return Path(os.path.abspath(path)).is_relative_to(os.path.abspath(folder))
+
+
 def _root_above(roots: dict[Path, Root], folder: Path) -> Root | None:
     """The root of ``roots`` (by folder) that is ``folder`` or holds it: a lookup a level,
     not a test a root (a tree of thousands of addons)."""
@@ -250,6 +256,10 @@ class Tree:
         self._aliases.setdefault(normalize(name), root)
 
     @cached_property
+    def _by_real_folder(self) -> dict[Path, Root]:
+        return {real(root.folder): root for root in self.roots}
+
+    @cached_property
     def _holders(self) -> dict[str, Root | None]:
         """Each file (lower-case relative path) of the roots -> its root; None where more
         than one holds it."""
@@ -298,23 +308,23 @@ class Tree:
         game_path = relative.startswith("/")  # never a path of this machine: /etc/... too
         if not game_path:
             candidate = Path(os.path.normpath(here / relative))  # "..\common.hpp" too
-            root = self.root_of(here)
-            if root is not None and not candidate.is_relative_to(root.folder):
+            # (a config named alone by another way than its addon's folder: by real path)
+            root = self.root_of(here) or _root_above(self._by_real_folder, real(here))
+            if root is not None and not _inside(candidate, root.folder):
                 climbed = _climbed(root, candidate)
                 found = self.resolve(climbed) if climbed is not None else Resolved("outside")
                 if found.path is not None:
                     return found.path
                 # an addon beside it that was not named (one of a mod's others), else outside
-                beside = candidate.is_relative_to(root.folder.parent) and candidate.is_file()
+                beside = _inside(candidate, root.folder.parent) and candidate.is_file()
                 return candidate if beside else "outside"
-            elif root is None and any(here.is_relative_to(i.folder)
-                                      and not candidate.is_relative_to(i.folder)
+            elif root is None and any(_inside(here, i.folder) and not _inside(candidate, i.folder)
                                       for i in self.includes):
                 return "outside"
             elif candidate.is_file():
                 return candidate
             elif root is not None:  # the same file in other letter case, as Windows finds it
-                rel = candidate.relative_to(root.folder).as_posix()
+                rel = Path(os.path.relpath(candidate, root.folder)).as_posix()
                 spelled = root.files.get(os.path.normpath(rel).replace("\\", "/").lower())
                 if spelled is not None:
                     return root.folder / spelled
