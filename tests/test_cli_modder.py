@@ -9,8 +9,10 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
+import rtmschema
 from conftest import tree_env
 
 
@@ -97,10 +99,6 @@ def test_a_skeleton_inheriting_the_builtin_one_is_a_skeleton_option_too(tmp_path
     # a mod's model.cfg declares the game's skeleton and inherits it: checked in a folder,
     # its animations are checked against both bone lists; --skeleton model.cfg:Class said
     # "its bones are not known" and exited 2
-    import numpy as np
-
-    import rtmschema
-
     write(tmp_path / "S/model.cfg",
           "class CfgSkeletons {\n    class OFP2_ManSkeleton;\n"
           "    class S_Skel: OFP2_ManSkeleton {\n        skeletonInherit = \"OFP2_ManSkeleton\";\n"
@@ -120,8 +118,6 @@ def test_a_skeleton_inheriting_the_builtin_one_is_a_skeleton_option_too(tmp_path
 def test_a_config_named_beside_its_folder_is_one_result(mod: Path) -> None:
     # pre-commit or a shell glob names a config and its folder: it (and its headers) were
     # reported twice, once read alone, and counted twice
-
-
     done = cli("check", "--format", "json", "mod/addons/b", "mod/addons/b/config.cpp",
                "./mod/addons/b/include/moves.hpp", "mod/addons/b/config.cpp", cwd=mod)
     report = json.loads(done.stdout)
