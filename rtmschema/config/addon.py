@@ -255,6 +255,12 @@ class Tree:
         is usually its CfgPatches class when the folder is named otherwise."""
         self._aliases.setdefault(normalize(name), root)
 
+    def root_holding(self, path: Path) -> Root | None:
+        """:meth:`root_of`, also for a path named by another way than the roots' folders
+        (a config named alone as ``config.cpp`` from inside its addon, or through a link):
+        by its real path then."""
+        return self.root_of(path) or _root_above(self._by_real_folder, real(path))
+
     @cached_property
     def _by_real_folder(self) -> dict[Path, Root]:
         return {real(root.folder): root for root in self.roots}
@@ -308,8 +314,7 @@ class Tree:
         game_path = relative.startswith("/")  # never a path of this machine: /etc/... too
         if not game_path:
             candidate = Path(os.path.normpath(here / relative))  # "..\common.hpp" too
-            # (a config named alone by another way than its addon's folder: by real path)
-            root = self.root_of(here) or _root_above(self._by_real_folder, real(here))
+            root = self.root_holding(here)
             if root is not None and not _inside(candidate, root.folder):
                 climbed = _climbed(root, candidate)
                 found = self.resolve(climbed) if climbed is not None else Resolved("outside")

@@ -259,11 +259,10 @@ class Addons:
         False when none includes it, or when that
         reading does not reach it: the preprocessor stopped (a macro bomb), or the syntax
         errors reached their cap before its text."""
-        named = real(path)
-        # the tree's folders are named as the path is, or by another way (a link, '..')
-        root = next((r for r in self.tree.roots if named.is_relative_to(real(r.folder))), None)
+        root = self.tree.root_holding(path)
         if root is None or path.name.lower() == "config.cpp":
             return False
+        named = real(path)
 
         def shown(file: Path) -> str:  # the file as named (a link's too), the others as found
             return str(path) if real(file) == named else str(file)
