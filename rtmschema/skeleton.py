@@ -202,12 +202,14 @@ class Skeleton:
         root = modelcfg.load(path)
         if name is None:
             names = modelcfg.skeleton_names(root, where)
-            with_bones = [n for n in names if modelcfg.skeleton_bones(root, n, where)[1]]
+            with_bones = [n for n in names
+                          if modelcfg.skeleton_bones(root, n, where, cls.builtin_pairs)[1]]
             if len(with_bones) != 1:
                 raise SkeletonError(f"{where}: name the skeleton class (model.cfg:Class); "
                                     f"CfgSkeletons defines: {', '.join(names) or 'none'}")
             name = with_bones[0]
-        spelled, pairs = modelcfg.skeleton_bones(root, name, where)
+        # a skeleton inheriting a built-in has its bones, as in a checked folder
+        spelled, pairs = modelcfg.skeleton_bones(root, name, where, cls.builtin_pairs)
         # as the game reads it: a checked folder reports its problems (RTM704-RTM706)
         return cls.repaired(spelled, pairs)[0]
 

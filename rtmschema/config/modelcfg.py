@@ -13,7 +13,6 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import NamedTuple
 
-from ..skeleton import Skeleton
 from .classes import ConfigClass, ConfigError, Property, Value, parse_mapped
 from .preprocess import Loc, Preprocessor, relative_resolver
 
@@ -167,9 +166,10 @@ def skeleton_names(root: ConfigClass, path: str = "<string>") -> list[str]:
 
 
 def skeleton_bones(
-    root: ConfigClass, name: str, path: str = "<string>"
+    root: ConfigClass, name: str, path: str = "<string>", outside: Outside | None = None
 ) -> tuple[str, list[tuple[str, str]]]:
-    """``(class name as spelled, [(bone, parent), ...])`` of one skeleton; raises
+    """``(class name as spelled, [(bone, parent), ...])`` of one skeleton, one it inherits
+    from outside the file found by ``outside`` (the built-ins); raises
     :class:`ConfigError` on a problem other than an odd list (RTM704, read as pairs
     with the last name a root)."""
     skeletons = _cfg_skeletons(root, path)
@@ -180,8 +180,7 @@ def skeleton_bones(
             f"{', '.join(skeleton_names(root, path)) or 'none'}",
             path=path,
         )
-    # a skeleton inheriting a built-in has its bones, as in a checked folder
-    triples, problems = skeleton_pairs_located(skeletons, cls, Skeleton.builtin_pairs)
+    triples, problems = skeleton_pairs_located(skeletons, cls, outside)
     for p in problems:
         if p.code != "RTM704":
             raise ConfigError(p.message, path=p.loc.file, line=p.loc.line, column=p.loc.column,
