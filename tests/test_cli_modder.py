@@ -166,3 +166,16 @@ def test_an_include_climbing_out_of_the_tree_is_not_read(tmp_path: Path) -> None
                                              if named != "config.cpp" else named], named
         assert [(d["code"], d["line"]) for d in files[0]["diagnostics"]] == [("RTM708", 1)]
         assert "outside the checked tree" in files[0]["diagnostics"][0]["message"]
+
+
+def test_a_config_named_from_inside_its_addon_has_its_game_path(mod: Path) -> None:
+    # `rtmschema check config.cpp` in the addon's folder: its findings' class path was the
+    # file's name ("config.cpp"), not its game path as when its folder is checked
+    inside = cli("check", "config.cpp", cwd=mod / "mod/addons/b")
+    folder = cli("check", "mod/addons/b", cwd=mod)
+    ours = [line.split(" ", 3)[3] for line in inside.stdout.splitlines()
+            if line.startswith("config.cpp:")]
+    theirs = [line.split(" ", 3)[3] for line in folder.stdout.splitlines()
+              if line.startswith("mod/addons/b/config.cpp:")]
+    assert ours[0].startswith("z\\mod\\addons\\b\\config.cpp: class 'CfgFoo'"), ours
+    assert [o.split(" (at ")[0] for o in ours] == [t.split(" (at ")[0] for t in theirs]

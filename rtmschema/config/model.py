@@ -495,10 +495,12 @@ class Addons:
 
     def game_path(self, path: Path) -> str:
         """A file's game path (``prefix\\rel\\file``), or its name outside every root."""
-        root = self.tree.root_of(path)
+        root = self.tree.root_holding(path)
         if root is None:
             return path.name
-        rel = path.relative_to(root.folder).as_posix().replace("/", "\\")
+        # a config named alone by another way than its root's folder: by their real paths
+        rel = (path.relative_to(root.folder) if path.is_relative_to(root.folder) else
+               Path(os.path.relpath(real(path), real(root.folder)))).as_posix().replace("/", "\\")
         return f"{root.prefix.strip(chr(92))}\\{rel}"
 
     def skeleton(self, name: str) -> Skeleton | None:
