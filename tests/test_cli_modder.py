@@ -179,3 +179,18 @@ def test_a_config_named_from_inside_its_addon_has_its_game_path(mod: Path) -> No
               if line.startswith("mod/addons/b/config.cpp:")]
     assert ours[0].startswith("z\\mod\\addons\\b\\config.cpp: class 'CfgFoo'"), ours
     assert [o.split(" (at ")[0] for o in ours] == [t.split(" (at ")[0] for t in theirs]
+
+
+def test_force_exclude_leaves_out_a_config_named_as_an_animation(tmp_path: Path) -> None:
+    # a hook naming changed files runs `check --force-exclude FILES`: an excluded .rtm was
+    # left out, an excluded config.cpp or .hpp was checked all the same
+    write(tmp_path / "pyproject.toml", '[tool.rtmschema]\nexclude = ["old"]\n')
+    for name in ("old/config.cpp", "old/moves.hpp", "new/config.cpp"):
+        write(tmp_path / name, "class A { x = ; };\n")
+    done = cli("check", "--force-exclude", "old/config.cpp", "old/moves.hpp", "new/config.cpp",
+               cwd=tmp_path)
+    assert done.stdout.splitlines() == [
+        "new/config.cpp:1:15: RTM710 error A: expected a value, found ';'",
+        "1 file checked, 0 clean: 1 error, 0 warnings, 0 info"], done.stderr
+    # named without --force-exclude, a file is checked whatever the excludes say
+    assert cli("check", "old/moves.hpp", cwd=tmp_path).returncode == 1

@@ -171,8 +171,9 @@ def iter_tree(paths: Paths, *, skeleton: Skeleton | str | os.PathLike[str] | Non
     specs = rule_specs()
     file_codes = tuple(c for c in chosen if specs[c].scope != "addon")
     addon_codes = [c for c in chosen if specs[c].scope == "addon"]
-    named_configs = list(dict.fromkeys(p for p in paths if os.path.isfile(p)  # each once
-                                       and Path(p).suffix.lower() in CONFIG_SUFFIXES)) if configs else []
+    named_configs = list(dict.fromkeys(  # each once; with force_exclude, as expand leaves them
+        p for p in paths if os.path.isfile(p) and Path(p).suffix.lower() in CONFIG_SUFFIXES
+        and not (force_exclude and excluded is not None and excluded(p)))) if configs else []
     found, notes = expand(paths, excluded or (lambda path: False), force_exclude)
     for message in notes:
         if note is not None:
