@@ -194,3 +194,15 @@ def test_force_exclude_leaves_out_a_config_named_as_an_animation(tmp_path: Path)
         "1 file checked, 0 clean: 1 error, 0 warnings, 0 info"], done.stderr
     # named without --force-exclude, a file is checked whatever the excludes say
     assert cli("check", "old/moves.hpp", cwd=tmp_path).returncode == 1
+
+
+def test_a_file_named_twice_in_two_spellings_is_checked_once(tmp_path: Path) -> None:
+    # a shell glob and a path, or a hook and a folder: ./anims/a.rtm was another file than
+    # anims/a.rtm, checked and counted twice
+    transforms = np.zeros((2, 1, 4, 3), np.float32)
+    transforms[:, :, [0, 1, 2], [0, 1, 2]] = 1
+    (tmp_path / "anims").mkdir()
+    (tmp_path / "anims/a.rtm").write_bytes(rtmschema.dumps(rtmschema.Animation(
+        bones=("Pelvis",), times=np.array([0, 1], np.float32), transforms=transforms)))
+    done = cli("check", "anims/a.rtm", "./anims/a.rtm", "anims//a.rtm", "anims", cwd=tmp_path)
+    assert done.stdout.splitlines() == ["1 file checked, 1 clean: 0 errors, 0 warnings, 0 info"]

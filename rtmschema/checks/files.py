@@ -137,7 +137,7 @@ def expand(paths: Iterable[str], excluded: Excluded = never, force_exclude: bool
             if exc.errno == errno.ENOENT and glob.has_magic(arg):
                 hits = _glob(arg, notes, excluded)
                 if hits:
-                    found.update((i.path, i) for i in hits if i.path not in found)
+                    found.update((_key(i.path), i) for i in hits if _key(i.path) not in found)
                     continue
                 why = "no such file, folder or match"
             elif exc.errno == errno.ENOENT:
@@ -147,12 +147,18 @@ def expand(paths: Iterable[str], excluded: Excluded = never, force_exclude: bool
                 why = "a symlink loop (too many levels of symbolic links)"
             else:
                 why = exc.strerror or str(exc)
-            found.setdefault(arg, Input(arg, True, why))
+            found.setdefault(_key(arg), Input(arg, True, why))
             continue
         hits = (_search(arg, notes, is_rtm, excluded, searched) if stat.S_ISDIR(mode)
                 else [Input(arg, True)])
-        found.update((i.path, i) for i in hits if i.path not in found)
+        found.update((_key(i.path), i) for i in hits if _key(i.path) not in found)
     return list(found.values()), notes
+
+
+def _key(path: str) -> str:
+    """What makes two names of a file one: ``./a.rtm`` is ``a.rtm``, ``anims//a.rtm`` is
+    ``anims/a.rtm`` (not ``x/../a.rtm``: ``x`` may be a link elsewhere); ``-`` stays."""
+    return path if path == STDIN else str(Path(path))
 
 
 def read_input(item: Input, limit: int) -> bytes:
