@@ -128,7 +128,7 @@ def test_a_config_named_beside_its_folder_is_one_result(mod: Path) -> None:
     assert report["summary"]["files"] == 4
     # named alone twice, a config is read once
     alone = json.loads(cli("check", "--format", "json", "mod/addons/main/script_macros.hpp",
-                           "mod/addons/main/script_macros.hpp", cwd=mod).stdout)
+                           "./mod/addons/main/script_macros.hpp", cwd=mod).stdout)
     assert [f["path"] for f in alone["files"]] == ["mod/addons/main/script_macros.hpp"]
 
 

@@ -171,9 +171,12 @@ def iter_tree(paths: Paths, *, skeleton: Skeleton | str | os.PathLike[str] | Non
     specs = rule_specs()
     file_codes = tuple(c for c in chosen if specs[c].scope != "addon")
     addon_codes = [c for c in chosen if specs[c].scope == "addon"]
-    named_configs = list(dict.fromkeys(  # each once; with force_exclude, as expand leaves them
-        p for p in paths if os.path.isfile(p) and Path(p).suffix.lower() in CONFIG_SUFFIXES
-        and not (force_exclude and excluded is not None and excluded(p)))) if configs else []
+    named: dict[Path, str] = {}  # each once, however spelled
+    for p in paths if configs else ():
+        if os.path.isfile(p) and Path(p).suffix.lower() in CONFIG_SUFFIXES and not (
+                force_exclude and excluded is not None and excluded(p)):  # as expand does
+            named.setdefault(real(p), p)
+    named_configs = list(named.values())
     found, notes = expand(paths, excluded or (lambda path: False), force_exclude)
     for message in notes:
         if note is not None:
