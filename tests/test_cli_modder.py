@@ -206,3 +206,20 @@ def test_a_file_named_twice_in_two_spellings_is_checked_once(tmp_path: Path) -> 
         bones=("Pelvis",), times=np.array([0, 1], np.float32), transforms=transforms)))
     done = cli("check", "anims/a.rtm", "./anims/a.rtm", "anims//a.rtm", "anims", cwd=tmp_path)
     assert done.stdout.splitlines() == ["1 file checked, 1 clean: 0 errors, 0 warnings, 0 info"]
+
+
+def test_a_configs_text_and_folder_names_cannot_forge_report_lines(tmp_path: Path) -> None:
+    # a finding quotes a config's value (a state's file) and names the addon by its folder:
+    # an escape sequence there drove the terminal, a newline in a folder's name split the
+    # finding's line in two
+    write(tmp_path / "E/config.cpp",
+          PATCHES.format("E") + 'class CfgMovesE { class States { class S {\n'
+          '    file = "\\E\\a\x1b[2Jred.rtm"; }; }; };\n')
+    write(tmp_path / "nl\nx/config.cpp", "x = ;\n")
+    for fmt in ("text", "grouped"):
+        done = cli("check", "--format", fmt, "E", "nl\nx", cwd=tmp_path)
+        assert "\x1b" not in done.stdout
+        lines = [line for line in done.stdout.splitlines() if " RTM7" in line]
+        assert len(lines) == 2, done.stdout
+        assert lines[0].endswith("has none there") and "\\x1b[2Jred.rtm" in lines[0]
+        assert lines[1].endswith("nl\\nx\\config.cpp: expected a value, found ';'")

@@ -24,21 +24,23 @@ def _message(result: FileResult, g: Group, first_fault: bool) -> str:
     return g.message
 
 
-def _groups(result: FileResult, show_info: bool) -> list[tuple[Group, str]]:
-    """The file's listed findings grouped, each with its message to print."""
+def _groups(result: FileResult, show_info: bool) -> list[tuple[Group, str, str]]:
+    """The file's listed findings grouped, each with its path and message to print, which
+    may quote a config's text or a folder's name: a newline or an escape sequence there
+    is shown escaped (:func:`~rtmschema.display.shown`), never printed."""
     out, noted = [], False
     for g in group(listed(result, show_info)):
         fault = not noted and bool(explains(g.first.code))
         noted = noted or fault
-        out.append((g, _message(result, g, fault)))
+        out.append((g, shown(g.path), shown(_message(result, g, fault))))
     return out
 
 
 def _fix_notes(result: FileResult) -> list[str]:
     """Why ``--fix`` left a file as it was."""
-    lines = [f"not fixed: {result.note}"] if result.note is not None else []
+    lines = [f"not fixed: {shown(result.note)}"] if result.note is not None else []
     if result.unwritable is not None:
-        lines.append(f"cannot be written, left as it was: {result.unwritable}")
+        lines.append(f"cannot be written, left as it was: {shown(result.unwritable)}")
     return lines
 
 
@@ -53,11 +55,11 @@ def text_lines(result: FileResult, show_info: bool = True, unsafe_fixes: bool = 
     (one for a rule's findings at one place in many frames: ``frames[3..27]``);
     ``RTM202 [*]`` marks one ``--fix`` mends."""
     path = shown(result.path)
-    lines = [f"{path}: cannot be read: {result.error}"] if result.error is not None else []
+    lines = [f"{path}: cannot be read: {shown(result.error)}"] if result.error is not None else []
     lines += [f"{path}: {note}" for note in _fix_notes(result)]
     lines += [f"{path}:{g.first.where + ':' if g.first.where else ''} "
-              f"{_marked(g.first, unsafe_fixes)} {g.first.severity} {g.path}: {message}"
-              for g, message in _groups(result, show_info)]
+              f"{_marked(g.first, unsafe_fixes)} {g.first.severity} {where}: {message}"
+              for g, where, message in _groups(result, show_info)]
     return lines
 
 
@@ -67,13 +69,13 @@ def grouped_lines(result: FileResult, show_info: bool = True, unsafe_fixes: bool
     groups = _groups(result, show_info)
     if result.error is None and not groups and not _fix_notes(result):
         return []
-    width = max((len(g.first.where) for g, _ in groups), default=0)
+    width = max((len(g.first.where) for g, _, _ in groups), default=0)
     lines = [f"{shown(result.path)}:"]
     if result.error is not None:
-        lines.append(f"  cannot be read: {result.error}")
+        lines.append(f"  cannot be read: {shown(result.error)}")
     lines += [f"  {note}" for note in _fix_notes(result)]
     lines += [f"  {g.first.where:<{width}} {_marked(g.first, unsafe_fixes)} {g.first.severity} "
-              f"{g.path}: {message}" for g, message in groups]
+              f"{where}: {message}" for g, where, message in groups]
     return lines + [""]
 
 
