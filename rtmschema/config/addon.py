@@ -31,7 +31,7 @@ from pathlib import Path
 from typing import NamedTuple
 
 from ..fileio import open_regular
-from ..folders import Paths, path_list, real, walk as walk_folders
+from ..folders import Paths, named_like, path_list, real, walk as walk_folders
 
 #: The names of the file holding a PBO's prefix, in lower case, the first found read
 #: (the BI wiki's "PBOPREFIX" page names the last two: Mikero's tools, PBO Manager).
@@ -58,6 +58,12 @@ class Root:
     prefix: str
     #: every file below the folder: lower-case relative path ('/'-separated) -> real one
     files: dict[str, str] = field(default_factory=dict)
+
+    @property
+    def name(self) -> str:
+        """Its folder's name, also for a folder named ``.`` or ``..`` (``check .`` in the
+        addon): what a packer names the PBO, and its prefix without a prefix file."""
+        return Path(os.path.abspath(self.folder)).name
 
     def add(self, folder: Path, filenames: list[str]) -> None:
         """The files of one of its folders."""
@@ -134,7 +140,13 @@ def folders_around(path: Path) -> list[Path]:
     """The folder holding the addon a file is in (the topmost ancestor with a config.cpp)
     and so the addons beside it: mods include their other addons' macros by game path."""
     tops = [f for f in real(path).parents if (f / "config.cpp").is_file()]
-    return [tops[-1].parent] if tops else []
+    return [named_like(tops[-1].parent, path)] if tops else []
+
+
+def _inside(path: Path, folder: Path) -> bool:
+    """Whether ``path`` is ``folder`` or below it, as absolute paths: a folder named ``.``
+    or ``A`` holds ``../../etc/passwd`` as a relative path, lexically."""
+    return Path(os.path.abspath(path)).is_relative_to(os.path.abspath(folder))
 
 
 def _root_above(roots: dict[Path, Root], folder: Path) -> Root | None:
@@ -200,7 +212,7 @@ class Tree:
             current: Root | None = None
             project = _project_of(Path(folder))
             if project is not None:  # a folder inside a HEMTT project: its include folder
-                includes.setdefault(real(project), _include_root(project))
+                includes.setdefault(real(project), _include_root(named_like(project, folder)))
             for dirpath, filenames in _walk(Path(folder)):
                 lower = {name.lower(): name for name in filenames}
                 if current is not None and dirpath.is_relative_to(current.folder):
@@ -222,7 +234,8 @@ class Tree:
                     continue
                 prefix_file = next((dirpath / lower[n] for n in PREFIX_FILES if n in lower), None)
                 prefix = read_prefix(prefix_file) if prefix_file is not None else ""
-                current = Root(dirpath, prefix or dirpath.name)
+                current = Root(dirpath, prefix)
+                current.prefix = prefix or current.name
                 current.add(dirpath, filenames)
                 roots.append(current)
                 tops[here] = current
@@ -241,6 +254,16 @@ class Tree:
         """Another name the root answers to when no prefix matches: the PBO's name, which
         is usually its CfgPatches class when the folder is named otherwise."""
         self._aliases.setdefault(normalize(name), root)
+
+    def root_holding(self, path: Path) -> Root | None:
+        """:meth:`root_of`, also for a path named by another way than the roots' folders
+        (a config named alone as ``config.cpp`` from inside its addon, or through a link):
+        by its real path then."""
+        return self.root_of(path) or _root_above(self._by_real_folder, real(path))
+
+    @cached_property
+    def _by_real_folder(self) -> dict[Path, Root]:
+        return {real(root.folder): root for root in self.roots}
 
     @cached_property
     def _holders(self) -> dict[str, Root | None]:
@@ -268,7 +291,7 @@ class Tree:
         parts = key.split("\\")
         for i in range(1, len(parts)):
             holder = self._holders.get("/".join(parts[i:]))
-            if holder is not None and (i == 1 or holder.folder.name.lower() == parts[i - 1]):
+            if holder is not None and (i == 1 or holder.name.lower() == parts[i - 1]):
                 return self._in(holder, "\\".join(parts[i:]), game_path)
         return Resolved("outside")
 
@@ -291,23 +314,22 @@ class Tree:
         game_path = relative.startswith("/")  # never a path of this machine: /etc/... too
         if not game_path:
             candidate = Path(os.path.normpath(here / relative))  # "..\common.hpp" too
-            root = self.root_of(here)
-            if root is not None and not candidate.is_relative_to(root.folder):
+            root = self.root_holding(here)
+            if root is not None and not _inside(candidate, root.folder):
                 climbed = _climbed(root, candidate)
                 found = self.resolve(climbed) if climbed is not None else Resolved("outside")
                 if found.path is not None:
                     return found.path
                 # an addon beside it that was not named (one of a mod's others), else outside
-                beside = candidate.is_relative_to(root.folder.parent) and candidate.is_file()
+                beside = _inside(candidate, root.folder.parent) and candidate.is_file()
                 return candidate if beside else "outside"
-            elif root is None and any(here.is_relative_to(i.folder)
-                                      and not candidate.is_relative_to(i.folder)
+            elif root is None and any(_inside(here, i.folder) and not _inside(candidate, i.folder)
                                       for i in self.includes):
                 return "outside"
             elif candidate.is_file():
                 return candidate
             elif root is not None:  # the same file in other letter case, as Windows finds it
-                rel = candidate.relative_to(root.folder).as_posix()
+                rel = Path(os.path.relpath(candidate, root.folder)).as_posix()
                 spelled = root.files.get(os.path.normpath(rel).replace("\\", "/").lower())
                 if spelled is not None:
                     return root.folder / spelled
@@ -341,7 +363,7 @@ class Tree:
         if any(folder.is_relative_to(checked) for checked in self._checked):
             return None  # its addons are the checked ones
         if folder not in self._beside:
-            self._beside[folder] = Tree.find(_addons_in(folder))
+            self._beside[folder] = Tree.find(_addons_in(named_like(folder, root.folder)))
         return self._beside[folder]
 
     def rtm_files(self) -> list[Path]:
