@@ -530,8 +530,8 @@
   mutant: 'def grouped_lines(result: FileResult, show_info: bool = True, unsafe_fixes: bool = True) -> list[str]:'
   reason: 'Its one caller, check''s streamed report (cli/check.py), passes show_info and unsafe_fixes: the defaults are never used.'
 - module: rtmschema/checks/report/text.py
-  line: width = max((len(g.first.where) for g, _ in groups), default=0)
-  mutant: width = max((len(g.first.where) for g, _ in groups), default= 1)
+  line: width = max((len(g.first.where) for g, _, _ in groups), default=0)
+  mutant: width = max((len(g.first.where) for g, _, _ in groups), default= 1)
   reason: 'width only pads the findings'' lines: with no group (the default''s case) there is none to pad.'
 - module: rtmschema/checks/report/text.py
   line: 'def fix_lines(results: Sequence[FileResult], unsafe_fixes: bool = False) -> list[str]:'
@@ -558,8 +558,8 @@
   mutant: noted = noted and fault
   reason: 'Only RTM002 explains other findings (the schema''s explains), and a file has at most one RTM002, its one decode fault: there is never a second explaining group for noted to hold back.'
 - module: rtmschema/checks/report/text.py
-  line: width = max((len(g.first.where) for g, _ in groups), default=0)
-  mutant: width = max((len(g.first.where) for g, _ in groups), default= -1)
+  line: width = max((len(g.first.where) for g, _, _ in groups), default=0)
+  mutant: width = max((len(g.first.where) for g, _, _ in groups), default= -1)
   reason: 'width only pads the findings'' lines: with no group (the default''s case) there is none to pad.'
 - module: rtmschema/checks/report/statistics.py
   line: width = max((len(str(r["count"])) for r in rows), default=1)
