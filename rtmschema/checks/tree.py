@@ -51,6 +51,11 @@ Plan = list[tuple["Skeleton | None", str]]
 Progress = Callable[[Iterator[FileResult], int], Iterator[FileResult]]
 
 
+def named_config(path: str) -> bool:
+    """Whether a path named is a config to check alone (by its suffix), not an animation."""
+    return os.path.isfile(path) and Path(path).suffix.lower() in CONFIG_SUFFIXES
+
+
 @lru_cache(maxsize=64)
 def checker_for(skeleton: Skeleton | None, codes: tuple[str, ...], limits: Limits = DEFAULT_LIMITS) -> Checker:
     return Checker(skeleton=skeleton, select=list(codes), limits=limits)
@@ -173,7 +178,7 @@ def iter_tree(paths: Paths, *, skeleton: Skeleton | str | os.PathLike[str] | Non
     addon_codes = [c for c in chosen if specs[c].scope == "addon"]
     named: dict[Path, str] = {}  # each once, however spelled
     for p in paths if configs else ():
-        if os.path.isfile(p) and Path(p).suffix.lower() in CONFIG_SUFFIXES and not (
+        if named_config(p) and not (
                 force_exclude and excluded is not None and excluded(p)):  # as expand does
             named.setdefault(real(p), p)
     named_configs = list(named.values())

@@ -17,7 +17,7 @@ from dataclasses import replace
 from contextlib import closing
 from typing import Any
 
-from ..checks.tree import iter_tree
+from ..checks.tree import iter_tree, named_config
 from ..checks.checker import Checker, skeleton_only
 from ..checks.diagnostics import Diagnostic, Severity
 from ..checks.present import explain
@@ -252,8 +252,11 @@ def run(args: argparse.Namespace) -> int:
         sys.stdout.write(show(settings))
         return 0
     flags = _flag_values(args)
-    # Without a skeleton the RTM4xx rules run only against those configs choose.
-    if settings["skeleton"] is None and (args.no_config or not any(map(os.path.isdir, args.paths))):
+    # Without a skeleton the RTM4xx rules run only against those configs choose; a
+    # config named alone is no animation, which a skeleton would be needed for.
+    animations = [p for p in args.paths if args.no_config or not named_config(p)]
+    if settings["skeleton"] is None and animations and (
+            args.no_config or not any(map(os.path.isdir, animations))):
         try:
             for why in skeleton_only(flags["select"]):
                 args.parser.error(why)
