@@ -342,12 +342,14 @@ rules:
       The config language or its preprocessor is broken at the line and column given: the
       message says what was expected and what was found (a missing `;`, an unclosed class,
       an empty array element, an unknown `#` directive, a macro used with the wrong number
-      of arguments, a file that is binary, UTF-16 or too large to be config text). The game's
-      binariser refuses the file, or reads something else than was meant. The check goes on
-      after the statement; it stops after many errors, at a macro that nests or expands
-      without end, or past the size limit of its text: that finding names the included files
-      it did not read (they are not counted clean). Fix the syntax at that place (save a
-      UTF-16 file as UTF-8).
+      of arguments, a file that is binary or UTF-16, not config text). The game's binariser
+      refuses the file, or reads something else than was meant. The check goes on after the
+      statement; it stops after many errors, at a macro that nests or expands without end,
+      or past the size limit of its text: that finding names the included files it did not
+      read (they are not counted clean). Fix the syntax at that place (save a UTF-16 file as
+      UTF-8). A config file that cannot be read at all (gone, a FIFO or device, no
+      permission, over 32 MiB) is not this finding: it is an input that cannot be read, as
+      an animation that cannot be read is (exit 2).
     examples:
       pass:
         tree: *tree

@@ -192,15 +192,17 @@ def test_macros_that_expand_without_end_are_bounded(tmp_path, monkeypatch):
     assert "expands to more than" in found[0].message
 
 
-def test_binary_and_huge_configs_and_config_bin_are_findings(tmp_path, monkeypatch):
+def test_binary_configs_and_config_bin_are_findings_a_huge_one_unreadable(tmp_path, monkeypatch):
     from rtmschema.config import preprocess
     monkeypatch.setattr(preprocess, "MAX_FILE_BYTES", 1000)
     write_tree({"A/config.cpp": {"hex": "0072615000000000"}, "B/config.cpp": "x = 1;\n" * 200,
                 "C/config.bin": {"hex": "0072615000"}}, tmp_path)
-    got = {(Path(d.file).parent.name, d.code): d.message for d in findings(tmp_path)}
+    results = check_tree([tmp_path])
+    got = {(Path(d.file).parent.name, d.code): d.message for d in diagnostics(results)}
     assert "rapified" in got["A", "RTM710"]
-    assert "configs over 1000 bytes are not read" in got["B", "RTM710"]
     assert "rapified" in got["C", "RTM712"]
+    assert [(Path(r.path).parent.name, r.error) for r in results if r.error] == [
+        ("B", "1400 bytes; configs over 1000 bytes are not read")]
 
 
 def test_syntax_errors_are_reported_and_the_rest_is_read(tmp_path):

@@ -3,6 +3,7 @@ cannot be read, addons that share a prefix (the command line, through a subproce
 
 from __future__ import annotations
 
+import json
 import os
 import subprocess
 import sys
@@ -33,3 +34,32 @@ def test_a_config_named_alone_needs_no_skeleton_for_skeleton_rules(tmp_path):
     for named in (["A/config.cpp", "x.rtm"], ["--no-config", "A/config.cpp"]):
         done = cli("--select", "RTM401", *named, cwd=tmp_path)
         assert done.returncode == 2 and "RTM401 checks bones against a skeleton" in done.stderr
+
+
+def test_a_config_that_cannot_be_read_is_an_unreadable_input_in_every_format(tmp_path):
+    # a FIFO as config.cpp, as an #include'd header, as model.cfg: exit 2, each unreadable
+    # with its reason, as an animation is; a config with a syntax error is still RTM710
+    write_tree({"A/model.cfg": SKELETON, "B/config.cpp": '#include "hdr.hpp"\n' + MOVES,
+                "C/config.cpp": MOVES, "D/config.cpp": "class CfgPatches { class D {} }\n"},
+               tmp_path)
+    for fifo in ("A/config.cpp", "B/hdr.hpp", "C/model.cfg", "E/a.rtm"):
+        (tmp_path / fifo).parent.mkdir(exist_ok=True)
+        os.mkfifo(tmp_path / fifo)
+    unreadable = ["A/config.cpp", "B/hdr.hpp", "C/model.cfg", "E/a.rtm"]
+    why = "a FIFO, not a regular file: skipped"
+    text = cli("--select", "RTM710", ".", cwd=tmp_path)
+    assert text.returncode == 2, text.stderr
+    assert sorted(line for line in text.stdout.splitlines() if "cannot be read" in line) == [
+        f"{name}: cannot be read: {why}" for name in unreadable]
+    assert "D/config.cpp:1:30: RTM710 error CfgPatches: expected ';'" in text.stdout
+    assert text.stdout.endswith("; 4 files unreadable\n")
+    assert sorted(text.stderr.splitlines()) == [f"rtmschema: error: {n}: {why}" for n in unreadable]
+    report = json.loads(cli("--select", "RTM710", "--format", "json", ".", cwd=tmp_path).stdout)
+    errors = {f["path"]: (f["error"], f["diagnostics"]) for f in report["files"] if "error" in f}
+    assert errors == {name: (why, []) for name in unreadable}
+    assert report["summary"]["unreadable"] == 4 and report["summary"]["error"] == 2
+    sarif = json.loads(cli("--select", "RTM710", "--format", "sarif", ".", cwd=tmp_path).stdout)
+    (run,) = sarif["runs"]
+    notes = run["invocations"][0]["toolExecutionNotifications"]
+    assert sorted(n["message"]["text"] for n in notes) == [f"{n}: {why}" for n in unreadable]
+    assert [r["ruleId"] for r in run["results"]] == ["RTM710"] * 2  # D's syntax, no more

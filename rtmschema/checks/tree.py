@@ -205,7 +205,7 @@ def iter_tree(paths: Paths, *, skeleton: Skeleton | str | os.PathLike[str] | Non
             yield r._replace(diagnostics=r.diagnostics + extra) if extra else r
     # a folder named that reads a config named too checks it whole: not again alone (its
     # result, and its includes', twice)
-    in_folders = {real(f) for f in addons.files_read if excluded is None
+    in_folders = {real(f) for f in [*addons.files_read, *addons.unreadable] if excluded is None
                   or not excluded(str(f))} if addons is not None else set()
     for config in named_configs:  # checked alone: its own problems, no references
         if real(config) in in_folders:
@@ -246,13 +246,16 @@ def check_tree(paths: Paths, *, skeleton: Skeleton | str | os.PathLike[str] | No
 
 
 def _configs(addons: Addons, found: list[Diagnostic]) -> Iterator[FileResult]:
-    """A result for each config file read, with its findings (and one for each other
-    file a finding names: a config.bin, an unreadable include)."""
+    """A result for each config file read, with its findings; one with its ``error`` for
+    each that cannot be read (as an animation's); and one for each other file a finding
+    names (a config.bin)."""
     by_file: dict[str, list[Diagnostic]] = {}
     for d in found:
         by_file.setdefault(d.file or "", []).append(d)
     for path in addons.files_read:
         yield FileResult(str(path), _sorted(by_file.pop(str(path), [])))
+    for path, (why, _) in addons.unreadable.items():
+        yield FileResult(str(path), _sorted(by_file.pop(str(path), [])), why)
     for path, diagnostics in by_file.items():
         yield FileResult(path, _sorted(diagnostics))
 

@@ -188,6 +188,9 @@ class Addons:
     root: ConfigClass = field(default_factory=lambda: ConfigClass("", Loc("", 1, 1)))
     issues: list[Issue] = field(default_factory=list)
     files_read: dict[Path, None] = field(default_factory=dict)  # in order, each once
+    #: the config files that cannot be read at all: why, and where that was met (the file
+    #: itself, or the #include naming it); inputs not checked, no finding
+    unreadable: dict[Path, tuple[str, Loc]] = field(default_factory=dict)
     references: list[Reference] = field(default_factory=list)
     skeleton_defs: dict[str, SkeletonDef] = field(default_factory=dict)  # by lower name
     _uses: dict[Path, list[Reference]] = field(default_factory=dict, repr=False)
@@ -250,6 +253,8 @@ class Addons:
             kept = [i for i in self.issues if i.loc.file == str(path)]
             self.issues, self._said = [], set()
             self._tell(kept)
+            self.unreadable = {f: (why, loc) for f, (why, loc) in self.unreadable.items()
+                               if loc.file == str(path)}
             self.files_read = {path: None}
         return self
 
@@ -300,10 +305,16 @@ class Addons:
         return (None if pre.aborted else mapped), pre.unread
 
     def _problems(self, path: Path, pre: Preprocessor) -> list[Issue]:
-        """The preprocessor problems of a config; the last one of a config that stopped
-        (a macro bomb, the size limit) says that it, and what it includes, is not read."""
-        issues = [Issue(p.code, p.loc, p.path or self.game_path(path), p.message)
-                  for p in pre.problems]
+        """The preprocessor problems of a config (the files that cannot be read are kept
+        in :attr:`unreadable`, not made issues); the last one of a config that stopped (a
+        macro bomb, the size limit of its text) says that it, and what it includes, is not
+        read."""
+        issues = []
+        for p in pre.problems:
+            if p.unreadable is not None:
+                self.unreadable.setdefault(p.unreadable.file, (p.unreadable.reason, p.loc))
+            else:
+                issues.append(Issue(p.code, p.loc, p.path or self.game_path(path), p.message))
         if pre.aborted and pre.files:  # not when the config itself cannot be read: said so
             stop = issues[-1]
             # named: two configs stopping in the header both include are both said

@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import NamedTuple
 
-from ..fileio import FileTooLargeError, read_regular
+from ..fileio import FileTooLargeError, read_regular, reason
 
 #: A config larger than this is not read (the largest real ones are a few MB).
 MAX_FILE_BYTES = 32 * 1024**2
@@ -46,14 +46,24 @@ class Loc(NamedTuple):
         return f"{self.file}:{self.line}:{self.column}"
 
 
+class Unreadable(NamedTuple):
+    """A file that cannot be read at all (gone, a FIFO or device, no permission, over the
+    size limit), and why: an input not checked, as an animation that cannot be read is."""
+
+    file: Path
+    reason: str
+
+
 class Problem(NamedTuple):
     """Something the preprocessor could not do: ``code`` is the rule (RTM708/710/711),
-    ``path`` the directive (``#include``), empty for the file as a whole."""
+    ``path`` the directive (``#include``), empty for the file as a whole; ``unreadable``
+    when that is a file that cannot be read (the config, or the file an #include names)."""
 
     code: str
     loc: Loc
     message: str
     path: str = ""
+    unreadable: Unreadable | None = None
 
 
 class _Source:
@@ -265,11 +275,10 @@ def read_config(path: Path, shown: str) -> str | Problem:
     where = Loc(shown, 1, 1)
     try:
         data = read_regular(path, MAX_FILE_BYTES)  # a FIFO or device is not waited for
-    except FileTooLargeError as exc:
-        return Problem("RTM710", where, f"{exc.size} bytes; configs over {MAX_FILE_BYTES} bytes "
-                                        "are not read")
-    except OSError as exc:
-        return Problem("RTM710", where, f"cannot be read: {exc.strerror or exc}")
+    except (FileTooLargeError, OSError) as exc:
+        why = (f"{exc.size} bytes; configs over {MAX_FILE_BYTES} bytes are not read"
+               if isinstance(exc, FileTooLargeError) else reason(exc))
+        return Problem("RTM710", where, f"cannot be read: {why}", unreadable=Unreadable(path, why))
     if data.startswith(b"\0raP"):
         return Problem("RTM710", where, "a rapified (binarised) config, not config text; "
                                         "check the source it was made from")
@@ -381,8 +390,10 @@ class Preprocessor:
         for _, _, opened in conditions:
             self._problem("RTM710", opened, "#if, #ifdef or #ifndef is not closed with #endif", "if")
 
-    def _problem(self, code: str, loc: Loc, message: str, directive: str = "") -> None:
-        self.problems.append(Problem(code, loc, message, f"#{directive}" if directive else "macro"))
+    def _problem(self, code: str, loc: Loc, message: str, directive: str = "",
+                 unreadable: Unreadable | None = None) -> None:
+        self.problems.append(Problem(code, loc, message, f"#{directive}" if directive else "macro",
+                                     unreadable))
 
     def _condition(self, name: str, rest: str, where: Loc, including: Path) -> bool:
         if name != "if":
@@ -443,14 +454,16 @@ class Preprocessor:
             return
         text = read_config(target, self.shown(target))
         if isinstance(text, Problem):
-            self._not_read(text.code, where, f"#include \"{written}\": {text.message}")
+            self._not_read(text.code, where, f"#include \"{written}\": {text.message}",
+                           unreadable=text.unreadable)
             return
         self._file(target, text, chain)
 
-    def _not_read(self, code: str, where: Loc, message: str, directive: str = "include") -> None:
+    def _not_read(self, code: str, where: Loc, message: str, directive: str = "include",
+                  unreadable: Unreadable | None = None) -> None:
         """An #include whose file is not read (or an ``#if __has_include`` of one outside,
         taken as absent): the macros it defines are undefined."""
-        self._problem(code, where, message, directive)
+        self._problem(code, where, message, directive, unreadable)
         self.unread.append(self.problems[-1])
         if self.out.unread_from is None:
             self.out.unread_from = self.out.size
