@@ -50,7 +50,7 @@ rules:
     examples:
       pass:
         tree: &tree
-          A/config.cpp: |
+          A/config.cpp: &config |
             class CfgPatches { class A { units[] = {}; }; };
             class CfgMovesBasic;
             class CfgMovesA: CfgMovesBasic
@@ -415,3 +415,29 @@ rules:
           <<: *tree
           A/config.bin: {hex: "00726150000000000800000000"}
         expect: {path: 'A\config.bin', at: "A/config.bin"}
+  - code: RTM713
+    slug: prefix-shared
+    severity: warning
+    summary: Two addon roots with one prefix.
+    path: "*"
+    doc: >-
+      Two checked addons have the same prefix (ignoring case): from their `$PBOPREFIX$`
+      files, or from their folders' names where they have none, such as a copy of an addon
+      beside it (`FCLA - Copy`, whose prefix file still says `FCLA`) or two versions of one
+      shipped together. Two PBOs with one prefix conflict in the game: it reads the files of
+      one of them (which one is load order), so the other's animations, models and configs'
+      files are shadowed. The finding is at the second addon's prefix file (or its config.cpp
+      when the prefix is its folder's name) and names both folders. Each version is checked
+      as the one the game would load: its states' files and skeletons are its own. Delete
+      the copy, give one of them another prefix, or check one of them.
+    examples:
+      pass:
+        tree: *tree
+      fail:
+        tree:
+          <<: *tree
+          B/$PBOPREFIX$: "A\n"
+          B/config.cpp: *config
+          B/model.cfg: *modelcfg
+          B/anims/walk.rtm: {rtm: {}}
+        expect: {path: 'A\$PBOPREFIX$', at: "B/$PBOPREFIX$"}

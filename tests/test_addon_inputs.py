@@ -63,3 +63,36 @@ def test_a_config_that_cannot_be_read_is_an_unreadable_input_in_every_format(tmp
     notes = run["invocations"][0]["toolExecutionNotifications"]
     assert sorted(n["message"]["text"] for n in notes) == [f"{n}: {why}" for n in unreadable]
     assert [r["ruleId"] for r in run["results"]] == ["RTM710"] * 2  # D's syntax, no more
+
+
+def test_a_copy_of_an_addon_beside_it_is_said_and_each_is_checked_as_its_own(tmp_path):
+    # "FCLA - Copy" with FCLA's $PBOPREFIX$: the game loads one of them; each copy's states
+    # play its own files with its own skeleton (here the copy's lacks Spine1), none unused
+    moves = MOVES.replace("\\A\\", "\\FCLA\\")
+    tree = {"FCLA/$PBOPREFIX$": "FCLA\n", "FCLA/config.cpp": moves, "FCLA/model.cfg": SKELETON,
+            "FCLA/anims/walk.rtm": {"rtm": {}}}
+    tree.update({name.replace("FCLA/", "FCLA - Copy/"): content for name, content in tree.items()})
+    tree["FCLA - Copy/model.cfg"] = SKELETON.replace('"Spine1"', '"Spine2"')
+    write_tree(tree, tmp_path)
+    done = cli("--show-info", "--format", "json", ".", cwd=tmp_path)
+    found = [(f["path"], d["code"]) for f in json.loads(done.stdout)["files"]
+             for d in f["diagnostics"]]
+    assert sorted(found) == [("FCLA - Copy/$PBOPREFIX$", "RTM713"),
+                             ("FCLA - Copy/anims/walk.rtm", "RTM401"),
+                             ("FCLA - Copy/anims/walk.rtm", "RTM403")], done.stderr
+    text = cli("--select", "RTM7", ".", cwd=tmp_path)
+    assert text.returncode == 0 and text.stdout.splitlines()[0] == (
+        'FCLA - Copy/$PBOPREFIX$: RTM713 warning FCLA\\$PBOPREFIX$: the addon FCLA - Copy has '
+        'the prefix "FCLA" of the addon FCLA: the game reads the files of only one of two PBOs '
+        "with one prefix (by load order); each is checked as the one loaded")
+
+
+def test_a_copy_named_alone_includes_its_own_headers_by_game_path(tmp_path):
+    config = '#include "\\FCLA\\macros.hpp"\nclass CfgPatches { class FCLA { units[] = {}; }; };\n'
+    write_tree({"FCLA/$PBOPREFIX$": "FCLA\n", "FCLA/config.cpp": config,
+                "FCLA/macros.hpp": "class Good {};\n", "FCLA - Copy/$PBOPREFIX$": "FCLA\n",
+                "FCLA - Copy/config.cpp": config, "FCLA - Copy/macros.hpp": "class Bad { x = ; };\n"},
+               tmp_path)
+    done = cli("FCLA - Copy/config.cpp", cwd=tmp_path)
+    assert done.returncode == 1 and done.stdout.startswith(
+        "FCLA - Copy/macros.hpp:1:17: RTM710 error Bad: expected a value"), done.stdout

@@ -364,7 +364,7 @@ def test_only_a_hemtt_projects_include_folder_answers_and_only_its_own_addons(tm
         "t8/other/mod/a/config.cpp": uses,
         # two projects checked together: each addon reads its own project's include/
         "p1/addons/a/config.cpp": uses, "p1/include/x.hpp": "#define FOO class P1 {}\n",
-        "p2/addons/a/config.cpp": uses, "p2/include/x.hpp": "#define FOO class P2 {}\n",
+        "p2/addons/b/config.cpp": uses, "p2/include/x.hpp": "#define FOO class P2 {}\n",
     }, tmp_path)
     for checked in ("t10", "t8/other/mod", "t8/other"):
         found = findings(tmp_path / checked)

@@ -40,7 +40,7 @@ RTM701 animation-missing error | RTM702 animation-path-case warning | RTM703 ske
 RTM704 skeleton-bones-odd warning | RTM705 skeleton-cycle error
 RTM706 skeleton-parent-missing warning | RTM707 animation-unused info
 RTM708 animation-outside info | RTM709 loop-seam warning | RTM710 config-syntax error
-RTM711 include-missing error | RTM712 config-binarised info
+RTM711 include-missing error | RTM712 config-binarised info | RTM713 prefix-shared warning
 """
 ISSUE_RULES = [tuple(entry.split()) for entry in TABLE.replace("\n", "|").split("|") if entry.strip()]
 
@@ -51,7 +51,7 @@ def test_the_rules_are_the_issues_table() -> None:
 
 def test_codes_slugs_and_severities_are_valid_and_unique() -> None:
     all_rules = list(rule_specs().values())
-    assert len({r.code for r in all_rules}) == len({r.slug for r in all_rules}) == 47
+    assert len({r.code for r in all_rules}) == len({r.slug for r in all_rules}) == 48
     for r in all_rules:
         assert re.fullmatch(r"RTM\d{3}", r.code)
         assert re.fullmatch(r"[a-z]+(-[a-z]+)*", r.slug)

@@ -5,7 +5,8 @@ to it, as in a PBO. Its prefix comes from a ``$PBOPREFIX$`` file (or the other n
 packers read it under: ``$PBOPREFIX$.txt``, Mikero's ``pboprefix.txt``, PBO Manager's
 ``$PREFIX$``), else the folder's name. A game path (``\\MFR_Dogs\\anims\\Walk.rtm``) names a file
 of the root whose prefix it starts with: case-insensitive, backslashed, with or
-without the leading ``\\``. When no prefix matches, a root also answers to its
+without the leading ``\\``; roots that share a prefix are read one at a time
+(:meth:`Tree.layers`), as the game loads one of them. When no prefix matches, a root also answers to its
 CfgPatches class names (the PBO's name, usually), and a path whose rest (after its first
 part, or after the root folder's name: ``\\mymod\\anims\\x.rtm`` of a folder ``anims``
 packed from the P: drive) names a file of exactly one root is taken as that root's:
@@ -58,6 +59,9 @@ class Root:
     prefix: str
     #: every file below the folder: lower-case relative path ('/'-separated) -> real one
     files: dict[str, str] = field(default_factory=dict)
+    #: the file that gives it its prefix: its prefix file, else its config (the prefix is
+    #: then the folder's name)
+    prefix_from: Path | None = None
 
     @property
     def name(self) -> str:
@@ -234,17 +238,42 @@ class Tree:
                     continue
                 prefix_file = next((dirpath / lower[n] for n in PREFIX_FILES if n in lower), None)
                 prefix = read_prefix(prefix_file) if prefix_file is not None else ""
-                current = Root(dirpath, prefix)
+                config = dirpath / (lower.get("config.cpp") or lower["config.bin"])
+                current = Root(dirpath, prefix, prefix_from=prefix_file if prefix else config)
                 current.prefix = prefix or current.name
                 current.add(dirpath, filenames)
                 roots.append(current)
                 tops[here] = current
         return cls(roots, loose, includes.values(), map(Path, path_list(folders)))
 
+    def shared_prefixes(self) -> list[list[Root]]:
+        """The roots that share a prefix (ignoring case), a list a prefix, in the order
+        found: two PBOs with one prefix conflict, the game reads the files of one."""
+        by_prefix: dict[str, list[Root]] = {}
+        for root in self.roots:
+            by_prefix.setdefault(normalize(root.prefix), []).append(root)
+        return [roots for roots in by_prefix.values() if len(roots) > 1]
+
+    def layers(self) -> list[Tree]:
+        """The trees the game may load: [self], or when roots share a prefix, one a version
+        of them (the first root of each such prefix, then the second...: a copy beside its
+        addon, two versions of one), each with every other root."""
+        shared = self.shared_prefixes()
+        if not shared:
+            return [self]
+        group = {id(root): roots for roots in shared for root in roots}
+        return [Tree([r for r in self.roots if id(r) not in group
+                      or group[id(r)][min(k, len(group[id(r)]) - 1)] is r],
+                     self.loose_model_cfgs, self.includes, self._checked)
+                for k in range(max(map(len, shared)))]
+
     @classmethod
     def around(cls, path: Path) -> Tree:
-        """The addons around a file (:func:`folders_around`)."""
-        return cls.find(folders_around(path))
+        """The addons around a file (:func:`folders_around`); when its addon shares its
+        prefix with another, those of the :meth:`layers` that holds it: its includes by
+        game path are its own addon's files."""
+        found = cls.find(folders_around(path))
+        return next((t for t in found.layers() if t.root_holding(path) is not None), found)
 
     def root_of(self, path: Path) -> Root | None:
         """The root whose folder holds ``path`` (a lookup a level: asked for every finding)."""

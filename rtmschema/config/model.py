@@ -201,10 +201,39 @@ class Addons:
     # a header one config stopped before is checked when another parses it
     _unparsed: set[Path] = field(default_factory=set, repr=False)
     _parsed: set[Path] = field(default_factory=set, repr=False)
+    #: the readings of the versions of addons that share a prefix (:meth:`read`), each of
+    #: which chooses the skeletons of its own states
+    layers: list[Addons] = field(default_factory=list, repr=False)
 
     @classmethod
     def read(cls, folders: Paths) -> Addons:
-        self = cls(Tree.find(folders))
+        """The addons under ``folders``. Roots that share a prefix (a copy of an addon beside
+        it, two versions of one) are read as the game may load them, one version at a time
+        with every other addon (:meth:`Tree.layers`): each version's states against its own
+        files and skeletons; what the readings find is said once."""
+        tree = Tree.find(folders)
+        layers = [cls._read_tree(layer) for layer in tree.layers()]
+        if len(layers) == 1:
+            return layers[0]
+        self = cls(tree, layers=layers)
+        references: set[tuple[str, Loc, Path | None]] = set()
+        for layer in layers:
+            self._once(layer.issues)
+            self.files_read.update(layer.files_read)
+            for file, unreadable in layer.unreadable.items():
+                self.unreadable.setdefault(file, unreadable)
+            for name, skeleton in layer.skeleton_defs.items():  # the names known
+                self.skeleton_defs.setdefault(name, skeleton)
+            for ref in layer.references:  # another addon's, the same in every reading: once
+                if (ref.path, ref.loc, ref.resolved.path) not in references:
+                    references.add((ref.path, ref.loc, ref.resolved.path))
+                    self.references.append(ref)
+        return self
+
+    @classmethod
+    def _read_tree(cls, tree: Tree) -> Addons:
+        """The configs of the roots of ``tree``, read together as the game loads them."""
+        self = cls(tree)
         units = [(root, config) for root in self.tree.roots for config in root.configs()]
         prepared = [(config, *self._preprocess(config)) for _, config in units]
         # in the game's load order: an addon after those its CfgPatches requiredAddons[] name
@@ -557,9 +586,10 @@ class Addons:
         """Each distinct skeleton the configs choose for this animation, with the first
         choice of it (None for a skeleton no model.cfg nor built-in defines)."""
         out: dict[str, tuple[Choice, Skeleton | None]] = {}
-        for ref in self.uses_of(rtm):
-            if ref.choice is not None and ref.choice.name.lower() not in out:
-                out[ref.choice.name.lower()] = (ref.choice, self.skeleton(ref.choice.name))
+        for layer in self.layers or [self]:  # a skeleton by the reading that chose it
+            for ref in layer.uses_of(rtm):
+                if ref.choice is not None and ref.choice.name.lower() not in out:
+                    out[ref.choice.name.lower()] = (ref.choice, layer.skeleton(ref.choice.name))
         return list(out.values())
 
     def unused(self) -> list[Path]:

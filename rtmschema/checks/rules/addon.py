@@ -194,3 +194,14 @@ def config_binarised(ctx: AddonContext, params: Mapping[str, Any]) -> Iterator[A
         if issue.code == "RTM712":
             yield AddonFinding(issue.path, issue.message, None, issue.loc.file)
 
+
+@rule("RTM713")
+def prefix_shared(ctx: AddonContext, params: Mapping[str, Any]) -> Iterator[AddonFinding]:
+    for first, *others in ctx.addons.tree.shared_prefixes():
+        for root in others:
+            assert root.prefix_from is not None  # every root of a tree has it
+            yield AddonFinding(ctx.addons.game_path(root.prefix_from),
+                               f"the addon {root.folder} has the prefix \"{root.prefix}\" of the "
+                               f"addon {first.folder}: the game reads the files of only one of "
+                               "two PBOs with one prefix (by load order); each is checked as "
+                               "the one loaded", None, str(root.prefix_from))
