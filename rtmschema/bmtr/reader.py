@@ -17,6 +17,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from functools import cache, cached_property, lru_cache
 from itertools import repeat
+from operator import attrgetter
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -262,48 +263,54 @@ class _Reader:
             raise self.refuse(what, self.spent, walk.offsets.get(count_at, 0), count_at)
 
     def hook(self, con: Any, expected: str, what: str) -> Callable[[Walk, int, Parts, Any], tuple[Any, int]]:
-        """Reads one compressed array of ``con`` (a ``grammar.BmtrArray``):
-        its raw data and :class:`ArraySpan`."""
+        """Reads one compressed array of ``con`` (a ``grammar.BmtrArray``): its
+        raw data and the fields of its :class:`ArraySpan`, as a plain tuple (the
+        span is made in bulk, by :func:`_data`)."""
         item = next(unwrap(sc).item for sc in con.subcons if isinstance(unwrap(sc), grammar.BmtrPayload))
+        data_parts = _PREFIX_FIELDS["Data"]
+        decompress = lzo.decompress
 
-        seen: dict[int, tuple[int, int, _Field, tuple[_Field, ...]]] = {}
+        seen: dict[int, tuple[Any, ...]] = {}
 
         def read(walk: Walk, offset: int, parts: Parts, ctx: Any) -> tuple[Any, int]:
             # once per array of arrays: what its struct says (Container lookups are slow)
             known = seen.get(id(ctx))
             if known is None:
                 count_field, *flags = _prefix(ctx.Version)
-                known = seen[id(ctx)] = (ctx.Version, ctx[expected], count_field, tuple(flags))
-            version, expect, count, flags = known
-            data = walk.data
-            if offset + count.format.size > len(data):
-                walk.take(count.format.size, offset, parts + count.segments)  # raises
-            n = count.format.unpack_from(data, offset)[0]
-            at = offset + count.format.size
+                known = seen[id(ctx)] = (
+                    ctx.Version, ctx[expected], count_field, count_field.format.size,
+                    count_field.format.unpack_from, tuple((f, f.format.size, f.format.unpack_from) for f in flags),
+                    walk.data, len(walk.data))
+            version, expect, count, width, unpack, flags, data, end = known
+            at = offset + width
+            if at > end:
+                walk.take(width, offset, parts + count.segments)  # raises
+            n = unpack(data, offset)[0]
             size = n * item
             # Before its flag is read, a v5 array may be LZO1X, so its data may be that much smaller.
             if n != expect and size > (lzo.MAX_RATIO if bmtr_compressed(version, size, BMTR_LZO) else 1) \
-                    * (len(data) - at):
+                    * (end - at):
                 raise TruncatedError(
-                    f"holds {n} {what}, the header declares {expect}; {len(data) - at} bytes "
+                    f"holds {n} {what}, the header declares {expect}; {end - at} bytes "
                     f"left cannot hold them", offset=offset, parts=parts + count.segments)
             flag = None
-            for f in flags:  # the v5 compression flag
-                if at + f.format.size > len(data):
-                    walk.take(f.format.size, at, parts + f.segments)  # raises
-                flag = f.format.unpack_from(data, at)[0]
-                if flag not in (BMTR_RAW, BMTR_LZO):
+            for f, f_width, f_unpack in flags:  # the v5 compression flag
+                if at + f_width > end:
+                    walk.take(f_width, at, parts + f.segments)  # raises
+                flag = f_unpack(data, at)[0]
+                if flag != BMTR_LZO and flag != BMTR_RAW:
                     raise CorruptError(
                         f"compression flag {flag}, expected {BMTR_RAW} (raw) or {BMTR_LZO} (LZO1X)",
                         offset=at, parts=parts + f.segments)
-                at += f.format.size
+                at += f_width
             if not bmtr_compressed(version, size, flag):
-                if at + size > len(data):
-                    walk.take(size, at, parts + _PREFIX_FIELDS["Data"])  # raises
-                return (data[at:at + size], ArraySpan(offset, at, size, False, n)), at + size
-            if size > lzo.MAX_RATIO * (len(data) - at):
+                stop = at + size
+                if stop > end:
+                    walk.take(size, at, parts + data_parts)  # raises
+                return (data[at:stop], (offset, at, size, False, n)), stop
+            if size > lzo.MAX_RATIO * (end - at):
                 raise TruncatedError(
-                    f"declares {size} bytes of LZO1X data, more than the {len(data) - at} bytes left "
+                    f"declares {size} bytes of LZO1X data, more than the {end - at} bytes left "
                     f"can hold", offset=offset, parts=parts + count.segments)
             if size > self.budget:
                 raise self.refuse(f"an array of {n} {what}", size, offset, parts + count.segments)
@@ -312,8 +319,8 @@ class _Reader:
                 if self.spent > self.budget:
                     raise self.refuse(f"arrays of counts the header does not declare (this one: "
                                       f"{n} {what})", self.spent, offset, parts + count.segments)
-            raw, used = lzo.decompress(data, at, size, parts + _PREFIX_FIELDS["Data"])
-            return (raw, ArraySpan(offset, at, used, True, n)), at + used
+            raw, used = decompress(data, at, size, parts + data_parts)
+            return (raw, (offset, at, used, True, n)), at + used
 
         return read
 
@@ -342,14 +349,17 @@ def read_bmtr(data: bytes, limits: Limits | None = None) -> tuple[BmtrData, Deco
 
 def _data(walk: Walk, tree: Container, end: int, error: DecodeError | None) -> BmtrData:
     """What the walk read, as :class:`BmtrData`."""
-    frames = tree.get("Frames") or []
-    raws, spans = [raw for raw, _ in frames], tuple(span for _, span in frames)
-    counts = tuple(span.n_elements for span in spans)
+    frames = tree.get("Frames")
+    raws, rows = zip(*frames) if frames else ((), ())
+    spans = tuple(map(tuple.__new__, repeat(ArraySpan), rows))
+    counts = tuple(map(attrgetter("n_elements"), spans))
     n_names = tree.get("NoOfBones")
     bones = tuple(tree.get("BoneNames") or ())
     # poses only up to the first frame of another bone count
-    kept = raws[:next((f for f, n in enumerate(counts) if n != n_names), len(counts))]
-    records = np.frombuffer(b"".join(kept), dtype=TRANSFORM_DTYPE).reshape(len(kept), len(bones))
+    kept = len(counts)
+    if counts.count(n_names) != kept:
+        kept = next(f for f, n in enumerate(counts) if n != n_names)
+    records = np.frombuffer(b"".join(raws[:kept]), dtype=TRANSFORM_DTYPE).reshape(kept, len(bones))
     times = tree.get("FrameTimes")
     block = tree.get("Keystones") or Container()
     disp = tree.get("Displacement") or {}
@@ -368,7 +378,7 @@ def _data(walk: Walk, tree: Container, end: int, error: DecodeError | None) -> B
         times=np.frombuffer(times[0], TIME_DTYPE).astype(np.float32) if times else np.zeros(0, np.float32),
         quaternions=_element_major(records["Quaternion"], 1 / grammar.BMTR_QUATERNION_SCALE),
         translations=_element_major(records["Translation"], 1),
-        times_span=times[1] if times else None,
+        times_span=ArraySpan(*times[1]) if times else None,
         frame_spans=spans,
         frame_bones=counts,
         end=end,
