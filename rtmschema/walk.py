@@ -827,6 +827,8 @@ def _texts(view: np.ndarray, text: np.ndarray, stop: np.ndarray) -> list[str]:
     """The latin-1 strings at ``[text, stop)`` of ``view``, decoded at once: their
     bytes laid out as UTF-16 with U+0100 (which no latin-1 byte decodes to) after
     each, decoded, and split there."""
+    if not len(text):  # (none: a dozen numpy calls saved, most BMTR files have no keystones)
+        return []
     sizes = stop - text
     total, n = int(sizes.sum()), len(sizes)
     within = np.arange(total)
