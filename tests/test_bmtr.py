@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 
 import rtmschema
 from rtmschema import grammar
-from rtmschema.bmtr import lzo
+from rtmschema.bmtr import lzo, reader
 from rtmschema.bmtr.reader import (TRANSFORM_DTYPE, BmtrData, animation_parents,
                                    quaternion_rotations, to_matrices)
 from rtmschema.errors import DecodeError, SignatureError, TrailingBytesError, TruncatedError
@@ -227,6 +227,25 @@ def test_quaternion_rotations_keep_the_leading_shape(shape):
     got = quaternion_rotations(q)
     assert got.shape == (*shape, 3, 3) and got.dtype == np.float32
     assert np.allclose(got, textbook, atol=1e-6)
+
+
+def test_rotation_planes_are_each_elements_terms_in_order():
+    # bit for bit, the sign of a zero included: each element's two terms of
+    # _ROTATION_TERMS one by one in float32, (q[a1] q[b1]) c1 + (q[a2] q[b2]) c2,
+    # plus the identity's entry (0.0 off the diagonal), on stored quaternions
+    # (i16 / 16384) with zeros, extremes and mixed signs among them
+    stored = np.random.default_rng(9).integers(-32768, 32768, (4, 600))
+    stored[:, :81] = np.stack(np.meshgrid(*[[0, -1, 32767]] * 4)).reshape(4, -1)
+    q = stored.astype(np.float32) * np.float32(1 / grammar.BMTR_QUATERNION_SCALE)
+    got = np.empty((9, q.shape[1]), np.float32)
+    reader._rotation_planes(q, got)
+    for i, row in enumerate(reader._ROTATION_TERMS):
+        for j, ((c1, a1, b1), (c2, a2, b2)) in enumerate(row):
+            sign = reader._ROTATION_SIGNS[i, j]
+            want = (q[a1] * q[b1]) * np.float32(c1 * sign) + (q[a2] * q[b2]) * np.float32(c2 * sign)
+            want += np.float32(sign if i == j else 0)
+            assert np.array_equal(got[3 * i + j].view(np.uint32), want.view(np.uint32)), (i, j)
+    assert not (np.signbit(got) & (got == 0)).any()  # no -0.0 left
 
 
 def test_child_composes_onto_its_parent():

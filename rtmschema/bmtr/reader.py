@@ -441,25 +441,42 @@ _ROTATION_TERMS = (
 )
 
 
+def _rotation_plan() -> tuple[tuple[tuple[int, int, np.float32], ...], tuple[tuple[int, int], ...], np.ndarray]:
+    """:data:`_ROTATION_TERMS` with :data:`_ROTATION_SIGNS` as the distinct
+    signed terms ``(a, b, c)`` (``c q[a] q[b]``: 12 of the 18, by product),
+    each element's two of them, and the identity's signed entries as a (9, 1)
+    column (+ 0.0 off the diagonal: -0.0 + 0.0 is 0.0, as the sum over all 16
+    products gives)."""
+    cells = [tuple((a, b, c * _ROTATION_SIGNS[i, j]) for c, a, b in cell)
+             for i, row in enumerate(_ROTATION_TERMS) for j, cell in enumerate(row)]
+    terms = sorted(set(sum(cells, ())))
+    identity = (_ROTATION_SIGNS * np.eye(3, dtype=np.float32)).reshape(9, 1) + np.float32(0)
+    return tuple(terms), tuple((terms.index(t1), terms.index(t2)) for t1, t2 in cells), identity
+
+
+_TERMS, _ELEMENTS, _IDENTITY = _rotation_plan()
+
+
 def _rotation_planes(q: np.ndarray, out: np.ndarray) -> None:
     """The signed rotations of (4, n) x y z w quaternion planes, written into the
-    (9, n) ``out``: per element two products and a handful of whole-plane ops
-    (a (9, 16) weight matrix over all 16 products takes five times as long).
+    (9, n) ``out``: each of the 9 distinct products and 12 distinct signed terms
+    once, then each element's sum, a plane at a time (54 plane ops of the
+    elements one by one take 30% longer; a (9, 16) weight matrix over all 16
+    products, five times as long).
 
     Each element is ``c1 q[a1] q[b1] + c2 q[a2] q[b2]`` plus the identity's
     entry, in that order: for finite quaternions the same float32 value, the
     sign of a zero included, as the weighted sum over all 16 products."""
-    tmp = np.empty_like(out[0])
-    for i, row in enumerate(_ROTATION_TERMS):
-        for j, ((c1, a1, b1), (c2, a2, b2)) in enumerate(row):
-            sign, element = _ROTATION_SIGNS[i, j], out[3 * i + j]
-            np.multiply(q[a1], q[b1], out=element)
-            element *= c1 * sign
-            np.multiply(q[a2], q[b2], out=tmp)
-            tmp *= c2 * sign
-            element += tmp
-            # + 0.0 off the diagonal: -0.0 + 0.0 is 0.0, as the sum over all 16 products gives
-            element += sign if i == j else np.float32(0)
+    terms = np.empty((len(_TERMS) + 1, q.shape[1]), np.float32)
+    product, last = terms[-1], None
+    for t, (a, b, c) in enumerate(_TERMS):
+        if (a, b) != last:
+            np.multiply(q[a], q[b], out=product)
+            last = a, b
+        np.multiply(product, c, out=terms[t])
+    for element, (first, second) in zip(out, _ELEMENTS):
+        np.add(terms[first], terms[second], out=element)
+    out += _IDENTITY
 
 
 def quaternion_rotations(quaternions: np.ndarray) -> np.ndarray:
