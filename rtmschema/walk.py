@@ -571,9 +571,9 @@ class Walk:
         count = con.count(ctx) if callable(con.count) else con.count
         name = count_field(con.count)
         at = scope + self.names.get(name, (name,)) if name else parts  # where the count is
-        each = least(con.subcon, ctx)
         left = len(self.data) - offset
-        if self.counts and name is None and count * each > left:  # a count field: where it is read
+        # (a count field: checked where it is read)
+        if self.counts and name is None and count * (each := least(con.subcon, ctx)) > left:
             raise TruncatedError(
                 f"declares {count} elements of {render_path(parts)}, needing at least "
                 f"{count * each} bytes; {left} left",

@@ -229,6 +229,12 @@ def _prefix(version: int) -> tuple[_Field, ...]:
     return tuple(fields)
 
 
+@cache
+def _item_size(con: Any) -> int:
+    """The bytes of one item of ``con``, a ``grammar.BmtrArray``."""
+    return next(unwrap(sc).item for sc in con.subcons if isinstance(unwrap(sc), grammar.BmtrPayload))
+
+
 class _Reader:
     """The walk's hooks and count check for one file, within ``budget`` bytes."""
 
@@ -266,7 +272,7 @@ class _Reader:
         """Reads one compressed array of ``con`` (a ``grammar.BmtrArray``): its
         raw data and the fields of its :class:`ArraySpan`, as a plain tuple (the
         span is made in bulk, by :func:`_data`)."""
-        item = next(unwrap(sc).item for sc in con.subcons if isinstance(unwrap(sc), grammar.BmtrPayload))
+        item = _item_size(con)
         data_parts = _PREFIX_FIELDS["Data"]
         decompress = lzo.decompress
 
@@ -363,6 +369,9 @@ def _data(walk: Walk, tree: Container, end: int, error: DecodeError | None) -> B
     times = tree.get("FrameTimes")
     block = tree.get("Keystones") or Container()
     disp = tree.get("Displacement") or {}
+    with np.errstate(invalid="ignore", over="ignore"):  # damaged values stay NaN
+        quaternions = _element_major(records["Quaternion"], 1 / grammar.BMTR_QUATERNION_SCALE)
+        translations = _element_major(records["Translation"], 1)
     return BmtrData(
         walk=walk,
         version=tree.get("Version", 0),
@@ -376,8 +385,8 @@ def _data(walk: Walk, tree: Container, end: int, error: DecodeError | None) -> B
         zero=block.get("Zero"),
         keystone_records=block.get("FrameProperties"),
         times=np.frombuffer(times[0], TIME_DTYPE).astype(np.float32) if times else np.zeros(0, np.float32),
-        quaternions=_element_major(records["Quaternion"], 1 / grammar.BMTR_QUATERNION_SCALE),
-        translations=_element_major(records["Translation"], 1),
+        quaternions=quaternions,
+        translations=translations,
         times_span=ArraySpan(*times[1]) if times else None,
         frame_spans=spans,
         frame_bones=counts,
@@ -390,8 +399,7 @@ def _element_major(values: np.ndarray, scale: float) -> np.ndarray:
     """(F, B, n) ``values`` times ``scale`` as float32, laid out (n, B, F) in
     memory and seen (F, B, n): the conversion's planes without another copy."""
     out = np.empty(values.shape[::-1], np.float32)
-    with np.errstate(invalid="ignore", over="ignore"):  # damaged values stay NaN
-        np.multiply(values.transpose(2, 1, 0), np.float32(scale), out=out, casting="unsafe")
+    np.multiply(values.transpose(2, 1, 0), np.float32(scale), out=out, casting="unsafe")
     return out.transpose(2, 1, 0)
 
 
