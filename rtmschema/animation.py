@@ -96,16 +96,15 @@ def check_name(name: object, what: str) -> None:
 
 def _names_fit(names: tuple[object, ...]) -> bool:
     """Whether every name passes :func:`check_name`, in bulk (a file may hold
-    tens of thousands): one join, one encode, one length array."""
+    tens of thousands): one join, one encode, one count of NULs and the longest
+    name, all C loops (latin-1: a name's bytes are its characters)."""
     try:
         raw = "\0".join(names).encode(ENCODING)  # type: ignore[arg-type]
     except (TypeError, UnicodeEncodeError):
         return False
-    nuls = np.flatnonzero(np.frombuffer(raw, np.uint8) == 0)
-    if len(nuls) != max(len(names) - 1, 0):
+    if raw.count(0) != max(len(names) - 1, 0):
         return False  # a name holds a NUL
-    lengths = np.diff(np.concatenate([[-1], nuls, [len(raw)]])) - 1
-    return not (lengths > NAME_SIZE).any()
+    return max(map(len, names), default=0) <= NAME_SIZE  # type: ignore[arg-type]
 
 
 class _Fitting(tuple):

@@ -188,6 +188,8 @@ def test_odd_floats_are_bit_exact():
     (dict(displacement=[0, 0]), "displacement must have shape"),
     (dict(bones=("A" * 33, "B")), "33 bytes, the field holds 32"),
     (dict(bones=("A\0B", "B")), "contains a NUL"),
+    (dict(bones=("B", "A" * 33)), r"bones\[1\] 'A+' is 33 bytes"),
+    (dict(bones=("B", "", "A\0")), r"bones\[2\] 'A\\x00' contains a NUL"),
     (dict(bones="AB"), r"bones must be a sequence of names, not one str \('AB'\)"),
     (dict(bones=("Ā", "B")), "not latin-1"),
     (dict(properties=[(0.5, "x" * 256, "")]), "at most 255"),
