@@ -278,16 +278,16 @@
   mutant: 'if span is not None and parts[2:3] == ("components",) and len(parts) >= 3:'
   reason: SPANPATHS (frames[f].components alone, with no bone index, is not one; no rule reports it).
 - module: rtmschema/bmtr/reader.py
-  line: 'if offset + count.format.size > len(data):'
-  mutant: 'if offset + count.format.size >= len(data):'
+  line: 'if at > end:'
+  mutant: 'if at >= end:'
   reason: TAKE.
 - module: rtmschema/bmtr/reader.py
-  line: 'if at + f.format.size > len(data):'
-  mutant: 'if at + f.format.size >= len(data):'
+  line: 'if at + f_width > end:'
+  mutant: 'if at + f_width >= end:'
   reason: TAKE.
 - module: rtmschema/bmtr/reader.py
-  line: 'if at + size > len(data):'
-  mutant: 'if at + size >= len(data):'
+  line: 'if stop > end:'
+  mutant: 'if stop >= end:'
   reason: TAKE.
 - module: rtmschema/bmtr/reader.py
   line: trailing=walk.trailing if error is None or isinstance(error, TrailingBytesError) else 0,
@@ -434,12 +434,12 @@
   mutant: raise self.refuse(what, self.spent, walk.offsets.get(count_at, -1), count_at)
   reason: 'check_count runs after its count field is read, so walk.offsets always holds count_at: the default is never used.'
 - module: rtmschema/bmtr/reader.py
-  line: n = count.format.unpack_from(data, offset)[0]
-  mutant: n = count.format.unpack_from(data, offset)[ -1]
+  line: n = unpack(data, offset)[0]
+  mutant: n = unpack(data, offset)[ -1]
   reason: 'The count''s struct holds one value: [-1] is [0].'
 - module: rtmschema/bmtr/reader.py
-  line: flag = f.format.unpack_from(data, at)[0]
-  mutant: flag = f.format.unpack_from(data, at)[ -1]
+  line: flag = f_unpack(data, at)[0]
+  mutant: flag = f_unpack(data, at)[ -1]
   reason: 'The flag''s struct holds one value: [-1] is [0].'
 - module: rtmschema/bmtr/reader.py
   line: end = max(walk.ends.values(), default=0)
@@ -934,22 +934,6 @@
   mutant: _WINDOW = 2 << 16
   reason: 'WINDOW: the window''s size; any size of a record or more gives the same records (a record longer
     than it takes the Python step).'
-- module: rtmschema/bmtr/reader.py
-  line: 'element *= c1 * sign'
-  mutant: 'element *= c1 / sign'
-  reason: 'SIGN: sign is an entry of _ROTATION_SIGNS, 1 or -1, so dividing by it is multiplying by it.'
-- module: rtmschema/bmtr/reader.py
-  line: 'tmp *= c2 * sign'
-  mutant: 'tmp *= c2 / sign'
-  reason: 'SIGN: sign is an entry of _ROTATION_SIGNS, 1 or -1, so dividing by it is multiplying by it.'
-- module: rtmschema/bmtr/reader.py
-  line: 'tmp = np.empty_like(out[0])'
-  mutant: 'tmp = np.empty_like(out[ 1])'
-  reason: 'PLANES: every row of out is a plane of the same shape and dtype; tmp is scratch, wholly written before it is read.'
-- module: rtmschema/bmtr/reader.py
-  line: 'tmp = np.empty_like(out[0])'
-  mutant: 'tmp = np.empty_like(out[ -1])'
-  reason: 'PLANES: every row of out is a plane of the same shape and dtype; tmp is scratch, wholly written before it is read.'
 - module: rtmschema/bmtr/reader.py
   line: 'rotation = np.empty((9, q[..., 0].size), np.float32)'
   mutant: 'rotation = np.empty((9, q[..., 1].size), np.float32)'
