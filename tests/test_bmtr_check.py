@@ -50,6 +50,8 @@ def test_each_rule_at_its_path_and_offset(version):
     diags = [d for d in check(data) if d.code == "RTM602"]
     assert [d.path for d in diags] == ["frames[1].nElements", "frames[3].nElements"]
     assert [struct.unpack_from("<I", data, d.offset)[0] for d in diags] == [5, 1]
+    read = rtmschema.decode(data).bmtr.data  # the poses of the frames before the first of them
+    assert read.frame_bones == (3, 5, 3, 1) and read.quaternions.shape == (1, 3, 4) and read.n_frames == 1
 
     data = _file(version=version, n_times=5)
     [d] = [d for d in check(data) if d.code == "RTM603"]

@@ -468,9 +468,9 @@ _TERMS, _ELEMENTS, _IDENTITY = _rotation_plan()
 def _rotation_planes(q: np.ndarray, out: np.ndarray) -> None:
     """The signed rotations of (4, n) x y z w quaternion planes, written into the
     (9, n) ``out``: each of the 9 distinct products and 12 distinct signed terms
-    once, then each element's sum, a plane at a time (54 plane ops of the
-    elements one by one take 30% longer; a (9, 16) weight matrix over all 16
-    products, five times as long).
+    once, then each element's sum, a plane at a time (the elements one by one,
+    54 plane ops, took 6% longer for 20,000 quaternions and 40% for 134; a
+    (9, 16) weight matrix over all 16 products, five times as long).
 
     Each element is ``c1 q[a1] q[b1] + c2 q[a2] q[b2]`` plus the identity's
     entry, in that order: for finite quaternions the same float32 value, the
