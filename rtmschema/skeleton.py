@@ -174,6 +174,17 @@ class Skeleton:
             raise SkeletonError(f"no builtin skeleton {name!r}; there are: "
                                 f"{', '.join(cls.builtin_names())}") from None
 
+    @classmethod
+    def builtin_pairs(cls, name: str) -> list[tuple[str, str]] | None:
+        """A built-in skeleton's (bone, parent) pairs as a model.cfg lists them (parent ""
+        for a root), or None when there is none by that name: what a model.cfg's
+        ``skeletonInherit`` of it (``class OFP2_ManSkeleton;`` declared there) inherits."""
+        try:
+            builtin = cls.builtin(name)
+        except SkeletonError:
+            return None
+        return list(zip(builtin.bones, (p or "" for p in builtin.parents)))
+
     @staticmethod
     def builtin_names() -> tuple[str, ...]:
         return tuple(spelled for spelled, _ in _BUILTINS.values())
@@ -191,12 +202,14 @@ class Skeleton:
         root = modelcfg.load(path)
         if name is None:
             names = modelcfg.skeleton_names(root, where)
-            with_bones = [n for n in names if modelcfg.skeleton_bones(root, n, where)[1]]
+            with_bones = [n for n in names
+                          if modelcfg.skeleton_bones(root, n, where, cls.builtin_pairs)[1]]
             if len(with_bones) != 1:
                 raise SkeletonError(f"{where}: name the skeleton class (model.cfg:Class); "
                                     f"CfgSkeletons defines: {', '.join(names) or 'none'}")
             name = with_bones[0]
-        spelled, pairs = modelcfg.skeleton_bones(root, name, where)
+        # a skeleton inheriting a built-in has its bones, as in a checked folder
+        spelled, pairs = modelcfg.skeleton_bones(root, name, where, cls.builtin_pairs)
         # as the game reads it: a checked folder reports its problems (RTM704-RTM706)
         return cls.repaired(spelled, pairs)[0]
 

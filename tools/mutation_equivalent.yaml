@@ -105,14 +105,6 @@
   mutant: ratio = abs(dot) / norm if 0 < norm <= math.inf else 0.0
   reason: 'An infinite norm gives |dot| / inf, which is 0, or NaN for an infinite dot, which the next line turns into 0: the same 0.0 either way.'
 - module: rtmschema/checks/rules/transforms.py
-  line: off = ((axes.length2 < (1 - tol) ** 2) | (axes.length2 > (1 + tol) ** 2)).any(0)
-  mutant: off = ((axes.length2 <= (1 - tol) ** 2) | (axes.length2 > (1 + tol) ** 2)).any(0)
-  reason: The squared lengths are float32 and (1 - 0.02)**2 (the shipped tolerance; the checker uses the schema's defaults) is a float64 that no float32 equals, so < and <= agree.
-- module: rtmschema/checks/rules/transforms.py
-  line: off = ((axes.length2 < (1 - tol) ** 2) | (axes.length2 > (1 + tol) ** 2)).any(0)
-  mutant: off = ((axes.length2 < (1 - tol) ** 2) | (axes.length2 >= (1 + tol) ** 2)).any(0)
-  reason: The squared lengths are float32 and (1 + 0.02)**2 (the shipped tolerance) is a float64 that no float32 equals, so > and >= agree.
-- module: rtmschema/checks/rules/transforms.py
   line: return ratio if math.isfinite(ratio) else 0.0
   mutant: return ratio if math.isfinite(ratio) else 1.0
   reason: 'Unreachable with a finite norm: |dot| <= norm up to rounding, and a dot that overflows comes from axes whose squared lengths overflow too, which makes the norm infinite and is handled on the
@@ -538,8 +530,8 @@
   mutant: 'def grouped_lines(result: FileResult, show_info: bool = True, unsafe_fixes: bool = True) -> list[str]:'
   reason: 'Its one caller, check''s streamed report (cli/check.py), passes show_info and unsafe_fixes: the defaults are never used.'
 - module: rtmschema/checks/report/text.py
-  line: width = max((len(g.first.where) for g, _ in groups), default=0)
-  mutant: width = max((len(g.first.where) for g, _ in groups), default= 1)
+  line: width = max((len(g.first.where) for g, _, _ in groups), default=0)
+  mutant: width = max((len(g.first.where) for g, _, _ in groups), default= 1)
   reason: 'width only pads the findings'' lines: with no group (the default''s case) there is none to pad.'
 - module: rtmschema/checks/report/text.py
   line: 'def fix_lines(results: Sequence[FileResult], unsafe_fixes: bool = False) -> list[str]:'
@@ -566,8 +558,8 @@
   mutant: noted = noted and fault
   reason: 'Only RTM002 explains other findings (the schema''s explains), and a file has at most one RTM002, its one decode fault: there is never a second explaining group for noted to hold back.'
 - module: rtmschema/checks/report/text.py
-  line: width = max((len(g.first.where) for g, _ in groups), default=0)
-  mutant: width = max((len(g.first.where) for g, _ in groups), default= -1)
+  line: width = max((len(g.first.where) for g, _, _ in groups), default=0)
+  mutant: width = max((len(g.first.where) for g, _, _ in groups), default= -1)
   reason: 'width only pads the findings'' lines: with no group (the default''s case) there is none to pad.'
 - module: rtmschema/checks/report/statistics.py
   line: width = max((len(str(r["count"])) for r in rows), default=1)
