@@ -757,3 +757,25 @@ def test_a_moves_class_plays_the_states_it_inherits_with_its_own_skeleton(tmp_pa
         "CfgMovesE.States.D_Idle)",
         "'G_Skel' chosen by CfgMovesG.skeletonName at D/config.cpp:10:45, for "
         "CfgMovesG.States.D_Idle)"]
+
+
+def test_a_file_written_without_its_extension_is_said_to_be_looked_up_with_it(tmp_path):
+    """``file = "\\my\\anims\\walk"`` is looked up as walk.rtm: a finding quoting the value
+    says so (walk.RTM on disk matched "only ignoring letter case", which named no case
+    difference the user wrote)."""
+    write({"my/$PBOPREFIX$": "my\n",
+           "my/config.cpp": (
+               "class CfgMovesMaleSdr { class States {\n"
+               '    class my_walk { file = "\\my\\anims\\walk"; };\n'
+               '    class my_run { file = "\\my\\anims\\run"; };\n'
+               '    class my_idle { file = "\\my\\anims\\Idle.rtm"; };\n'
+               "}; };\n"),
+           "my/anims/walk.RTM": rtm(), "my/anims/idle.rtm": rtm()}, tmp_path)
+    found = [f for f in check(tmp_path) if f[1] in ("RTM701", "RTM702")]
+    assert found == [
+        ("my/config.cpp:2:28", "RTM702", '"\\my\\anims\\walk" (with .rtm added) matches the file '
+                                         '"anims\\walk.RTM" only ignoring letter case'),
+        ("my/config.cpp:3:27", "RTM701", '"\\my\\anims\\run" (with .rtm added) names no file: the '
+                                         'addon "my" (my) has none there'),
+        ("my/config.cpp:4:28", "RTM702", '"\\my\\anims\\Idle.rtm" matches the file '
+                                         '"anims\\idle.rtm" only ignoring letter case')]

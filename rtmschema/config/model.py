@@ -82,6 +82,18 @@ class Reference:
     looped: Loc | None  # where ``looped`` is set true, for a looped state
     resolved: Resolved
 
+    @property
+    def quoted(self) -> str:
+        """The value as findings quote it, saying so when the ``.rtm`` it is looked up
+        with was added (``file = "\\mod\\walk"`` finds ``walk.rtm``)."""
+        added = "" if _with_extension(self.written) == self.written else " (with .rtm added)"
+        return f'"{self.written}"{added}'
+
+
+def _with_extension(written: str) -> str:
+    """An animation's file name as it is looked up: ``.rtm`` added when it has none."""
+    return written if written.lower().endswith(".rtm") else written + ".rtm"
+
 
 @dataclass
 class SkeletonDef:
@@ -493,7 +505,7 @@ class Addons:
         written = prop.value
         if not self._expanded(written, prop.value_loc, f"{state.path}.file"):
             return
-        target = written if written.lower().endswith(".rtm") else written + ".rtm"
+        target = _with_extension(written)
         looped = None
         looped_prop = state.lookup("looped")
         if looped_prop is not None and _truthy(looped_prop.value):
@@ -525,7 +537,7 @@ class Addons:
                 continue
             if not self._expanded(written, prop.item_loc(i + 1), f"{weapon.path}.handAnim[{i + 1}]"):
                 continue
-            target = written if written.lower().endswith(".rtm") else written + ".rtm"
+            target = _with_extension(written)
             choice = Choice(skeleton, f"{weapon.path}.handAnim[{i}]", prop.item_loc(i))
             self.references.append(Reference(f"{weapon.path}.handAnim[{i + 1}]", weapon.path,
                                              written, prop.item_loc(i + 1), choice, None,

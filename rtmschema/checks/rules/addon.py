@@ -72,7 +72,7 @@ def animation_missing(ctx: AddonContext, params: Mapping[str, Any]) -> Iterator[
     for ref, users in _written_once(r for r in ctx.addons.references
                                     if r.resolved.kind == "missing"):
         assert ref.resolved.root is not None
-        yield AddonFinding(ref.path, f"\"{ref.written}\" names no file: the addon "
+        yield AddonFinding(ref.path, f"{ref.quoted} names no file: the addon "
                                      f"\"{ref.resolved.root.prefix}\" "
                                      f"({ref.resolved.root.folder}) has none there{users}", ref.loc)
 
@@ -81,7 +81,7 @@ def animation_missing(ctx: AddonContext, params: Mapping[str, Any]) -> Iterator[
 def animation_path_case(ctx: AddonContext, params: Mapping[str, Any]) -> Iterator[AddonFinding]:
     for ref, users in _written_once(r for r in ctx.addons.references
                                     if r.resolved.kind == "case"):
-        yield AddonFinding(ref.path, f"\"{ref.written}\" matches the file "
+        yield AddonFinding(ref.path, f"{ref.quoted} matches the file "
                                      f"\"{ref.resolved.real}\" only ignoring letter case{users}",
                            ref.loc)
 
@@ -146,7 +146,7 @@ def animation_outside(ctx: AddonContext, params: Mapping[str, Any]) -> Iterator[
                                  "not checked against it", loc)
     for ref, users in _written_once(r for r in ctx.addons.references
                                     if r.resolved.kind == "outside"):
-        yield AddonFinding(ref.path, f"\"{ref.written}\" is outside the checked tree (no "
+        yield AddonFinding(ref.path, f"{ref.quoted} is outside the checked tree (no "
                                      f"checked addon has its prefix); not checked{users}", ref.loc)
 
 
