@@ -417,3 +417,18 @@ def test_mutated_files_raise_only_decode_error(data):
         _stored(bytes(buf))
     except DecodeError:
         pass
+
+
+def test_the_shared_bone_hierarchy_cannot_be_changed_by_a_caller():
+    """One hierarchy serves every file of the same bone list and skeleton (a cache): a
+    caller writing into its arrays would change the conversion of the files after it."""
+    from rtmschema.bmtr.reader import _hierarchy
+
+    mapping, parents = np.array([0, 1, 2], np.intp), np.array([-1, 0, 1], np.intp)
+    shared = _hierarchy(mapping.tobytes(), parents.tobytes())
+    assert shared is _hierarchy(mapping.tobytes(), parents.tobytes())
+    assert [a.tolist() for a in (shared.parents, shared.order, shared.position)] == [
+        [-1, 0, 1], [0, 1, 2], [0, 1, 2]]
+    for array in (shared.parents, shared.order, shared.position, *shared.levels):
+        with pytest.raises(ValueError, match="read-only"):
+            array[...] = 0
