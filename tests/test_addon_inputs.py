@@ -96,3 +96,18 @@ def test_a_copy_named_alone_includes_its_own_headers_by_game_path(tmp_path):
     done = cli("FCLA - Copy/config.cpp", cwd=tmp_path)
     assert done.returncode == 1 and done.stdout.startswith(
         "FCLA - Copy/macros.hpp:1:17: RTM710 error Bad: expected a value"), done.stdout
+
+
+def test_a_config_named_that_is_a_fifo_is_an_unreadable_config_not_an_animation(tmp_path):
+    # named, it was read as an animation: waited for (a hang with no writer), and its text
+    # an RTM001 'expected RTM_0101'; as a config in a folder, it is unreadable: exit 2
+    (tmp_path / "A").mkdir()
+    os.mkfifo(tmp_path / "A/config.cpp")
+    done = cli("--select", "RTM401", "--format", "json", "A/config.cpp", cwd=tmp_path)
+    assert done.returncode == 2, done.stderr
+    (result,) = json.loads(done.stdout)["files"]
+    assert result == {"path": "A/config.cpp", "diagnostics": [],
+                      "error": "a FIFO, not a regular file: skipped"}
+    text = cli("A/config.cpp", cwd=tmp_path)  # not waited for
+    assert text.returncode == 2 and text.stdout.startswith(
+        "A/config.cpp: cannot be read: a FIFO, not a regular file: skipped\n"), text.stdout

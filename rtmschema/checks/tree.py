@@ -52,8 +52,11 @@ Progress = Callable[[Iterator[FileResult], int], Iterator[FileResult]]
 
 
 def named_config(path: str) -> bool:
-    """Whether a path named is a config to check alone (by its suffix), not an animation."""
-    return os.path.isfile(path) and Path(path).suffix.lower() in CONFIG_SUFFIXES
+    """Whether a path named is a config to check alone (by its suffix), not an animation:
+    one that cannot be read (a FIFO, a dangling symlink) too, an unreadable config, not
+    read as an animation (a FIFO waited for, its text an RTM001)."""
+    return (Path(path).suffix.lower() in CONFIG_SUFFIXES and os.path.lexists(path)
+            and not os.path.isdir(path))
 
 
 @lru_cache(maxsize=64)
