@@ -348,7 +348,8 @@ rules:
       or past the size limit of its text: that finding names the included files it did not
       read (they are not counted clean). Fix the syntax at that place (save a UTF-16 file as
       UTF-8). A config file that cannot be read at all (gone, a FIFO or device, no
-      permission, over 32 MiB) is not this finding: it is an input that cannot be read, as
+      permission, over 32 MiB or
+      `--max-file-size`) is not this finding: it is an input that cannot be read, as
       an animation that cannot be read is (exit 2).
     examples:
       pass:

@@ -111,3 +111,18 @@ def test_a_config_named_that_is_a_fifo_is_an_unreadable_config_not_an_animation(
     text = cli("A/config.cpp", cwd=tmp_path)  # not waited for
     assert text.returncode == 2 and text.stdout.startswith(
         "A/config.cpp: cannot be read: a FIFO, not a regular file: skipped\n"), text.stdout
+
+
+def test_max_file_size_bounds_the_configs_read_as_it_does_animations(tmp_path):
+    # configs were read up to 32 MiB whatever --max-file-size said; over it, a header is
+    # an unreadable input (exit 2) and its config, under it, is still checked
+    header = "// " + "x" * 2000 + "\n"
+    write_tree({"B/config.cpp": '#include "big.hpp"\n' + MOVES.replace("\\A\\", "\\B\\"),
+                "B/big.hpp": header}, tmp_path)
+    for named in (".", "B/config.cpp"):
+        done = cli("--max-file-size", "1500", "--format", "json", named, cwd=tmp_path)
+        assert done.returncode == 2, done.stderr
+        errors = {f["path"]: f.get("error") for f in json.loads(done.stdout)["files"]}
+        assert errors == {"B/config.cpp": None, "B/big.hpp": f"{len(header)} bytes; configs "
+                                                             "over 1500 bytes are not read"}, named
+    assert cli("--max-file-size", "3000", ".", cwd=tmp_path).returncode == 1  # RTM701: read

@@ -191,7 +191,7 @@ def iter_tree(paths: Paths, *, skeleton: Skeleton | str | os.PathLike[str] | Non
             note(message)
     files = [f for f in found if f.path not in named_configs]
     folders = [p for p in paths if os.path.isdir(p)]
-    addons = _config_reader().read(folders) if configs and folders else None
+    addons = _config_reader().read(folders, limits.file_bytes) if configs and folders else None
     jobs_list = [Job(f, plan) for f, plan in zip(files, _plans([f.path for f in files], addons,
                                                              override))]
     # The config findings first, so that each animation's come out with it.
@@ -213,7 +213,7 @@ def iter_tree(paths: Paths, *, skeleton: Skeleton | str | os.PathLike[str] | Non
     for config in named_configs:  # checked alone: its own problems, no references
         if real(config) in in_folders:
             continue
-        alone = _config_reader().read_alone(config)
+        alone = _config_reader().read_alone(config, limits.file_bytes)
         yield from _configs(alone, _addon_diagnostics(alone, [c for c in addon_codes
                                                               if c in ALONE_CODES], limits))
     if addons is not None:

@@ -37,7 +37,7 @@ from ..skeleton import Skeleton, SkeletonError
 from .addon import Resolved, Tree, folders_around
 from .classes import ConfigClass, Property, parse_mapped
 from .modelcfg import skeleton_pairs_located
-from .preprocess import Loc, Mapped, Preprocessor, Problem
+from .preprocess import MAX_FILE_BYTES, Loc, Mapped, Preprocessor, Problem
 
 GAME_SKELETONS = Path(__file__).resolve().parents[1] / "data" / "game_skeletons.yaml"
 #: The classes of a moves or gestures class that hold its states (lower case): ``States``,
@@ -216,18 +216,21 @@ class Addons:
     #: the readings of the versions of addons that share a prefix (:meth:`read`), each of
     #: which chooses the skeletons of its own states
     layers: list[Addons] = field(default_factory=list, repr=False)
+    #: a config file larger than this is not read (an unreadable input): --max-file-size
+    max_bytes: int = MAX_FILE_BYTES
 
     @classmethod
-    def read(cls, folders: Paths) -> Addons:
+    def read(cls, folders: Paths, max_bytes: int = MAX_FILE_BYTES) -> Addons:
         """The addons under ``folders``. Roots that share a prefix (a copy of an addon beside
         it, two versions of one) are read as the game may load them, one version at a time
         with every other addon (:meth:`Tree.layers`): each version's states against its own
-        files and skeletons; what the readings find is said once."""
+        files and skeletons; what the readings find is said once. A config over
+        ``max_bytes`` is not read."""
         tree = Tree.find(folders)
-        layers = [cls._read_tree(layer) for layer in tree.layers()]
+        layers = [cls._read_tree(layer, max_bytes) for layer in tree.layers()]
         if len(layers) == 1:
             return layers[0]
-        self = cls(tree, layers=layers)
+        self = cls(tree, layers=layers, max_bytes=max_bytes)
         references: set[tuple[str, Loc, Path | None]] = set()
         for layer in layers:
             self._once(layer.issues)
@@ -243,9 +246,9 @@ class Addons:
         return self
 
     @classmethod
-    def _read_tree(cls, tree: Tree) -> Addons:
+    def _read_tree(cls, tree: Tree, max_bytes: int) -> Addons:
         """The configs of the roots of ``tree``, read together as the game loads them."""
-        self = cls(tree)
+        self = cls(tree, max_bytes=max_bytes)
         units = [(root, config) for root in self.tree.roots for config in root.configs()]
         prepared = [(config, *self._preprocess(config)) for _, config in units]
         # in the game's load order: an addon after those its CfgPatches requiredAddons[] name
@@ -274,14 +277,14 @@ class Addons:
         return self
 
     @classmethod
-    def read_alone(cls, path: str | os.PathLike[str]) -> Addons:
+    def read_alone(cls, path: str | os.PathLike[str], max_bytes: int = MAX_FILE_BYTES) -> Addons:
         """One config file named alone (a config.cpp, an .hpp, a model.cfg): its own
         problems only, its includes found in the addons around it. An .hpp that a
         config.cpp of its addon includes is read there, with the macros defined before it
         (:meth:`_read_through`); its findings are said under its name as given (a link's
         too)."""
         path = Path(path)
-        self = cls(Tree.around(path))
+        self = cls(Tree.around(path), max_bytes=max_bytes)
         if path.name.lower() == "model.cfg":
             self._define_skeletons([self._read_model_cfg(path)])
             return self
@@ -314,7 +317,7 @@ class Addons:
             return str(path) if real(file) == named else str(file)
 
         for config in root.configs():
-            pre = Preprocessor(self.tree.resolve_include, shown)
+            pre = Preprocessor(self.tree.resolve_include, shown, self.max_bytes)
             mapped = pre.run(config)
             if not any(real(f) == named for f in pre.files):
                 continue
@@ -336,7 +339,7 @@ class Addons:
     def _preprocess(self, path: Path) -> tuple[Mapped | None, list[Problem]]:
         """A config preprocessed (None when it cannot be read), and the #includes not
         read; its preprocessor problems are said."""
-        pre = Preprocessor(self.tree.resolve_include)
+        pre = Preprocessor(self.tree.resolve_include, max_bytes=self.max_bytes)
         mapped = pre.run(path)
         # an aborted config is not parsed: the files it includes are not checked (nor clean)
         read = pre.files[:1] if pre.aborted else pre.files

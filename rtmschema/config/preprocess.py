@@ -270,13 +270,15 @@ def utf16_order(data: bytes) -> str | None:
     return None
 
 
-def read_config(path: Path, shown: str) -> str | Problem:
-    """A config file's text, or why it is not one (too large, binary, UTF-16, unreadable)."""
+def read_config(path: Path, shown: str, max_bytes: int = MAX_FILE_BYTES) -> str | Problem:
+    """A config file's text, or why it is not one (over ``max_bytes`` or
+    :data:`MAX_FILE_BYTES`, binary, UTF-16, unreadable)."""
     where = Loc(shown, 1, 1)
+    limit = min(max_bytes, MAX_FILE_BYTES)
     try:
-        data = read_regular(path, MAX_FILE_BYTES)  # a FIFO or device is not waited for
+        data = read_regular(path, limit)  # a FIFO or device is not waited for
     except (FileTooLargeError, OSError) as exc:
-        why = (f"{exc.size} bytes; configs over {MAX_FILE_BYTES} bytes are not read"
+        why = (f"{exc.size} bytes; configs over {limit} bytes are not read"
                if isinstance(exc, FileTooLargeError) else reason(exc))
         return Problem("RTM710", where, f"cannot be read: {why}", unreadable=Unreadable(path, why))
     if data.startswith(b"\0raP"):
@@ -299,12 +301,15 @@ class Preprocessor:
 
     ``resolve`` turns an ``#include`` path into a file, or a reason it names none:
     ``"outside"`` (a prefix no checked root provides: RTM708) or a message (RTM711).
-    ``shown`` renders a file's path in findings.
+    ``shown`` renders a file's path in findings; a file over ``max_bytes`` is not read
+    (:func:`read_config`).
     """
 
-    def __init__(self, resolve: Resolver, shown: Callable[[Path], str] = str) -> None:
+    def __init__(self, resolve: Resolver, shown: Callable[[Path], str] = str,
+                 max_bytes: int = MAX_FILE_BYTES) -> None:
         self.resolve = resolve
         self.shown = shown
+        self.max_bytes = max_bytes
         self.macros: dict[str, _Macro] = {}
         self.problems: list[Problem] = []
         self.out = Mapped()
@@ -327,7 +332,7 @@ class Preprocessor:
     def run(self, path: Path, text: str | None = None) -> Mapped:
         """The file at ``path`` (or ``text`` as if it were that file) preprocessed."""
         if text is None:
-            read = read_config(path, self.shown(path))
+            read = read_config(path, self.shown(path), self.max_bytes)
             if isinstance(read, Problem):
                 self.problems.append(read)
                 self.aborted = True
@@ -452,7 +457,7 @@ class Preprocessor:
             self._not_read("RTM711", where, f"#include \"{written}\": includes nested deeper "
                                             f"than {MAX_INCLUDE_DEPTH}")
             return
-        text = read_config(target, self.shown(target))
+        text = read_config(target, self.shown(target), self.max_bytes)
         if isinstance(text, Problem):
             self._not_read(text.code, where, f"#include \"{written}\": {text.message}",
                            unreadable=text.unreadable)
