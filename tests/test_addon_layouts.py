@@ -779,3 +779,29 @@ def test_a_file_written_without_its_extension_is_said_to_be_looked_up_with_it(tm
                                          'addon "my" (my) has none there'),
         ("my/config.cpp:4:28", "RTM702", '"\\my\\anims\\Idle.rtm" matches the file '
                                          '"anims\\idle.rtm" only ignoring letter case')]
+
+
+def test_the_readings_of_addons_sharing_a_prefix_keep_no_copies_of_their_classes(tmp_path):
+    # each version's reading parses every addon again: keeping them all held a copy of
+    # every class a version (20 copies beside 200 addons: 1.2 GB, now 128 MB)
+    import gc
+    import tracemalloc
+
+    from conftest import write_tree
+    from rtmschema.config.model import Addons
+
+    body = "".join(f'class W{i} {{ scope = 2; displayName = "w{i}"; }};\n' for i in range(150))
+    kept = []
+    for copies in (1, 4):
+        folder = tmp_path / str(copies)
+        write_tree({**{f"C{c}/$PBOPREFIX$": "P\n" for c in range(copies)},
+                    **{f"C{c}/config.cpp": f"class CfgWeapons {{ {body} }};\n" for c in range(copies)},
+                    **{f"O{o}/config.cpp": f"class CfgVehicles{o} {{ {body} }};\n" for o in range(3)}},
+                   folder)
+        tracemalloc.start()
+        addons = Addons.read([folder])
+        gc.collect()
+        kept.append(tracemalloc.get_traced_memory()[0])
+        tracemalloc.stop()
+        assert len(addons.layers) == (copies if copies > 1 else 0)
+    assert kept[1] < 1.5 * kept[0], kept  # was 4 times

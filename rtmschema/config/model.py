@@ -214,7 +214,8 @@ class Addons:
     _unparsed: set[Path] = field(default_factory=set, repr=False)
     _parsed: set[Path] = field(default_factory=set, repr=False)
     #: the readings of the versions of addons that share a prefix (:meth:`read`), each of
-    #: which chooses the skeletons of its own states
+    #: which chooses the skeletons of its own states (their classes are not kept: a copy
+    #: each of every addon's, the memory grew with the number of versions)
     layers: list[Addons] = field(default_factory=list, repr=False)
     #: a config file larger than this is not read (an unreadable input): --max-file-size
     max_bytes: int = MAX_FILE_BYTES
@@ -227,9 +228,13 @@ class Addons:
         files and skeletons; what the readings find is said once. A config over
         ``max_bytes`` is not read."""
         tree = Tree.find(folders)
-        layers = [cls._read_tree(layer, max_bytes) for layer in tree.layers()]
-        if len(layers) == 1:
-            return layers[0]
+        trees = tree.layers()
+        if len(trees) == 1:
+            return cls._read_tree(tree, max_bytes)
+        layers = []
+        for layer in trees:  # what a reading's own classes were needed for is kept: not them
+            layers.append(cls._read_tree(layer, max_bytes))
+            layers[-1].root = ConfigClass("", Loc("", 1, 1))
         self = cls(tree, layers=layers, max_bytes=max_bytes)
         references: set[tuple[str, Loc, Path | None]] = set()
         for layer in layers:
