@@ -126,3 +126,17 @@ def test_max_file_size_bounds_the_configs_read_as_it_does_animations(tmp_path):
         assert errors == {"B/config.cpp": None, "B/big.hpp": f"{len(header)} bytes; configs "
                                                              "over 1500 bytes are not read"}, named
     assert cli("--max-file-size", "3000", ".", cwd=tmp_path).returncode == 1  # RTM701: read
+
+
+def test_a_prefix_file_that_cannot_be_read_is_an_unreadable_input(tmp_path):
+    # a FIFO $PBOPREFIX$ was taken as no prefix file (the folder's name), exit 0: what the
+    # addon's game paths name is not known
+    write_tree({"A/config.cpp": MOVES.replace("\\A\\", "\\mymod\\"), "A/model.cfg": SKELETON,
+                "A/anims/walk.rtm": {"rtm": {}}}, tmp_path)
+    os.mkfifo(tmp_path / "A/$PBOPREFIX$")
+    for named in (".", "A/config.cpp"):
+        done = cli("--format", "json", named, cwd=tmp_path)
+        assert done.returncode == 2, done.stderr
+        errors = {f["path"]: f.get("error") for f in json.loads(done.stdout)["files"]}
+        assert errors["A/$PBOPREFIX$"] == "a FIFO, not a regular file: skipped", named
+        assert errors["A/config.cpp"] is None and list(errors.values()).count(None) == len(errors) - 1

@@ -31,7 +31,7 @@ from functools import cached_property
 from pathlib import Path
 from typing import NamedTuple
 
-from ..fileio import open_regular
+from ..fileio import open_regular, reason
 from ..folders import Paths, named_like, path_list, real, walk as walk_folders
 
 #: The names of the file holding a PBO's prefix, in lower case, the first found read
@@ -62,6 +62,9 @@ class Root:
     #: the file that gives it its prefix: its prefix file, else its config (the prefix is
     #: then the folder's name)
     prefix_from: Path | None = None
+    #: its prefix file and why it cannot be read (a FIFO, no permission): an unreadable
+    #: input, the prefix unknown (the folder's name is taken)
+    prefix_unreadable: tuple[Path, str] | None = None
 
     @property
     def name(self) -> str:
@@ -84,12 +87,10 @@ class Root:
 
 
 def read_prefix(path: Path) -> str:
-    """The prefix a ``$PBOPREFIX$`` file gives: its first line, or a ``prefix=`` line."""
-    try:
-        with open_regular(path) as f:  # a FIFO is not waited for
-            text = f.read(4096).decode("utf-8-sig", "replace")
-    except OSError:
-        return ""
+    """The prefix a ``$PBOPREFIX$`` file gives: its first line, or a ``prefix=`` line;
+    OSError when it cannot be read."""
+    with open_regular(path) as f:  # a FIFO is not waited for
+        text = f.read(4096).decode("utf-8-sig", "replace")
     lines = [line.strip() for line in text.splitlines() if line.strip()]
     for line in lines:
         key, eq, value = line.partition("=")
@@ -237,9 +238,15 @@ class Tree:
                     loose.append(dirpath / lower["model.cfg"])  # skeletons outside any addon
                     continue
                 prefix_file = next((dirpath / lower[n] for n in PREFIX_FILES if n in lower), None)
-                prefix = read_prefix(prefix_file) if prefix_file is not None else ""
+                prefix, unreadable = "", None
+                try:
+                    prefix = read_prefix(prefix_file) if prefix_file is not None else ""
+                except OSError as exc:
+                    assert prefix_file is not None
+                    unreadable = (prefix_file, reason(exc))
                 config = dirpath / (lower.get("config.cpp") or lower["config.bin"])
-                current = Root(dirpath, prefix, prefix_from=prefix_file if prefix else config)
+                current = Root(dirpath, prefix, prefix_from=prefix_file if prefix else config,
+                               prefix_unreadable=unreadable)
                 current.prefix = prefix or current.name
                 current.add(dirpath, filenames)
                 roots.append(current)

@@ -34,7 +34,7 @@ import yaml
 
 from ..folders import Paths, real
 from ..skeleton import Skeleton, SkeletonError
-from .addon import Resolved, Tree, folders_around
+from .addon import Resolved, Root, Tree, folders_around
 from .classes import ConfigClass, Property, parse_mapped
 from .modelcfg import skeleton_pairs_located
 from .preprocess import MAX_FILE_BYTES, Loc, Mapped, Preprocessor, Problem
@@ -254,6 +254,7 @@ class Addons:
     def _read_tree(cls, tree: Tree, max_bytes: int) -> Addons:
         """The configs of the roots of ``tree``, read together as the game loads them."""
         self = cls(tree, max_bytes=max_bytes)
+        self._prefixes_unreadable(tree.roots)
         units = [(root, config) for root in self.tree.roots for config in root.configs()]
         prepared = [(config, *self._preprocess(config)) for _, config in units]
         # in the game's load order: an addon after those its CfgPatches requiredAddons[] name
@@ -290,6 +291,7 @@ class Addons:
         too)."""
         path = Path(path)
         self = cls(Tree.around(path), max_bytes=max_bytes)
+        self._prefixes_unreadable([root] if (root := self.tree.root_holding(path)) else [])
         if path.name.lower() == "model.cfg":
             self._define_skeletons([self._read_model_cfg(path)])
             return self
@@ -306,6 +308,14 @@ class Addons:
                                if loc.file == str(path)}
             self.files_read = {path: None}
         return self
+
+    def _prefixes_unreadable(self, roots: list[Root]) -> None:
+        """The prefix files of ``roots`` that cannot be read, as unreadable inputs: what
+        their game paths name is not known."""
+        for root in roots:
+            if root.prefix_unreadable is not None:
+                file, why = root.prefix_unreadable
+                self.unreadable.setdefault(file, (why, Loc(str(file), 1, 1)))
 
     def _read_through(self, path: Path) -> bool:
         """The file read as part of the config.cpp of its addon that includes it, as that
