@@ -140,3 +140,18 @@ def test_a_prefix_file_that_cannot_be_read_is_an_unreadable_input(tmp_path):
         errors = {f["path"]: f.get("error") for f in json.loads(done.stdout)["files"]}
         assert errors["A/$PBOPREFIX$"] == "a FIFO, not a regular file: skipped", named
         assert errors["A/config.cpp"] is None and list(errors.values()).count(None) == len(errors) - 1
+
+
+def test_a_file_value_with_doubled_or_dot_parts_is_found_not_a_letter_case_mismatch(tmp_path):
+    # '\\A\\anims\\walk' and '\A\.\anims\walk.rtm' name walk.rtm, letter for letter: RTM702
+    # said they matched it 'only ignoring letter case'
+    states = "".join(f'class S{i} {{ file = "{value}"; }};\n' for i, value in enumerate(
+        ["\\\\A\\\\anims\\\\walk", "\\A\\.\\anims\\walk.rtm", "\\\\A\\\\anims\\\\Walk.rtm"]))
+    write_tree({"A/config.cpp": MOVES.replace('class Walk { file = "\\A\\anims\\walk.rtm"; '
+                                              'looped = 0; };', states),
+                "A/model.cfg": SKELETON, "A/anims/walk.rtm": {"rtm": {}}}, tmp_path)
+    done = cli("--select", "RTM702", ".", cwd=tmp_path)
+    assert done.returncode == 0 and done.stdout.splitlines() == [
+        'A/config.cpp:6:19: RTM702 warning CfgMovesA.States.S2.file: "\\\\A\\\\anims\\\\Walk.rtm" '
+        'matches the file "anims\\walk.rtm" only ignoring letter case',
+        "3 files checked, 2 clean: 0 errors, 1 warning, 0 info"], done.stdout

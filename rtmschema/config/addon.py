@@ -168,10 +168,14 @@ def _climbed(root: Root, candidate: Path) -> str | None:
     return None if joined.startswith("..") else "\\" + joined.replace("/", "\\")
 
 
+def _parts(game_path: str) -> list[str]:
+    """The parts of a game path, as written: no empty ones (a leading or doubled ``\\``), no ``.``."""
+    return [p for p in game_path.replace("/", "\\").split("\\") if p and p != "."]
+
+
 def normalize(game_path: str) -> str:
     """``\\MFR_Dogs\\anims\\x.rtm`` -> ``mfr_dogs\\anims\\x.rtm`` (no leading or doubled ``\\``)."""
-    parts = [p for p in game_path.replace("/", "\\").split("\\") if p and p != "."]
-    return "\\".join(parts).lower()
+    return "\\".join(_parts(game_path)).lower()
 
 
 class Resolved(NamedTuple):
@@ -336,8 +340,8 @@ class Tree:
         real = root.files.get(rel.replace("\\", "/"))
         if real is None:
             return Resolved("missing", root)
-        written = game_path.replace("\\", "/").rstrip("/")
-        kind = "found" if written.endswith(real) else "case"
+        # as written but for the separators normalize drops: only letter case may differ
+        kind = "found" if "/".join(_parts(game_path)).endswith(real) else "case"
         return Resolved(kind, root, root.folder / real, real.replace("/", "\\"))
 
     def resolve_include(self, written: str, including: str) -> Path | str:
