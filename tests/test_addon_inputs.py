@@ -155,3 +155,21 @@ def test_a_file_value_with_doubled_or_dot_parts_is_found_not_a_letter_case_misma
         'A/config.cpp:6:19: RTM702 warning CfgMovesA.States.S2.file: "\\\\A\\\\anims\\\\Walk.rtm" '
         'matches the file "anims\\walk.rtm" only ignoring letter case',
         "3 files checked, 2 clean: 0 errors, 1 warning, 0 info"], done.stdout
+
+
+def test_the_library_checks_a_config_path_as_a_config_not_as_an_animation(tmp_path):
+    # rtmschema.check("A/config.cpp") read it as RTM: an RTM001 'expected RTM_0101'
+    import rtmschema
+    from rtmschema.checks.tree import UncheckedError
+
+    write_tree({"A/config.cpp": "class CfgPatches { class A {} }\n"}, tmp_path)
+    found = rtmschema.check(tmp_path / "A/config.cpp")
+    assert [(d.code, d.file, d.line, d.column) for d in found] == [
+        ("RTM710", str(tmp_path / "A/config.cpp"), 1, column) for column in (30, 32)]
+    os.mkfifo(tmp_path / "A/model.cfg")
+    try:
+        rtmschema.check(tmp_path / "A/model.cfg")
+    except UncheckedError as exc:
+        assert exc.unread == [(str(tmp_path / "A/model.cfg"), "a FIFO, not a regular file: skipped")]
+    else:
+        raise AssertionError("a FIFO model.cfg checked")

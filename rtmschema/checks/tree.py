@@ -302,9 +302,11 @@ def check(source: Source, *, skeleton: Skeleton | str | os.PathLike[str] | None 
     configs of the addons in it (RTM7xx; each animation against the skeletons the
     configs choose, unless ``skeleton`` is given). Every finding then has its ``file``;
     a file in it that cannot be read raises :class:`UncheckedError` once the others are
-    checked."""
+    checked. A config file's path (``config.cpp``, an ``.hpp``, ``model.cfg``) is checked
+    as ``rtmschema check`` checks it named alone, not as an animation."""
     select, ignore = listed(select, "select"), listed(ignore, "ignore")
-    if isinstance(source, (str, os.PathLike)) and os.path.isdir(source):
+    if isinstance(source, (str, os.PathLike)) and (os.path.isdir(source)
+                                                   or named_config(os.fspath(source))):
         results = check_tree([source], skeleton=skeleton, select=select, ignore=ignore, limits=limits)
         found = list(diagnostics(results))
         unread = [(r.path, r.error) for r in results if r.error is not None]
