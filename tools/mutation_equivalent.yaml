@@ -1006,3 +1006,35 @@
   line: late = some[in_frames[some] > 0]
   mutant: late = some[in_frames[some] > -1]
   reason: As '>= 0' (counts are never negative).
+- module: rtmschema/bmtr/reader.py
+  line: terms = np.empty((len(_TERMS) + 1, q.shape[1]), np.float32)
+  mutant: terms = np.empty((len(_TERMS) + 2, q.shape[1]), np.float32)
+  reason: A row more that nothing reads (the product's row is the last, terms[-1], either way).
+- module: rtmschema/bmtr/reader.py
+  line: terms = np.empty((len(_TERMS) + 1, q.shape[1]), np.float32)
+  mutant: terms = np.empty((len(_TERMS) + 0, q.shape[1]), np.float32)
+  reason: 'The product''s row is then the last term''s own: every other term is made from it before the last, and the last is made last, from it in place (the product of its pair is in that row already, or made there first); the sums read the terms only after.'
+- module: rtmschema/bmtr/reader.py
+  line: '@lru_cache(maxsize=32)'
+  mutant: '@lru_cache(maxsize= 33)'
+  reason: CACHE.
+- module: rtmschema/bmtr/reader.py
+  line: '@lru_cache(maxsize=32)'
+  mutant: '@lru_cache(maxsize= 31)'
+  reason: CACHE.
+- module: rtmschema/bmtr/reader.py
+  line: np.asarray(bone_to_skeleton, np.intp).reshape(-1).tobytes(),
+  mutant: np.asarray(bone_to_skeleton, np.intp).reshape(- 2).tobytes(),
+  reason: RESHAPE.
+- module: rtmschema/bmtr/reader.py
+  line: np.asarray(parent_indices, np.intp).reshape(-1).tobytes())
+  mutant: np.asarray(parent_indices, np.intp).reshape(- 2).tobytes())
+  reason: RESHAPE.
+- module: rtmschema/bmtr/reader.py
+  line: cells = [tuple((a, b, c * _ROTATION_SIGNS[i, j]) for c, a, b in cell)
+  mutant: cells = [tuple((a, b, c / _ROTATION_SIGNS[i, j]) for c, a, b in cell)
+  reason: SIGN.
+- module: rtmschema/bmtr/reader.py
+  line: product, last = terms[-1], None
+  mutant: product, last = terms[- 2], None
+  reason: 'The product''s row is then the last term''s own (terms[-2] of the rows, one more than the terms): as the + 0 mutant of the line before, every other term is made from it before the last, and the last from it in place.'
